@@ -1,0 +1,65 @@
+cmake_minimum_required(VERSION 3.25)
+project(ChainLab VERSION 0.1.0
+        DESCRIPTION "Explorer for a periodically driven chain of coupled Duffing oscillators"
+        LANGUAGES C CXX)
+
+# C++17, not 20: odeint's rosenbrock4 (uBLAS) does not compile as C++20.
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  # odeint at -O0 is tens of times slower: default to an optimised build.
+  set(CMAKE_BUILD_TYPE RelWithDebInfo CACHE STRING "Build type" FORCE)
+endif()
+
+option(CHAINLAB_BUILD_GUI "Build the Qt GUI (ui/ and the chainlab app)" ON)
+option(CHAINLAB_BUILD_TESTS "Build the tests" ON)
+option(CHAINLAB_BUILD_BENCHMARKS "Build the Google Benchmark suite" ON)
+option(CHAINLAB_FAST "Fastest safe build: -O3 and link-time optimisation" OFF)
+option(CHAINLAB_NATIVE "Tune for this CPU (-march=native); not portable" OFF)
+option(CHAINLAB_WERROR "Treat warnings as errors" OFF)
+
+set(CHAINLAB_WARNINGS -Wall -Wextra -Wpedantic)
+if(CHAINLAB_WERROR)
+  list(APPEND CHAINLAB_WARNINGS -Werror)
+endif()
+
+if(CHAINLAB_FAST)
+  add_compile_options(-O3)
+  include(CheckIPOSupported)
+  check_ipo_supported(RESULT chainlab_ipo OUTPUT chainlab_ipo_msg)
+  if(chainlab_ipo)
+    set(CMAKE_INTERPROCEDURAL_OPTIMIZATION ON)
+  endif()
+endif()
+if(CHAINLAB_NATIVE)
+  add_compile_options(-march=native)
+endif()
+
+include(GNUInstallDirs)
+
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(Boost 1.74 REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+find_package(OpenMP REQUIRED COMPONENTS CXX)
+
+add_subdirectory(core)
+if(CHAINLAB_BUILD_GUI)
+  # PrintSupport must be found before QCustomPlotQt6.
+  find_package(Qt6 6.4 REQUIRED COMPONENTS Core Gui Widgets PrintSupport Svg OpenGL OpenGLWidgets Test)
+  find_package(QCustomPlotQt6 REQUIRED)
+  find_package(PkgConfig REQUIRED)
+  pkg_check_modules(OSMesa REQUIRED IMPORTED_TARGET osmesa)
+  add_subdirectory(ui)
+endif()
+add_subdirectory(app)
+
+if(CHAINLAB_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/packaging/CMakeLists.txt)
+  add_subdirectory(packaging)
+endif()

@@ -1,0 +1,166 @@
+#include "cli_common.hpp"
+
+#include <algorithm>
+#include <cstdlib>
+#include <iostream>
+
+#include <nlohmann/json.hpp>
+
+#include "chainlab/io.hpp"
+#include "chainlab/presets.hpp"
+
+namespace chainlab::cli {
+
+bool Options::parse(const std::vector<std::string>& args, const std::vector<std::string>& valued,
+                    const std::vector<std::string>& flags, std::string& error) {
+    auto known = [](const std::vector<std::string>& list, const std::string& name) {
+        return std::find(list.begin(), list.end(), name) != list.end();
+    };
+    for (std::size_t k = 0; k < args.size(); ++k) {
+        const std::string& arg = args[k];
+        if (arg.rfind("--", 0) != 0) {
+            error = "unexpected argument \"" + arg + "\"";
+            return false;
+        }
+        std::string name = arg.substr(2), value;
+        const auto eq = name.find('=');
+        const bool inlineValue = eq != std::string::npos;
+        if (inlineValue) {
+            value = name.substr(eq + 1);
+            name = name.substr(0, eq);
+        }
+        if (known(flags, name)) {
+            if (inlineValue) {
+                error = "--" + name + " takes no value";
+                return false;
+            }
+            values_.emplace(name, "");
+        } else if (known(valued, name)) {
+            if (!inlineValue) {
+                if (k + 1 >= args.size()) {
+                    error = "--" + name + " needs a value";
+                    return false;
+                }
+                value = args[++k];
+            }
+            values_.emplace(name, value);
+        } else {
+            error = "unknown option --" + name + " (see --help)";
+            return false;
+        }
+    }
+    return true;
+}
+
+std::string Options::get(const std::string& name, const std::string& fallback) const {
+    const auto it = values_.find(name);
+    return it == values_.end() ? fallback : it->second;
+}
+
+std::vector<std::string> Options::all(const std::string& name) const {
+    std::vector<std::string> out;
+    const auto range = values_.equal_range(name);
+    for (auto it = range.first; it != range.second; ++it) out.push_back(it->second);
+    return out;
+}
+
+std::optional<double> Options::number(const std::string& name,
+                                      std::vector<Problem>& problems) const {
+    if (!has(name)) return std::nullopt;
+    const std::string text = get(name);
+    char* end = nullptr;
+    const double v = std::strtod(text.c_str(), &end);
+    if (text.empty() || end == nullptr || *end != '\0' || !std::isfinite(v)) {
+        problems.push_back({"--" + name, "must be a finite number (is \"" + text + "\")"});
+        return std::nullopt;
+    }
+    return v;
+}
+
+std::optional<long> Options::integer(const std::string& name,
+                                     std::vector<Problem>& problems) const {
+    if (!has(name)) return std::nullopt;
+    const std::string text = get(name);
+    char* end = nullptr;
+    const long v = std::strtol(text.c_str(), &end, 10);
+    if (text.empty() || end == nullptr || *end != '\0') {
+        problems.push_back({"--" + name, "must be a whole number (is \"" + text + "\")"});
+        return std::nullopt;
+    }
+    return v;
+}
+
+const std::vector<std::string>& scenarioOptions() {
+    static const std::vector<std::string> options{"preset", "scenario", "set"};
+    return options;
+}
+
+std::optional<Scenario> loadScenario(const Options& options, std::vector<Problem>& problems) {
+    if (options.has("preset") && options.has("scenario")) {
+        problems.push_back({"--preset", "give either --preset or --scenario, not both"});
+        return std::nullopt;
+    }
+    nlohmann::json document;
+    std::string origin = "(basic data set)";
+    if (options.has("preset") || options.has("scenario")) {
+        std::string path;
+        if (options.has("preset")) {
+            const std::string name = options.get("preset");
+            const std::optional<std::string> found = findPreset(name);
+            if (!found) {
+                // loadPreset words the message with the list of known presets.
+                const Parsed<Scenario> missing = loadPreset(name);
+                problems.insert(problems.end(), missing.problems.begin(), missing.problems.end());
+                return std::nullopt;
+            }
+            path = *found;
+        } else {
+            path = options.get("scenario");
+        }
+        origin = path;
+        std::string error;
+        const std::optional<std::string> text = readTextFile(path, &error);
+        if (!text) {
+            problems.push_back({path, error});
+            return std::nullopt;
+        }
+        document = nlohmann::json::parse(*text, nullptr, false);
+        if (document.is_discarded()) {
+            // Let the core word the parse error with its position.
+            const Parsed<Scenario> parsed = scenarioFromText(*text, path);
+            problems.insert(problems.end(), parsed.problems.begin(), parsed.problems.end());
+            return std::nullopt;
+        }
+    } else {
+        document = scenarioToJson(basicScenario(3));
+    }
+    for (const std::string& assignment : options.all("set")) {
+        if (const std::optional<Problem> problem = applyOverride(document, assignment)) {
+            problems.push_back(*problem);
+        }
+    }
+    if (!problems.empty()) return std::nullopt;
+    Parsed<Scenario> parsed = scenarioFromJson(document);
+    if (!parsed.ok()) {
+        for (Problem& p : parsed.problems) {
+            if (p.field.empty()) p.field = origin;
+            problems.push_back(p);
+        }
+        return std::nullopt;
+    }
+    return parsed.value;
+}
+
+int reportProblems(const std::vector<Problem>& problems) {
+    for (const Problem& p : problems) std::cerr << "chainlab-cli: " << toString(p) << "\n";
+    return kExitBadInput;
+}
+
+bool outputWritable(const std::string& path, std::string& error) {
+    AtomicFile probe(path);
+    if (!probe.open(&error)) return false;
+    probe.discard();
+    return true;
+}
+
+}  // namespace chainlab::cli

@@ -1,0 +1,50 @@
+// Shared plumbing of chainlab-cli commands: option parsing, scenario loading (--preset,
+// --scenario, --set), exit codes and problem reporting.
+#pragma once
+
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "chainlab/model.hpp"
+
+namespace chainlab::cli {
+
+enum ExitCode : int {
+    kExitOk = 0,
+    kExitBadInput = 2,     // bad option, scenario, preset or output path
+    kExitSolverFailed = 3  // the integrator failed (data so far is written)
+};
+
+// Options of one command: --name value, --name=value, or bare --flag.
+class Options {
+public:
+    // flags: options that take no value.
+    bool parse(const std::vector<std::string>& args, const std::vector<std::string>& valued,
+               const std::vector<std::string>& flags, std::string& error);
+    bool has(const std::string& name) const { return values_.count(name) > 0; }
+    std::string get(const std::string& name, const std::string& fallback = "") const;
+    std::vector<std::string> all(const std::string& name) const;  // repeated options
+    // Numeric option; records a problem naming the option when it is not a number.
+    std::optional<double> number(const std::string& name, std::vector<Problem>& problems) const;
+    std::optional<long> integer(const std::string& name, std::vector<Problem>& problems) const;
+
+private:
+    std::multimap<std::string, std::string> values_;
+};
+
+// Options every scenario command takes.
+const std::vector<std::string>& scenarioOptions();  // --preset --scenario --set
+
+// Builds the scenario from --preset NAME or --scenario FILE (default: the basic data set) and
+// applies every --set key.path=value. Problems are returned by field name.
+std::optional<Scenario> loadScenario(const Options& options, std::vector<Problem>& problems);
+
+// Prints one line per problem to stderr and returns kExitBadInput.
+int reportProblems(const std::vector<Problem>& problems);
+
+// Checks that an output file can be created (before a long run) without leaving anything.
+bool outputWritable(const std::string& path, std::string& error);
+
+}  // namespace chainlab::cli

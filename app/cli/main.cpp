@@ -1,0 +1,104 @@
+// chainlab-cli: the headless front end of the ChainLab core, for batch work and scripts.
+#include <cstdio>
+#include <cstring>
+#include <iostream>
+#include <string>
+
+#include "cli_common.hpp"
+#include "commands.hpp"
+
+#ifndef CHAINLAB_VERSION
+#define CHAINLAB_VERSION "0.0.0"
+#endif
+
+namespace chainlab::cli {
+
+namespace {
+
+constexpr const char* kScenarioUsage =
+    "  --preset NAME          start from a preset (see `chainlab-cli presets`)\n"
+    "  --scenario FILE        start from a scenario JSON file (schema 1)\n"
+    "  --set KEY.PATH=VALUE   override any scenario field, e.g. --set excitation.Omega=0.4\n"
+    "                         (repeatable; without --preset/--scenario: the basic data set)\n";
+
+std::string usageOf(const Command& c) { return std::string(c.usage) + kScenarioUsage; }
+
+}  // namespace
+
+const std::vector<Command>& commands() {
+    static const std::vector<Command> table{
+        {"simulate", "integrate the full equations of motion (Eq. 7) and analyse the steady state",
+         "usage: chainlab-cli simulate [SCENARIO] [--csv FILE] [--json FILE] [--quiet]\n"
+         "  --csv FILE             trace, columns tau,X0,X1..Xn,V1..Vn (streamed)\n"
+         "  --json FILE            summary: per oscillator amplitude, harmonic_amplitude,\n"
+         "                         dtau_max, r_max (vs X0 and neighbour), regime; solver stats\n"
+         "  --quiet                no summary table on stdout\n",
+         simulateCommand},
+        {"slowflow", "integrate the averaged slow-flow equations (Eqs. 18-19)",
+         "usage: chainlab-cli slowflow [SCENARIO] [--csv FILE] [--error-csv FILE] [--quiet]\n"
+         "  --csv FILE             columns tau,a1..an,phi1..phin\n"
+         "  --error-csv FILE       averaging error e_i = X_i - a_i cos(Omega tau + phi_i) (Eq. 21)\n",
+         slowFlowCommand},
+        {"modes", "natural frequencies, mode shapes and synchronisation predictions (JSON)",
+         "usage: chainlab-cli modes [SCENARIO] [--json FILE]   (stdout without --json)\n",
+         modesCommand},
+        {"response", "linear damped steady-state amplitudes versus Omega (CSV, Fig. 5)",
+         "usage: chainlab-cli response [SCENARIO] [--from W] [--to W] [--points N] [--csv FILE]\n"
+         "  defaults: --from 0.01 --to 3 --points 600; stdout without --csv\n",
+         responseCommand},
+        {"presets", "list the presets (one per figure of the paper, and teaching demos)",
+         "usage: chainlab-cli presets [--paths]\n", presetsCommand},
+    };
+    return table;
+}
+
+bool helpRequested(const char* commandName, const Arguments& args) {
+    for (const std::string& a : args) {
+        if (a == "--help" || a == "-h") {
+            for (const Command& c : commands()) {
+                if (std::strcmp(c.name, commandName) == 0) {
+                    std::printf("%s\n%s", c.summary, usageOf(c).c_str());
+                }
+            }
+            return true;
+        }
+    }
+    return false;
+}
+
+void printHelp() {
+    std::printf(
+        "chainlab-cli %s — periodically driven chain of coupled Duffing oscillators\n\n"
+        "usage: chainlab-cli COMMAND [OPTIONS]\n\ncommands:\n",
+        CHAINLAB_VERSION);
+    for (const Command& c : commands()) std::printf("  %-10s %s\n", c.name, c.summary);
+    std::printf(
+        "\n`chainlab-cli COMMAND --help` shows a command's options.\n"
+        "exit codes: 0 ok, 2 bad input (one line per problem, naming the field),\n"
+        "            3 solver failure (data computed so far is written), 130 interrupted\n");
+}
+
+}  // namespace chainlab::cli
+
+int main(int argc, char** argv) {
+    using namespace chainlab::cli;
+    if (argc < 2) {
+        printHelp();
+        return kExitBadInput;
+    }
+    const std::string name = argv[1];
+    if (name == "--help" || name == "-h" || name == "help") {
+        printHelp();
+        return kExitOk;
+    }
+    if (name == "--version" || name == "-V") {
+        std::printf("chainlab-cli %s\n", CHAINLAB_VERSION);
+        return kExitOk;
+    }
+    const Arguments args(argv + 2, argv + argc);
+    for (const Command& c : commands()) {
+        if (name == c.name) return c.run(args);
+    }
+    std::cerr << "chainlab-cli: unknown command \"" << name << "\" (see chainlab-cli --help)\n";
+    return kExitBadInput;
+}

@@ -1,0 +1,319 @@
+// simulate, slowflow, modes, response, presets.
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <csignal>
+#include <cstdio>
+#include <deque>
+#include <iostream>
+
+#include <nlohmann/json.hpp>
+
+#include "chainlab/analysis.hpp"
+#include "chainlab/averaging.hpp"
+#include "chainlab/io.hpp"
+#include "chainlab/modes.hpp"
+#include "chainlab/predictions.hpp"
+#include "chainlab/presets.hpp"
+#include "chainlab/simulate.hpp"
+#include "cli_common.hpp"
+#include "commands.hpp"
+
+namespace chainlab::cli {
+
+namespace {
+
+std::atomic<bool> interrupted{false};
+extern "C" void onInterrupt(int) { interrupted.store(true); }
+
+// Ctrl+C cancels the integration cleanly: the data so far is written, exit code 130.
+struct InterruptGuard {
+    InterruptGuard() { std::signal(SIGINT, onInterrupt); }
+    ~InterruptGuard() { std::signal(SIGINT, SIG_DFL); }
+};
+
+std::vector<std::string> withScenarioOptions(std::vector<std::string> valued) {
+    valued.insert(valued.end(), scenarioOptions().begin(), scenarioOptions().end());
+    return valued;
+}
+
+bool parseOrReport(Options& options, const Arguments& args, const std::vector<std::string>& valued,
+                   const std::vector<std::string>& flags, int& exitCode) {
+    std::string error;
+    if (!options.parse(args, valued, flags, error)) {
+        std::cerr << "chainlab-cli: " << error << "\n";
+        exitCode = kExitBadInput;
+        return false;
+    }
+    return true;
+}
+
+// Every output path given must be writable before a long run starts.
+bool checkOutputs(const Options& options, const std::vector<std::string>& names,
+                  std::vector<Problem>& problems) {
+    for (const std::string& name : names) {
+        if (!options.has(name)) continue;
+        std::string error;
+        if (!outputWritable(options.get(name), error)) problems.push_back({"--" + name, error});
+    }
+    return problems.empty();
+}
+
+void printSummary(const Scenario& s, const SteadyStateSummary& summary, const RunOutcome& outcome,
+                  double seconds) {
+    std::printf("%s\n", s.title.empty() ? "ChainLab simulation" : s.title.c_str());
+    std::printf("n = %zu, a0 = %.4g, Ω = %.6g, τ ∈ [0, %g], friction %s; %s: %llu steps, %llu "
+                "RHS evaluations, %.3f s\n",
+                s.size(), s.excitation.a0, s.excitation.Omega, outcome.tau,
+                s.friction.enabled ? "on" : "off", methodName(outcome.stats.method),
+                static_cast<unsigned long long>(outcome.stats.steps),
+                static_cast<unsigned long long>(outcome.stats.rhsEvaluations), seconds);
+    if (!summary.valid) {
+        std::printf("(run too short for the steady-state analysis: it needs %d + 1 periods)\n",
+                    s.analysis.windowPeriods);
+        return;
+    }
+    std::printf("steady state over the last %zu periods (Δτ_max as a fraction of T = 2π/Ω):\n",
+                summary.windowSamples / static_cast<std::size_t>(s.run.samplesPerPeriod));
+    std::printf("%4s %12s %12s %10s %11s %12s %12s  %s\n", "i", "amplitude", "harmonic",
+                "Δτmax(X0)", "r_max(X0)", "ΔX (range)", "Δτmax(Xi-1)", "regime vs Xi-1");
+    for (const OscillatorSummary& o : summary.oscillators) {
+        std::printf("%4zu %12.5g %12.5g %10.4f %11.4g %12.5g %12.4f  %s\n", o.i, o.amplitude,
+                    o.harmonicAmplitude, o.dtauMax, o.rMax, o.range, o.dtauMaxNeighbour,
+                    regimeName(o.regime));
+    }
+    std::printf("chain regime: %s\n", regimeName(summary.chainRegime));
+}
+
+}  // namespace
+
+int simulateCommand(const Arguments& args) {
+    if (helpRequested("simulate", args)) return kExitOk;
+    Options options;
+    int code = kExitOk;
+    if (!parseOrReport(options, args, withScenarioOptions({"csv", "json"}), {"quiet"}, code)) {
+        return code;
+    }
+    std::vector<Problem> problems;
+    const std::optional<Scenario> scenario = loadScenario(options, problems);
+    if (!scenario || !checkOutputs(options, {"csv", "json"}, problems)) {
+        return reportProblems(problems);
+    }
+    const Scenario& s = *scenario;
+    std::optional<TraceCsvWriter> csv;
+    std::string error;
+    if (options.has("csv")) {
+        csv.emplace(options.get("csv"), s.size());
+        if (!csv->open(&error)) return reportProblems({{"--csv", error}});
+    }
+    const auto start = std::chrono::steady_clock::now();
+    Simulator simulator(s);
+    WindowCollector collector(s.size(), analysisWindowStart(s), simulator.gridStep());
+    InterruptGuard guard;
+    const RunOutcome outcome = simulator.advanceTo(
+        s.run.tauEnd,
+        [&](TraceChunkPtr chunk) {
+            collector.add(*chunk);
+            if (csv) csv->write(*chunk);
+        },
+        &interrupted);
+    const double seconds =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    const SteadyStateSummary summary =
+        analyseSteadyState(collector.window(), s.run.samplesPerPeriod, s.analysis.windowPeriods,
+                           simulator.excitation().Omega, simulator.excitation().phase);
+    // Whatever happened, what was computed is kept.
+    if (csv && !csv->commit(&error)) return reportProblems({{"--csv", error}});
+    if (options.has("json")) {
+        const nlohmann::json j = runSummaryToJson(summary, outcome, simulator.state(), seconds);
+        if (!writeFileAtomically(options.get("json"), j.dump(2) + "\n", &error)) {
+            return reportProblems({{"--json", error}});
+        }
+    }
+    if (!options.has("quiet")) printSummary(s, summary, outcome, seconds);
+    if (outcome.status == RunStatus::Failed) {
+        std::cerr << "chainlab-cli: solver failed: " << outcome.message
+                  << " (data up to τ = " << outcome.tau << " written)\n";
+        return kExitSolverFailed;
+    }
+    if (outcome.status == RunStatus::Cancelled) {
+        std::cerr << "chainlab-cli: interrupted at τ = " << outcome.tau << "\n";
+        return 130;
+    }
+    return kExitOk;
+}
+
+int slowFlowCommand(const Arguments& args) {
+    if (helpRequested("slowflow", args)) return kExitOk;
+    Options options;
+    int code = kExitOk;
+    if (!parseOrReport(options, args, withScenarioOptions({"csv", "error-csv"}), {"quiet"},
+                       code)) {
+        return code;
+    }
+    std::vector<Problem> problems;
+    const std::optional<Scenario> scenario = loadScenario(options, problems);
+    if (!scenario || !checkOutputs(options, {"csv", "error-csv"}, problems)) {
+        return reportProblems(problems);
+    }
+    const Scenario& s = *scenario;
+    const std::size_t n = s.size();
+    std::string error;
+    std::optional<TraceCsvWriter> csv;
+    if (options.has("csv")) {
+        csv.emplace(options.get("csv"), n);
+        if (!csv->open(&error)) return reportProblems({{"--csv", error}});
+    }
+    // The error e_i (Eq. 21) needs the full solution on the same grid: keep the slow samples
+    // until the full run reaches them.
+    const bool wantError = options.has("error-csv");
+    std::deque<SlowFlowChunkPtr> pending;
+    std::vector<double> lastA(n), lastPhi(n);
+    InterruptGuard guard;
+    const RunOutcome outcome = simulateSlowFlow(
+        s,
+        [&](SlowFlowChunkPtr chunk) {
+            if (csv) csv->write(*chunk);
+            if (wantError) pending.push_back(chunk);
+            const std::size_t last = chunk->samples() - 1;
+            std::copy_n(chunk->a.begin() + long(last * n), n, lastA.begin());
+            std::copy_n(chunk->phi.begin() + long(last * n), n, lastPhi.begin());
+        },
+        &interrupted);
+    if (csv && !csv->commit(&error)) return reportProblems({{"--csv", error}});
+    if (wantError) {
+        AtomicFile file(options.get("error-csv"));
+        if (!file.open(&error)) return reportProblems({{"--error-csv", error}});
+        std::string header = "tau";
+        for (std::size_t i = 1; i <= n; ++i) header += ",e" + std::to_string(i);
+        std::fprintf(file.stream(), "%s\n", header.c_str());
+        std::size_t offset = 0;  // position in pending.front()
+        Simulator full(s);
+        full.advanceTo(outcome.tau, [&](TraceChunkPtr chunk) {
+            for (std::size_t k = 0; k < chunk->samples() && !pending.empty(); ++k) {
+                const SlowFlowChunk& slow = *pending.front();
+                std::string line = formatDouble(chunk->tau[k]);
+                for (std::size_t i = 0; i < n; ++i) {
+                    const double approx =
+                        reconstructedPosition(slow.a[offset * n + i], slow.phi[offset * n + i],
+                                              s.excitation.Omega, chunk->tau[k]);
+                    line += "," + formatDouble(chunk->position(k, i) - approx);
+                }
+                std::fprintf(file.stream(), "%s\n", line.c_str());
+                if (++offset == slow.samples()) {
+                    pending.pop_front();
+                    offset = 0;
+                }
+            }
+        });
+        if (!file.commit(&error)) return reportProblems({{"--error-csv", error}});
+    }
+    if (!options.has("quiet")) {
+        std::printf("slow flow (Eqs. 18–19), n = %zu, Ω = %.6g, τ ∈ [0, %g]: %llu steps\n", n,
+                    s.excitation.Omega, outcome.tau,
+                    static_cast<unsigned long long>(outcome.stats.steps));
+        std::printf("%4s %12s %12s\n", "i", "a_i", "φ_i (rad)");
+        for (std::size_t i = 0; i < n; ++i) {
+            std::printf("%4zu %12.5g %12.5g\n", i + 1, lastA[i], lastPhi[i]);
+        }
+    }
+    if (outcome.status == RunStatus::Failed) {
+        std::cerr << "chainlab-cli: slow flow failed: " << outcome.message << "\n";
+        return kExitSolverFailed;
+    }
+    return outcome.status == RunStatus::Cancelled ? 130 : kExitOk;
+}
+
+int modesCommand(const Arguments& args) {
+    if (helpRequested("modes", args)) return kExitOk;
+    Options options;
+    int code = kExitOk;
+    if (!parseOrReport(options, args, withScenarioOptions({"json"}), {}, code)) return code;
+    std::vector<Problem> problems;
+    const std::optional<Scenario> scenario = loadScenario(options, problems);
+    if (!scenario || !checkOutputs(options, {"json"}, problems)) return reportProblems(problems);
+    const Chain chain = scenario->buildChain();
+    const NaturalModes modes = naturalModes(chain);
+    nlohmann::json j;
+    j["frequencies"] = modes.frequencies;
+    j["shapes"] = modes.shapes;
+    j["predictions"] = {{"in_phase", kInPhasePrediction},
+                        {"anti_phase", antiPhasePrediction(*scenario)},
+                        {"per_oscillator", antiPhasePredictions(chain, scenario->excitation.a0)}};
+    j["excitation"] = {{"a0", scenario->excitation.a0}, {"Omega", scenario->excitation.Omega}};
+    const std::string text = j.dump(2) + "\n";
+    if (options.has("json")) {
+        std::string error;
+        if (!writeFileAtomically(options.get("json"), text, &error)) {
+            return reportProblems({{"--json", error}});
+        }
+    } else {
+        std::fputs(text.c_str(), stdout);
+    }
+    return kExitOk;
+}
+
+int responseCommand(const Arguments& args) {
+    if (helpRequested("response", args)) return kExitOk;
+    Options options;
+    int code = kExitOk;
+    if (!parseOrReport(options, args, withScenarioOptions({"csv", "from", "to", "points"}), {},
+                       code)) {
+        return code;
+    }
+    std::vector<Problem> problems;
+    const std::optional<Scenario> scenario = loadScenario(options, problems);
+    const double from = options.number("from", problems).value_or(0.01);
+    const double to = options.number("to", problems).value_or(3.0);
+    const long points = options.integer("points", problems).value_or(600);
+    if (!(from > 0)) problems.push_back({"--from", "must be positive"});
+    if (!(to > from)) problems.push_back({"--to", "must be larger than --from"});
+    if (points < 2 || points > 10000000) problems.push_back({"--points", "must be 2..1e7"});
+    if (!scenario || !problems.empty() || !checkOutputs(options, {"csv"}, problems)) {
+        return reportProblems(problems);
+    }
+    const Chain chain = scenario->buildChain();
+    const ResponseCurve curve = linearResponseCurve(chain, scenario->excitation.a0, from, to,
+                                                    static_cast<int>(points));
+    const std::size_t n = chain.size();
+    std::string text = "Omega";
+    for (std::size_t i = 1; i <= n; ++i) text += ",amplitude" + std::to_string(i);
+    for (std::size_t i = 1; i <= n; ++i) text += ",phase" + std::to_string(i);
+    text += "\n";
+    for (std::size_t k = 0; k < curve.Omega.size(); ++k) {
+        text += formatDouble(curve.Omega[k]);
+        for (std::size_t i = 0; i < n; ++i) text += "," + formatDouble(curve.amplitude[i][k]);
+        for (std::size_t i = 0; i < n; ++i) text += "," + formatDouble(curve.phase[i][k]);
+        text += "\n";
+    }
+    if (options.has("csv")) {
+        std::string error;
+        if (!writeFileAtomically(options.get("csv"), text, &error)) {
+            return reportProblems({{"--csv", error}});
+        }
+    } else {
+        std::fputs(text.c_str(), stdout);
+    }
+    return kExitOk;
+}
+
+int presetsCommand(const Arguments& args) {
+    if (helpRequested("presets", args)) return kExitOk;
+    Options options;
+    int code = kExitOk;
+    if (!parseOrReport(options, args, {}, {"paths"}, code)) return code;
+    const std::vector<PresetInfo> presets = listPresets();
+    if (presets.empty()) {
+        std::cerr << "chainlab-cli: no presets found (searched:";
+        for (const std::string& dir : presetDirectories()) std::cerr << " " << dir;
+        std::cerr << ")\n";
+        return kExitBadInput;
+    }
+    for (const PresetInfo& p : presets) {
+        std::printf("%-16s %s\n", p.name.c_str(), p.title.c_str());
+        if (options.has("paths")) std::printf("%-16s %s\n", "", p.path.c_str());
+    }
+    return kExitOk;
+}
+
+}  // namespace chainlab::cli

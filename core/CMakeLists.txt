@@ -1,0 +1,22 @@
+add_library(chainlab_core
+  src/model.cpp
+  src/dynamics.cpp
+  src/simulate.cpp
+  src/averaging.cpp
+  src/modes.cpp
+  src/predictions.cpp
+  src/correlation.cpp
+  src/analysis.cpp
+  src/io.cpp
+  src/presets.cpp
+)
+add_library(chainlab::core ALIAS chainlab_core)
+target_include_directories(chainlab_core PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
+target_link_libraries(chainlab_core PUBLIC Eigen3::Eigen Boost::headers nlohmann_json::nlohmann_json
+                                      PRIVATE OpenMP::OpenMP_CXX)
+target_compile_options(chainlab_core PRIVATE ${CHAINLAB_WARNINGS})
+target_compile_definitions(chainlab_core PRIVATE
+  CHAINLAB_SOURCE_PRESET_DIR="${PROJECT_SOURCE_DIR}/resources/presets"
+  CHAINLAB_INSTALL_PRESET_DIR="${CMAKE_INSTALL_FULL_DATADIR}/chainlab/presets")
+set_target_properties(chainlab_core PROPERTIES POSITION_INDEPENDENT_CODE ON)

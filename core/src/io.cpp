@@ -1,0 +1,611 @@
+#include "chainlab/io.hpp"
+
+#include <fcntl.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <charconv>
+#include <cmath>
+#include <cstring>
+#include <fstream>
+#include <set>
+#include <sstream>
+
+#include <nlohmann/json.hpp>
+
+namespace chainlab {
+
+using nlohmann::json;
+
+namespace {
+
+std::string typeName(const json& v) {
+    if (v.is_number()) return "a number";
+    if (v.is_string()) return "a string";
+    if (v.is_boolean()) return "true/false";
+    if (v.is_array()) return "an array";
+    if (v.is_object()) return "an object";
+    return "null";
+}
+
+// Reads one JSON object strictly: every key must be known, every value of the right type.
+class ObjectReader {
+public:
+    ObjectReader(const json& object, std::string path, std::vector<Problem>& problems)
+        : object_(object), path_(std::move(path)), problems_(problems) {}
+
+    bool isObject() {
+        if (object_.is_object()) return true;
+        fail(path_, "must be an object (is " + typeName(object_) + ")");
+        return false;
+    }
+    // Reports every key not in `known`.
+    void rejectUnknown(const std::set<std::string>& known) {
+        for (auto it = object_.begin(); it != object_.end(); ++it) {
+            if (known.count(it.key()) == 0) fail(field(it.key()), "unknown key");
+        }
+    }
+    bool has(const std::string& key) const { return object_.contains(key); }
+    const json& at(const std::string& key) const { return object_.at(key); }
+    std::string field(const std::string& key) const {
+        return path_.empty() ? key : path_ + "." + key;
+    }
+
+    void number(const std::string& key, double& target, bool required = false) {
+        if (!has(key)) {
+            if (required) fail(field(key), "is required");
+            return;
+        }
+        const json& v = at(key);
+        if (!v.is_number()) {
+            fail(field(key), "must be a number (is " + typeName(v) + ")");
+            return;
+        }
+        target = v.get<double>();
+        if (!std::isfinite(target)) fail(field(key), "must be a finite number");
+    }
+    void integer(const std::string& key, long long& target, bool required = false) {
+        if (!has(key)) {
+            if (required) fail(field(key), "is required");
+            return;
+        }
+        const json& v = at(key);
+        if (v.is_number_integer()) {
+            target = v.get<long long>();
+        } else if (v.is_number_float() && std::isfinite(v.get<double>()) &&
+                   std::floor(v.get<double>()) == v.get<double>() &&
+                   std::fabs(v.get<double>()) < 9e15) {
+            target = static_cast<long long>(v.get<double>());
+        } else {
+            fail(field(key), "must be a whole number (is " + typeName(v) + ")");
+        }
+    }
+    void boolean(const std::string& key, bool& target) {
+        if (!has(key)) return;
+        const json& v = at(key);
+        if (!v.is_boolean()) {
+            fail(field(key), "must be true or false (is " + typeName(v) + ")");
+            return;
+        }
+        target = v.get<bool>();
+    }
+    void string(const std::string& key, std::string& target) {
+        if (!has(key)) return;
+        const json& v = at(key);
+        if (!v.is_string()) {
+            fail(field(key), "must be a string (is " + typeName(v) + ")");
+            return;
+        }
+        target = v.get<std::string>();
+    }
+    // A number array; a single number is accepted where `scalarAllowed`.
+    void numbers(const std::string& key, std::vector<double>& target, bool required,
+                 bool scalarAllowed = false) {
+        if (!has(key)) {
+            if (required) fail(field(key), "is required");
+            return;
+        }
+        const json& v = at(key);
+        if (scalarAllowed && v.is_number()) {
+            target = {v.get<double>()};
+            if (!std::isfinite(target[0])) fail(field(key), "must be a finite number");
+            return;
+        }
+        if (!v.is_array()) {
+            fail(field(key), std::string("must be ") + (scalarAllowed ? "a number or " : "") +
+                                 "an array of numbers (is " + typeName(v) + ")");
+            return;
+        }
+        target.clear();
+        for (std::size_t i = 0; i < v.size(); ++i) {
+            const std::string name = field(key) + "[" + std::to_string(i) + "]";
+            if (!v[i].is_number()) {
+                fail(name, "must be a number (is " + typeName(v[i]) + ")");
+                continue;
+            }
+            target.push_back(v[i].get<double>());
+            if (!std::isfinite(target.back())) fail(name, "must be a finite number");
+        }
+    }
+    void fail(const std::string& field, const std::string& message) {
+        problems_.push_back({field, message});
+    }
+
+private:
+    const json& object_;
+    std::string path_;
+    std::vector<Problem>& problems_;
+};
+
+void readChain(const json& j, Scenario& s, std::vector<Problem>& problems, bool& dimensional) {
+    ObjectReader r(j, "chain", problems);
+    if (!r.isObject()) return;
+    r.rejectUnknown({"n", "uniform", "links", "dimensional"});
+    long long n = 0;
+    r.integer("n", n, true);
+    if (n < 1) {
+        if (r.has("n")) r.fail("chain.n", "must be at least 1 (is " + std::to_string(n) + ")");
+        n = 0;
+    }
+    s.chain.n = static_cast<std::size_t>(n);
+    const int forms = int(r.has("uniform")) + int(r.has("links")) + int(r.has("dimensional"));
+    if (forms != 1) {
+        r.fail("chain", "needs exactly one of \"uniform\", \"links\", \"dimensional\"");
+        return;
+    }
+    if (r.has("uniform")) {
+        s.chain.kind = ChainKind::Uniform;
+        ObjectReader u(r.at("uniform"), "chain.uniform", problems);
+        if (!u.isObject()) return;
+        u.rejectUnknown({"alpha", "beta", "gamma"});
+        u.number("alpha", s.chain.alpha, true);
+        u.number("beta", s.chain.beta, true);
+        u.number("gamma", s.chain.gamma, true);
+    } else if (r.has("links")) {
+        s.chain.kind = ChainKind::Links;
+        ObjectReader l(r.at("links"), "chain.links", problems);
+        if (!l.isObject()) return;
+        l.rejectUnknown({"alpha_left", "alpha_right", "beta_left", "beta_right", "gamma_left",
+                         "gamma_right"});
+        Chain& c = s.chain.links;
+        l.numbers("alpha_left", c.alphaLeft, true);
+        l.numbers("alpha_right", c.alphaRight, true);
+        l.numbers("beta_left", c.betaLeft, true);
+        l.numbers("beta_right", c.betaRight, true);
+        l.numbers("gamma_left", c.gammaLeft, true);
+        l.numbers("gamma_right", c.gammaRight, true);
+    } else {
+        s.chain.kind = ChainKind::Dimensional;
+        dimensional = true;
+        ObjectReader d(r.at("dimensional"), "chain.dimensional", problems);
+        if (!d.isObject()) return;
+        d.rejectUnknown({"m", "k", "kp", "c", "g"});
+        DimensionalChain& dc = s.chain.dimensional;
+        d.numbers("m", dc.m, true);
+        d.numbers("k", dc.k, true);
+        d.numbers("kp", dc.kp, true);
+        d.numbers("c", dc.c, true);
+        d.number("g", dc.g);
+    }
+}
+
+void readExcitation(const json& j, Scenario& s, bool dimensional, std::vector<Problem>& problems) {
+    ObjectReader r(j, "excitation", problems);
+    if (!r.isObject()) return;
+    if (dimensional && (r.has("A0") || r.has("omega_ex"))) {
+        r.rejectUnknown({"A0", "omega_ex"});
+        double A0 = 0.0, omegaEx = 0.0;
+        r.number("A0", A0, true);
+        r.number("omega_ex", omegaEx, true);
+        const DimensionalChain& d = s.chain.dimensional;
+        const bool usable = !d.m.empty() && !d.k.empty() && d.m[0] > 0 && d.k[0] > 0 && d.g > 0;
+        if (usable) {
+            const Excitation e = excitationFromDimensional(d, A0, omegaEx);
+            s.excitation.a0 = e.a0;
+            s.excitation.Omega = e.Omega;
+        }
+        return;
+    }
+    r.rejectUnknown({"a0", "Omega", "phase"});
+    r.number("a0", s.excitation.a0, true);
+    r.number("Omega", s.excitation.Omega, true);
+    r.number("phase", s.excitation.phase);
+}
+
+}  // namespace
+
+Parsed<Scenario> scenarioFromJson(const json& j) {
+    Parsed<Scenario> result;
+    std::vector<Problem>& problems = result.problems;
+    Scenario s;
+    ObjectReader top(j, "", problems);
+    if (!j.is_object()) {
+        problems.push_back({"(document)", "must be a JSON object (is " + typeName(j) + ")"});
+        return result;
+    }
+    top.rejectUnknown({"schema", "title", "note", "figure", "view", "chain", "excitation",
+                       "friction", "initial", "run", "analysis"});
+    long long schema = 0;
+    top.integer("schema", schema, true);
+    if (top.has("schema") && schema != kScenarioSchema && problems.empty()) {
+        problems.push_back({"schema", "unsupported version " + std::to_string(schema) +
+                                          " (this ChainLab reads " +
+                                          std::to_string(kScenarioSchema) + ")"});
+    }
+    top.string("title", s.title);
+    top.string("note", s.note);
+    top.string("figure", s.figure);
+    if (top.has("view")) {
+        ObjectReader v(j.at("view"), "view", problems);
+        if (v.isObject()) {
+            v.rejectUnknown({"oscillators"});
+            std::vector<double> shown;
+            v.numbers("oscillators", shown, false);
+            for (double x : shown) {
+                if (x >= 1 && std::floor(x) == x) s.shownOscillators.push_back(std::size_t(x));
+                else v.fail("view.oscillators", "entries must be oscillator numbers 1..n");
+            }
+        }
+    }
+    bool dimensional = false;
+    if (top.has("chain")) readChain(j.at("chain"), s, problems, dimensional);
+    else problems.push_back({"chain", "is required"});
+    if (top.has("excitation")) readExcitation(j.at("excitation"), s, dimensional, problems);
+    else problems.push_back({"excitation", "is required"});
+    if (top.has("friction")) {
+        ObjectReader f(j.at("friction"), "friction", problems);
+        if (f.isObject()) {
+            f.rejectUnknown({"enabled", "mu", "eta"});
+            f.boolean("enabled", s.friction.enabled);
+            f.number("mu", s.friction.mu);
+            f.number("eta", s.friction.eta);
+        }
+    }
+    if (top.has("initial")) {
+        ObjectReader i(j.at("initial"), "initial", problems);
+        if (i.isObject()) {
+            i.rejectUnknown({"X0"});
+            i.numbers("X0", s.initialX, false, true);
+        }
+    }
+    if (top.has("run")) {
+        ObjectReader r(j.at("run"), "run", problems);
+        if (r.isObject()) {
+            r.rejectUnknown({"tau_end", "samples_per_period", "rtol", "atol", "method"});
+            r.number("tau_end", s.run.tauEnd);
+            long long spp = s.run.samplesPerPeriod;
+            r.integer("samples_per_period", spp);
+            s.run.samplesPerPeriod =
+                static_cast<int>(std::clamp<long long>(spp, -1, 1LL << 30));
+            r.number("rtol", s.run.rtol);
+            r.number("atol", s.run.atol);
+            std::string method = methodName(s.run.method);
+            r.string("method", method);
+            if (!methodFromName(method, s.run.method)) {
+                r.fail("run.method", "unknown method \"" + method +
+                                         "\" (use auto, dopri5 or rosenbrock4)");
+            }
+        }
+    }
+    if (top.has("analysis")) {
+        ObjectReader a(j.at("analysis"), "analysis", problems);
+        if (a.isObject()) {
+            a.rejectUnknown({"window_periods"});
+            long long k = s.analysis.windowPeriods;
+            a.integer("window_periods", k);
+            s.analysis.windowPeriods = static_cast<int>(std::clamp<long long>(k, -1, 1LL << 30));
+        }
+    }
+    if (!problems.empty()) return result;
+    std::vector<Problem> invalid = validate(s);
+    if (!invalid.empty()) {
+        result.problems = std::move(invalid);
+        return result;
+    }
+    result.value = std::move(s);
+    return result;
+}
+
+Parsed<Scenario> scenarioFromText(const std::string& text, const std::string& origin) {
+    Parsed<Scenario> result;
+    json j = json::parse(text, nullptr, false);
+    if (j.is_discarded()) {
+        // Re-parse with exceptions only to get the position for the message.
+        std::string detail = "not valid JSON";
+        try {
+            const json unused = json::parse(text);
+            static_cast<void>(unused);
+        } catch (const json::parse_error& e) {
+            detail = std::string("not valid JSON (") + e.what() + ")";
+        }
+        result.problems.push_back({origin, detail});
+        return result;
+    }
+    return scenarioFromJson(j);
+}
+
+Parsed<Scenario> loadScenarioFile(const std::string& path) {
+    std::string error;
+    const std::optional<std::string> text = readTextFile(path, &error);
+    if (!text) {
+        Parsed<Scenario> result;
+        result.problems.push_back({path, error});
+        return result;
+    }
+    return scenarioFromText(*text, path);
+}
+
+json scenarioToJson(const Scenario& s) {
+    json j;
+    j["schema"] = kScenarioSchema;
+    if (!s.title.empty()) j["title"] = s.title;
+    if (!s.note.empty()) j["note"] = s.note;
+    if (!s.figure.empty()) j["figure"] = s.figure;
+    if (!s.shownOscillators.empty()) j["view"]["oscillators"] = s.shownOscillators;
+    json chain;
+    chain["n"] = s.chain.n;
+    switch (s.chain.kind) {
+        case ChainKind::Uniform:
+            chain["uniform"] = {{"alpha", s.chain.alpha},
+                                {"beta", s.chain.beta},
+                                {"gamma", s.chain.gamma}};
+            break;
+        case ChainKind::Links: {
+            const Chain& c = s.chain.links;
+            chain["links"] = {{"alpha_left", c.alphaLeft},   {"alpha_right", c.alphaRight},
+                              {"beta_left", c.betaLeft},     {"beta_right", c.betaRight},
+                              {"gamma_left", c.gammaLeft},   {"gamma_right", c.gammaRight}};
+            break;
+        }
+        case ChainKind::Dimensional: {
+            const DimensionalChain& d = s.chain.dimensional;
+            chain["dimensional"] = {
+                {"m", d.m}, {"k", d.k}, {"kp", d.kp}, {"c", d.c}, {"g", d.g}};
+            break;
+        }
+    }
+    j["chain"] = chain;
+    j["excitation"] = {{"a0", s.excitation.a0}, {"Omega", s.excitation.Omega}};
+    if (s.excitation.phase != 0.0) j["excitation"]["phase"] = s.excitation.phase;
+    j["friction"] = {
+        {"enabled", s.friction.enabled}, {"mu", s.friction.mu}, {"eta", s.friction.eta}};
+    if (s.initialX.size() == 1) j["initial"]["X0"] = s.initialX.front();
+    else j["initial"]["X0"] = s.initialX;
+    j["run"] = {{"tau_end", s.run.tauEnd},
+                {"samples_per_period", s.run.samplesPerPeriod},
+                {"rtol", s.run.rtol},
+                {"atol", s.run.atol},
+                {"method", methodName(s.run.method)}};
+    j["analysis"] = {{"window_periods", s.analysis.windowPeriods}};
+    return j;
+}
+
+std::optional<Problem> applyOverride(json& document, const std::string& assignment) {
+    const auto eq = assignment.find('=');
+    if (eq == std::string::npos || eq == 0) {
+        return Problem{assignment, "an override must read key.path=value"};
+    }
+    const std::string path = assignment.substr(0, eq);
+    const std::string text = assignment.substr(eq + 1);
+    json value = json::parse(text, nullptr, false);
+    if (value.is_discarded()) value = text;  // a bare word such as rosenbrock4
+    json* node = &document;
+    std::stringstream segments(path);
+    std::string segment;
+    std::vector<std::string> parts;
+    while (std::getline(segments, segment, '.')) parts.push_back(segment);
+    for (std::size_t k = 0; k < parts.size(); ++k) {
+        const std::string& key = parts[k];
+        if (key.empty()) return Problem{path, "empty key in override path"};
+        const bool isIndex = key.find_first_not_of("0123456789") == std::string::npos;
+        if (node->is_array() && isIndex) {
+            const std::size_t index = std::stoul(key);
+            if (index >= node->size()) {
+                return Problem{path, "index " + key + " is past the end of the array"};
+            }
+            node = &(*node)[index];
+        } else if (node->is_object() || node->is_null()) {
+            node = &(*node)[key];
+        } else {
+            return Problem{path, "\"" + key + "\" is not inside an object"};
+        }
+    }
+    *node = value;
+    return std::nullopt;
+}
+
+std::optional<std::string> readTextFile(const std::string& path, std::string* error) {
+    std::ifstream in(path, std::ios::binary);
+    if (!in) {
+        if (error) *error = std::string("cannot open: ") + std::strerror(errno);
+        return std::nullopt;
+    }
+    std::ostringstream buffer;
+    buffer << in.rdbuf();
+    if (in.bad()) {
+        if (error) *error = "read error";
+        return std::nullopt;
+    }
+    return buffer.str();
+}
+
+AtomicFile::AtomicFile(std::string path) : path_(std::move(path)) {}
+
+AtomicFile::~AtomicFile() { discard(); }
+
+bool AtomicFile::open(std::string* error) {
+    discard();
+    std::string pattern = path_ + ".tmp-XXXXXX";
+    std::vector<char> name(pattern.begin(), pattern.end());
+    name.push_back('\0');
+    const int fd = ::mkstemp(name.data());
+    if (fd < 0) {
+        if (error) *error = "cannot write " + path_ + ": " + std::strerror(errno);
+        return false;
+    }
+    temporaryPath_ = name.data();
+    stream_ = ::fdopen(fd, "wb");
+    if (stream_ == nullptr) {
+        ::close(fd);
+        ::unlink(temporaryPath_.c_str());
+        temporaryPath_.clear();
+        if (error) *error = "cannot write " + path_ + ": " + std::strerror(errno);
+        return false;
+    }
+    // mkstemp creates 0600; a data file should have the usual permissions.
+    const mode_t mask = ::umask(0);
+    ::umask(mask);
+    ::fchmod(fd, 0666 & ~mask);
+    return true;
+}
+
+bool AtomicFile::commit(std::string* error) {
+    if (stream_ == nullptr) {
+        if (error) *error = "cannot write " + path_ + ": not open";
+        return false;
+    }
+    bool ok = std::fflush(stream_) == 0 && ::fsync(::fileno(stream_)) == 0;
+    ok = (std::fclose(stream_) == 0) && ok;
+    stream_ = nullptr;
+    if (ok) ok = std::rename(temporaryPath_.c_str(), path_.c_str()) == 0;
+    if (!ok) {
+        if (error) *error = "cannot write " + path_ + ": " + std::strerror(errno);
+        ::unlink(temporaryPath_.c_str());
+    }
+    temporaryPath_.clear();
+    return ok;
+}
+
+void AtomicFile::discard() {
+    if (stream_ != nullptr) {
+        std::fclose(stream_);
+        stream_ = nullptr;
+    }
+    if (!temporaryPath_.empty()) {
+        ::unlink(temporaryPath_.c_str());
+        temporaryPath_.clear();
+    }
+}
+
+bool writeFileAtomically(const std::string& path, const std::string& content,
+                         std::string* error) {
+    AtomicFile file(path);
+    if (!file.open(error)) return false;
+    if (std::fwrite(content.data(), 1, content.size(), file.stream()) != content.size()) {
+        if (error) *error = "cannot write " + path + ": " + std::strerror(errno);
+        return false;
+    }
+    return file.commit(error);
+}
+
+std::string formatDouble(double value) {
+    char buffer[32];
+    const auto result = std::to_chars(buffer, buffer + sizeof buffer, value);
+    return std::string(buffer, result.ptr);
+}
+
+namespace {
+// Appends the shortest round-trip text of v and a separator to out.
+inline void appendField(std::string& out, double v, char separator) {
+    char buffer[32];
+    const auto result = std::to_chars(buffer, buffer + sizeof buffer, v);
+    out.append(buffer, result.ptr);
+    out.push_back(separator);
+}
+}  // namespace
+
+TraceCsvWriter::TraceCsvWriter(std::string path, std::size_t n) : file_(std::move(path)), n_(n) {}
+
+bool TraceCsvWriter::open(std::string* error) { return file_.open(error); }
+
+void TraceCsvWriter::write(const TraceChunk& chunk) {
+    if (!headerWritten_) {
+        std::string header = "tau,X0";
+        for (std::size_t i = 1; i <= n_; ++i) header += ",X" + std::to_string(i);
+        for (std::size_t i = 1; i <= n_; ++i) header += ",V" + std::to_string(i);
+        header += "\n";
+        std::fputs(header.c_str(), file_.stream());
+        headerWritten_ = true;
+    }
+    std::string line;
+    for (std::size_t s = 0; s < chunk.samples(); ++s) {
+        line.clear();
+        appendField(line, chunk.tau[s], ',');
+        appendField(line, chunk.x0[s], ',');
+        for (std::size_t i = 0; i < n_; ++i) appendField(line, chunk.position(s, i), ',');
+        for (std::size_t i = 0; i < n_; ++i) {
+            appendField(line, chunk.velocity(s, i), i + 1 == n_ ? '\n' : ',');
+        }
+        std::fwrite(line.data(), 1, line.size(), file_.stream());
+    }
+}
+
+void TraceCsvWriter::write(const SlowFlowChunk& chunk) {
+    if (!headerWritten_) {
+        std::string header = "tau";
+        for (std::size_t i = 1; i <= n_; ++i) header += ",a" + std::to_string(i);
+        for (std::size_t i = 1; i <= n_; ++i) header += ",phi" + std::to_string(i);
+        header += "\n";
+        std::fputs(header.c_str(), file_.stream());
+        headerWritten_ = slowFlowHeader_ = true;
+    }
+    std::string line;
+    for (std::size_t s = 0; s < chunk.samples(); ++s) {
+        line.clear();
+        appendField(line, chunk.tau[s], ',');
+        for (std::size_t i = 0; i < n_; ++i) appendField(line, chunk.a[s * n_ + i], ',');
+        for (std::size_t i = 0; i < n_; ++i) {
+            appendField(line, chunk.phi[s * n_ + i], i + 1 == n_ ? '\n' : ',');
+        }
+        std::fwrite(line.data(), 1, line.size(), file_.stream());
+    }
+}
+
+bool TraceCsvWriter::commit(std::string* error) {
+    if (std::ferror(file_.stream())) {
+        if (error) *error = "write error";
+        file_.discard();
+        return false;
+    }
+    return file_.commit(error);
+}
+
+json runSummaryToJson(const SteadyStateSummary& summary, const RunOutcome& outcome,
+                      const std::vector<double>& finalState, double wallTimeSeconds) {
+    json j;
+    json oscillators = json::array();
+    for (const OscillatorSummary& o : summary.oscillators) {
+        oscillators.push_back({{"i", o.i},
+                               {"amplitude", o.amplitude},
+                               {"harmonic_amplitude", o.harmonicAmplitude},
+                               {"harmonic_phase", o.harmonicPhase},
+                               {"min", o.minX},
+                               {"max", o.maxX},
+                               {"range", o.range},
+                               {"dtau_max", o.dtauMax},
+                               {"r_max", o.rMax},
+                               {"dtau_max_neighbour", o.dtauMaxNeighbour},
+                               {"r_max_neighbour", o.rMaxNeighbour},
+                               {"regime", regimeName(o.regime)},
+                               {"regime_vs_exciter", regimeName(o.regimeVsExciter)}});
+    }
+    j["oscillators"] = oscillators;
+    j["regime"] = regimeName(summary.chainRegime);
+    j["analysis_valid"] = summary.valid;
+    j["window_samples"] = summary.windowSamples;
+    j["status"] = runStatusName(outcome.status);
+    if (!outcome.message.empty()) j["message"] = outcome.message;
+    j["solver"] = {{"method", methodName(outcome.stats.method)},
+                   {"steps", outcome.stats.steps},
+                   {"rhs_evaluations", outcome.stats.rhsEvaluations},
+                   {"jacobian_evaluations", outcome.stats.jacobianEvaluations}};
+    const std::size_t n = finalState.size() / 2;
+    j["final"] = {{"tau", outcome.tau},
+                  {"X", std::vector<double>(finalState.begin(), finalState.begin() + long(n))},
+                  {"V", std::vector<double>(finalState.begin() + long(n), finalState.end())}};
+    j["wall_time_s"] = wallTimeSeconds;
+    return j;
+}
+
+}  // namespace chainlab

@@ -1,0 +1,237 @@
+#include "chainlab/simulate.hpp"
+
+#include <cmath>
+#include <optional>
+
+#include <boost/numeric/odeint.hpp>
+
+#include "chainlab/dynamics.hpp"
+#include "dense_grid.hpp"
+
+namespace chainlab {
+
+namespace odeint = boost::numeric::odeint;
+namespace ublas = boost::numeric::ublas;
+
+const char* runStatusName(RunStatus status) {
+    switch (status) {
+        case RunStatus::Finished: return "finished";
+        case RunStatus::Cancelled: return "cancelled";
+        case RunStatus::Failed: return "failed";
+    }
+    return "failed";
+}
+
+namespace {
+
+using VectorState = std::vector<double>;
+using StiffState = ublas::vector<double>;
+using StiffMatrix = ublas::matrix<double>;
+
+// The systems hold a pointer so that odeint's copies all count into one ChainDynamics.
+struct ExplicitSystem {
+    const ChainDynamics* dynamics;
+    void operator()(const VectorState& y, VectorState& dydt, double tau) const {
+        dynamics->rhs(y.data(), dydt.data(), tau);
+    }
+};
+struct StiffRhs {
+    const ChainDynamics* dynamics;
+    void operator()(const StiffState& y, StiffState& dydt, double tau) const {
+        dynamics->rhs(&y[0], &dydt[0], tau);
+    }
+};
+struct StiffJacobian {
+    const ChainDynamics* dynamics;
+    void operator()(const StiffState& y, StiffMatrix& J, double tau, StiffState& dfdt) const {
+        // ublas::matrix<double> is row-major with contiguous storage.
+        dynamics->jacobian(&y[0], tau, &J.data()[0], &dfdt[0]);
+    }
+};
+
+std::unique_ptr<detail::DenseEngine> makeEngine(Method method, const ChainDynamics* dynamics,
+                                                const RunSettings& run, double maxStep) {
+    const std::size_t size = dynamics->stateSize();
+    if (method == Method::Rosenbrock4) {
+        auto stepper = odeint::make_dense_output(run.atol, run.rtol, maxStep,
+                                                 odeint::rosenbrock4<double>());
+        auto system = std::make_pair(StiffRhs{dynamics}, StiffJacobian{dynamics});
+        return std::make_unique<
+            detail::OdeintDenseEngine<decltype(stepper), StiffState, decltype(system)>>(
+            stepper, system, size);
+    }
+    auto stepper = odeint::make_dense_output(run.atol, run.rtol, maxStep,
+                                             odeint::runge_kutta_dopri5<VectorState>());
+    return std::make_unique<
+        detail::OdeintDenseEngine<decltype(stepper), VectorState, ExplicitSystem>>(
+        stepper, ExplicitSystem{dynamics}, size);
+}
+
+std::string joinProblems(const std::vector<Problem>& problems) {
+    std::string text = "invalid scenario:";
+    for (const Problem& p : problems) text += " " + toString(p) + ";";
+    return text;
+}
+
+}  // namespace
+
+struct Simulator::Impl {
+    Scenario scenario;
+    std::vector<Problem> problems;
+    Chain chain;
+    Excitation excitation;
+    Friction friction;
+    Method method = Method::Dopri5;
+    std::size_t chunkSamples = 4096;
+
+    std::optional<ChainDynamics> dynamics;
+    std::unique_ptr<detail::DenseEngine> engine;
+    bool engineNeedsInit = true;
+    detail::GridPosition grid;
+    std::vector<double> state;  // at the last delivered sample
+    double tau = 0.0;
+    std::vector<double> scratch;
+    SolverStats stats;
+    std::uint64_t rhsBefore = 0, jacobianBefore = 0;  // counts of replaced dynamics
+
+    void rebuildDynamics() {
+        if (dynamics) {
+            rhsBefore += dynamics->rhsEvaluations();
+            jacobianBefore += dynamics->jacobianEvaluations();
+        }
+        dynamics.emplace(chain, excitation, friction);
+        engineNeedsInit = true;
+    }
+
+    void updateStats() {
+        stats.rhsEvaluations = rhsBefore + (dynamics ? dynamics->rhsEvaluations() : 0);
+        stats.jacobianEvaluations =
+            jacobianBefore + (dynamics ? dynamics->jacobianEvaluations() : 0);
+    }
+};
+
+Simulator::Simulator(const Scenario& scenario, std::size_t chunkSamples)
+    : impl_(std::make_unique<Impl>()) {
+    Impl& s = *impl_;
+    s.scenario = scenario;
+    s.problems = validate(scenario);
+    s.chunkSamples = std::max<std::size_t>(1, chunkSamples);
+    if (!s.problems.empty()) return;
+    s.chain = scenario.buildChain();
+    s.excitation = scenario.excitation;
+    s.friction = scenario.friction;
+    s.method = scenario.resolvedMethod();
+    s.stats.method = s.method;
+    s.grid.h = scenario.excitation.period() / scenario.run.samplesPerPeriod;
+    const std::size_t n = s.chain.size();
+    s.state.assign(2 * n, 0.0);
+    const std::vector<double> x0 = scenario.initialDisplacements();
+    std::copy(x0.begin(), x0.end(), s.state.begin());
+    s.rebuildDynamics();
+}
+
+Simulator::~Simulator() = default;
+
+double Simulator::tau() const { return impl_->tau; }
+double Simulator::gridStep() const { return impl_->grid.h; }
+std::size_t Simulator::size() const { return impl_->chain.size(); }
+const std::vector<double>& Simulator::state() const { return impl_->state; }
+const Excitation& Simulator::excitation() const { return impl_->excitation; }
+const Chain& Simulator::chain() const { return impl_->chain; }
+const Friction& Simulator::friction() const { return impl_->friction; }
+SolverStats Simulator::stats() const {
+    impl_->updateStats();
+    return impl_->stats;
+}
+
+void Simulator::setExcitation(double a0, double Omega) {
+    Impl& s = *impl_;
+    // Keep Ω τ + phase continuous at the switch time, so X_0 does not jump.
+    const double phase = s.excitation.phase + (s.excitation.Omega - Omega) * s.tau;
+    s.excitation.a0 = a0;
+    s.excitation.Omega = Omega;
+    s.excitation.phase = std::remainder(phase, 2.0 * M_PI);
+    s.rebuildDynamics();
+}
+
+void Simulator::setChain(const Chain& chain) {
+    if (chain.size() != impl_->chain.size()) return;  // n changes need a new Simulator
+    impl_->chain = chain;
+    impl_->rebuildDynamics();
+}
+
+void Simulator::setFriction(const Friction& friction) {
+    Impl& s = *impl_;
+    s.friction = friction;
+    // A stiff friction law needs the implicit method unless the user chose one explicitly.
+    if (s.scenario.run.method == Method::Automatic) {
+        s.method = friction.enabled ? Method::Rosenbrock4 : Method::Dopri5;
+        s.stats.method = s.method;
+    }
+    s.rebuildDynamics();
+}
+
+RunOutcome Simulator::advanceTo(double tauTarget, const ChunkSink& sink,
+                                const std::atomic<bool>* cancel) {
+    Impl& s = *impl_;
+    RunOutcome outcome;
+    if (!s.problems.empty()) {
+        outcome.status = RunStatus::Failed;
+        outcome.message = joinProblems(s.problems);
+        return outcome;
+    }
+    const std::size_t n = s.chain.size();
+    auto chunk = std::make_shared<TraceChunk>();
+    auto startChunk = [&] {
+        chunk = std::make_shared<TraceChunk>();
+        chunk->n = n;
+        chunk->tau.reserve(s.chunkSamples);
+        chunk->x0.reserve(s.chunkSamples);
+        chunk->X.reserve(s.chunkSamples * n);
+        chunk->V.reserve(s.chunkSamples * n);
+    };
+    auto flush = [&] {
+        if (chunk->samples() > 0 && sink) sink(chunk);
+        startChunk();
+    };
+    startChunk();
+    auto deliver = [&](double tau, const double* y) {
+        chunk->tau.push_back(tau);
+        chunk->x0.push_back(s.dynamics->exciterPosition(tau));
+        chunk->X.insert(chunk->X.end(), y, y + n);
+        chunk->V.insert(chunk->V.end(), y + n, y + 2 * n);
+        std::copy(y, y + 2 * n, s.state.begin());
+        s.tau = tau;
+        if (chunk->samples() >= s.chunkSamples) flush();
+    };
+
+    if (s.grid.nextSample == 0) {
+        deliver(0.0, s.state.data());
+        s.grid.nextSample = 1;
+    }
+    const double maxStep = s.excitation.period() / 4.0;
+    if (s.engineNeedsInit || !s.engine) {
+        // Restart from the last delivered sample: live changes apply from there.
+        s.engine = makeEngine(s.method, &*s.dynamics, s.scenario.run, maxStep);
+        s.engine->initialize(s.state.data(), s.tau, s.grid.h / 16.0);
+        s.engineNeedsInit = false;
+    }
+    const detail::GridResult result =
+        detail::sampleOnGrid(*s.engine, s.grid, tauTarget, deliver, cancel, s.scratch);
+    flush();
+    s.stats.steps += result.steps;
+    s.updateStats();
+    outcome.status = result.status;
+    outcome.message = result.message;
+    outcome.tau = s.tau;
+    outcome.stats = s.stats;
+    return outcome;
+}
+
+RunOutcome simulate(const Scenario& scenario, const ChunkSink& sink,
+                    const std::atomic<bool>* cancel) {
+    Simulator simulator(scenario);
+    return simulator.advanceTo(scenario.run.tauEnd, sink, cancel);
+}
+
+}  // namespace chainlab

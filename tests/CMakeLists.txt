@@ -1,0 +1,15 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+# Each folder adds its own tests; folders owned by other work land as they appear.
+foreach(dir core paper cli ui chainview sweep hardening benchmarks)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)
+    if(dir STREQUAL "benchmarks" AND NOT CHAINLAB_BUILD_BENCHMARKS)
+      continue()
+    endif()
+    if((dir STREQUAL "ui" OR dir STREQUAL "chainview") AND NOT CHAINLAB_BUILD_GUI)
+      continue()
+    endif()
+    add_subdirectory(${dir})
+  endif()
+endforeach()
