@@ -4,6 +4,7 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <charconv>
 #include <cmath>
@@ -65,21 +66,31 @@ public:
         target = v.get<double>();
         if (!std::isfinite(target)) fail(field(key), "must be a finite number");
     }
-    void integer(const std::string& key, long long& target, bool required = false) {
+    // True when target was set from the document.
+    bool integer(const std::string& key, long long& target, bool required = false) {
         if (!has(key)) {
             if (required) fail(field(key), "is required");
-            return;
+            return false;
         }
         const json& v = at(key);
-        if (v.is_number_integer()) {
+        // Past ±9e15 a double no longer holds every whole number, and long long would wrap.
+        constexpr double kLargest = 9e15;
+        if (v.is_number_unsigned() && v.get<unsigned long long>() > 9000000000000000ULL) {
+            fail(field(key), "is too large (is " + v.dump() + ")");
+        } else if (v.is_number_integer()) {
             target = v.get<long long>();
-        } else if (v.is_number_float() && std::isfinite(v.get<double>()) &&
-                   std::floor(v.get<double>()) == v.get<double>() &&
-                   std::fabs(v.get<double>()) < 9e15) {
-            target = static_cast<long long>(v.get<double>());
+            return true;
+        } else if (v.is_number_float() && std::floor(v.get<double>()) == v.get<double>()) {
+            if (std::fabs(v.get<double>()) < kLargest) {
+                target = static_cast<long long>(v.get<double>());
+                return true;
+            }
+            fail(field(key), "is too large (is " + v.dump() + ")");
         } else {
-            fail(field(key), "must be a whole number (is " + typeName(v) + ")");
+            fail(field(key),
+                 "must be a whole number (is " + (v.is_number() ? v.dump() : typeName(v)) + ")");
         }
+        return false;
     }
     void boolean(const std::string& key, bool& target) {
         if (!has(key)) return;
@@ -143,11 +154,10 @@ void readChain(const json& j, Scenario& s, std::vector<Problem>& problems, bool&
     if (!r.isObject()) return;
     r.rejectUnknown({"n", "uniform", "links", "dimensional"});
     long long n = 0;
-    r.integer("n", n, true);
-    if (n < 1) {
-        if (r.has("n")) r.fail("chain.n", "must be at least 1 (is " + std::to_string(n) + ")");
-        n = 0;
+    if (r.integer("n", n, true) && n < 1) {
+        r.fail("chain.n", "must be at least 1 (is " + std::to_string(n) + ")");
     }
+    if (n < 1) n = 0;
     s.chain.n = static_cast<std::size_t>(n);
     const int forms = int(r.has("uniform")) + int(r.has("links")) + int(r.has("dimensional"));
     if (forms != 1) {
@@ -243,7 +253,8 @@ Parsed<Scenario> scenarioFromJson(const json& j) {
             std::vector<double> shown;
             v.numbers("oscillators", shown, false);
             for (double x : shown) {
-                if (x >= 1 && std::floor(x) == x) s.shownOscillators.push_back(std::size_t(x));
+                const bool number = x >= 1 && x <= double(kMaxOscillators) && std::floor(x) == x;
+                if (number) s.shownOscillators.push_back(std::size_t(x));
                 else v.fail("view.oscillators", "entries must be oscillator numbers 1..n");
             }
         }
@@ -307,19 +318,103 @@ Parsed<Scenario> scenarioFromJson(const json& j) {
     return result;
 }
 
+namespace {
+
+// Follows the key path of a SAX parse, so that a syntax error, or a number too large for a
+// double (which nlohmann reports as out_of_range, not parse_error), names the field it is in.
+class PathTracker final : public nlohmann::json_sax<json> {
+  public:
+    bool null() override { return value(); }
+    bool boolean(bool) override { return value(); }
+    bool number_integer(number_integer_t) override { return value(); }
+    bool number_unsigned(number_unsigned_t) override { return value(); }
+    bool number_float(number_float_t, const string_t&) override { return value(); }
+    bool string(string_t&) override { return value(); }
+    bool binary(binary_t&) override { return value(); }
+    bool start_object(std::size_t) override { return open(false); }
+    bool key(string_t& name) override {
+        frames_.back().key = name;
+        frames_.back().inValue = true;
+        return true;
+    }
+    bool end_object() override { return close(); }
+    bool start_array(std::size_t) override { return open(true); }
+    bool end_array() override { return close(); }
+    bool parse_error(std::size_t position, const std::string&,
+                     const json::exception& error) override {
+        position_ = position;
+        what_ = error.what();
+        return false;
+    }
+
+    Problem problem(const std::string& text, const std::string& origin) const {
+        std::string path;
+        for (const Frame& f : frames_) {
+            if (f.array)
+                path += "[" + std::to_string(f.count) + "]";
+            else if (f.inValue)
+                path += (path.empty() ? "" : ".") + f.key;
+        }
+        // Drop nlohmann's "[json.exception.parse_error.101] " tag: it means nothing to a user.
+        std::string detail = what_;
+        if (const auto tag = detail.find("] ");
+            detail.rfind("[json.", 0) == 0 && tag != std::string::npos) {
+            detail.erase(0, tag + 2);
+        }
+        if (detail.find(" line ") == std::string::npos) {
+            const std::size_t end = std::min(position_, text.size());
+            const std::size_t line =
+                1 + std::size_t(std::count(text.begin(), text.begin() + long(end), '\n'));
+            const std::size_t lineStart = text.rfind('\n', end == 0 ? 0 : end - 1);
+            const std::size_t column = lineStart == std::string::npos ? end : end - lineStart - 1;
+            detail += " at line " + std::to_string(line) + ", column " + std::to_string(column);
+        }
+        if (path.empty()) return {origin, "not valid JSON (" + detail + ")"};
+        return {path, "not valid JSON (" + detail + ") in " + origin};
+    }
+
+  private:
+    struct Frame {
+        bool array = false;
+        std::string key;        // the member being read (objects)
+        bool inValue = false;   // between a key and the end of its value
+        std::size_t count = 0;  // elements completed (arrays)
+    };
+    bool open(bool array) {
+        frames_.push_back({array, {}, false, 0});
+        return true;
+    }
+    bool close() {
+        frames_.pop_back();
+        return value();
+    }
+    // A value is complete: the next array element, or back between members.
+    bool value() {
+        if (!frames_.empty()) {
+            Frame& f = frames_.back();
+            if (f.array)
+                ++f.count;
+            else
+                f.inValue = false;
+        }
+        return true;
+    }
+
+    std::vector<Frame> frames_;
+    std::size_t position_ = 0;
+    std::string what_ = "syntax error";
+};
+
+}  // namespace
+
 Parsed<Scenario> scenarioFromText(const std::string& text, const std::string& origin) {
     Parsed<Scenario> result;
     json j = json::parse(text, nullptr, false);
     if (j.is_discarded()) {
-        // Re-parse with exceptions only to get the position for the message.
-        std::string detail = "not valid JSON";
-        try {
-            const json unused = json::parse(text);
-            static_cast<void>(unused);
-        } catch (const json::parse_error& e) {
-            detail = std::string("not valid JSON (") + e.what() + ")";
-        }
-        result.problems.push_back({origin, detail});
+        // Parse again only to say where and in which field it went wrong.
+        PathTracker tracker;
+        json::sax_parse(text, &tracker);
+        result.problems.push_back(tracker.problem(text, origin));
         return result;
     }
     return scenarioFromJson(j);
@@ -400,7 +495,8 @@ std::optional<Problem> applyOverride(json& document, const std::string& assignme
         if (key.empty()) return Problem{path, "empty key in override path"};
         const bool isIndex = key.find_first_not_of("0123456789") == std::string::npos;
         if (node->is_array() && isIndex) {
-            const std::size_t index = std::stoul(key);
+            // Too many digits for any array (and for stoul, which would throw).
+            const std::size_t index = key.size() > 9 ? node->size() : std::stoul(key);
             if (index >= node->size()) {
                 return Problem{path, "index " + key + " is past the end of the array"};
             }
