@@ -171,6 +171,21 @@ void validateDimensional(const DimensionalChain& d, std::size_t n, ProblemList& 
     p.arrayOf(f + "kp", d.kp, n, false);
     p.arrayOf(f + "c", d.c, n, false);
     p.positive(f + "g", d.g);
+    if (!p.problems.empty()) return;
+    // Each entry may be fine and the ratios of Eq. 7 still overflow (e.g. m = 1e-300, k = 1e300).
+    const Chain c = chainFromDimensional(d);
+    for (std::size_t i = 0; i < n; ++i) {
+        const double coefficients[] = {c.alphaLeft[i], c.alphaRight[i], c.betaLeft[i],
+                                       c.betaRight[i], c.gammaLeft[i],  c.gammaRight[i]};
+        for (double v : coefficients) {
+            if (!std::isfinite(v)) {
+                p.add(f + "m[" + std::to_string(i) + "]",
+                      "gives a non-finite coefficient of Eq. 7 (m, k, kp, c too far apart in "
+                      "scale)");
+                return;
+            }
+        }
+    }
 }
 
 }  // namespace
