@@ -9,6 +9,7 @@ add_library(chainlab_core
   src/analysis.cpp
   src/io.cpp
   src/presets.cpp
+  src/sweep.cpp
 )
 add_library(chainlab::core ALIAS chainlab_core)
 target_include_directories(chainlab_core PUBLIC

@@ -5,6 +5,8 @@
 #include <string>
 #include <vector>
 
+#include "chainlab/sweep.hpp"
+
 namespace chainlab::cli {
 
 using Arguments = std::vector<std::string>;
@@ -14,6 +16,21 @@ int slowFlowCommand(const Arguments& args);
 int modesCommand(const Arguments& args);
 int responseCommand(const Arguments& args);
 int presetsCommand(const Arguments& args);
+int sweepCommand(const Arguments& args);      // sweep_commands.cpp
+int mapCommand(const Arguments& args);        // sweep_commands.cpp
+int reproduceCommand(const Arguments& args);  // reproduce_commands.cpp
+
+// Shared by sweep, map and reproduce (sweep_commands.cpp): runs with a progress line on stderr
+// and Ctrl+C as cancel; writes a PNG through the GUI's plot classes when built with them.
+struct SweepRunReport {
+    SweepResult result;
+    bool interrupted = false;
+    std::string firstFailure;
+};
+SweepRunReport runSweepWithProgress(const SweepDefinition& definition, int threads, bool quiet,
+                                    const std::string& label);
+bool writePng(const SweepResult& result, const std::string& path, const std::string& quantity,
+              const std::string& title, std::string& error);
 
 struct Command {
     const char* name;

@@ -46,6 +46,35 @@ const std::vector<Command>& commands() {
          "usage: chainlab-cli response [SCENARIO] [--from W] [--to W] [--points N] [--csv FILE]\n"
          "  defaults: --from 0.01 --to 3 --points 600; stdout without --csv\n",
          responseCommand},
+        {"sweep", "run a scenario over a range of one parameter (Figs. 9-11, 14, 16, 18)",
+         "usage: chainlab-cli sweep [SCENARIO] --param NAME (--from A --to B --step H | --values\n"
+         "                          V1,V2,...) [--omega-from prediction|fixed]\n"
+         "                          [--oscillators 1,2,3|last] [--csv FILE] [--json FILE]\n"
+         "                          [--png FILE [--plot QUANTITY]] [--threads N]\n"
+         "  --param NAME           a0, Omega, alpha, beta, gamma (uniform chains), mu, eta\n"
+         "                         (friction on), n (uniform chains), X0 (all X_i0), X0.<i>\n"
+         "  --omega-from prediction  Omega of each cell from Eq. 35 (Eq. 29 mean if not uniform)\n"
+         "  --oscillators LIST     oscillators reported (default last; last = n of each cell)\n"
+         "  --csv FILE             one row per cell: parameter, dtau_max_<i>, r_max_<i>,\n"
+         "                         amplitude_<i>, range_<i>, regime_<i> per oscillator, status\n"
+         "  --json FILE            definition + results (reloadable by the GUI)\n"
+         "  --png FILE             plot (offscreen); --plot dtau_max (default), r_max,\n"
+         "                         amplitude, range, dtau_max_neighbour, r_max_neighbour\n"
+         "  --threads N            parallel cells (default: all cores); progress on stderr\n",
+         sweepCommand},
+        {"map", "run a scenario over a grid of two parameters (Fig. 13)",
+         "usage: chainlab-cli map [SCENARIO] --x NAME:FROM:TO:STEP --y NAME:FROM:TO:STEP\n"
+         "                        [--omega-from ...] [--oscillators ...] [--csv FILE]\n"
+         "                        [--json FILE] [--png FILE [--plot QUANTITY]] [--threads N]\n"
+         "  axes also as NAME=V1,V2,...; names and outputs as for sweep; the PNG maps the first\n"
+         "  oscillator, with the Eq. 35 curve when one axis is Omega\n",
+         mapCommand},
+        {"reproduce", "run one of the paper's experiments and write its CSV and PNG",
+         "usage: chainlab-cli reproduce FIG --out DIR [--coarse] [--threads N] [--no-png]\n"
+         "  FIG: fig5, fig9, fig10, fig11, fig13, fig14, fig16, fig18 (sweeps and maps at the\n"
+         "       paper's ranges), or a single-run preset (fig2, fig6a, fig6b, fig7a, ...)\n"
+         "  --coarse               fewer values per sweep, for a quick look\n",
+         reproduceCommand},
         {"presets", "list the presets (one per figure of the paper, and teaching demos)",
          "usage: chainlab-cli presets [--paths]\n", presetsCommand},
     };

@@ -1,0 +1,237 @@
+// sweep and map: a scenario run over one parameter or a grid of two (core sweep.hpp), written as
+// CSV (one row per cell), JSON (definition + results, reloadable) and optionally a PNG drawn by
+// the GUI's plot classes offscreen.
+#include <unistd.h>
+
+#include <atomic>
+#include <chrono>
+#include <csignal>
+#include <cstdio>
+#include <iostream>
+
+#include "chainlab/io.hpp"
+#include "chainlab/sweep.hpp"
+#include "cli_common.hpp"
+#include "commands.hpp"
+#ifdef CHAINLAB_CLI_PLOTS
+#include "SweepFigures.hpp"
+#endif
+
+namespace chainlab::cli {
+
+namespace {
+
+std::atomic<bool> sweepInterrupted{false};
+extern "C" void onSweepInterrupt(int) {
+    sweepInterrupted.store(true);
+}
+
+std::string duration(double seconds) {
+    char buffer[32];
+    if (seconds < 120)
+        std::snprintf(buffer, sizeof buffer, "%.1f s", seconds);
+    else if (seconds < 7200)
+        std::snprintf(buffer, sizeof buffer, "%.1f min", seconds / 60);
+    else
+        std::snprintf(buffer, sizeof buffer, "%.1f h", seconds / 3600);
+    return buffer;
+}
+
+const std::vector<std::string>& commonValued() {
+    static const std::vector<std::string> v{"omega-from", "oscillators", "csv",    "json",
+                                            "png",        "plot",        "threads"};
+    return v;
+}
+
+}  // namespace
+
+SweepRunReport runSweepWithProgress(const SweepDefinition& definition, int threads, bool quiet,
+                                    const std::string& label) {
+    SweepOptions options;
+    options.threads = threads;
+    options.cancel = &sweepInterrupted;
+    const bool tty = isatty(2) != 0;
+    auto lastPrint = std::chrono::steady_clock::now() - std::chrono::seconds(10);
+    options.onCell = [&](std::size_t, const SweepCell&, const SweepProgress& p) {
+        if (quiet) return;
+        const auto now = std::chrono::steady_clock::now();
+        // A terminal gets a live line; a log file one line every few seconds.
+        if (p.done != p.total && now - lastPrint < std::chrono::milliseconds(tty ? 100 : 5000)) {
+            return;
+        }
+        lastPrint = now;
+        std::fprintf(stderr, "%s%s: %zu/%zu cells (%zu failed), %s elapsed, ~%s left   %s",
+                     tty ? "\r" : "", label.c_str(), p.done, p.total, p.failed,
+                     duration(p.elapsedSeconds).c_str(), duration(p.remainingSeconds).c_str(),
+                     tty ? "" : "\n");
+        std::fflush(stderr);
+    };
+    sweepInterrupted.store(false);
+    std::signal(SIGINT, onSweepInterrupt);
+    SweepRunReport report;
+    report.result = runSweep(definition, options);
+    std::signal(SIGINT, SIG_DFL);
+    report.interrupted = sweepInterrupted.load();
+    if (!quiet) {
+        if (tty) std::fprintf(stderr, "\n");
+        std::fprintf(stderr, "%s: %zu ok, %zu failed, %zu cancelled in %s with %d threads\n",
+                     label.c_str(), report.result.count(CellStatus::Ok),
+                     report.result.count(CellStatus::Failed),
+                     report.result.count(CellStatus::Cancelled),
+                     duration(report.result.wallSeconds).c_str(), report.result.threads);
+    }
+    for (const SweepCell& c : report.result.cells) {
+        if (c.status == CellStatus::Failed) {
+            report.firstFailure = c.message;
+            break;
+        }
+    }
+    return report;
+}
+
+bool writePng(const SweepResult& result, const std::string& path, const std::string& quantity,
+              const std::string& title, std::string& error) {
+#ifdef CHAINLAB_CLI_PLOTS
+    ui::FigureOptions figure;
+    if (!ui::sweepQuantityFromName(quantity, figure.quantity)) {
+        error = "unknown quantity \"" + quantity +
+                "\" (dtau_max, r_max, amplitude, range, dtau_max_neighbour, r_max_neighbour)";
+        return false;
+    }
+    figure.title = title;
+    return result.definition.isMap() ? ui::writeMapPng(result, figure, path, &error)
+                                     : ui::writeSweepPng(result, figure, path, &error);
+#else
+    (void)result, (void)path, (void)quantity, (void)title;
+    error = "PNG output needs the GUI build (CHAINLAB_BUILD_GUI=ON)";
+    return false;
+#endif
+}
+
+namespace {
+
+int runAndWrite(const Options& options, SweepDefinition definition,
+                std::vector<Problem>& problems) {
+    if (options.has("omega-from") &&
+        !omegaRuleFromName(options.get("omega-from"), definition.omegaRule)) {
+        problems.push_back({"--omega-from", "must be \"prediction\" (Eq. 35/29) or \"fixed\""});
+    }
+    if (options.has("oscillators")) {
+        const auto list = parseOscillatorList(options.get("oscillators"));
+        if (list.ok()) definition.oscillators = *list.value;
+        problems.insert(problems.end(), list.problems.begin(), list.problems.end());
+    }
+    const long threads = options.integer("threads", problems).value_or(0);
+    if (threads < 0 || threads > 1024) problems.push_back({"--threads", "must be 0..1024"});
+    if (!options.has("csv") && !options.has("json") && !options.has("png")) {
+        problems.push_back({"--csv", "give at least one of --csv, --json, --png"});
+    }
+#ifndef CHAINLAB_CLI_PLOTS
+    if (options.has("png")) problems.push_back({"--png", "needs the GUI build of ChainLab"});
+#endif
+    if (problems.empty()) {
+        for (const Problem& p : validateSweep(definition)) {
+            problems.push_back(
+                {p.field == "param" || p.field == "x" || p.field == "y" ? "--" + p.field : p.field,
+                 p.message});
+        }
+    }
+    for (const char* name : {"csv", "json", "png"}) {
+        std::string error;
+        if (options.has(name) && !outputWritable(options.get(name), error)) {
+            problems.push_back({std::string("--") + name, error});
+        }
+    }
+    if (!problems.empty()) return reportProblems(problems);
+    const SweepRunReport report = runSweepWithProgress(definition, static_cast<int>(threads), false,
+                                                       definition.isMap() ? "map" : "sweep");
+    const SweepResult& result = report.result;
+    std::string error;
+    // What was computed is written, also after Ctrl+C (those cells say "cancelled").
+    if (options.has("csv") && !writeFileAtomically(options.get("csv"), sweepCsv(result), &error)) {
+        return reportProblems({{"--csv", error}});
+    }
+    if (options.has("json") && !saveSweepResultFile(options.get("json"), result, &error)) {
+        return reportProblems({{"--json", error}});
+    }
+    if (options.has("png") && !writePng(result, options.get("png"), options.get("plot", "dtau_max"),
+                                        definition.base.title, error)) {
+        return reportProblems({{"--png", error}});
+    }
+    if (!report.firstFailure.empty()) {
+        std::cerr << "chainlab-cli: first failed cell: " << report.firstFailure << "\n";
+    }
+    if (report.interrupted) return 130;
+    return result.count(CellStatus::Ok) == 0 && !result.cells.empty() ? kExitSolverFailed : kExitOk;
+}
+
+}  // namespace
+
+int sweepCommand(const Arguments& args) {
+    if (helpRequested("sweep", args)) return kExitOk;
+    Options options;
+    std::vector<std::string> valued = commonValued();
+    for (const char* o : {"param", "from", "to", "step", "values"}) valued.push_back(o);
+    valued.insert(valued.end(), scenarioOptions().begin(), scenarioOptions().end());
+    std::string error;
+    if (!options.parse(args, valued, {}, error)) {
+        std::cerr << "chainlab-cli: " << error << "\n";
+        return kExitBadInput;
+    }
+    std::vector<Problem> problems;
+    const std::optional<Scenario> scenario = loadScenario(options, problems);
+    SweepDefinition definition;
+    if (scenario) definition.base = *scenario;
+    if (!options.has("param")) problems.push_back({"--param", "name the swept parameter"});
+    std::string spec = options.get("param");
+    if (options.has("values")) {
+        spec += "=" + options.get("values");
+    } else {
+        for (const char* o : {"from", "to", "step"}) {
+            if (!options.has(o))
+                problems.push_back({std::string("--") + o, "is needed (or --values)"});
+            else
+                spec += ":" + options.get(o);
+        }
+    }
+    if (problems.empty()) {
+        const Parsed<SweepAxis> axis = parseAxisSpec(spec);
+        if (axis.ok()) definition.axes.push_back(*axis.value);
+        for (const Problem& p : axis.problems) problems.push_back({"--param", p.message});
+    }
+    if (!scenario) return reportProblems(problems);
+    return runAndWrite(options, definition, problems);
+}
+
+int mapCommand(const Arguments& args) {
+    if (helpRequested("map", args)) return kExitOk;
+    Options options;
+    std::vector<std::string> valued = commonValued();
+    valued.push_back("x");
+    valued.push_back("y");
+    valued.insert(valued.end(), scenarioOptions().begin(), scenarioOptions().end());
+    std::string error;
+    if (!options.parse(args, valued, {}, error)) {
+        std::cerr << "chainlab-cli: " << error << "\n";
+        return kExitBadInput;
+    }
+    std::vector<Problem> problems;
+    const std::optional<Scenario> scenario = loadScenario(options, problems);
+    SweepDefinition definition;
+    if (scenario) definition.base = *scenario;
+    for (const char* name : {"x", "y"}) {
+        if (!options.has(name)) {
+            problems.push_back({std::string("--") + name, "needs NAME:FROM:TO:STEP or NAME=V1,V2"});
+            continue;
+        }
+        const Parsed<SweepAxis> axis = parseAxisSpec(options.get(name));
+        if (axis.ok()) definition.axes.push_back(*axis.value);
+        for (const Problem& p : axis.problems) {
+            problems.push_back({std::string("--") + name, p.message});
+        }
+    }
+    if (!scenario) return reportProblems(problems);
+    return runAndWrite(options, definition, problems);
+}
+
+}  // namespace chainlab::cli
