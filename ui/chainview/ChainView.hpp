@@ -4,29 +4,21 @@
 // QOpenGLWidget on a real display, or an OSMesa context into a QImage offscreen.
 #pragma once
 
+#include <QImage>
 #include <QWidget>
 #include <cstddef>
 #include <functional>
 #include <vector>
 
+#include "ChainFrame.hpp"
+#include "ChainScene.hpp"
 #include "chainlab/model.hpp"
 
 namespace chainlab::ui {
 
-// One instant of the chain, as the view draws it.
-struct ChainFrame {
-    double tau = 0.0;
-    double x0 = 0.0;             // exciter position X_0
-    std::vector<double> X;       // X_1..X_n
-    std::vector<double> V;       // dX_i/dτ
-    std::vector<double> phase;   // phase of X_i relative to X_0 (radians), empty if unknown
-    std::vector<double> amplitude;  // steady amplitude per oscillator, empty if unknown
-    bool frictionEnabled = false;
-};
-
 class ChainView : public QWidget {
     Q_OBJECT
-public:
+  public:
     explicit ChainView(QWidget* parent = nullptr);
     ~ChainView() override;
 
@@ -44,10 +36,48 @@ public:
     // The current picture (for export, screenshots and tests).
     QImage renderImage(const QSize& size);
 
-signals:
+    // --- Additions beyond the lead's contract (issue #7) ---
+
+    // Which GL host draws the picture. Auto: OSMesa on the offscreen platform or when no
+    // OpenGL 3.3 core context can be had, the QOpenGLWidget otherwise (env
+    // CHAINLAB_CHAINVIEW_HOST=osmesa|widget overrides). The picture is the same either way.
+    enum class Host { Auto, Widget, OSMesa };
+    explicit ChainView(Host host, QWidget* parent = nullptr);
+    Host host() const;             // the resolved host, never Auto
+    static Host availableHost();   // what Auto resolves to in this process
+    QString rendererInfo() const;  // host, GL version and renderer
+
+    // Ω and the exciter phase: lets the view compute each mass's phase relative to X_0 and its
+    // amplitude from (X_i, dX_i/dτ) when a frame carries neither.
+    void setExcitation(const chainlab::Excitation& excitation);
+
+    void setDisplacementScale(DisplacementScale scale, double fixedFactor = 10.0);
+    DisplacementScale displacementScale() const;
+    double fixedFactor() const;
+
+    enum class Playback { Live, Replay };
+    void setPlayback(Playback playback);  // Replay needs a replay source
+    Playback playback() const;
+    void setReplayTau(double tau);
+    double replayTau() const;
+    void setReplaySpeed(double tauPerSecond);
+    void setReplayPlaying(bool playing);
+
+    chainlab::Friction friction() const;
+    ChainFrame currentFrame() const;  // as drawn (phase filled in when it was computed)
+
+    bool exportPng(const QString& path, const QSize& size, QString* error = nullptr);
+    // frames PNGs frame_00000.png ... in `directory`, τ evenly from tauFrom to tauTo, drawn
+    // from the replay source.
+    bool exportSequence(const QString& directory, double tauFrom, double tauTo, int frames,
+                        const QSize& size, QString* error = nullptr);
+
+    QWidget* canvas() const;  // the drawing area (objectName "chainCanvas")
+
+  signals:
     void frictionChanged(const chainlab::Friction& friction);  // user toggled or edited μ, η
 
-private:
+  private:
     struct Impl;
     Impl* impl_;
 };

@@ -1,0 +1,27 @@
+# The chain view (issue #7): ChainScene (geometry, no GL), ChainRenderer (GL 3.3 core through one
+# loader), its two hosts (OSMesa into a QImage; QOpenGLWidget) and the ChainView widget.
+add_library(chainlab_chainview STATIC
+  ChainFrame.hpp
+  ChainScene.hpp ChainScene.cpp
+  ChainOverlay.hpp ChainOverlay.cpp
+  GlLoader.hpp GlFunctions.hpp GlFunctions.cpp
+  ChainRenderer.hpp ChainRenderer.cpp
+  OSMesaHost.hpp OSMesaHost.cpp
+  ChainGLWidget.hpp ChainGLWidget.cpp
+  ChainView.hpp ChainView.cpp
+)
+add_library(chainlab::chainview ALIAS chainlab_chainview)
+set_target_properties(chainlab_chainview PROPERTIES AUTOMOC ON POSITION_INDEPENDENT_CODE ON)
+target_include_directories(chainlab_chainview PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/..>)
+# OSMesa is linked, libGL is not: every GL entry point comes from a loader (GlFunctions.hpp).
+target_link_libraries(chainlab_chainview
+  PUBLIC chainlab::core Qt6::Widgets Qt6::OpenGL Qt6::OpenGLWidgets
+  PRIVATE PkgConfig::OSMesa)
+if(TARGET chainlab_palette)
+  target_link_libraries(chainlab_chainview PUBLIC chainlab_palette)
+else()
+  target_sources(chainlab_chainview PRIVATE ../Palette.cpp ../Palette.hpp)
+endif()
+target_compile_options(chainlab_chainview PRIVATE ${CHAINLAB_WARNINGS})

@@ -1,0 +1,576 @@
+#include "ChainView.hpp"
+
+#include <QCheckBox>
+#include <QComboBox>
+#include <QDir>
+#include <QDoubleSpinBox>
+#include <QElapsedTimer>
+#include <QFileDialog>
+#include <QGuiApplication>
+#include <QHBoxLayout>
+#include <QInputDialog>
+#include <QLabel>
+#include <QOffscreenSurface>
+#include <QOpenGLContext>
+#include <QPainter>
+#include <QSignalBlocker>
+#include <QSlider>
+#include <QTimer>
+#include <QToolBar>
+#include <QToolButton>
+#include <QVBoxLayout>
+#include <algorithm>
+#include <cmath>
+#include <memory>
+
+#include "ChainGLWidget.hpp"
+#include "OSMesaHost.hpp"
+
+namespace chainlab::ui {
+
+namespace {
+
+constexpr int kScrubberSteps = 10000;
+
+// The OSMesa host's display: paints the image the renderer drew for the current size.
+class ChainImageWidget : public QWidget {
+  public:
+    using Paint = std::function<QImage(const QSize& devicePixels, double dpr)>;
+    ChainImageWidget(Paint paint, QWidget* parent) : QWidget(parent), paint_(std::move(paint)) {
+        setAttribute(Qt::WA_OpaquePaintEvent);
+        setMinimumSize(160, 90);
+    }
+
+  protected:
+    void paintEvent(QPaintEvent*) override {
+        const double dpr = devicePixelRatioF();
+        const QSize device(static_cast<int>(width() * dpr + 0.5),
+                           static_cast<int>(height() * dpr + 0.5));
+        QImage image = paint_(device, dpr);
+        QPainter painter(this);
+        if (image.isNull()) {
+            painter.fillRect(rect(), Qt::white);
+            painter.drawText(rect(), Qt::AlignCenter, QStringLiteral("chain view: no renderer"));
+            return;
+        }
+        image.setDevicePixelRatio(dpr);
+        painter.drawImage(QPointF(0, 0), image);
+    }
+
+  private:
+    Paint paint_;
+};
+
+bool hasCoreProfile() {
+    QOpenGLContext context;
+    context.setFormat(ChainGLWidget::requiredFormat());
+    if (!context.create()) return false;
+    const QSurfaceFormat format = context.format();
+    return format.version() >= qMakePair(3, 3);
+}
+
+}  // namespace
+
+struct ChainView::Impl {
+    ChainView* self = nullptr;
+    Host host = Host::OSMesa;
+    QWidget* canvas = nullptr;
+    ChainGLWidget* glWidget = nullptr;
+    std::unique_ptr<OSMesaHost> osmesa;
+
+    ChainFrame live, replayed;
+    bool haveReplayFrame = false;
+    Playback playback = Playback::Live;
+    FrameSource source;
+    double tauFirst = 0.0, tauLast = 0.0, replayTau = 0.0, replaySpeed = 10.0;
+    QTimer replayTimer;
+    QElapsedTimer replayClock;
+
+    chainlab::Friction friction;
+    chainlab::Excitation excitation;
+    bool excitationKnown = false;
+    SceneStyle style;
+
+    // Amplitude envelopes of X_0..X_n (a decaying running maximum), for frames without one.
+    std::vector<double> envelope;
+    double envelopeTau = 0.0;
+
+    QCheckBox* frictionBox = nullptr;
+    QDoubleSpinBox* muSpin = nullptr;
+    QDoubleSpinBox* etaSpin = nullptr;
+    QComboBox* scaleCombo = nullptr;
+    QDoubleSpinBox* factorSpin = nullptr;
+    QComboBox* playbackCombo = nullptr;
+    QToolButton* playButton = nullptr;
+    QDoubleSpinBox* speedSpin = nullptr;
+    QSlider* scrubber = nullptr;
+    QLabel* tauLabel = nullptr;
+
+    // The frame to draw, completed: phase from (X, V, Ω) when missing, friction from the
+    // scenario in live mode (one state with the toggle), from the trace in replay.
+    ChainFrame drawnFrame() const {
+        ChainFrame frame = playback == Playback::Replay && haveReplayFrame ? replayed : live;
+        const std::size_t n = frame.X.size();
+        if (playback == Playback::Live) frame.frictionEnabled = friction.enabled;
+        if (frame.phase.size() != n && excitationKnown && frame.V.size() == n) {
+            frame.phase.resize(n);
+            for (std::size_t i = 0; i < n; ++i)
+                frame.phase[i] = instantaneousPhase(frame.X[i], frame.V[i], frame.tau,
+                                                    excitation.Omega, excitation.phase);
+        }
+        return frame;
+    }
+
+    std::vector<double> amplitudes(const ChainFrame& frame) const {
+        const std::size_t n = frame.X.size();
+        std::vector<double> a(n + 1, 0.0);
+        for (std::size_t k = 0; k <= n && k < envelope.size(); ++k) a[k] = envelope[k];
+        if (excitationKnown) a[0] = std::abs(excitation.a0);
+        if (frame.amplitude.size() == n + 1) return frame.amplitude;
+        if (frame.amplitude.size() == n)
+            std::copy(frame.amplitude.begin(), frame.amplitude.end(), a.begin() + 1);
+        return a;
+    }
+
+    void track(const ChainFrame& frame) {
+        const std::size_t n = frame.X.size();
+        auto amplitudeOf = [&](std::size_t k) {
+            const double X = k == 0 ? frame.x0 : frame.X[k - 1];
+            // With Ω known, sqrt(X² + (X'/Ω)²) is the amplitude of a harmonic at Ω now.
+            if (k > 0 && excitationKnown && frame.V.size() == n && excitation.Omega > 0.0)
+                return std::hypot(X, frame.V[k - 1] / excitation.Omega);
+            return std::abs(X);
+        };
+        const bool reset = envelope.size() != n + 1 || frame.tau < envelopeTau;
+        const double window =
+            excitationKnown && excitation.Omega > 0.0 ? 3.0 * excitation.period() : 20.0;
+        const double decay = reset ? 0.0 : std::exp(-(frame.tau - envelopeTau) / window);
+        envelope.resize(n + 1, 0.0);
+        for (std::size_t k = 0; k <= n; ++k)
+            envelope[k] = std::max(amplitudeOf(k), reset ? 0.0 : envelope[k] * decay);
+        envelopeTau = frame.tau;
+    }
+
+    ChainGeometry geometry(const QSizeF& size) const {
+        const ChainFrame frame = drawnFrame();
+        SceneStyle s = style;
+        s.mu = friction.mu;
+        s.eta = friction.eta;
+        return buildChainGeometry(frame, amplitudes(frame), s, size);
+    }
+
+    QImage render(const QSize& devicePixels, double dpr) {
+        const ChainGeometry g =
+            geometry(QSizeF(devicePixels.width() / dpr, devicePixels.height() / dpr));
+        if (glWidget) return glWidget->renderImage(g, devicePixels);
+        if (!osmesa) osmesa = std::make_unique<OSMesaHost>();
+        return osmesa->render(g, devicePixels, dpr);
+    }
+
+    void refresh() {
+        if (canvas) canvas->update();
+    }
+
+    void fetchReplayFrame() {
+        if (!source) return;
+        ChainFrame frame;
+        haveReplayFrame = source(replayTau, frame);
+        if (haveReplayFrame) {
+            replayed = std::move(frame);
+            track(replayed);
+        }
+        if (scrubber) {
+            const QSignalBlocker block(scrubber);
+            const double span = tauLast - tauFirst;
+            scrubber->setValue(span > 0 ? static_cast<int>(std::lround((replayTau - tauFirst) /
+                                                                       span * kScrubberSteps))
+                                        : 0);
+        }
+        tauLabel->setText(QStringLiteral("τ = %1").arg(replayTau, 0, 'f', 1));
+        refresh();
+    }
+
+    void tick() {
+        const double seconds = static_cast<double>(replayClock.restart()) / 1000.0;
+        replayTau = std::min(replayTau + replaySpeed * seconds, tauLast);
+        fetchReplayFrame();
+        if (replayTau >= tauLast) setPlaying(false);
+    }
+
+    void setPlaying(bool playing) {
+        if (playing && (!source || playback != Playback::Replay)) playing = false;
+        if (playing && replayTau >= tauLast) replayTau = tauFirst;  // play again from the start
+        if (playing) {
+            replayClock.start();
+            replayTimer.start();
+        } else {
+            replayTimer.stop();
+        }
+        const QSignalBlocker block(playButton);
+        playButton->setChecked(playing);
+        playButton->setText(playing ? QStringLiteral("⏸") : QStringLiteral("▶"));
+    }
+
+    void updateControls() {
+        const bool replay = playback == Playback::Replay;
+        for (QWidget* w : {static_cast<QWidget*>(playButton), static_cast<QWidget*>(speedSpin),
+                           static_cast<QWidget*>(scrubber)})
+            w->setEnabled(replay && source);
+        factorSpin->setEnabled(style.scale == DisplacementScale::Fixed);
+        const QSignalBlocker block(playbackCombo);
+        playbackCombo->setCurrentIndex(replay ? 1 : 0);
+        if (!replay) tauLabel->setText(QString());
+    }
+
+    void emitFriction() {
+        friction.enabled = frictionBox->isChecked();
+        friction.mu = muSpin->value();
+        friction.eta = etaSpin->value();
+        refresh();
+        emit self->frictionChanged(friction);
+    }
+
+    void buildUi();
+};
+
+void ChainView::Impl::buildUi() {
+    auto* layout = new QVBoxLayout(self);
+    layout->setContentsMargins(0, 0, 0, 0);
+    layout->setSpacing(0);
+    auto* bar = new QToolBar(self);
+    bar->setObjectName(QStringLiteral("chainViewToolbar"));
+    bar->setIconSize(QSize(16, 16));
+
+    frictionBox = new QCheckBox(tr("Dry friction"), bar);
+    frictionBox->setObjectName(QStringLiteral("frictionToggle"));
+    frictionBox->setToolTip(
+        tr("Coulomb friction on every mass, f = −(2μ/π)·arctan(η·dXᵢ/dτ) "
+           "(Eq. 43); applied to the running scenario at once"));
+    muSpin = new QDoubleSpinBox(bar);
+    muSpin->setObjectName(QStringLiteral("frictionMu"));
+    muSpin->setDecimals(4);
+    muSpin->setRange(0.0, 10.0);
+    muSpin->setSingleStep(0.01);
+    muSpin->setPrefix(QStringLiteral("μ = "));
+    muSpin->setToolTip(tr("μ: friction coefficient (Eq. 43)"));
+    etaSpin = new QDoubleSpinBox(bar);
+    etaSpin->setObjectName(QStringLiteral("frictionEta"));
+    etaSpin->setDecimals(0);
+    etaSpin->setRange(1.0, 1e9);
+    etaSpin->setSingleStep(1e4);
+    etaSpin->setPrefix(QStringLiteral("η = "));
+    etaSpin->setToolTip(tr("η: sharpness of the smoothed sign function (Eq. 43; the paper: 1e5)"));
+    const QSignalBlocker b1(muSpin), b2(etaSpin);
+    muSpin->setValue(friction.mu);
+    etaSpin->setValue(friction.eta);
+    bar->addWidget(frictionBox);
+    bar->addWidget(muSpin);
+    bar->addWidget(etaSpin);
+    connect(frictionBox, &QCheckBox::toggled, self, [this] { emitFriction(); });
+    connect(muSpin, &QDoubleSpinBox::editingFinished, self, [this] {
+        if (muSpin->value() != friction.mu) emitFriction();
+    });
+    connect(etaSpin, &QDoubleSpinBox::editingFinished, self, [this] {
+        if (etaSpin->value() != friction.eta) emitFriction();
+    });
+    bar->addSeparator();
+
+    scaleCombo = new QComboBox(bar);
+    scaleCombo->setObjectName(QStringLiteral("scaleMode"));
+    scaleCombo->addItem(tr("auto (per-mass normalised)"));
+    scaleCombo->addItem(tr("fixed factor"));
+    scaleCombo->addItem(tr("true scale"));
+    scaleCombo->setToolTip(
+        tr("Displacement scale: per-mass normalised, the true scale "
+           "magnified by a factor, or one factor for all"));
+    factorSpin = new QDoubleSpinBox(bar);
+    factorSpin->setObjectName(QStringLiteral("scaleFactor"));
+    factorSpin->setRange(1.0, 1e6);
+    factorSpin->setDecimals(0);
+    factorSpin->setValue(style.fixedFactor);
+    factorSpin->setPrefix(QStringLiteral("×"));
+    bar->addWidget(new QLabel(tr(" scale "), bar));
+    bar->addWidget(scaleCombo);
+    bar->addWidget(factorSpin);
+    connect(scaleCombo, qOverload<int>(&QComboBox::currentIndexChanged), self, [this](int index) {
+        const DisplacementScale modes[] = {DisplacementScale::Auto, DisplacementScale::Fixed,
+                                           DisplacementScale::True};
+        self->setDisplacementScale(modes[std::clamp(index, 0, 2)], factorSpin->value());
+    });
+    connect(factorSpin, qOverload<double>(&QDoubleSpinBox::valueChanged), self,
+            [this](double f) { self->setDisplacementScale(style.scale, f); });
+    bar->addSeparator();
+
+    playbackCombo = new QComboBox(bar);
+    playbackCombo->setObjectName(QStringLiteral("playbackMode"));
+    playbackCombo->addItem(tr("live"));
+    playbackCombo->addItem(tr("replay"));
+    playbackCombo->setToolTip(tr("Follow the running simulation, or replay the stored trace"));
+    playButton = new QToolButton(bar);
+    playButton->setObjectName(QStringLiteral("replayPlay"));
+    playButton->setCheckable(true);
+    playButton->setText(QStringLiteral("▶"));
+    speedSpin = new QDoubleSpinBox(bar);
+    speedSpin->setObjectName(QStringLiteral("replaySpeed"));
+    speedSpin->setRange(0.01, 1e5);
+    speedSpin->setValue(replaySpeed);
+    speedSpin->setSuffix(QStringLiteral(" τ/s"));
+    scrubber = new QSlider(Qt::Horizontal, bar);
+    scrubber->setObjectName(QStringLiteral("replayScrubber"));
+    scrubber->setRange(0, kScrubberSteps);
+    scrubber->setMinimumWidth(120);
+    tauLabel = new QLabel(bar);
+    tauLabel->setMinimumWidth(80);
+    bar->addWidget(playbackCombo);
+    bar->addWidget(playButton);
+    bar->addWidget(speedSpin);
+    bar->addWidget(scrubber);
+    bar->addWidget(tauLabel);
+    connect(
+        playbackCombo, qOverload<int>(&QComboBox::currentIndexChanged), self,
+        [this](int index) { self->setPlayback(index == 1 ? Playback::Replay : Playback::Live); });
+    connect(playButton, &QToolButton::toggled, self, [this](bool on) { setPlaying(on); });
+    connect(speedSpin, qOverload<double>(&QDoubleSpinBox::valueChanged), self,
+            [this](double v) { replaySpeed = v; });
+    connect(scrubber, &QSlider::valueChanged, self, [this](int v) {
+        replayTau = tauFirst + (tauLast - tauFirst) * v / kScrubberSteps;
+        fetchReplayFrame();
+    });
+    bar->addSeparator();
+
+    auto* png = bar->addAction(tr("PNG…"));
+    png->setObjectName(QStringLiteral("exportPng"));
+    png->setToolTip(tr("Export the view as a PNG image"));
+    connect(png, &QAction::triggered, self, [this] {
+        const QString path = QFileDialog::getSaveFileName(
+            self, tr("Export chain view"), QStringLiteral("chain.png"), tr("PNG images (*.png)"));
+        if (!path.isEmpty()) self->exportPng(path, canvas->size() * 2);
+    });
+    auto* sequence = bar->addAction(tr("Sequence…"));
+    sequence->setObjectName(QStringLiteral("exportSequence"));
+    sequence->setToolTip(tr("Export the replay from the current τ to the end as numbered PNGs"));
+    connect(sequence, &QAction::triggered, self, [this] {
+        if (!source) return;
+        const QString dir = QFileDialog::getExistingDirectory(self, tr("Export frames to"));
+        if (dir.isEmpty()) return;
+        const int suggested =
+            std::clamp(static_cast<int>((tauLast - replayTau) / replaySpeed * 30.0), 2, 3000);
+        bool ok = false;
+        const int frames =
+            QInputDialog::getInt(self, tr("Export frames"), tr("Frames (30 per second of replay):"),
+                                 suggested, 2, 100000, 1, &ok);
+        if (ok) self->exportSequence(dir, replayTau, tauLast, frames, canvas->size());
+    });
+    layout->addWidget(bar);
+
+    replayTimer.setInterval(33);  // ~30 Hz, like the other views
+    connect(&replayTimer, &QTimer::timeout, self, [this] { tick(); });
+
+    if (host == Host::Widget) {
+        glWidget = new ChainGLWidget([this](const QSizeF& size) { return geometry(size); }, self);
+        canvas = glWidget;
+    } else {
+        canvas = new ChainImageWidget(
+            [this](const QSize& device, double dpr) { return render(device, dpr); }, self);
+    }
+    canvas->setObjectName(QStringLiteral("chainCanvas"));
+    canvas->setSizePolicy(QSizePolicy::Expanding, QSizePolicy::Expanding);
+    layout->addWidget(canvas, 1);
+    updateControls();
+}
+
+ChainView::ChainView(QWidget* parent) : ChainView(Host::Auto, parent) {}
+
+ChainView::ChainView(Host host, QWidget* parent) : QWidget(parent), impl_(new Impl) {
+    impl_->self = this;
+    impl_->host = host == Host::Auto ? availableHost() : host;
+    setObjectName(QStringLiteral("chainView"));
+    impl_->buildUi();
+}
+
+ChainView::~ChainView() {
+    impl_->replayTimer.stop();
+    delete impl_;
+}
+
+ChainView::Host ChainView::availableHost() {
+    static const Host resolved = [] {
+        const QByteArray forced = qgetenv("CHAINLAB_CHAINVIEW_HOST").toLower();
+        if (forced == "osmesa") return Host::OSMesa;
+        if (forced == "widget") return Host::Widget;
+        const QString platform = QGuiApplication::platformName();
+        // QOpenGLWidget crashes on the offscreen platform; minimal has no GL either.
+        if (platform == QLatin1String("offscreen") || platform == QLatin1String("minimal"))
+            return Host::OSMesa;
+        return hasCoreProfile() ? Host::Widget : Host::OSMesa;
+    }();
+    return resolved;
+}
+
+ChainView::Host ChainView::host() const {
+    return impl_->host;
+}
+
+QString ChainView::rendererInfo() const {
+    if (impl_->glWidget)
+        return QStringLiteral("QOpenGLWidget host, GL %1").arg(impl_->glWidget->glVersion());
+    if (!impl_->osmesa) impl_->osmesa = std::make_unique<OSMesaHost>();
+    if (!impl_->osmesa->ensure())
+        return QStringLiteral("OSMesa host: %1").arg(impl_->osmesa->error());
+    return QStringLiteral("OSMesa host, GL %1, %2")
+        .arg(impl_->osmesa->glVersion(), impl_->osmesa->glRenderer());
+}
+
+void ChainView::showFrame(const ChainFrame& frame) {
+    impl_->live = frame;
+    if (impl_->playback == Playback::Live) {
+        impl_->track(frame);
+        impl_->refresh();
+    }
+}
+
+void ChainView::setReplaySource(FrameSource frameAt, double tauFirst, double tauLast) {
+    impl_->source = std::move(frameAt);
+    impl_->tauFirst = tauFirst;
+    impl_->tauLast = std::max(tauFirst, tauLast);
+    impl_->replayTau = std::clamp(impl_->replayTau, impl_->tauFirst, impl_->tauLast);
+    if (!impl_->source) setPlayback(Playback::Live);
+    impl_->updateControls();
+    if (impl_->playback == Playback::Replay) impl_->fetchReplayFrame();
+}
+
+void ChainView::setFriction(const chainlab::Friction& friction) {
+    impl_->friction = friction;
+    const QSignalBlocker b1(impl_->frictionBox), b2(impl_->muSpin), b3(impl_->etaSpin);
+    impl_->frictionBox->setChecked(friction.enabled);
+    impl_->muSpin->setValue(friction.mu);
+    impl_->etaSpin->setValue(friction.eta);
+    impl_->refresh();
+}
+
+chainlab::Friction ChainView::friction() const {
+    return impl_->friction;
+}
+
+void ChainView::setExcitation(const chainlab::Excitation& excitation) {
+    impl_->excitation = excitation;
+    impl_->excitationKnown = excitation.Omega > 0.0 && std::isfinite(excitation.Omega);
+    impl_->refresh();
+}
+
+void ChainView::setDisplacementScale(DisplacementScale scale, double fixedFactor) {
+    impl_->style.scale = scale;
+    if (fixedFactor > 0.0) impl_->style.fixedFactor = fixedFactor;
+    const QSignalBlocker b1(impl_->scaleCombo), b2(impl_->factorSpin);
+    impl_->scaleCombo->setCurrentIndex(scale == DisplacementScale::Auto    ? 0
+                                       : scale == DisplacementScale::Fixed ? 1
+                                                                           : 2);
+    impl_->factorSpin->setValue(impl_->style.fixedFactor);
+    impl_->updateControls();
+    impl_->refresh();
+}
+
+DisplacementScale ChainView::displacementScale() const {
+    return impl_->style.scale;
+}
+double ChainView::fixedFactor() const {
+    return impl_->style.fixedFactor;
+}
+
+void ChainView::setPlayback(Playback playback) {
+    if (playback == Playback::Replay && !impl_->source) playback = Playback::Live;
+    impl_->playback = playback;
+    if (playback == Playback::Live) {
+        impl_->setPlaying(false);
+        impl_->track(impl_->live);
+    } else {
+        impl_->fetchReplayFrame();
+    }
+    impl_->updateControls();
+    impl_->refresh();
+}
+
+ChainView::Playback ChainView::playback() const {
+    return impl_->playback;
+}
+
+void ChainView::setReplayTau(double tau) {
+    impl_->replayTau = std::clamp(tau, impl_->tauFirst, impl_->tauLast);
+    if (impl_->playback == Playback::Replay) impl_->fetchReplayFrame();
+}
+
+double ChainView::replayTau() const {
+    return impl_->replayTau;
+}
+
+void ChainView::setReplaySpeed(double tauPerSecond) {
+    if (tauPerSecond > 0.0) impl_->speedSpin->setValue(tauPerSecond);
+}
+
+void ChainView::setReplayPlaying(bool playing) {
+    impl_->setPlaying(playing);
+}
+
+ChainFrame ChainView::currentFrame() const {
+    return impl_->drawnFrame();
+}
+
+QWidget* ChainView::canvas() const {
+    return impl_->canvas;
+}
+
+QImage ChainView::renderImage(const QSize& size) {
+    if (size.isEmpty()) return {};
+    return impl_->render(size, 1.0);
+}
+
+bool ChainView::exportPng(const QString& path, const QSize& size, QString* error) {
+    const QImage image = renderImage(size);
+    if (image.isNull()) {
+        if (error) *error = tr("the chain view could not be rendered");
+        return false;
+    }
+    if (!image.save(path, "PNG")) {
+        if (error) *error = tr("cannot write %1").arg(path);
+        return false;
+    }
+    return true;
+}
+
+bool ChainView::exportSequence(const QString& directory, double tauFrom, double tauTo, int frames,
+                               const QSize& size, QString* error) {
+    if (!impl_->source || frames < 1) {
+        if (error) *error = tr("no stored trace to export");
+        return false;
+    }
+    if (!QDir().mkpath(directory)) {
+        if (error) *error = tr("cannot create %1").arg(directory);
+        return false;
+    }
+    // Render from the trace without disturbing what the view shows.
+    const Playback playback = impl_->playback;
+    const double tau = impl_->replayTau;
+    const ChainFrame replayed = impl_->replayed;
+    const bool have = impl_->haveReplayFrame;
+    impl_->playback = Playback::Replay;
+    bool ok = true;
+    for (int k = 0; k < frames && ok; ++k) {
+        const double t = frames > 1 ? tauFrom + (tauTo - tauFrom) * k / (frames - 1) : tauFrom;
+        ChainFrame frame;
+        if (!impl_->source(t, frame)) continue;
+        impl_->replayed = frame;
+        impl_->haveReplayFrame = true;
+        impl_->track(frame);
+        const QString path =
+            QDir(directory).filePath(QStringLiteral("frame_%1.png").arg(k, 5, 10, QChar('0')));
+        ok = exportPng(path, size, error);
+    }
+    impl_->playback = playback;
+    impl_->replayTau = tau;
+    impl_->replayed = replayed;
+    impl_->haveReplayFrame = have;
+    impl_->refresh();
+    return ok;
+}
+
+}  // namespace chainlab::ui
