@@ -73,12 +73,13 @@ const char* methodName(Method method) {
         case Method::Automatic: return "auto";
         case Method::Dopri5: return "dopri5";
         case Method::Rosenbrock4: return "rosenbrock4";
+        case Method::Dop853: return "dop853";
     }
     return "auto";
 }
 
 bool methodFromName(const std::string& name, Method& method) {
-    for (Method m : {Method::Automatic, Method::Dopri5, Method::Rosenbrock4}) {
+    for (Method m : {Method::Automatic, Method::Dopri5, Method::Rosenbrock4, Method::Dop853}) {
         if (name == methodName(m)) {
             method = m;
             return true;
@@ -105,7 +106,7 @@ std::vector<double> Scenario::initialDisplacements() const {
 
 Method Scenario::resolvedMethod() const {
     if (run.method != Method::Automatic) return run.method;
-    return friction.enabled ? Method::Rosenbrock4 : Method::Dopri5;
+    return friction.enabled ? Method::Rosenbrock4 : Method::Dop853;
 }
 
 Scenario basicScenario(std::size_t n) {

@@ -1,17 +1,22 @@
 #include "chainlab/simulate.hpp"
 
+#include <omp.h>
+
 #include <cmath>
 #include <optional>
 
 #include <boost/numeric/odeint.hpp>
 
+#include "chainlab/batch.hpp"
 #include "chainlab/dynamics.hpp"
 #include "dense_grid.hpp"
+#include "steppers/chain_kernel.hpp"
+#include "steppers/dop853.hpp"
+#include "steppers/rosenbrock_tridiagonal.hpp"
 
 namespace chainlab {
 
 namespace odeint = boost::numeric::odeint;
-namespace ublas = boost::numeric::ublas;
 
 const char* runStatusName(RunStatus status) {
     switch (status) {
@@ -25,8 +30,6 @@ const char* runStatusName(RunStatus status) {
 namespace {
 
 using VectorState = std::vector<double>;
-using StiffState = ublas::vector<double>;
-using StiffMatrix = ublas::matrix<double>;
 
 // The systems hold a pointer so that odeint's copies all count into one ChainDynamics.
 struct ExplicitSystem {
@@ -35,31 +38,78 @@ struct ExplicitSystem {
         dynamics->rhs(y.data(), dydt.data(), tau);
     }
 };
-struct StiffRhs {
-    const ChainDynamics* dynamics;
-    void operator()(const StiffState& y, StiffState& dydt, double tau) const {
-        dynamics->rhs(&y[0], &dydt[0], tau);
-    }
-};
-struct StiffJacobian {
-    const ChainDynamics* dynamics;
-    void operator()(const StiffState& y, StiffMatrix& J, double tau, StiffState& dfdt) const {
-        // ublas::matrix<double> is row-major with contiguous storage.
-        dynamics->jacobian(&y[0], tau, &J.data()[0], &dfdt[0]);
+// The explicit fast path: DOP853 on the inline kernel, with n fixed at compile time for short
+// chains (maps run thousands of n = 3 integrations).
+template <std::size_t N>
+struct KernelSystem {
+    detail::ChainKernel kernel;
+    std::uint64_t* count;
+    void operator()(const VectorState& y, VectorState& dydt, double tau) const {
+        kernel.rhs<N>(y.data(), dydt.data(), tau);
+        ++*count;
     }
 };
 
+template <std::size_t N>
+class Dop853Engine final : public detail::DenseEngine {
+public:
+    Dop853Engine(const ChainDynamics& dynamics, const RunSettings& run, double maxStep,
+                 std::uint64_t* count)
+        : stepper_(run.atol, run.rtol, maxStep),
+          system_{detail::ChainKernel(dynamics), count},
+          out_(dynamics.stateSize()) {
+        stepper_.bind(&system_);
+    }
+    void initialize(const double* y, double tau, double dt) override {
+        VectorState y0(y, y + out_.size());
+        stepper_.initialize(y0, tau, dt);
+    }
+    std::pair<double, double> step() override { return stepper_.do_step(system_); }
+    void stateAt(double tau, double* y) override { stepper_.calc_state(tau, y); }
+    const double* currentState() const override { return stepper_.current_state().data(); }
+    double currentTime() const override { return stepper_.current_time(); }
+    double currentStep() const override { return stepper_.current_time_step(); }
+    std::size_t stateSize() const override { return out_.size(); }
+
+private:
+    detail::Dop853Dense<2 * N> stepper_;
+    KernelSystem<N> system_;
+    VectorState out_;
+};
+
+using TridiagonalDense = odeint::rosenbrock4_dense_output<
+    odeint::rosenbrock4_controller<detail::TridiagonalRosenbrock4>>;
+
+struct Counters {
+    std::uint64_t rhs = 0, jacobian = 0;
+};
+
 std::unique_ptr<detail::DenseEngine> makeEngine(Method method, const ChainDynamics* dynamics,
-                                                const RunSettings& run, double maxStep) {
+                                                const RunSettings& run, double maxStep,
+                                                Counters& counters, detail::ChainKernel& kernel) {
     const std::size_t size = dynamics->stateSize();
     if (method == Method::Rosenbrock4) {
-        auto stepper = odeint::make_dense_output(run.atol, run.rtol, maxStep,
-                                                 odeint::rosenbrock4<double>());
-        auto system = std::make_pair(StiffRhs{dynamics}, StiffJacobian{dynamics});
-        return std::make_unique<
-            detail::OdeintDenseEngine<decltype(stepper), StiffState, decltype(system)>>(
+        kernel = detail::ChainKernel(*dynamics);
+        TridiagonalDense stepper(
+            odeint::rosenbrock4_controller<detail::TridiagonalRosenbrock4>(run.atol, run.rtol,
+                                                                           maxStep));
+        detail::TridiagonalRosenbrock4::System system{&kernel, &counters.rhs,
+                                                      &counters.jacobian};
+        return std::make_unique<detail::OdeintDenseEngine<TridiagonalDense, VectorState,
+                                                          detail::TridiagonalRosenbrock4::System>>(
             stepper, system, size);
     }
+    if (method == Method::Dop853) {
+        switch (dynamics->size()) {
+            case 1: return std::make_unique<Dop853Engine<1>>(*dynamics, run, maxStep, &counters.rhs);
+            case 2: return std::make_unique<Dop853Engine<2>>(*dynamics, run, maxStep, &counters.rhs);
+            case 3: return std::make_unique<Dop853Engine<3>>(*dynamics, run, maxStep, &counters.rhs);
+            case 4: return std::make_unique<Dop853Engine<4>>(*dynamics, run, maxStep, &counters.rhs);
+            default:
+                return std::make_unique<Dop853Engine<0>>(*dynamics, run, maxStep, &counters.rhs);
+        }
+    }
+    // Dopri5: odeint's own stepper on ChainDynamics, the reference path of the equivalence test.
     auto stepper = odeint::make_dense_output(run.atol, run.rtol, maxStep,
                                              odeint::runge_kutta_dopri5<VectorState>());
     return std::make_unique<
@@ -93,6 +143,8 @@ struct Simulator::Impl {
     std::vector<double> scratch;
     SolverStats stats;
     std::uint64_t rhsBefore = 0, jacobianBefore = 0;  // counts of replaced dynamics
+    Counters kernelCounts;     // evaluations by the fast paths (not counted by ChainDynamics)
+    detail::ChainKernel kernel;  // the Rosenbrock system points at it
 
     void rebuildDynamics() {
         if (dynamics) {
@@ -104,9 +156,10 @@ struct Simulator::Impl {
     }
 
     void updateStats() {
-        stats.rhsEvaluations = rhsBefore + (dynamics ? dynamics->rhsEvaluations() : 0);
-        stats.jacobianEvaluations =
-            jacobianBefore + (dynamics ? dynamics->jacobianEvaluations() : 0);
+        stats.rhsEvaluations =
+            rhsBefore + kernelCounts.rhs + (dynamics ? dynamics->rhsEvaluations() : 0);
+        stats.jacobianEvaluations = jacobianBefore + kernelCounts.jacobian +
+                                    (dynamics ? dynamics->jacobianEvaluations() : 0);
     }
 };
 
@@ -165,7 +218,7 @@ void Simulator::setFriction(const Friction& friction) {
     s.friction = friction;
     // A stiff friction law needs the implicit method unless the user chose one explicitly.
     if (s.scenario.run.method == Method::Automatic) {
-        s.method = friction.enabled ? Method::Rosenbrock4 : Method::Dopri5;
+        s.method = friction.enabled ? Method::Rosenbrock4 : Method::Dop853;
         s.stats.method = s.method;
     }
     s.rebuildDynamics();
@@ -212,7 +265,8 @@ RunOutcome Simulator::advanceTo(double tauTarget, const ChunkSink& sink,
     const double maxStep = s.excitation.period() / 4.0;
     if (s.engineNeedsInit || !s.engine) {
         // Restart from the last delivered sample: live changes apply from there.
-        s.engine = makeEngine(s.method, &*s.dynamics, s.scenario.run, maxStep);
+        s.engine = makeEngine(s.method, &*s.dynamics, s.scenario.run, maxStep, s.kernelCounts,
+                              s.kernel);
         s.engine->initialize(s.state.data(), s.tau, s.grid.h / 16.0);
         s.engineNeedsInit = false;
     }
@@ -228,10 +282,63 @@ RunOutcome Simulator::advanceTo(double tauTarget, const ChunkSink& sink,
     return outcome;
 }
 
+bool Simulator::stateAt(double tauWanted, std::vector<double>& y) {
+    Impl& s = *impl_;
+    if (!s.problems.empty() || !(tauWanted >= s.tau) || tauWanted >= s.tau + s.grid.h) return false;
+    if (s.engineNeedsInit || !s.engine) {
+        s.engine = makeEngine(s.method, &*s.dynamics, s.scenario.run, s.excitation.period() / 4.0,
+                              s.kernelCounts, s.kernel);
+        s.engine->initialize(s.state.data(), s.tau, s.grid.h / 16.0);
+        s.engineNeedsInit = false;
+    }
+    y.resize(s.state.size());
+    try {
+        while (s.engine->currentTime() < tauWanted) {
+            s.engine->step();
+            ++s.stats.steps;
+            if (!std::isfinite(s.engine->currentState()[0])) return false;
+        }
+        s.engine->stateAt(tauWanted, y.data());
+    } catch (const std::exception&) {
+        return false;
+    }
+    return true;
+}
+
 RunOutcome simulate(const Scenario& scenario, const ChunkSink& sink,
                     const std::atomic<bool>* cancel) {
     Simulator simulator(scenario);
     return simulator.advanceTo(scenario.run.tauEnd, sink, cancel);
+}
+
+BatchResult runAnalysed(const Scenario& scenario) {
+    BatchResult result;
+    Simulator simulator(scenario);
+    WindowCollector collector(scenario.size(), analysisWindowStart(scenario),
+                              simulator.gridStep());
+    result.outcome = simulator.advanceTo(scenario.run.tauEnd,
+                                         [&](TraceChunkPtr chunk) { collector.add(*chunk); });
+    result.summary = analyseSteadyState(collector.window(), scenario.run.samplesPerPeriod,
+                                        scenario.analysis.windowPeriods,
+                                        simulator.excitation().Omega, simulator.excitation().phase);
+    if (result.outcome.status != RunStatus::Finished ||
+        !simulator.stateAt(scenario.run.tauEnd, result.endState)) {
+        result.endState = simulator.state();
+    }
+    result.outcome.stats = simulator.stats();
+    return result;
+}
+
+std::vector<BatchResult> runBatch(const std::vector<Scenario>& scenarios, int threads) {
+    std::vector<BatchResult> results(scenarios.size());
+    const int count = static_cast<int>(scenarios.size());
+    const int useThreads = threads > 0 ? threads : omp_get_max_threads();
+    // Dynamic schedule: run lengths differ a lot across a map (Ω sets the step count).
+#pragma omp parallel for schedule(dynamic, 1) num_threads(useThreads)
+    for (int k = 0; k < count; ++k) {
+        results[static_cast<std::size_t>(k)] = runAnalysed(scenarios[static_cast<std::size_t>(k)]);
+    }
+    return results;
 }
 
 }  // namespace chainlab

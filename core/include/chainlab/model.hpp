@@ -61,9 +61,10 @@ struct Friction {
 };
 
 enum class Method {
-    Automatic,     // dopri5 without friction, rosenbrock4 with it (stiff for large η)
+    Automatic,     // dop853 without friction, rosenbrock4 with it (stiff for large η)
     Dopri5,        // explicit Runge-Kutta-Dormand-Prince 5(4), dense output
     Rosenbrock4,   // implicit (linearly) Rosenbrock 4(3), dense output, analytic Jacobian
+    Dop853,        // explicit Dormand-Prince 8(5,3) (Hairer's DOP853), 7th-order dense output
 };
 const char* methodName(Method method);
 bool methodFromName(const std::string& name, Method& method);

@@ -53,6 +53,12 @@ public:
     RunOutcome advanceTo(double tauTarget, const ChunkSink& sink,
                          const std::atomic<bool>* cancel = nullptr);
 
+    // The state at tau by dense output, for tau() ≤ tau < tau() + gridStep(), i.e. between the
+    // last delivered sample and the next: e.g. the end state at exactly τ_end to compare with
+    // other integrators. Takes the steps needed (counted in stats(); no sample is skipped) and
+    // returns false for a tau outside that range or when the integrator fails.
+    bool stateAt(double tau, std::vector<double>& y);
+
     // Live changes, applied from the current state on the next advanceTo(). The exciter phase
     // is kept continuous when Ω changes; n must stay the same.
     void setExcitation(double a0, double Omega);

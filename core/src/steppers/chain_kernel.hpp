@@ -1,0 +1,111 @@
+// Internal: the right-hand side of Eq. 7 (+ Eq. 43) as an inline kernel on raw arrays, so that
+// steppers can inline it (no call through a function pointer or std::function per stage) and
+// the loop over the interior oscillators vectorises: every oscillator 1 < i < n reads only
+// X_{i-1}, X_i, X_{i+1}, so the first and last are peeled off. N > 0 fixes n at compile time
+// (fully unrolled for the short chains of maps); N = 0 takes n at run time.
+#pragma once
+
+#include <cmath>
+#include <cstddef>
+#include <cstdint>
+
+#include "chainlab/dynamics.hpp"
+
+namespace chainlab::detail {
+
+struct ChainKernel {
+    std::size_t n = 0;
+    const double *aL = nullptr, *aR = nullptr, *bL = nullptr, *bR = nullptr, *gL = nullptr,
+                 *gR = nullptr;
+    double a0 = 0.0, Omega = 0.0, phase = 0.0;
+    bool friction = false;
+    double frictionScale = 0.0;  // 2μ/π
+    double eta = 0.0;
+
+    // Points into dynamics' own coefficient vectors: the kernel lives no longer than it.
+    explicit ChainKernel(const ChainDynamics& dynamics)
+        : n(dynamics.size()),
+          aL(dynamics.chain().alphaLeft.data()),
+          aR(dynamics.chain().alphaRight.data()),
+          bL(dynamics.chain().betaLeft.data()),
+          bR(dynamics.chain().betaRight.data()),
+          gL(dynamics.chain().gammaLeft.data()),
+          gR(dynamics.chain().gammaRight.data()),
+          a0(dynamics.excitation().a0),
+          Omega(dynamics.excitation().Omega),
+          phase(dynamics.excitation().phase),
+          friction(dynamics.friction().enabled),
+          frictionScale(2.0 * dynamics.friction().mu / M_PI),
+          eta(dynamics.friction().eta) {}
+    ChainKernel() = default;
+
+    // y = [X_1..X_n, V_1..V_n], f = dy/dτ; y and f do not alias.
+    template <std::size_t N>
+    void rhs(const double* __restrict y, double* __restrict f, double tau) const {
+        const std::size_t m = N > 0 ? N : n;
+        const double* __restrict X = y;
+        const double* __restrict V = y + m;
+        double* __restrict dX = f;
+        double* __restrict dV = f + m;
+        const double psi = Omega * tau + phase;
+        const double xe = a0 * std::cos(psi);
+        const double ve = -a0 * Omega * std::sin(psi);
+        for (std::size_t i = 0; i < m; ++i) dX[i] = V[i];
+        if (m == 1) {
+            const double dl = X[0] - xe;
+            dV[0] = -aL[0] * dl - bL[0] * dl * dl * dl - gL[0] * (V[0] - ve);
+        } else {
+            {
+                const double dl = X[0] - xe, dr = X[1] - X[0];
+                dV[0] = -aL[0] * dl + aR[0] * dr - bL[0] * dl * dl * dl + bR[0] * dr * dr * dr -
+                        gL[0] * (V[0] - ve) + gR[0] * (V[1] - V[0]);
+            }
+            for (std::size_t i = 1; i + 1 < m; ++i) {
+                const double dl = X[i] - X[i - 1], dr = X[i + 1] - X[i];
+                dV[i] = -aL[i] * dl + aR[i] * dr - bL[i] * dl * dl * dl + bR[i] * dr * dr * dr -
+                        gL[i] * (V[i] - V[i - 1]) + gR[i] * (V[i + 1] - V[i]);
+            }
+            const std::size_t k = m - 1;  // no right link
+            const double dl = X[k] - X[k - 1];
+            dV[k] = -aL[k] * dl - bL[k] * dl * dl * dl - gL[k] * (V[k] - V[k - 1]);
+        }
+        if (friction) {
+            for (std::size_t i = 0; i < m; ++i) dV[i] -= frictionScale * std::atan(eta * V[i]);
+        }
+    }
+
+    // The lower blocks of J = [[0, I], [A, B]]: A (∂V'/∂X) and B (∂V'/∂V) are tridiagonal,
+    // stored as sub/diag/super diagonals of length n (sub[0], super[n-1] unused = 0), and the
+    // only explicit time dependence ∂V_1'/∂τ through X_0, X_0'.
+    void jacobian(const double* y, double tau, double* aSub, double* aDiag, double* aSup,
+                  double* bSub, double* bDiag, double* bSup, double& dV1dt) const {
+        const double* X = y;
+        const double* V = y + n;
+        const double psi = Omega * tau + phase;
+        const double xe = a0 * std::cos(psi);
+        for (std::size_t i = 0; i < n; ++i) {
+            const bool last = i + 1 == n;
+            const double dl = X[i] - (i == 0 ? xe : X[i - 1]);
+            const double dr = last ? 0.0 : X[i + 1] - X[i];
+            const double kl = aL[i] + 3.0 * bL[i] * dl * dl;
+            const double kr = aR[i] + 3.0 * bR[i] * dr * dr;
+            aSub[i] = i > 0 ? kl : 0.0;
+            aDiag[i] = -kl - kr;
+            aSup[i] = last ? 0.0 : kr;
+            double dv = -gL[i] - gR[i];
+            if (friction) {
+                const double ev = eta * V[i];
+                dv -= frictionScale * eta / (1.0 + ev * ev);
+            }
+            bSub[i] = i > 0 ? gL[i] : 0.0;
+            bDiag[i] = dv;
+            bSup[i] = last ? 0.0 : gR[i];
+        }
+        const double ve = -a0 * Omega * std::sin(psi);
+        const double ae = -Omega * Omega * xe;
+        const double dl = X[0] - xe;
+        dV1dt = (aL[0] + 3.0 * bL[0] * dl * dl) * ve + gL[0] * ae;
+    }
+};
+
+}  // namespace chainlab::detail

@@ -1,0 +1,356 @@
+// Internal: the Dormand–Prince 8(5,3) pair of Hairer's DOP853 (Hairer, Nørsett, Wanner,
+// "Solving ODEs I", §II.10) with its 7th-order dense output, as an odeint dense-output stepper
+// (stepper_category dense_output_stepper_tag: initialize, do_step(system), calc_state,
+// current_state/time/time_step), so odeint's integrate_* functions and ChainLab's grid sampler
+// drive it like odeint's own. 12 evaluations per accepted step (FSAL); the 3 extra stages of the
+// dense output are computed only for steps in which a sample is taken. The step control is
+// DOP853's (the 5th-order estimate weighted against the 3rd-order one) in the max norm over
+// components, as GSL's, not Hairer's RMS norm: for n = 1000 the RMS norm lets the error per
+// component grow by up to sqrt(2n).
+// M > 0 fixes the state size at compile time (loops unroll for n = 3), M = 0 takes it from x0.
+#pragma once
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstddef>
+#include <stdexcept>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include <boost/numeric/odeint/stepper/stepper_categories.hpp>
+
+namespace chainlab::detail {
+
+struct Dop853Tableau {
+    static constexpr int kStages = 12;
+    static constexpr double c[16] = {0.0,
+                                     0.526001519587677318785587544488e-01,
+                                     0.789002279381515978178381316732e-01,
+                                     0.118350341907227396726757197510,
+                                     0.281649658092772603273242802490,
+                                     0.333333333333333333333333333333,
+                                     0.25,
+                                     0.307692307692307692307692307692,
+                                     0.651282051282051282051282051282,
+                                     0.6,
+                                     0.857142857142857142857142857142,
+                                     1.0,
+                                     1.0,
+                                     0.1,
+                                     0.2,
+                                     0.777777777777777777777777777778};
+    // Rows 1..15 of the (extended) Butcher matrix; row 12 is the 8th-order solution b.
+    static constexpr double a[16][16] = {
+        {},
+        {5.26001519587677318785587544488e-2},
+        {1.97250569845378994544595329183e-2, 5.91751709536136983633785987549e-2},
+        {2.95875854768068491816892993775e-2, 0.0, 8.87627564304205475450678981324e-2},
+        {2.41365134159266685502369798665e-1, 0.0, -8.84549479328286085344864962717e-1,
+         9.24834003261792003115737966543e-1},
+        {3.7037037037037037037037037037e-2, 0.0, 0.0, 1.70828608729473871279604482173e-1,
+         1.25467687566822425016691814123e-1},
+        {3.7109375e-2, 0.0, 0.0, 1.70252211019544039314978060272e-1,
+         6.02165389804559606850219397283e-2, -1.7578125e-2},
+        {3.70920001185047927108779319836e-2, 0.0, 0.0, 1.70383925712239993810214054705e-1,
+         1.07262030446373284651809199168e-1, -1.53194377486244017527936158236e-2,
+         8.27378916381402288758473766002e-3},
+        {6.24110958716075717114429577812e-1, 0.0, 0.0, -3.36089262944694129406857109825,
+         -8.68219346841726006818189891453e-1, 2.75920996994467083049415600797e1,
+         2.01540675504778934086186788979e1, -4.34898841810699588477366255144e1},
+        {4.77662536438264365890433908527e-1, 0.0, 0.0, -2.48811461997166764192642586468,
+         -5.90290826836842996371446475743e-1, 2.12300514481811942347288949897e1,
+         1.52792336328824235832596922938e1, -3.32882109689848629194453265587e1,
+         -2.03312017085086261358222928593e-2},
+        {-9.3714243008598732571704021658e-1, 0.0, 0.0, 5.18637242884406370830023853209,
+         1.09143734899672957818500254654, -8.14978701074692612513997267357,
+         -1.85200656599969598641566180701e1, 2.27394870993505042818970056734e1,
+         2.49360555267965238987089396762, -3.0467644718982195003823669022},
+        {2.27331014751653820792359768449, 0.0, 0.0, -1.05344954667372501984066689879e1,
+         -2.00087205822486249909675718444, -1.79589318631187989172765950534e1,
+         2.79488845294199600508499808837e1, -2.85899827713502369474065508674,
+         -8.87285693353062954433549289258, 1.23605671757943030647266201528e1,
+         6.43392746015763530355970484046e-1},
+        {5.42937341165687622380535766363e-2, 0.0, 0.0, 0.0, 0.0,
+         4.45031289275240888144113950566, 1.89151789931450038304281599044,
+         -5.8012039600105847814672114227, 3.1116436695781989440891606237e-1,
+         -1.52160949662516078556178806805e-1, 2.01365400804030348374776537501e-1,
+         4.47106157277725905176885569043e-2},
+        {5.61675022830479523392909219681e-2, 0.0, 0.0, 0.0, 0.0, 0.0,
+         2.53500210216624811088794765333e-1, -2.46239037470802489917441475441e-1,
+         -1.24191423263816360469010140626e-1, 1.5329179827876569731206322685e-1,
+         8.20105229563468988491666602057e-3, 7.56789766054569976138603589584e-3, -8.298e-3},
+        {3.18346481635021405060768473261e-2, 0.0, 0.0, 0.0, 0.0,
+         2.83009096723667755288322961402e-2, 5.35419883074385676223797384372e-2,
+         -5.49237485713909884646569340306e-2, 0.0, 0.0, -1.08347328697249322858509316994e-4,
+         3.82571090835658412954920192323e-4, -3.40465008687404560802977114492e-4,
+         1.41312443674632500278074618366e-1},
+        {-4.28896301583791923408573538692e-1, 0.0, 0.0, 0.0, 0.0,
+         -4.69762141536116384314449447206, 7.68342119606259904184240953878,
+         4.06898981839711007970213554331, 3.56727187455281109270669543021e-1, 0.0, 0.0, 0.0,
+         -1.39902416515901462129418009734e-3, 2.9475147891527723389556272149,
+         -9.15095847217987001081870187138}};
+    // b − b̂ of the 3rd-order estimate (non-zero entries at stages 1, 9, 12).
+    static constexpr double bhh1 = 0.244094488188976377952755905512;
+    static constexpr double bhh9 = 0.733846688281611857341361741547;
+    static constexpr double bhh12 = 0.220588235294117647058823529412e-1;
+    static constexpr double e5[12] = {0.1312004499419488073250102996e-1,
+                                      0.0,
+                                      0.0,
+                                      0.0,
+                                      0.0,
+                                      -0.1225156446376204440720569753e1,
+                                      -0.4957589496572501915214079952,
+                                      0.1664377182454986536961530415e1,
+                                      -0.3503288487499736816886487290,
+                                      0.3341791187130174790297318841,
+                                      0.8192320648511571246570742613e-1,
+                                      -0.2235530786388629525884427845e-1};
+    // Dense output: the 4 higher coefficients of the continuous extension, over stages 1..16.
+    static constexpr double d[4][16] = {
+        {-0.84289382761090128651353491142e1, 0.0, 0.0, 0.0, 0.0,
+         0.56671495351937776962531783590, -0.30689499459498916912797304727e1,
+         0.23846676565120698287728149680e1, 0.21170345824450282767155149946e1,
+         -0.87139158377797299206789907490, 0.22404374302607882758541771650e1,
+         0.63157877876946881815570249290, -0.88990336451333310820698117400e-1,
+         0.18148505520854727256656404962e2, -0.91946323924783554000451984436e1,
+         -0.44360363875948939664310572000e1},
+        {0.10427508642579134603413151009e2, 0.0, 0.0, 0.0, 0.0,
+         0.24228349177525818288430175319e3, 0.16520045171727028198505394887e3,
+         -0.37454675472269020279518312152e3, -0.22113666853125306036270938578e2,
+         0.77334326684722638389603898808e1, -0.30674084731089398182061213626e2,
+         -0.93321305264302278729567221706e1, 0.15697238121770843886131091075e2,
+         -0.31139403219565177677282850411e2, -0.93529243588444783865713862664e1,
+         0.35816841486394083752465898540e2},
+        {0.19985053242002433820987653617e2, 0.0, 0.0, 0.0, 0.0,
+         -0.38703730874935176555105901742e3, -0.18917813819516756882830838328e3,
+         0.52780815920542364900561016686e3, -0.11573902539959630126141871134e2,
+         0.68812326946963000169666922661e1, -0.10006050966910838403183860980e1,
+         0.77771377980534432092869265740, -0.27782057523535084065932004339e1,
+         -0.60196695231264120758267380846e2, 0.84320405506677161018159903784e2,
+         0.11992291136182789328035130030e2},
+        {-0.25693933462703749003312586129e2, 0.0, 0.0, 0.0, 0.0,
+         -0.15418974869023643374053993627e3, -0.23152937917604549567536039109e3,
+         0.35763911791061412378285349910e3, 0.93405324183624310003907691704e2,
+         -0.37458323136451633156875139351e2, 0.10409964950896230045147246184e3,
+         0.29840293426660503123344363579e2, -0.43533456590011143754432175058e2,
+         0.96324553959188282948394950600e2, -0.39177261675615439165231486172e2,
+         -0.14972683625798562581422125276e3}};
+};
+
+template <std::size_t M = 0>
+class Dop853Dense {
+public:
+    using state_type = std::vector<double>;
+    using deriv_type = std::vector<double>;
+    using value_type = double;
+    using time_type = double;
+    using order_type = unsigned short;
+    using stepper_category = boost::numeric::odeint::dense_output_stepper_tag;
+    static constexpr order_type order_value = 8;
+
+    Dop853Dense(double atol, double rtol, double maxStep = 0.0)
+        : atol_(atol), rtol_(rtol), maxStep_(maxStep) {}
+
+    order_type order() const { return order_value; }
+
+    template <class State>
+    void initialize(const State& x0, double t0, double dt0) {
+        m_ = M > 0 ? M : static_cast<std::size_t>(x0.size());
+        x_.assign(m_, 0.0);
+        xOld_.assign(m_, 0.0);
+        tmp_.assign(m_, 0.0);
+        for (std::size_t i = 0; i < m_; ++i) x_[i] = x0[i];
+        for (auto& k : k_) k.assign(m_, 0.0);
+        for (auto& f : cont_) f.assign(m_, 0.0);
+        t_ = tOld_ = t0;
+        h_ = dt0;
+        haveDerivative_ = false;
+        reject_ = false;
+        facOld_ = 1e-4;
+    }
+
+    // One accepted step (after as many rejected tries as needed): returns [t_old, t_new].
+    template <class System>
+    std::pair<double, double> do_step(System system) {
+        using T = Dop853Tableau;
+        const std::size_t m = M > 0 ? M : m_;
+        if (!haveDerivative_) {
+            system(x_, k_[0], t_);
+            haveDerivative_ = true;
+        }
+        for (;;) {
+            if (maxStep_ > 0.0 && h_ > maxStep_) h_ = maxStep_;
+            const double h = h_;
+            for (int s = 1; s < T::kStages; ++s) stage(system, s, s, h);
+            // 8th-order solution into tmp_ (row 12 of a), error estimates on the fly.
+            double err5 = 0.0, err3 = 0.0;
+            const double* k[12];
+            for (int j = 0; j < 12; ++j) k[j] = k_[static_cast<std::size_t>(j)].data();
+            for (std::size_t i = 0; i < m; ++i) {
+                double b = 0.0, e = 0.0;
+                for (int j = 0; j < 12; ++j) {
+                    b += T::a[12][j] * k[j][i];
+                    e += T::e5[j] * k[j][i];
+                }
+                const double e3 = b - T::bhh1 * k[0][i] - T::bhh9 * k[8][i] - T::bhh12 * k[11][i];
+                const double xn = x_[i] + h * b;
+                tmp_[i] = xn;
+                const double sk = atol_ + rtol_ * std::max(std::fabs(x_[i]), std::fabs(xn));
+                err5 = std::max(err5, (e / sk) * (e / sk));
+                err3 = std::max(err3, (e3 / sk) * (e3 / sk));
+            }
+            double deno = err5 + 0.01 * err3;
+            if (deno <= 0.0) deno = 1.0;
+            const double err = std::fabs(h) * err5 / std::sqrt(deno);
+            if (!std::isfinite(err)) {  // blow-up inside the step: retry much smaller
+                h_ = 0.1 * h;
+                reject_ = true;
+                checkUnderflow();
+                continue;
+            }
+            const double fac11 = std::pow(err, 0.125);
+            double fac = std::max(kFacc2, std::min(kFacc1, fac11 / kSafe));
+            double hNew = h / fac;
+            if (err <= 1.0) {
+                facOld_ = std::max(err, 1e-4);
+                tOld_ = t_;
+                std::swap(xOld_, x_);
+                std::swap(x_, tmp_);
+                // FSAL: f(t+h, x_new) becomes k1 of the next step; keep the old k1 (and
+                // k13 = new derivative) for the dense output.
+                t_ = tOld_ + h;
+                system(x_, k_[12], t_);
+                std::swap(k_[0], k_[12]);  // k_[12] now holds f at the start of the step
+                denseReady_ = false;
+                if (reject_) hNew = std::min(hNew, h);
+                reject_ = false;
+                lastStep_ = h;
+                h_ = hNew;
+                return {tOld_, t_};
+            }
+            hNew = h / std::min(kFacc1, fac11 / kSafe);
+            reject_ = true;
+            h_ = hNew;
+            checkUnderflow();
+        }
+    }
+
+    // Dense output (7th order) at t in [t_old, t_new] of the last step.
+    template <class State>
+    void calc_state(double t, State& x) {
+        const std::size_t m = M > 0 ? M : m_;
+        if (!denseReady_) prepareDense();
+        const double s = (t - tOld_) / lastStep_;
+        const double s1 = 1.0 - s;
+        const double *c0 = cont_[0].data(), *c1 = cont_[1].data(), *c2 = cont_[2].data(),
+                     *c3 = cont_[3].data(), *c4 = cont_[4].data(), *c5 = cont_[5].data(),
+                     *c6 = cont_[6].data();
+        for (std::size_t i = 0; i < m; ++i) {
+            x[i] = xOld_[i] +
+                   s * (c0[i] +
+                        s1 * (c1[i] +
+                              s * (c2[i] + s1 * (c3[i] + s * (c4[i] + s1 * (c5[i] + s * c6[i]))))));
+        }
+    }
+
+    const state_type& current_state() const { return x_; }
+    double current_time() const { return t_; }
+    double current_time_step() const { return h_; }
+    double previous_time() const { return tOld_; }
+
+    // The extra stages need the system: bound by whoever drives the stepper (see makeEngine).
+    template <class System>
+    void bind(System* system) {
+        denseSystem_ = system;
+        denseCall_ = [](void* sys, Dop853Dense& self) {
+            self.prepareWith(*static_cast<System*>(sys));
+        };
+    }
+
+private:
+    static constexpr double kSafe = 0.9, kFacc1 = 1.0 / 0.333, kFacc2 = 1.0 / 6.0;
+
+    // k_s = f(t + c_s h, x + h Σ_{j<rowEnd} a_{row,j} k_j) with the current x_.
+    template <class System>
+    void stage(System& system, int row, int s, double h) {
+        using T = Dop853Tableau;
+        const std::size_t m = M > 0 ? M : m_;
+        const double* base = x_.data();
+        double* y = tmp_.data();
+        for (std::size_t i = 0; i < m; ++i) y[i] = 0.0;
+        for (int j = 0; j < row; ++j) {
+            const double aj = T::a[row][j];
+            if (aj == 0.0) continue;
+            const double* kj = k_[static_cast<std::size_t>(j)].data();
+            for (std::size_t i = 0; i < m; ++i) y[i] += aj * kj[i];
+        }
+        for (std::size_t i = 0; i < m; ++i) y[i] = base[i] + h * y[i];
+        system(tmp_, k_[static_cast<std::size_t>(s)], t_ + T::c[row] * h);
+    }
+
+    void prepareDense() {
+        if (denseCall_ == nullptr) throw std::logic_error("Dop853Dense: no system bound");
+        denseCall_(denseSystem_, *this);
+    }
+
+    // After a step, k_[12] holds f(t_old) and k_[0] f(t_new); the stages k_1..k_11 are those
+    // of the step. Rebuild the extended stage array in the order of the tableau.
+    template <class System>
+    void prepareWith(System& system) {
+        using T = Dop853Tableau;
+        const std::size_t m = M > 0 ? M : m_;
+        const double h = lastStep_;
+        std::swap(k_[0], k_[12]);  // k_[0] = f(t_old), k_[12] = f(t_new), as in the tableau
+        for (int s = 13; s < 16; ++s) {
+            double* y = tmp_.data();
+            for (std::size_t i = 0; i < m; ++i) y[i] = 0.0;
+            for (int j = 0; j < s; ++j) {
+                const double aj = T::a[s][j];
+                if (aj == 0.0) continue;
+                const double* kj = k_[static_cast<std::size_t>(j)].data();
+                for (std::size_t i = 0; i < m; ++i) y[i] += aj * kj[i];
+            }
+            for (std::size_t i = 0; i < m; ++i) y[i] = xOld_[i] + h * y[i];
+            system(tmp_, k_[static_cast<std::size_t>(s)], tOld_ + T::c[s] * h);
+        }
+        for (std::size_t i = 0; i < m; ++i) {
+            const double dy = x_[i] - xOld_[i];
+            const double bspl = h * k_[0][i] - dy;
+            cont_[0][i] = dy;
+            cont_[1][i] = bspl;
+            cont_[2][i] = dy - h * k_[12][i] - bspl;
+        }
+        for (int r = 0; r < 4; ++r) {
+            double* out = cont_[3 + static_cast<std::size_t>(r)].data();
+            for (std::size_t i = 0; i < m; ++i) out[i] = 0.0;
+            for (int j = 0; j < 16; ++j) {
+                const double dj = h * T::d[r][j];
+                if (dj == 0.0) continue;
+                const double* kj = k_[static_cast<std::size_t>(j)].data();
+                for (std::size_t i = 0; i < m; ++i) out[i] += dj * kj[i];
+            }
+        }
+        std::swap(k_[0], k_[12]);  // back: k_[0] = f(t_new) for the next step
+        denseReady_ = true;
+    }
+
+    void checkUnderflow() const {
+        if (std::fabs(h_) < 1e-14 * std::max(1.0, std::fabs(t_))) {
+            throw std::runtime_error("DOP853 step size underflow at τ = " + std::to_string(t_));
+        }
+    }
+
+    double atol_, rtol_, maxStep_;
+    std::size_t m_ = 0;
+    state_type x_, xOld_, tmp_;
+    std::array<state_type, 16> k_;
+    std::array<state_type, 7> cont_;
+    double t_ = 0.0, tOld_ = 0.0, h_ = 0.0, lastStep_ = 0.0, facOld_ = 1e-4;
+    bool haveDerivative_ = false, reject_ = false, denseReady_ = false;
+    void* denseSystem_ = nullptr;
+    void (*denseCall_)(void*, Dop853Dense&) = nullptr;
+};
+
+}  // namespace chainlab::detail

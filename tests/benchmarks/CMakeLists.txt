@@ -1,0 +1,16 @@
+# Benchmarks: never timed in ctest (only a smoke run of the suite on one tiny case).
+find_package(benchmark REQUIRED)
+
+add_executable(chainlab-bench chainlab_bench.cpp)
+target_link_libraries(chainlab-bench PRIVATE chainlab::core)
+target_compile_options(chainlab-bench PRIVATE ${CHAINLAB_WARNINGS})
+
+add_executable(core_benchmarks core_benchmarks.cpp)
+# The kernel and steppers are internal headers of core/src.
+target_include_directories(core_benchmarks PRIVATE ${PROJECT_SOURCE_DIR}/core/src)
+target_link_libraries(core_benchmarks PRIVATE chainlab::core benchmark::benchmark)
+target_compile_options(core_benchmarks PRIVATE ${CHAINLAB_WARNINGS})
+
+add_test(NAME benchmarks_smoke
+         COMMAND core_benchmarks --benchmark_filter=BM_RhsKernel<3> --benchmark_min_time=0.01)
+set_tests_properties(benchmarks_smoke PROPERTIES LABELS benchmark TIMEOUT 60)
