@@ -21,7 +21,11 @@ constexpr const char* kScenarioUsage =
     "  --set KEY.PATH=VALUE   override any scenario field, e.g. --set excitation.Omega=0.4\n"
     "                         (repeatable; without --preset/--scenario: the basic data set)\n";
 
-std::string usageOf(const Command& c) { return std::string(c.usage) + kScenarioUsage; }
+// Only the commands that read a scenario list the scenario options.
+std::string usageOf(const Command& c) {
+    const bool takesScenario = std::strstr(c.usage, "[SCENARIO]") != nullptr;
+    return std::string(c.usage) + (takesScenario ? kScenarioUsage : "");
+}
 
 }  // namespace
 
@@ -95,13 +99,14 @@ bool helpRequested(const char* commandName, const Arguments& args) {
     return false;
 }
 
-void printHelp() {
-    std::printf(
-        "chainlab-cli %s — periodically driven chain of coupled Duffing oscillators\n\n"
-        "usage: chainlab-cli COMMAND [OPTIONS]\n\ncommands:\n",
-        CHAINLAB_VERSION);
-    for (const Command& c : commands()) std::printf("  %-10s %s\n", c.name, c.summary);
-    std::printf(
+void printHelp(std::FILE* out = stdout) {
+    std::fprintf(out,
+                 "chainlab-cli %s — periodically driven chain of coupled Duffing oscillators\n\n"
+                 "usage: chainlab-cli COMMAND [OPTIONS]\n\ncommands:\n",
+                 CHAINLAB_VERSION);
+    for (const Command& c : commands()) std::fprintf(out, "  %-10s %s\n", c.name, c.summary);
+    std::fprintf(
+        out,
         "\n`chainlab-cli COMMAND --help` shows a command's options.\n"
         "exit codes: 0 ok, 2 bad input (one line per problem, naming the field),\n"
         "            3 solver failure (data computed so far is written), 130 interrupted\n");
@@ -112,10 +117,15 @@ void printHelp() {
 int main(int argc, char** argv) {
     using namespace chainlab::cli;
     if (argc < 2) {
-        printHelp();
+        printHelp(stderr);  // a usage error: the help goes to stderr, stdout stays clean
         return kExitBadInput;
     }
     const std::string name = argv[1];
+    if (name == "help" && argc > 2) {  // `chainlab-cli help COMMAND` = `COMMAND --help`
+        for (const Command& c : commands()) {
+            if (argv[2] == std::string(c.name)) return c.run({"--help"});
+        }
+    }
     if (name == "--help" || name == "-h" || name == "help") {
         printHelp();
         return kExitOk;

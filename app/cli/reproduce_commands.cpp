@@ -335,6 +335,14 @@ int reproduceCommand(const Arguments& args) {
     c.png = false;
 #endif
     if (!problems.empty()) return reportProblems(problems);
+    // Refuse an unknown figure before --out is created: bad input leaves nothing behind.
+    const bool experiment = fig == "fig5" || fig == "fig9" || fig == "fig10" || fig == "fig11" ||
+                            fig == "fig13" || fig == "fig14" || fig == "fig16" || fig == "fig18";
+    if (!experiment && !findPreset(fig)) {
+        std::cerr << "chainlab-cli: unknown figure \"" << fig
+                  << "\" (fig5, fig9, fig10, fig11, fig13, fig14, fig16, fig18, or a preset)\n";
+        return kExitBadInput;
+    }
     std::error_code ec;
     std::filesystem::create_directories(c.out, ec);
     if (ec) return reportProblems({{"--out", ec.message()}});
@@ -355,10 +363,7 @@ int reproduceCommand(const Arguments& args) {
         if (!base) return reportProblems({{"fig16 preset", error}});
         return runExperiments(fig == "fig16" ? fig16(c.coarse, *base) : fig18(c.coarse, *base), c);
     }
-    if (findPreset(fig)) return singleRun(fig, c);
-    std::cerr << "chainlab-cli: unknown figure \"" << fig
-              << "\" (fig5, fig9, fig10, fig11, fig13, fig14, fig16, fig18, or a preset)\n";
-    return kExitBadInput;
+    return singleRun(fig, c);
 }
 
 }  // namespace chainlab::cli

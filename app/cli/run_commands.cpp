@@ -89,6 +89,9 @@ void printSummary(const Scenario& s, const SteadyStateSummary& summary, const Ru
 
 int simulateCommand(const Arguments& args) {
     if (helpRequested("simulate", args)) return kExitOk;
+    // Before any output file exists: Ctrl+C then always ends in a consistent trace, never
+    // in a leftover temporary file.
+    InterruptGuard guard;
     Options options;
     int code = kExitOk;
     if (!parseOrReport(options, args, withScenarioOptions({"csv", "json"}), {"quiet"}, code)) {
@@ -109,7 +112,6 @@ int simulateCommand(const Arguments& args) {
     const auto start = std::chrono::steady_clock::now();
     Simulator simulator(s);
     WindowCollector collector(s.size(), analysisWindowStart(s), simulator.gridStep());
-    InterruptGuard guard;
     const RunOutcome outcome = simulator.advanceTo(
         s.run.tauEnd,
         [&](TraceChunkPtr chunk) {
@@ -145,6 +147,9 @@ int simulateCommand(const Arguments& args) {
 
 int slowFlowCommand(const Arguments& args) {
     if (helpRequested("slowflow", args)) return kExitOk;
+    // Before any output file exists: Ctrl+C then always ends in a consistent trace, never
+    // in a leftover temporary file.
+    InterruptGuard guard;
     Options options;
     int code = kExitOk;
     if (!parseOrReport(options, args, withScenarioOptions({"csv", "error-csv"}), {"quiet"},
@@ -169,7 +174,6 @@ int slowFlowCommand(const Arguments& args) {
     const bool wantError = options.has("error-csv");
     std::deque<SlowFlowChunkPtr> pending;
     std::vector<double> lastA(n), lastPhi(n);
-    InterruptGuard guard;
     const RunOutcome outcome = simulateSlowFlow(
         s,
         [&](SlowFlowChunkPtr chunk) {

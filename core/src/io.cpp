@@ -517,6 +517,12 @@ std::optional<std::string> readTextFile(const std::string& path, std::string* er
         if (error) *error = std::string("cannot open: ") + std::strerror(errno);
         return std::nullopt;
     }
+    // A directory opens as a stream that reads nothing, which would pass for an empty file.
+    struct stat info {};
+    if (::stat(path.c_str(), &info) == 0 && S_ISDIR(info.st_mode)) {
+        if (error) *error = "cannot read: is a directory";
+        return std::nullopt;
+    }
     std::ostringstream buffer;
     buffer << in.rdbuf();
     if (in.bad()) {
