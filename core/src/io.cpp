@@ -483,6 +483,12 @@ std::optional<Problem> applyOverride(json& document, const std::string& assignme
     }
     const std::string path = assignment.substr(0, eq);
     const std::string text = assignment.substr(eq + 1);
+    // A document holding text that is not UTF-8 could never be written out again (dump throws).
+    try {
+        static_cast<void>(json(assignment).dump());
+    } catch (const json::type_error&) {
+        return Problem{path, "is not valid UTF-8 text"};
+    }
     json value = json::parse(text, nullptr, false);
     if (value.is_discarded()) value = text;  // a bare word such as rosenbrock4
     json* node = &document;
