@@ -1,0 +1,20 @@
+set(CHAINLAB_CORE_TESTS
+  model_test.cpp
+  modes_test.cpp
+  dynamics_test.cpp
+  averaging_test.cpp
+  linear_limit_test.cpp
+  correlation_test.cpp
+  simulator_test.cpp
+  io_test.cpp
+)
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/fast_paths_test.cpp)
+  list(APPEND CHAINLAB_CORE_TESTS fast_paths_test.cpp)
+endif()
+add_executable(core_tests ${CHAINLAB_CORE_TESTS})
+target_link_libraries(core_tests PRIVATE chainlab::core GTest::gtest_main nlohmann_json::nlohmann_json)
+target_include_directories(core_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests)
+target_compile_options(core_tests PRIVATE ${CHAINLAB_WARNINGS})
+target_compile_definitions(core_tests PRIVATE
+  CHAINLAB_PRESET_SOURCE_DIR="${PROJECT_SOURCE_DIR}/resources/presets")
+gtest_discover_tests(core_tests PROPERTIES LABELS core DISCOVERY_TIMEOUT 60)

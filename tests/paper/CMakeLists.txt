@@ -1,0 +1,5 @@
+add_executable(paper_tests paper_numbers_test.cpp)
+target_link_libraries(paper_tests PRIVATE chainlab::core GTest::gtest_main)
+target_include_directories(paper_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests)
+target_compile_options(paper_tests PRIVATE ${CHAINLAB_WARNINGS})
+gtest_discover_tests(paper_tests PROPERTIES LABELS paper DISCOVERY_TIMEOUT 60)
