@@ -248,12 +248,13 @@ RunOutcome Simulator::advanceTo(double tauTarget, const ChunkSink& sink,
         startChunk();
     };
     startChunk();
+    const double* last = nullptr;
     auto deliver = [&](double tau, const double* y) {
         chunk->tau.push_back(tau);
         chunk->x0.push_back(s.dynamics->exciterPosition(tau));
         chunk->X.insert(chunk->X.end(), y, y + n);
         chunk->V.insert(chunk->V.end(), y + n, y + 2 * n);
-        std::copy(y, y + 2 * n, s.state.begin());
+        last = y;  // copied into s.state once, after the loop (not per sample)
         s.tau = tau;
         if (chunk->samples() >= s.chunkSamples) flush();
     };
@@ -272,6 +273,7 @@ RunOutcome Simulator::advanceTo(double tauTarget, const ChunkSink& sink,
     }
     const detail::GridResult result =
         detail::sampleOnGrid(*s.engine, s.grid, tauTarget, deliver, cancel, s.scratch);
+    if (last != nullptr && last != s.state.data()) std::copy(last, last + 2 * n, s.state.begin());
     flush();
     s.stats.steps += result.steps;
     s.updateStats();

@@ -158,10 +158,12 @@ public:
     template <class State>
     void initialize(const State& x0, double t0, double dt0) {
         m_ = M > 0 ? M : static_cast<std::size_t>(x0.size());
-        x_.assign(m_, 0.0);
+        // x0 may be current_state() itself (odeint's integrate_times re-initialises so).
+        state_type start(m_);
+        for (std::size_t i = 0; i < m_; ++i) start[i] = x0[i];
+        x_ = std::move(start);
         xOld_.assign(m_, 0.0);
         tmp_.assign(m_, 0.0);
-        for (std::size_t i = 0; i < m_; ++i) x_[i] = x0[i];
         for (auto& k : k_) k.assign(m_, 0.0);
         for (auto& f : cont_) f.assign(m_, 0.0);
         t_ = tOld_ = t0;

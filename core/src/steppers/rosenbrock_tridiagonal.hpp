@@ -15,6 +15,7 @@
 #include <boost/numeric/odeint/util/resizer.hpp>
 #include <boost/numeric/odeint/util/state_wrapper.hpp>
 
+#include "../rosenbrock_coefficients.hpp"
 #include "chain_kernel.hpp"
 
 namespace chainlab::detail {
@@ -180,7 +181,7 @@ private:
     }
     double& xtmpSolve(std::size_t i) { return cont4Scratch_[i]; }
 
-    boost::numeric::odeint::default_rosenbrock_coefficients<double> coef_;
+    CorrectedRosenbrockCoefficients coef_;  // odeint's d4 has the wrong sign (see there)
     state_type dxdt_, dxdtnew_, xtmp_, g1_, g2_, g3_, g4_, g5_, cont3_, cont4_;
     std::vector<double> aSub_, aDiag_, aSup_, bSub_, bDiag_, bSup_, lower_, pivotInv_, upper_;
     std::vector<double> cont4Scratch_;

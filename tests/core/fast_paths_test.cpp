@@ -1,0 +1,214 @@
+// The fast paths give the reference path's results within the tolerance: the inline kernel
+// equals ChainDynamics (rhs, Jacobian), DOP853 matches odeint's dopri5 on the sampled grid and
+// in the steady-state analysis, the tridiagonal Rosenbrock4 reproduces odeint's rosenbrock4 with
+// the dense LU step for step, and batch runs do not depend on the number of threads.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <vector>
+
+#include <boost/numeric/odeint.hpp>
+
+#include "../../core/src/rosenbrock_coefficients.hpp"
+#include "../../core/src/steppers/chain_kernel.hpp"
+#include "../../core/src/steppers/dop853.hpp"
+#include "chainlab/batch.hpp"
+#include "chainlab/dynamics.hpp"
+#include "chainlab/simulate.hpp"
+#include "testing_support.hpp"
+
+namespace chainlab {
+namespace {
+
+ChainDynamics frictionChain(std::size_t n) {
+    Chain c = uniformChain(n, 1.0, 0.1, 0.02);
+    c.alphaLeft[1] = 1.7;  // non-uniform, so that A is not symmetric
+    c.betaRight[0] = 0.3;
+    Excitation e;
+    e.a0 = 2.5;
+    e.Omega = 0.1;
+    e.phase = 0.4;
+    Friction f;
+    f.enabled = true;
+    f.eta = 30.0;
+    return ChainDynamics(c, e, f);
+}
+
+TEST(FastPaths, KernelEqualsReferenceRhsAndJacobian) {
+    for (std::size_t n : {1u, 2u, 3u, 7u}) {
+        const ChainDynamics d = frictionChain(std::max<std::size_t>(n, 2));
+        const std::size_t m = d.stateSize(), k = d.size();
+        std::vector<double> y(m), f0(m), f1(m), J(m * m), dfdt(m);
+        for (std::size_t i = 0; i < m; ++i) y[i] = 0.4 * std::sin(1.0 + 1.7 * double(i));
+        const detail::ChainKernel kernel(d);
+        d.rhs(y.data(), f0.data(), 0.9);
+        kernel.rhs<0>(y.data(), f1.data(), 0.9);
+        for (std::size_t i = 0; i < m; ++i) EXPECT_NEAR(f1[i], f0[i], 1e-14) << i;
+        d.jacobian(y.data(), 0.9, J.data(), dfdt.data());
+        std::vector<double> as(k), ad(k), au(k), bs(k), bd(k), bu(k);
+        double dV1dt = 0.0;
+        kernel.jacobian(y.data(), 0.9, as.data(), ad.data(), au.data(), bs.data(), bd.data(),
+                        bu.data(), dV1dt);
+        for (std::size_t i = 0; i < k; ++i) {
+            const double* row = &J[(k + i) * m];
+            EXPECT_NEAR(ad[i], row[i], 1e-14);
+            EXPECT_NEAR(bd[i], row[k + i], 1e-14);
+            if (i > 0) {
+                EXPECT_NEAR(as[i], row[i - 1], 1e-14);
+                EXPECT_NEAR(bs[i], row[k + i - 1], 1e-14);
+            }
+            if (i + 1 < k) {
+                EXPECT_NEAR(au[i], row[i + 1], 1e-14);
+                EXPECT_NEAR(bu[i], row[k + i + 1], 1e-14);
+            }
+        }
+        EXPECT_NEAR(dV1dt, dfdt[k], 1e-14);
+    }
+    // The compile-time size gives the same numbers.
+    const ChainDynamics d = frictionChain(3);
+    std::vector<double> y{0.1, -0.2, 0.3, 0.05, 0.0, -0.4}, a(6), b(6);
+    detail::ChainKernel(d).rhs<3>(y.data(), a.data(), 2.0);
+    d.rhs(y.data(), b.data(), 2.0);
+    for (std::size_t i = 0; i < 6; ++i) EXPECT_NEAR(a[i], b[i], 1e-14);
+}
+
+struct Sampled {
+    std::vector<double> X;
+    RunOutcome outcome;
+    SteadyStateSummary summary;
+};
+
+Sampled runWith(Scenario s, Method method) {
+    s.run.method = method;
+    const testing::AnalysedRun run = testing::runAndAnalyse(s);
+    Sampled out{{}, run.outcome, run.summary};
+    for (std::size_t i = 1; i < run.window.X.size(); ++i)
+        out.X.insert(out.X.end(), run.window.X[i].begin(), run.window.X[i].end());
+    return out;
+}
+
+TEST(FastPaths, Dop853MatchesDopri5OnTheGridAndInTheAnalysis) {
+    for (std::size_t n : {3u, 10u}) {
+        Scenario s = basicScenario(n);
+        s.run.tauEnd = n == 3 ? 600.0 : 300.0;
+        const Sampled ref = runWith(s, Method::Dopri5);
+        const Sampled fast = runWith(s, Method::Dop853);
+        ASSERT_EQ(fast.outcome.status, RunStatus::Finished);
+        EXPECT_EQ(fast.outcome.stats.method, Method::Dop853);
+        ASSERT_EQ(ref.X.size(), fast.X.size());
+        double worst = 0.0;
+        for (std::size_t i = 0; i < ref.X.size(); ++i)
+            worst = std::max(worst, std::fabs(ref.X[i] - fast.X[i]));
+        EXPECT_LT(worst, 1e-6) << "n = " << n;  // both at rtol 1e-8: global errors ~1e-8..1e-7
+        // Far fewer evaluations is the point of the fast path.
+        EXPECT_LT(fast.outcome.stats.rhsEvaluations, ref.outcome.stats.rhsEvaluations / 2 + 1);
+        ASSERT_TRUE(fast.summary.valid);
+        for (std::size_t i = 0; i < n; ++i) {
+            EXPECT_NEAR(fast.summary.oscillators[i].dtauMax, ref.summary.oscillators[i].dtauMax,
+                        1e-5);
+            EXPECT_NEAR(fast.summary.oscillators[i].amplitude,
+                        ref.summary.oscillators[i].amplitude, 1e-7);
+        }
+        // Automatic now means the fast path without friction.
+        EXPECT_EQ(s.resolvedMethod(), Method::Dop853);
+    }
+}
+
+TEST(FastPaths, Dop853ConvergesAtHighOrderWithAccurateDenseOutput) {
+    // Against the exact solution of a harmonic oscillator, through odeint's integrate_times.
+    auto system = [](const std::vector<double>& y, std::vector<double>& f, double) {
+        f[0] = y[1];
+        f[1] = -4.0 * y[0];
+    };
+    detail::Dop853Dense<2> stepper(1e-12, 1e-12, 0.0);
+    stepper.bind(&system);
+    std::vector<double> y{1.0, 0.0}, times;
+    for (int i = 0; i <= 400; ++i) times.push_back(0.0173 * i);
+    double worst = 0.0;
+    boost::numeric::odeint::integrate_times(
+        stepper, system, y, times.begin(), times.end(), 0.01,
+        [&](const std::vector<double>& x, double t) {
+            worst = std::max(worst, std::fabs(x[0] - std::cos(2.0 * t)));
+        });
+    EXPECT_LT(worst, 1e-10);
+}
+
+TEST(FastPaths, TridiagonalRosenbrockReproducesOdeintRosenbrock4StepForStep) {
+    namespace odeint = boost::numeric::odeint;
+    namespace ublas = boost::numeric::ublas;
+    Scenario s = basicScenario(10);
+    s.friction.enabled = true;
+    // η = 1e3: still stiff (∂f/∂X' ≈ 32) but without the η = 1e5 stick-slip sensitivity that
+    // amplifies rounding differences between two LU orderings into different step sequences.
+    s.friction.eta = 1e3;
+    s.excitation.a0 = 2.5;
+    s.excitation.Omega = 0.1;
+    s.initialX = {0.0};
+    s.run.tauEnd = 12.0;
+    // Reference: odeint's rosenbrock4 with the dense uBLAS LU on ChainDynamics, same grid.
+    const ChainDynamics d(s.buildChain(), s.excitation, s.friction);
+    auto rhs = [&](const ublas::vector<double>& y, ublas::vector<double>& f, double t) {
+        d.rhs(&y[0], &f[0], t);
+    };
+    auto jac = [&](const ublas::vector<double>& y, ublas::matrix<double>& J, double t,
+                   ublas::vector<double>& dfdt) { d.jacobian(&y[0], t, &J.data()[0], &dfdt[0]); };
+    // odeint's rosenbrock4 with the d4 sign corrected (rosenbrock_coefficients.hpp).
+    auto stepper = odeint::make_dense_output(
+        s.run.atol, s.run.rtol, s.excitation.period() / 4.0,
+        odeint::rosenbrock4<double, detail::CorrectedRosenbrockCoefficients>());
+    ublas::vector<double> y0(20, 0.0), out(20);
+    Simulator simulator(s);
+    stepper.initialize(y0, 0.0, simulator.gridStep() / 16.0);
+    std::vector<double> last;
+    std::uint64_t steps = 0;
+    const double h = simulator.gridStep();
+    const auto lastSample = static_cast<long>(std::floor(s.run.tauEnd / h + 1e-9));
+    double worst = 0.0;
+    std::vector<double> refSamples;
+    for (long k = 0; k <= lastSample; ++k) {
+        while (stepper.current_time() < k * h) {
+            stepper.do_step(std::make_pair(rhs, jac));
+            ++steps;
+        }
+        stepper.calc_state(k * h, out);
+        for (std::size_t i = 0; i < 10; ++i) refSamples.push_back(out[i]);
+    }
+    std::size_t at = 0;
+    const RunOutcome outcome = simulator.advanceTo(s.run.tauEnd, [&](TraceChunkPtr chunk) {
+        for (double x : chunk->X) worst = std::max(worst, std::fabs(x - refSamples.at(at++)));
+    });
+    EXPECT_EQ(at, refSamples.size());
+    EXPECT_LT(worst, 1e-9);
+    EXPECT_NEAR(double(outcome.stats.steps), double(steps), 0.002 * double(steps));
+}
+
+TEST(FastPaths, BatchDoesNotDependOnThreadsAndEqualsSingleRuns) {
+    std::vector<Scenario> cells;
+    for (double Omega : {0.4, 1.2, 2.0736}) {
+        Scenario s = basicScenario(3);
+        s.excitation.Omega = Omega;
+        s.run.tauEnd = 150.0;
+        cells.push_back(s);
+    }
+    const std::vector<BatchResult> one = runBatch(cells, 1), two = runBatch(cells, 2);
+    ASSERT_EQ(one.size(), 3u);
+    for (std::size_t k = 0; k < cells.size(); ++k) {
+        EXPECT_EQ(one[k].endState, two[k].endState);
+        EXPECT_EQ(one[k].outcome.stats.steps, two[k].outcome.stats.steps);
+        ASSERT_TRUE(one[k].summary.valid);
+        const testing::AnalysedRun single = testing::runAndAnalyse(cells[k]);
+        EXPECT_EQ(single.summary.oscillators[2].dtauMax, one[k].summary.oscillators[2].dtauMax);
+        // The end state is at τ_end exactly: one grid step beyond the last sample at most.
+        Simulator sim(cells[k]);
+        sim.advanceTo(cells[k].run.tauEnd, nullptr);
+        EXPECT_LE(cells[k].run.tauEnd - sim.tau(), sim.gridStep());
+        std::vector<double> y;
+        EXPECT_TRUE(sim.stateAt(cells[k].run.tauEnd, y));
+        EXPECT_EQ(y, one[k].endState);
+        EXPECT_FALSE(sim.stateAt(cells[k].run.tauEnd + sim.gridStep(), y));
+    }
+}
+
+}  // namespace
+}  // namespace chainlab
