@@ -64,6 +64,15 @@ void ChainGLWidget::paintGL() {
     renderer_.render(source_(QSizeF(width(), height())), defaultFramebufferObject(), device, dpr);
 }
 
+QString ChainGLWidget::glInfo() {
+    if (context() == nullptr || !renderer_.isInitialized())
+        return QStringLiteral("not initialised");
+    makeCurrent();
+    const QString info = renderer_.glVersion() + QStringLiteral(", ") + renderer_.glRenderer();
+    doneCurrent();
+    return info;
+}
+
 QImage ChainGLWidget::renderImage(const ChainGeometry& geometry, const QSize& devicePixels) {
     const double dpr =
         geometry.size.width() > 0 ? devicePixels.width() / geometry.size.width() : 1.0;

@@ -33,7 +33,7 @@ class ChainGLWidget : public QOpenGLWidget {
     // shown, in a private offscreen context); null image when GL fails.
     QImage renderImage(const ChainGeometry& geometry, const QSize& devicePixels);
     QString error() const { return error_; }
-    QString glVersion() const { return renderer_.glVersion(); }
+    QString glInfo();  // GL_VERSION and GL_RENDERER of the widget's context
 
   protected:
     void initializeGL() override;

@@ -178,6 +178,7 @@ struct ChainRenderer::Gl {
     GLuint overlayTexture = 0;
     GLuint fbo = 0, colourBuffer = 0;
     QSize fboSize;
+    std::vector<unsigned char> pixels;  // read-back buffer, kept between frames
 
     GLuint compile(GLenum type, const std::string& source, QString* error) {
         const GLuint shader = f.glCreateShader(type);
@@ -386,18 +387,20 @@ QImage ChainRenderer::renderToImage(const ChainGeometry& geometry, const QSize& 
     }
     render(geometry, gl.fbo, devicePixels, dpr);
     const int w = devicePixels.width(), h = devicePixels.height();
-    std::vector<unsigned char> pixels(static_cast<std::size_t>(w) * h * 4);
+    const std::size_t rowBytes = static_cast<std::size_t>(w) * 4;
+    gl.pixels.resize(rowBytes * static_cast<std::size_t>(h));
     f.glBindFramebuffer(GL_FRAMEBUFFER, gl.fbo);
     f.glPixelStorei(GL_PACK_ALIGNMENT, 4);
-    f.glReadPixels(0, 0, w, h, GL_RGBA, GL_UNSIGNED_BYTE, pixels.data());
+    // BGRA as 8_8_8_8_REV packs each pixel as the 32-bit 0xAARRGGBB of QImage::Format_RGB32 on
+    // any byte order: no conversion pass.
+    f.glReadPixels(0, 0, w, h, GL_BGRA, GL_UNSIGNED_INT_8_8_8_8_REV, gl.pixels.data());
     f.glBindFramebuffer(GL_FRAMEBUFFER, 0);
     // GL rows start at the bottom; QImage rows at the top.
-    QImage image(w, h, QImage::Format_RGBA8888);
-    const std::size_t rowBytes = static_cast<std::size_t>(w) * 4;
+    QImage image(w, h, QImage::Format_RGB32);
     for (int y = 0; y < h; ++y)
         std::memcpy(image.scanLine(y),
-                    pixels.data() + static_cast<std::size_t>(h - 1 - y) * rowBytes, rowBytes);
-    return image.convertToFormat(QImage::Format_RGB32);
+                    gl.pixels.data() + static_cast<std::size_t>(h - 1 - y) * rowBytes, rowBytes);
+    return image;
 }
 
 QString ChainRenderer::glVersion() const {

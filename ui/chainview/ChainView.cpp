@@ -413,7 +413,7 @@ ChainView::Host ChainView::host() const {
 
 QString ChainView::rendererInfo() const {
     if (impl_->glWidget)
-        return QStringLiteral("QOpenGLWidget host, GL %1").arg(impl_->glWidget->glVersion());
+        return QStringLiteral("QOpenGLWidget host, GL %1").arg(impl_->glWidget->glInfo());
     if (!impl_->osmesa) impl_->osmesa = std::make_unique<OSMesaHost>();
     if (!impl_->osmesa->ensure())
         return QStringLiteral("OSMesa host: %1").arg(impl_->osmesa->error());
