@@ -18,8 +18,7 @@ struct AnalysedRun {
 inline AnalysedRun runAndAnalyse(const Scenario& scenario) {
     AnalysedRun run;
     Simulator simulator(scenario);
-    WindowCollector collector(scenario.size(), analysisWindowStart(scenario),
-                              simulator.gridStep());
+    WindowCollector collector(scenario.size(), analysisWindowStart(scenario), simulator.gridStep());
     run.outcome = simulator.advanceTo(scenario.run.tauEnd,
                                       [&](TraceChunkPtr chunk) { collector.add(*chunk); });
     run.window = collector.window();

@@ -45,9 +45,8 @@ TEST(Eq7, RightHandSideMatchesTheEquationAsPrinted) {
         const double w2 = c.alphaLeft[i] + c.alphaRight[i];
         const double expected = -w2 * X + c.alphaLeft[i] * Xl + c.alphaRight[i] * Xr -
                                 c.betaLeft[i] * std::pow(X - Xl, 3) +
-                                c.betaRight[i] * std::pow(Xr - X, 3) -
-                                c.gammaLeft[i] * (V - Vl) + c.gammaRight[i] * (Vr - V) -
-                                2 * f.mu / M_PI * std::atan(f.eta * V);
+                                c.betaRight[i] * std::pow(Xr - X, 3) - c.gammaLeft[i] * (V - Vl) +
+                                c.gammaRight[i] * (Vr - V) - 2 * f.mu / M_PI * std::atan(f.eta * V);
         EXPECT_NEAR(dydt[i], V, 1e-15);
         EXPECT_NEAR(dydt[n + i], expected, 1e-12) << "oscillator " << i + 1;
     }

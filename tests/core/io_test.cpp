@@ -98,7 +98,7 @@ TEST(Overrides, SetAnyFieldByPath) {
 }
 
 class TempDir : public ::testing::Test {
-protected:
+  protected:
     void SetUp() override {
         dir = fs::temp_directory_path() /
               ("chainlab-io-" + std::to_string(::testing::UnitTest::GetInstance()->random_seed()) +
@@ -139,7 +139,8 @@ TEST_F(TempDir, CsvAppearsOnlyWhenCommitted) {
         EXPECT_FALSE(fs::exists(path));
         ASSERT_TRUE(csv.commit());
     }
-    EXPECT_EQ(*readTextFile(path), "tau,X0,X1,X2,V1,V2\n0,1,0.1,0.2,0,0\n0.5,0.9,0.3,0.4,1.5,-2.5\n");
+    EXPECT_EQ(*readTextFile(path),
+              "tau,X0,X1,X2,V1,V2\n0,1,0.1,0.2,0,0\n0.5,0.9,0.3,0.4,1.5,-2.5\n");
     {
         TraceCsvWriter abandoned((dir / "abandoned.csv").string(), 1);
         ASSERT_TRUE(abandoned.open());

@@ -45,7 +45,8 @@ struct EnergyModel {
         for (std::size_t i = 0; i < chain.size(); ++i) {
             const double d = t.position(s, i) - (i == 0 ? t.x0[s] : t.position(s, i - 1));
             e += 0.5 * mu[i] * t.velocity(s, i) * t.velocity(s, i) +
-                 mu[i] * (0.5 * chain.alphaLeft[i] * d * d + 0.25 * chain.betaLeft[i] * d * d * d * d);
+                 mu[i] *
+                     (0.5 * chain.alphaLeft[i] * d * d + 0.25 * chain.betaLeft[i] * d * d * d * d);
         }
         return e;
     }

@@ -22,13 +22,13 @@ DimensionalChain fig2Data() {
 TEST(Eq7Coefficients, Fig2DimensionalDataGiveThePaperValues) {
     const Chain c = chainFromDimensional(fig2Data());
     // SPEC §2 check values (5 significant digits).
-    EXPECT_NEAR(c.alphaRight[0], 2.0, 1e-12);       // α12
-    EXPECT_NEAR(c.betaRight[0], 0.24059, 5e-6);     // β12
-    EXPECT_NEAR(c.gammaRight[0], 0.044721, 5e-7);   // γ12
-    EXPECT_NEAR(c.alphaLeft[1], 0.5, 1e-12);        // α21
-    EXPECT_NEAR(c.betaLeft[1], 0.060148, 5e-7);     // β21
-    EXPECT_NEAR(c.gammaLeft[1], 0.011180, 5e-7);    // γ21
-    EXPECT_EQ(c.alphaRight[2], 0.0);                // no link beyond the last oscillator
+    EXPECT_NEAR(c.alphaRight[0], 2.0, 1e-12);      // α12
+    EXPECT_NEAR(c.betaRight[0], 0.24059, 5e-6);    // β12
+    EXPECT_NEAR(c.gammaRight[0], 0.044721, 5e-7);  // γ12
+    EXPECT_NEAR(c.alphaLeft[1], 0.5, 1e-12);       // α21
+    EXPECT_NEAR(c.betaLeft[1], 0.060148, 5e-7);    // β21
+    EXPECT_NEAR(c.gammaLeft[1], 0.011180, 5e-7);   // γ21
+    EXPECT_EQ(c.alphaRight[2], 0.0);               // no link beyond the last oscillator
     const Excitation e = excitationFromDimensional(fig2Data(), 9.81 / 20.0, 2 * M_PI);
     EXPECT_NEAR(e.Omega, 1.40496, 5e-6);
     EXPECT_NEAR(e.a0, 1.0, 1e-12);
@@ -57,7 +57,9 @@ bool mentions(const std::vector<Problem>& problems, const std::string& field) {
                        [&](const Problem& p) { return p.field == field; });
 }
 
-TEST(Validate, BasicScenarioIsValid) { EXPECT_TRUE(validate(basicScenario(3)).empty()); }
+TEST(Validate, BasicScenarioIsValid) {
+    EXPECT_TRUE(validate(basicScenario(3)).empty());
+}
 
 TEST(Validate, ReportsEveryProblemByField) {
     Scenario s = basicScenario(3);
