@@ -1,0 +1,89 @@
+# Installation layout, desktop integration and the Debian package (CPack DEB). Added last by the
+# top-level CMakeLists, when every target exists.
+#
+#   bin/chainlab, bin/chainlab-cli
+#   share/chainlab/presets/*.json                 found by core/src/presets.cpp next to the exe
+#   share/applications/io.github.chainlab.ChainLab.desktop
+#   share/metainfo/io.github.chainlab.ChainLab.metainfo.xml
+#   share/icons/hicolor/scalable/apps/chainlab.svg
+#   share/man/man1/chainlab-cli.1.gz
+include(GNUInstallDirs)
+
+set(CHAINLAB_APP_ID io.github.chainlab.ChainLab)
+
+install(TARGETS chainlab-cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(DIRECTORY ${PROJECT_SOURCE_DIR}/resources/presets/
+        DESTINATION ${CMAKE_INSTALL_DATADIR}/chainlab/presets
+        FILES_MATCHING PATTERN "*.json")
+
+# The desktop entry, metainfo and icon describe the GUI: without it they would point at nothing.
+if(TARGET chainlab)
+  install(TARGETS chainlab RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+  install(FILES ${CHAINLAB_APP_ID}.desktop DESTINATION ${CMAKE_INSTALL_DATADIR}/applications)
+  install(FILES ${CHAINLAB_APP_ID}.metainfo.xml DESTINATION ${CMAKE_INSTALL_DATADIR}/metainfo)
+  install(FILES ${PROJECT_SOURCE_DIR}/resources/icons/chainlab.svg
+          DESTINATION ${CMAKE_INSTALL_DATADIR}/icons/hicolor/scalable/apps)
+endif()
+
+# In the build tree, <exe>/../share/chainlab/presets is the source presets themselves (a link,
+# so never stale): a build-tree program then finds them first, before any installed copy.
+if(NOT EXISTS ${CMAKE_BINARY_DIR}/share/chainlab/presets)
+  file(MAKE_DIRECTORY ${CMAKE_BINARY_DIR}/share/chainlab)
+  file(CREATE_LINK ${PROJECT_SOURCE_DIR}/resources/presets
+       ${CMAKE_BINARY_DIR}/share/chainlab/presets SYMBOLIC RESULT link_result)
+endif()
+
+# chainlab-cli(1), generated from the program's own --help so that it cannot go stale.
+find_program(HELP2MAN_EXECUTABLE help2man)
+find_program(GZIP_EXECUTABLE gzip)
+if(HELP2MAN_EXECUTABLE AND GZIP_EXECUTABLE AND NOT CMAKE_CROSSCOMPILING)
+  set(page ${CMAKE_CURRENT_BINARY_DIR}/chainlab-cli.1)
+  add_custom_command(
+    OUTPUT ${page}.gz
+    # Leak reports of a sanitizer build must not fail the page.
+    COMMAND ${CMAKE_COMMAND} -E env ASAN_OPTIONS=detect_leaks=0 QT_QPA_PLATFORM=offscreen
+            ${CMAKE_COMMAND} -DCLI=$<TARGET_FILE:chainlab-cli> -DHELP2MAN=${HELP2MAN_EXECUTABLE}
+            -DOUTPUT=${page} -DEXTRA=${CMAKE_CURRENT_SOURCE_DIR}/chainlab-cli.h2m
+            -P ${CMAKE_CURRENT_SOURCE_DIR}/manpage.cmake
+    COMMAND ${GZIP_EXECUTABLE} -9nf ${page}
+    DEPENDS chainlab-cli ${CMAKE_CURRENT_SOURCE_DIR}/manpage.cmake
+            ${CMAKE_CURRENT_SOURCE_DIR}/chainlab-cli.h2m
+    COMMENT "Generating the chainlab-cli(1) man page"
+    VERBATIM)
+  add_custom_target(chainlab-manpage ALL DEPENDS ${page}.gz)
+  install(FILES ${page}.gz DESTINATION ${CMAKE_INSTALL_MANDIR}/man1)
+else()
+  message(STATUS "help2man or gzip not found: no chainlab-cli(1) man page")
+endif()
+
+# Debian package: `cpack -G DEB` in the build directory (configure with a RelWithDebInfo or
+# Release build; the binaries are stripped in the package).
+set(CPACK_PACKAGE_NAME chainlab)
+set(CPACK_PACKAGE_VENDOR "The ChainLab developers")
+set(CPACK_PACKAGE_VERSION ${PROJECT_VERSION})
+set(CPACK_PACKAGE_DESCRIPTION_SUMMARY
+    "explorer for a driven chain of coupled Duffing oscillators")
+set(CPACK_PACKAGE_DESCRIPTION
+    "ChainLab integrates the equations of motion of a chain of masses coupled by nonlinear\n\
+(Duffing) springs and dampers and driven harmonically at one end, and shows how the\n\
+oscillators synchronise: live time series, phase portraits, cross-correlations, the\n\
+moving chain, slow-flow (averaged) equations, natural modes, parameter sweeps and maps.\n\
+Presets reproduce the figures of the original paper. The package also contains\n\
+chainlab-cli, a command-line tool for batch runs with CSV and JSON output.")
+set(CPACK_PACKAGE_HOMEPAGE_URL "https://github.com/chainlab/chainlab")
+set(CPACK_PACKAGE_CONTACT "ChainLab developers <chainlab@users.noreply.github.com>")
+set(CPACK_PACKAGING_INSTALL_PREFIX /usr)
+set(CPACK_STRIP_FILES ON)
+set(CPACK_GENERATOR DEB)
+set(CPACK_DEBIAN_PACKAGE_MAINTAINER "${CPACK_PACKAGE_CONTACT}")
+set(CPACK_DEBIAN_PACKAGE_SECTION science)
+set(CPACK_DEBIAN_PACKAGE_PRIORITY optional)
+set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)
+set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)
+set(CPACK_DEBIAN_PACKAGE_CONTROL_STRICT_PERMISSION ON)
+# Qt loads its platform and SVG plugins at run time: shlibdeps cannot see them.
+if(TARGET chainlab)
+  set(CPACK_DEBIAN_PACKAGE_DEPENDS "qt6-qpa-plugins, libqt6svg6")
+endif()
+set(CPACK_SOURCE_IGNORE_FILES "/build/" "/\\\\.git/")
+include(CPack)
