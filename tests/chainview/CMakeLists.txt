@@ -19,6 +19,9 @@ chainview_widget_test(chainview_golden_test test_golden.cpp)
 add_test(NAME chainview_golden COMMAND chainview_golden_test
          WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
 set_tests_properties(chainview_golden PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=offscreen")
+add_test(NAME chainview_links_osmesa_not_libgl
+         COMMAND ${CMAKE_COMMAND} -DBINARY=$<TARGET_FILE:chainview_golden_test>
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/check_links.cmake)
 
 # The hosts agree: the QOpenGLWidget host under Xvfb against the OSMesa references.
 chainview_widget_test(chainview_hosts_test test_hosts.cpp)
@@ -44,3 +47,17 @@ set_tests_properties(chainview_friction_toggle PROPERTIES ENVIRONMENT "QT_QPA_PL
 add_executable(chainview_bench bench_chainview.cpp)
 target_link_libraries(chainview_bench PRIVATE chainlab_chainview)
 target_compile_options(chainview_bench PRIVATE ${CHAINLAB_WARNINGS})
+
+# GUI smoke test: the chainlab executable's --screenshot shows the chain in the chain view.
+if(TARGET chainlab AND TARGET chainlab_ui)
+  add_executable(chainview_gui_smoke_test test_gui_smoke.cpp test_main.cpp)
+  target_link_libraries(chainview_gui_smoke_test PRIVATE chainlab_ui GTest::gtest Qt6::Test)
+  target_compile_options(chainview_gui_smoke_test PRIVATE ${CHAINLAB_WARNINGS})
+  target_compile_definitions(chainview_gui_smoke_test PRIVATE
+    CHAINLAB_GUI_EXE="$<TARGET_FILE:chainlab>")
+  add_dependencies(chainview_gui_smoke_test chainlab)
+  add_test(NAME chainview_gui_smoke COMMAND chainview_gui_smoke_test
+           WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+  set_tests_properties(chainview_gui_smoke PROPERTIES
+    ENVIRONMENT "QT_QPA_PLATFORM=offscreen" TIMEOUT 200)
+endif()

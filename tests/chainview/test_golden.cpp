@@ -51,6 +51,7 @@ TEST_P(ChainViewGolden, OSMesaHostMatchesTheReference) {
                                     << "; create it with CHAINLAB_UPDATE_GOLDEN=1 (see "
                                        "tests/golden/README.md)";
     const ImageDifference d = compareImages(image, expected);
+    std::printf("%s: %s\n", state.name.c_str(), qPrintable(d.describe()));
     if (!d.matches()) {
         const QString actualPath =
             QFileInfo(QString::fromStdString(state.name) + ".actual.png").absoluteFilePath();

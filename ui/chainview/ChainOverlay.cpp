@@ -24,7 +24,8 @@ QRectF boxAround(const QPointF& anchor, int alignment) {
 
 }  // namespace
 
-QImage paintChainOverlay(const ChainGeometry& geometry, const QSize& devicePixels, double dpr) {
+QImage paintChainOverlay(const ChainGeometry& geometry, const QSize& devicePixels, double dpr,
+                         std::vector<QRect>* inked) {
     QImage image(devicePixels, QImage::Format_RGBA8888_Premultiplied);
     image.fill(Qt::transparent);
     QPainter painter(&image);
@@ -40,7 +41,15 @@ QImage paintChainOverlay(const ChainGeometry& geometry, const QSize& devicePixel
         font.setBold(label.bold);
         painter.setFont(font);
         painter.setPen(label.colour);
-        painter.drawText(boxAround(label.anchor, label.alignment), label.alignment, label.text);
+        QRectF drawn;
+        painter.drawText(boxAround(label.anchor, label.alignment), label.alignment, label.text,
+                         &drawn);
+        if (inked) {
+            // Anti-aliased glyphs may reach a pixel beyond the text box.
+            const QRectF device(drawn.topLeft() * dpr, drawn.size() * dpr);
+            const QRect r = device.toAlignedRect().adjusted(-2, -2, 2, 2) & image.rect();
+            if (!r.isEmpty()) inked->push_back(r);
+        }
     }
     return image;
 }

@@ -4,13 +4,19 @@
 #pragma once
 
 #include <QImage>
+#include <QRect>
 #include <QSize>
+
+#include <vector>
 
 #include "ChainScene.hpp"
 
 namespace chainlab::ui {
 
-// devicePixels = logical size × dpr; returns Format_RGBA8888_Premultiplied.
-QImage paintChainOverlay(const ChainGeometry& geometry, const QSize& devicePixels, double dpr);
+// devicePixels = logical size × dpr; returns Format_RGBA8888_Premultiplied. `inked` receives
+// the device-pixel rectangles that hold text (the rest of the image is transparent), so that
+// the renderer uploads and composites only those.
+QImage paintChainOverlay(const ChainGeometry& geometry, const QSize& devicePixels, double dpr,
+                         std::vector<QRect>* inked = nullptr);
 
 }  // namespace chainlab::ui

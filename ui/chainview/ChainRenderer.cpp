@@ -142,11 +142,13 @@ void main() {
     fragColour = vec4(vColour.rgb, vColour.a * cover);
 }
 )";
-// The text overlay, premultiplied, one texel per device pixel (texelFetch: no filtering).
+// The text overlay, premultiplied, one texel per device pixel (texelFetch: no filtering),
+// composited only over the rectangles that hold text.
 constexpr const char* kOverlayVertex = R"(
+layout(location = 0) in vec4 aArea;  // device pixels: x, y, w, h
 void main() {
-    vec2 p = vec2(gl_VertexID == 1 ? 3.0 : -1.0, gl_VertexID == 2 ? 3.0 : -1.0);
-    gl_Position = vec4(p, 0.0, 1.0);
+    vec2 corner = vec2(float(gl_VertexID & 1), float(gl_VertexID >> 1));
+    gl_Position = toClip(aArea.xy + corner * aArea.zw);
 }
 )";
 constexpr const char* kOverlayFragment = R"(
@@ -158,6 +160,21 @@ void main() {
     fragColour = texelFetch(uOverlay, p, 0);
 }
 )";
+
+// Text rectangles merged until none overlap: each overlay pixel is composited once.
+std::vector<QRect> mergeOverlapping(std::vector<QRect> rects) {
+    for (bool merged = true; merged;) {
+        merged = false;
+        for (std::size_t i = 0; i < rects.size() && !merged; ++i)
+            for (std::size_t j = i + 1; j < rects.size() && !merged; ++j)
+                if (rects[i].intersects(rects[j])) {
+                    rects[i] |= rects[j];
+                    rects.erase(rects.begin() + static_cast<std::ptrdiff_t>(j));
+                    merged = true;
+                }
+    }
+    return rects;
+}
 
 struct Program {
     GLuint id = 0;
@@ -174,8 +191,9 @@ struct ChainRenderer::Gl {
     GlFunctions f;
     Program rects, segments, coils, overlay;
     GLint overlaySampler = -1;
-    Batch rectBatch, lineBatch, coilBatch, markBatch, empty;
+    Batch rectBatch, lineBatch, coilBatch, markBatch, overlayBatch;
     GLuint overlayTexture = 0;
+    QSize overlaySize;
     GLuint fbo = 0, colourBuffer = 0;
     QSize fboSize;
     std::vector<unsigned char> pixels;  // read-back buffer, kept between frames
@@ -300,7 +318,7 @@ bool ChainRenderer::initialize(const GlLoader& loader, QString* error) {
     gl->lineBatch = gl->makeBatch({4, 4, 1});
     gl->markBatch = gl->makeBatch({4, 4, 1});
     gl->coilBatch = gl->makeBatch({4, 4, 2});
-    gl->f.glGenVertexArrays(1, &gl->empty.vao);
+    gl->overlayBatch = gl->makeBatch({4});
     gl->f.glGenTextures(1, &gl->overlayTexture);
     gl->f.glBindTexture(GL_TEXTURE_2D, gl->overlayTexture);
     gl->f.glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
@@ -313,9 +331,9 @@ bool ChainRenderer::initialize(const GlLoader& loader, QString* error) {
 void ChainRenderer::release() {
     if (!gl_) return;
     auto& f = gl_->f;
-    for (Batch* b : {&gl_->rectBatch, &gl_->lineBatch, &gl_->markBatch, &gl_->coilBatch})
+    for (Batch* b :
+         {&gl_->rectBatch, &gl_->lineBatch, &gl_->markBatch, &gl_->coilBatch, &gl_->overlayBatch})
         gl_->deleteBatch(*b);
-    if (gl_->empty.vao) f.glDeleteVertexArrays(1, &gl_->empty.vao);
     for (Program* p : {&gl_->rects, &gl_->segments, &gl_->coils, &gl_->overlay})
         if (p->id) f.glDeleteProgram(p->id);
     if (gl_->overlayTexture) f.glDeleteTextures(1, &gl_->overlayTexture);
@@ -348,17 +366,37 @@ void ChainRenderer::render(const ChainGeometry& geometry, unsigned fbo, const QS
     gl.draw(gl.markBatch, gl.segments, geometry.marks, GL_TRIANGLE_STRIP, 4);
 
     if (!geometry.labels.empty()) {
-        const QImage overlay = paintChainOverlay(geometry, devicePixels, dpr);
+        std::vector<QRect> inked;
+        const QImage overlay = paintChainOverlay(geometry, devicePixels, dpr, &inked);
         f.glActiveTexture(GL_TEXTURE0);
         f.glBindTexture(GL_TEXTURE_2D, gl.overlayTexture);
+        if (gl.overlaySize != devicePixels) {
+            f.glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, devicePixels.width(), devicePixels.height(),
+                           0, GL_RGBA, GL_UNSIGNED_BYTE, nullptr);
+            gl.overlaySize = devicePixels;
+        }
+        // Upload and composite only the text rectangles; the rest of the overlay is empty.
         f.glPixelStorei(GL_UNPACK_ALIGNMENT, 4);
-        f.glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, overlay.width(), overlay.height(), 0, GL_RGBA,
-                       GL_UNSIGNED_BYTE, overlay.constBits());
+        f.glPixelStorei(GL_UNPACK_ROW_LENGTH, overlay.width());
+        struct Area {
+            float x, y, w, h;
+        };
+        std::vector<Area> areas;
+        areas.reserve(inked.size());
+        for (const QRect& r : mergeOverlapping(std::move(inked))) {
+            f.glPixelStorei(GL_UNPACK_SKIP_PIXELS, r.x());
+            f.glPixelStorei(GL_UNPACK_SKIP_ROWS, r.y());
+            f.glTexSubImage2D(GL_TEXTURE_2D, 0, r.x(), r.y(), r.width(), r.height(), GL_RGBA,
+                              GL_UNSIGNED_BYTE, overlay.constBits());
+            areas.push_back({static_cast<float>(r.x()), static_cast<float>(r.y()),
+                             static_cast<float>(r.width()), static_cast<float>(r.height())});
+        }
+        for (GLenum p : {GL_UNPACK_ROW_LENGTH, GL_UNPACK_SKIP_PIXELS, GL_UNPACK_SKIP_ROWS})
+            f.glPixelStorei(p, 0);
         f.glUseProgram(gl.overlay.id);
         f.glUniform1i(gl.overlaySampler, 0);
         f.glBlendFuncSeparate(GL_ONE, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
-        f.glBindVertexArray(gl.empty.vao);
-        f.glDrawArrays(GL_TRIANGLES, 0, 3);
+        gl.draw(gl.overlayBatch, gl.overlay, areas, GL_TRIANGLE_STRIP, 4);
         f.glBindTexture(GL_TEXTURE_2D, 0);
     }
     // Leave the state as a host (Qt) expects it.

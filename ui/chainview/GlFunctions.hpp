@@ -57,6 +57,7 @@ namespace chainlab::ui {
     X(glBindTexture, PFNGLBINDTEXTUREPROC)                         \
     X(glActiveTexture, PFNGLACTIVETEXTUREPROC)                     \
     X(glTexImage2D, PFNGLTEXIMAGE2DPROC)                           \
+    X(glTexSubImage2D, PFNGLTEXSUBIMAGE2DPROC)                     \
     X(glTexParameteri, PFNGLTEXPARAMETERIPROC)                     \
     X(glDeleteTextures, PFNGLDELETETEXTURESPROC)                   \
     X(glPixelStorei, PFNGLPIXELSTOREIPROC)                         \
