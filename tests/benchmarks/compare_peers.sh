@@ -27,7 +27,8 @@ for w in ${@:-W1 W2 W3 W4 W5}; do
     for ((r = 0; r < rounds; r++)); do
         for p in "${peers[@]}"; do
             for m in "${mine[@]}"; do "$bench" run "$w" $m >> "$out"; done
-            (cd "$work" && ./$p) >> "$out"   # p is "binary solver"
+            read -r bin solver <<< "$p"
+            (cd "$work" && "./$bin" run "$w" "$solver") >> "$out"
         done
     done
 done
