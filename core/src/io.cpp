@@ -295,7 +295,7 @@ Parsed<Scenario> scenarioFromJson(const json& j) {
             r.string("method", method);
             if (!methodFromName(method, s.run.method)) {
                 r.fail("run.method", "unknown method \"" + method +
-                                         "\" (use auto, dopri5 or rosenbrock4)");
+                                         "\" (use auto, dop853, dopri5 or rosenbrock4)");
             }
         }
     }
