@@ -1,0 +1,155 @@
+// The Sweep / Map GUI (Qt Test, offscreen): plots built from results, the Eq. 35 overlay, the
+// dock running a real (short) sweep, opening a cell, session round trip, offscreen PNGs.
+#include <QImage>
+#include <QSignalSpy>
+#include <QTemporaryDir>
+#include <QtTest>
+#include <cmath>
+
+#include "MapPlot.hpp"
+#include "SweepDock.hpp"
+#include "SweepPlot.hpp"
+#include "chainlab/predictions.hpp"
+
+Q_DECLARE_METATYPE(chainlab::Scenario)
+
+using namespace chainlab;
+using namespace chainlab::ui;
+
+namespace {
+
+// A result with known numbers, no physics: cell k has Δτ_max = k / 10 for every oscillator.
+SweepResult syntheticResult(std::vector<SweepAxis> axes, std::vector<std::size_t> oscillators) {
+    SweepResult r;
+    r.definition.base = basicScenario(3);
+    r.definition.axes = std::move(axes);
+    r.definition.oscillators = std::move(oscillators);
+    for (std::size_t k = 0; k < r.definition.cellCount(); ++k) {
+        SweepCell c;
+        c.values = cellValues(r.definition, k);
+        c.status = CellStatus::Ok;
+        for (std::size_t i : r.definition.oscillators) {
+            CellOscillator o;
+            o.i = i == kLastOscillator ? 3 : i;
+            o.dtauMax = static_cast<double>(k) / 10.0;
+            o.rMax = 0.01 * static_cast<double>(k);
+            c.oscillators.push_back(o);
+        }
+        r.cells.push_back(c);
+    }
+    return r;
+}
+
+}  // namespace
+
+class SweepUiTest : public QObject {
+    Q_OBJECT
+  private slots:
+    void sweepPlotHasOneGraphPerOscillatorWithGapsForFailedCells() {
+        SweepResult r = syntheticResult({{"a0", {0.1, 0.2, 0.3}}}, {1, kLastOscillator});
+        r.cells[1].status = CellStatus::Failed;
+        SweepPlot plot;
+        plot.setResult(&r);
+        plot.rebuild();
+        QCOMPARE(plot.graphCount(), 2);
+        QCOMPARE(plot.graph(0)->data()->size(), 3);
+        QCOMPARE(plot.graph(0)->data()->at(2)->value, 0.2);
+        QVERIFY(std::isnan(plot.graph(1)->data()->at(1)->value));
+        QCOMPARE(plot.graph(1)->name(), QStringLiteral("X_n"));
+        QCOMPARE(plot.cellNearest(0.29), 2);
+    }
+
+    void mapPlotColoursCellsAndOverlaysEq35() {
+        const SweepResult r =
+            syntheticResult({{"alpha", {0.5, 1.0, 1.5}}, {"Omega", {1.0, 2.0}}}, {3});
+        MapPlot plot;
+        plot.setResult(&r);
+        plot.rebuild();
+        QCOMPARE(plot.colorMap()->data()->keySize(), 3);
+        QCOMPARE(plot.colorMap()->data()->valueSize(), 2);
+        QCOMPARE(plot.colorMap()->data()->cell(1, 1), 0.4);  // cell 1 + 3·1
+        QCOMPARE(plot.cellAt(1.02, 1.95), 4);
+        QCOMPARE(plot.cellAt(5.0, 1.0), -1);
+        QVERIFY(plot.colorMap()->colorScale() != nullptr);
+        QVERIFY(plot.colorMap()->gradient().periodic());  // Δτ_max: 0 ≡ 1
+        const QVector<QPointF> curve = plot.predictionCurve();
+        QVERIFY(curve.size() > 100);
+        bool checked = false;
+        for (const QPointF& p : curve) {
+            if (std::fabs(p.x() - 1.0) < 1e-9) {
+                QVERIFY(std::fabs(p.y() - antiPhasePredictionUniform(1.0, 0.1, 0.5)) < 1e-12);
+                checked = true;
+            }
+        }
+        QVERIFY(checked);
+    }
+
+    void dockRunsASweepAndOpensACell() {
+        qRegisterMetaType<chainlab::Scenario>();
+        SweepDock dock;
+        Scenario base = basicScenario(3);
+        base.run.tauEnd = 300.0;
+        SweepDefinition d;
+        d.base = base;
+        d.axes = {{"a0", {0.3, 0.5}}};
+        d.oscillators = {1, kLastOscillator};
+        d.omegaRule = OmegaRule::AntiPhasePrediction;
+        dock.setDefinition(d);
+        const Parsed<SweepDefinition> fromForm = dock.definitionFromForm();
+        QVERIFY(fromForm.ok());
+        QCOMPARE(fromForm.value->axes[0].values, (std::vector<double>{0.3, 0.5}));
+        QSignalSpy finished(&dock, &SweepDock::finished);
+        QVERIFY(dock.start());
+        QVERIFY(dock.isRunning() || finished.count() == 1);
+        QVERIFY(finished.wait(60000));
+        QCOMPARE(dock.result().count(CellStatus::Ok), std::size_t{2});
+        QCOMPARE(dock.sweepPlot()->graphCount(), 2);
+        QSignalSpy opened(&dock, &SweepDock::openScenarioRequested);
+        emit dock.sweepPlot()->cellClicked(1);
+        QCOMPARE(opened.count(), 1);
+        const auto s = opened.at(0).at(0).value<chainlab::Scenario>();
+        QCOMPARE(s.excitation.a0, 0.5);
+        QVERIFY(std::fabs(s.excitation.Omega - 2.0736) < 1e-4);
+
+        // The session keeps the results: a new dock shows them without recomputing.
+        SweepDock restored;
+        QString error;
+        QVERIFY2(restored.fromJson(dock.toJson(), &error), qPrintable(error));
+        QCOMPARE(sweepCsv(restored.result()), sweepCsv(dock.result()));
+        QVERIFY(!restored.isRunning());
+    }
+
+    void invalidFormIsRefusedAtTheForm() {
+        SweepDock dock;
+        Scenario base = basicScenario(3);
+        base.chain.kind = ChainKind::Links;
+        base.chain.links = basicScenario(3).buildChain();
+        dock.setBaseScenario(base);
+        SweepDefinition d;
+        d.base = base;
+        d.axes = {{"alpha", {0.5, 1.0}}};
+        dock.setDefinition(d);
+        QVERIFY(!dock.start());
+        QVERIFY(!dock.isRunning());
+    }
+
+    void offscreenPngsAreDrawn() {
+        QTemporaryDir dir;
+        const SweepResult map =
+            syntheticResult({{"beta", {0.0, 0.25, 0.5}}, {"Omega", {0.5, 1.0, 2.0}}}, {3});
+        const std::string path = dir.filePath(QStringLiteral("map.png")).toStdString();
+        std::string error;
+        QVERIFY2(writeMapPng(map, FigureOptions{}, path, &error), error.c_str());
+        const QImage image(QString::fromStdString(path));
+        QCOMPARE(image.width(), 900);
+        QVERIFY(image.pixel(450, 300) != image.pixel(5, 5));  // something was drawn
+        const SweepResult sweep = syntheticResult({{"a0", {0.1, 0.2, 0.3}}}, {1, 2});
+        const std::string line = dir.filePath(QStringLiteral("sweep.png")).toStdString();
+        QVERIFY2(writeSweepPng(sweep, FigureOptions{}, line, &error), error.c_str());
+        QVERIFY(QFile::exists(QString::fromStdString(line)));
+        QVERIFY(!writeMapPng(sweep, FigureOptions{}, line, &error));  // a sweep is no map
+    }
+};
+
+QTEST_MAIN(SweepUiTest)
+#include "sweep_ui_test.moc"

@@ -1,0 +1,461 @@
+#include "SweepDock.hpp"
+
+#include <QComboBox>
+#include <QDoubleSpinBox>
+#include <QFileDialog>
+#include <QFormLayout>
+#include <QHBoxLayout>
+#include <QLabel>
+#include <QLineEdit>
+#include <QMenu>
+#include <QMessageBox>
+#include <QProgressBar>
+#include <QPushButton>
+#include <QSpinBox>
+#include <QSplitter>
+#include <QStackedWidget>
+#include <QThread>
+#include <QVBoxLayout>
+#include <atomic>
+#include <mutex>
+
+namespace chainlab::ui {
+
+// The worker: runSweep on a QThread; finished cells wait in `ready` until the GUI's poll timer
+// takes them (the GUI redraws on a timer, never per cell).
+struct SweepDock::Run {
+    SweepDefinition definition;
+    std::atomic<bool> cancel{false};
+    std::atomic<bool> done{false};
+    std::mutex mutex;
+    std::vector<std::pair<std::size_t, SweepCell>> ready;
+    SweepProgress progress;
+    SweepResult final;
+    QThread* thread = nullptr;
+    int threads = 0;
+};
+
+namespace {
+
+const char* const kParameters[] = {"a0", "Omega", "alpha", "beta", "gamma", "mu", "eta", "n", "X0"};
+
+QString clock(double seconds) {
+    if (!std::isfinite(seconds)) return QStringLiteral("—");
+    const int s = static_cast<int>(std::lround(seconds));
+    return s < 3600 ? QStringLiteral("%1:%2").arg(s / 60).arg(s % 60, 2, 10, QChar('0'))
+                    : QStringLiteral("%1 h %2 min").arg(s / 3600).arg((s % 3600) / 60);
+}
+
+QDoubleSpinBox* numberBox(double value) {
+    auto* box = new QDoubleSpinBox;
+    box->setDecimals(5);
+    box->setRange(-1e6, 1e6);
+    box->setValue(value);
+    return box;
+}
+
+}  // namespace
+
+SweepDock::SweepDock(QWidget* parent) : QDockWidget(tr("Sweep / Map"), parent) {
+    setObjectName(QStringLiteral("SweepDock"));
+    base_ = basicScenario(3);
+    auto* splitter = new QSplitter(Qt::Horizontal);
+    auto* panel = new QWidget;
+    buildForm(panel);
+    splitter->addWidget(panel);
+    plots_ = new QStackedWidget;
+    sweepPlot_ = new SweepPlot;
+    mapPlot_ = new MapPlot;
+    sweepPlot_->setResult(&result_);
+    mapPlot_->setResult(&result_);
+    plots_->addWidget(sweepPlot_);
+    plots_->addWidget(mapPlot_);
+    splitter->addWidget(plots_);
+    splitter->setStretchFactor(1, 1);
+    setWidget(splitter);
+    connect(sweepPlot_, &SweepPlot::cellClicked, this, &SweepDock::openCell);
+    connect(mapPlot_, &MapPlot::cellClicked, this, &SweepDock::openCell);
+    poll_.setInterval(100);
+    connect(&poll_, &QTimer::timeout, this, &SweepDock::pollRun);
+    updateMode();
+}
+
+SweepDock::~SweepDock() {
+    if (run_ && run_->thread != nullptr) {
+        run_->cancel = true;
+        run_->thread->wait();
+        delete run_->thread;
+    }
+}
+
+void SweepDock::buildForm(QWidget* panel) {
+    auto* form = new QFormLayout;
+    mode_ = new QComboBox;
+    mode_->addItems({tr("Sweep (one parameter)"), tr("Map (two parameters)")});
+    mode_->setToolTip(tr("A sweep plots lines against one parameter; a map colours a grid"));
+    form->addRow(tr("Kind"), mode_);
+    const double defaults[2][3] = {{0.05, 2.0, 0.05}, {0.1, 3.0, 0.1}};
+    for (int a = 0; a < 2; ++a) {
+        parameter_[a] = new QComboBox;
+        for (const char* p : kParameters) parameter_[a]->addItem(QString::fromLatin1(p));
+        parameter_[a]->setCurrentText(a == 0 ? QStringLiteral("a0") : QStringLiteral("Omega"));
+        parameter_[a]->setToolTip(
+            tr("alpha/beta/gamma/n need a uniform chain; mu/eta turn friction on; X0: all X_i0"));
+        from_[a] = numberBox(defaults[a][0]);
+        to_[a] = numberBox(defaults[a][1]);
+        step_[a] = numberBox(defaults[a][2]);
+        auto* row = new QHBoxLayout;
+        row->addWidget(from_[a]);
+        row->addWidget(new QLabel(QStringLiteral("…")));
+        row->addWidget(to_[a]);
+        row->addWidget(new QLabel(tr("step")));
+        row->addWidget(step_[a]);
+        form->addRow(a == 0 ? tr("x parameter") : tr("y parameter"), parameter_[a]);
+        form->addRow(a == 0 ? tr("x range") : tr("y range"), row);
+    }
+    omegaRule_ = new QComboBox;
+    omegaRule_->addItem(tr("fixed (scenario's Ω)"), QStringLiteral("fixed"));
+    omegaRule_->addItem(tr("anti-phase prediction (Eq. 35)"), QStringLiteral("prediction"));
+    omegaRule_->setToolTip(tr("Ω = 2√(α + 3a0²β) for each cell (Eq. 35; Eq. 29 mean otherwise)"));
+    form->addRow(tr("Ω rule"), omegaRule_);
+    oscillators_ = new QLineEdit(QStringLiteral("1,2,last"));
+    oscillators_->setToolTip(tr("Comma-separated oscillators i; \"last\" is X_n of each cell"));
+    form->addRow(tr("Oscillators"), oscillators_);
+    threads_ = new QSpinBox;
+    threads_->setRange(0, 256);
+    threads_->setSpecialValueText(tr("all cores"));
+    form->addRow(tr("Threads"), threads_);
+    quantity_ = new QComboBox;
+    for (SweepQuantity q : {SweepQuantity::DtauMax, SweepQuantity::RMax, SweepQuantity::Range,
+                            SweepQuantity::Amplitude, SweepQuantity::DtauMaxNeighbour,
+                            SweepQuantity::RMaxNeighbour}) {
+        quantity_->addItem(QString::fromStdString(sweepQuantityLabel(q)), static_cast<int>(q));
+    }
+    form->addRow(tr("Plot"), quantity_);
+    runButton_ = new QPushButton(tr("Run"));
+    cancelButton_ = new QPushButton(tr("Cancel"));
+    cancelButton_->setEnabled(false);
+    auto* exportButton = new QPushButton(tr("Export…"));
+    auto* exportMenu = new QMenu(exportButton);
+    for (const QString& kind : {QStringLiteral("CSV"), QStringLiteral("JSON"),
+                                QStringLiteral("PNG"), QStringLiteral("PDF")}) {
+        exportMenu->addAction(kind, this, [this, kind] { chooseAndExport(kind); });
+    }
+    exportMenu->addAction(tr("Load results (JSON)…"), this, [this] {
+        const QString path = QFileDialog::getOpenFileName(this, tr("Load sweep results"), QString(),
+                                                          tr("JSON (*.json)"));
+        if (path.isEmpty()) return;
+        const Parsed<SweepResult> loaded = loadSweepResultFile(path.toStdString());
+        if (!loaded.ok()) {
+            problems_->setText(QString::fromStdString(toString(loaded.problems.front())));
+            return;
+        }
+        setResult(*loaded.value);
+    });
+    exportButton->setMenu(exportMenu);
+    auto* buttons = new QHBoxLayout;
+    buttons->addWidget(runButton_);
+    buttons->addWidget(cancelButton_);
+    buttons->addWidget(exportButton);
+    progress_ = new QProgressBar;
+    progress_->setRange(0, 1);
+    progress_->setValue(0);
+    status_ = new QLabel(tr("Not run"));
+    problems_ = new QLabel;
+    problems_->setWordWrap(true);
+    problems_->setStyleSheet(QStringLiteral("color: #b00020"));
+    auto* layout = new QVBoxLayout(panel);
+    layout->addLayout(form);
+    layout->addLayout(buttons);
+    layout->addWidget(progress_);
+    layout->addWidget(status_);
+    layout->addWidget(problems_);
+    layout->addStretch(1);
+    connect(mode_, &QComboBox::currentIndexChanged, this, &SweepDock::updateMode);
+    connect(quantity_, &QComboBox::currentIndexChanged, this, &SweepDock::replot);
+    connect(runButton_, &QPushButton::clicked, this, [this] { start(); });
+    connect(cancelButton_, &QPushButton::clicked, this, &SweepDock::cancel);
+}
+
+void SweepDock::updateMode() {
+    const bool map = mode_->currentIndex() == 1;
+    for (QWidget* w : {static_cast<QWidget*>(parameter_[1]), static_cast<QWidget*>(from_[1]),
+                       static_cast<QWidget*>(to_[1]), static_cast<QWidget*>(step_[1])}) {
+        w->setEnabled(map);
+    }
+    plots_->setCurrentIndex(map ? 1 : 0);
+}
+
+void SweepDock::setBaseScenario(const Scenario& scenario) {
+    base_ = scenario;
+}
+
+Parsed<SweepDefinition> SweepDock::definitionFromForm() const {
+    Parsed<SweepDefinition> out;
+    SweepDefinition d;
+    d.base = base_;
+    const int axes = mode_->currentIndex() == 1 ? 2 : 1;
+    for (int a = 0; a < axes; ++a) {
+        SweepAxis axis{parameter_[a]->currentText().toStdString(),
+                       rangeValues(from_[a]->value(), to_[a]->value(), step_[a]->value())};
+        if (axis.values.empty()) {
+            out.problems.push_back(
+                {a == 0 ? "x range" : "y range", "needs from ≤ to and a positive step"});
+        }
+        d.axes.push_back(axis);
+    }
+    omegaRuleFromName(omegaRule_->currentData().toString().toStdString(), d.omegaRule);
+    const auto list = parseOscillatorList(oscillators_->text().toStdString());
+    if (list.ok()) d.oscillators = *list.value;
+    for (const Problem& p : list.problems) out.problems.push_back({"Oscillators", p.message});
+    if (out.problems.empty()) out.problems = validateSweep(d);
+    if (out.problems.empty()) out.value = d;
+    return out;
+}
+
+void SweepDock::setDefinition(const SweepDefinition& d) {
+    base_ = d.base;
+    mode_->setCurrentIndex(d.isMap() ? 1 : 0);
+    for (std::size_t a = 0; a < d.axes.size() && a < 2; ++a) {
+        const std::vector<double>& v = d.axes[a].values;
+        parameter_[a]->setCurrentText(QString::fromStdString(d.axes[a].parameter));
+        if (v.empty()) continue;
+        from_[a]->setValue(v.front());
+        to_[a]->setValue(v.back());
+        step_[a]->setValue(v.size() > 1 ? (v.back() - v.front()) / double(v.size() - 1) : 1.0);
+    }
+    omegaRule_->setCurrentIndex(d.omegaRule == OmegaRule::AntiPhasePrediction ? 1 : 0);
+    QStringList labels;
+    for (std::size_t i : d.oscillators) labels << QString::fromStdString(oscillatorLabel(i));
+    oscillators_->setText(labels.join(','));
+    updateMode();
+}
+
+bool SweepDock::start() {
+    if (isRunning()) return false;
+    const Parsed<SweepDefinition> d = definitionFromForm();
+    problems_->clear();
+    if (!d.ok()) {
+        QStringList lines;
+        for (const Problem& p : d.problems) lines << QString::fromStdString(toString(p));
+        problems_->setText(lines.join('\n'));
+        return false;
+    }
+    if (run_ && run_->thread != nullptr) {
+        run_->thread->wait();
+        delete run_->thread;
+    }
+    run_ = std::make_unique<Run>();
+    run_->definition = *d.value;
+    run_->threads = threads_->value();
+    // Every cell pending, so that the plots show the grid filling up.
+    result_ = SweepResult{};
+    result_.definition = *d.value;
+    for (std::size_t k = 0; k < d.value->cellCount(); ++k) {
+        SweepCell cell;
+        cell.values = cellValues(*d.value, k);
+        cell.oscillators.resize(d.value->oscillators.size());
+        result_.cells.push_back(cell);
+    }
+    Run* run = run_.get();
+    run->thread = QThread::create([run] {
+        SweepOptions options;
+        options.threads = run->threads;
+        options.cancel = &run->cancel;
+        options.onCell = [run](std::size_t index, const SweepCell& cell, const SweepProgress& p) {
+            std::lock_guard<std::mutex> lock(run->mutex);
+            run->ready.emplace_back(index, cell);
+            run->progress = p;
+        };
+        SweepResult r = runSweep(run->definition, options);
+        std::lock_guard<std::mutex> lock(run->mutex);
+        run->final = std::move(r);
+        run->done = true;
+    });
+    progress_->setRange(0, static_cast<int>(d.value->cellCount()));
+    progress_->setValue(0);
+    status_->setText(tr("Starting %1 cells…").arg(d.value->cellCount()));
+    runButton_->setEnabled(false);
+    cancelButton_->setEnabled(true);
+    updateMode();
+    replot();
+    run->thread->start();
+    poll_.start();
+    return true;
+}
+
+void SweepDock::cancel() {
+    if (run_) run_->cancel = true;
+}
+
+bool SweepDock::isRunning() const {
+    return run_ && run_->thread != nullptr && !run_->done;
+}
+
+void SweepDock::pollRun() {
+    if (!run_) return;
+    std::vector<std::pair<std::size_t, SweepCell>> ready;
+    SweepProgress p;
+    bool done = false;
+    {
+        std::lock_guard<std::mutex> lock(run_->mutex);
+        ready.swap(run_->ready);
+        p = run_->progress;
+        done = run_->done;
+    }
+    for (auto& [index, cell] : ready) {
+        if (index < result_.cells.size()) result_.cells[index] = std::move(cell);
+    }
+    if (done) {
+        run_->thread->wait();
+        result_ = std::move(run_->final);
+        poll_.stop();
+        runButton_->setEnabled(true);
+        cancelButton_->setEnabled(false);
+        status_->setText(tr("%1 ok, %2 failed, %3 cancelled in %4 (%5 threads)")
+                             .arg(result_.count(CellStatus::Ok))
+                             .arg(result_.count(CellStatus::Failed))
+                             .arg(result_.count(CellStatus::Cancelled))
+                             .arg(clock(result_.wallSeconds))
+                             .arg(result_.threads));
+        for (const SweepCell& c : result_.cells) {
+            if (c.status == CellStatus::Failed) {
+                problems_->setText(
+                    tr("First failed cell: %1").arg(QString::fromStdString(c.message)));
+                break;
+            }
+        }
+        progress_->setValue(static_cast<int>(result_.cells.size()));
+        replot();
+        emit finished();
+        return;
+    }
+    if (ready.empty()) return;
+    progress_->setValue(static_cast<int>(p.done));
+    status_->setText(tr("%1 / %2 cells, %3 failed — elapsed %4, remaining ~%5")
+                         .arg(p.done)
+                         .arg(p.total)
+                         .arg(p.failed)
+                         .arg(clock(p.elapsedSeconds))
+                         .arg(clock(p.remainingSeconds)));
+    replot();
+}
+
+void SweepDock::setResult(const SweepResult& result) {
+    if (isRunning()) return;
+    result_ = result;
+    setDefinition(result.definition);
+    progress_->setRange(0, std::max(1, static_cast<int>(result_.cells.size())));
+    progress_->setValue(
+        static_cast<int>(result_.count(CellStatus::Ok) + result_.count(CellStatus::Failed)));
+    status_->setText(tr("Loaded: %1 ok, %2 failed of %3 cells")
+                         .arg(result_.count(CellStatus::Ok))
+                         .arg(result_.count(CellStatus::Failed))
+                         .arg(result_.cells.size()));
+    replot();
+}
+
+void SweepDock::replot() {
+    FigureOptions options;
+    options.quantity = static_cast<SweepQuantity>(quantity_->currentData().toInt());
+    options.title = result_.definition.base.title;
+    sweepPlot_->setOptions(options);
+    mapPlot_->setOptions(options);
+    if (result_.definition.isMap())
+        mapPlot_->rebuild();
+    else
+        sweepPlot_->rebuild();
+}
+
+void SweepDock::openCell(int index) {
+    if (index < 0 || static_cast<std::size_t>(index) >= result_.cells.size()) return;
+    const Parsed<Scenario> s = cellScenario(result_.definition, static_cast<std::size_t>(index));
+    if (!s.ok()) {
+        problems_->setText(QString::fromStdString(toString(s.problems.front())));
+        return;
+    }
+    emit openScenarioRequested(*s.value);
+}
+
+nlohmann::json SweepDock::toJson() const {
+    nlohmann::json j;
+    j["result"] = sweepResultToJson(result_);
+    j["quantity"] = sweepQuantityName(static_cast<SweepQuantity>(quantity_->currentData().toInt()));
+    j["threads"] = threads_->value();
+    j["base"] = scenarioToJson(base_);
+    return j;
+}
+
+bool SweepDock::fromJson(const nlohmann::json& j, QString* error) {
+    if (!j.is_object()) {
+        if (error) *error = tr("sweep state must be an object");
+        return false;
+    }
+    if (j.contains("base")) {
+        const Parsed<Scenario> base = scenarioFromJson(j["base"]);
+        if (base.ok()) base_ = *base.value;
+    }
+    if (j.contains("result") && !j["result"].is_null()) {
+        const Parsed<SweepResult> r = sweepResultFromJson(j["result"]);
+        if (r.ok() && !r.value->cells.empty()) {
+            setResult(*r.value);
+        } else if (!r.ok()) {
+            if (error) *error = QString::fromStdString(toString(r.problems.front()));
+            return false;
+        }
+    }
+    SweepQuantity q;
+    if (sweepQuantityFromName(j.value("quantity", std::string()), q)) {
+        quantity_->setCurrentIndex(quantity_->findData(static_cast<int>(q)));
+    }
+    threads_->setValue(j.value("threads", 0));
+    return true;
+}
+
+bool SweepDock::exportCsv(const QString& path, QString* error) const {
+    std::string message;
+    if (writeFileAtomically(path.toStdString(), sweepCsv(result_), &message)) return true;
+    if (error) *error = QString::fromStdString(message);
+    return false;
+}
+
+bool SweepDock::exportJson(const QString& path, QString* error) const {
+    std::string message;
+    if (saveSweepResultFile(path.toStdString(), result_, &message)) return true;
+    if (error) *error = QString::fromStdString(message);
+    return false;
+}
+
+QCustomPlot* SweepDock::currentPlot() const {
+    return result_.definition.isMap() ? static_cast<QCustomPlot*>(mapPlot_) : sweepPlot_;
+}
+
+bool SweepDock::exportPng(const QString& path) const {
+    return currentPlot()->savePng(path, 1200, 800);
+}
+
+bool SweepDock::exportPdf(const QString& path) const {
+    return currentPlot()->savePdf(path, 1200, 800);
+}
+
+void SweepDock::chooseAndExport(const QString& kind) {
+    const QString suffix = kind.toLower();
+    const QString path = QFileDialog::getSaveFileName(
+        this, tr("Export sweep as %1").arg(kind), QStringLiteral("sweep.") + suffix,
+        QStringLiteral("%1 (*.%2)").arg(kind, suffix));
+    if (path.isEmpty()) return;
+    QString error;
+    bool ok = false;
+    if (kind == QLatin1String("CSV"))
+        ok = exportCsv(path, &error);
+    else if (kind == QLatin1String("JSON"))
+        ok = exportJson(path, &error);
+    else if (kind == QLatin1String("PNG"))
+        ok = exportPng(path);
+    else
+        ok = exportPdf(path);
+    problems_->setText(ok ? QString()
+                          : tr("Export failed: %1").arg(error.isEmpty() ? path : error));
+}
+
+}  // namespace chainlab::ui

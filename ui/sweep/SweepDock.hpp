@@ -1,0 +1,100 @@
+// The Sweep / Map dock (Analysis → Sweep / Map…): choose one or two parameters with their
+// ranges, the oscillators and the Ω rule (fixed, or Eq. 35 per cell); run in the background
+// (core runSweep on a worker thread, OpenMP inside) with a progress bar, cells done, elapsed and
+// remaining time, and Cancel; results are plotted as cells finish (SweepPlot, MapPlot), a click
+// on a point or cell asks the main window to open that scenario, and results are saved with the
+// session (toJson/fromJson) or exported as CSV / JSON / PNG / PDF.
+#pragma once
+
+#include <QDockWidget>
+#include <QTimer>
+#include <memory>
+#include <nlohmann/json.hpp>
+
+#include "MapPlot.hpp"
+#include "SweepPlot.hpp"
+
+class QComboBox;
+class QDoubleSpinBox;
+class QLabel;
+class QLineEdit;
+class QProgressBar;
+class QPushButton;
+class QSpinBox;
+class QStackedWidget;
+
+namespace chainlab::ui {
+
+class SweepDock : public QDockWidget {
+    Q_OBJECT
+  public:
+    explicit SweepDock(QWidget* parent = nullptr);
+    ~SweepDock() override;
+
+    // The scenario the sweep varies (normally the main window's current one).
+    void setBaseScenario(const Scenario& scenario);
+    const Scenario& baseScenario() const { return base_; }
+
+    // The definition the form describes, or the problems with it (by field).
+    Parsed<SweepDefinition> definitionFromForm() const;
+    // Fills the form from a definition (its base becomes the base scenario).
+    void setDefinition(const SweepDefinition& definition);
+
+    bool start();  // false (problems shown at the form) when the definition is invalid
+    void cancel();
+    bool isRunning() const;
+    const SweepResult& result() const { return result_; }
+    // Shows a finished result (e.g. loaded from a session) without recomputing.
+    void setResult(const SweepResult& result);
+
+    // Session state: the form and the results (the core sweep JSON), and back.
+    nlohmann::json toJson() const;
+    bool fromJson(const nlohmann::json& json, QString* error = nullptr);
+
+    bool exportCsv(const QString& path, QString* error = nullptr) const;
+    bool exportJson(const QString& path, QString* error = nullptr) const;
+    bool exportPng(const QString& path) const;
+    bool exportPdf(const QString& path) const;
+
+    SweepPlot* sweepPlot() const { return sweepPlot_; }
+    MapPlot* mapPlot() const { return mapPlot_; }
+
+  signals:
+    void openScenarioRequested(const chainlab::Scenario& scenario);
+    void finished();  // a run ended (done or cancelled)
+
+  private:
+    struct Run;  // the worker thread and the cells it hands over
+    std::unique_ptr<Run> run_;
+    Scenario base_;
+    SweepResult result_;
+    QTimer poll_;
+
+    QComboBox* mode_ = nullptr;
+    QComboBox* parameter_[2] = {nullptr, nullptr};
+    QDoubleSpinBox* from_[2] = {nullptr, nullptr};
+    QDoubleSpinBox* to_[2] = {nullptr, nullptr};
+    QDoubleSpinBox* step_[2] = {nullptr, nullptr};
+    QComboBox* omegaRule_ = nullptr;
+    QLineEdit* oscillators_ = nullptr;
+    QSpinBox* threads_ = nullptr;
+    QComboBox* quantity_ = nullptr;
+    QPushButton* runButton_ = nullptr;
+    QPushButton* cancelButton_ = nullptr;
+    QProgressBar* progress_ = nullptr;
+    QLabel* status_ = nullptr;
+    QLabel* problems_ = nullptr;
+    QStackedWidget* plots_ = nullptr;
+    SweepPlot* sweepPlot_ = nullptr;
+    MapPlot* mapPlot_ = nullptr;
+
+    void buildForm(QWidget* panel);
+    void updateMode();
+    void pollRun();
+    void replot();
+    void openCell(int index);
+    void chooseAndExport(const QString& kind);
+    QCustomPlot* currentPlot() const;
+};
+
+}  // namespace chainlab::ui

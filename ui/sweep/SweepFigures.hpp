@@ -1,0 +1,53 @@
+// The sweep and map figures as files, drawn with the same plot classes as the GUI (SweepPlot,
+// MapPlot) on an offscreen Qt platform. This header has no Qt in it, so that chainlab-cli stays
+// Qt-free until a PNG is actually asked for: the first call creates the QApplication, with
+// QT_QPA_PLATFORM=offscreen when there is no display.
+#pragma once
+
+#include <cstddef>
+#include <string>
+#include <vector>
+
+#include "chainlab/sweep.hpp"
+
+namespace chainlab::ui {
+
+// What a sweep or map plot shows for each oscillator of a cell.
+enum class SweepQuantity { DtauMax, RMax, Amplitude, Range, DtauMaxNeighbour, RMaxNeighbour };
+const char* sweepQuantityName(SweepQuantity quantity);   // "dtau_max", "r_max", ...
+std::string sweepQuantityLabel(SweepQuantity quantity);  // "Δτ_max/T (vs X_0)", ...
+bool sweepQuantityFromName(const std::string& name, SweepQuantity& quantity);
+// NaN when the cell has no value (not ok, oscillator absent).
+double cellQuantity(const SweepCell& cell, std::size_t slot, SweepQuantity quantity);
+
+struct FigureOptions {
+    SweepQuantity quantity = SweepQuantity::DtauMax;
+    std::vector<std::size_t> shown;  // which of definition.oscillators (indices); empty: all
+    std::string title;
+    int width = 900, height = 600;
+    bool logY = false;              // sweeps: logarithmic value axis (ranges that span decades)
+    double yMin = 0.0, yMax = 0.0;  // sweeps: fixed value range when yMax > yMin
+};
+
+// Creates the QApplication if there is none (offscreen without a display). Returns false with a
+// message when Qt cannot start.
+bool ensureGuiApplication(std::string* error = nullptr);
+
+bool writeSweepPng(const SweepResult& result, const FigureOptions& options, const std::string& path,
+                   std::string* error = nullptr);
+// A map of the first slot in options.shown (or of the first oscillator).
+bool writeMapPng(const SweepResult& result, const FigureOptions& options, const std::string& path,
+                 std::string* error = nullptr);
+
+// Plain curves y(x) (the linear response of Fig. 5): style 0 solid, 1 dashed, 2 dotted.
+struct Curve {
+    std::string label;
+    std::vector<double> x, y;
+    std::size_t oscillator = 1, n = 1;  // colour of oscillator i of n
+    int style = 0;
+};
+bool writeCurvesPng(const std::vector<Curve>& curves, const std::string& xLabel,
+                    const std::string& yLabel, const FigureOptions& options,
+                    const std::string& path, std::string* error = nullptr);
+
+}  // namespace chainlab::ui
