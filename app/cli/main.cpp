@@ -64,7 +64,8 @@ const std::vector<Command>& commands() {
          "  --json FILE            definition + results (reloadable by the GUI)\n"
          "  --png FILE             plot (offscreen); --plot dtau_max (default), r_max,\n"
          "                         amplitude, range, dtau_max_neighbour, r_max_neighbour\n"
-         "  --threads N            parallel cells (default: all cores); progress on stderr\n",
+         "  --threads N            parallel cells (default: all cores); progress on stderr\n"
+         "  --load FILE            re-plot a saved --json result (with --csv/--png), no run\n",
          sweepCommand},
         {"map", "run a scenario over a grid of two parameters (Fig. 13)",
          "usage: chainlab-cli map [SCENARIO] --x NAME:FROM:TO:STEP --y NAME:FROM:TO:STEP\n"

@@ -38,8 +38,8 @@ std::string duration(double seconds) {
 }
 
 const std::vector<std::string>& commonValued() {
-    static const std::vector<std::string> v{"omega-from", "oscillators", "csv",    "json",
-                                            "png",        "plot",        "threads"};
+    static const std::vector<std::string> v{"omega-from", "oscillators", "csv",     "json",
+                                            "png",        "plot",        "threads", "load"};
     return v;
 }
 
@@ -110,6 +110,23 @@ bool writePng(const SweepResult& result, const std::string& path, const std::str
 
 namespace {
 
+// --load FILE: a saved result (JSON) written again as CSV / PNG, nothing recomputed.
+int writeSaved(const Options& options) {
+    const Parsed<SweepResult> loaded = loadSweepResultFile(options.get("load"));
+    if (!loaded.ok()) return reportProblems(loaded.problems);
+    std::string error;
+    if (options.has("csv") &&
+        !writeFileAtomically(options.get("csv"), sweepCsv(*loaded.value), &error)) {
+        return reportProblems({{"--csv", error}});
+    }
+    if (options.has("png") &&
+        !writePng(*loaded.value, options.get("png"), options.get("plot", "dtau_max"),
+                  loaded.value->definition.base.title, error)) {
+        return reportProblems({{"--png", error}});
+    }
+    return kExitOk;
+}
+
 int runAndWrite(const Options& options, SweepDefinition definition,
                 std::vector<Problem>& problems) {
     if (options.has("omega-from") &&
@@ -178,6 +195,7 @@ int sweepCommand(const Arguments& args) {
         std::cerr << "chainlab-cli: " << error << "\n";
         return kExitBadInput;
     }
+    if (options.has("load")) return writeSaved(options);
     std::vector<Problem> problems;
     const std::optional<Scenario> scenario = loadScenario(options, problems);
     SweepDefinition definition;
@@ -215,6 +233,7 @@ int mapCommand(const Arguments& args) {
         std::cerr << "chainlab-cli: " << error << "\n";
         return kExitBadInput;
     }
+    if (options.has("load")) return writeSaved(options);
     std::vector<Problem> problems;
     const std::optional<Scenario> scenario = loadScenario(options, problems);
     SweepDefinition definition;

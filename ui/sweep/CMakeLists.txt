@@ -1,16 +1,20 @@
-#Sweep / Map dock and its plots(issue #4).Also used offscreen by chainlab - cli for PNGs.
-set(CMAKE_AUTOMOC ON) add_library(
-    chainlab_sweepui STATIC SweepFigures.cpp SweepFigures.hpp SweepPlot.cpp SweepPlot.hpp MapPlot
-        .cpp MapPlot.hpp SweepDock.cpp SweepDock
-        .hpp) target_include_directories(chainlab_sweepui PUBLIC
-                                             $<BUILD_INTERFACE : ${CMAKE_CURRENT_SOURCE_DIR}>)
-    target_link_libraries(chainlab_sweepui PUBLIC chainlab::core Qt6::Widgets Qt6::PrintSupport
-                              QCustomPlotQt6::QCustomPlotQt6) if (TARGET chainlab_palette)
-        target_link_libraries(chainlab_sweepui PUBLIC chainlab_palette) else()
-#Built before(or without) ui / : take the shared colours directly.
-            target_sources(chainlab_sweepui PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} /../ Palette.cpp)
-                target_include_directories(
-                    chainlab_sweepui PUBLIC $<BUILD_INTERFACE : ${CMAKE_CURRENT_SOURCE_DIR} /..>)
-                    endif() target_compile_options(chainlab_sweepui PRIVATE ${CHAINLAB_WARNINGS})
-                        set_target_properties(
-                            chainlab_sweepui PROPERTIES POSITION_INDEPENDENT_CODE ON)
+# Sweep / Map dock and its plots (issue #4). Also used offscreen by chainlab-cli for PNGs.
+set(CMAKE_AUTOMOC ON)
+add_library(chainlab_sweepui STATIC
+  SweepFigures.cpp SweepFigures.hpp
+  SweepPlot.cpp SweepPlot.hpp
+  MapPlot.cpp MapPlot.hpp
+  SweepDock.cpp SweepDock.hpp
+)
+target_include_directories(chainlab_sweepui PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>)
+target_link_libraries(chainlab_sweepui PUBLIC chainlab::core Qt6::Widgets Qt6::PrintSupport
+                                              QCustomPlotQt6::QCustomPlotQt6)
+if(TARGET chainlab_palette)
+  target_link_libraries(chainlab_sweepui PUBLIC chainlab_palette)
+else()
+  # Built before (or without) ui/: take the shared colours directly.
+  target_sources(chainlab_sweepui PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../Palette.cpp)
+  target_include_directories(chainlab_sweepui PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/..>)
+endif()
+target_compile_options(chainlab_sweepui PRIVATE ${CHAINLAB_WARNINGS})
+set_target_properties(chainlab_sweepui PROPERTIES POSITION_INDEPENDENT_CODE ON)

@@ -55,6 +55,7 @@ MapPlot::MapPlot(QWidget* parent) : QCustomPlot(parent) {
     title_ = new QCPTextElement(this, QString(), QFont(font().family(), 11, QFont::Bold));
     plotLayout()->addElement(0, 0, title_);
     map_ = new QCPColorMap(xAxis, yAxis);
+    map_->removeFromLegend();  // the legend lists only the Eq. 35 curve
     scale_ = new QCPColorScale(this);
     plotLayout()->addElement(1, 1, scale_);
     scale_->setType(QCPAxis::atRight);
