@@ -45,27 +45,12 @@ Averages numericalAverage(const Chain& c, const Excitation& e, const std::vector
     return avg;
 }
 
-Chain randomNonUniformChain(std::size_t n, std::mt19937& rng) {
-    std::uniform_real_distribution<double> u(0.2, 2.0);
-    Chain c;
-    for (std::size_t i = 0; i < n; ++i) {
-        const bool last = i + 1 == n;
-        c.alphaLeft.push_back(u(rng));
-        c.alphaRight.push_back(last ? 0.0 : u(rng));
-        c.betaLeft.push_back(0.2 * u(rng));
-        c.betaRight.push_back(last ? 0.0 : 0.2 * u(rng));
-        c.gammaLeft.push_back(0.05 * u(rng));
-        c.gammaRight.push_back(last ? 0.0 : 0.05 * u(rng));
-    }
-    return c;
-}
-
 TEST(Eqs18And19, SlowFlowEqualsThePeriodAverageOfTheFullEquations) {
     std::mt19937 rng(2017);
     std::uniform_real_distribution<double> amp(0.1, 1.2), ang(-M_PI, M_PI), w(0.5, 3.0);
     for (int trial = 0; trial < 20; ++trial) {
         const std::size_t n = 2 + trial % 5;
-        const Chain c = randomNonUniformChain(n, rng);
+        const Chain c = testing::randomLinkChain(n, rng, 0.2, 2.0, 0.2);
         const Excitation e{amp(rng), w(rng), 0.0};
         std::vector<double> s(2 * n), ds(2 * n);
         for (std::size_t i = 0; i < n; ++i) {
@@ -86,7 +71,7 @@ TEST(Eqs18And19, SlowFlowEqualsThePeriodAverageOfTheFullEquations) {
 TEST(Eq19Misprint, PrintedLinearTermsWithoutAmplitudesDisagreeWithTheAverage) {
     // As printed: −α_{i,i-1} C_i/(2Ω a_i) − α_{i,i+1} C_{i+1}/(2Ω a_i), no a_{i±1}.
     std::mt19937 rng(31);
-    const Chain c = randomNonUniformChain(3, rng);
+    const Chain c = testing::randomLinkChain(3, rng, 0.2, 2.0, 0.2);
     const Excitation e{0.7, 1.9, 0.0};
     const std::vector<double> a{0.4, 0.9, 0.3}, phi{0.5, -1.0, 2.0};
     std::vector<double> s{0.4, 0.9, 0.3, 0.5, -1.0, 2.0}, ds(6);

@@ -5,30 +5,16 @@
 #include <random>
 
 #include "chainlab/dynamics.hpp"
+#include "testing_support.hpp"
 
 namespace chainlab {
 namespace {
-
-Chain randomChain(std::size_t n, std::mt19937& rng) {
-    std::uniform_real_distribution<double> u(0.1, 1.5);
-    Chain c;
-    for (std::size_t i = 0; i < n; ++i) {
-        const bool last = i + 1 == n;
-        c.alphaLeft.push_back(u(rng));
-        c.alphaRight.push_back(last ? 0.0 : u(rng));
-        c.betaLeft.push_back(0.3 * u(rng));
-        c.betaRight.push_back(last ? 0.0 : 0.3 * u(rng));
-        c.gammaLeft.push_back(0.05 * u(rng));
-        c.gammaRight.push_back(last ? 0.0 : 0.05 * u(rng));
-    }
-    return c;
-}
 
 TEST(Eq7, RightHandSideMatchesTheEquationAsPrinted) {
     std::mt19937 rng(3);
     std::normal_distribution<double> g(0.0, 0.7);
     const std::size_t n = 6;
-    const Chain c = randomChain(n, rng);
+    const Chain c = testing::randomLinkChain(n, rng, 0.1, 1.5, 0.3);
     const Excitation e{0.6, 1.7, 0.3};
     const Friction f{true, 0.05, 50.0};
     const ChainDynamics dynamics(c, e, f);
@@ -56,8 +42,8 @@ TEST(Jacobian, AgreesWithFiniteDifferences) {
     std::mt19937 rng(5);
     std::normal_distribution<double> g(0.0, 0.5);
     const std::size_t n = 5, m = 2 * n;
-    const ChainDynamics dynamics(randomChain(n, rng), Excitation{0.8, 2.1, 0.0},
-                                 Friction{true, 0.05, 20.0});
+    const ChainDynamics dynamics(testing::randomLinkChain(n, rng, 0.1, 1.5, 0.3),
+                                 Excitation{0.8, 2.1, 0.0}, Friction{true, 0.05, 20.0});
     std::vector<double> y(m), J(m * m), dfdt(m), fp(m), fm(m);
     for (double& v : y) v = g(rng);
     const double tau = 1.3;
