@@ -4,6 +4,8 @@
 #include <cmath>
 #include <complex>
 
+#include "correlation_engine.hpp"
+
 namespace chainlab {
 
 WindowCollector::WindowCollector(std::size_t n, double tauFrom, double gridStep)
@@ -59,6 +61,14 @@ SteadyStateSummary analyseSteadyState(const SeriesWindow& window, int samplesPer
     const std::size_t n = window.X.size() - 1;
     const std::vector<double>& x0 = window.X[0];
     bool allIn = n > 0, allAnti = n > 0;
+    // e^{−iψ} on the window's samples, ψ = Ωτ + phase of X_0: the same for every oscillator.
+    std::vector<double> cosPsi(W), sinPsi(W);
+    for (std::size_t s = 0; s < W; ++s) {
+        const double psi = Omega * window.tau[first + s] + exciterPhase;
+        cosPsi[s] = std::cos(psi);
+        sinPsi[s] = std::sin(psi);
+    }
+    detail::CrossCorrelator correlator(count, W, lags);
     for (std::size_t i = 1; i <= n; ++i) {
         const std::vector<double>& x = window.X[i];
         OscillatorSummary o;
@@ -68,18 +78,19 @@ SteadyStateSummary analyseSteadyState(const SeriesWindow& window, int samplesPer
         o.maxX = *hi;
         o.range = o.maxX - o.minX;
         o.amplitude = 0.5 * o.range;
-        // First harmonic at Ω over whole periods: (2/W) Σ X e^{−iψ}, ψ = Ωτ + phase of X_0.
-        std::complex<double> sum(0.0, 0.0);
-        for (std::size_t s = first; s < count; ++s) {
-            const double psi = Omega * window.tau[s] + exciterPhase;
-            sum += x[s] * std::complex<double>(std::cos(psi), -std::sin(psi));
+        // First harmonic at Ω over whole periods: (2/W) Σ X e^{−iψ}.
+        double re = 0.0, im = 0.0;
+        const double* xw = x.data() + first;
+        for (std::size_t s = 0; s < W; ++s) {
+            re += xw[s] * cosPsi[s];
+            im += xw[s] * -sinPsi[s];
         }
+        std::complex<double> sum(re, im);
         sum *= 2.0 / static_cast<double>(W);
         o.harmonicAmplitude = std::abs(sum);
         o.harmonicPhase = std::arg(sum);
-        const CorrelationCurve vsExciter = crossCorrelation(x.data(), x0.data(), count, W, lags);
-        const CorrelationCurve vsNeighbour =
-            crossCorrelation(x.data(), window.X[i - 1].data(), count, W, lags);
+        const CorrelationCurve vsExciter = correlator.correlate(x.data(), x0.data());
+        const CorrelationCurve vsNeighbour = correlator.correlate(x.data(), window.X[i - 1].data());
         o.dtauMax = vsExciter.dtauMax;
         o.rMax = vsExciter.rMax;
         o.dtauMaxNeighbour = vsNeighbour.dtauMax;

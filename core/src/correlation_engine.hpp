@@ -1,0 +1,52 @@
+// Internal: Eq. 39 for many pairs of one window at once (the steady-state analysis correlates
+// every oscillator with X_0 and with its left neighbour). Long windows go through a real FFT of
+// size N ≥ W + lags − 1: the windowed X_i sits at [lags−1, W+lags−1) of a zero-padded buffer,
+// the delayed X_j at [0, W+lags−1), and IFFT(A·conj(B))[J] is then exactly the lag-J sum (no
+// cyclic wrap reaches the first `lags` outputs). The spectra of a series are cached, so each
+// series is transformed once per role. Same results as the direct sum up to rounding.
+#pragma once
+
+#include <complex>
+#include <cstddef>
+#include <memory>
+#include <vector>
+
+#include "chainlab/correlation.hpp"
+
+namespace chainlab::detail {
+
+class CrossCorrelator {
+public:
+    // The same conditions as crossCorrelation(): an invalid geometry gives empty curves.
+    CrossCorrelator(std::size_t count, std::size_t windowSamples, std::size_t lags);
+    ~CrossCorrelator();
+    CrossCorrelator(const CrossCorrelator&) = delete;
+    CrossCorrelator& operator=(const CrossCorrelator&) = delete;
+
+    // xi, xj of length `count`; their data must not change while this object is used (the
+    // spectra are cached by address).
+    CorrelationCurve correlate(const double* xi, const double* xj);
+
+private:
+    using Spectrum = std::vector<std::complex<double>>;
+    struct Fft;
+    const Spectrum& spectrum(const double* x, bool windowRole);
+
+    std::size_t count_, W_, lags_, N_ = 0;
+    bool valid_ = false, useFft_ = false;
+    std::unique_ptr<Fft> fft_;
+    std::vector<double> buffer_, r_;
+    struct Cached {
+        const double* x = nullptr;
+        Spectrum s;
+    };
+    Cached window_;       // the last windowed series
+    Cached delayed_[2];  // the last two delayed series, least recently used replaced (X_0 stays)
+    std::size_t lastUse_[2] = {0, 0}, clock_ = 0;
+    Spectrum product_;
+};
+
+// Δτ_max and r_max of a curve whose r and shift are filled (shared with crossCorrelation).
+void locateMaximum(CorrelationCurve& curve);
+
+}  // namespace chainlab::detail
