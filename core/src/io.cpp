@@ -496,8 +496,7 @@ std::optional<Problem> applyOverride(json& document, const std::string& assignme
     std::string segment;
     std::vector<std::string> parts;
     while (std::getline(segments, segment, '.')) parts.push_back(segment);
-    for (std::size_t k = 0; k < parts.size(); ++k) {
-        const std::string& key = parts[k];
+    for (const std::string& key : parts) {
         if (key.empty()) return Problem{path, "empty key in override path"};
         const bool isIndex = key.find_first_not_of("0123456789") == std::string::npos;
         if (node->is_array() && isIndex) {

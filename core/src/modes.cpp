@@ -9,7 +9,7 @@
 namespace chainlab {
 
 Eigen::MatrixXd stiffnessMatrix(const Chain& c) {
-    const Eigen::Index n = static_cast<Eigen::Index>(c.size());
+    const auto n = static_cast<Eigen::Index>(c.size());
     Eigen::MatrixXd K = Eigen::MatrixXd::Zero(n, n);
     for (Eigen::Index i = 0; i < n; ++i) {
         K(i, i) = c.omegaSquared(static_cast<std::size_t>(i));
@@ -20,7 +20,7 @@ Eigen::MatrixXd stiffnessMatrix(const Chain& c) {
 }
 
 Eigen::MatrixXd dampingMatrix(const Chain& c) {
-    const Eigen::Index n = static_cast<Eigen::Index>(c.size());
+    const auto n = static_cast<Eigen::Index>(c.size());
     Eigen::MatrixXd G = Eigen::MatrixXd::Zero(n, n);
     for (Eigen::Index i = 0; i < n; ++i) {
         const auto k = static_cast<std::size_t>(i);
