@@ -51,9 +51,8 @@ SteadyStateSummary analyseSteadyState(const SeriesWindow& window, int samplesPer
     const std::size_t count = window.samples();
     const auto lags = static_cast<std::size_t>(std::max(1, samplesPerPeriod));
     if (window.X.empty() || count < 2 * lags) return summary;
-    const std::size_t periods =
-        std::min<std::size_t>(static_cast<std::size_t>(std::max(1, windowPeriods)),
-                              (count - lags + 1) / lags);
+    const std::size_t periods = std::min<std::size_t>(
+        static_cast<std::size_t>(std::max(1, windowPeriods)), (count - lags + 1) / lags);
     const std::size_t W = periods * lags;
     const std::size_t first = count - W;
     summary.valid = true;

@@ -119,8 +119,8 @@ CorrelationCurve CrossCorrelator::correlate(const double* xi, const double* xj) 
 void locateMaximum(CorrelationCurve& curve) {
     const std::size_t lags = curve.r.size();
     if (lags == 0) return;
-    const auto best = static_cast<std::size_t>(
-        std::max_element(curve.r.begin(), curve.r.end()) - curve.r.begin());
+    const auto best = static_cast<std::size_t>(std::max_element(curve.r.begin(), curve.r.end()) -
+                                               curve.r.begin());
     // r is periodic in the lag over one period of a periodic steady state: refine the maximum
     // with a parabola through its cyclic neighbours.
     const double left = curve.r[(best + lags - 1) % lags];
@@ -136,8 +136,8 @@ void locateMaximum(CorrelationCurve& curve) {
     if (shift >= 1.0) shift = 0.0;
     curve.dtauMax = shift;
     // Height of that parabola's vertex.
-    curve.rMax = offset != 0.0 ? centre - 0.125 * (left - right) * (left - right) / curvature
-                               : centre;
+    curve.rMax =
+        offset != 0.0 ? centre - 0.125 * (left - right) * (left - right) / curvature : centre;
 }
 
 }  // namespace detail
@@ -150,9 +150,12 @@ CorrelationCurve crossCorrelation(const double* xi, const double* xj, std::size_
 
 const char* regimeName(Regime regime) {
     switch (regime) {
-        case Regime::InPhase: return "in-phase";
-        case Regime::AntiPhase: return "anti-phase";
-        case Regime::Neither: return "neither";
+        case Regime::InPhase:
+            return "in-phase";
+        case Regime::AntiPhase:
+            return "anti-phase";
+        case Regime::Neither:
+            return "neither";
     }
     return "neither";
 }

@@ -16,7 +16,7 @@
 namespace chainlab::detail {
 
 class CrossCorrelator {
-public:
+  public:
     // The same conditions as crossCorrelation(): an invalid geometry gives empty curves.
     CrossCorrelator(std::size_t count, std::size_t windowSamples, std::size_t lags);
     ~CrossCorrelator();
@@ -27,7 +27,7 @@ public:
     // spectra are cached by address).
     CorrelationCurve correlate(const double* xi, const double* xj);
 
-private:
+  private:
     using Spectrum = std::vector<std::complex<double>>;
     struct Fft;
     const Spectrum& spectrum(const double* x, bool windowRole);
@@ -40,7 +40,7 @@ private:
         const double* x = nullptr;
         Spectrum s;
     };
-    Cached window_;       // the last windowed series
+    Cached window_;      // the last windowed series
     Cached delayed_[2];  // the last two delayed series, least recently used replaced (X_0 stays)
     std::size_t lastUse_[2] = {0, 0}, clock_ = 0;
     Spectrum product_;

@@ -20,9 +20,12 @@ namespace odeint = boost::numeric::odeint;
 
 const char* runStatusName(RunStatus status) {
     switch (status) {
-        case RunStatus::Finished: return "finished";
-        case RunStatus::Cancelled: return "cancelled";
-        case RunStatus::Failed: return "failed";
+        case RunStatus::Finished:
+            return "finished";
+        case RunStatus::Cancelled:
+            return "cancelled";
+        case RunStatus::Failed:
+            return "failed";
     }
     return "failed";
 }
@@ -52,7 +55,7 @@ struct KernelSystem {
 
 template <std::size_t N>
 class Dop853Engine final : public detail::DenseEngine {
-public:
+  public:
     Dop853Engine(const ChainDynamics& dynamics, const RunSettings& run, double maxStep,
                  std::uint64_t* count)
         : stepper_(run.atol, run.rtol, maxStep),
@@ -71,7 +74,7 @@ public:
     double currentStep() const override { return stepper_.current_time_step(); }
     std::size_t stateSize() const override { return out_.size(); }
 
-private:
+  private:
     detail::Dop853Dense<2 * N> stepper_;
     KernelSystem<N> system_;
     VectorState out_;
@@ -90,21 +93,23 @@ std::unique_ptr<detail::DenseEngine> makeEngine(Method method, const ChainDynami
     const std::size_t size = dynamics->stateSize();
     if (method == Method::Rosenbrock4) {
         kernel = detail::ChainKernel(*dynamics);
-        TridiagonalDense stepper(
-            odeint::rosenbrock4_controller<detail::TridiagonalRosenbrock4>(run.atol, run.rtol,
-                                                                           maxStep));
-        detail::TridiagonalRosenbrock4::System system{&kernel, &counters.rhs,
-                                                      &counters.jacobian};
+        TridiagonalDense stepper(odeint::rosenbrock4_controller<detail::TridiagonalRosenbrock4>(
+            run.atol, run.rtol, maxStep));
+        detail::TridiagonalRosenbrock4::System system{&kernel, &counters.rhs, &counters.jacobian};
         return std::make_unique<detail::OdeintDenseEngine<TridiagonalDense, VectorState,
                                                           detail::TridiagonalRosenbrock4::System>>(
             stepper, system, size);
     }
     if (method == Method::Dop853) {
         switch (dynamics->size()) {
-            case 1: return std::make_unique<Dop853Engine<1>>(*dynamics, run, maxStep, &counters.rhs);
-            case 2: return std::make_unique<Dop853Engine<2>>(*dynamics, run, maxStep, &counters.rhs);
-            case 3: return std::make_unique<Dop853Engine<3>>(*dynamics, run, maxStep, &counters.rhs);
-            case 4: return std::make_unique<Dop853Engine<4>>(*dynamics, run, maxStep, &counters.rhs);
+            case 1:
+                return std::make_unique<Dop853Engine<1>>(*dynamics, run, maxStep, &counters.rhs);
+            case 2:
+                return std::make_unique<Dop853Engine<2>>(*dynamics, run, maxStep, &counters.rhs);
+            case 3:
+                return std::make_unique<Dop853Engine<3>>(*dynamics, run, maxStep, &counters.rhs);
+            case 4:
+                return std::make_unique<Dop853Engine<4>>(*dynamics, run, maxStep, &counters.rhs);
             default:
                 return std::make_unique<Dop853Engine<0>>(*dynamics, run, maxStep, &counters.rhs);
         }
@@ -116,6 +121,49 @@ std::unique_ptr<detail::DenseEngine> makeEngine(Method method, const ChainDynami
         detail::OdeintDenseEngine<decltype(stepper), VectorState, ExplicitSystem>>(
         stepper, ExplicitSystem{dynamics}, size);
 }
+
+// X_0 = a0 cos(Ωτ_I + φ) on the grid τ_I = I h by a rotation recurrence anchored with libm at
+// every I that is a multiple of kAnchor (drift < 1e-14 relative): the value depends on I only,
+// so runs that start sampling at different I give identical X_0.
+class ExciterSampler {
+  public:
+    ExciterSampler(const Excitation& e, double h)
+        : a0_(e.a0),
+          Omega_(e.Omega),
+          phase_(e.phase),
+          h_(h),
+          cd_(std::cos(e.Omega * h)),
+          sd_(std::sin(e.Omega * h)) {}
+    double operator()(double tau) {
+        const auto I = static_cast<std::int64_t>(std::llround(tau / h_));
+        if (std::fabs(tau - static_cast<double>(I) * h_) > 1e-9 * h_) {  // off the grid
+            next_ = -1;
+            return a0_ * std::cos(Omega_ * tau + phase_);
+        }
+        if (I != next_ || I % kAnchor == 0) {
+            const std::int64_t anchor = I - I % kAnchor;
+            const double psi = Omega_ * (static_cast<double>(anchor) * h_) + phase_;
+            c_ = std::cos(psi);
+            s_ = std::sin(psi);
+            for (std::int64_t k = anchor; k < I; ++k) rotate();
+        } else {
+            rotate();
+        }
+        next_ = I + 1;
+        return a0_ * c_;
+    }
+
+  private:
+    static constexpr std::int64_t kAnchor = 64;
+    void rotate() {
+        const double c = c_ * cd_ - s_ * sd_;
+        s_ = s_ * cd_ + c_ * sd_;
+        c_ = c;
+    }
+    double a0_, Omega_, phase_, h_, cd_, sd_;
+    double c_ = 1.0, s_ = 0.0;
+    std::int64_t next_ = -1;
+};
 
 std::string joinProblems(const std::vector<Problem>& problems) {
     std::string text = "invalid scenario:";
@@ -143,7 +191,7 @@ struct Simulator::Impl {
     std::vector<double> scratch;
     SolverStats stats;
     std::uint64_t rhsBefore = 0, jacobianBefore = 0;  // counts of replaced dynamics
-    Counters kernelCounts;     // evaluations by the fast paths (not counted by ChainDynamics)
+    Counters kernelCounts;       // evaluations by the fast paths (not counted by ChainDynamics)
     detail::ChainKernel kernel;  // the Rosenbrock system points at it
 
     void rebuildDynamics() {
@@ -185,13 +233,27 @@ Simulator::Simulator(const Scenario& scenario, std::size_t chunkSamples)
 
 Simulator::~Simulator() = default;
 
-double Simulator::tau() const { return impl_->tau; }
-double Simulator::gridStep() const { return impl_->grid.h; }
-std::size_t Simulator::size() const { return impl_->chain.size(); }
-const std::vector<double>& Simulator::state() const { return impl_->state; }
-const Excitation& Simulator::excitation() const { return impl_->excitation; }
-const Chain& Simulator::chain() const { return impl_->chain; }
-const Friction& Simulator::friction() const { return impl_->friction; }
+double Simulator::tau() const {
+    return impl_->tau;
+}
+double Simulator::gridStep() const {
+    return impl_->grid.h;
+}
+std::size_t Simulator::size() const {
+    return impl_->chain.size();
+}
+const std::vector<double>& Simulator::state() const {
+    return impl_->state;
+}
+const Excitation& Simulator::excitation() const {
+    return impl_->excitation;
+}
+const Chain& Simulator::chain() const {
+    return impl_->chain;
+}
+const Friction& Simulator::friction() const {
+    return impl_->friction;
+}
 SolverStats Simulator::stats() const {
     impl_->updateStats();
     return impl_->stats;
@@ -249,9 +311,10 @@ RunOutcome Simulator::advanceTo(double tauTarget, const ChunkSink& sink,
     };
     startChunk();
     const double* last = nullptr;
+    ExciterSampler exciter(s.excitation, s.grid.h);
     auto deliver = [&](double tau, const double* y) {
         chunk->tau.push_back(tau);
-        chunk->x0.push_back(s.dynamics->exciterPosition(tau));
+        chunk->x0.push_back(exciter(tau));
         chunk->X.insert(chunk->X.end(), y, y + n);
         chunk->V.insert(chunk->V.end(), y + n, y + 2 * n);
         last = y;  // copied into s.state once, after the loop (not per sample)
@@ -266,8 +329,8 @@ RunOutcome Simulator::advanceTo(double tauTarget, const ChunkSink& sink,
     const double maxStep = s.excitation.period() / 4.0;
     if (s.engineNeedsInit || !s.engine) {
         // Restart from the last delivered sample: live changes apply from there.
-        s.engine = makeEngine(s.method, &*s.dynamics, s.scenario.run, maxStep, s.kernelCounts,
-                              s.kernel);
+        s.engine =
+            makeEngine(s.method, &*s.dynamics, s.scenario.run, maxStep, s.kernelCounts, s.kernel);
         s.engine->initialize(s.state.data(), s.tau, s.grid.h / 16.0);
         s.engineNeedsInit = false;
     }
@@ -313,11 +376,98 @@ RunOutcome simulate(const Scenario& scenario, const ChunkSink& sink,
     return simulator.advanceTo(scenario.run.tauEnd, sink, cancel);
 }
 
-BatchResult runAnalysed(const Scenario& scenario) {
+namespace {
+
+// runAnalysed without a trace: nobody sees the samples before the analysis window, so the
+// transient is only stepped (no dense output, no chunks), and the window's samples go straight
+// into the columns the analysis reads. The steps are those of Simulator::advanceTo (sampling
+// does not change the step sequence), so the window and the end state are the same.
+bool runWindowed(const Scenario& scenario, BatchResult& result) {
+    if (!validate(scenario).empty()) return false;
+    const Chain chain = scenario.buildChain();
+    const ChainDynamics dynamics(chain, scenario.excitation, scenario.friction);
+    const std::size_t n = chain.size();
+    const double period = scenario.excitation.period();
+    detail::GridPosition grid;
+    grid.h = period / scenario.run.samplesPerPeriod;
+    Counters counters;
+    detail::ChainKernel kernel;
+    std::unique_ptr<detail::DenseEngine> engine = makeEngine(
+        scenario.resolvedMethod(), &dynamics, scenario.run, period / 4.0, counters, kernel);
+    std::vector<double> y(2 * n, 0.0);
+    const std::vector<double> x0 = scenario.initialDisplacements();
+    std::copy(x0.begin(), x0.end(), y.begin());
+    engine->initialize(y.data(), 0.0, grid.h / 16.0);
+
+    // The window: the samples with τ ≥ from, as WindowCollector takes them.
+    const double from = analysisWindowStart(scenario) - 1e-6 * grid.h;
+    auto first = static_cast<std::int64_t>(std::max(0.0, std::ceil(from / grid.h)));
+    while (first > 0 && static_cast<double>(first - 1) * grid.h >= from) --first;
+    while (static_cast<double>(first) * grid.h < from) ++first;
+    const auto last = static_cast<std::int64_t>(std::floor(scenario.run.tauEnd / grid.h + 1e-9));
+    // Samples row by row (one contiguous copy each), transposed into columns at the end.
+    const auto expected = static_cast<std::size_t>(std::max<std::int64_t>(0, last - first + 1));
+    SeriesWindow window;
+    window.h = grid.h;
+    window.X.assign(n + 1, {});
+    window.tau.reserve(expected);
+    window.X[0].reserve(expected);
+    std::vector<double> rows;
+    rows.reserve(expected * n);
+    ExciterSampler exciter(scenario.excitation, grid.h);
+    auto deliver = [&](double tau, const double* state) {
+        window.tau.push_back(tau);
+        window.X[0].push_back(exciter(tau));
+        rows.insert(rows.end(), state, state + n);
+    };
+    if (first == 0) deliver(0.0, y.data());
+    grid.nextSample = std::max<std::int64_t>(first, 1);
+    std::vector<double> scratch;
+    const detail::GridResult run =
+        detail::sampleOnGrid(*engine, grid, scenario.run.tauEnd, deliver, nullptr, scratch);
+    if (run.status != RunStatus::Finished) return false;  // the Simulator path reports it
+    // The state at exactly τ_end, as Simulator::stateAt.
+    std::uint64_t steps = run.steps;
+    const double tauEnd = scenario.run.tauEnd;
+    try {
+        while (engine->currentTime() < tauEnd) {
+            engine->step();
+            ++steps;
+            if (!std::isfinite(engine->currentState()[0])) return false;
+        }
+        result.endState.resize(2 * n);
+        engine->stateAt(tauEnd, result.endState.data());
+    } catch (const std::exception&) {
+        return false;
+    }
+    const std::size_t count = window.tau.size();
+    for (std::size_t i = 1; i <= n; ++i) window.X[i].resize(count);
+    constexpr std::size_t kBlock = 32;  // samples per block: the rows stay in cache
+    for (std::size_t k0 = 0; k0 < count; k0 += kBlock) {
+        const std::size_t k1 = std::min(count, k0 + kBlock);
+        for (std::size_t i = 0; i < n; ++i) {
+            double* column = window.X[i + 1].data();
+            for (std::size_t k = k0; k < k1; ++k) column[k] = rows[k * n + i];
+        }
+    }
+    result.outcome.status = RunStatus::Finished;
+    result.outcome.tau = static_cast<double>(last) * grid.h;
+    result.outcome.stats.method = scenario.resolvedMethod();
+    result.outcome.stats.steps = steps;
+    result.outcome.stats.rhsEvaluations = counters.rhs + dynamics.rhsEvaluations();
+    result.outcome.stats.jacobianEvaluations = counters.jacobian + dynamics.jacobianEvaluations();
+    result.summary =
+        analyseSteadyState(window, scenario.run.samplesPerPeriod, scenario.analysis.windowPeriods,
+                           scenario.excitation.Omega, scenario.excitation.phase);
+    return true;
+}
+
+}  // namespace
+
+BatchResult runAnalysedTrace(const Scenario& scenario) {
     BatchResult result;
     Simulator simulator(scenario);
-    WindowCollector collector(scenario.size(), analysisWindowStart(scenario),
-                              simulator.gridStep());
+    WindowCollector collector(scenario.size(), analysisWindowStart(scenario), simulator.gridStep());
     result.outcome = simulator.advanceTo(scenario.run.tauEnd,
                                          [&](TraceChunkPtr chunk) { collector.add(*chunk); });
     result.summary = analyseSteadyState(collector.window(), scenario.run.samplesPerPeriod,
@@ -329,6 +479,12 @@ BatchResult runAnalysed(const Scenario& scenario) {
     }
     result.outcome.stats = simulator.stats();
     return result;
+}
+
+BatchResult runAnalysed(const Scenario& scenario) {
+    BatchResult result;
+    if (runWindowed(scenario, result)) return result;
+    return runAnalysedTrace(scenario);  // invalid or failed runs: the Simulator's report
 }
 
 std::vector<BatchResult> runBatch(const std::vector<Scenario>& scenarios, int threads) {

@@ -3,7 +3,10 @@
 // sink), the steady-state window and its analysis (amplitudes, harmonic, correlations), plus the
 // state at exactly τ_end by dense output for the error against the peers' reference.
 // Prints one row in the peers' format (`./peer_gsl header`), so one table holds both.
+// --trace: single runs through a Simulator delivering every sample to a sink (what a GUI / CLI
+// run does); default: runAnalysed / runBatch, which skip the samples before the window (maps).
 //   chainlab-bench run W [--method auto|dop853|dopri5|rosenbrock4] [--threads T] [--reps R]
+//                        [--trace 1]
 #include <sys/resource.h>
 
 #include <algorithm>
@@ -54,11 +57,13 @@ int main(int argc, char** argv) {
     const std::string name = argv[2];
     Method method = Method::Automatic;
     int threads = 1, reps = 3;
+    bool trace = false;
     for (int i = 3; i + 1 < argc; i += 2) {
         const std::string opt = argv[i];
         if (opt == "--method" && !methodFromName(argv[i + 1], method)) return usage();
         if (opt == "--threads") threads = std::atoi(argv[i + 1]);
         if (opt == "--reps") reps = std::max(1, std::atoi(argv[i + 1]));
+        if (opt == "--trace") trace = std::atoi(argv[i + 1]) != 0;
     }
     bench::Workload w = bench::makeWorkload(name);
     if (w.cells.empty()) return usage();
@@ -69,9 +74,12 @@ int main(int argc, char** argv) {
     for (int r = 0; r < reps; ++r) {
         const auto t0 = std::chrono::steady_clock::now();
         const double c0 = cpuSeconds();
-        std::vector<BatchResult> out = w.cells.size() == 1
-                                           ? std::vector<BatchResult>{runAnalysed(w.cells[0])}
-                                           : runBatch(w.cells, threads);
+        std::vector<BatchResult> out;
+        if (w.cells.size() > 1) {
+            out = runBatch(w.cells, threads);
+        } else {
+            out.push_back(trace ? runAnalysedTrace(w.cells[0]) : runAnalysed(w.cells[0]));
+        }
         const double secs =
             std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
         if (secs < best) best = secs, bestCpu = cpuSeconds() - c0;
@@ -104,11 +112,13 @@ int main(int argc, char** argv) {
     }
     rusage usage{};
     getrusage(RUSAGE_SELF, &usage);
-    std::printf("%s\tchainlab\t%s%s\t%.0e\t%.0e\t%s\t%d\t%.4f\t%.4f\t%llu\t-\t%llu\t%llu\t%.2e\t%.2e"
-                "\t%.3g\tthreads %d, peak RSS %ld MB, incl. sampling + analysis\n",
-                name.c_str(), methodName(results[0].outcome.stats.method),
-                w.cells.size() > 1 ? "-batch" : "", w.cells[0].run.rtol, w.cells[0].run.atol,
-                ok ? "ok" : "FAIL", reps, best, bestCpu, steps, rhs, jac, errX, errState,
-                double(rhs) / best, threads, usage.ru_maxrss / 1024);
+    std::printf(
+        "%s\tchainlab\t%s%s\t%.0e\t%.0e\t%s\t%d\t%.4f\t%.4f\t%llu\t-\t%llu\t%llu\t%.2e\t%.2e"
+        "\t%.3g\t%s %d, peak RSS %ld MB, %s\n",
+        name.c_str(), methodName(results[0].outcome.stats.method),
+        w.cells.size() > 1 ? "-batch" : "", w.cells[0].run.rtol, w.cells[0].run.atol,
+        ok ? "ok" : "FAIL", reps, best, bestCpu, steps, rhs, jac, errX, errState,
+        double(rhs) / best, trace ? "trace thr" : "threads", threads, usage.ru_maxrss / 1024,
+        trace ? "every sample to a sink + analysis" : "window samples + analysis");
     return ok ? 0 : 1;
 }

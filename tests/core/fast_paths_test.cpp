@@ -107,8 +107,8 @@ TEST(FastPaths, Dop853MatchesDopri5OnTheGridAndInTheAnalysis) {
         for (std::size_t i = 0; i < n; ++i) {
             EXPECT_NEAR(fast.summary.oscillators[i].dtauMax, ref.summary.oscillators[i].dtauMax,
                         1e-5);
-            EXPECT_NEAR(fast.summary.oscillators[i].amplitude,
-                        ref.summary.oscillators[i].amplitude, 1e-7);
+            EXPECT_NEAR(fast.summary.oscillators[i].amplitude, ref.summary.oscillators[i].amplitude,
+                        1e-7);
         }
         // Automatic now means the fast path without friction.
         EXPECT_EQ(s.resolvedMethod(), Method::Dop853);
@@ -126,11 +126,11 @@ TEST(FastPaths, Dop853ConvergesAtHighOrderWithAccurateDenseOutput) {
     std::vector<double> y{1.0, 0.0}, times;
     for (int i = 0; i <= 400; ++i) times.push_back(0.0173 * i);
     double worst = 0.0;
-    boost::numeric::odeint::integrate_times(
-        stepper, system, y, times.begin(), times.end(), 0.01,
-        [&](const std::vector<double>& x, double t) {
-            worst = std::max(worst, std::fabs(x[0] - std::cos(2.0 * t)));
-        });
+    boost::numeric::odeint::integrate_times(stepper, system, y, times.begin(), times.end(), 0.01,
+                                            [&](const std::vector<double>& x, double t) {
+                                                worst = std::max(
+                                                    worst, std::fabs(x[0] - std::cos(2.0 * t)));
+                                            });
     EXPECT_LT(worst, 1e-10);
 }
 
@@ -208,6 +208,39 @@ TEST(FastPaths, BatchDoesNotDependOnThreadsAndEqualsSingleRuns) {
         EXPECT_EQ(y, one[k].endState);
         EXPECT_FALSE(sim.stateAt(cells[k].run.tauEnd + sim.gridStep(), y));
     }
+}
+
+// runAnalysed skips the samples before the window; it must give what the full trace gives.
+TEST(FastPaths, WindowOnlyRunEqualsTheFullTraceRun) {
+    for (std::size_t n : {3u, 12u}) {
+        Scenario s = basicScenario(n);
+        s.run.tauEnd = 200.0;
+        for (bool friction : {false, true}) {
+            s.friction.enabled = friction;
+            const BatchResult fast = runAnalysed(s), full = runAnalysedTrace(s);
+            ASSERT_EQ(fast.outcome.status, RunStatus::Finished);
+            EXPECT_EQ(fast.outcome.stats.steps, full.outcome.stats.steps);
+            // DOP853's dense output costs evaluations; Rosenbrock4's does not.
+            if (!friction) {
+                EXPECT_LT(fast.outcome.stats.rhsEvaluations, full.outcome.stats.rhsEvaluations);
+            }
+            EXPECT_EQ(fast.outcome.tau, full.outcome.tau);
+            EXPECT_EQ(fast.endState, full.endState);
+            ASSERT_TRUE(fast.summary.valid);
+            EXPECT_EQ(fast.summary.windowSamples, full.summary.windowSamples);
+            for (std::size_t i = 0; i < n; ++i) {
+                const OscillatorSummary &a = fast.summary.oscillators[i],
+                                        &b = full.summary.oscillators[i];
+                EXPECT_EQ(a.amplitude, b.amplitude);
+                EXPECT_EQ(a.harmonicAmplitude, b.harmonicAmplitude);
+                EXPECT_EQ(a.dtauMax, b.dtauMax);
+                EXPECT_EQ(a.rMaxNeighbour, b.rMaxNeighbour);
+            }
+        }
+    }
+    Scenario bad = basicScenario(3);
+    bad.run.tauEnd = -1.0;
+    EXPECT_EQ(runAnalysed(bad).outcome.status, RunStatus::Failed);
 }
 
 }  // namespace

@@ -22,7 +22,12 @@ struct BatchResult {
 // number of threads.
 std::vector<BatchResult> runBatch(const std::vector<Scenario>& scenarios, int threads = 0);
 
-// One run of the batch: what runBatch does for each scenario.
+// One run of the batch: what runBatch does for each scenario. No trace is kept, so the samples
+// before the analysis window are not computed (the steps are the same as with a trace).
 BatchResult runAnalysed(const Scenario& scenario);
+
+// The same result through a Simulator delivering every sample of the run to a sink, as an
+// interactive or CLI run does (for comparison and benchmarks).
+BatchResult runAnalysedTrace(const Scenario& scenario);
 
 }  // namespace chainlab
