@@ -47,8 +47,16 @@ template <std::size_t N>
 struct KernelSystem {
     detail::ChainKernel kernel;
     std::uint64_t* count;
+    double xe[16] = {}, ve[16] = {};  // X_0, X_0' at the stage times of the current step
     void operator()(const VectorState& y, VectorState& dydt, double tau) const {
         kernel.rhs<N>(y.data(), dydt.data(), tau);
+        ++*count;
+    }
+    void beginStep(double t, double h) {
+        kernel.exciterAt(t, h, detail::Dop853Tableau::c, 16, xe, ve);
+    }
+    void stage(const VectorState& y, VectorState& dydt, int s) const {
+        kernel.rhsWithExciter<N>(y.data(), dydt.data(), xe[s], ve[s]);
         ++*count;
     }
 };

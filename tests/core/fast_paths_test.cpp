@@ -243,5 +243,32 @@ TEST(FastPaths, WindowOnlyRunEqualsTheFullTraceRun) {
     EXPECT_EQ(runAnalysed(bad).outcome.status, RunStatus::Failed);
 }
 
+// The exciter at the stage times from one sincos per step: within a few ulp of libm.
+TEST(FastPaths, ExciterAtStageTimesEqualsDirectEvaluation) {
+    const ChainDynamics d = frictionChain(3);
+    detail::ChainKernel kernel(d);
+    kernel.Omega = 2.0736;
+    double xe[16], ve[16], worst = 0.0;
+    for (double t : {0.0, 1.3, 2999.7, 2.0e4}) {
+        for (double h : {1e-4, 0.05, 0.3, M_PI / 2 / kernel.Omega, 1.0}) {
+            kernel.exciterAt(t, h, detail::Dop853Tableau::c, 16, xe, ve);
+            for (int s = 0; s < 16; ++s) {
+                const double psi =
+                    kernel.Omega * (t + detail::Dop853Tableau::c[s] * h) + kernel.phase;
+                worst = std::max(worst, std::fabs(xe[s] - kernel.a0 * std::cos(psi)));
+                worst =
+                    std::max(worst, std::fabs(ve[s] + kernel.a0 * kernel.Omega * std::sin(psi)));
+            }
+        }
+    }
+    // Both are only as good as the rounding of Ω τ: at τ = 2e4 an ulp of Ω τ is 7e-12.
+    EXPECT_LT(worst, 1e-10);
+    kernel.exciterAt(0.0, 0.3, detail::Dop853Tableau::c, 16, xe, ve);
+    for (int s = 0; s < 16; ++s) {
+        const double psi = kernel.Omega * detail::Dop853Tableau::c[s] * 0.3 + kernel.phase;
+        EXPECT_NEAR(xe[s], kernel.a0 * std::cos(psi), 4e-16 * kernel.a0) << s;
+    }
+}
+
 }  // namespace
 }  // namespace chainlab

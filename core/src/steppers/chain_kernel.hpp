@@ -13,6 +13,21 @@
 
 namespace chainlab::detail {
 
+// t[k] = (−1)^(k/2) / k!, the Taylor coefficient of d^k in sin d (k odd) and cos d (k even).
+struct TaylorTable {
+    double t[23];
+};
+constexpr TaylorTable makeTaylorTable() {
+    TaylorTable table{};
+    double f = 1.0;
+    for (int k = 0; k < 23; ++k) {
+        if (k > 1) f *= k;
+        table.t[k] = ((k / 2) % 2 == 0 ? 1.0 : -1.0) / f;
+    }
+    return table;
+}
+inline constexpr TaylorTable kTaylor = makeTaylorTable();
+
 struct ChainKernel {
     std::size_t n = 0;
     const double *aL = nullptr, *aR = nullptr, *bL = nullptr, *bR = nullptr, *gL = nullptr,
@@ -42,14 +57,46 @@ struct ChainKernel {
     // y = [X_1..X_n, V_1..V_n], f = dy/dτ; y and f do not alias.
     template <std::size_t N>
     void rhs(const double* __restrict y, double* __restrict f, double tau) const {
+        const double psi = Omega * tau + phase;
+        rhsWithExciter<N>(y, f, a0 * std::cos(psi), -a0 * Omega * std::sin(psi));
+    }
+
+    // X_0, X_0' at the times t + c_s h, s < count, from one sincos at t: the offsets Ω c_s h
+    // are small (|Ω h| ≤ π/2 for steps of at most T/4), so their sin/cos are short Taylor
+    // polynomials (truncation < 1e-18) and angle addition does the rest (a few ulp).
+    void exciterAt(double t, double h, const double* c, int count, double* xe, double* ve) const {
+        const double psi = Omega * t + phase;
+        const double C = std::cos(psi), S = std::sin(psi);
+        const double w = Omega * h;
+        const bool small = std::fabs(w) <= 1.6;
+        for (int s = 0; s < count; ++s) {
+            const double d = w * c[s];
+            double sd, cd;
+            if (small) {
+                const double z = d * d;
+                const double* t = kTaylor.t;
+                double ps = t[21], pc = t[22];
+                for (int k = 19; k >= 3; k -= 2) ps = t[k] + z * ps;
+                for (int k = 20; k >= 2; k -= 2) pc = t[k] + z * pc;
+                sd = d + d * z * ps;
+                cd = 1.0 + z * pc;
+            } else {
+                sd = std::sin(d);
+                cd = std::cos(d);
+            }
+            xe[s] = a0 * (C * cd - S * sd);
+            ve[s] = -a0 * Omega * (S * cd + C * sd);
+        }
+    }
+
+    template <std::size_t N>
+    void rhsWithExciter(const double* __restrict y, double* __restrict f, double xe,
+                        double ve) const {
         const std::size_t m = N > 0 ? N : n;
         const double* __restrict X = y;
         const double* __restrict V = y + m;
         double* __restrict dX = f;
         double* __restrict dV = f + m;
-        const double psi = Omega * tau + phase;
-        const double xe = a0 * std::cos(psi);
-        const double ve = -a0 * Omega * std::sin(psi);
         for (std::size_t i = 0; i < m; ++i) dX[i] = V[i];
         if (m == 1) {
             const double dl = X[0] - xe;
