@@ -61,3 +61,8 @@ if(TARGET chainlab AND TARGET chainlab_ui)
   set_tests_properties(chainview_gui_smoke PROPERTIES
     ENVIRONMENT "QT_QPA_PLATFORM=offscreen" TIMEOUT 200)
 endif()
+
+# Play-back (live, replay, scrubber, speed) and export (PNG, numbered sequence).
+chainview_widget_test(chainview_view_test test_view.cpp)
+add_test(NAME chainview_playback_export COMMAND chainview_view_test)
+set_tests_properties(chainview_playback_export PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=offscreen")

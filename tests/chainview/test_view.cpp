@@ -1,0 +1,99 @@
+// ChainView play-back and export: replay follows its own τ (scrubber, speed) and ignores live
+// frames; live frames are shown as they come (no frame, no motion: a paused run pauses the
+// view); PNG and numbered PNG-sequence export.
+#include <gtest/gtest.h>
+
+#include <QDir>
+#include <QSlider>
+#include <QTemporaryDir>
+#include <QTest>
+#include <cmath>
+
+#include "ChainView.hpp"
+#include "GoldenStates.hpp"
+
+using namespace chainlab::ui;
+
+namespace {
+
+// A stored "trace": the n = 3 anti-phase motion at any τ in [0, 100].
+ChainView::FrameSource harmonicTrace() {
+    return [](double tau, ChainFrame& frame) {
+        if (tau < 0.0 || tau > 100.0) return false;
+        frame = golden::harmonicFrame(tau, 0.5, 2.074, {0.3586, 0.2738, 0.2472}, {0.4, 5.8, 3.3});
+        return true;
+    };
+}
+
+}  // namespace
+
+TEST(ChainViewPlayback, ReplayShowsTheStoredFrameAtItsOwnTauAndIgnoresLiveFrames) {
+    ChainView view(ChainView::Host::OSMesa);
+    view.setReplaySource(harmonicTrace(), 0.0, 100.0);
+    view.setPlayback(ChainView::Playback::Replay);
+    ASSERT_EQ(view.playback(), ChainView::Playback::Replay);
+    view.setReplayTau(42.0);
+    EXPECT_DOUBLE_EQ(view.currentFrame().tau, 42.0);
+    auto* scrubber = view.findChild<QSlider*>(QStringLiteral("replayScrubber"));
+    ASSERT_NE(scrubber, nullptr);
+    EXPECT_EQ(scrubber->value(), 4200);  // of 10000
+    scrubber->setValue(2500);
+    EXPECT_DOUBLE_EQ(view.replayTau(), 25.0);
+
+    ChainFrame live = golden::goldenStates()[0].frame;
+    live.tau = 7.0;
+    view.showFrame(live);
+    EXPECT_DOUBLE_EQ(view.currentFrame().tau, 25.0);
+    view.setPlayback(ChainView::Playback::Live);
+    EXPECT_DOUBLE_EQ(view.currentFrame().tau, 7.0);
+}
+
+TEST(ChainViewPlayback, PlayingAdvancesTauAtTheReplaySpeed) {
+    ChainView view(ChainView::Host::OSMesa);
+    view.setReplaySource(harmonicTrace(), 0.0, 100.0);
+    view.setPlayback(ChainView::Playback::Replay);
+    view.setReplayTau(0.0);
+    view.setReplaySpeed(50.0);  // τ per second
+    view.setReplayPlaying(true);
+    QTest::qWait(400);
+    view.setReplayPlaying(false);
+    const double reached = view.replayTau();
+    EXPECT_GT(reached, 5.0);
+    EXPECT_LE(reached, 100.0);
+    QTest::qWait(100);
+    EXPECT_DOUBLE_EQ(view.replayTau(), reached);  // paused
+}
+
+TEST(ChainViewPlayback, WithoutNewFramesTheLivePictureStaysStill) {
+    ChainView view(ChainView::Host::OSMesa);
+    golden::applyState(view, golden::goldenStates()[1]);
+    const QImage a = view.renderImage(golden::goldenSize());
+    QTest::qWait(100);
+    EXPECT_EQ(a, view.renderImage(golden::goldenSize()));
+    ChainFrame next = golden::goldenStates()[1].frame;
+    next.X[0] += 0.1;
+    view.showFrame(next);
+    EXPECT_NE(a, view.renderImage(golden::goldenSize()));
+}
+
+TEST(ChainViewExport, PngAndNumberedSequence) {
+    QTemporaryDir dir;
+    ASSERT_TRUE(dir.isValid());
+    ChainView view(ChainView::Host::OSMesa);
+    golden::applyState(view, golden::goldenStates()[1]);
+    const QString png = dir.filePath(QStringLiteral("view.png"));
+    QString error;
+    ASSERT_TRUE(view.exportPng(png, QSize(640, 200), &error)) << error.toStdString();
+    EXPECT_EQ(QImage(png).size(), QSize(640, 200));
+
+    EXPECT_FALSE(view.exportSequence(dir.filePath("none"), 0, 1, 3, QSize(320, 120), &error));
+    view.setReplaySource(harmonicTrace(), 0.0, 100.0);
+    const QString frames = dir.filePath(QStringLiteral("frames"));
+    ASSERT_TRUE(view.exportSequence(frames, 10.0, 11.0, 4, QSize(320, 120), &error))
+        << error.toStdString();
+    const QStringList files = QDir(frames).entryList({QStringLiteral("*.png")}, QDir::Files);
+    ASSERT_EQ(files, (QStringList{"frame_00000.png", "frame_00001.png", "frame_00002.png",
+                                  "frame_00003.png"}));
+    EXPECT_NE(QImage(QDir(frames).filePath(files[0])), QImage(QDir(frames).filePath(files[3])));
+    EXPECT_EQ(view.playback(), ChainView::Playback::Live);  // export left the view as it was
+}
