@@ -4,7 +4,10 @@
 # alternating (ChainLab, peer, ChainLab, peer, ...), each run being best of 3 inside the program.
 # Prints one markdown table per workload: time, steps, RHS evaluations, error vs refs/W*.ref and
 # the ratio ChainLab / best peer, only from rows of this one run.
-#   tests/benchmarks/compare_peers.sh BUILD_DIR [W1 W2 ...]    env: ROUNDS (default 2), PEERS_SRC
+# ChainLab runs twice per single-run workload: window only (runAnalysed, as maps and sweeps run)
+# and with every sample delivered to a sink (--trace 1, as a GUI / CLI run).
+#   tests/benchmarks/compare_peers.sh BUILD_DIR [W1 W2 ...]
+#   env: ROUNDS (default 2), PEERS_SRC, W5_REPS (repetitions inside ChainLab's W5 run, default 3)
 set -uo pipefail
 build=${1:?usage: compare_peers.sh BUILD_DIR [W...]}; shift
 bench=$(realpath "$build")/tests/benchmarks/chainlab-bench
@@ -22,8 +25,8 @@ for w in ${@:-W1 W2 W3 W4 W5}; do
         W5) peers=("peer_gsl rk8pd") ;;
         *) peers=("peer_gsl rk8pd" "peer_sundials arkode_fehlberg8") ;;
     esac
-    mine=("")
-    [[ $w == W5 ]] && mine=("--threads 1" "--threads 2")
+    mine=("" "--trace 1")
+    [[ $w == W5 ]] && mine=("--threads 1 --reps ${W5_REPS:-3}" "--threads 2 --reps ${W5_REPS:-3}")
     for ((r = 0; r < rounds; r++)); do
         for p in "${peers[@]}"; do
             for m in "${mine[@]}"; do "$bench" run "$w" $m >> "$out"; done
@@ -40,7 +43,8 @@ awk -F'\t' 'NR > 1 {
 END {
     for (k in row) { split(row[k], f, "\t"); if (f[2] != "chainlab" && f[6] == "ok" &&
         (!(f[1] in peer) || f[8] < peer[f[1]])) { peer[f[1]] = f[8]; peername[f[1]] = f[2] " " f[3]; peererr[f[1]] = f[15] } }
-    n = asorti(row, keys)
+    n = 0   # sorted keys without asorti: Debian ships mawk
+    for (k in row) { keys[++n] = k; for (j = n; j > 1 && keys[j - 1] > keys[j]; j--) { t = keys[j]; keys[j] = keys[j - 1]; keys[j - 1] = t } }
     last = ""
     for (i = 1; i <= n; i++) {
         split(row[keys[i]], f, "\t")
