@@ -579,8 +579,9 @@ std::string sweepCsv(const SweepResult& result) {
     for (const SweepAxis& axis : d.axes) out += axis.parameter + ",";
     for (std::size_t i : d.oscillators) {
         const std::string l = oscillatorLabel(i);
-        out += "dtau_max_" + l + ",r_max_" + l + ",amplitude_" + l + ",range_" + l + ",regime_" +
-               l + ",";
+        for (const char* quantity : {"dtau_max_", "r_max_", "amplitude_", "range_", "regime_"}) {
+            out.append(quantity).append(l).append(",");
+        }
     }
     out += "status\n";
     for (const SweepCell& cell : result.cells) {
