@@ -1,0 +1,115 @@
+// chainlab: the desktop explorer. `chainlab --preset NAME [--run-for TAU] [--screenshot F.png]`
+// starts with a preset, runs it and writes a screenshot of the whole window (for docs, demos
+// and tests; works with QT_QPA_PLATFORM=offscreen).
+#include <QApplication>
+#include <QCommandLineParser>
+#include <QFontDatabase>
+#include <QTimer>
+#include <cstdio>
+
+#include "MainWindow.hpp"
+#include "ScreenshotRun.hpp"
+
+namespace {
+
+// DejaVu Sans carries every glyph the labels use (τ, Ω, α…, subscripts); prefer it so no text
+// falls back to boxes, on a desktop and offscreen alike.
+void chooseFont(QApplication& app) {
+    const QStringList families = QFontDatabase::families();
+    for (const char* name : {"DejaVu Sans", "Noto Sans", "Liberation Sans"}) {
+        if (families.contains(QLatin1String(name))) {
+            QFont font{QString::fromLatin1(name)};
+            font.setPointSizeF(9.5);
+            app.setFont(font);
+            return;
+        }
+    }
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+    QApplication app(argc, argv);
+    QApplication::setOrganizationName(QStringLiteral("ChainLab"));
+    QApplication::setApplicationName(QStringLiteral("chainlab"));
+    QApplication::setApplicationVersion(QStringLiteral(CHAINLAB_VERSION_STRING));
+
+    QCommandLineParser parser;
+    parser.setApplicationDescription(
+        QStringLiteral("Explorer for a periodically driven chain of coupled Duffing oscillators"));
+    parser.addHelpOption();
+    parser.addVersionOption();
+    const QCommandLineOption preset(QStringLiteral("preset"),
+                                    QStringLiteral("Start with the preset NAME (e.g. fig6b)."),
+                                    QStringLiteral("NAME"));
+    const QCommandLineOption runFor(
+        QStringLiteral("run-for"),
+        QStringLiteral("Run to τ = TAU at once (default with --screenshot: the preset's τ_end, "
+                       "at most 1e5)."),
+        QStringLiteral("TAU"));
+    const QCommandLineOption screenshot(
+        QStringLiteral("screenshot"),
+        QStringLiteral("Run, write a PNG of the whole window to FILE and exit."),
+        QStringLiteral("FILE.png"));
+    const QCommandLineOption figures(
+        QStringLiteral("export-figures"),
+        QStringLiteral("With --screenshot: also write every plot (PNG, PDF, SVG) and the chain "
+                       "view into DIR."),
+        QStringLiteral("DIR"));
+    parser.addOption(figures);
+    parser.addOption(preset);
+    parser.addOption(runFor);
+    parser.addOption(screenshot);
+    parser.process(app);
+
+    double tau = -1.0;
+    if (parser.isSet(runFor)) {
+        bool ok = false;
+        tau = parser.value(runFor).toDouble(&ok);
+        if (!ok || !(tau > 0.0)) {
+            std::fprintf(stderr, "chainlab: --run-for needs a positive number, got \"%s\"\n",
+                         qPrintable(parser.value(runFor)));
+            return 2;
+        }
+    }
+    chooseFont(app);
+
+    chainlab::ui::MainWindow::Options options;
+    const bool shooting = parser.isSet(screenshot);
+    if (shooting) {
+        // A documentation run: no autosave, no remembered layout, no prompts.
+        options.autosave = false;
+        options.restoreLayout = false;
+        options.confirmations = false;
+    }
+    chainlab::ui::MainWindow window(options);
+    if (parser.isSet(preset)) {
+        QString error;
+        if (!window.loadPreset(parser.value(preset), &error)) {
+            std::fprintf(stderr, "chainlab: %s\n", qPrintable(error));
+            return 2;
+        }
+    }
+    if (shooting) window.resize(1600, 1000);
+    window.show();
+
+    if (shooting) {
+        auto* run =
+            new chainlab::ui::ScreenshotRun(window, tau, parser.value(screenshot), 90.0, &window);
+        run->setFiguresDirectory(parser.value(figures));
+        QObject::connect(run, &chainlab::ui::ScreenshotRun::done, &app, [run](int code) {
+            if (!run->message().isEmpty())
+                std::fprintf(stderr, "chainlab: %s\n", qPrintable(run->message()));
+            QCoreApplication::exit(code);
+        });
+        QTimer::singleShot(0, run, &chainlab::ui::ScreenshotRun::start);
+    } else if (tau > 0.0) {
+        QTimer::singleShot(0, &window, [&window, tau] {
+            chainlab::Scenario s = window.controller().scenario();
+            s.run.tauEnd = tau;
+            window.openScenario(s);
+            window.controller().run();
+        });
+    }
+    return app.exec();
+}

@@ -1,0 +1,24 @@
+# Qt Test GUI tests on the offscreen platform, and the responsiveness benchmark (not a test).
+set(CMAKE_AUTOMOC ON)
+
+function(chainlab_gui_test name)
+  add_executable(${name} ${name}.cpp ui_test_support.hpp)
+  target_link_libraries(${name} PRIVATE chainlab::ui Qt6::Test)
+  target_compile_options(${name} PRIVATE ${CHAINLAB_WARNINGS})
+  target_compile_definitions(${name} PRIVATE
+    CHAINLAB_GUI_EXECUTABLE="$<TARGET_FILE:chainlab>"
+    CHAINLAB_SOURCE_PRESETS="${PROJECT_SOURCE_DIR}/resources/presets")
+  add_test(NAME ui.${name} COMMAND ${name})
+  set_tests_properties(ui.${name} PROPERTIES
+    ENVIRONMENT "QT_QPA_PLATFORM=offscreen;QT_LOGGING_RULES=qt.qpa.*=false"
+    TIMEOUT 180 LABELS gui)
+endfunction()
+
+chainlab_gui_test(mainwindow_test)
+chainlab_gui_test(session_test)
+chainlab_gui_test(screenshot_test)
+add_dependencies(screenshot_test chainlab)
+
+add_executable(gui_responsiveness_bench gui_responsiveness_bench.cpp)
+target_link_libraries(gui_responsiveness_bench PRIVATE chainlab::ui)
+target_compile_options(gui_responsiveness_bench PRIVATE ${CHAINLAB_WARNINGS})

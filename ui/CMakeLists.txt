@@ -1,0 +1,53 @@
+# The Qt front end. Palette is its own small library so that the chain view (ui/chainview,
+# linked by chainlab_ui) can share the colours without linking back to chainlab_ui.
+set(CMAKE_AUTOMOC ON)
+
+add_library(chainlab_palette STATIC Palette.cpp Palette.hpp)
+target_include_directories(chainlab_palette PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>)
+target_link_libraries(chainlab_palette PUBLIC Qt6::Gui)
+target_compile_options(chainlab_palette PRIVATE ${CHAINLAB_WARNINGS})
+set_target_properties(chainlab_palette PROPERTIES POSITION_INDEPENDENT_CODE ON)
+
+foreach(sub chainview sweep)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${sub}/CMakeLists.txt)
+    add_subdirectory(${sub})
+  endif()
+endforeach()
+
+add_library(chainlab_ui STATIC
+  TraceStore.cpp TraceStore.hpp
+  SimulationWorker.cpp SimulationWorker.hpp
+  SimulationController.cpp SimulationController.hpp
+  LiveAnalysis.cpp LiveAnalysis.hpp
+  PlotBase.cpp PlotBase.hpp PlotContext.hpp
+  TimeSeriesPlot.cpp TimeSeriesPlot.hpp
+  PhasePlot.cpp PhasePlot.hpp
+  CorrelationPlot.cpp CorrelationPlot.hpp
+  SlowFlowPlot.cpp SlowFlowPlot.hpp
+  ModesPlot.cpp ModesPlot.hpp
+  FrictionLawPlot.cpp FrictionLawPlot.hpp
+  NumberField.cpp NumberField.hpp
+  ChainTables.cpp ChainTables.hpp
+  ParameterPanel.cpp ParameterPanel.hpp
+  OscillatorChooser.cpp OscillatorChooser.hpp
+  SessionIO.cpp SessionIO.hpp
+  Autosave.cpp Autosave.hpp
+  Exporter.cpp Exporter.hpp
+  MainWindow.cpp MainWindow.hpp
+  MainWindowFiles.cpp
+  ScreenshotRun.cpp ScreenshotRun.hpp
+)
+add_library(chainlab::ui ALIAS chainlab_ui)
+target_include_directories(chainlab_ui PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>)
+target_link_libraries(chainlab_ui PUBLIC chainlab::core chainlab_palette Qt6::Widgets
+                                         Qt6::PrintSupport Qt6::Svg QCustomPlotQt6::QCustomPlotQt6)
+foreach(lib chainlab_chainview chainlab_sweepui)
+  if(TARGET ${lib})
+    target_link_libraries(chainlab_ui PUBLIC ${lib})
+  endif()
+endforeach()
+if(TARGET chainlab_sweepui)
+  target_compile_definitions(chainlab_ui PRIVATE CHAINLAB_HAVE_SWEEPUI=1)
+endif()
+target_compile_definitions(chainlab_ui PUBLIC CHAINLAB_VERSION_STRING="${PROJECT_VERSION}")
+target_compile_options(chainlab_ui PRIVATE ${CHAINLAB_WARNINGS})

@@ -1,0 +1,20 @@
+// "Export all figures": every plot as PNG, PDF and SVG and the chain view as PNG, into one
+// folder, each file written atomically; also the PNG encoding used by the screenshot.
+#pragma once
+
+#include <QImage>
+#include <QString>
+#include <QStringList>
+#include <vector>
+
+namespace chainlab::ui {
+
+class PlotBase;
+class ChainView;
+
+bool exportFigures(const QString& directory, const std::vector<PlotBase*>& plots,
+                   ChainView* chainView, QStringList* written, QString* error);
+// Encodes the image as PNG and writes it atomically.
+bool writePngAtomically(const QImage& image, const QString& path, QString* error);
+
+}  // namespace chainlab::ui

@@ -1,0 +1,559 @@
+#include "MainWindow.hpp"
+
+#include <QAction>
+#include <QApplication>
+#include <QDockWidget>
+#include <QFileInfo>
+#include <QHBoxLayout>
+#include <QMenuBar>
+#include <QPushButton>
+#include <QScrollArea>
+#include <QSettings>
+#include <QStatusBar>
+#include <QTextBrowser>
+#include <QToolBar>
+#include <QVBoxLayout>
+#include <cmath>
+
+#include "CorrelationPlot.hpp"
+#include "ModesPlot.hpp"
+#include "OscillatorChooser.hpp"
+#include "Palette.hpp"
+#include "ParameterPanel.hpp"
+#include "PhasePlot.hpp"
+#include "SlowFlowPlot.hpp"
+#include "TimeSeriesPlot.hpp"
+#include "chainlab/correlation.hpp"
+#include "chainview/ChainView.hpp"
+#ifdef CHAINLAB_HAVE_SWEEPUI
+#include "SweepDock.hpp"
+#endif
+
+namespace chainlab::ui {
+
+namespace {
+
+// Speed slider: 0..99 → 10^(v/25) τ per second (1 … ~9000), 100 → as fast as possible.
+constexpr int kFastest = 100;
+double speedFromSlider(int v) {
+    return v >= kFastest ? 0.0 : std::pow(10.0, v / 25.0);
+}
+
+QString regimeLabel(Regime regime) {
+    switch (regime) {
+        case Regime::InPhase:
+            return QObject::tr("IN-PHASE");
+        case Regime::AntiPhase:
+            return QObject::tr("ANTI-PHASE");
+        case Regime::Neither:
+            return QObject::tr("NEITHER");
+    }
+    return QString();
+}
+
+}  // namespace
+
+MainWindow::MainWindow() : MainWindow(Options{}) {}
+
+MainWindow::MainWindow(const Options& options, QWidget* parent)
+    : QMainWindow(parent), options_(options) {
+    setObjectName(QStringLiteral("ChainLabMainWindow"));
+    setDockNestingEnabled(true);
+    setDockOptions(dockOptions() | QMainWindow::AllowTabbedDocks | QMainWindow::GroupedDragging);
+    setTabPosition(Qt::AllDockWidgetAreas, QTabWidget::North);
+    buildDocks();
+    buildActions();
+    buildToolBar();
+    buildStatusBar();
+    buildPresetsMenu();
+
+    connect(panel_, &ParameterPanel::edited, this, &MainWindow::onPanelEdited);
+    connect(panel_, &ParameterPanel::runForeverChanged, this, [this](bool on) {
+        controller_.setRunForever(on);
+        setDirty(true);
+        updateActions();
+    });
+    connect(&controller_, &SimulationController::stateChanged, this, &MainWindow::onStateChanged);
+    connect(&controller_, &SimulationController::runRestarted, this, &MainWindow::onRunRestarted);
+    connect(&controller_, &SimulationController::liveEditApplied, this,
+            [this](double tau, const QString& what) {
+                panel_->setLiveStatus(tr("%1 applied at τ = %2").arg(what).arg(tau, 0, 'g', 6));
+            });
+    connect(&controller_, &SimulationController::failed, this, [this](const QString& message) {
+        statusBar()->showMessage(tr("Run failed: %1").arg(message));
+    });
+    connect(chooser_, &OscillatorChooser::changed, this, [this] {
+        drawnRevision_ = ~0ull;
+        setDirty(true);
+    });
+    connect(&analysis_, &LiveAnalysis::resultReady, this, [this] { drawnRevision_ = ~0ull; });
+    // One state of friction between the chain view's toggle and the panel.
+    connect(chainView_, &ChainView::frictionChanged, panel_, &ParameterPanel::setFriction);
+
+    refreshTimer_.setTimerType(Qt::PreciseTimer);
+    connect(&refreshTimer_, &QTimer::timeout, this, &MainWindow::refreshTick);
+    refreshTimer_.start(33);
+    connect(&analysisTimer_, &QTimer::timeout, this, &MainWindow::analysisTick);
+    analysisTimer_.start(500);
+
+    resize(1440, 900);
+    if (options_.restoreLayout) {
+        QSettings settings;
+        restoreGeometry(settings.value(QStringLiteral("window/geometry")).toByteArray());
+        restoreState(settings.value(QStringLiteral("window/state")).toByteArray());
+    }
+    if (options_.autosave) {
+        autosave_ = std::make_unique<Autosave>(options_.autosaveDirectory);
+        autosave_->begin([this] { return sessionToText(currentSession()); },
+                         options_.autosaveIntervalMs);
+        if (autosave_->recoveryAvailable()) offerRecovery();
+    }
+    openScenario(basicScenario(3));
+    updateTitle();
+}
+
+MainWindow::~MainWindow() {
+    // A window destroyed without close() (tests, the screenshot) still exits cleanly.
+    if (autosave_) autosave_->endCleanly();
+}
+
+void MainWindow::buildDocks() {
+    auto makeDock = [this](const QString& title, const QString& name, QWidget* widget) {
+        auto* dock = new QDockWidget(title, this);
+        dock->setObjectName(name);
+        dock->setWidget(widget);
+        return dock;
+    };
+    panel_ = new ParameterPanel;
+    auto* scroll = new QScrollArea;
+    scroll->setWidget(panel_);
+    scroll->setWidgetResizable(true);
+    scroll->setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
+    scroll->setMinimumWidth(panel_->sizeHint().width() + 24);
+    QDockWidget* params = makeDock(tr("Parameters"), QStringLiteral("ParametersDock"), scroll);
+    addDockWidget(Qt::LeftDockWidgetArea, params);
+    notes_ = new QTextBrowser;
+    notes_->setOpenExternalLinks(false);
+    QDockWidget* notes = makeDock(tr("Preset notes"), QStringLiteral("NotesDock"), notes_);
+    addDockWidget(Qt::LeftDockWidgetArea, notes);
+    splitDockWidget(params, notes, Qt::Vertical);
+    chooser_ = new OscillatorChooser;
+    QDockWidget* osc = makeDock(tr("Oscillators"), QStringLiteral("OscillatorsDock"), chooser_);
+    addDockWidget(Qt::LeftDockWidgetArea, osc);
+    tabifyDockWidget(notes, osc);
+    notes->raise();
+    resizeDocks({params, notes}, {640, 200}, Qt::Vertical);
+
+    chainView_ = new ChainView;
+    chainView_->setMinimumHeight(160);
+    QDockWidget* chain = makeDock(tr("Chain view"), QStringLiteral("ChainViewDock"), chainView_);
+    addDockWidget(Qt::RightDockWidgetArea, chain);
+
+    timeSeries_ = new TimeSeriesPlot;
+    phase_ = new PhasePlot;
+    correlation_ = new CorrelationPlot;
+    slowFlow_ = new SlowFlowPlot;
+    modes_ = new ModesPlot;
+    plots_ = {timeSeries_, phase_, correlation_, slowFlow_, modes_};
+    const QStringList names = {QStringLiteral("TimeSeriesDock"), QStringLiteral("PhaseDock"),
+                               QStringLiteral("CorrelationDock"), QStringLiteral("SlowFlowDock"),
+                               QStringLiteral("ModesDock")};
+    for (std::size_t k = 0; k < plots_.size(); ++k) {
+        PlotBase* plot = plots_[k];
+        auto* box = new QWidget;
+        auto* v = new QVBoxLayout(box);
+        v->setContentsMargins(2, 2, 2, 2);
+        auto* row = new QHBoxLayout;
+        if (plot == timeSeries_) row->addWidget(timeSeries_->controls());
+        if (plot == phase_) row->addWidget(phase_->controls());
+        row->addStretch();
+        auto* reset = new QPushButton(tr("Reset view"));
+        reset->setToolTip(tr("Back to automatic ranges (or double-click the plot)"));
+        connect(reset, &QPushButton::clicked, plot, &PlotBase::resetView);
+        row->addWidget(reset);
+        v->addLayout(row);
+        v->addWidget(plot, 1);
+        QDockWidget* dock = makeDock(plot->title(), names[static_cast<int>(k)], box);
+        addDockWidget(Qt::RightDockWidgetArea, dock);
+        if (k == 0)
+            splitDockWidget(chain, dock, Qt::Vertical);
+        else
+            tabifyDockWidget(plotDocks_.front(), dock);
+        plotDocks_.push_back(dock);
+    }
+    plotDocks_.front()->raise();
+    resizeDocks({chain, plotDocks_.front()}, {230, 600}, Qt::Vertical);
+#ifdef CHAINLAB_HAVE_SWEEPUI
+    auto* sweep = new SweepDock(this);
+    if (sweep->objectName().isEmpty()) sweep->setObjectName(QStringLiteral("SweepDock"));
+    addDockWidget(Qt::BottomDockWidgetArea, sweep);
+    sweep->hide();
+    // A clicked point or cell opens that scenario here, as a preset would.
+    connect(sweep, &SweepDock::openScenarioRequested, this, &MainWindow::openScenario);
+    sweepDock_ = sweep;
+#endif
+    resizeDocks({params, chain}, {380, 1000}, Qt::Horizontal);
+}
+
+void MainWindow::buildActions() {
+    fileMenu_ = menuBar()->addMenu(tr("&File"));
+    QMenu* edit = menuBar()->addMenu(tr("&Edit"));
+    runMenu_ = menuBar()->addMenu(tr("&Run"));
+    viewMenu_ = menuBar()->addMenu(tr("&View"));
+    presetsMenu_ = menuBar()->addMenu(tr("&Presets"));
+    analysisMenu_ = menuBar()->addMenu(tr("&Analysis"));
+    QMenu* help = menuBar()->addMenu(tr("&Help"));
+#ifdef CHAINLAB_HAVE_SWEEPUI
+    analysisMenu_->addAction(tr("Sweep / Map…"), this, [this] {
+        auto* sweep = static_cast<SweepDock*>(sweepDock_);
+        if (!sweep->isRunning()) sweep->setBaseScenario(panel_->scenario());
+        sweep->show();
+        sweep->raise();
+    });
+#endif
+
+    fileMenu_->addAction(tr("&Open session…"), QKeySequence::Open, this,
+                         &MainWindow::openSessionDialog);
+    recentMenu_ = fileMenu_->addMenu(tr("Open &recent"));
+    rebuildRecentMenu();
+    fileMenu_->addAction(tr("&Save session"), QKeySequence::Save, this,
+                         [this] { saveSessionDialog(false); });
+    fileMenu_->addAction(tr("Save session &as…"), QKeySequence::SaveAs, this,
+                         [this] { saveSessionDialog(true); });
+    fileMenu_->addSeparator();
+    fileMenu_->addAction(tr("&Export current plot…"), QKeySequence(QStringLiteral("Ctrl+E")), this,
+                         &MainWindow::exportPlotDialog);
+    fileMenu_->addAction(tr("Export &all figures…"), this, &MainWindow::exportAllDialog);
+    fileMenu_->addAction(tr("Export trace as &CSV…"), this, &MainWindow::exportCsvDialog);
+    fileMenu_->addSeparator();
+    fileMenu_->addAction(tr("&Quit"), QKeySequence::Quit, this, &QWidget::close);
+
+    edit->addAction(tr("Ω → &in-phase prediction"), panel_->inPhaseButton(), &QPushButton::click);
+    edit->addAction(tr("Ω → &anti-phase prediction"), panel_->antiPhaseButton(),
+                    &QPushButton::click);
+
+    runAction_ = runMenu_->addAction(tr("Run ▶"), this, [this] { controller_.run(); });
+    runAction_->setToolTip(tr("Run (Space)"));
+    pauseAction_ = runMenu_->addAction(tr("Pause ❚❚"), this, [this] { controller_.pause(); });
+    auto* toggle = new QAction(tr("Run / pause"), this);
+    toggle->setShortcut(QKeySequence(Qt::Key_Space));
+    toggle->setShortcutContext(Qt::WindowShortcut);
+    connect(toggle, &QAction::triggered, this, [this] {
+        if (controller_.isRunning())
+            controller_.pause();
+        else if (runAction_->isEnabled())
+            controller_.run();
+    });
+    addAction(toggle);
+    runMenu_->addAction(toggle);
+    stepAction_ = runMenu_->addAction(tr("Step"), this, [this] { controller_.step(); });
+    stepAction_->setToolTip(tr("Advance one excitation period T = 2π/Ω"));
+    resetAction_ = runMenu_->addAction(tr("Reset"), QKeySequence(QStringLiteral("Ctrl+R")), this,
+                                       [this] { controller_.reset(); });
+    resetAction_->setToolTip(tr("Back to τ = 0 with the current parameters (Ctrl+R)"));
+
+    for (std::size_t k = 0; k < plotDocks_.size(); ++k) {
+        QAction* a = viewMenu_->addAction(plots_[k]->title(), this,
+                                          [this, k] { raisePlot(static_cast<int>(k)); });
+        a->setShortcut(QKeySequence(QStringLiteral("Ctrl+%1").arg(k + 1)));
+    }
+    viewMenu_->addSeparator();
+    for (QDockWidget* dock : findChildren<QDockWidget*>())
+        viewMenu_->addAction(dock->toggleViewAction());
+    viewMenu_->addSeparator();
+    presentationAction_ = viewMenu_->addAction(tr("&Presentation mode"));
+    presentationAction_->setCheckable(true);
+    presentationAction_->setShortcut(QKeySequence(Qt::Key_F11));
+    connect(presentationAction_, &QAction::toggled, this, &MainWindow::setPresentationMode);
+
+    help->addAction(tr("&About ChainLab"), this, [this] {
+        statusBar()->showMessage(
+            tr("ChainLab %1 — a periodically driven chain of coupled Duffing oscillators")
+                .arg(QStringLiteral(CHAINLAB_VERSION_STRING)),
+            8000);
+    });
+}
+
+void MainWindow::buildToolBar() {
+    QToolBar* bar = addToolBar(tr("Run"));
+    bar->setObjectName(QStringLiteral("RunToolBar"));
+    bar->addAction(runAction_);
+    bar->addAction(pauseAction_);
+    bar->addAction(stepAction_);
+    bar->addAction(resetAction_);
+    bar->addSeparator();
+    bar->addWidget(new QLabel(tr(" speed ")));
+    speed_ = new QSlider(Qt::Horizontal);
+    speed_->setRange(0, kFastest);
+    speed_->setValue(kFastest);
+    speed_->setFixedWidth(160);
+    speed_->setToolTip(tr("Simulated τ per second of wall time; far right: as fast as possible"));
+    bar->addWidget(speed_);
+    speedLabel_ = new QLabel;
+    speedLabel_->setMinimumWidth(90);
+    bar->addWidget(speedLabel_);
+    connect(speed_, &QSlider::valueChanged, this, [this](int v) {
+        const double s = speedFromSlider(v);
+        controller_.setSpeed(s);
+        speedLabel_->setText(s <= 0.0 ? tr("max") : tr("%1 τ/s").arg(s, 0, 'g', 3));
+    });
+    speedLabel_->setText(tr("max"));
+    auto* spacer = new QWidget;
+    spacer->setSizePolicy(QSizePolicy::Expanding, QSizePolicy::Preferred);
+    bar->addWidget(spacer);
+    bar->addWidget(new QLabel(tr("regime: ")));
+    regimeBadge_ = new QLabel(QStringLiteral("—"));
+    regimeBadge_->setToolTip(
+        tr("Live regime of the chain from the correlation over the last K periods (Eq. 39, "
+           "SPEC §7): in-phase when every Δτ_max against the left neighbour is near 0 or 1, "
+           "anti-phase when near 0.5"));
+    regimeBadge_->setMinimumWidth(110);
+    regimeBadge_->setAlignment(Qt::AlignCenter);
+    bar->addWidget(regimeBadge_);
+
+    addToolBarBreak();
+    recoveryBar_ = addToolBar(tr("Recovery"));
+    recoveryBar_->setObjectName(QStringLiteral("RecoveryBar"));
+    recoveryLabel_ = new QLabel;
+    recoveryBar_->addWidget(recoveryLabel_);
+    recoveryBar_->addAction(tr("Restore"), this, [this] { restoreRecovery(); });
+    recoveryBar_->addAction(tr("Discard"), this, &MainWindow::discardRecovery);
+    recoveryBar_->setStyleSheet(QStringLiteral("QToolBar { background: #fff3cd; }"));
+    recoveryBar_->hide();
+}
+
+void MainWindow::buildStatusBar() {
+    tauLabel_ = new QLabel;
+    rateLabel_ = new QLabel;
+    dtauLabel_ = new QLabel;
+    memoryLabel_ = new QLabel;
+    tauLabel_->setMinimumWidth(120);
+    rateLabel_->setMinimumWidth(120);
+    dtauLabel_->setToolTip(tr("Δτ_max/T of the last oscillator against X₀ (Eq. 39)"));
+    memoryLabel_->setToolTip(tr("Stored trace: samples kept and memory"));
+    progress_ = new QProgressBar;
+    progress_->setRange(0, 1000);
+    progress_->setMaximumWidth(220);
+    progress_->setFormat(QStringLiteral("%p %"));
+    statusBar()->addPermanentWidget(tauLabel_);
+    statusBar()->addPermanentWidget(rateLabel_);
+    statusBar()->addPermanentWidget(dtauLabel_);
+    statusBar()->addPermanentWidget(memoryLabel_);
+    statusBar()->addPermanentWidget(progress_);
+}
+
+void MainWindow::raisePlot(int index) {
+    if (index < 0 || index >= static_cast<int>(plotDocks_.size())) return;
+    plotDocks_[static_cast<std::size_t>(index)]->show();
+    plotDocks_[static_cast<std::size_t>(index)]->raise();
+    drawnRevision_ = ~0ull;
+}
+
+void MainWindow::openScenario(const chainlab::Scenario& scenario) {
+    panel_->setScenario(scenario);
+    chooser_->setChain(scenario.size(), defaultChosen(scenario.size(), scenario.shownOscillators));
+    if (panel_->isValid()) controller_.load(panel_->scenario());
+    showPresetNote(scenario);
+    updateActions();
+}
+
+void MainWindow::onPanelEdited() {
+    const Scenario s = panel_->scenario();
+    if (panel_->isValid()) {
+        const std::size_t before = controller_.scenario().size();
+        const auto kind = controller_.applyEdit(s);
+        if (s.size() != before || chooser_->size() != s.size())
+            chooser_->setChain(s.size(), defaultChosen(s.size(), s.shownOscillators));
+        if (kind == SimulationController::EditKind::Live)
+            panel_->setLiveStatus(tr("edit pending (applied between slices)…"));
+        else if (kind == SimulationController::EditKind::Restart)
+            panel_->setLiveStatus(
+                tr("restarted from τ = 0 (n, initial state or sampling changed)"));
+    }
+    chainView_->setFriction(s.friction);
+    setDirty(true);
+    updateActions();
+}
+
+void MainWindow::onStateChanged() {
+    for (PlotBase* p : plots_) p->setLive(controller_.isRunning());
+    updateActions();
+    updateStatus();
+    if (!controller_.isRunning()) {
+        updateReplaySource();
+        drawnRevision_ = ~0ull;
+        analysisTick();  // a final analysis of the stopped run
+    }
+}
+
+void MainWindow::onRunRestarted() {
+    analysis_.clear();
+    startExcitation_ = controller_.scenario().excitation;
+    for (PlotBase* p : plots_) p->clearRun();
+    drawnRevision_ = ~0ull;
+    drawnAnalysis_ = nullptr;
+    updateReplaySource();
+    updateStatus();
+}
+
+void MainWindow::updateActions() {
+    const bool valid = panel_->isValid();
+    const auto state = controller_.state();
+    const bool running = state == SimulationController::State::Running;
+    const bool finished = state == SimulationController::State::Finished ||
+                          state == SimulationController::State::Failed;
+    runAction_->setEnabled(valid && !running && !finished);
+    pauseAction_->setEnabled(running);
+    stepAction_->setEnabled(valid && !running && !finished);
+    resetAction_->setEnabled(valid);
+    progress_->setVisible(!controller_.runForever());
+}
+
+void MainWindow::updateReplaySource() {
+    const TraceStore* store = &controller_.store();
+    const AnalysisResultPtr analysis = analysis_.latest();
+    const bool friction = controller_.scenario().friction.enabled;
+    chainView_->setReplaySource(
+        [store, analysis, friction](double tau, ChainFrame& frame) {
+            double t = 0.0, x0 = 0.0;
+            if (!store->sampleNear(tau, t, x0, frame.X, frame.V)) return false;
+            frame.tau = t;
+            frame.x0 = x0;
+            frame.frictionEnabled = friction;
+            frame.phase.clear();
+            frame.amplitude.clear();
+            if (analysis && analysis->summary.valid) {
+                for (const OscillatorSummary& o : analysis->summary.oscillators) {
+                    frame.phase.push_back(o.harmonicPhase);
+                    frame.amplitude.push_back(o.harmonicAmplitude);
+                }
+            }
+            return true;
+        },
+        store->empty() ? 0.0 : store->firstTau(), store->empty() ? 0.0 : store->lastTau());
+}
+
+PlotContext MainWindow::makeContext() const {
+    PlotContext c;
+    c.store = &controller_.store();
+    c.scenario = &controller_.scenario();
+    c.excitation = controller_.liveExcitation();
+    c.startExcitation = startExcitation_;
+    c.chosen = chooser_->chosen();
+    for (const auto& m : controller_.markers()) c.markers.push_back({m.tau, m.what});
+    c.analysis = analysis_.latest();
+    return c;
+}
+
+void MainWindow::refreshTick() {
+    updateStatus();
+    const TraceStore& store = controller_.store();
+    const AnalysisResult* analysis = analysis_.latest().get();
+    if (store.revision() == drawnRevision_ && analysis == drawnAnalysis_) return;
+    drawnRevision_ = store.revision();
+    drawnAnalysis_ = analysis;
+    const PlotContext context = makeContext();
+    for (PlotBase* p : plots_)
+        if (p->isVisible()) p->refresh(context);  // hidden tabs wait until raised
+    ChainFrame frame;
+    if (store.latest(frame.tau, frame.x0, frame.X, frame.V)) {
+        frame.frictionEnabled = controller_.scenario().friction.enabled;
+        if (analysis && analysis->summary.valid) {
+            for (const OscillatorSummary& o : analysis->summary.oscillators) {
+                frame.phase.push_back(o.harmonicPhase);
+                frame.amplitude.push_back(o.harmonicAmplitude);
+            }
+        }
+        chainView_->showFrame(frame);
+    }
+    ++refreshes_;
+    emit refreshed();
+}
+
+void MainWindow::refreshAll() {
+    const PlotContext context = makeContext();
+    for (PlotBase* p : plots_) {
+        p->refresh(context);
+        p->replot(QCustomPlot::rpImmediateRefresh);
+    }
+    drawnRevision_ = controller_.store().revision();
+    drawnAnalysis_ = analysis_.latest().get();
+    updateStatus();
+}
+
+void MainWindow::analysisTick() {
+    const TraceStore& store = controller_.store();
+    if (store.empty()) return;
+    const AnalysisResultPtr& latest = analysis_.latest();
+    if (!controller_.isRunning() && latest && latest->tauTo >= store.lastTau()) return;
+    std::vector<std::size_t> oscillators = chooser_->chosen();
+    if (oscillators.empty()) oscillators.push_back(store.n());
+    analysis_.request(store, controller_.liveExcitation(),
+                      std::max(1, controller_.scenario().analysis.windowPeriods), oscillators,
+                      controller_.generation());
+}
+
+QString MainWindow::regimeText() const {
+    return regimeBadge_->text();
+}
+
+void MainWindow::updateStatus() {
+    const TraceStore& store = controller_.store();
+    const double tau = controller_.tau();
+    tauLabel_->setText(QStringLiteral("τ = %1").arg(tau, 0, 'f', 1));
+    rateLabel_->setText(tr("%1 steps/s").arg(controller_.stepsPerSecond(), 0, 'g', 3));
+    memoryLabel_->setText(tr("%1 samples, %2 MB")
+                              .arg(store.receivedSamples())
+                              .arg(store.memoryBytes() / 1048576.0, 0, 'f', 1));
+    const double end = controller_.scenario().run.tauEnd;
+    progress_->setValue(end > 0 ? static_cast<int>(std::lround(1000.0 * std::min(1.0, tau / end)))
+                                : 0);
+    const AnalysisResultPtr& a = analysis_.latest();
+    if (a && a->summary.valid && !a->summary.oscillators.empty()) {
+        const OscillatorSummary& last = a->summary.oscillators.back();
+        dtauLabel_->setText(QStringLiteral("Δτ_max(%1) = %2")
+                                .arg(oscillatorLabel(last.i))
+                                .arg(last.dtauMax, 0, 'g', 4));
+        const Regime r = a->summary.chainRegime;
+        regimeBadge_->setText(regimeLabel(r));
+        const QColor c = r == Regime::InPhase     ? phaseColour(0.35)
+                         : r == Regime::AntiPhase ? phaseColour(M_PI)
+                                                  : QColor(110, 110, 110);
+        regimeBadge_->setStyleSheet(
+            QStringLiteral("QLabel { background: %1; color: %2; font-weight: bold; "
+                           "border-radius: 4px; padding: 2px 8px; }")
+                .arg(c.name(),
+                     c.lightnessF() > 0.6 ? QStringLiteral("black") : QStringLiteral("white")));
+    } else {
+        dtauLabel_->setText(QStringLiteral("Δτ_max = –"));
+        regimeBadge_->setText(QStringLiteral("—"));
+        regimeBadge_->setStyleSheet(QString());
+    }
+}
+
+void MainWindow::setPresentationMode(bool on) {
+    if (presentationAction_->isChecked() != on) presentationAction_->setChecked(on);
+    QFont f = QApplication::font();
+    f.setPointSizeF(on ? 14.0 : 9.5);
+    QApplication::setFont(f);
+    for (PlotBase* p : plots_) p->setPresentation(on);
+    if (on)
+        showFullScreen();
+    else
+        showNormal();
+}
+
+void MainWindow::setDirty(bool dirty) {
+    if (dirty_ == dirty) return;
+    dirty_ = dirty;
+    updateTitle();
+}
+
+void MainWindow::updateTitle() {
+    const QString name =
+        sessionPath_.isEmpty() ? tr("untitled") : QFileInfo(sessionPath_).fileName();
+    setWindowTitle(
+        QStringLiteral("ChainLab — %1%2").arg(name, dirty_ ? QStringLiteral(" *") : QString()));
+}
+
+}  // namespace chainlab::ui

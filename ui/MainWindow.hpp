@@ -1,0 +1,175 @@
+// The main window (UI.md layout): docks for the parameter panel, preset notes, the oscillator
+// list, the chain view and the five plots (time series, phase, correlation, slow flow, modes),
+// every dock movable and the layout remembered with QSettings; the run toolbar with speed
+// control; the status bar with τ, steps per second, Δτ_max and the live regime. One refresh
+// timer (~30 Hz) redraws what is visible from the TraceStore; never per sample.
+#pragma once
+
+#include <QLabel>
+#include <QMainWindow>
+#include <QPointer>
+#include <QProgressBar>
+#include <QSlider>
+#include <QTimer>
+#include <memory>
+#include <vector>
+
+#include "Autosave.hpp"
+#include "LiveAnalysis.hpp"
+#include "PlotContext.hpp"
+#include "SessionIO.hpp"
+#include "SimulationController.hpp"
+#include "chainlab/model.hpp"
+
+class QTextBrowser;
+class QToolBar;
+
+namespace chainlab::ui {
+
+class ChainView;
+class ParameterPanel;
+class OscillatorChooser;
+class PlotBase;
+class TimeSeriesPlot;
+class PhasePlot;
+class CorrelationPlot;
+class SlowFlowPlot;
+class ModesPlot;
+
+class MainWindow : public QMainWindow {
+    Q_OBJECT
+  public:
+    struct Options {
+        bool autosave = true;
+        QString autosaveDirectory;  // empty: QStandardPaths::AppDataLocation
+        int autosaveIntervalMs = 60000;
+        bool restoreLayout = true;
+        bool confirmations = true;  // dirty-state prompt on close
+    };
+
+    MainWindow();
+    explicit MainWindow(const Options& options, QWidget* parent = nullptr);
+    ~MainWindow() override;
+
+    // For other docks (the sweep/map helper adds "Sweep / Map…" here).
+    QMenu* analysisMenu() const { return analysisMenu_; }
+    // Loads a scenario into the panel and a fresh run, as a preset does.
+    void openScenario(const chainlab::Scenario& scenario);
+    bool loadPreset(const QString& name, QString* error = nullptr);
+    bool openSessionFile(const QString& path, QString* error = nullptr);
+    bool saveSessionFile(const QString& path, QString* error = nullptr);
+    Session currentSession() const;
+    bool exportTraceCsv(const QString& path, QString* error = nullptr);
+    bool exportAllFigures(const QString& directory, QStringList* written = nullptr,
+                          QString* error = nullptr);
+
+    // Recovery after an unclean exit (offered in a bar at the top, not a modal dialog).
+    bool recoveryOffered() const;
+    bool restoreRecovery(QString* error = nullptr);
+    void discardRecovery();
+    Autosave* autosave() const { return autosave_.get(); }
+
+    // Redraws every plot now, visible or not, with an immediate replot (screenshots, tests).
+    void refreshAll();
+    void setPresentationMode(bool on);
+    bool isDirty() const { return dirty_; }
+    void setConfirmations(bool on) { options_.confirmations = on; }
+
+    // Access for tests and the screenshot runner.
+    SimulationController& controller() { return controller_; }
+    LiveAnalysis& analysis() { return analysis_; }
+    ParameterPanel* panel() const { return panel_; }
+    ChainView* chainView() const { return chainView_; }
+    OscillatorChooser* chooser() const { return chooser_; }
+    const std::vector<PlotBase*>& plots() const { return plots_; }
+    TimeSeriesPlot* timeSeriesPlot() const { return timeSeries_; }
+    ModesPlot* modesPlot() const { return modes_; }
+    QAction* runAction() const { return runAction_; }
+    QAction* pauseAction() const { return pauseAction_; }
+    quint64 refreshCount() const { return refreshes_; }
+    QString regimeText() const;
+    void raisePlot(int index);
+
+  signals:
+    void refreshed();  // after each refresh tick that redrew something
+
+  protected:
+    void closeEvent(QCloseEvent* event) override;
+
+  private:
+    void buildDocks();
+    void buildActions();
+    void buildToolBar();
+    void buildStatusBar();
+    void buildPresetsMenu();
+    void onPanelEdited();
+    void onStateChanged();
+    void onRunRestarted();
+    void refreshTick();
+    void analysisTick();
+    void updateStatus();
+    void updateActions();
+    void updateReplaySource();
+    void updateTitle();
+    void setDirty(bool dirty);
+    PlotContext makeContext() const;
+    // Files (MainWindowFiles.cpp).
+    void openSessionDialog();
+    bool saveSessionDialog(bool saveAs);
+    void exportCsvDialog();
+    void exportPlotDialog();
+    void exportAllDialog();
+    void addRecentFile(const QString& path);
+    void rebuildRecentMenu();
+    void offerRecovery();
+    void showPresetNote(const Scenario& scenario);
+    void applyView(const ViewSettings& view);
+    ViewSettings currentView() const;
+
+    Options options_;
+    SimulationController controller_;
+    LiveAnalysis analysis_;
+    std::unique_ptr<Autosave> autosave_;
+    ParameterPanel* panel_ = nullptr;
+    OscillatorChooser* chooser_ = nullptr;
+    QTextBrowser* notes_ = nullptr;
+    ChainView* chainView_ = nullptr;
+    TimeSeriesPlot* timeSeries_ = nullptr;
+    PhasePlot* phase_ = nullptr;
+    CorrelationPlot* correlation_ = nullptr;
+    SlowFlowPlot* slowFlow_ = nullptr;
+    ModesPlot* modes_ = nullptr;
+    std::vector<PlotBase*> plots_;
+    std::vector<QDockWidget*> plotDocks_;
+    QDockWidget* sweepDock_ = nullptr;  // ui/sweep's SweepDock when it is built
+    QMenu* fileMenu_ = nullptr;
+    QMenu* recentMenu_ = nullptr;
+    QMenu* runMenu_ = nullptr;
+    QMenu* viewMenu_ = nullptr;
+    QMenu* presetsMenu_ = nullptr;
+    QMenu* analysisMenu_ = nullptr;
+    QAction* runAction_ = nullptr;
+    QAction* pauseAction_ = nullptr;
+    QAction* stepAction_ = nullptr;
+    QAction* resetAction_ = nullptr;
+    QAction* presentationAction_ = nullptr;
+    QSlider* speed_ = nullptr;
+    QLabel* speedLabel_ = nullptr;
+    QLabel* regimeBadge_ = nullptr;
+    QLabel* tauLabel_ = nullptr;
+    QLabel* rateLabel_ = nullptr;
+    QLabel* dtauLabel_ = nullptr;
+    QLabel* memoryLabel_ = nullptr;
+    QProgressBar* progress_ = nullptr;
+    QToolBar* recoveryBar_ = nullptr;
+    QLabel* recoveryLabel_ = nullptr;
+    QTimer refreshTimer_, analysisTimer_;
+    quint64 refreshes_ = 0;
+    quint64 drawnRevision_ = ~0ull;
+    const AnalysisResult* drawnAnalysis_ = nullptr;
+    Excitation startExcitation_;
+    QString sessionPath_;
+    bool dirty_ = false;
+};
+
+}  // namespace chainlab::ui

@@ -1,0 +1,312 @@
+// MainWindow: sessions, presets, recent files, exports, recovery and closing.
+#include <QCloseEvent>
+#include <QDateTime>
+#include <QDir>
+#include <QDockWidget>
+#include <QFileDialog>
+#include <QFileInfo>
+#include <QMenu>
+#include <QMenuBar>
+#include <QMessageBox>
+#include <QSettings>
+#include <QStatusBar>
+#include <QTextBrowser>
+#include <QToolBar>
+
+#include "Exporter.hpp"
+#include "MainWindow.hpp"
+#include "OscillatorChooser.hpp"
+#include "ParameterPanel.hpp"
+#include "PhasePlot.hpp"
+#include "TimeSeriesPlot.hpp"
+#include "chainlab/presets.hpp"
+#include "chainview/ChainView.hpp"
+
+namespace chainlab::ui {
+
+namespace {
+constexpr int kMaxRecent = 8;
+
+QString problemsText(const std::vector<Problem>& problems) {
+    QStringList lines;
+    for (const Problem& p : problems) lines << QString::fromStdString(toString(p));
+    return lines.join('\n');
+}
+}  // namespace
+
+void MainWindow::buildPresetsMenu() {
+    presetsMenu_->clear();
+    const std::vector<PresetInfo> presets = listPresets();
+    if (presets.empty()) {
+        presetsMenu_->addAction(tr("(no presets found)"))->setEnabled(false);
+        return;
+    }
+    presetsMenu_->setToolTipsVisible(true);
+    for (const PresetInfo& p : presets) {
+        const QString name = QString::fromStdString(p.name);
+        QAction* a = presetsMenu_->addAction(
+            QStringLiteral("%1 — %2").arg(name, QString::fromStdString(p.title)));
+        a->setToolTip(QString::fromStdString(p.note));
+        a->setData(name);
+        connect(a, &QAction::triggered, this, [this, name] {
+            QString error;
+            if (!loadPreset(name, &error)) QMessageBox::warning(this, tr("Preset"), error);
+        });
+    }
+}
+
+bool MainWindow::loadPreset(const QString& name, QString* error) {
+    const Parsed<Scenario> parsed = chainlab::loadPreset(name.toStdString());
+    if (!parsed.ok()) {
+        if (error) *error = problemsText(parsed.problems);
+        return false;
+    }
+    openScenario(*parsed.value);
+    sessionPath_.clear();
+    setDirty(false);
+    updateTitle();
+    statusBar()->showMessage(tr("Preset %1 loaded").arg(name), 4000);
+    return true;
+}
+
+void MainWindow::showPresetNote(const Scenario& s) {
+    QString html = QStringLiteral("<h3>%1</h3>")
+                       .arg(s.title.empty() ? tr("Scenario")
+                                            : QString::fromStdString(s.title).toHtmlEscaped());
+    if (!s.figure.empty())
+        html += tr("<p><i>Reproduces the paper's Fig. %1.</i></p>")
+                    .arg(QString::fromStdString(s.figure).toHtmlEscaped());
+    if (!s.note.empty())
+        html += QStringLiteral("<p>%1</p>")
+                    .arg(QString::fromStdString(s.note).toHtmlEscaped().replace('\n', "<br>"));
+    notes_->setHtml(html);
+}
+
+ViewSettings MainWindow::currentView() const {
+    ViewSettings v;
+    v.timeWindowPeriods = timeSeries_->windowPeriods();
+    v.wholeHistory = timeSeries_->wholeHistory();
+    v.logScale = timeSeries_->logScale();
+    v.fadePeriods = phase_->fadePeriods();
+    v.chosen = chooser_->chosen();
+    for (std::size_t k = 0; k < plotDocks_.size(); ++k)
+        if (plots_[k]->isVisible()) v.currentPlot = plots_[k]->title().toStdString();
+    v.speed = controller_.speed();
+    v.runForever = controller_.runForever();
+    return v;
+}
+
+void MainWindow::applyView(const ViewSettings& v) {
+    timeSeries_->setWindowPeriods(std::max(1, v.timeWindowPeriods));
+    timeSeries_->setWholeHistory(v.wholeHistory);
+    timeSeries_->setLogScale(v.logScale);
+    phase_->setFadePeriods(std::max(1, v.fadePeriods));
+    if (!v.chosen.empty()) chooser_->setChosen(v.chosen);
+    for (std::size_t k = 0; k < plots_.size(); ++k)
+        if (plots_[k]->title().toStdString() == v.currentPlot) raisePlot(static_cast<int>(k));
+    controller_.setRunForever(v.runForever);
+    panel_->setRunForever(v.runForever);
+    controller_.setSpeed(v.speed);
+    // The slider shows it; its signal re-sets the same speed.
+    const double s = v.speed;
+    speed_->setValue(s <= 0.0 ? speed_->maximum()
+                              : std::clamp(static_cast<int>(std::lround(25.0 * std::log10(s))), 0,
+                                           speed_->maximum() - 1));
+    updateActions();
+}
+
+Session MainWindow::currentSession() const {
+    Session s;
+    s.scenario = panel_->scenario();
+    s.view = currentView();
+    return s;
+}
+
+bool MainWindow::saveSessionFile(const QString& path, QString* error) {
+    if (!saveSession(path, currentSession(), error)) return false;
+    sessionPath_ = path;
+    addRecentFile(path);
+    setDirty(false);
+    updateTitle();
+    return true;
+}
+
+bool MainWindow::openSessionFile(const QString& path, QString* error) {
+    const Parsed<Session> parsed = loadSession(path);
+    if (!parsed.ok()) {
+        if (error) *error = problemsText(parsed.problems);
+        return false;
+    }
+    openScenario(parsed.value->scenario);
+    applyView(parsed.value->view);
+    sessionPath_ = path;
+    addRecentFile(path);
+    setDirty(false);
+    updateTitle();
+    return true;
+}
+
+void MainWindow::openSessionDialog() {
+    const QString path = QFileDialog::getOpenFileName(this, tr("Open session"), QString(),
+                                                      tr("ChainLab sessions (*.chainlab)"));
+    if (path.isEmpty()) return;
+    QString error;
+    if (!openSessionFile(path, &error))
+        QMessageBox::warning(this, tr("Open session"), tr("%1:\n%2").arg(path, error));
+}
+
+bool MainWindow::saveSessionDialog(bool saveAs) {
+    QString path = sessionPath_;
+    if (saveAs || path.isEmpty()) {
+        path = QFileDialog::getSaveFileName(this, tr("Save session"),
+                                            QStringLiteral("session.chainlab"),
+                                            tr("ChainLab sessions (*.chainlab)"));
+        if (path.isEmpty()) return false;
+        if (QFileInfo(path).suffix().isEmpty()) path += QStringLiteral(".chainlab");
+    }
+    QString error;
+    if (!saveSessionFile(path, &error)) {
+        QMessageBox::warning(this, tr("Save session"), error);
+        return false;
+    }
+    statusBar()->showMessage(tr("Saved %1").arg(path), 4000);
+    return true;
+}
+
+void MainWindow::addRecentFile(const QString& path) {
+    QSettings settings;
+    QStringList recent = settings.value(QStringLiteral("recentFiles")).toStringList();
+    const QString absolute = QFileInfo(path).absoluteFilePath();
+    recent.removeAll(absolute);
+    recent.prepend(absolute);
+    while (recent.size() > kMaxRecent) recent.removeLast();
+    settings.setValue(QStringLiteral("recentFiles"), recent);
+    rebuildRecentMenu();
+}
+
+void MainWindow::rebuildRecentMenu() {
+    recentMenu_->clear();
+    const QStringList recent = QSettings().value(QStringLiteral("recentFiles")).toStringList();
+    for (const QString& path : recent) {
+        recentMenu_
+            ->addAction(QFileInfo(path).fileName(), this,
+                        [this, path] {
+                            QString error;
+                            if (!openSessionFile(path, &error))
+                                QMessageBox::warning(this, tr("Open session"),
+                                                     tr("%1:\n%2").arg(path, error));
+                        })
+            ->setToolTip(path);
+    }
+    recentMenu_->setEnabled(!recent.isEmpty());
+}
+
+bool MainWindow::exportTraceCsv(const QString& path, QString* error) {
+    std::string message;
+    if (!controller_.store().writeCsv(QFile::encodeName(path).toStdString(), &message)) {
+        if (error) *error = QString::fromStdString(message);
+        return false;
+    }
+    return true;
+}
+
+void MainWindow::exportCsvDialog() {
+    const QString path = QFileDialog::getSaveFileName(
+        this, tr("Export trace"), QStringLiteral("trace.csv"), tr("CSV (*.csv)"));
+    if (path.isEmpty()) return;
+    QString error;
+    if (!exportTraceCsv(path, &error))
+        QMessageBox::warning(this, tr("Export trace"), error);
+    else if (controller_.store().historyStride() > 1)
+        statusBar()->showMessage(
+            tr("Exported; samples older than τ = %1 are every %2th (decimated history)")
+                .arg(controller_.store().recentFirstTau(), 0, 'f', 1)
+                .arg(controller_.store().historyStride()),
+            8000);
+}
+
+void MainWindow::exportPlotDialog() {
+    PlotBase* current = nullptr;
+    for (PlotBase* p : plots_)
+        if (p->isVisible()) current = p;
+    if (!current) return;
+    const QString path =
+        QFileDialog::getSaveFileName(this, tr("Export %1").arg(current->title()),
+                                     current->title().toLower().replace(' ', '-') + ".png",
+                                     tr("PNG (*.png);;PDF (*.pdf);;SVG (*.svg)"));
+    if (path.isEmpty()) return;
+    QString error;
+    if (!current->exportTo(path, &error)) QMessageBox::warning(this, tr("Export"), error);
+}
+
+bool MainWindow::exportAllFigures(const QString& directory, QStringList* written, QString* error) {
+    refreshAll();
+    return exportFigures(directory, plots_, chainView_, written, error);
+}
+
+void MainWindow::exportAllDialog() {
+    const QString dir = QFileDialog::getExistingDirectory(this, tr("Export all figures to"));
+    if (dir.isEmpty()) return;
+    QStringList written;
+    QString error;
+    if (!exportAllFigures(dir, &written, &error))
+        QMessageBox::warning(this, tr("Export all figures"), error);
+    else
+        statusBar()->showMessage(tr("Wrote %1 files to %2").arg(written.size()).arg(dir), 6000);
+}
+
+bool MainWindow::recoveryOffered() const {
+    return recoveryBar_ && !recoveryBar_->isHidden();
+}
+
+void MainWindow::offerRecovery() {
+    recoveryLabel_->setText(
+        tr("  ChainLab did not exit cleanly. Restore the session autosaved at %1?  ")
+            .arg(autosave_->recoveryTime().toString(QStringLiteral("yyyy-MM-dd hh:mm:ss"))));
+    recoveryBar_->show();
+}
+
+bool MainWindow::restoreRecovery(QString* error) {
+    if (!autosave_ || !autosave_->recoveryAvailable()) return false;
+    const Parsed<Session> parsed = loadSession(autosave_->recoveryPath());
+    if (!parsed.ok()) {
+        if (error) *error = problemsText(parsed.problems);
+        statusBar()->showMessage(tr("Recovery failed: %1").arg(problemsText(parsed.problems)));
+        return false;
+    }
+    openScenario(parsed.value->scenario);
+    applyView(parsed.value->view);
+    autosave_->discardRecovery();
+    recoveryBar_->hide();
+    sessionPath_.clear();
+    setDirty(true);  // recovered work is unsaved work
+    updateTitle();
+    return true;
+}
+
+void MainWindow::discardRecovery() {
+    if (autosave_) autosave_->discardRecovery();
+    recoveryBar_->hide();
+}
+
+void MainWindow::closeEvent(QCloseEvent* event) {
+    if (options_.confirmations && dirty_) {
+        const auto answer = QMessageBox::question(
+            this, tr("Unsaved session"), tr("The session has unsaved changes. Save them?"),
+            QMessageBox::Save | QMessageBox::Discard | QMessageBox::Cancel, QMessageBox::Save);
+        if (answer == QMessageBox::Cancel ||
+            (answer == QMessageBox::Save && !saveSessionDialog(false))) {
+            event->ignore();
+            return;
+        }
+    }
+    if (options_.restoreLayout) {
+        QSettings settings;
+        settings.setValue(QStringLiteral("window/geometry"), saveGeometry());
+        settings.setValue(QStringLiteral("window/state"), saveState());
+    }
+    if (autosave_) autosave_->endCleanly();
+    event->accept();
+}
+
+}  // namespace chainlab::ui

@@ -1,0 +1,47 @@
+// The linear chain's natural frequencies Ω_1..Ω_n (SPEC §4) as thin vertical lines, the
+// excitation Ω_ex and the predictions Ω^(1) → 0 and Ω^(2) (Eqs. 29, 35) marked, under the
+// linear damped response amplitudes |Z_i(Ω)| of the chosen oscillators (Fig. 5, any n).
+// The response curve is computed off the GUI thread (a dense complex solve per frequency).
+#pragma once
+
+#include <QThreadPool>
+
+#include "PlotBase.hpp"
+#include "chainlab/modes.hpp"
+
+namespace chainlab::ui {
+
+class ModesPlot : public PlotBase {
+    Q_OBJECT
+  public:
+    explicit ModesPlot(QWidget* parent = nullptr);
+    ~ModesPlot() override;
+    void refresh(const PlotContext& context) override;
+    void clearRun() override;
+    bool hasData() const override { return hasData_; }
+    bool waitForIdle(int msecs) { return pool_.waitForDone(msecs); }
+
+  private:
+    struct Computed {
+        Chain chain;
+        double a0 = 0.0;
+        NaturalModes modes;
+        ResponseCurve response;
+    };
+    void computed(std::shared_ptr<const Computed> result);
+    void redraw(const PlotContext& context);
+
+    QThreadPool pool_;
+    bool busy_ = false;
+    Chain requestedChain_;
+    double requestedA0 = -1.0;
+    std::shared_ptr<const Computed> current_;
+    std::vector<std::size_t> drawnChosen_;
+    double drawnOmega_ = -1.0, drawnPrediction_ = -1.0;
+    const Computed* drawn_ = nullptr;
+    std::vector<QCPAbstractItem*> items_;
+    bool hasData_ = false;
+    PlotContext lastContext_;
+};
+
+}  // namespace chainlab::ui

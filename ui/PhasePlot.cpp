@@ -1,0 +1,104 @@
+#include "PhasePlot.hpp"
+
+#include <QHBoxLayout>
+#include <QLabel>
+#include <algorithm>
+
+#include "Palette.hpp"
+
+namespace chainlab::ui {
+
+namespace {
+constexpr int kSegments = 8;          // alpha steps of the fading window
+constexpr std::size_t kMaxShown = 8;  // oscillators drawn at once
+}  // namespace
+
+PhasePlot::PhasePlot(QWidget* parent) : PlotBase(tr("Phase portrait"), parent) {
+    styleAxes(axisRect(), QStringLiteral("X_i"), QStringLiteral("dX_i/dτ"));
+    periods_ = new QSpinBox;
+    periods_->setRange(1, 1000);
+    periods_->setValue(4);
+    periods_->setSuffix(tr(" periods"));
+    periods_->setToolTip(tr("Fading window: the last periods drawn, the latest brightest"));
+    connect(periods_, &QSpinBox::valueChanged, this, [this] {
+        drawnRevision_ = ~0ull;
+        resetView();
+    });
+    legend->setVisible(true);
+    legend->setBrush(QColor(255, 255, 255, 210));
+    applyFonts();
+}
+
+QWidget* PhasePlot::controls() {
+    if (controls_) return controls_;
+    controls_ = new QWidget;
+    auto* row = new QHBoxLayout(controls_);
+    row->setContentsMargins(0, 0, 0, 0);
+    row->addWidget(new QLabel(tr("Fading window:")));
+    row->addWidget(periods_);
+    row->addStretch();
+    return controls_;
+}
+
+void PhasePlot::clearRun() {
+    clearPlottables();
+    curves_.clear();
+    drawnChosen_.clear();
+    drawnRevision_ = ~0ull;
+    hasData_ = false;
+    replot();
+}
+
+void PhasePlot::refresh(const PlotContext& context) {
+    const TraceStore& store = *context.store;
+    std::vector<std::size_t> chosen = context.chosen;
+    if (chosen.size() > kMaxShown) chosen.resize(kMaxShown);
+    if (store.revision() == drawnRevision_ && chosen == drawnChosen_) return;
+    drawnRevision_ = store.revision();
+    const std::size_t n = store.n();
+    if (chosen != drawnChosen_) {
+        clearPlottables();
+        curves_.clear();
+        for (std::size_t i : chosen) {
+            const QColor base = oscillatorColour(i, n);
+            for (int s = 0; s < kSegments; ++s) {
+                auto* curve = new QCPCurve(xAxis, yAxis);
+                QColor c = base;
+                // Oldest segment faint, newest opaque.
+                c.setAlphaF(static_cast<float>(0.08 + 0.92 * (s + 1) / kSegments));
+                curve->setPen(curvePen(c, s == kSegments - 1 ? 1.8 : 1.3));
+                if (s == kSegments - 1)
+                    curve->setName(oscillatorLabel(i));
+                else
+                    curve->removeFromLegend();
+                curves_.push_back(curve);
+            }
+        }
+        drawnChosen_ = chosen;
+    }
+    const double tauFrom = store.lastTau() - periods_->value() * context.excitation.period();
+    // No decimation: X and dX/dτ must stay paired sample by sample.
+    const std::vector<TraceCurve> x = store.positions(tauFrom, chosen, 0);
+    const std::vector<TraceCurve> v = store.velocities(tauFrom, chosen, 0);
+    hasData_ = false;
+    for (std::size_t k = 0; k < chosen.size(); ++k) {
+        const std::size_t count = x[k].t.size();
+        for (int s = 0; s < kSegments; ++s) {
+            // Overlapping by one sample so the segments join.
+            const std::size_t from = count * static_cast<std::size_t>(s) / kSegments;
+            const std::size_t to =
+                std::min(count, count * static_cast<std::size_t>(s + 1) / kSegments + 1);
+            QVector<double> px, py;
+            for (std::size_t j = from; j < to; ++j) {
+                px.push_back(x[k].y[j]);
+                py.push_back(v[k].y[j]);
+            }
+            curves_[k * kSegments + static_cast<std::size_t>(s)]->setData(px, py);
+        }
+        hasData_ = hasData_ || count > 1;
+    }
+    autoRange();
+    replot(QCustomPlot::rpQueuedReplot);
+}
+
+}  // namespace chainlab::ui

@@ -1,0 +1,182 @@
+#include "PlotBase.hpp"
+
+#include <QBuffer>
+#include <QFile>
+#include <QFileInfo>
+#include <QSvgGenerator>
+#include <algorithm>
+#include <cstdio>
+
+#include "chainlab/io.hpp"
+
+namespace chainlab::ui {
+
+QString oscillatorLabel(std::size_t i) {
+    static const QChar subscripts[10] = {QChar(0x2080), QChar(0x2081), QChar(0x2082), QChar(0x2083),
+                                         QChar(0x2084), QChar(0x2085), QChar(0x2086), QChar(0x2087),
+                                         QChar(0x2088), QChar(0x2089)};
+    QString name = QStringLiteral("X");
+    for (QChar digit : QString::number(static_cast<qulonglong>(i)))
+        name += subscripts[digit.unicode() - '0'];
+    return name;
+}
+
+PlotBase::PlotBase(const QString& title, QWidget* parent) : QCustomPlot(parent), title_(title) {
+    setObjectName(title);
+    setInteractions(QCP::iRangeDrag | QCP::iRangeZoom);
+    setNoAntialiasingOnDrag(true);
+    // Solid thin lines through QPainter's fast polyline path.
+    setPlottingHint(QCP::phFastPolylines, true);
+    setMinimumSize(320, 220);
+    // Any wheel or drag hands the view to the user until "reset view".
+    connect(this, &QCustomPlot::mouseWheel, this, [this] { userView_ = true; });
+    connect(this, &QCustomPlot::mouseMove, this, [this](QMouseEvent* e) {
+        if (e->buttons() & Qt::LeftButton) userView_ = true;
+    });
+    applyFonts();
+}
+
+void PlotBase::styleAxes(QCPAxisRect* rect, const QString& xLabel, const QString& yLabel) {
+    rect->axis(QCPAxis::atBottom)->setLabel(xLabel);
+    rect->axis(QCPAxis::atLeft)->setLabel(yLabel);
+    rect->setRangeDrag(Qt::Horizontal | Qt::Vertical);
+    rect->setRangeZoom(Qt::Horizontal | Qt::Vertical);
+}
+
+QPen PlotBase::curvePen(const QColor& colour, double width, Qt::PenStyle style) const {
+    // Widths above 1 px go through the stroker, far slower: thin lines unless presenting.
+    QPen pen(colour, presentation_ ? 2.0 * width : std::min(width, 1.0), style);
+    pen.setCosmetic(true);
+    return pen;
+}
+
+void PlotBase::autoRange() {
+    if (userView_) return;
+    rescaleAxes(true);
+    for (QCPAxisRect* rect : axisRects()) {
+        for (QCPAxis* axis : rect->axes()) {
+            QCPRange r = axis->range();
+            if (axis->scaleType() == QCPAxis::stLogarithmic) continue;
+            if (r.size() <= 0.0) r = QCPRange(r.lower - 0.5, r.upper + 0.5);
+            // A little air above and below the curves.
+            if (axis->orientation() == Qt::Vertical) {
+                const double pad = 0.05 * r.size();
+                r = QCPRange(r.lower - pad, r.upper + pad);
+            }
+            axis->setRange(r);
+        }
+    }
+}
+
+void PlotBase::resetView() {
+    userView_ = false;
+    autoRange();
+    replot();
+    emit viewReset();
+}
+
+void PlotBase::mouseDoubleClickEvent(QMouseEvent* event) {
+    QCustomPlot::mouseDoubleClickEvent(event);
+    resetView();
+}
+
+void PlotBase::setLive(bool live) {
+    setNotAntialiasedElements(live ? QCP::aePlottables : QCP::aeNone);
+}
+
+void PlotBase::setPresentation(bool on) {
+    presentation_ = on;
+    applyFonts();
+    replot();
+}
+
+void PlotBase::applyFonts() {
+    QFont f = font();
+    f.setPointSizeF(presentation_ ? 15.0 : 9.5);
+    QFont label = f;
+    label.setPointSizeF(presentation_ ? 17.0 : 10.5);
+    for (QCPAxisRect* rect : axisRects()) {
+        for (QCPAxis* axis : rect->axes()) {
+            axis->setTickLabelFont(f);
+            axis->setLabelFont(label);
+            QPen pen = axis->basePen();
+            pen.setWidthF(lineScale());
+            axis->setBasePen(pen);
+        }
+    }
+    if (legend) legend->setFont(f);
+}
+
+void PlotBase::addMarkers(QCPAxisRect* rect, const std::vector<LiveMarker>& markers, bool labels) {
+    for (QCPAbstractItem* item : markerItems_) removeItem(item);
+    markerItems_.clear();
+    QCPAxis* x = rect->axis(QCPAxis::atBottom);
+    QCPAxis* y = rect->axis(QCPAxis::atLeft);
+    for (const LiveMarker& m : markers) {
+        auto* line = new QCPItemStraightLine(this);
+        line->setClipAxisRect(rect);
+        line->point1->setAxes(x, y);
+        line->point2->setAxes(x, y);
+        line->point1->setCoords(m.tau, 0.0);
+        line->point2->setCoords(m.tau, 1.0);
+        line->setPen(QPen(QColor(200, 40, 40, 160), lineScale(), Qt::DashDotLine));
+        markerItems_.push_back(line);
+        if (!labels) continue;
+        auto* text = new QCPItemText(this);
+        text->setClipAxisRect(rect);
+        text->position->setAxes(x, y);
+        text->position->setTypeY(QCPItemPosition::ptAxisRectRatio);
+        text->position->setAxisRect(rect);
+        text->position->setCoords(m.tau, 0.02);
+        text->setPositionAlignment(Qt::AlignLeft | Qt::AlignTop);
+        text->setText(QStringLiteral(" %1 (τ = %2)").arg(m.what).arg(m.tau, 0, 'g', 6));
+        text->setColor(QColor(200, 40, 40));
+        markerItems_.push_back(text);
+    }
+}
+
+bool PlotBase::exportTo(const QString& path, QString* error, int width, int height) {
+    const QString suffix = QFileInfo(path).suffix().toLower();
+    auto fail = [&](const QString& message) {
+        if (error) *error = message;
+        return false;
+    };
+    QByteArray bytes;
+    if (suffix == QLatin1String("png")) {
+        const QImage image = toPixmap(width, height, 1.0).toImage();
+        QBuffer buffer(&bytes);
+        buffer.open(QIODevice::WriteOnly);
+        if (!image.save(&buffer, "PNG")) return fail(QStringLiteral("could not encode PNG"));
+    } else if (suffix == QLatin1String("svg")) {
+        QBuffer buffer(&bytes);
+        buffer.open(QIODevice::WriteOnly);
+        QSvgGenerator generator;
+        generator.setOutputDevice(&buffer);
+        generator.setSize(QSize(width, height));
+        generator.setViewBox(QRect(0, 0, width, height));
+        generator.setTitle(title_);
+        QCPPainter painter(&generator);
+        toPainter(&painter, width, height);
+        painter.end();
+    } else if (suffix == QLatin1String("pdf")) {
+        // QCustomPlot writes PDFs to a path only: write beside the target, then rename.
+        const QString temporary = path + QStringLiteral(".part");
+        if (!savePdf(temporary, width, height))
+            return fail(QStringLiteral("could not write %1").arg(temporary));
+        if (std::rename(QFile::encodeName(temporary).constData(),
+                        QFile::encodeName(path).constData()) != 0) {
+            QFile::remove(temporary);
+            return fail(QStringLiteral("could not rename %1 to %2").arg(temporary, path));
+        }
+        return true;
+    } else {
+        return fail(
+            QStringLiteral("unknown export format \"%1\" (use .png, .pdf or .svg)").arg(suffix));
+    }
+    std::string message;
+    if (!writeFileAtomically(path.toStdString(), bytes.toStdString(), &message))
+        return fail(QString::fromStdString(message));
+    return true;
+}
+
+}  // namespace chainlab::ui

@@ -1,0 +1,64 @@
+// Common behaviour of every ChainLab plot: QCustomPlot with wheel zoom and drag pan, a
+// double-click (or "reset view") that returns to automatic ranges, export to PNG/PDF/SVG
+// written atomically, and a presentation mode with larger fonts and lines for projectors.
+#pragma once
+
+#include <qcustomplot.h>
+#include <QColor>
+#include <QString>
+
+#include "PlotContext.hpp"
+
+namespace chainlab::ui {
+
+class PlotBase : public QCustomPlot {
+    Q_OBJECT
+  public:
+    explicit PlotBase(const QString& title, QWidget* parent = nullptr);
+
+    const QString& title() const { return title_; }
+    // Redraws from the context; cheap when nothing changed (subclasses check revisions).
+    virtual void refresh(const PlotContext& context) = 0;
+    // Forgets the run (new scenario): clears curves.
+    virtual void clearRun() {}
+    // True once the plot shows data of the current run (for tests and the screenshot).
+    virtual bool hasData() const = 0;
+
+    void resetView();
+    bool userView() const { return userView_; }
+    void setPresentation(bool on);
+    // While a run streams in, curves are drawn without antialiasing (the raster engine's
+    // antialiased polylines cost tens of ms per frame); a stopped run is drawn smooth.
+    void setLive(bool live);
+    bool presentation() const { return presentation_; }
+
+    // Writes PNG, PDF or SVG (by the file's extension) atomically.
+    bool exportTo(const QString& path, QString* error, int width = 1200, int height = 800);
+
+  signals:
+    void viewReset();
+
+  protected:
+    // Styles an axis rect's axes with the house font and the quantity labels.
+    void styleAxes(QCPAxisRect* rect, const QString& xLabel, const QString& yLabel);
+    QPen curvePen(const QColor& colour, double width = 1.4,
+                  Qt::PenStyle style = Qt::SolidLine) const;
+    // Rescales every axis whose view the user has not taken over.
+    void autoRange();
+    void mouseDoubleClickEvent(QMouseEvent* event) override;
+    double lineScale() const { return presentation_ ? 2.0 : 1.0; }
+    void addMarkers(QCPAxisRect* rect, const std::vector<LiveMarker>& markers, bool labels);
+    // Subclasses call it once their axis rects exist.
+    void applyFonts();
+
+  private:
+    QString title_;
+    bool userView_ = false;
+    bool presentation_ = false;
+    std::vector<QCPAbstractItem*> markerItems_;
+};
+
+// "X_3" and the like in the paper's notation with a real subscript digit where one exists.
+QString oscillatorLabel(std::size_t i);
+
+}  // namespace chainlab::ui

@@ -1,0 +1,41 @@
+// Session files (.chainlab): JSON {"schema": 1, "scenario": <core scenario document>,
+// "view": {...}}. The scenario goes through core io (scenarioToJson / scenarioFromJson, strict),
+// the view settings are checked here; files are written atomically.
+#pragma once
+
+#include <QString>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "chainlab/io.hpp"
+#include "chainlab/model.hpp"
+
+namespace chainlab::ui {
+
+constexpr int kSessionSchema = 1;
+
+struct ViewSettings {
+    int timeWindowPeriods = 20;
+    bool wholeHistory = false;
+    bool logScale = false;
+    int fadePeriods = 4;
+    std::vector<std::size_t> chosen;  // oscillators shown, 1..n
+    std::string currentPlot;          // title of the raised plot
+    double speed = 0.0;               // τ per second, ≤ 0: as fast as possible
+    bool runForever = false;
+};
+
+struct Session {
+    Scenario scenario;
+    ViewSettings view;
+};
+
+nlohmann::json sessionToJson(const Session& session);
+Parsed<Session> sessionFromJson(const nlohmann::json& json);
+std::string sessionToText(const Session& session);
+bool saveSession(const QString& path, const Session& session, QString* error);
+Parsed<Session> loadSession(const QString& path);
+
+}  // namespace chainlab::ui

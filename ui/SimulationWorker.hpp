@@ -1,0 +1,85 @@
+// The worker that owns the core Simulator, living on its own QThread. It integrates in short
+// slices (advanceTo(τ + slice)) so that live parameter changes, speed changes, pause and
+// cancel are taken between slices, and the cancel flag handed to advanceTo stops a slice
+// within one solver step. Chunks leave by queued signal as immutable shared pointers.
+#pragma once
+
+#include <QObject>
+#include <QString>
+#include <atomic>
+#include <memory>
+#include <mutex>
+#include <optional>
+
+#include "chainlab/model.hpp"
+#include "chainlab/simulate.hpp"
+#include "chainlab/trace.hpp"
+
+namespace chainlab::ui {
+
+// What the GUI wants changed; taken by the worker between slices.
+struct LiveEdit {
+    std::optional<Excitation> excitation;  // a0, Ω (the phase is the simulator's)
+    std::optional<Chain> chain;
+    std::optional<Friction> friction;
+};
+
+class SimulationWorker : public QObject {
+    Q_OBJECT
+  public:
+    SimulationWorker();
+    ~SimulationWorker() override;
+
+    // Thread-safe, callable from the GUI thread.
+    // Supersedes every run of an older generation (they return at once or at the next step).
+    void supersede(quint64 generation) {
+        latestGeneration_.store(generation);
+        cancel_.store(true);
+    }
+    // Pauses every run posted with an id ≤ runId (a run posted later is not affected).
+    void requestPause(quint64 runId) {
+        quint64 now = pauseUpTo_.load();
+        while (now < runId && !pauseUpTo_.compare_exchange_weak(now, runId)) {
+        }
+    }
+    void setSpeed(double tauPerSecond);  // ≤ 0: as fast as possible
+    void queueLiveEdit(const LiveEdit& edit);
+    void chunkConsumed() { inFlight_.fetch_sub(1); }
+
+  public slots:
+    // Worker thread: a new run (generation tags every chunk so stale ones can be dropped).
+    void setup(const chainlab::Scenario& scenario, quint64 generation);
+    // Integrates until tauTarget (∞ for "run forever"), a pause, a cancel or a failure.
+    void run(double tauTarget, quint64 generation, quint64 runId);
+
+  signals:
+    void chunkReady(chainlab::TraceChunkPtr chunk, quint64 generation);
+    void slowFlowReady(chainlab::SlowFlowChunkPtr chunk, quint64 generation, bool restart);
+    void progress(double tau, double stepsPerSecond, quint64 generation);
+    void liveEditApplied(double tau, double a0, double Omega, double phase, QString what,
+                         quint64 generation);
+    // status: RunStatus as int, or -1 for paused.
+    void stopped(int status, QString message, double tau, quint64 generation);
+
+  private:
+    void computeSlowFlow(double horizon);
+    bool applyPendingEdits();
+
+    std::unique_ptr<Simulator> simulator_;
+    Scenario scenario_;
+    quint64 generation_ = 0;
+    double slowFlowHorizon_ = 0.0;
+    bool slowFlowValid_ = true;
+
+    std::atomic<quint64> latestGeneration_{0};
+    std::atomic<bool> cancel_{false};
+    std::atomic<quint64> pauseUpTo_{0};
+    std::atomic<int> inFlight_{0};
+    std::atomic<double> speed_{0.0};
+    std::atomic<bool> speedChanged_{false};
+    std::mutex editMutex_;
+    LiveEdit pending_;
+    std::atomic<bool> hasPending_{false};
+};
+
+}  // namespace chainlab::ui

@@ -1,0 +1,145 @@
+#include "SlowFlowPlot.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "Palette.hpp"
+#include "chainlab/averaging.hpp"
+
+namespace chainlab::ui {
+
+namespace {
+constexpr std::size_t kMaxShown = 12;
+constexpr std::size_t kMaxPoints = 3000;
+
+double wrapPhase(double phase) {
+    const double w = std::remainder(phase, 2.0 * M_PI);
+    return w <= -M_PI ? w + 2.0 * M_PI : w;
+}
+}  // namespace
+
+SlowFlowPlot::SlowFlowPlot(QWidget* parent) : PlotBase(tr("Slow flow"), parent) {
+    plotLayout()->clear();
+    amplitudeRect_ = new QCPAxisRect(this);
+    phaseRect_ = new QCPAxisRect(this);
+    errorRect_ = new QCPAxisRect(this);
+    plotLayout()->addElement(0, 0, amplitudeRect_);
+    plotLayout()->addElement(1, 0, phaseRect_);
+    plotLayout()->addElement(2, 0, errorRect_);
+    styleAxes(amplitudeRect_, QString(), QStringLiteral("a_i  (Eq. 18)"));
+    styleAxes(phaseRect_, QString(), QStringLiteral("θ_i = φ_i − φ_i−1"));
+    styleAxes(errorRect_, QStringLiteral("τ"), QStringLiteral("e_i  (Eq. 21)"));
+    // One τ axis for the three rows: zoom or pan one, the others follow.
+    auto* group = new QCPMarginGroup(this);
+    for (QCPAxisRect* r : {amplitudeRect_, phaseRect_, errorRect_}) {
+        r->setMarginGroup(QCP::msLeft | QCP::msRight, group);
+        connect(r->axis(QCPAxis::atBottom), qOverload<const QCPRange&>(&QCPAxis::rangeChanged),
+                this, [this](const QCPRange& range) {
+                    for (QCPAxisRect* o : {amplitudeRect_, phaseRect_, errorRect_})
+                        if (o->axis(QCPAxis::atBottom)->range() != range)
+                            o->axis(QCPAxis::atBottom)->setRange(range);
+                });
+    }
+    phaseRect_->axis(QCPAxis::atLeft)->setRange(-M_PI * 1.05, M_PI * 1.05);
+    QSharedPointer<QCPAxisTickerPi> pi(new QCPAxisTickerPi);
+    pi->setPiSymbol(QStringLiteral("π"));
+    phaseRect_->axis(QCPAxis::atLeft)->setTicker(pi);
+    legend = new QCPLegend;
+    amplitudeRect_->insetLayout()->addElement(legend, Qt::AlignTop | Qt::AlignRight);
+    legend->setLayer(QStringLiteral("legend"));
+    legend->setBrush(QColor(255, 255, 255, 210));
+    applyFonts();
+}
+
+void SlowFlowPlot::clearRun() {
+    clearGraphs();
+    drawnChosen_.clear();
+    drawnRevision_ = ~0ull;
+    hasData_ = false;
+    replot();
+}
+
+void SlowFlowPlot::refresh(const PlotContext& context) {
+    const TraceStore& store = *context.store;
+    std::vector<std::size_t> chosen = context.chosen;
+    if (chosen.size() > kMaxShown) chosen.resize(kMaxShown);
+    if (store.revision() == drawnRevision_ && chosen == drawnChosen_) return;
+    drawnRevision_ = store.revision();
+    const std::size_t n = store.n();
+    if (chosen != drawnChosen_) {
+        clearGraphs();
+        for (QCPAxisRect* r : {amplitudeRect_, phaseRect_, errorRect_}) {
+            for (std::size_t i : chosen) {
+                QCPGraph* g = addGraph(r->axis(QCPAxis::atBottom), r->axis(QCPAxis::atLeft));
+                g->setPen(curvePen(oscillatorColour(i, n), 1.4));
+                if (r == phaseRect_) {
+                    // θ lives on a circle: dots, so a wrap at ±π draws no vertical stroke.
+                    g->setLineStyle(QCPGraph::lsNone);
+                    // Squares, not discs: the raster engine fills rects fast, ellipses slowly.
+                    QColor c = oscillatorColour(i, n);
+                    g->setScatterStyle(
+                        QCPScatterStyle(QCPScatterStyle::ssSquare, c, c, 2.0 * lineScale()));
+                    g->setAdaptiveSampling(false);
+                }
+                if (r == amplitudeRect_)
+                    g->setName(QStringLiteral("a") + oscillatorLabel(i).mid(1));
+                else
+                    g->removeFromLegend();
+            }
+        }
+        drawnChosen_ = chosen;
+    }
+    const std::vector<double>& st = store.slowTau();
+    const double tauLast = store.lastTau();
+    const std::size_t m = chosen.size();
+    hasData_ = false;
+    for (std::size_t k = 0; k < m; ++k) {
+        const std::size_t i = chosen[k];
+        QVector<double> t, a, theta;
+        // At most ~kMaxPoints of the slow flow (8 samples per period) per curve.
+        std::size_t shown = 0;
+        while (shown < st.size() && st[shown] <= tauLast) ++shown;
+        const std::size_t stride = std::max<std::size_t>(1, shown / kMaxPoints);
+        for (std::size_t s = 0; s < shown; s += stride) {
+            const double phiPrev = i > 1 ? store.slowPhi(s, i - 1) : 0.0;
+            const double th = wrapPhase(store.slowPhi(s, i) - phiPrev);
+            t.push_back(st[s]);
+            a.push_back(store.slowA(s, i));
+            theta.push_back(th);
+        }
+        graph(static_cast<int>(k))->setData(t, a, true);
+        graph(static_cast<int>(m + k))->setData(t, theta, true);
+        hasData_ = hasData_ || !t.isEmpty();
+    }
+    // e_i at the stored samples where the slow flow exists (X_i is the full solution).
+    const double Omega = context.startExcitation.Omega;
+    const double phase0 = context.startExcitation.phase;
+    const double tauFrom = st.empty() ? 0.0 : st.front();
+    const std::vector<TraceCurve> x = store.positions(tauFrom, chosen, kMaxPoints);
+    for (std::size_t k = 0; k < m; ++k) {
+        QVector<double> t, e;
+        for (std::size_t j = 0; j < x[k].t.size(); ++j) {
+            double a, phi;
+            if (!store.slowFlowAt(x[k].t[j], chosen[k], a, phi)) continue;
+            t.push_back(x[k].t[j]);
+            e.push_back(x[k].y[j] - reconstructedPosition(a, phi + phase0, Omega, x[k].t[j]));
+        }
+        graph(static_cast<int>(2 * m + k))->setData(t, e, true);
+    }
+    addMarkers(amplitudeRect_, context.markers, true);
+    if (!userView()) {
+        for (QCPAxisRect* r : {amplitudeRect_, errorRect_}) {
+            for (QCPGraph* g : r->graphs()) g->rescaleAxes(g != r->graphs().front());
+            const QCPRange y = r->axis(QCPAxis::atLeft)->range();
+            r->axis(QCPAxis::atLeft)
+                ->setRange(y.lower - 0.05 * y.size(), y.upper + 0.05 * y.size());
+        }
+        if (!st.empty())
+            amplitudeRect_->axis(QCPAxis::atBottom)
+                ->setRange(st.front(), std::max(st.front() + 1e-9, std::min(tauLast, st.back())));
+    }
+    replot(QCustomPlot::rpQueuedReplot);
+}
+
+}  // namespace chainlab::ui

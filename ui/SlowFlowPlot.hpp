@@ -1,0 +1,28 @@
+// The averaged (slow-flow) solution of Eqs. 18–19 for the chosen oscillators: amplitudes
+// a_i(τ), relative phases θ_i = φ_i − φ_{i-1} (wrapped to (−π, π]), and the averaging error
+// e_i(τ) = X_i(full) − a_i cos(Ωτ + φ_i) (Eq. 21), shown as it is (SPEC §5). After a live edit
+// the slow flow of the starting parameters stops describing the run; it is cut there.
+#pragma once
+
+#include "PlotBase.hpp"
+
+namespace chainlab::ui {
+
+class SlowFlowPlot : public PlotBase {
+    Q_OBJECT
+  public:
+    explicit SlowFlowPlot(QWidget* parent = nullptr);
+    void refresh(const PlotContext& context) override;
+    void clearRun() override;
+    bool hasData() const override { return hasData_; }
+
+  private:
+    QCPAxisRect* amplitudeRect_;
+    QCPAxisRect* phaseRect_;
+    QCPAxisRect* errorRect_;
+    std::vector<std::size_t> drawnChosen_;
+    quint64 drawnRevision_ = ~0ull;
+    bool hasData_ = false;
+};
+
+}  // namespace chainlab::ui

@@ -1,0 +1,144 @@
+#include "TimeSeriesPlot.hpp"
+
+#include <QHBoxLayout>
+#include <QLabel>
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "Palette.hpp"
+
+namespace chainlab::ui {
+
+namespace {
+constexpr std::size_t kMaxPoints = 3000;  // per curve, after min/max decimation
+constexpr double kLogFloor = 1e-12;       // |X| below this is drawn at the floor
+}  // namespace
+
+TimeSeriesPlot::TimeSeriesPlot(QWidget* parent) : PlotBase(tr("Time series"), parent) {
+    styleAxes(axisRect(), QStringLiteral("τ"), QStringLiteral("X_i, ±a_i"));
+    legend->setVisible(true);
+    axisRect()->insetLayout()->setInsetAlignment(0, Qt::AlignTop | Qt::AlignRight);
+    legend->setBrush(QColor(255, 255, 255, 210));
+    periods_ = new QSpinBox;
+    periods_->setRange(1, 100000);
+    periods_->setValue(20);
+    periods_->setSuffix(tr(" periods"));
+    periods_->setToolTip(tr("Sliding window: the last K excitation periods T = 2π/Ω"));
+    whole_ = new QCheckBox(tr("Whole history"));
+    whole_->setToolTip(tr("Show the whole run (older samples decimated)"));
+    log_ = new QCheckBox(tr("Log |X|"));
+    log_->setToolTip(tr("Amplitudes |X_i| and envelopes a_i on a logarithmic axis"));
+    connect(periods_, &QSpinBox::valueChanged, this, &TimeSeriesPlot::settingsChanged);
+    connect(whole_, &QCheckBox::toggled, this, &TimeSeriesPlot::settingsChanged);
+    connect(log_, &QCheckBox::toggled, this, &TimeSeriesPlot::settingsChanged);
+    applyFonts();
+}
+
+QWidget* TimeSeriesPlot::controls() {
+    if (controls_) return controls_;
+    controls_ = new QWidget;
+    auto* row = new QHBoxLayout(controls_);
+    row->setContentsMargins(0, 0, 0, 0);
+    row->addWidget(new QLabel(tr("Window:")));
+    row->addWidget(periods_);
+    row->addWidget(whole_);
+    row->addWidget(log_);
+    row->addStretch();
+    return controls_;
+}
+
+void TimeSeriesPlot::settingsChanged() {
+    drawnRevision_ = ~0ull;
+    periods_->setEnabled(!whole_->isChecked());
+    const bool log = log_->isChecked();
+    yAxis->setScaleType(log ? QCPAxis::stLogarithmic : QCPAxis::stLinear);
+    if (log)
+        yAxis->setTicker(QSharedPointer<QCPAxisTickerLog>(new QCPAxisTickerLog));
+    else
+        yAxis->setTicker(QSharedPointer<QCPAxisTicker>(new QCPAxisTicker));
+    yAxis->setLabel(log ? QStringLiteral("|X_i|, a_i") : QStringLiteral("X_i, ±a_i"));
+    resetView();
+}
+
+void TimeSeriesPlot::clearRun() {
+    clearGraphs();
+    drawnChosen_.clear();
+    drawnRevision_ = ~0ull;
+    hasData_ = false;
+    replot();
+}
+
+void TimeSeriesPlot::refresh(const PlotContext& context) {
+    const TraceStore& store = *context.store;
+    if (store.revision() == drawnRevision_ && context.chosen == drawnChosen_) return;
+    drawnRevision_ = store.revision();
+    const std::size_t n = store.n();
+    const bool log = log_->isChecked();
+    std::vector<std::size_t> which{0};
+    which.insert(which.end(), context.chosen.begin(), context.chosen.end());
+
+    if (context.chosen != drawnChosen_ || graphCount() != static_cast<int>(3 * which.size())) {
+        clearGraphs();
+        for (std::size_t i : which) {
+            QCPGraph* g = addGraph();
+            g->setName(i == 0 ? QStringLiteral("X₀ (exciter)") : oscillatorLabel(i));
+            g->setPen(curvePen(oscillatorColour(i, n), i == 0 ? 1.2 : 1.5));
+            g->setAdaptiveSampling(true);
+        }
+        for (std::size_t k = 0; k < which.size(); ++k) {
+            const std::size_t i = which[k];
+            for (int sign = 0; sign < 2; ++sign) {
+                QCPGraph* g = addGraph();
+                g->setPen(curvePen(oscillatorColour(i, n), 1.1, Qt::DashLine));
+                g->removeFromLegend();
+                if (sign == 0 && i > 0) g->setName(QStringLiteral("a") + oscillatorLabel(i).mid(1));
+            }
+        }
+        drawnChosen_ = context.chosen;
+    }
+
+    const double period = context.excitation.period();
+    const double tauFrom = whole_->isChecked() ? -std::numeric_limits<double>::infinity()
+                                               : store.lastTau() - periods_->value() * period;
+    const std::vector<TraceCurve> curves = store.positions(tauFrom, which, kMaxPoints);
+    hasData_ = false;
+    for (std::size_t k = 0; k < which.size(); ++k) {
+        QVector<double> t(curves[k].t.begin(), curves[k].t.end());
+        QVector<double> y(curves[k].y.begin(), curves[k].y.end());
+        if (log)
+            for (double& v : y) v = std::max(std::abs(v), kLogFloor);
+        graph(static_cast<int>(k))->setData(t, y, true);
+        hasData_ = hasData_ || !t.isEmpty();
+    }
+    // Envelopes ±a_i from the slow flow over the same range (a single +a_i on a log axis).
+    const std::vector<double>& st = store.slowTau();
+    const auto first = std::lower_bound(st.begin(), st.end(), tauFrom);
+    const auto last = std::upper_bound(st.begin(), st.end(), store.lastTau());
+    for (std::size_t k = 0; k < which.size(); ++k) {
+        const std::size_t i = which[k];
+        QVector<double> t, up, down;
+        if (i > 0) {
+            for (auto it = first; it < last; ++it) {
+                const std::size_t s = static_cast<std::size_t>(it - st.begin());
+                const double a = std::abs(store.slowA(s, i));
+                t.push_back(*it);
+                up.push_back(log ? std::max(a, kLogFloor) : a);
+                down.push_back(-a);
+            }
+        }
+        graph(static_cast<int>(which.size() + 2 * k))->setData(t, up, true);
+        graph(static_cast<int>(which.size() + 2 * k + 1))
+            ->setData(log ? QVector<double>() : t, down, true);
+    }
+    addMarkers(axisRect(), context.markers, true);
+    autoRange();
+    if (!userView() && !curves.empty() && !curves[0].t.empty() && !whole_->isChecked()) {
+        // Keep the window exactly K periods wide, even while it fills.
+        xAxis->setRange(std::max(curves[0].t.front(), store.lastTau() - periods_->value() * period),
+                        store.lastTau());
+    }
+    replot(QCustomPlot::rpQueuedReplot);
+}
+
+}  // namespace chainlab::ui
