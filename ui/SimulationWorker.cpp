@@ -28,8 +28,18 @@ constexpr double kSlowFlowMaxHorizon = 2e5;
 
 }  // namespace
 
-SimulationWorker::SimulationWorker() = default;
-SimulationWorker::~SimulationWorker() = default;
+SimulationWorker::SimulationWorker() {
+    slowPool_.setMaxThreadCount(1);
+}
+SimulationWorker::~SimulationWorker() {
+    stopSlowFlow();
+}
+
+void SimulationWorker::stopSlowFlow() {
+    slowCancel_.store(true);
+    slowPool_.waitForDone();
+    slowCancel_.store(false);
+}
 
 void SimulationWorker::setSpeed(double tauPerSecond) {
     speed_.store(tauPerSecond);
@@ -51,6 +61,7 @@ void SimulationWorker::setup(const chainlab::Scenario& scenario, quint64 generat
         hasPending_.store(false);
     }
     if (generation != latestGeneration_.load()) return;  // already superseded
+    stopSlowFlow();
     cancel_.store(false);
     scenario_ = scenario;
     generation_ = generation;
@@ -67,19 +78,22 @@ void SimulationWorker::setup(const chainlab::Scenario& scenario, quint64 generat
 // period (it varies on the slow scale; the plots interpolate). Recomputed from τ = 0 to a
 // doubled horizon when a "run forever" run overtakes it.
 void SimulationWorker::computeSlowFlow(double horizon) {
-    if (!slowFlowValid_ || horizon <= slowFlowHorizon_) return;
+    if (!slowFlowValid_ || horizon <= slowFlowHorizon_ || slowPool_.activeThreadCount() > 0) return;
     Scenario slow = scenario_;
     slow.run.tauEnd = horizon;
     slow.run.samplesPerPeriod = 8;
-    bool first = true;
-    simulateSlowFlow(
-        slow,
-        [&](SlowFlowChunkPtr chunk) {
-            emit slowFlowReady(std::move(chunk), generation_, first);
-            first = false;
-        },
-        &cancel_);
     slowFlowHorizon_ = horizon;
+    const quint64 generation = generation_;
+    slowPool_.start([this, slow, generation] {
+        bool first = true;
+        simulateSlowFlow(
+            slow,
+            [&](SlowFlowChunkPtr chunk) {
+                emit slowFlowReady(std::move(chunk), generation, first);
+                first = false;
+            },
+            &slowCancel_);
+    });
 }
 
 bool SimulationWorker::applyPendingEdits() {

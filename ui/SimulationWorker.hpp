@@ -6,6 +6,7 @@
 
 #include <QObject>
 #include <QString>
+#include <QThreadPool>
 #include <atomic>
 #include <memory>
 #include <mutex>
@@ -62,13 +63,17 @@ class SimulationWorker : public QObject {
     void stopped(int status, QString message, double tau, quint64 generation);
 
   private:
+    // Starts the slow flow to `horizon` on its own thread, so the run never waits for it.
     void computeSlowFlow(double horizon);
+    void stopSlowFlow();
     bool applyPendingEdits();
 
     std::unique_ptr<Simulator> simulator_;
     Scenario scenario_;
     quint64 generation_ = 0;
     double slowFlowHorizon_ = 0.0;
+    QThreadPool slowPool_;
+    std::atomic<bool> slowCancel_{false};
     bool slowFlowValid_ = true;
 
     std::atomic<quint64> latestGeneration_{0};

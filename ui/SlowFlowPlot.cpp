@@ -116,7 +116,9 @@ void SlowFlowPlot::refresh(const PlotContext& context) {
     const double Omega = context.startExcitation.Omega;
     const double phase0 = context.startExcitation.phase;
     const double tauFrom = st.empty() ? 0.0 : st.front();
-    const std::vector<TraceCurve> x = store.positions(tauFrom, chosen, kMaxPoints);
+    // Strided, not min/max: e_i needs X_i at exact sample times, and O(points) keeps the frame
+    // cheap however long the history.
+    const std::vector<TraceCurve> x = store.stridedPositions(tauFrom, chosen, 2 * kMaxPoints);
     for (std::size_t k = 0; k < m; ++k) {
         QVector<double> t, e;
         for (std::size_t j = 0; j < x[k].t.size(); ++j) {

@@ -29,6 +29,12 @@ void TraceStore::reset(std::size_t n, double gridStep, std::size_t recentSamples
     histX0_.shrink_to_fit();
     histX_.shrink_to_fit();
     histV_.shrink_to_fit();
+    // Reserved up front (pages are committed only when written): growing a 100 MB vector by
+    // reallocation would copy it in the GUI thread.
+    histTau_.reserve(historyCapacity_ + 1);
+    histX0_.reserve(historyCapacity_ + 1);
+    histX_.reserve((historyCapacity_ + 1) * n);
+    histV_.reserve((historyCapacity_ + 1) * n);
     resetSlowFlow();
 }
 
@@ -257,6 +263,39 @@ std::vector<TraceCurve> TraceStore::velocities(double tauFrom,
                                                const std::vector<std::size_t>& which,
                                                std::size_t maxPoints) const {
     return curves(tauFrom, which, maxPoints, true);
+}
+
+std::vector<TraceCurve> TraceStore::stridedPositions(double tauFrom,
+                                                     const std::vector<std::size_t>& which,
+                                                     std::size_t maxPoints) const {
+    std::vector<TraceCurve> out(which.size());
+    if (empty()) return out;
+    const double recentStart =
+        recent_.empty() ? std::numeric_limits<double>::infinity() : recent_.front()->tau.front();
+    const std::size_t h0 = static_cast<std::size_t>(
+        std::lower_bound(histTau_.begin(), histTau_.end(), tauFrom) - histTau_.begin());
+    const std::size_t h1 = static_cast<std::size_t>(
+        std::lower_bound(histTau_.begin(), histTau_.end(), recentStart) - histTau_.begin());
+    const std::size_t historyCount = h1 > h0 ? h1 - h0 : 0;
+    const std::size_t total = historyCount + recentCount_;
+    const std::size_t stride =
+        std::max<std::size_t>(1, total / std::max<std::size_t>(1, maxPoints));
+    auto emit = [&](double tau, double x0, const double* X) {
+        for (std::size_t k = 0; k < which.size(); ++k) {
+            out[k].t.push_back(tau);
+            out[k].y.push_back(which[k] == 0 ? x0 : X[which[k] - 1]);
+        }
+    };
+    for (std::size_t s = h0; s < h1; s += stride) emit(histTau_[s], histX0_[s], &histX_[s * n_]);
+    std::size_t offset = 0;  // index into the next chunk of the next strided sample
+    for (const TraceChunkPtr& c : recent_) {
+        for (std::size_t s = offset; s < c->samples(); s += stride)
+            if (c->tau[s] >= tauFrom) emit(c->tau[s], c->x0[s], &c->X[s * n_]);
+        const std::size_t past = (c->samples() - offset) % stride;
+        offset = past == 0 ? 0 : stride - past;
+        if (offset >= stride) offset = 0;
+    }
+    return out;
 }
 
 std::vector<TraceChunkPtr> TraceStore::recentChunks(double tauFrom) const {

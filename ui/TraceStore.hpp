@@ -60,6 +60,10 @@ class TraceStore {
                                       std::size_t maxPoints) const;
     std::vector<TraceCurve> velocities(double tauFrom, const std::vector<std::size_t>& which,
                                        std::size_t maxPoints) const;
+    // About maxPoints evenly strided samples of the positions over [tauFrom, end], found by
+    // index arithmetic: O(maxPoints), whatever the length of the history.
+    std::vector<TraceCurve> stridedPositions(double tauFrom, const std::vector<std::size_t>& which,
+                                             std::size_t maxPoints) const;
     // Undecimated samples of the full-resolution tier with τ ≥ tauFrom.
     std::vector<TraceChunkPtr> recentChunks(double tauFrom) const;
     double recentFirstTau() const;
