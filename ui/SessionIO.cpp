@@ -116,7 +116,8 @@ Parsed<Session> loadSession(const QString& path) {
     nlohmann::json json;
     try {
         json = nlohmann::json::parse(*text);
-    } catch (const nlohmann::json::parse_error& e) {
+    } catch (const nlohmann::json::exception& e) {
+        // parse_error for syntax, out_of_range for numbers such as 1e999: both are bad files.
         result.problems.push_back({"file", std::string("not valid JSON: ") + e.what()});
         return result;
     }

@@ -1,4 +1,3 @@
 add_executable(chainlab main.cpp)
 target_link_libraries(chainlab PRIVATE chainlab::ui)
 target_compile_options(chainlab PRIVATE ${CHAINLAB_WARNINGS})
-install(TARGETS chainlab RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
