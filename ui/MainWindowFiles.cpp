@@ -20,6 +20,9 @@
 #include "PhasePlot.hpp"
 #include "TimeSeriesPlot.hpp"
 #include "chainlab/presets.hpp"
+#ifdef CHAINLAB_HAVE_SWEEPUI
+#include "SweepDock.hpp"
+#endif
 #include "chainview/ChainView.hpp"
 
 namespace chainlab::ui {
@@ -119,6 +122,11 @@ Session MainWindow::currentSession() const {
     Session s;
     s.scenario = panel_->scenario();
     s.view = currentView();
+#ifdef CHAINLAB_HAVE_SWEEPUI
+    // Only a dock that holds results has something to keep.
+    const auto* sweep = static_cast<const SweepDock*>(sweepDock_);
+    if (sweep != nullptr && !sweep->result().cells.empty()) s.sweep = sweep->toJson();
+#endif
     return s;
 }
 
@@ -137,6 +145,16 @@ bool MainWindow::openSessionFile(const QString& path, QString* error) {
         if (error) *error = problemsText(parsed.problems);
         return false;
     }
+#ifdef CHAINLAB_HAVE_SWEEPUI
+    // The sweep part first: a bad one rejects the file before anything is replaced.
+    if (sweepDock_ != nullptr && !parsed.value->sweep.is_null()) {
+        QString sweepError;
+        if (!static_cast<SweepDock*>(sweepDock_)->fromJson(parsed.value->sweep, &sweepError)) {
+            if (error) *error = tr("sweep: %1").arg(sweepError);
+            return false;
+        }
+    }
+#endif
     openScenario(parsed.value->scenario);
     applyView(parsed.value->view);
     sessionPath_ = path;

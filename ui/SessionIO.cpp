@@ -14,8 +14,10 @@ nlohmann::json sessionToJson(const Session& session) {
                            {"current_plot", v.currentPlot},
                            {"speed", v.speed},
                            {"run_forever", v.runForever}};
-    return {
+    nlohmann::json j = {
         {"schema", kSessionSchema}, {"scenario", scenarioToJson(session.scenario)}, {"view", view}};
+    if (!session.sweep.is_null()) j["sweep"] = session.sweep;
+    return j;
 }
 
 std::string sessionToText(const Session& session) {
@@ -43,7 +45,8 @@ Parsed<Session> sessionFromJson(const nlohmann::json& json) {
     }
     for (const auto& [key, value] : json.items()) {
         (void)value;
-        if (key != "schema" && key != "scenario" && key != "view") problem(key, "unknown key");
+        if (key != "schema" && key != "scenario" && key != "view" && key != "sweep")
+            problem(key, "unknown key");
     }
     if (!json.contains("scenario")) {
         problem("scenario", "missing");
@@ -89,6 +92,12 @@ Parsed<Session> sessionFromJson(const nlohmann::json& json) {
                     problem("view." + key, "unknown key");
             }
         }
+    }
+    if (json.contains("sweep")) {
+        if (json["sweep"].is_object())
+            session.sweep = json["sweep"];
+        else
+            problem("sweep", "must be an object");
     }
     if (result.problems.empty()) result.value = session;
     return result;

@@ -1,6 +1,7 @@
 // Session files (.chainlab): JSON {"schema": 1, "scenario": <core scenario document>,
-// "view": {...}}. The scenario goes through core io (scenarioToJson / scenarioFromJson, strict),
-// the view settings are checked here; files are written atomically.
+// "view": {...}, "sweep": {...}}; "sweep" (optional) is the sweep/map dock's own document,
+// checked by the dock when it is loaded. The scenario goes through core io (scenarioToJson /
+// scenarioFromJson, strict), the view settings are checked here; files are written atomically.
 #pragma once
 
 #include <QString>
@@ -30,6 +31,7 @@ struct ViewSettings {
 struct Session {
     Scenario scenario;
     ViewSettings view;
+    nlohmann::json sweep;  // null when there is none
 };
 
 nlohmann::json sessionToJson(const Session& session);

@@ -3,6 +3,7 @@
 // recovery offer at the next start, and restoring it brings back the autosaved scenario; a
 // clean exit offers nothing.
 #include <QDir>
+#include <QDockWidget>
 #include <QFile>
 #include <QTemporaryDir>
 #include <QtTest>
@@ -89,6 +90,22 @@ class SessionTest : public QObject {
         const auto json = nlohmann::json::parse(f.readAll().toStdString());
         QCOMPARE(json.at("schema").get<int>(), kSessionSchema);
         QVERIFY(json.contains("view"));
+        // No sweep was run: nothing to keep (a dock with results adds a "sweep" section).
+        QVERIFY(!json.contains("sweep"));
+    }
+
+    void sweepSectionIsKeptAndChecked() {
+        Session session;
+        session.scenario = basicScenario(3);
+        session.sweep = {{"result", {{"cells", nlohmann::json::array()}}}};
+        const Parsed<Session> back = sessionFromJson(sessionToJson(session));
+        QVERIFY(back.ok());
+        QCOMPARE(back.value->sweep, session.sweep);
+        nlohmann::json bad = sessionToJson(session);
+        bad["sweep"] = 3;
+        const Parsed<Session> rejected = sessionFromJson(bad);
+        QVERIFY(!rejected.ok());
+        QCOMPARE(QString::fromStdString(rejected.problems.front().field), QStringLiteral("sweep"));
     }
 
     void badSessionsAreRejectedWithReasons() {
@@ -98,7 +115,7 @@ class SessionTest : public QObject {
             writeFileAtomically(p.toStdString(), text);
             return p;
         };
-        Session good{awkwardScenario(), {}};
+        Session good{awkwardScenario(), {}, {}};
         nlohmann::json future = sessionToJson(good);
         future["schema"] = 99;
         nlohmann::json unknown = sessionToJson(good);
@@ -161,7 +178,7 @@ class SessionTest : public QObject {
     void discardedRecoveryIsGone() {
         QTemporaryDir dir;
         Autosave first(dir.path());
-        first.begin([] { return sessionToText(Session{awkwardScenario(), {}}); }, 3600000);
+        first.begin([] { return sessionToText(Session{awkwardScenario(), {}, {}}); }, 3600000);
         QVERIFY(first.saveNow());
         // No endCleanly(): the process "died".
         Autosave second(dir.path());
