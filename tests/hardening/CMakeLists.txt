@@ -17,6 +17,15 @@ target_compile_definitions(hardening_corpus_replay PRIVATE
   CHAINLAB_PRESETS_DIR="${PROJECT_SOURCE_DIR}/resources/presets")
 gtest_discover_tests(hardening_corpus_replay TEST_PREFIX "hardening." DISCOVERY_TIMEOUT 60)
 
+# The same catalogue inside session files, through the GUI's loader (also used by recovery).
+if(TARGET chainlab_ui)
+  add_executable(hardening_session_catalogue session_catalogue_test.cpp)
+  target_link_libraries(hardening_session_catalogue PRIVATE chainlab::ui GTest::gtest_main)
+  target_compile_options(hardening_session_catalogue PRIVATE ${CHAINLAB_WARNINGS})
+  gtest_discover_tests(hardening_session_catalogue TEST_PREFIX "hardening." DISCOVERY_TIMEOUT 60
+    PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=offscreen")
+endif()
+
 # Runs the built chainlab-cli in scratch directories.
 add_executable(hardening_cli_catalogue cli_catalogue_test.cpp)
 target_link_libraries(hardening_cli_catalogue PRIVATE GTest::gtest_main nlohmann_json::nlohmann_json)
