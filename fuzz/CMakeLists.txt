@@ -1,26 +1,35 @@
 # libFuzzer target for the scenario parser. Needs clang (Debian: clang, libclang-rt-14-dev):
 #   cmake -S . -B build/fuzz -G Ninja -DCMAKE_C_COMPILER=clang -DCMAKE_CXX_COMPILER=clang++ \
-#         -DCHAINLAB_FUZZ=ON -DCHAINLAB_BUILD_GUI=OFF -DCHAINLAB_BUILD_TESTS=OFF \
-#         -DCHAINLAB_BUILD_BENCHMARKS=OFF
-#   ninja -C build/fuzz fuzz-scenario     # 60 s run; or: ctest --test-dir build/fuzz/fuzz
-# The whole core is instrumented (coverage + ASan + UBSan); inputs that crash land in
-# build/fuzz/fuzz/artifacts/ and belong in tests/hardening/crashes/ once fixed.
+#         -DCHAINLAB_FUZZ=ON -DCHAINLAB_BUILD_GUI=OFF -DCHAINLAB_BUILD_BENCHMARKS=OFF
+#   ninja -C build/fuzz scenario_fuzzer
+#   ctest --test-dir build/fuzz -L fuzz       # CHAINLAB_FUZZ_SECONDS (30 s) run
+#   ninja -C build/fuzz fuzz-scenario         # the same run, output on the terminal
+# Inputs that crash land in build/fuzz/fuzz/artifacts/ and belong in tests/hardening/crashes/
+# once fixed (the corpus replay test re-checks them in every build).
+#
+# The fuzzer compiles only the core sources the parser runs (io, model, predictions; see
+# parser_link_stubs.cpp for the two functions of io.cpp's other half), each instrumented, instead of linking an instrumented chainlab_core: the odeint-heavy sources
+# (simulate, modes, sweep, averaging) are never built, so the target builds in well under a
+# minute and can run in CI. chainlab_core itself is left uninstrumented.
 if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
   message(FATAL_ERROR "CHAINLAB_FUZZ needs clang (libFuzzer): -DCMAKE_CXX_COMPILER=clang++")
 endif()
 
-set(fuzz_sanitizers -fsanitize=address,undefined -fno-sanitize-recover=undefined
-                    -fno-omit-frame-pointer)
-target_compile_options(chainlab_core PRIVATE -fsanitize=fuzzer-no-link ${fuzz_sanitizers})
-target_link_options(chainlab_core INTERFACE -fsanitize=address,undefined)
-
-add_executable(scenario_fuzzer scenario_fuzzer.cpp)
-target_link_libraries(scenario_fuzzer PRIVATE chainlab::core)
-target_compile_options(scenario_fuzzer PRIVATE ${CHAINLAB_WARNINGS} -fsanitize=fuzzer
-                                               ${fuzz_sanitizers})
+set(core_src ${PROJECT_SOURCE_DIR}/core/src)
+add_executable(scenario_fuzzer scenario_fuzzer.cpp parser_link_stubs.cpp ${core_src}/io.cpp
+                               ${core_src}/model.cpp ${core_src}/predictions.cpp)
+target_include_directories(scenario_fuzzer PRIVATE ${PROJECT_SOURCE_DIR}/core/include)
+target_link_libraries(scenario_fuzzer PRIVATE Eigen3::Eigen Boost::headers
+                                              nlohmann_json::nlohmann_json)
+# -O1 with line tables only: the parser is nlohmann-heavy, and -O2 -g under ASan/UBSan costs
+# minutes of compile time for no extra coverage. Assertions stay on (nlohmann's JSON_ASSERT
+# catches misuse that is silent undefined behaviour in a release build).
+set(fuzz_flags -O1 -gline-tables-only -UNDEBUG -fsanitize=fuzzer,address,undefined
+               -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
+target_compile_options(scenario_fuzzer PRIVATE ${CHAINLAB_WARNINGS} ${fuzz_flags})
 target_link_options(scenario_fuzzer PRIVATE -fsanitize=fuzzer,address,undefined)
 
-set(CHAINLAB_FUZZ_SECONDS 60 CACHE STRING "Length of the fuzz-scenario run")
+set(CHAINLAB_FUZZ_SECONDS 30 CACHE STRING "Length of the fuzz_scenario run (seconds)")
 set(work ${CMAKE_CURRENT_BINARY_DIR}/corpus)
 set(artifacts ${CMAKE_CURRENT_BINARY_DIR}/artifacts/)
 # New inputs go to the first (scratch) corpus; the seeds in the source tree stay untouched.
@@ -37,9 +46,11 @@ add_custom_target(fuzz-scenario
   USES_TERMINAL
   VERBATIM)
 
-# The same run as a test of this (fuzz) build only: ctest --test-dir build/fuzz/fuzz
+# The same run as a test, labelled fuzz: `ctest -L fuzz` in this build (the top-level
+# enable_testing() needs CHAINLAB_BUILD_TESTS=ON; without it, ctest --test-dir <build>/fuzz).
 enable_testing()
 add_test(NAME fuzz_scenario
          COMMAND sh -c [[mkdir -p "$0" "$1" && shift && exec "$@"]] ${work} ${artifacts}
                  ${fuzz_command})
-set_tests_properties(fuzz_scenario PROPERTIES LABELS fuzz TIMEOUT 900)
+math(EXPR fuzz_timeout "${CHAINLAB_FUZZ_SECONDS} + 120")
+set_tests_properties(fuzz_scenario PROPERTIES LABELS fuzz TIMEOUT ${fuzz_timeout})
