@@ -10,6 +10,7 @@ add_library(chainlab_core
   src/io.cpp
   src/presets.cpp
   src/sweep.cpp
+  src/dop853_lanes.cpp
 )
 add_library(chainlab::core ALIAS chainlab_core)
 target_include_directories(chainlab_core PUBLIC

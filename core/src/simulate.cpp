@@ -2,6 +2,7 @@
 
 #include <omp.h>
 
+#include <algorithm>
 #include <cmath>
 #include <optional>
 
@@ -12,6 +13,7 @@
 #include "dense_grid.hpp"
 #include "steppers/chain_kernel.hpp"
 #include "steppers/dop853.hpp"
+#include "steppers/dop853_lanes.hpp"
 #include "steppers/rosenbrock_tridiagonal.hpp"
 
 namespace chainlab {
@@ -496,6 +498,11 @@ BatchResult runAnalysed(const Scenario& scenario) {
 }
 
 std::vector<BatchResult> runBatch(const std::vector<Scenario>& scenarios, int threads) {
+    // Short chains without friction: several cells at once in SIMD lanes, the same results
+    // (steppers/dop853_lanes.hpp); a single cell gains nothing from lanes.
+    if (std::count_if(scenarios.begin(), scenarios.end(), detail::laneEligible) > 1) {
+        return detail::runBatchLanes(scenarios, threads);
+    }
     std::vector<BatchResult> results(scenarios.size());
     const int count = static_cast<int>(scenarios.size());
     const int useThreads = threads > 0 ? threads : omp_get_max_threads();

@@ -7,6 +7,7 @@ set(CHAINLAB_CORE_TESTS
   correlation_test.cpp
   simulator_test.cpp
   io_test.cpp
+  lanes_test.cpp
 )
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/fast_paths_test.cpp)
   list(APPEND CHAINLAB_CORE_TESTS fast_paths_test.cpp)

@@ -1,0 +1,160 @@
+// DOP853 in SIMD lanes (core/src/steppers/dop853_lanes.hpp) against the scalar path: every
+// cell of a lane batch gives runAnalysed's steps, end state and steady-state summary; lanes are
+// refilled when cells finish or fail, a failing cell does not disturb the others, ineligible
+// cells go through runAnalysed, and runBatch takes the lanes for short chains.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <vector>
+
+#include "../../core/src/steppers/dop853_lanes.hpp"
+#include "chainlab/batch.hpp"
+
+namespace chainlab {
+namespace {
+
+// A small map like W5 (α × Ω, basic set) on a shorter run, plus chains of 1, 2 and 4.
+std::vector<Scenario> smallMap() {
+    std::vector<Scenario> cells;
+    for (double alpha : {0.1, 0.8, 1.5, 3.0}) {
+        for (double Omega : {0.6, 1.3, 2.0736, 3.0}) {
+            Scenario s = basicScenario(3);
+            s.chain.alpha = alpha;
+            s.excitation.Omega = Omega;
+            s.run.tauEnd = 300.0;
+            cells.push_back(s);
+        }
+    }
+    for (std::size_t n : {1u, 2u, 4u, 4u}) {
+        Scenario s = basicScenario(n);
+        s.excitation.Omega = 0.9 + 0.3 * static_cast<double>(n);
+        s.excitation.phase = 0.3;
+        s.initialX = std::vector<double>(n, 0.1);
+        s.initialX[0] = -0.2;
+        s.run.tauEnd = 250.0;
+        cells.push_back(s);
+    }
+    return cells;
+}
+
+// The brief's bounds: summaries within 1e-6, end states within 10 × rtol (relative to the
+// state's scale); on x86-64 both paths round alike, so the steps are the same too.
+void expectSameRun(const BatchResult& lane, const BatchResult& ref, const Scenario& s) {
+    ASSERT_EQ(lane.outcome.status, ref.outcome.status);
+    ASSERT_EQ(lane.endState.size(), ref.endState.size());
+    double scale = 1.0;
+    for (double v : ref.endState) scale = std::max(scale, std::fabs(v));
+    for (std::size_t i = 0; i < ref.endState.size(); ++i) {
+        EXPECT_NEAR(lane.endState[i], ref.endState[i], 10.0 * s.run.rtol * scale) << i;
+    }
+#if defined(__x86_64__)
+    EXPECT_EQ(lane.outcome.stats.steps, ref.outcome.stats.steps);
+    EXPECT_EQ(lane.outcome.stats.rhsEvaluations, ref.outcome.stats.rhsEvaluations);
+    EXPECT_EQ(lane.endState, ref.endState);
+#endif
+    EXPECT_EQ(lane.outcome.tau, ref.outcome.tau);
+    ASSERT_EQ(lane.summary.valid, ref.summary.valid);
+    ASSERT_EQ(lane.summary.oscillators.size(), ref.summary.oscillators.size());
+    EXPECT_EQ(lane.summary.windowSamples, ref.summary.windowSamples);
+    EXPECT_EQ(lane.summary.chainRegime, ref.summary.chainRegime);
+    for (std::size_t i = 0; i < ref.summary.oscillators.size(); ++i) {
+        const OscillatorSummary &a = lane.summary.oscillators[i], &b = ref.summary.oscillators[i];
+        EXPECT_NEAR(a.dtauMax, b.dtauMax, 1e-6) << i;
+        EXPECT_NEAR(a.dtauMaxNeighbour, b.dtauMaxNeighbour, 1e-6) << i;
+        EXPECT_NEAR(a.rMax, b.rMax, 1e-6) << i;
+        EXPECT_NEAR(a.amplitude, b.amplitude, 1e-6) << i;
+        EXPECT_NEAR(a.harmonicAmplitude, b.harmonicAmplitude, 1e-6) << i;
+        EXPECT_NEAR(a.minX, b.minX, 1e-6) << i;
+        EXPECT_NEAR(a.maxX, b.maxX, 1e-6) << i;
+        EXPECT_EQ(a.regime, b.regime) << i;
+    }
+}
+
+TEST(Lanes, EveryCellEqualsItsScalarRunAndThreadsDoNotMatter) {
+    const std::vector<Scenario> cells = smallMap();
+    detail::LaneRunStats stats;
+    const std::vector<BatchResult> one = detail::runBatchLanes(cells, 1, &stats);
+    ASSERT_EQ(one.size(), cells.size());
+    // More cells than lanes: lanes were refilled; nothing went the scalar way.
+    EXPECT_EQ(stats.laneCells, cells.size());
+    EXPECT_GT(cells.size(), static_cast<std::size_t>(detail::kLanes));
+    EXPECT_EQ(stats.laneFailures, 0u);
+    EXPECT_EQ(stats.scalarCells, 0u);
+    EXPECT_GT(stats.busyLaneTries, stats.iterations);  // lanes did run side by side
+    for (std::size_t k = 0; k < cells.size(); ++k) {
+        SCOPED_TRACE(k);
+        expectSameRun(one[k], runAnalysed(cells[k]), cells[k]);
+    }
+    const std::vector<BatchResult> two = detail::runBatchLanes(cells, 2);
+    for (std::size_t k = 0; k < cells.size(); ++k) {
+        EXPECT_EQ(two[k].endState, one[k].endState);
+        EXPECT_EQ(two[k].outcome.stats.steps, one[k].outcome.stats.steps);
+        EXPECT_EQ(two[k].summary.oscillators[0].dtauMax, one[k].summary.oscillators[0].dtauMax);
+    }
+}
+
+TEST(Lanes, AFailingLaneDoesNotDisturbTheOthers) {
+    std::vector<Scenario> cells = smallMap();
+    cells.resize(10);
+    // The cubic coupling overflows at once: every try is non-finite until the step underflows.
+    cells[3].initialX = {1e200};
+    // Blows up later: a softening link is not allowed, so a huge but finite start.
+    cells[6].initialX = {1e60};
+    detail::LaneRunStats stats;
+    const std::vector<BatchResult> out = detail::runBatchLanes(cells, 1, &stats);
+    EXPECT_EQ(stats.laneFailures, 2u);
+    for (std::size_t k = 0; k < cells.size(); ++k) {
+        SCOPED_TRACE(k);
+        const BatchResult ref = runAnalysed(cells[k]);
+        if (k == 3 || k == 6) {
+            EXPECT_EQ(out[k].outcome.status, RunStatus::Failed);
+            EXPECT_EQ(out[k].outcome.message, ref.outcome.message);
+            continue;
+        }
+        expectSameRun(out[k], ref, cells[k]);
+    }
+}
+
+TEST(Lanes, IneligibleCellsGoTheScalarWayAndRunBatchUsesLanes) {
+    std::vector<Scenario> cells = smallMap();
+    cells.resize(5);
+    Scenario friction = basicScenario(3);
+    friction.friction.enabled = true;
+    friction.friction.eta = 30.0;
+    friction.run.tauEnd = 150.0;
+    Scenario longChain = basicScenario(6);
+    longChain.run.tauEnd = 150.0;
+    Scenario invalid = basicScenario(3);
+    invalid.run.tauEnd = -1.0;
+    cells.insert(cells.begin() + 1, friction);
+    cells.push_back(longChain);
+    cells.push_back(invalid);
+    EXPECT_FALSE(detail::laneEligible(friction));
+    EXPECT_FALSE(detail::laneEligible(longChain));
+    EXPECT_FALSE(detail::laneEligible(invalid));
+    EXPECT_TRUE(detail::laneEligible(cells[0]));
+    detail::LaneRunStats stats;
+    const std::vector<BatchResult> lanes = detail::runBatchLanes(cells, 2, &stats);
+    EXPECT_EQ(stats.scalarCells, 3u);
+    EXPECT_EQ(stats.laneCells, 5u);
+    const std::vector<BatchResult> batch = runBatch(cells, 2);
+    for (std::size_t k = 0; k < cells.size(); ++k) {
+        SCOPED_TRACE(k);
+        const BatchResult ref = runAnalysed(cells[k]);
+        if (k + 1 == cells.size()) {
+            EXPECT_EQ(lanes[k].outcome.status, RunStatus::Failed);
+            continue;
+        }
+        expectSameRun(lanes[k], ref, cells[k]);
+        EXPECT_EQ(batch[k].endState, lanes[k].endState);
+    }
+}
+
+TEST(Lanes, ReportsTheInstructionSetItUses) {
+    const std::string isa = detail::laneIsa();
+    EXPECT_TRUE(isa == "avx512" || isa == "avx2" || isa == "x86-64" || isa == "generic") << isa;
+}
+
+}  // namespace
+}  // namespace chainlab
