@@ -7,6 +7,7 @@
 #   share/metainfo/io.github.chainlab.ChainLab.metainfo.xml
 #   share/icons/hicolor/scalable/apps/chainlab.svg
 #   share/man/man1/chainlab-cli.1.gz
+#   share/doc/chainlab/copyright                   the LICENSE (MIT), where Debian looks for it
 include(GNUInstallDirs)
 
 set(CHAINLAB_APP_ID io.github.chainlab.ChainLab)
@@ -15,6 +16,8 @@ install(TARGETS chainlab-cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/resources/presets/
         DESTINATION ${CMAKE_INSTALL_DATADIR}/chainlab/presets
         FILES_MATCHING PATTERN "*.json")
+install(FILES ${PROJECT_SOURCE_DIR}/LICENSE DESTINATION ${CMAKE_INSTALL_DATADIR}/doc/chainlab
+        RENAME copyright)
 
 # The desktop entry, metainfo and icon describe the GUI: without it they would point at nothing.
 if(TARGET chainlab)
@@ -70,7 +73,7 @@ oscillators synchronise: live time series, phase portraits, cross-correlations, 
 moving chain, slow-flow (averaged) equations, natural modes, parameter sweeps and maps.\n\
 Presets reproduce the figures of the original paper. The package also contains\n\
 chainlab-cli, a command-line tool for batch runs with CSV and JSON output.")
-set(CPACK_PACKAGE_HOMEPAGE_URL "https://github.com/chainlab/chainlab")
+# No Homepage field: the project has no public address yet.
 set(CPACK_PACKAGE_CONTACT "ChainLab developers <chainlab@users.noreply.github.com>")
 set(CPACK_PACKAGING_INSTALL_PREFIX /usr)
 set(CPACK_STRIP_FILES ON)
@@ -81,9 +84,19 @@ set(CPACK_DEBIAN_PACKAGE_PRIORITY optional)
 set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)
 set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)
 set(CPACK_DEBIAN_PACKAGE_CONTROL_STRICT_PERMISSION ON)
-# Qt loads its platform and SVG plugins at run time: shlibdeps cannot see them.
+# What the GUI loads at run time, which shlibdeps (linked libraries only) cannot see; merged
+# with the shlibdeps list. On Debian 12 the xcb and offscreen platform plugins are in libqt6gui6
+# (linked, so found); qt6-qpa-plugins only holds vnc and tuio, and is not needed.
+#  - libqt6svg6: linked for SVG export, and also the SVG icon engine plugin (file dialogs under
+#    an SVG icon theme): listed so that the plugin stays if the link ever goes;
+#  - fonts-dejavu-core: DejaVu Sans, preferred for the τ, Ω, α glyphs (fontconfig, a dependency
+#    of libqt6gui6, brings no font: without one Qt draws no text);
+#  - libglx-mesa0, libgl1-mesa-dri: the GL driver libglvnd opens for the QOpenGLWidget chain
+#    view under X11, and its DRI drivers (libGL itself is not linked; the chain view resolves GL
+#    through QOpenGLContext). libosmesa6 (offscreen chain view, screenshots) is linked.
 if(TARGET chainlab)
-  set(CPACK_DEBIAN_PACKAGE_DEPENDS "qt6-qpa-plugins, libqt6svg6")
+  set(CPACK_DEBIAN_PACKAGE_DEPENDS
+      "libqt6svg6 (>= 6.4), fonts-dejavu-core, libglx-mesa0, libgl1-mesa-dri")
 endif()
 set(CPACK_SOURCE_IGNORE_FILES "/build/" "/\\\\.git/")
 include(CPack)

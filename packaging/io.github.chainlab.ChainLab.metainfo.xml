@@ -23,15 +23,8 @@
     </ul>
   </description>
   <launchable type="desktop-id">io.github.chainlab.ChainLab.desktop</launchable>
-  <url type="homepage">https://github.com/chainlab/chainlab</url>
-  <url type="bugtracker">https://github.com/chainlab/chainlab/issues</url>
+  <!-- No <url> or <screenshots> yet: the project has no public address; add them with the real one. -->
   <developer_name>The ChainLab developers</developer_name>
-  <screenshots>
-    <screenshot type="default">
-      <caption>Anti-phase synchronisation of three oscillators (the paper's Fig. 6b)</caption>
-      <image>https://raw.githubusercontent.com/chainlab/chainlab/main/docs/screenshot-main.png</image>
-    </screenshot>
-  </screenshots>
   <categories>
     <category>Science</category>
     <category>Physics</category>
