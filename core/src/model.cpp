@@ -58,7 +58,9 @@ Chain chainFromDimensional(const DimensionalChain& d) {
     return chain;
 }
 
-double Excitation::period() const { return 2.0 * M_PI / Omega; }
+double Excitation::period() const {
+    return 2.0 * M_PI / Omega;
+}
 
 Excitation excitationFromDimensional(const DimensionalChain& d, double A0, double omegaEx) {
     const ReferenceScales s = referenceScales(d);
@@ -70,10 +72,14 @@ Excitation excitationFromDimensional(const DimensionalChain& d, double A0, doubl
 
 const char* methodName(Method method) {
     switch (method) {
-        case Method::Automatic: return "auto";
-        case Method::Dopri5: return "dopri5";
-        case Method::Rosenbrock4: return "rosenbrock4";
-        case Method::Dop853: return "dop853";
+        case Method::Automatic:
+            return "auto";
+        case Method::Dopri5:
+            return "dopri5";
+        case Method::Rosenbrock4:
+            return "rosenbrock4";
+        case Method::Dop853:
+            return "dop853";
     }
     return "auto";
 }
@@ -90,9 +96,12 @@ bool methodFromName(const std::string& name, Method& method) {
 
 Chain Scenario::buildChain() const {
     switch (chain.kind) {
-        case ChainKind::Uniform: return uniformChain(chain.n, chain.alpha, chain.beta, chain.gamma);
-        case ChainKind::Links: return chain.links;
-        case ChainKind::Dimensional: return chainFromDimensional(chain.dimensional);
+        case ChainKind::Uniform:
+            return uniformChain(chain.n, chain.alpha, chain.beta, chain.gamma);
+        case ChainKind::Links:
+            return chain.links;
+        case ChainKind::Dimensional:
+            return chainFromDimensional(chain.dimensional);
     }
     return {};
 }
@@ -116,12 +125,14 @@ Scenario basicScenario(std::size_t n) {
     return s;
 }
 
-std::string toString(const Problem& problem) { return problem.field + ": " + problem.message; }
+std::string toString(const Problem& problem) {
+    return problem.field + ": " + problem.message;
+}
 
 namespace {
 
 class ProblemList {
-public:
+  public:
     void add(const std::string& field, const std::string& message) {
         problems.push_back({field, message});
     }
@@ -129,12 +140,16 @@ public:
         if (!std::isfinite(v)) add(field, "must be a finite number");
     }
     void nonNegative(const std::string& field, double v) {
-        if (!std::isfinite(v)) add(field, "must be a finite number");
-        else if (v < 0) add(field, "must not be negative (is " + str(v) + ")");
+        if (!std::isfinite(v))
+            add(field, "must be a finite number");
+        else if (v < 0)
+            add(field, "must not be negative (is " + str(v) + ")");
     }
     void positive(const std::string& field, double v) {
-        if (!std::isfinite(v)) add(field, "must be a finite number");
-        else if (v <= 0) add(field, "must be positive (is " + str(v) + ")");
+        if (!std::isfinite(v))
+            add(field, "must be a finite number");
+        else if (v <= 0)
+            add(field, "must be positive (is " + str(v) + ")");
     }
     void arrayOf(const std::string& field, const std::vector<double>& values, std::size_t n,
                  bool allowNegative) {
@@ -145,8 +160,10 @@ public:
         }
         for (std::size_t i = 0; i < n; ++i) {
             const std::string name = field + "[" + std::to_string(i) + "]";
-            if (allowNegative) finite(name, values[i]);
-            else nonNegative(name, values[i]);
+            if (allowNegative)
+                finite(name, values[i]);
+            else
+                nonNegative(name, values[i]);
         }
     }
     static std::string str(double v) {
@@ -227,20 +244,28 @@ std::vector<Problem> validate(const Scenario& s) {
     if (s.friction.enabled) {
         p.nonNegative("friction.mu", s.friction.mu);
         p.positive("friction.eta", s.friction.eta);
+        // Beyond this the smoothed law is sign(v) for every |v| > 1/η and each stick-slip switch
+        // needs steps of order 1/η: the run would crawl instead of finishing (η = 1e5 in the
+        // paper).
+        if (std::isfinite(s.friction.eta) && s.friction.eta > kMaxFrictionEta) {
+            p.add("friction.eta", "must be at most 1e10 (is " + ProblemList::str(s.friction.eta) +
+                                      "): a sharper law is too stiff to integrate");
+        }
     }
     if (s.initialX.size() != 1 && s.initialX.size() != n) {
         p.add("initial.X0", "must be one number or " + std::to_string(n) + " numbers (has " +
                                 std::to_string(s.initialX.size()) + ")");
     } else {
         for (std::size_t i = 0; i < s.initialX.size(); ++i) {
-            p.finite(s.initialX.size() == 1 ? "initial.X0" : "initial.X0[" + std::to_string(i) + "]",
-                     s.initialX[i]);
+            p.finite(
+                s.initialX.size() == 1 ? "initial.X0" : "initial.X0[" + std::to_string(i) + "]",
+                s.initialX[i]);
         }
     }
     p.positive("run.tau_end", s.run.tauEnd);
     if (s.run.samplesPerPeriod < 8 || s.run.samplesPerPeriod > 100000) {
-        p.add("run.samples_per_period", "must be between 8 and 100000 (is " +
-                                            std::to_string(s.run.samplesPerPeriod) + ")");
+        p.add("run.samples_per_period",
+              "must be between 8 and 100000 (is " + std::to_string(s.run.samplesPerPeriod) + ")");
     }
     p.positive("run.rtol", s.run.rtol);
     p.positive("run.atol", s.run.atol);
@@ -249,7 +274,8 @@ std::vector<Problem> validate(const Scenario& s) {
     // Samples held for one run's window must stay bounded.
     if (sizeOk && s.run.samplesPerPeriod > 0 && s.analysis.windowPeriods > 0 &&
         static_cast<double>(s.analysis.windowPeriods + 1) * s.run.samplesPerPeriod *
-                static_cast<double>(n) > 5e8) {
+                static_cast<double>(n) >
+            5e8) {
         p.add("analysis.window_periods", "window too large for this n and sampling");
     }
     return p.problems;

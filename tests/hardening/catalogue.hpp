@@ -155,6 +155,11 @@ inline std::vector<BadScenario> badScenarios() {
          edited(u, R"("enabled": false, "mu": 0.05, "eta": 100000.0)",
                 R"("enabled": true, "mu": 0.05, "eta": 0)"),
          "friction.eta"},
+        // A law so sharp that the implicit solver would crawl for hours instead of failing.
+        {"friction_eta_1e300",
+         edited(u, R"("enabled": false, "mu": 0.05, "eta": 100000.0)",
+                R"("enabled": true, "mu": 0.05, "eta": 1e300)"),
+         "friction.eta"},
         {"view_oscillator_zero", edited(u, "[1, 2, 3]", "[0]"), "view.oscillators"},
         {"view_oscillator_huge", edited(u, "[1, 2, 3]", "[1e300]"), "view.oscillators"},
         // Nesting deep enough to overflow a recursive parser's stack.

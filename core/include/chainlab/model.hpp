@@ -61,10 +61,10 @@ struct Friction {
 };
 
 enum class Method {
-    Automatic,     // dop853 without friction, rosenbrock4 with it (stiff for large η)
-    Dopri5,        // explicit Runge-Kutta-Dormand-Prince 5(4), dense output
-    Rosenbrock4,   // implicit (linearly) Rosenbrock 4(3), dense output, analytic Jacobian
-    Dop853,        // explicit Dormand-Prince 8(5,3) (Hairer's DOP853), 7th-order dense output
+    Automatic,    // dop853 without friction, rosenbrock4 with it (stiff for large η)
+    Dopri5,       // explicit Runge-Kutta-Dormand-Prince 5(4), dense output
+    Rosenbrock4,  // implicit (linearly) Rosenbrock 4(3), dense output, analytic Jacobian
+    Dop853,       // explicit Dormand-Prince 8(5,3) (Hairer's DOP853), 7th-order dense output
 };
 const char* methodName(Method method);
 bool methodFromName(const std::string& name, Method& method);
@@ -89,14 +89,14 @@ struct ChainDefinition {
     ChainKind kind = ChainKind::Uniform;
     std::size_t n = 3;
     double alpha = 1.0, beta = 0.1, gamma = 0.02;  // ChainKind::Uniform
-    Chain links;                                    // ChainKind::Links
-    DimensionalChain dimensional;                   // ChainKind::Dimensional
+    Chain links;                                   // ChainKind::Links
+    DimensionalChain dimensional;                  // ChainKind::Dimensional
 };
 
 struct Scenario {
     std::string title;
     std::string note;
-    std::string figure;                     // the paper's figure this reproduces, e.g. "6b"
+    std::string figure;                         // the paper's figure this reproduces, e.g. "6b"
     std::vector<std::size_t> shownOscillators;  // those the figure plots (empty: all)
     ChainDefinition chain;
     Excitation excitation;
@@ -108,7 +108,7 @@ struct Scenario {
     std::size_t size() const { return chain.n; }
     Chain buildChain() const;
     std::vector<double> initialDisplacements() const;  // X_i0, i = 1..n
-    Method resolvedMethod() const;                      // Automatic resolved by friction
+    Method resolvedMethod() const;                     // Automatic resolved by friction
 };
 
 // The paper's basic data set, Eqs. 33–34, with Ω at the anti-phase prediction of Eq. 35.
@@ -125,5 +125,7 @@ std::vector<Problem> validate(const Scenario& scenario);
 
 // Limits that validate() enforces.
 constexpr std::size_t kMaxOscillators = 100000;
+// The sharpest dry-friction law (SPEC §1: F = μ (2/π) arctan(η dX/dτ)) that still integrates.
+constexpr double kMaxFrictionEta = 1e10;
 
 }  // namespace chainlab
