@@ -90,6 +90,18 @@ std::optional<long> Options::integer(const std::string& name,
     return v;
 }
 
+bool parseOrReport(Options& options, const std::vector<std::string>& args,
+                   const std::vector<std::string>& valued, const std::vector<std::string>& flags,
+                   int& exitCode) {
+    std::string error;
+    if (!options.parse(args, valued, flags, error)) {
+        std::cerr << "chainlab-cli: " << error << "\n";
+        exitCode = kExitBadInput;
+        return false;
+    }
+    return true;
+}
+
 const std::vector<std::string>& scenarioOptions() {
     static const std::vector<std::string> options{"preset", "scenario", "set"};
     return options;

@@ -19,7 +19,7 @@ enum ExitCode : int {
 
 // Options of one command: --name value, --name=value, or bare --flag.
 class Options {
-public:
+  public:
     // flags: options that take no value.
     bool parse(const std::vector<std::string>& args, const std::vector<std::string>& valued,
                const std::vector<std::string>& flags, std::string& error);
@@ -30,9 +30,15 @@ public:
     std::optional<double> number(const std::string& name, std::vector<Problem>& problems) const;
     std::optional<long> integer(const std::string& name, std::vector<Problem>& problems) const;
 
-private:
+  private:
     std::multimap<std::string, std::string> values_;
 };
+
+// Parses a command's options; on a bad option prints it to stderr, sets exitCode to
+// kExitBadInput and returns false.
+bool parseOrReport(Options& options, const std::vector<std::string>& args,
+                   const std::vector<std::string>& valued, const std::vector<std::string>& flags,
+                   int& exitCode);
 
 // Options every scenario command takes.
 const std::vector<std::string>& scenarioOptions();  // --preset --scenario --set

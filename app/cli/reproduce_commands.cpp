@@ -317,11 +317,10 @@ int reproduceCommand(const Arguments& args) {
     }
     const std::string fig = args[0];
     Options options;
-    std::string error;
-    if (!options.parse(Arguments(args.begin() + 1, args.end()), {"out", "threads"},
-                       {"coarse", "no-png", "quiet"}, error)) {
-        std::cerr << "chainlab-cli: " << error << "\n";
-        return kExitBadInput;
+    int code = kExitOk;
+    if (!parseOrReport(options, Arguments(args.begin() + 1, args.end()), {"out", "threads"},
+                       {"coarse", "no-png", "quiet"}, code)) {
+        return code;
     }
     std::vector<Problem> problems;
     Context c;

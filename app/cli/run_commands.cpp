@@ -24,7 +24,9 @@ namespace chainlab::cli {
 namespace {
 
 std::atomic<bool> interrupted{false};
-extern "C" void onInterrupt(int) { interrupted.store(true); }
+extern "C" void onInterrupt(int) {
+    interrupted.store(true);
+}
 
 // Ctrl+C cancels the integration cleanly: the data so far is written, exit code 130.
 struct InterruptGuard {
@@ -35,17 +37,6 @@ struct InterruptGuard {
 std::vector<std::string> withScenarioOptions(std::vector<std::string> valued) {
     valued.insert(valued.end(), scenarioOptions().begin(), scenarioOptions().end());
     return valued;
-}
-
-bool parseOrReport(Options& options, const Arguments& args, const std::vector<std::string>& valued,
-                   const std::vector<std::string>& flags, int& exitCode) {
-    std::string error;
-    if (!options.parse(args, valued, flags, error)) {
-        std::cerr << "chainlab-cli: " << error << "\n";
-        exitCode = kExitBadInput;
-        return false;
-    }
-    return true;
 }
 
 // Every output path given must be writable before a long run starts.
@@ -62,12 +53,13 @@ bool checkOutputs(const Options& options, const std::vector<std::string>& names,
 void printSummary(const Scenario& s, const SteadyStateSummary& summary, const RunOutcome& outcome,
                   double seconds) {
     std::printf("%s\n", s.title.empty() ? "ChainLab simulation" : s.title.c_str());
-    std::printf("n = %zu, a0 = %.4g, Ω = %.6g, τ ∈ [0, %g], friction %s; %s: %llu steps, %llu "
-                "RHS evaluations, %.3f s\n",
-                s.size(), s.excitation.a0, s.excitation.Omega, outcome.tau,
-                s.friction.enabled ? "on" : "off", methodName(outcome.stats.method),
-                static_cast<unsigned long long>(outcome.stats.steps),
-                static_cast<unsigned long long>(outcome.stats.rhsEvaluations), seconds);
+    std::printf(
+        "n = %zu, a0 = %.4g, Ω = %.6g, τ ∈ [0, %g], friction %s; %s: %llu steps, %llu "
+        "RHS evaluations, %.3f s\n",
+        s.size(), s.excitation.a0, s.excitation.Omega, outcome.tau,
+        s.friction.enabled ? "on" : "off", methodName(outcome.stats.method),
+        static_cast<unsigned long long>(outcome.stats.steps),
+        static_cast<unsigned long long>(outcome.stats.rhsEvaluations), seconds);
     if (!summary.valid) {
         std::printf("(run too short for the steady-state analysis: it needs %d + 1 periods)\n",
                     s.analysis.windowPeriods);
@@ -152,8 +144,7 @@ int slowFlowCommand(const Arguments& args) {
     InterruptGuard guard;
     Options options;
     int code = kExitOk;
-    if (!parseOrReport(options, args, withScenarioOptions({"csv", "error-csv"}), {"quiet"},
-                       code)) {
+    if (!parseOrReport(options, args, withScenarioOptions({"csv", "error-csv"}), {"quiet"}, code)) {
         return code;
     }
     std::vector<Problem> problems;
@@ -277,8 +268,8 @@ int responseCommand(const Arguments& args) {
         return reportProblems(problems);
     }
     const Chain chain = scenario->buildChain();
-    const ResponseCurve curve = linearResponseCurve(chain, scenario->excitation.a0, from, to,
-                                                    static_cast<int>(points));
+    const ResponseCurve curve =
+        linearResponseCurve(chain, scenario->excitation.a0, from, to, static_cast<int>(points));
     const std::size_t n = chain.size();
     std::string text = "Omega";
     for (std::size_t i = 1; i <= n; ++i) text += ",amplitude" + std::to_string(i);

@@ -190,11 +190,8 @@ int sweepCommand(const Arguments& args) {
     std::vector<std::string> valued = commonValued();
     for (const char* o : {"param", "from", "to", "step", "values"}) valued.push_back(o);
     valued.insert(valued.end(), scenarioOptions().begin(), scenarioOptions().end());
-    std::string error;
-    if (!options.parse(args, valued, {}, error)) {
-        std::cerr << "chainlab-cli: " << error << "\n";
-        return kExitBadInput;
-    }
+    int code = kExitOk;
+    if (!parseOrReport(options, args, valued, {}, code)) return code;
     if (options.has("load")) return writeSaved(options);
     std::vector<Problem> problems;
     const std::optional<Scenario> scenario = loadScenario(options, problems);
@@ -228,11 +225,8 @@ int mapCommand(const Arguments& args) {
     valued.push_back("x");
     valued.push_back("y");
     valued.insert(valued.end(), scenarioOptions().begin(), scenarioOptions().end());
-    std::string error;
-    if (!options.parse(args, valued, {}, error)) {
-        std::cerr << "chainlab-cli: " << error << "\n";
-        return kExitBadInput;
-    }
+    int code = kExitOk;
+    if (!parseOrReport(options, args, valued, {}, code)) return code;
     if (options.has("load")) return writeSaved(options);
     std::vector<Problem> problems;
     const std::optional<Scenario> scenario = loadScenario(options, problems);
