@@ -2,7 +2,7 @@ find_package(GTest REQUIRED)
 include(GoogleTest)
 
 # Each folder adds its own tests; folders owned by other work land as they appear.
-foreach(dir core paper cli ui chainview sweep hardening benchmarks)
+foreach(dir core paper cli ui chainview sweep hardening benchmarks sanitizers)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)
     if(dir STREQUAL "benchmarks" AND NOT CHAINLAB_BUILD_BENCHMARKS)
       continue()
