@@ -7,7 +7,7 @@
 namespace chainlab::ui {
 
 CorrelationPlot::CorrelationPlot(QWidget* parent) : PlotBase(tr("Correlation"), parent) {
-    styleAxes(axisRect(), QStringLiteral("Δτ/T"), QStringLiteral("r_i0(Δτ)  (Eq. 39)"));
+    styleAxes(axisRect(), QStringLiteral("Δτ/T"), QStringLiteral("rᵢ₀(Δτ)  (Eq. 39)"));
     xAxis->setRange(0.0, 1.0);
     legend->setVisible(true);
     legend->setBrush(QColor(255, 255, 255, 210));

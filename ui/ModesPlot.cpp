@@ -21,7 +21,7 @@ bool sameChain(const Chain& a, const Chain& b) {
 
 ModesPlot::ModesPlot(QWidget* parent) : PlotBase(tr("Modes"), parent) {
     pool_.setMaxThreadCount(1);
-    styleAxes(axisRect(), QStringLiteral("Ω"), QStringLiteral("|Z_i(Ω)|  linear response (β = 0)"));
+    styleAxes(axisRect(), QStringLiteral("Ω"), QStringLiteral("|Zᵢ(Ω)|  linear response (β = 0)"));
     yAxis->setScaleType(QCPAxis::stLogarithmic);
     yAxis->setTicker(QSharedPointer<QCPAxisTickerLog>(new QCPAxisTickerLog));
     legend->setVisible(true);
@@ -133,7 +133,7 @@ void ModesPlot::redraw(const PlotContext& context) {
           tr("  Ω⁽¹⁾ → 0 in-phase"), 0.18);
     // The Ω⁽¹⁾ label sits at the left edge: anchor it there instead of centring it.
     static_cast<QCPItemText*>(items_.back())->setPositionAlignment(Qt::AlignLeft | Qt::AlignTop);
-    vline(Omega, curvePen(QColor(20, 20, 20), 2.0), tr("Ω_ex = %1").arg(Omega, 0, 'g', 4), 0.26);
+    vline(Omega, curvePen(QColor(20, 20, 20), 2.0), tr("Ωₑₓ = %1").arg(Omega, 0, 'g', 4), 0.26);
     if (!userView()) {
         rescaleAxes(true);
         const double top = rc.Omega.empty() ? 2.5 : rc.Omega.back();

@@ -14,14 +14,14 @@ constexpr std::size_t kMaxShown = 8;  // oscillators drawn at once
 }  // namespace
 
 PhasePlot::PhasePlot(QWidget* parent) : PlotBase(tr("Phase portrait"), parent) {
-    styleAxes(axisRect(), QStringLiteral("X_i"), QStringLiteral("dX_i/dτ"));
+    styleAxes(axisRect(), QStringLiteral("Xᵢ"), QStringLiteral("dXᵢ/dτ"));
     periods_ = new QSpinBox;
     periods_->setRange(1, 1000);
     periods_->setValue(4);
     periods_->setSuffix(tr(" periods"));
     periods_->setToolTip(tr("Fading window: the last periods drawn, the latest brightest"));
     connect(periods_, &QSpinBox::valueChanged, this, [this] {
-        drawnRevision_ = ~0ull;
+        forgetDrawn(false);
         resetView();
     });
     legend->setVisible(true);
@@ -43,8 +43,7 @@ QWidget* PhasePlot::controls() {
 void PhasePlot::clearRun() {
     clearPlottables();
     curves_.clear();
-    drawnChosen_.clear();
-    drawnRevision_ = ~0ull;
+    forgetDrawn(true);
     hasData_ = false;
     replot();
 }
@@ -53,10 +52,10 @@ void PhasePlot::refresh(const PlotContext& context) {
     const TraceStore& store = *context.store;
     std::vector<std::size_t> chosen = context.chosen;
     if (chosen.size() > kMaxShown) chosen.resize(kMaxShown);
-    if (store.revision() == drawnRevision_ && chosen == drawnChosen_) return;
-    drawnRevision_ = store.revision();
+    const TraceChange change = traceChange(store, chosen);
+    if (change == TraceChange::None) return;
     const std::size_t n = store.n();
-    if (chosen != drawnChosen_) {
+    if (change == TraceChange::Chosen) {
         clearPlottables();
         curves_.clear();
         for (std::size_t i : chosen) {
@@ -74,7 +73,6 @@ void PhasePlot::refresh(const PlotContext& context) {
                 curves_.push_back(curve);
             }
         }
-        drawnChosen_ = chosen;
     }
     const double tauFrom = store.lastTau() - periods_->value() * context.excitation.period();
     // No decimation: X and dX/dτ must stay paired sample by sample.

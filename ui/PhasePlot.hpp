@@ -1,4 +1,4 @@
-// Phase portrait X_i vs dX_i/dτ of the chosen oscillators over a fading window of the last few
+// Phase portrait Xᵢ vs dXᵢ/dτ of the chosen oscillators over a fading window of the last few
 // periods: the most recent points brightest, older ones fading out, so the attractor and the
 // way the trajectory approaches it are both visible.
 #pragma once
@@ -24,8 +24,6 @@ class PhasePlot : public PlotBase {
     QSpinBox* periods_;
     QWidget* controls_ = nullptr;
     std::vector<QCPCurve*> curves_;
-    std::vector<std::size_t> drawnChosen_;
-    quint64 drawnRevision_ = ~0ull;
     bool hasData_ = false;
 };
 

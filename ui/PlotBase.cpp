@@ -36,6 +36,22 @@ PlotBase::PlotBase(const QString& title, QWidget* parent) : QCustomPlot(parent),
     applyFonts();
 }
 
+PlotBase::TraceChange PlotBase::traceChange(const TraceStore& store,
+                                            const std::vector<std::size_t>& chosen) {
+    const bool chosenChanged = !chosenDrawn_ || chosen != drawnChosen_;
+    if (!chosenChanged && store.revision() == drawnRevision_) return TraceChange::None;
+    drawnRevision_ = store.revision();
+    if (!chosenChanged) return TraceChange::Data;
+    drawnChosen_ = chosen;
+    chosenDrawn_ = true;
+    return TraceChange::Chosen;
+}
+
+void PlotBase::forgetDrawn(bool chosenToo) {
+    drawnRevision_ = ~0ull;
+    if (chosenToo) chosenDrawn_ = false;
+}
+
 void PlotBase::styleAxes(QCPAxisRect* rect, const QString& xLabel, const QString& yLabel) {
     rect->axis(QCPAxis::atBottom)->setLabel(xLabel);
     rect->axis(QCPAxis::atLeft)->setLabel(yLabel);

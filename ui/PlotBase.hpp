@@ -51,11 +51,21 @@ class PlotBase : public QCustomPlot {
     // Subclasses call it once their axis rects exist.
     void applyFonts();
 
+    // The one "anything new to draw?" check of the trace plots: compares the store's revision
+    // and the chosen oscillators with those last drawn, and remembers the new ones.
+    enum class TraceChange { None, Data, Chosen };
+    TraceChange traceChange(const TraceStore& store, const std::vector<std::size_t>& chosen);
+    // The next traceChange() reports Data (or Chosen when chosenToo: curves to rebuild).
+    void forgetDrawn(bool chosenToo);
+
   private:
     QString title_;
     bool userView_ = false;
     bool presentation_ = false;
     std::vector<QCPAbstractItem*> markerItems_;
+    quint64 drawnRevision_ = ~0ull;
+    std::vector<std::size_t> drawnChosen_;
+    bool chosenDrawn_ = false;
 };
 
 // "X_3" and the like in the paper's notation with a real subscript digit where one exists.

@@ -42,6 +42,7 @@ bool sameFriction(const Friction& a, const Friction& b) {
 SimulationController::SimulationController(QObject* parent) : QObject(parent) {
     qRegisterMetaType<chainlab::TraceChunkPtr>("chainlab::TraceChunkPtr");
     qRegisterMetaType<chainlab::SlowFlowChunkPtr>("chainlab::SlowFlowChunkPtr");
+    qRegisterMetaType<chainlab::ui::HistorySlicePtr>("chainlab::ui::HistorySlicePtr");
     worker_ = new SimulationWorker;
     worker_->moveToThread(&thread_);
     connect(&thread_, &QThread::finished, worker_, &QObject::deleteLater);
@@ -94,8 +95,10 @@ void SimulationController::restart(bool keepRunning) {
     store_.reset(scenario_.size(), h, recentSamplesFor(scenario_));
     SimulationWorker* worker = worker_;
     const Scenario scenario = scenario_;
+    const std::size_t capacity = store_.historyCapacity();
     QMetaObject::invokeMethod(
-        worker_, [worker, scenario, generation] { worker->setup(scenario, generation); },
+        worker_,
+        [worker, scenario, generation, capacity] { worker->setup(scenario, generation, capacity); },
         Qt::QueuedConnection);
     worker_->setSpeed(speed_);
     emit runRestarted();
@@ -181,10 +184,12 @@ SimulationController::EditKind SimulationController::applyEdit(const Scenario& e
     return targetChanged ? EditKind::TargetOnly : EditKind::None;
 }
 
-void SimulationController::onChunk(chainlab::TraceChunkPtr chunk, quint64 generation) {
+void SimulationController::onChunk(chainlab::TraceChunkPtr chunk,
+                                   chainlab::ui::HistorySlicePtr history, quint64 generation) {
     worker_->chunkConsumed();
     if (generation != generation_) return;
-    store_.append(chunk);
+    // O(chunk): the worker has decimated it already.
+    store_.append(chunk, history);
     tau_ = store_.lastTau();
 }
 

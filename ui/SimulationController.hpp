@@ -65,7 +65,8 @@ class SimulationController : public QObject {
     void restart(bool keepRunning);
     void startWorkerRun(double target);
     void setState(State state);
-    void onChunk(chainlab::TraceChunkPtr chunk, quint64 generation);
+    void onChunk(chainlab::TraceChunkPtr chunk, chainlab::ui::HistorySlicePtr history,
+                 quint64 generation);
     void onSlowFlow(chainlab::SlowFlowChunkPtr chunk, quint64 generation, bool restart);
     void onProgress(double tau, double stepsPerSecond, quint64 generation);
     void onLiveEdit(double tau, double a0, double Omega, double phase, const QString& what,

@@ -54,7 +54,8 @@ void SimulationWorker::queueLiveEdit(const LiveEdit& edit) {
     hasPending_.store(true);
 }
 
-void SimulationWorker::setup(const chainlab::Scenario& scenario, quint64 generation) {
+void SimulationWorker::setup(const chainlab::Scenario& scenario, quint64 generation,
+                             std::size_t historyCapacity) {
     {
         std::lock_guard<std::mutex> lock(editMutex_);
         pending_ = LiveEdit{};
@@ -69,6 +70,7 @@ void SimulationWorker::setup(const chainlab::Scenario& scenario, quint64 generat
     const std::size_t bytesPerSample = (2 + 2 * scenario.size()) * sizeof(double);
     const std::size_t chunkSamples = std::clamp<std::size_t>((2u << 20) / bytesPerSample, 16, 4096);
     simulator_ = std::make_unique<Simulator>(scenario, chunkSamples);
+    decimator_.reset(scenario.size(), historyCapacity);
     slowFlowValid_ = true;
     slowFlowHorizon_ = 0.0;
     computeSlowFlow(std::min(scenario.run.tauEnd, kSlowFlowMaxHorizon));
@@ -140,8 +142,9 @@ void SimulationWorker::run(double tauTarget, quint64 generation, quint64 runId) 
         // A slice's last chunk is mostly reserved, unused space: keep only what it holds.
         if (chunk->tau.capacity() > 2 * chunk->tau.size())
             chunk = std::make_shared<const TraceChunk>(*chunk);
+        HistorySlicePtr history = decimator_.decimate(*chunk);
         inFlight_.fetch_add(1);
-        emit chunkReady(std::move(chunk), generation_);
+        emit chunkReady(std::move(chunk), std::move(history), generation_);
     };
 
     auto paceStart = Clock::now();

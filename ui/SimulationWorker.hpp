@@ -1,7 +1,8 @@
 // The worker that owns the core Simulator, living on its own QThread. It integrates in short
 // slices (advanceTo(τ + slice)) so that live parameter changes, speed changes, pause and
 // cancel are taken between slices, and the cancel flag handed to advanceTo stops a slice
-// within one solver step. Chunks leave by queued signal as immutable shared pointers.
+// within one solver step. Chunks leave by queued signal as immutable shared pointers, each with
+// its decimated history slice (the O(history) side of the trace never runs in the GUI thread).
 #pragma once
 
 #include <QObject>
@@ -12,6 +13,7 @@
 #include <mutex>
 #include <optional>
 
+#include "TraceStore.hpp"
 #include "chainlab/model.hpp"
 #include "chainlab/simulate.hpp"
 #include "chainlab/trace.hpp"
@@ -48,13 +50,16 @@ class SimulationWorker : public QObject {
     void chunkConsumed() { inFlight_.fetch_sub(1); }
 
   public slots:
-    // Worker thread: a new run (generation tags every chunk so stale ones can be dropped).
-    void setup(const chainlab::Scenario& scenario, quint64 generation);
+    // Worker thread: a new run (generation tags every chunk so stale ones can be dropped);
+    // historyCapacity is the GUI store's, so the worker decimates exactly as the store would.
+    void setup(const chainlab::Scenario& scenario, quint64 generation, std::size_t historyCapacity);
     // Integrates until tauTarget (∞ for "run forever"), a pause, a cancel or a failure.
     void run(double tauTarget, quint64 generation, quint64 runId);
 
   signals:
-    void chunkReady(chainlab::TraceChunkPtr chunk, quint64 generation);
+    // With each raw chunk its decimated history samples, so the GUI thread only links them.
+    void chunkReady(chainlab::TraceChunkPtr chunk, chainlab::ui::HistorySlicePtr history,
+                    quint64 generation);
     void slowFlowReady(chainlab::SlowFlowChunkPtr chunk, quint64 generation, bool restart);
     void progress(double tau, double stepsPerSecond, quint64 generation);
     void liveEditApplied(double tau, double a0, double Omega, double phase, QString what,
@@ -69,6 +74,7 @@ class SimulationWorker : public QObject {
     bool applyPendingEdits();
 
     std::unique_ptr<Simulator> simulator_;
+    HistoryDecimator decimator_;
     Scenario scenario_;
     quint64 generation_ = 0;
     double slowFlowHorizon_ = 0.0;

@@ -27,9 +27,9 @@ SlowFlowPlot::SlowFlowPlot(QWidget* parent) : PlotBase(tr("Slow flow"), parent) 
     plotLayout()->addElement(0, 0, amplitudeRect_);
     plotLayout()->addElement(1, 0, phaseRect_);
     plotLayout()->addElement(2, 0, errorRect_);
-    styleAxes(amplitudeRect_, QString(), QStringLiteral("a_i  (Eq. 18)"));
-    styleAxes(phaseRect_, QString(), QStringLiteral("θ_i = φ_i − φ_i−1"));
-    styleAxes(errorRect_, QStringLiteral("τ"), QStringLiteral("e_i  (Eq. 21)"));
+    styleAxes(amplitudeRect_, QString(), QStringLiteral("aᵢ  (Eq. 18)"));
+    styleAxes(phaseRect_, QString(), QStringLiteral("θᵢ = φᵢ − φᵢ₋₁"));
+    styleAxes(errorRect_, QStringLiteral("τ"), QStringLiteral("eᵢ  (Eq. 21)"));
     // One τ axis for the three rows: zoom or pan one, the others follow.
     auto* group = new QCPMarginGroup(this);
     for (QCPAxisRect* r : {amplitudeRect_, phaseRect_, errorRect_}) {
@@ -54,8 +54,7 @@ SlowFlowPlot::SlowFlowPlot(QWidget* parent) : PlotBase(tr("Slow flow"), parent) 
 
 void SlowFlowPlot::clearRun() {
     clearGraphs();
-    drawnChosen_.clear();
-    drawnRevision_ = ~0ull;
+    forgetDrawn(true);
     hasData_ = false;
     replot();
 }
@@ -64,10 +63,10 @@ void SlowFlowPlot::refresh(const PlotContext& context) {
     const TraceStore& store = *context.store;
     std::vector<std::size_t> chosen = context.chosen;
     if (chosen.size() > kMaxShown) chosen.resize(kMaxShown);
-    if (store.revision() == drawnRevision_ && chosen == drawnChosen_) return;
-    drawnRevision_ = store.revision();
+    const TraceChange change = traceChange(store, chosen);
+    if (change == TraceChange::None) return;
     const std::size_t n = store.n();
-    if (chosen != drawnChosen_) {
+    if (change == TraceChange::Chosen) {
         clearGraphs();
         for (QCPAxisRect* r : {amplitudeRect_, phaseRect_, errorRect_}) {
             for (std::size_t i : chosen) {
@@ -88,18 +87,17 @@ void SlowFlowPlot::refresh(const PlotContext& context) {
                     g->removeFromLegend();
             }
         }
-        drawnChosen_ = chosen;
     }
     const std::vector<double>& st = store.slowTau();
     const double tauLast = store.lastTau();
     const std::size_t m = chosen.size();
     hasData_ = false;
+    // At most ~kMaxPoints of the slow flow (8 samples per period) per curve, up to the run's τ.
+    const std::size_t shown =
+        static_cast<std::size_t>(std::upper_bound(st.begin(), st.end(), tauLast) - st.begin());
     for (std::size_t k = 0; k < m; ++k) {
         const std::size_t i = chosen[k];
         QVector<double> t, a, theta;
-        // At most ~kMaxPoints of the slow flow (8 samples per period) per curve.
-        std::size_t shown = 0;
-        while (shown < st.size() && st[shown] <= tauLast) ++shown;
         const std::size_t stride = std::max<std::size_t>(1, shown / kMaxPoints);
         for (std::size_t s = 0; s < shown; s += stride) {
             const double phiPrev = i > 1 ? store.slowPhi(s, i - 1) : 0.0;

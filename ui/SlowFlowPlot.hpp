@@ -20,8 +20,6 @@ class SlowFlowPlot : public PlotBase {
     QCPAxisRect* amplitudeRect_;
     QCPAxisRect* phaseRect_;
     QCPAxisRect* errorRect_;
-    std::vector<std::size_t> drawnChosen_;
-    quint64 drawnRevision_ = ~0ull;
     bool hasData_ = false;
 };
 

@@ -16,7 +16,7 @@ constexpr double kLogFloor = 1e-12;       // |X| below this is drawn at the floo
 }  // namespace
 
 TimeSeriesPlot::TimeSeriesPlot(QWidget* parent) : PlotBase(tr("Time series"), parent) {
-    styleAxes(axisRect(), QStringLiteral("τ"), QStringLiteral("X_i, ±a_i"));
+    styleAxes(axisRect(), QStringLiteral("τ"), QStringLiteral("Xᵢ, ±aᵢ"));
     legend->setVisible(true);
     axisRect()->insetLayout()->setInsetAlignment(0, Qt::AlignTop | Qt::AlignRight);
     legend->setBrush(QColor(255, 255, 255, 210));
@@ -28,7 +28,7 @@ TimeSeriesPlot::TimeSeriesPlot(QWidget* parent) : PlotBase(tr("Time series"), pa
     whole_ = new QCheckBox(tr("Whole history"));
     whole_->setToolTip(tr("Show the whole run (older samples decimated)"));
     log_ = new QCheckBox(tr("Log |X|"));
-    log_->setToolTip(tr("Amplitudes |X_i| and envelopes a_i on a logarithmic axis"));
+    log_->setToolTip(tr("Amplitudes |Xᵢ| and envelopes aᵢ on a logarithmic axis"));
     connect(periods_, &QSpinBox::valueChanged, this, &TimeSeriesPlot::settingsChanged);
     connect(whole_, &QCheckBox::toggled, this, &TimeSeriesPlot::settingsChanged);
     connect(log_, &QCheckBox::toggled, this, &TimeSeriesPlot::settingsChanged);
@@ -49,7 +49,7 @@ QWidget* TimeSeriesPlot::controls() {
 }
 
 void TimeSeriesPlot::settingsChanged() {
-    drawnRevision_ = ~0ull;
+    forgetDrawn(false);
     periods_->setEnabled(!whole_->isChecked());
     const bool log = log_->isChecked();
     yAxis->setScaleType(log ? QCPAxis::stLogarithmic : QCPAxis::stLinear);
@@ -57,28 +57,27 @@ void TimeSeriesPlot::settingsChanged() {
         yAxis->setTicker(QSharedPointer<QCPAxisTickerLog>(new QCPAxisTickerLog));
     else
         yAxis->setTicker(QSharedPointer<QCPAxisTicker>(new QCPAxisTicker));
-    yAxis->setLabel(log ? QStringLiteral("|X_i|, a_i") : QStringLiteral("X_i, ±a_i"));
+    yAxis->setLabel(log ? QStringLiteral("|Xᵢ|, aᵢ") : QStringLiteral("Xᵢ, ±aᵢ"));
     resetView();
 }
 
 void TimeSeriesPlot::clearRun() {
     clearGraphs();
-    drawnChosen_.clear();
-    drawnRevision_ = ~0ull;
+    forgetDrawn(true);
     hasData_ = false;
     replot();
 }
 
 void TimeSeriesPlot::refresh(const PlotContext& context) {
     const TraceStore& store = *context.store;
-    if (store.revision() == drawnRevision_ && context.chosen == drawnChosen_) return;
-    drawnRevision_ = store.revision();
+    const TraceChange change = traceChange(store, context.chosen);
+    if (change == TraceChange::None) return;
     const std::size_t n = store.n();
     const bool log = log_->isChecked();
     std::vector<std::size_t> which{0};
     which.insert(which.end(), context.chosen.begin(), context.chosen.end());
 
-    if (context.chosen != drawnChosen_ || graphCount() != static_cast<int>(3 * which.size())) {
+    if (change == TraceChange::Chosen || graphCount() != static_cast<int>(3 * which.size())) {
         clearGraphs();
         for (std::size_t i : which) {
             QCPGraph* g = addGraph();
@@ -95,7 +94,6 @@ void TimeSeriesPlot::refresh(const PlotContext& context) {
                 if (sign == 0 && i > 0) g->setName(QStringLiteral("a") + oscillatorLabel(i).mid(1));
             }
         }
-        drawnChosen_ = context.chosen;
     }
 
     const double period = context.excitation.period();

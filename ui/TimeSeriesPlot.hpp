@@ -32,8 +32,6 @@ class TimeSeriesPlot : public PlotBase {
     QCheckBox* whole_;
     QCheckBox* log_;
     QWidget* controls_ = nullptr;
-    quint64 drawnRevision_ = ~0ull;
-    std::vector<std::size_t> drawnChosen_;
     bool hasData_ = false;
 };
 

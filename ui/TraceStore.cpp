@@ -3,76 +3,229 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <thread>
 
 #include "chainlab/io.hpp"
 
 namespace chainlab::ui {
 
+namespace {
+
+// A history block aims at about this size: small enough that thinning or freeing one costs well
+// under a millisecond in the GUI thread, large enough that the blocks stay few.
+constexpr std::size_t kBlockBytes = 1u << 20;
+
+void copySample(const TraceChunk& from, std::size_t s, TraceChunk& to) {
+    const std::size_t n = from.n;
+    to.tau.push_back(from.tau[s]);
+    to.x0.push_back(from.x0[s]);
+    to.X.insert(to.X.end(), from.X.begin() + s * n, from.X.begin() + (s + 1) * n);
+    to.V.insert(to.V.end(), from.V.begin() + s * n, from.V.begin() + (s + 1) * n);
+}
+
+void reserveSamples(TraceChunk& c, std::size_t samples) {
+    c.tau.reserve(samples);
+    c.x0.reserve(samples);
+    c.X.reserve(samples * c.n);
+    c.V.reserve(samples * c.n);
+}
+
+// Frees a large history elsewhere: releasing a few hundred MB of pages takes tens of ms.
+template <class... Containers>
+void releaseElsewhere(std::size_t bytes, Containers&... containers) {
+    if (bytes < (32u << 20)) {
+        (containers.clear(), ...);
+        return;
+    }
+    std::thread([](auto... owned) { (owned.clear(), ...); }, std::move(containers)...).detach();
+    (containers.clear(), ...);
+}
+
+}  // namespace
+
+void HistoryDecimator::reset(std::size_t n, std::size_t capacity) {
+    n_ = n;
+    capacity_ = std::max<std::size_t>(1, capacity);
+    stride_ = 1;
+    received_ = 0;
+}
+
+HistorySlicePtr HistoryDecimator::decimate(const TraceChunk& chunk) {
+    auto slice = std::make_shared<HistorySlice>();
+    std::shared_ptr<TraceChunk> piece;
+    for (std::size_t s = 0; s < chunk.samples(); ++s) {
+        if (received_ % stride_ == 0) {
+            if (!piece) {
+                piece = std::make_shared<TraceChunk>();
+                piece->n = n_;
+                reserveSamples(*piece, (chunk.samples() - s + stride_ - 1) / stride_);
+                slice->pieces.push_back({received_, stride_, piece});
+            }
+            copySample(chunk, s, *piece);
+        }
+        ++received_;
+        // The samples kept so far are exactly the multiples of the stride below received_.
+        if ((received_ + stride_ - 1) / stride_ > capacity_) {
+            stride_ *= 2;
+            piece.reset();  // a piece is uniform: the next kept sample opens a new one
+        }
+    }
+    slice->receivedAfter = received_;
+    slice->strideAfter = stride_;
+    return slice;
+}
+
 TraceStore::TraceStore(std::size_t historyBudgetBytes) : budget_(historyBudgetBytes) {}
 
+std::size_t TraceStore::chunkBytes(const TraceChunk& c) {
+    return (c.tau.capacity() + c.x0.capacity() + c.X.capacity() + c.V.capacity()) * sizeof(double);
+}
+
 void TraceStore::reset(std::size_t n, double gridStep, std::size_t recentSamples) {
+    releaseElsewhere(historyBytes_ + recentBytes_, blocks_, recent_);
+    tail_.reset();
     n_ = n;
     h_ = gridStep;
     recentCapacity_ = std::max<std::size_t>(recentSamples, 16);
     received_ = 0;
     ++revision_;
-    recent_.clear();
     recentCount_ = 0;
+    recentBytes_ = 0;
     stride_ = 1;
     const std::size_t bytesPerSample = (2 + 2 * n) * sizeof(double);
     historyCapacity_ = std::max<std::size_t>(4096, budget_ / bytesPerSample);
-    histTau_.clear();
-    histX0_.clear();
-    histX_.clear();
-    histV_.clear();
-    histTau_.shrink_to_fit();
-    histX0_.shrink_to_fit();
-    histX_.shrink_to_fit();
-    histV_.shrink_to_fit();
-    // Reserved up front (pages are committed only when written): growing a 100 MB vector by
-    // reallocation would copy it in the GUI thread.
-    histTau_.reserve(historyCapacity_ + 1);
-    histX0_.reserve(historyCapacity_ + 1);
-    histX_.reserve((historyCapacity_ + 1) * n);
-    histV_.reserve((historyCapacity_ + 1) * n);
+    blockSamples_ = std::clamp<std::size_t>(kBlockBytes / bytesPerSample, 64, historyCapacity_);
+    historyCount_ = 0;
+    historyBytes_ = 0;
+    thinning_ = false;
+    thinCursor_ = 0;
+    // Nothing is reserved up front: the history grows block by block as the run goes.
+    decimator_.reset(n, historyCapacity_);
     resetSlowFlow();
 }
 
-void TraceStore::append(const TraceChunkPtr& chunk) {
+void TraceStore::append(const TraceChunkPtr& chunk, const HistorySlicePtr& slice) {
     if (!chunk || chunk->n != n_ || chunk->samples() == 0) return;
-    for (std::size_t s = 0; s < chunk->samples(); ++s, ++received_) {
-        if (received_ % stride_ != 0) continue;
-        histTau_.push_back(chunk->tau[s]);
-        histX0_.push_back(chunk->x0[s]);
-        histX_.insert(histX_.end(), chunk->X.begin() + s * n_, chunk->X.begin() + (s + 1) * n_);
-        histV_.insert(histV_.end(), chunk->V.begin() + s * n_, chunk->V.begin() + (s + 1) * n_);
-        if (histTau_.size() > historyCapacity_) compactHistory();
+    const HistorySlicePtr history = slice ? slice : decimator_.decimate(*chunk);
+    std::size_t added = 0;
+    for (const HistorySlice::Piece& piece : history->pieces) {
+        if (!piece.samples || piece.samples->n != n_) continue;
+        addPiece(piece);
+        added += piece.samples->samples();
     }
+    if (history->strideAfter > stride_) beginThinning(history->strideAfter);
+    received_ += chunk->samples();
+    // Thinning outpaces the new samples three to one, so the history never outgrows
+    // its budget by more than a block or two while it goes on.
+    if (thinning_) thinSome(std::max(3 * added, blockSamples_));
+
     recent_.push_back(chunk);
     recentCount_ += chunk->samples();
+    recentBytes_ += chunkBytes(*chunk);
     while (recent_.size() > 1 && recentCount_ - recent_.front()->samples() >= recentCapacity_) {
         recentCount_ -= recent_.front()->samples();
+        recentBytes_ -= chunkBytes(*recent_.front());
         recent_.pop_front();
     }
     ++revision_;
 }
 
-// Keeps the samples whose global index is a multiple of the doubled stride: the first stored
-// sample has index 0, so those are the even positions.
-void TraceStore::compactHistory() {
-    const std::size_t count = histTau_.size();
-    std::size_t w = 0;
-    for (std::size_t r = 0; r < count; r += 2, ++w) {
-        histTau_[w] = histTau_[r];
-        histX0_[w] = histX0_[r];
-        std::copy_n(histX_.begin() + r * n_, n_, histX_.begin() + w * n_);
-        std::copy_n(histV_.begin() + r * n_, n_, histV_.begin() + w * n_);
+void TraceStore::beginThinning(std::size_t stride) {
+    if (stride <= stride_) return;
+    stride_ = stride;
+    closeTail();
+    thinning_ = !blocks_.empty();
+    thinCursor_ = 0;
+}
+
+void TraceStore::closeTail() {
+    tail_.reset();
+}
+
+void TraceStore::addPiece(const HistorySlice::Piece& piece) {
+    if (piece.stride > stride_) beginThinning(piece.stride);
+    const TraceChunk& p = *piece.samples;
+    const std::size_t m = p.samples();
+    if (m == 0) return;
+    historyCount_ += m;
+    if (tail_ && blocks_.back().stride == piece.stride && blocks_.back().end() == piece.first &&
+        tail_->samples() + m <= blockSamples_) {
+        // Reserved for a whole block: no reallocation, just an O(piece) copy.
+        for (std::size_t s = 0; s < m; ++s) copySample(p, s, *tail_);
+        return;
     }
-    histTau_.resize(w);
-    histX0_.resize(w);
-    histX_.resize(w * n_);
-    histV_.resize(w * n_);
-    stride_ *= 2;
+    closeTail();
+    if (2 * m >= blockSamples_) {
+        // Big enough to be a block of its own: linked, not copied.
+        blocks_.push_back({piece.first, piece.stride, piece.samples});
+        historyBytes_ += chunkBytes(p);
+    } else {
+        tail_ = std::make_shared<TraceChunk>();
+        tail_->n = n_;
+        reserveSamples(*tail_, blockSamples_);
+        for (std::size_t s = 0; s < m; ++s) copySample(p, s, *tail_);
+        blocks_.push_back({piece.first, piece.stride, tail_});
+        historyBytes_ += chunkBytes(*tail_);
+    }
+    if (piece.stride < stride_ && !thinning_) {
+        thinning_ = true;
+        thinCursor_ = blocks_.size() - 1;
+    }
+}
+
+// Replaces runs of blocks finer than the stride by blocks of the samples whose index is a
+// multiple of it, scanning about budgetSamples samples per call.
+void TraceStore::thinSome(std::size_t budgetSamples) {
+    while (thinning_ && budgetSamples > 0) {
+        while (thinCursor_ < blocks_.size() && blocks_[thinCursor_].stride >= stride_)
+            ++thinCursor_;
+        if (thinCursor_ >= blocks_.size()) {
+            thinning_ = false;
+            break;
+        }
+        // Which fine blocks go into one output block, and how many samples it keeps.
+        auto firstKept = [&](const Block& b) {
+            return static_cast<std::size_t>((stride_ - b.first % stride_) % stride_ / b.stride);
+        };
+        std::size_t j = thinCursor_, kept = 0, scanned = 0;
+        while (j < blocks_.size() && blocks_[j].stride < stride_ && scanned < budgetSamples) {
+            const Block& b = blocks_[j];
+            const std::size_t m = b.data->samples(), k0 = firstKept(b), ratio = stride_ / b.stride;
+            const std::size_t k = k0 < m ? (m - k0 + ratio - 1) / ratio : 0;
+            if (kept > 0 && kept + k > blockSamples_) break;
+            kept += k;
+            scanned += std::max<std::size_t>(1, m);
+            ++j;
+        }
+        auto out = std::make_shared<TraceChunk>();
+        out->n = n_;
+        reserveSamples(*out, kept);
+        std::uint64_t outFirst = 0;
+        for (std::size_t b = thinCursor_; b < j; ++b) {
+            const Block& block = blocks_[b];
+            const std::size_t ratio = stride_ / block.stride;
+            const std::size_t k0 = firstKept(block);
+            if (out->samples() == 0 && k0 < block.data->samples())
+                outFirst = block.first + k0 * block.stride;
+            for (std::size_t k = k0; k < block.data->samples(); k += ratio)
+                copySample(*block.data, k, *out);
+            historyCount_ -= block.data->samples();
+            historyBytes_ -= chunkBytes(*block.data);
+            if (block.data == tail_) closeTail();
+        }
+        const auto from = blocks_.begin() + static_cast<std::ptrdiff_t>(thinCursor_);
+        const auto to = blocks_.begin() + static_cast<std::ptrdiff_t>(j);
+        if (kept > 0) {
+            historyCount_ += kept;
+            historyBytes_ += chunkBytes(*out);
+            *from = Block{outFirst, stride_, std::move(out)};
+            blocks_.erase(from + 1, to);
+            ++thinCursor_;
+        } else {
+            blocks_.erase(from, to);
+        }
+        budgetSamples -= std::min(budgetSamples, scanned);
+    }
 }
 
 void TraceStore::resetSlowFlow() {
@@ -121,7 +274,7 @@ bool TraceStore::slowFlowAt(double tau, std::size_t i, double& a, double& phi) c
 }
 
 double TraceStore::firstTau() const {
-    if (!histTau_.empty()) return histTau_.front();
+    if (!blocks_.empty()) return blocks_.front().data->tau.front();
     return recent_.empty() ? 0.0 : recent_.front()->tau.front();
 }
 
@@ -134,14 +287,14 @@ double TraceStore::recentFirstTau() const {
 }
 
 std::size_t TraceStore::memoryBytes() const {
-    std::size_t bytes =
-        (histTau_.capacity() + histX0_.capacity() + histX_.capacity() + histV_.capacity() +
-         slowTau_.capacity() + slowA_.capacity() + slowPhi_.capacity()) *
-        sizeof(double);
-    for (const TraceChunkPtr& c : recent_)
-        bytes += (c->tau.capacity() + c->x0.capacity() + c->X.capacity() + c->V.capacity()) *
-                 sizeof(double);
-    return bytes;
+    return historyBytes_ + recentBytes_ +
+           (slowTau_.capacity() + slowA_.capacity() + slowPhi_.capacity()) * sizeof(double);
+}
+
+std::size_t TraceStore::blockAtOrAfter(double tau) const {
+    const auto it = std::partition_point(
+        blocks_.begin(), blocks_.end(), [tau](const Block& b) { return b.data->tau.back() < tau; });
+    return static_cast<std::size_t>(it - blocks_.begin());
 }
 
 bool TraceStore::latest(double& tau, double& x0, std::vector<double>& X,
@@ -172,35 +325,49 @@ bool TraceStore::sampleNear(double tau, double& tauOut, double& x0, std::vector<
             return true;
         }
     }
-    if (histTau_.empty()) return false;
-    auto it = std::lower_bound(histTau_.begin(), histTau_.end(), tau);
-    std::size_t s = static_cast<std::size_t>(it - histTau_.begin());
-    if (s >= histTau_.size()) s = histTau_.size() - 1;
-    tauOut = histTau_[s];
-    x0 = histX0_[s];
-    X.assign(histX_.begin() + s * n_, histX_.begin() + (s + 1) * n_);
-    V.assign(histV_.begin() + s * n_, histV_.begin() + (s + 1) * n_);
+    if (blocks_.empty()) return false;
+    const std::size_t b = std::min(blockAtOrAfter(tau), blocks_.size() - 1);
+    const TraceChunk& c = *blocks_[b].data;
+    std::size_t s =
+        static_cast<std::size_t>(std::lower_bound(c.tau.begin(), c.tau.end(), tau) - c.tau.begin());
+    if (s >= c.samples()) s = c.samples() - 1;
+    tauOut = c.tau[s];
+    x0 = c.x0[s];
+    X.assign(c.X.begin() + s * n_, c.X.begin() + (s + 1) * n_);
+    V.assign(c.V.begin() + s * n_, c.V.begin() + (s + 1) * n_);
     return true;
+}
+
+std::vector<TraceStore::Segment> TraceStore::segments(double tauFrom) const {
+    std::vector<Segment> out;
+    const double recentStart =
+        recent_.empty() ? std::numeric_limits<double>::infinity() : recent_.front()->tau.front();
+    if (tauFrom < recentStart) {
+        for (std::size_t b = blockAtOrAfter(tauFrom); b < blocks_.size(); ++b) {
+            const TraceChunk& c = *blocks_[b].data;
+            if (c.tau.front() >= recentStart) break;
+            const auto from = std::lower_bound(c.tau.begin(), c.tau.end(), tauFrom);
+            const auto to = std::lower_bound(from, c.tau.end(), recentStart);
+            if (from < to)
+                out.push_back({&c, static_cast<std::size_t>(from - c.tau.begin()),
+                               static_cast<std::size_t>(to - c.tau.begin())});
+        }
+    }
+    for (const TraceChunkPtr& c : recent_) {
+        if (c->tau.back() < tauFrom) continue;
+        const auto from = std::lower_bound(c->tau.begin(), c->tau.end(), tauFrom);
+        out.push_back({c.get(), static_cast<std::size_t>(from - c->tau.begin()), c->samples()});
+    }
+    return out;
 }
 
 // Visits (τ, X_0, X row, V row) for every stored sample with τ ≥ tauFrom in time order: the
 // decimated history up to where the full-resolution tier begins, then that tier.
 template <class Visit>
 void TraceStore::forEachSample(double tauFrom, Visit&& visit) const {
-    const double recentStart =
-        recent_.empty() ? std::numeric_limits<double>::infinity() : recent_.front()->tau.front();
-    if (tauFrom < recentStart) {
-        auto it = std::lower_bound(histTau_.begin(), histTau_.end(), tauFrom);
-        for (std::size_t s = static_cast<std::size_t>(it - histTau_.begin());
-             s < histTau_.size() && histTau_[s] < recentStart; ++s)
-            visit(histTau_[s], histX0_[s], &histX_[s * n_], &histV_[s * n_]);
-    }
-    for (const TraceChunkPtr& c : recent_) {
-        if (c->tau.back() < tauFrom) continue;
-        auto it = std::lower_bound(c->tau.begin(), c->tau.end(), tauFrom);
-        for (std::size_t s = static_cast<std::size_t>(it - c->tau.begin()); s < c->samples(); ++s)
-            visit(c->tau[s], c->x0[s], &c->X[s * n_], &c->V[s * n_]);
-    }
+    for (const Segment& g : segments(tauFrom))
+        for (std::size_t s = g.begin; s < g.end; ++s)
+            visit(g.chunk->tau[s], g.chunk->x0[s], &g.chunk->X[s * n_], &g.chunk->V[s * n_]);
 }
 
 std::vector<TraceCurve> TraceStore::curves(double tauFrom, const std::vector<std::size_t>& which,
@@ -270,30 +437,26 @@ std::vector<TraceCurve> TraceStore::stridedPositions(double tauFrom,
                                                      std::size_t maxPoints) const {
     std::vector<TraceCurve> out(which.size());
     if (empty()) return out;
-    const double recentStart =
-        recent_.empty() ? std::numeric_limits<double>::infinity() : recent_.front()->tau.front();
-    const std::size_t h0 = static_cast<std::size_t>(
-        std::lower_bound(histTau_.begin(), histTau_.end(), tauFrom) - histTau_.begin());
-    const std::size_t h1 = static_cast<std::size_t>(
-        std::lower_bound(histTau_.begin(), histTau_.end(), recentStart) - histTau_.begin());
-    const std::size_t historyCount = h1 > h0 ? h1 - h0 : 0;
-    const std::size_t total = historyCount + recentCount_;
+    const std::vector<Segment> parts = segments(tauFrom);
+    std::size_t total = 0;
+    for (const Segment& g : parts) total += g.end - g.begin;
     const std::size_t stride =
         std::max<std::size_t>(1, total / std::max<std::size_t>(1, maxPoints));
-    auto emit = [&](double tau, double x0, const double* X) {
-        for (std::size_t k = 0; k < which.size(); ++k) {
-            out[k].t.push_back(tau);
-            out[k].y.push_back(which[k] == 0 ? x0 : X[which[k] - 1]);
+    for (TraceCurve& c : out) {
+        c.t.reserve(total / stride + 1);
+        c.y.reserve(total / stride + 1);
+    }
+    std::size_t offset = 0;  // of the next strided sample into the next segment
+    for (const Segment& g : parts) {
+        const TraceChunk& c = *g.chunk;
+        std::size_t s = g.begin + offset;
+        for (; s < g.end; s += stride) {
+            for (std::size_t k = 0; k < which.size(); ++k) {
+                out[k].t.push_back(c.tau[s]);
+                out[k].y.push_back(which[k] == 0 ? c.x0[s] : c.X[s * n_ + which[k] - 1]);
+            }
         }
-    };
-    for (std::size_t s = h0; s < h1; s += stride) emit(histTau_[s], histX0_[s], &histX_[s * n_]);
-    std::size_t offset = 0;  // index into the next chunk of the next strided sample
-    for (const TraceChunkPtr& c : recent_) {
-        for (std::size_t s = offset; s < c->samples(); s += stride)
-            if (c->tau[s] >= tauFrom) emit(c->tau[s], c->x0[s], &c->X[s * n_]);
-        const std::size_t past = (c->samples() - offset) % stride;
-        offset = past == 0 ? 0 : stride - past;
-        if (offset >= stride) offset = 0;
+        offset = s - g.end;
     }
     return out;
 }

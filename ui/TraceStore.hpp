@@ -1,13 +1,19 @@
 // The bounded history of a run, kept in the GUI thread (PlotJuggler's "one shared store").
 // Two tiers: the most recent samples at full resolution, held as the worker's own immutable
 // chunks (no copy), enough for the analysis window and the sliding plots; and the whole history
-// decimated — every stride-th sample, the stride doubling whenever the history outgrows its
-// memory budget — so a run of 1e7 samples stays within a few hundred MB.
+// decimated — the samples of global index I ≡ 0 (mod stride), the stride doubling whenever the
+// history outgrows its memory budget — so a run of 1e7 samples stays within a few hundred MB.
+//
+// Nothing the GUI thread does here is O(history): the worker decimates each chunk (it runs the
+// same HistoryDecimator, so it knows the stride), the store only links or copies the already
+// decimated samples (O(chunk)), and when the stride doubles the older blocks are thinned a few
+// at a time on the following appends, never all at once.
 #pragma once
 
 #include <cstddef>
 #include <cstdint>
 #include <deque>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -20,6 +26,34 @@ struct TraceCurve {
     std::vector<double> t, y;
 };
 
+// The decimated samples of one raw chunk: uniform pieces (global indices first, first + stride,
+// ...), two when the stride doubled inside the chunk. Immutable once posted.
+struct HistorySlice {
+    struct Piece {
+        std::uint64_t first = 0;
+        std::size_t stride = 1;
+        TraceChunkPtr samples;
+    };
+    std::vector<Piece> pieces;
+    std::uint64_t receivedAfter = 0;  // raw samples seen once this chunk is in
+    std::size_t strideAfter = 1;
+};
+using HistorySlicePtr = std::shared_ptr<const HistorySlice>;
+
+// The stride policy, shared by the worker and the store: keep sample I iff I % stride == 0;
+// double the stride as soon as ⌈received / stride⌉ (the samples kept) exceeds the capacity.
+class HistoryDecimator {
+  public:
+    void reset(std::size_t n, std::size_t capacity);
+    HistorySlicePtr decimate(const TraceChunk& chunk);
+    std::size_t stride() const { return stride_; }
+    std::uint64_t received() const { return received_; }
+
+  private:
+    std::size_t n_ = 0, capacity_ = 1, stride_ = 1;
+    std::uint64_t received_ = 0;
+};
+
 class TraceStore {
   public:
     explicit TraceStore(std::size_t historyBudgetBytes = 192u << 20);
@@ -27,7 +61,11 @@ class TraceStore {
     // Starts a new run of n oscillators on grid step h, keeping at least recentSamples at full
     // resolution.
     void reset(std::size_t n, double gridStep, std::size_t recentSamples);
-    void append(const TraceChunkPtr& chunk);
+    // Samples the decimated history may hold for the current n (the worker's decimator needs it).
+    std::size_t historyCapacity() const { return historyCapacity_; }
+    // Appends a raw chunk and its decimated history slice; without a slice the store decimates
+    // the chunk itself (same policy). O(chunk) plus a bounded share of a pending thinning.
+    void append(const TraceChunkPtr& chunk, const HistorySlicePtr& slice = nullptr);
 
     // Slow flow of the same run (decimated on arrival: it varies slowly). Samples after
     // truncateSlowFlowAt(τ) are dropped: after a live change the slow flow of the initial
@@ -44,9 +82,12 @@ class TraceStore {
     double firstTau() const;
     double lastTau() const;
     std::size_t historyStride() const { return stride_; }
-    std::size_t historySamples() const { return histTau_.size(); }
+    std::size_t historySamples() const { return historyCount_; }
+    // True while older blocks still hold samples of a finer stride than historyStride().
+    bool thinningPending() const { return thinning_; }
     std::size_t recentSamples() const { return recentCount_; }
     std::size_t memoryBytes() const;
+    std::size_t historyBytes() const { return historyBytes_; }
 
     // The latest sample: τ, X_0, X_1..X_n, V_1..V_n.
     bool latest(double& tau, double& x0, std::vector<double>& X, std::vector<double>& V) const;
@@ -61,12 +102,21 @@ class TraceStore {
     std::vector<TraceCurve> velocities(double tauFrom, const std::vector<std::size_t>& which,
                                        std::size_t maxPoints) const;
     // About maxPoints evenly strided samples of the positions over [tauFrom, end], found by
-    // index arithmetic: O(maxPoints), whatever the length of the history.
+    // index arithmetic: O(maxPoints + blocks), whatever the length of the history.
     std::vector<TraceCurve> stridedPositions(double tauFrom, const std::vector<std::size_t>& which,
                                              std::size_t maxPoints) const;
     // Undecimated samples of the full-resolution tier with τ ≥ tauFrom.
     std::vector<TraceChunkPtr> recentChunks(double tauFrom) const;
     double recentFirstTau() const;
+
+    // The decimated history in time order, one visit per sample (for tests and exports).
+    template <class Visit>
+    void forEachHistorySample(Visit&& visit) const {
+        for (const Block& b : blocks_)
+            for (std::size_t s = 0; s < b.data->samples(); ++s)
+                visit(b.first + s * b.stride, b.data->tau[s], b.data->x0[s], &b.data->X[s * n_],
+                      &b.data->V[s * n_]);
+    }
 
     // Slow flow: τ, a_i, φ_i (oscillator i = 1..n).
     const std::vector<double>& slowTau() const { return slowTau_; }
@@ -81,11 +131,31 @@ class TraceStore {
     bool writeCsv(const std::string& path, std::string* error) const;
 
   private:
+    // A uniform run of the decimated history: global indices first + k·stride.
+    struct Block {
+        std::uint64_t first = 0;
+        std::size_t stride = 1;
+        TraceChunkPtr data;
+        std::uint64_t end() const { return first + data->samples() * stride; }
+    };
+
     template <class Visit>
     void forEachSample(double tauFrom, Visit&& visit) const;
     std::vector<TraceCurve> curves(double tauFrom, const std::vector<std::size_t>& which,
                                    std::size_t maxPoints, bool velocity) const;
-    void compactHistory();
+    void addPiece(const HistorySlice::Piece& piece);
+    void closeTail();
+    void beginThinning(std::size_t stride);
+    void thinSome(std::size_t budgetSamples);
+    static std::size_t chunkBytes(const TraceChunk& c);
+    // First block whose last τ is ≥ tau (blocks_.size() if none).
+    std::size_t blockAtOrAfter(double tau) const;
+    // The stored samples with τ ≥ tauFrom in time order, as index ranges of blocks and chunks.
+    struct Segment {
+        const TraceChunk* chunk;
+        std::size_t begin, end;
+    };
+    std::vector<Segment> segments(double tauFrom) const;
 
     std::size_t budget_;
     std::size_t n_ = 0;
@@ -94,10 +164,15 @@ class TraceStore {
     std::uint64_t received_ = 0, revision_ = 0;
 
     std::deque<TraceChunkPtr> recent_;
-    std::size_t recentCount_ = 0;
+    std::size_t recentCount_ = 0, recentBytes_ = 0;
 
-    std::size_t stride_ = 1, historyCapacity_ = 0;
-    std::vector<double> histTau_, histX0_, histX_, histV_;
+    HistoryDecimator decimator_;  // used only for appends without a slice
+    std::size_t stride_ = 1, historyCapacity_ = 0, blockSamples_ = 0;
+    std::vector<Block> blocks_;
+    std::shared_ptr<TraceChunk> tail_;  // blocks_.back().data while it is still filling
+    std::size_t historyCount_ = 0, historyBytes_ = 0;
+    bool thinning_ = false;       // some blocks are finer than stride_
+    std::size_t thinCursor_ = 0;  // while thinning: blocks before it are at stride_
 
     std::vector<double> slowTau_, slowA_, slowPhi_;
     std::uint64_t slowSeen_ = 0;

@@ -22,3 +22,10 @@ add_dependencies(screenshot_test chainlab)
 add_executable(gui_responsiveness_bench gui_responsiveness_bench.cpp)
 target_link_libraries(gui_responsiveness_bench PRIVATE chainlab::ui)
 target_compile_options(gui_responsiveness_bench PRIVATE ${CHAINLAB_WARNINGS})
+
+# The store's bounded history (no GUI needed).
+add_executable(tracestore_test tracestore_test.cpp)
+target_link_libraries(tracestore_test PRIVATE chainlab::ui GTest::gtest_main)
+target_compile_options(tracestore_test PRIVATE ${CHAINLAB_WARNINGS})
+gtest_discover_tests(tracestore_test TEST_PREFIX "ui.tracestore." DISCOVERY_TIMEOUT 60
+  PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=offscreen" LABELS gui)

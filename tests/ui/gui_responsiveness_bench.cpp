@@ -1,8 +1,12 @@
-// GUI responsiveness benchmark (not a test): while a chain of n = 100 runs as fast as
+// GUI responsiveness benchmark (not a test): while a chain of n oscillators runs as fast as
 // possible, a 1 ms QTimer probe records the longest GUI-thread stall and the window's refresh
-// rate is counted; then the latency of pause and of cancel (reset) is measured.
-// Target: no stall over 16 ms, refresh ≥ 30 Hz, cancel within 100 ms.
-// Usage: QT_QPA_PLATFORM=offscreen gui_responsiveness_bench [seconds] [n]
+// rate is counted; then the latency of pause and of cancel (reset) is measured. By default for
+// n = 100 and then n = 3. Target (issue #3): no stall over 16 ms, refresh ≥ 30 Hz, cancel
+// within 100 ms.
+// The rss mode runs the window until its trace holds `samples` samples and prints the peak
+// RSS of the process (VmHWM) along the way (issue #5: it may not grow without bound with τ_end).
+// Usage: QT_QPA_PLATFORM=offscreen gui_responsiveness_bench [seconds] [n ...]
+//        QT_QPA_PLATFORM=offscreen gui_responsiveness_bench rss [samples] [n]
 #include <QApplication>
 #include <QElapsedTimer>
 #include <QEventLoop>
@@ -11,7 +15,10 @@
 #include <QTimer>
 #include <algorithm>
 #include <cstdio>
+#include <cstring>
+#include <fstream>
 #include <functional>
+#include <string>
 #include <vector>
 
 #include "MainWindow.hpp"
@@ -23,19 +30,80 @@
 using namespace chainlab;
 using namespace chainlab::ui;
 
-int main(int argc, char** argv) {
-    QApplication app(argc, argv);
-    QStandardPaths::setTestModeEnabled(true);
-    QApplication::setOrganizationName(QStringLiteral("ChainLabBench"));
-    if (QFontDatabase::families().contains(QStringLiteral("DejaVu Sans")))
-        QApplication::setFont(QFont(QStringLiteral("DejaVu Sans"), 9));
-    const double seconds = argc > 1 ? std::atof(argv[1]) : 10.0;
-    const std::size_t n = argc > 2 ? static_cast<std::size_t>(std::atoi(argv[2])) : 100;
+namespace {
 
+// A field of /proc/self/status in MB (VmHWM: peak resident set, VmRSS: now).
+double procStatusMB(const char* field) {
+    std::ifstream in("/proc/self/status");
+    std::string line;
+    const std::size_t len = std::strlen(field);
+    while (std::getline(in, line))
+        if (line.compare(0, len, field) == 0 && line.size() > len && line[len] == ':')
+            return std::atof(line.c_str() + len + 1) / 1024.0;  // kB
+    return -1.0;
+}
+
+// A real event loop (not a processEvents() spin, which starves the timers) for `ms`, or
+// until `done` holds (checked every millisecond).
+void runLoop(int ms, const std::function<bool()>& done) {
+    QEventLoop loop;
+    QTimer limit, check;
+    limit.setSingleShot(true);
+    QObject::connect(&limit, &QTimer::timeout, &loop, &QEventLoop::quit);
+    QObject::connect(&check, &QTimer::timeout, &loop, [&] {
+        if (done && done()) loop.quit();
+    });
+    limit.start(ms);
+    check.start(1);
+    loop.exec();
+}
+
+MainWindow::Options benchOptions() {
     MainWindow::Options options;
     options.autosave = false;
     options.restoreLayout = false;
     options.confirmations = false;
+    return options;
+}
+
+int rssMode(std::uint64_t target, std::size_t n) {
+    std::printf("gui_responsiveness_bench rss: n = %zu, until the trace holds %.3g samples\n", n,
+                static_cast<double>(target));
+    std::printf("  at start: VmRSS %.1f MB, VmHWM %.1f MB\n", procStatusMB("VmRSS"),
+                procStatusMB("VmHWM"));
+    MainWindow window(benchOptions());
+    window.resize(1600, 1000);
+    window.show();
+    window.openScenario(basicScenario(n));
+    window.controller().setRunForever(true);
+    window.controller().setSpeed(0.0);
+    runLoop(300, nullptr);
+    window.controller().run();
+    QElapsedTimer wall;
+    wall.start();
+    const TraceStore& store = window.controller().store();
+    std::uint64_t next = 1'000'000;
+    while (next <= target) {
+        runLoop(600'000, [&] { return store.receivedSamples() >= next; });
+        if (store.receivedSamples() < next) break;
+        std::printf(
+            "  %9.3g samples (τ = %8.1f, %5.1f s): store %6.1f MB (history stride %zu, %zu "
+            "samples), VmRSS %6.1f MB, VmHWM %6.1f MB\n",
+            static_cast<double>(store.receivedSamples()), window.controller().tau(),
+            wall.nsecsElapsed() / 1e9, store.memoryBytes() / 1048576.0, store.historyStride(),
+            store.historySamples(), procStatusMB("VmRSS"), procStatusMB("VmHWM"));
+        std::fflush(stdout);
+        next = next >= target ? target + 1 : std::min(target, next * 2);
+    }
+    window.controller().pause();
+    runLoop(5000, [&] { return !window.controller().isRunning(); });
+    std::printf("  peak RSS of the GUI holding %.3g samples: VmHWM %.1f MB\n",
+                static_cast<double>(store.receivedSamples()), procStatusMB("VmHWM"));
+    return 0;
+}
+
+void benchOnce(double seconds, std::size_t n) {
+    MainWindow::Options options = benchOptions();
     MainWindow window(options);
     window.resize(1600, 1000);
     window.show();
@@ -44,20 +112,6 @@ int main(int argc, char** argv) {
     window.controller().setRunForever(true);
     window.controller().setSpeed(0.0);
 
-    // A real event loop (not a processEvents() spin, which starves the timers) for `ms`, or
-    // until `done` holds (checked every millisecond).
-    auto runLoop = [](int ms, const std::function<bool()>& done) {
-        QEventLoop loop;
-        QTimer limit, check;
-        limit.setSingleShot(true);
-        QObject::connect(&limit, &QTimer::timeout, &loop, &QEventLoop::quit);
-        QObject::connect(&check, &QTimer::timeout, &loop, [&] {
-            if (done && done()) loop.quit();
-        });
-        limit.start(ms);
-        check.start(1);
-        loop.exec();
-    };
     runLoop(500, nullptr);  // let the window settle
 
     std::vector<double> gaps;
@@ -158,7 +212,35 @@ int main(int argc, char** argv) {
     std::printf("  plot refresh: %.1f Hz (%zu refreshes), longest interval %.1f ms\n", refreshHz,
                 refreshTimes.size(), worstFrame * 1e3);
     std::printf("  pause latency %.1f ms, cancel+restart latency %.1f ms\n", pauseMs, cancelMs);
-    std::printf("  targets: stall <= 16 ms: %s; refresh >= 30 Hz: %s\n",
-                stall <= 16 ? "met" : "MISSED", refreshHz >= 30 ? "met" : "MISSED");
+    std::printf("  targets: stall <= 16 ms: %s; refresh >= 30 Hz: %s; cancel <= 100 ms: %s\n",
+                stall <= 16 ? "met" : "MISSED", refreshHz >= 30 ? "met" : "MISSED",
+                cancelMs <= 100 ? "met" : "MISSED");
+    std::printf(
+        "  summary n = %zu: stall %.1f ms, p99 %.2f ms, refresh %.1f Hz, %llu samples, "
+        "store %.1f MB, VmHWM %.1f MB\n",
+        n, stall, p99, refreshHz, static_cast<unsigned long long>(samples), memory / 1048576.0,
+        procStatusMB("VmHWM"));
+    std::fflush(stdout);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+    QApplication app(argc, argv);
+    QStandardPaths::setTestModeEnabled(true);
+    QApplication::setOrganizationName(QStringLiteral("ChainLabBench"));
+    if (QFontDatabase::families().contains(QStringLiteral("DejaVu Sans")))
+        QApplication::setFont(QFont(QStringLiteral("DejaVu Sans"), 9));
+    if (argc > 1 && std::strcmp(argv[1], "rss") == 0) {
+        const std::uint64_t samples =
+            argc > 2 ? static_cast<std::uint64_t>(std::atof(argv[2])) : 10'000'000;
+        const std::size_t n = argc > 3 ? static_cast<std::size_t>(std::atoi(argv[3])) : 3;
+        return rssMode(samples, n);
+    }
+    const double seconds = argc > 1 ? std::atof(argv[1]) : 10.0;
+    std::vector<std::size_t> sizes;
+    for (int a = 2; a < argc; ++a) sizes.push_back(static_cast<std::size_t>(std::atoi(argv[a])));
+    if (sizes.empty()) sizes = {100, 3};
+    for (std::size_t n : sizes) benchOnce(seconds, n);
     return 0;
 }

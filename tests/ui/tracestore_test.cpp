@@ -1,0 +1,240 @@
+// TraceStore's bounded, decimated history: memory within the budget after 1e7 samples, the
+// history equal to every stride-th sample of the raw stream, lazy growth, and ordering kept
+// while the stride doubles (incrementally, over later appends).
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <limits>
+#include <memory>
+#include <vector>
+
+#include "TraceStore.hpp"
+
+using namespace chainlab;
+using namespace chainlab::ui;
+
+namespace {
+
+constexpr double kH = 0.03125;  // exact in binary: τ = I·h is exact
+
+// Sample I carries values that identify it: X_0 = I/2, X_i = I + 1000 i, V_i = −I − i.
+double xOf(std::uint64_t I, std::size_t i) {
+    return static_cast<double>(I) + 1000.0 * static_cast<double>(i);
+}
+
+TraceChunkPtr makeChunk(std::size_t n, std::uint64_t first, std::size_t count) {
+    auto c = std::make_shared<TraceChunk>();
+    c->n = n;
+    c->tau.resize(count);
+    c->x0.resize(count);
+    c->X.resize(count * n);
+    c->V.resize(count * n);
+    for (std::size_t s = 0; s < count; ++s) {
+        const std::uint64_t I = first + s;
+        c->tau[s] = static_cast<double>(I) * kH;
+        c->x0[s] = 0.5 * static_cast<double>(I);
+        for (std::size_t i = 1; i <= n; ++i) {
+            c->X[s * n + i - 1] = xOf(I, i);
+            c->V[s * n + i - 1] = -static_cast<double>(I) - static_cast<double>(i);
+        }
+    }
+    return c;
+}
+
+std::size_t bytesPerSample(std::size_t n) {
+    return (2 + 2 * n) * sizeof(double);
+}
+
+// The history as (index, τ) pairs, checking each sample's values against its index.
+std::vector<std::uint64_t> historyIndices(const TraceStore& store) {
+    std::vector<std::uint64_t> out;
+    const std::size_t n = store.n();
+    store.forEachHistorySample(
+        [&](std::uint64_t I, double tau, double x0, const double* X, const double* V) {
+            EXPECT_EQ(tau, static_cast<double>(I) * kH);
+            EXPECT_EQ(x0, 0.5 * static_cast<double>(I));
+            EXPECT_EQ(X[n - 1], xOf(I, n));
+            EXPECT_EQ(V[0], -static_cast<double>(I) - 1.0);
+            out.push_back(I);
+        });
+    return out;
+}
+
+// The stride an independent decimation ends with: the smallest power of two keeping at most
+// `capacity` of `received` samples.
+std::size_t expectedStride(std::uint64_t received, std::size_t capacity) {
+    std::size_t s = 1;
+    while ((received + s - 1) / s > capacity) s *= 2;
+    return s;
+}
+
+}  // namespace
+
+TEST(TraceStore, MemoryStaysWithinBudgetAfterTenMillionSamples) {
+    const std::size_t n = 2, budget = 16u << 20;
+    TraceStore store(budget);
+    store.reset(n, kH, 2000);
+    const std::size_t chunk = 4096;
+    const std::uint64_t total = 10'000'000;
+    std::size_t worstHistory = 0, worstTotal = 0;
+    std::uint64_t I = 0;
+    while (I < total) {
+        const std::size_t count =
+            static_cast<std::size_t>(std::min<std::uint64_t>(chunk, total - I));
+        store.append(makeChunk(n, I, count));
+        I += count;
+        worstHistory = std::max(worstHistory, store.historyBytes());
+        worstTotal = std::max(worstTotal, store.memoryBytes());
+    }
+    EXPECT_EQ(store.receivedSamples(), total);
+    // A block or two of slack while a thinning is under way, never the whole history twice.
+    EXPECT_LE(worstHistory, budget + (3u << 20));
+    // The full-resolution tier: at most a chunk over its 2000 samples.
+    EXPECT_LE(worstTotal, worstHistory + (2000 + 2 * chunk) * bytesPerSample(n));
+    EXPECT_EQ(store.historyStride(), expectedStride(total, store.historyCapacity()));
+    EXPECT_GE(store.historyStride(), 8u);
+    // The stored samples are bounded by the capacity (pending thinning included, at most ×2).
+    EXPECT_LE(store.historySamples(), 2 * store.historyCapacity());
+}
+
+TEST(TraceStore, HistoryIsEveryStridethSampleOfTheRawStream) {
+    const std::size_t n = 3;
+    // A small budget so the stride doubles many times in a fast test.
+    TraceStore store(20000 * bytesPerSample(n));
+    store.reset(n, kH, 500);
+    ASSERT_EQ(store.historyCapacity(), 20000u);
+    std::uint64_t I = 0;
+    // Uneven chunk sizes, so doublings fall inside chunks; go on until the thinning is done.
+    std::size_t k = 0;
+    while (I < 1'500'000 || store.thinningPending()) {
+        const std::size_t count = 700 + 97 * (k++ % 13);
+        store.append(makeChunk(n, I, count));
+        I += count;
+    }
+    const std::size_t S = store.historyStride();
+    EXPECT_EQ(S, expectedStride(I, store.historyCapacity()));
+    EXPECT_GE(S, 64u);
+    // Independent decimation: 0, S, 2S, ... below the samples received.
+    std::vector<std::uint64_t> expected;
+    for (std::uint64_t g = 0; g < I; g += S) expected.push_back(g);
+    const std::vector<std::uint64_t> got = historyIndices(store);
+    EXPECT_EQ(got, expected);
+    EXPECT_EQ(store.historySamples(), expected.size());
+    EXPECT_LE(store.historySamples(), store.historyCapacity());
+}
+
+TEST(TraceStore, WorkerSlicesGiveTheSameHistoryAsTheStoreItself) {
+    const std::size_t n = 4;
+    TraceStore direct(5000 * bytesPerSample(n)), sliced(5000 * bytesPerSample(n));
+    direct.reset(n, kH, 300);
+    sliced.reset(n, kH, 300);
+    HistoryDecimator worker;  // as SimulationWorker runs it
+    worker.reset(n, sliced.historyCapacity());
+    std::uint64_t I = 0;
+    for (int k = 0; k < 300; ++k) {
+        const std::size_t count = 333 + static_cast<std::size_t>(k % 7) * 50;
+        TraceChunkPtr c = makeChunk(n, I, count);
+        direct.append(c);
+        sliced.append(c, worker.decimate(*c));
+        I += count;
+    }
+    EXPECT_EQ(worker.received(), I);
+    EXPECT_EQ(sliced.historyStride(), direct.historyStride());
+    EXPECT_EQ(historyIndices(sliced), historyIndices(direct));
+    EXPECT_GT(sliced.historyStride(), 1u);
+}
+
+TEST(TraceStore, ShortRunAllocatesLittle) {
+    TraceStore store;  // the GUI's 192 MB budget
+    store.reset(3, kH, 2000);
+    EXPECT_LT(store.memoryBytes(), 64u << 10);  // nothing reserved up front
+    store.append(makeChunk(3, 0, 1000));
+    store.append(makeChunk(3, 1000, 1000));
+    EXPECT_EQ(store.receivedSamples(), 2000u);
+    EXPECT_EQ(store.historySamples(), 2000u);
+    // One history block (1 MB) and the two raw chunks, not the budget.
+    EXPECT_LT(store.memoryBytes(), 2u << 20);
+    EXPECT_EQ(store.historyStride(), 1u);
+}
+
+TEST(TraceStore, StrideDoublingKeepsOrderAndTauMonotone) {
+    // Many history blocks (about 3000 samples each at n = 20) within the capacity, so that a
+    // thinning takes several appends.
+    const std::size_t n = 20;
+    TraceStore store(40000 * bytesPerSample(n));
+    store.reset(n, kH, 1500);
+    ASSERT_EQ(store.historyCapacity(), 40000u);
+    std::uint64_t I = 0;
+    std::size_t lastStride = 1, doublings = 0, pendingAfterDoubling = 0;
+    for (int k = 0; k < 1200; ++k) {
+        const std::size_t count = 1000 + static_cast<std::size_t>(k % 5) * 111;
+        store.append(makeChunk(n, I, count));
+        I += count;
+        if (store.historyStride() != lastStride) {
+            EXPECT_EQ(store.historyStride(), 2 * lastStride);
+            lastStride = store.historyStride();
+            ++doublings;
+            // Thinned over later appends, not in the append that doubled the stride.
+            pendingAfterDoubling += store.thinningPending();
+        } else if (k % 7 != 0 && !store.thinningPending()) {
+            continue;  // the full checks below at doublings, while thinning, and now and then
+        }
+        // History in strictly increasing index and τ, each a multiple of its block's stride
+        // (a multiple of the current stride once thinned).
+        std::uint64_t prevI = 0;
+        double prevTau = -1.0;
+        bool first = true, ok = true;
+        store.forEachHistorySample(
+            [&](std::uint64_t g, double tau, double, const double* X, const double*) {
+                if (!first && (g <= prevI || tau <= prevTau)) ok = false;
+                if (X[0] != xOf(g, 1)) ok = false;
+                prevI = g;
+                prevTau = tau;
+                first = false;
+            });
+        ASSERT_TRUE(ok) << "after chunk " << k;
+        // What the plots see: history then the full-resolution tier, τ strictly increasing.
+        const std::vector<TraceCurve> all =
+            store.positions(-std::numeric_limits<double>::infinity(), {0, 1}, 0);
+        ASSERT_EQ(all.size(), 2u);
+        ASSERT_FALSE(all[1].t.empty());
+        for (std::size_t j = 1; j < all[1].t.size(); ++j)
+            ASSERT_LT(all[1].t[j - 1], all[1].t[j]) << "after chunk " << k;
+        for (std::size_t j = 0; j < all[1].t.size(); ++j)
+            ASSERT_EQ(all[1].y[j], xOf(static_cast<std::uint64_t>(all[1].t[j] / kH), 1));
+        EXPECT_EQ(all[1].t.back(), static_cast<double>(I - 1) * kH);
+        EXPECT_EQ(store.firstTau(), 0.0);
+        EXPECT_EQ(store.lastTau(), static_cast<double>(I - 1) * kH);
+    }
+    EXPECT_GE(doublings, 5u);
+    EXPECT_GE(pendingAfterDoubling, 1u);
+    // Strided reads: O(points), in order, at real samples.
+    const std::vector<TraceCurve> few = store.stridedPositions(0.0, {1}, 100);
+    ASSERT_EQ(few.size(), 1u);
+    EXPECT_GE(few[0].t.size(), 50u);
+    EXPECT_LE(few[0].t.size(), 250u);
+    for (std::size_t j = 1; j < few[0].t.size(); ++j) EXPECT_LT(few[0].t[j - 1], few[0].t[j]);
+    // The sample nearest an old τ comes from the decimated history, a multiple of the stride.
+    double tauOut = 0.0, x0 = 0.0;
+    std::vector<double> X, V;
+    ASSERT_TRUE(store.sampleNear(1000.0, tauOut, x0, X, V));
+    EXPECT_NEAR(tauOut, 1000.0, store.historyStride() * kH);
+    EXPECT_EQ(X[0], xOf(static_cast<std::uint64_t>(tauOut / kH), 1));
+}
+
+TEST(TraceStore, ResetForgetsTheRun) {
+    TraceStore store(0);
+    store.reset(2, kH, 100);
+    for (std::uint64_t I = 0; I < 50000; I += 1000) store.append(makeChunk(2, I, 1000));
+    EXPECT_GT(store.historyStride(), 1u);
+    store.reset(2, kH, 100);
+    EXPECT_TRUE(store.empty());
+    EXPECT_EQ(store.historySamples(), 0u);
+    EXPECT_EQ(store.historyStride(), 1u);
+    EXPECT_FALSE(store.thinningPending());
+    store.append(makeChunk(2, 0, 10));
+    EXPECT_EQ(historyIndices(store).size(), 10u);
+    EXPECT_EQ(store.firstTau(), 0.0);
+}
