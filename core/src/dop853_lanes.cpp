@@ -1,8 +1,6 @@
-// DOP853 in SIMD lanes (steppers/dop853_lanes.hpp). Layout: every quantity of the lane group is
-// an array [..][kLanes], and the numerics are plain loops over the lanes, which GCC vectorises
-// in each clone of the lane functions. The expressions are copied from Dop853Dense and
-// ChainKernel in the same order, and contraction into FMA is off, so that a lane computes what
-// the scalar stepper computes, bit for bit.
+// DOP853 in SIMD lanes (steppers/dop853_lanes.hpp): the driver of the lane groups (refill,
+// samples, end state, analysis, failures) around the numerics of steppers/dop853_lanes_group.hpp,
+// which are compiled here once per ISA (function multiversioning) and chosen by the CPU.
 #include "steppers/dop853_lanes.hpp"
 
 #include <omp.h>
@@ -11,18 +9,18 @@
 #include <atomic>
 #include <cmath>
 #include <memory>
-#include <numeric>
 
 #include "chainlab/analysis.hpp"
-#include "steppers/chain_kernel.hpp"
-#include "steppers/dop853.hpp"
 
 // FMA would round differently from the scalar path (built for plain x86-64): keep a*b+c as two.
+// sqrt need not set errno (its arguments are ≥ 0 or NaN), so that it vectorises.
 #if defined(__clang__)
 #pragma STDC FP_CONTRACT OFF
 #elif defined(__GNUC__)
-#pragma GCC optimize("fp-contract=off")
+#pragma GCC optimize("fp-contract=off", "no-math-errno")
 #endif
+
+#include "steppers/dop853_lanes_group.hpp"
 
 #if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__) && defined(__ELF__)
 #define CHAINLAB_LANE_CLONES \
@@ -31,18 +29,13 @@
 #else
 #define CHAINLAB_LANE_CLONES
 #endif
-#define CHAINLAB_LANE_INLINE inline __attribute__((always_inline))
 
 namespace chainlab::detail {
 
-namespace {
+using lanes::L;
+using lanes::LaneGroup;
 
-using T = Dop853Tableau;
-constexpr int L = kLanes;
-// Dop853Dense's tolerance scale and step-control constants (private there; the lanes test
-// checks that both give the same steps).
-constexpr double kTolScale = 0.2;
-constexpr double kSafe = 0.9, kFacc1 = 1.0 / 0.333, kFacc2 = 1.0 / 6.0;
+namespace {
 
 // ExciterSampler of simulate.cpp (the same values of X_0 on the grid).
 class GridExciter {
@@ -88,7 +81,6 @@ class GridExciter {
 
 // The bookkeeping of the cell in one lane (scalar code).
 struct LaneCell {
-    bool busy = false;
     std::size_t index = 0;
     const Scenario* scenario = nullptr;
     Chain chain;
@@ -98,216 +90,6 @@ struct LaneCell {
     SeriesWindow window;
     std::vector<double> rows;
     GridExciter exciter;
-};
-
-template <int N>
-struct LaneGroup {
-    static constexpr int M = 2 * N;
-    using Block = double[M][L];
-
-    alignas(64) double x[M][L], xOld[M][L], xn[M][L], y[M][L];
-    alignas(64) double k[16][M][L];
-    alignas(64) double cont[7][M][L];
-    alignas(64) double aL[N][L], aR[N][L], bL[N][L], bR[N][L], gL[N][L], gR[N][L];
-    alignas(64) double a0[L], Om[L], ph[L], atol[L], rtol[L], maxStep[L];
-    alignas(64) double t[L], h[L], hs[L], tOld[L], lastStep[L];
-    alignas(64) double xe[16][L], ve[16][L], C[L], S[L];
-    alignas(64) double err5[L], err3[L];
-    alignas(64) bool acc[L];
-
-    // ChainKernel::rhsWithExciter, lane by lane.
-    CHAINLAB_LANE_INLINE void rhs(const Block& Y, Block& F, const double* xs, const double* vs) {
-        for (int i = 0; i < N; ++i)
-            for (int l = 0; l < L; ++l) F[i][l] = Y[N + i][l];
-        if constexpr (N == 1) {
-            for (int l = 0; l < L; ++l) {
-                const double dl = Y[0][l] - xs[l];
-                F[1][l] = -aL[0][l] * dl - bL[0][l] * dl * dl * dl - gL[0][l] * (Y[1][l] - vs[l]);
-            }
-        } else {
-            for (int l = 0; l < L; ++l) {
-                const double dl = Y[0][l] - xs[l], dr = Y[1][l] - Y[0][l];
-                F[N][l] = -aL[0][l] * dl + aR[0][l] * dr - bL[0][l] * dl * dl * dl +
-                          bR[0][l] * dr * dr * dr - gL[0][l] * (Y[N][l] - vs[l]) +
-                          gR[0][l] * (Y[N + 1][l] - Y[N][l]);
-            }
-            for (int i = 1; i + 1 < N; ++i) {
-                for (int l = 0; l < L; ++l) {
-                    const double dl = Y[i][l] - Y[i - 1][l], dr = Y[i + 1][l] - Y[i][l];
-                    F[N + i][l] = -aL[i][l] * dl + aR[i][l] * dr - bL[i][l] * dl * dl * dl +
-                                  bR[i][l] * dr * dr * dr -
-                                  gL[i][l] * (Y[N + i][l] - Y[N + i - 1][l]) +
-                                  gR[i][l] * (Y[N + i + 1][l] - Y[N + i][l]);
-                }
-            }
-            constexpr int q = N - 1;
-            for (int l = 0; l < L; ++l) {
-                const double dl = Y[q][l] - Y[q - 1][l];
-                F[N + q][l] = -aL[q][l] * dl - bL[q][l] * dl * dl * dl -
-                              gL[q][l] * (Y[N + q][l] - Y[N + q - 1][l]);
-            }
-        }
-    }
-
-    // ChainKernel::exciterAt(t, hs, c, 16) for every lane.
-    CHAINLAB_LANE_INLINE void exciter() {
-        alignas(64) double w[L], d[L], z[L], ps[L], pc[L];
-        for (int l = 0; l < L; ++l) {
-            const double psi = Om[l] * t[l] + ph[l];
-            C[l] = std::cos(psi);
-            S[l] = std::sin(psi);
-        }
-        for (int l = 0; l < L; ++l) w[l] = Om[l] * hs[l];
-        const double* tt = kTaylor.t;
-        for (int s = 0; s < 16; ++s) {
-            for (int l = 0; l < L; ++l) {
-                d[l] = w[l] * T::c[s];
-                z[l] = d[l] * d[l];
-                ps[l] = tt[21];
-                pc[l] = tt[22];
-            }
-            for (int q = 19; q >= 3; q -= 2)
-                for (int l = 0; l < L; ++l) ps[l] = tt[q] + z[l] * ps[l];
-            for (int q = 20; q >= 2; q -= 2)
-                for (int l = 0; l < L; ++l) pc[l] = tt[q] + z[l] * pc[l];
-            for (int l = 0; l < L; ++l) {
-                const double sd = d[l] + d[l] * z[l] * ps[l];
-                const double cd = 1.0 + z[l] * pc[l];
-                xe[s][l] = a0[l] * (C[l] * cd - S[l] * sd);
-                ve[s][l] = -a0[l] * Om[l] * (S[l] * cd + C[l] * sd);
-            }
-        }
-        for (int l = 0; l < L; ++l) {
-            if (std::fabs(w[l]) <= 1.6) continue;  // a step beyond T/4: libm for the offsets
-            for (int s = 0; s < 16; ++s) {
-                const double dd = w[l] * T::c[s];
-                const double sd = std::sin(dd), cd = std::cos(dd);
-                xe[s][l] = a0[l] * (C[l] * cd - S[l] * sd);
-                ve[s][l] = -a0[l] * Om[l] * (S[l] * cd + C[l] * sd);
-            }
-        }
-    }
-
-    // Stage `row` of the tableau from `base` with the stages kp[j], step hh; into out.
-    CHAINLAB_LANE_INLINE void stage(int row, const Block& base, const double* hh,
-                                    const Block* const* kp, Block& out) {
-        for (int i = 0; i < M; ++i) {
-            alignas(64) double sum[L];
-            for (int l = 0; l < L; ++l) sum[l] = 0.0;
-            for (int j = 0; j < row; ++j) {
-                const double aj = T::a[row][j];
-                if (aj == 0.0) continue;
-                const double* kj = (*kp[j])[i];
-                for (int l = 0; l < L; ++l) sum[l] += aj * kj[l];
-            }
-            for (int l = 0; l < L; ++l) y[i][l] = base[i][l] + hh[l] * sum[l];
-        }
-        rhs(y, out, xe[row], ve[row]);
-    }
-
-    // The stages of one try and the 8th-order solution with the two error norms.
-    CHAINLAB_LANE_INLINE void tryStep() {
-        for (int l = 0; l < L; ++l)
-            hs[l] = maxStep[l] > 0.0 && h[l] > maxStep[l] ? maxStep[l] : h[l];
-        exciter();
-        const Block* kp[16];
-        for (int j = 0; j < 16; ++j) kp[j] = &k[j];
-        for (int s = 1; s < T::kStages; ++s) stage(s, x, hs, kp, k[s]);
-        for (int l = 0; l < L; ++l) err5[l] = err3[l] = 0.0;
-        for (int i = 0; i < M; ++i) {
-            alignas(64) double b[L], e[L];
-            for (int l = 0; l < L; ++l) b[l] = e[l] = 0.0;
-            for (int j = 0; j < 12; ++j) {
-                const double bj = T::a[12][j], ej = T::e5[j];
-                const double* kj = k[j][i];
-                if (bj != 0.0)
-                    for (int l = 0; l < L; ++l) b[l] += bj * kj[l];
-                if (ej != 0.0)
-                    for (int l = 0; l < L; ++l) e[l] += ej * kj[l];
-            }
-            for (int l = 0; l < L; ++l) {
-                const double e3 =
-                    b[l] - T::bhh1 * k[0][i][l] - T::bhh9 * k[8][i][l] - T::bhh12 * k[11][i][l];
-                const double xv = x[i][l] + hs[l] * b[l];
-                xn[i][l] = xv;
-                const double ax = std::fabs(x[i][l]), an = std::fabs(xv);
-                const double sk = atol[l] + rtol[l] * (ax < an ? an : ax);
-                const double q5 = (e[l] / sk) * (e[l] / sk), q3 = (e3 / sk) * (e3 / sk);
-                err5[l] = err5[l] < q5 ? q5 : err5[l];
-                err3[l] = err3[l] < q3 ? q3 : err3[l];
-            }
-        }
-    }
-
-    // FSAL stage of the accepted lanes and the swap x_old ← x ← x_new, k_1 ↔ k_13.
-    CHAINLAB_LANE_INLINE void acceptStep() {
-        rhs(xn, k[12], xe[12], ve[12]);
-        for (int i = 0; i < M; ++i) {
-            for (int l = 0; l < L; ++l) {
-                const bool a = acc[l];
-                const double xo = x[i][l], k0 = k[0][i][l], k12 = k[12][i][l];
-                xOld[i][l] = a ? xo : xOld[i][l];
-                x[i][l] = a ? xn[i][l] : xo;
-                k[0][i][l] = a ? k12 : k0;
-                k[12][i][l] = a ? k0 : k12;
-            }
-        }
-        for (int l = 0; l < L; ++l) {
-            const bool a = acc[l];
-            const double t0 = t[l];
-            tOld[l] = a ? t0 : tOld[l];
-            t[l] = a ? t0 + hs[l] : t0;
-            lastStep[l] = a ? hs[l] : lastStep[l];
-        }
-    }
-
-    // Dop853Dense::prepareWith for every lane (after acceptStep: k[12] = f(t_old), k[0] =
-    // f(t_new), the reverse of the tableau's order).
-    CHAINLAB_LANE_INLINE void prepareDense() {
-        const Block* kp[16];
-        for (int j = 0; j < 16; ++j) kp[j] = &k[j];
-        kp[0] = &k[12];
-        kp[12] = &k[0];
-        for (int s = 13; s < 16; ++s) stage(s, xOld, lastStep, kp, k[s]);
-        for (int i = 0; i < M; ++i) {
-            for (int l = 0; l < L; ++l) {
-                const double hh = lastStep[l];
-                const double dy = x[i][l] - xOld[i][l];
-                const double bspl = hh * k[12][i][l] - dy;
-                cont[0][i][l] = dy;
-                cont[1][i][l] = bspl;
-                cont[2][i][l] = dy - hh * k[0][i][l] - bspl;
-            }
-        }
-        for (int r = 0; r < 4; ++r) {
-            for (int i = 0; i < M; ++i) {
-                alignas(64) double sum[L];
-                for (int l = 0; l < L; ++l) sum[l] = 0.0;
-                for (int j = 0; j < 16; ++j) {
-                    const double dj = T::d[r][j];
-                    if (dj == 0.0) continue;
-                    const double* kj = (*kp[j])[i];
-                    for (int l = 0; l < L; ++l) sum[l] += lastStep[l] * dj * kj[l];
-                }
-                for (int l = 0; l < L; ++l) cont[3 + r][i][l] = sum[l];
-            }
-        }
-    }
-
-    // Dop853Dense::calc_state for lane l (scalar).
-    void stateAt(int l, double tau, double* out) const {
-        const double s = (tau - tOld[l]) / lastStep[l];
-        const double s1 = 1.0 - s;
-        for (int i = 0; i < M; ++i) {
-            out[i] = xOld[i][l] +
-                     s * (cont[0][i][l] +
-                          s1 * (cont[1][i][l] +
-                                s * (cont[2][i][l] +
-                                     s1 * (cont[3][i][l] +
-                                           s * (cont[4][i][l] +
-                                                s1 * (cont[5][i][l] + s * cont[6][i][l]))))));
-        }
-    }
 };
 
 // The numeric parts, one set of clones per n (target_clones does not take templates).
@@ -361,79 +143,34 @@ class LaneWorker {
             tryStep(g);
             bool anyAccepted = false;
             for (int l = 0; l < L; ++l) {
-                g.acc[l] = cells_[l].busy && control(l);
-                anyAccepted = anyAccepted || g.acc[l];
+                if (g.busy[l] == 0.0) continue;
+                cells_[l].rhs += lanes::T::kStages - 1;
+                if (g.failed[l] != 0.0) fail(l);
+                anyAccepted = anyAccepted || g.accepted[l] != 0.0;
             }
             if (!anyAccepted) continue;
             acceptStep(g);
             bool anyDense = false;
-            bool dense[L] = {};
             for (int l = 0; l < L; ++l) {
-                if (!g.acc[l]) continue;
-                LaneCell& c = cells_[l];
-                ++c.steps;
-                ++c.rhs;  // FSAL
-                if (!healthy(l)) {
+                if (g.accepted[l] == 0.0) continue;
+                ++cells_[l].steps;
+                ++cells_[l].rhs;  // FSAL
+                if (g.failed[l] != 0.0) {
                     fail(l);
-                    continue;
+                    g.dense[l] = 0.0;
                 }
-                dense[l] = (c.next <= c.last && static_cast<double>(c.next) * c.gridH <= g.t[l]) ||
-                           g.t[l] >= c.tauEnd;
-                anyDense = anyDense || dense[l];
+                anyDense = anyDense || g.dense[l] != 0.0;
             }
             if (!anyDense) continue;
             ++stats_.denseIterations;
             prepareDense(g);
             for (int l = 0; l < L; ++l) {
-                if (dense[l]) sample(l);
+                if (g.dense[l] != 0.0) sample(l);
             }
         }
     }
 
   private:
-    // Dop853Dense::do_step's decision for lane l after a try: true when accepted.
-    bool control(int l) {
-        LaneGroup<N>& g = *g_;
-        LaneCell& c = cells_[l];
-        c.rhs += T::kStages - 1;
-        const double hh = g.hs[l];
-        double deno = g.err5[l] + 0.01 * g.err3[l];
-        if (deno <= 0.0) deno = 1.0;
-        const double err = std::fabs(hh) * g.err5[l] / std::sqrt(deno);
-        if (!std::isfinite(err)) {
-            g.h[l] = 0.1 * hh;
-            reject_[l] = true;
-            if (underflow(l)) fail(l);
-            return false;
-        }
-        const double fac11 = std::pow(err, 0.125);
-        const double fac = std::max(kFacc2, std::min(kFacc1, fac11 / kSafe));
-        double hNew = hh / fac;
-        if (err <= 1.0) {
-            if (reject_[l]) hNew = std::min(hNew, hh);
-            reject_[l] = false;
-            g.h[l] = hNew;
-            return true;
-        }
-        g.h[l] = hh / std::min(kFacc1, fac11 / kSafe);
-        reject_[l] = true;
-        if (underflow(l)) fail(l);
-        return false;
-    }
-
-    bool underflow(int l) const {
-        return std::fabs(g_->h[l]) < 1e-14 * std::max(1.0, std::fabs(g_->t[l]));
-    }
-
-    // sampleOnGrid's checks after a step (any doubt: the cell goes back to runAnalysed).
-    bool healthy(int l) const {
-        const LaneGroup<N>& g = *g_;
-        for (int i = 0; i < M; ++i) {
-            if (!std::isfinite(g.x[i][l])) return false;
-        }
-        return !(g.h[l] < 1e-13 * std::max(1.0, std::fabs(g.t[l])));
-    }
-
     void sample(int l) {
         LaneGroup<N>& g = *g_;
         LaneCell& c = cells_[l];
@@ -445,6 +182,7 @@ class LaneWorker {
             deliver(c, tau, state);
             ++c.next;
         }
+        g.nextSampleTau[l] = c.next <= c.last ? static_cast<double>(c.next) * c.gridH : HUGE_VAL;
         if (g.t[l] >= c.tauEnd) {
             BatchResult& r = (*job_.results)[c.index];
             r.endState.resize(M);
@@ -479,16 +217,13 @@ class LaneWorker {
         r.outcome.stats.jacobianEvaluations = 0;
         r.summary = analyseSteadyState(window, s.run.samplesPerPeriod, s.analysis.windowPeriods,
                                        s.excitation.Omega, s.excitation.phase);
-        c.busy = false;
         --busy_;
     }
 
     void fail(int l) {
         LaneCell& c = cells_[l];
-        if (!c.busy) return;
         (*job_.failed)[c.index] = 1;
         ++stats_.laneFailures;
-        c.busy = false;
         --busy_;
         refill(l);
     }
@@ -497,6 +232,7 @@ class LaneWorker {
     void refill(int l) {
         LaneGroup<N>& g = *g_;
         LaneCell& c = cells_[l];
+        g.accepted[l] = g.failed[l] = g.dense[l] = g.rejected[l] = 0.0;
         const std::size_t pick = job_.next->fetch_add(1);
         if (pick >= job_.order->size()) {
             clearLane(l);
@@ -505,7 +241,7 @@ class LaneWorker {
         const std::size_t index = (*job_.order)[pick];
         const Scenario& s = (*job_.scenarios)[index];
         ++stats_.laneCells;
-        c.busy = true;
+        g.busy[l] = 1.0;
         ++busy_;
         c.index = index;
         c.scenario = &s;
@@ -527,12 +263,13 @@ class LaneWorker {
         g.a0[l] = s.excitation.a0;
         g.Om[l] = s.excitation.Omega;
         g.ph[l] = s.excitation.phase;
-        g.atol[l] = s.run.atol * kTolScale;
-        g.rtol[l] = s.run.rtol * kTolScale;
+        g.atol[l] = s.run.atol * lanes::kTolScale;
+        g.rtol[l] = s.run.rtol * lanes::kTolScale;
         g.maxStep[l] = period / 4.0;
         g.t[l] = g.tOld[l] = 0.0;
+        g.phaseTau[l] = NAN;
         g.h[l] = c.gridH / 16.0;
-        reject_[l] = false;
+        g.tauEnd[l] = c.tauEnd;
         double y0[M] = {}, f0[M];
         const std::vector<double> x0 = s.initialDisplacements();
         for (int i = 0; i < N; ++i) y0[i] = x0[static_cast<std::size_t>(i)];
@@ -570,11 +307,12 @@ class LaneWorker {
         c.exciter = GridExciter(s.excitation, c.gridH);
         if (first == 0) deliver(c, 0.0, y0);
         c.next = std::max<std::int64_t>(first, 1);
+        g.nextSampleTau[l] = c.next <= c.last ? static_cast<double>(c.next) * c.gridH : HUGE_VAL;
     }
 
     void clearLane(int l) {
         LaneGroup<N>& g = *g_;
-        cells_[l].busy = false;
+        g.busy[l] = 0.0;
         for (int i = 0; i < M; ++i) {
             g.x[i][l] = g.xOld[i][l] = g.xn[i][l] = 0.0;
             for (auto& ks : g.k) ks[i][l] = 0.0;
@@ -584,13 +322,13 @@ class LaneWorker {
         }
         g.a0[l] = g.ph[l] = g.t[l] = g.tOld[l] = 0.0;
         g.Om[l] = g.h[l] = g.maxStep[l] = g.lastStep[l] = g.atol[l] = g.rtol[l] = 1.0;
+        g.nextSampleTau[l] = g.tauEnd[l] = HUGE_VAL;
     }
 
     LaneJob job_;
     LaneRunStats& stats_;
     std::unique_ptr<LaneGroup<N>> g_;
     LaneCell cells_[L];
-    bool reject_[L] = {};
     int busy_ = 0;
 };
 

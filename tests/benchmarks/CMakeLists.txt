@@ -14,3 +14,9 @@ target_compile_options(core_benchmarks PRIVATE ${CHAINLAB_WARNINGS})
 add_test(NAME benchmarks_smoke
          COMMAND core_benchmarks --benchmark_filter=BM_RhsKernel<3> --benchmark_min_time=0.01)
 set_tests_properties(benchmarks_smoke PROPERTIES LABELS benchmark TIMEOUT 60)
+
+# W5 through DOP853 in SIMD lanes against the scalar path (lanes_benchmarks.cpp).
+add_executable(lanes-bench lanes_benchmarks.cpp)
+target_include_directories(lanes-bench PRIVATE ${PROJECT_SOURCE_DIR}/core/src)
+target_link_libraries(lanes-bench PRIVATE chainlab::core OpenMP::OpenMP_CXX)
+target_compile_options(lanes-bench PRIVATE ${CHAINLAB_WARNINGS})

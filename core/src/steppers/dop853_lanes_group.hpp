@@ -1,0 +1,373 @@
+// Internal to dop853_lanes.cpp: the numerics of one lane group, kLanes cells of n oscillators.
+// Every quantity is an array [..][kLanes] and the loops over the lanes are independent, so the
+// compiler vectorises them for the ISA of the function they are inlined into (the clones of
+// dop853_lanes.cpp). The stage combinations, the 8th-order solution, the error norms, the step
+// control and the dense output are Dop853Dense's expressions in the same order (the zeros of the
+// tableau drop out at compile time, as they are skipped there) and the right-hand side is
+// ChainKernel's; with the exciter phase from libm and pow for err^(1/8), as there, every lane
+// computes the scalar stepper's numbers bit for bit (CHAINLAB_EXACT_LANES, the default).
+// CHAINLAB_EXACT_LANES=0 takes the phase from the vectorised sinCos below (within 1 ulp) and
+// err^(1/8) as sqrt(sqrt(sqrt(err))): ~30 % faster on W5, equal to the scalar path only to
+// rounding (steps within a few in 10^7, end states within the tolerance), which breaks the
+// tests that compare runBatch with single runs exactly.
+#pragma once
+
+#include <cmath>
+#include <cstdint>
+#include <cstring>
+#include <utility>
+
+#include "chain_kernel.hpp"
+#include "dop853.hpp"
+#include "dop853_lanes.hpp"
+
+#define CHAINLAB_LANE_INLINE inline __attribute__((always_inline))
+// The loops over the lanes: independent by construction, vectorised whatever the cost model.
+#define CHAINLAB_LANES _Pragma("omp simd") for (int l = 0; l < L; ++l)
+
+namespace chainlab::detail::lanes {
+
+using T = Dop853Tableau;
+constexpr int L = kLanes;
+// Dop853Dense's tolerance scale and step-control constants (private there).
+constexpr double kTolScale = 0.2;
+constexpr double kSafe = 0.9, kFacc1 = 1.0 / 0.333, kFacc2 = 1.0 / 6.0;
+#ifndef CHAINLAB_EXACT_LANES
+#define CHAINLAB_EXACT_LANES 1
+#endif
+constexpr bool kExactLanes = CHAINLAB_EXACT_LANES != 0;
+
+// sin and cos of x (|x| < 2^30) for one lane, branch-free so that the lane loop vectorises.
+CHAINLAB_LANE_INLINE void sinCos(double x, double& s, double& c) {
+    constexpr double kTwoOverPi = 6.36619772367581382433e-01;
+    constexpr double kP1 = 1.57079632673412561417e+00;  // π/2 in three parts (fdlibm)
+    constexpr double kP2 = 6.07710050630396597660e-11;
+    constexpr double kP3 = 2.02226624871116645580e-21;
+    constexpr double kRound = 6755399441055744.0;  // 1.5 · 2^52: adding it rounds to an integer
+    const double shifted = x * kTwoOverPi + kRound;
+    std::int64_t bits;
+    std::memcpy(&bits, &shifted, sizeof bits);
+    const double q = shifted - kRound;
+    const double r = ((x - q * kP1) - q * kP2) - q * kP3;
+    const double z = r * r;
+    const double sr =
+        r +
+        r * z *
+            (-1.66666666666666324348e-01 +
+             z * (8.33333333332248946124e-03 +
+                  z * (-1.98412698298579493134e-04 +
+                       z * (2.75573137070700676789e-06 +
+                            z * (-2.50507602534068634195e-08 + z * 1.58969099521155010221e-10)))));
+    const double pc =
+        z * (4.16666666666666019037e-02 +
+             z * (-1.38888888888741095749e-03 +
+                  z * (2.48015872894767294178e-05 +
+                       z * (-2.75573143513906633035e-07 +
+                            z * (2.08757232129817482790e-09 + z * -1.13596475577881948265e-11)))));
+    const double hz = 0.5 * z, w = 1.0 - hz;
+    const double cr = w + (((1.0 - w) - hz) + z * pc);
+    const std::int64_t n = bits & 3;
+    const double s0 = (n & 1) ? cr : sr, c0 = (n & 1) ? sr : cr;
+    s = (n & 2) ? -s0 : s0;
+    c = ((n + 1) & 2) ? -c0 : c0;
+}
+
+// ps ← kTaylor.t[q] + z ps for q = Q, Q − 2, ..., down to 2 or 3 (ChainKernel::exciterAt's
+// loops), unrolled so that the loop over the lanes around it vectorises.
+template <int Q>
+CHAINLAB_LANE_INLINE double horner(double z, double p) {
+    if constexpr (Q >= 2) {
+        return horner<Q - 2>(z, kTaylor.t[Q] + z * p);
+    } else {
+        return p;
+    }
+}
+
+template <int N>
+struct LaneGroup {
+    static constexpr int M = 2 * N;
+    using Block = double[M][L];
+
+    alignas(64) double x[M][L], xOld[M][L], xn[M][L], y[M][L];
+    alignas(64) double k[16][M][L];
+    alignas(64) double cont[7][M][L];
+    alignas(64) double aL[N][L], aR[N][L], bL[N][L], bR[N][L], gL[N][L], gR[N][L];
+    alignas(64) double a0[L], Om[L], ph[L], atol[L], rtol[L], maxStep[L];
+    alignas(64) double t[L], h[L], hs[L], tOld[L], lastStep[L];
+    alignas(64) double xe[16][L], ve[16][L];
+    alignas(64) double phaseTau[L], phaseCos[L], phaseSin[L];  // libm's at τ = phaseTau
+    alignas(64) double err5[L], err3[L];
+    // Lane flags as 0/1 doubles (vectorise as masks): a cell in the lane, last try rejected,
+    // this try accepted, the lane failed, dense output needed.
+    alignas(64) double busy[L], rejected[L], accepted[L], failed[L], dense[L];
+    alignas(64) double nextSampleTau[L], tauEnd[L];  // +inf: no more samples
+
+    // ChainKernel::rhsWithExciter, lane by lane.
+    CHAINLAB_LANE_INLINE void rhs(const Block& Y, Block& F, const double* xs, const double* vs) {
+        for (int i = 0; i < N; ++i) CHAINLAB_LANES F[i][l] = Y[N + i][l];
+        if constexpr (N == 1) {
+            CHAINLAB_LANES {
+                const double dl = Y[0][l] - xs[l];
+                F[1][l] = -aL[0][l] * dl - bL[0][l] * dl * dl * dl - gL[0][l] * (Y[1][l] - vs[l]);
+            }
+        } else {
+            CHAINLAB_LANES {
+                const double dl = Y[0][l] - xs[l], dr = Y[1][l] - Y[0][l];
+                F[N][l] = -aL[0][l] * dl + aR[0][l] * dr - bL[0][l] * dl * dl * dl +
+                          bR[0][l] * dr * dr * dr - gL[0][l] * (Y[N][l] - vs[l]) +
+                          gR[0][l] * (Y[N + 1][l] - Y[N][l]);
+            }
+            for (int i = 1; i + 1 < N; ++i) {
+                CHAINLAB_LANES {
+                    const double dl = Y[i][l] - Y[i - 1][l], dr = Y[i + 1][l] - Y[i][l];
+                    F[N + i][l] = -aL[i][l] * dl + aR[i][l] * dr - bL[i][l] * dl * dl * dl +
+                                  bR[i][l] * dr * dr * dr -
+                                  gL[i][l] * (Y[N + i][l] - Y[N + i - 1][l]) +
+                                  gR[i][l] * (Y[N + i + 1][l] - Y[N + i][l]);
+                }
+            }
+            constexpr int q = N - 1;
+            CHAINLAB_LANES {
+                const double dl = Y[q][l] - Y[q - 1][l];
+                F[N + q][l] = -aL[q][l] * dl - bL[q][l] * dl * dl * dl -
+                              gL[q][l] * (Y[N + q][l] - Y[N + q - 1][l]);
+            }
+        }
+    }
+
+    // ChainKernel::exciterAt(t, hs, c, 16) for every lane (phase by sinCos).
+    CHAINLAB_LANE_INLINE void exciter() {
+        alignas(64) double C[L], S[L], w[L];
+        if constexpr (kExactLanes) {
+            for (int l = 0; l < L; ++l) {  // libm, as the scalar stepper; a retry reuses it
+                if (t[l] != phaseTau[l]) {
+                    const double psi = Om[l] * t[l] + ph[l];
+                    phaseCos[l] = std::cos(psi);
+                    phaseSin[l] = std::sin(psi);
+                    phaseTau[l] = t[l];
+                }
+                C[l] = phaseCos[l];
+                S[l] = phaseSin[l];
+            }
+        } else {
+            CHAINLAB_LANES sinCos(Om[l] * t[l] + ph[l], S[l], C[l]);
+        }
+        CHAINLAB_LANES w[l] = Om[l] * hs[l];
+        const double* tt = kTaylor.t;
+        for (int s = 0; s < 16; ++s) {
+            CHAINLAB_LANES {
+                const double d = w[l] * T::c[s];
+                const double z = d * d;
+                const double ps = horner<19>(z, tt[21]), pc = horner<20>(z, tt[22]);
+                const double sd = d + d * z * ps;
+                const double cd = 1.0 + z * pc;
+                xe[s][l] = a0[l] * (C[l] * cd - S[l] * sd);
+                ve[s][l] = -a0[l] * Om[l] * (S[l] * cd + C[l] * sd);
+            }
+        }
+        for (int l = 0; l < L; ++l) {
+            if (std::fabs(w[l]) <= 1.6) continue;  // a step beyond T/4: libm for the offsets
+            for (int s = 0; s < 16; ++s) {
+                const double d = w[l] * T::c[s];
+                const double sd = std::sin(d), cd = std::cos(d);
+                xe[s][l] = a0[l] * (C[l] * cd - S[l] * sd);
+                ve[s][l] = -a0[l] * Om[l] * (S[l] * cd + C[l] * sd);
+            }
+        }
+    }
+
+    // sum += Σ_{J ≤ j < Row} a_{Row,j} K_j[i], the zeros dropped at compile time.
+    template <int Row, int J>
+    CHAINLAB_LANE_INLINE void addTerms(double (&sum)[L], const Block* const* kp, int i) {
+        if constexpr (J < Row) {
+            if constexpr (T::a[Row][J] != 0.0) {
+                constexpr double aj = T::a[Row][J];
+                const double* kj = (*kp[J])[i];
+                CHAINLAB_LANES sum[l] += aj * kj[l];
+            }
+            addTerms<Row, J + 1>(sum, kp, i);
+        }
+    }
+
+    // Stage Row of the tableau from base with step hh: y = base + hh Σ a K, then f(y).
+    template <int Row>
+    CHAINLAB_LANE_INLINE void stage(const Block& base, const double* hh, const Block* const* kp) {
+        for (int i = 0; i < M; ++i) {
+            alignas(64) double sum[L];
+            CHAINLAB_LANES sum[l] = 0.0;
+            addTerms<Row, 0>(sum, kp, i);
+            CHAINLAB_LANES y[i][l] = base[i][l] + hh[l] * sum[l];
+        }
+        rhs(y, k[Row], xe[Row], ve[Row]);
+    }
+    template <int... S>
+    CHAINLAB_LANE_INLINE void stages(const Block* const* kp, std::integer_sequence<int, S...>) {
+        (stage<S + 1>(x, hs, kp), ...);
+    }
+
+    template <int J>
+    CHAINLAB_LANE_INLINE void addSolution(double (&b)[L], double (&e)[L], int i) {
+        if constexpr (J < 12) {
+            if constexpr (T::a[12][J] != 0.0) {
+                constexpr double bj = T::a[12][J];
+                CHAINLAB_LANES b[l] += bj * k[J][i][l];
+            }
+            if constexpr (T::e5[J] != 0.0) {
+                constexpr double ej = T::e5[J];
+                CHAINLAB_LANES e[l] += ej * k[J][i][l];
+            }
+            addSolution<J + 1>(b, e, i);
+        }
+    }
+
+    // One try of every lane: stages 2..12, the 8th-order solution into xn, the error norms and
+    // Dop853Dense::do_step's decision (accepted, next step size, underflow = failure).
+    CHAINLAB_LANE_INLINE void tryStep() {
+        CHAINLAB_LANES hs[l] = maxStep[l] > 0.0 && h[l] > maxStep[l] ? maxStep[l] : h[l];
+        exciter();
+        const Block* kp[16];
+        for (int j = 0; j < 16; ++j) kp[j] = &k[j];
+        stages(kp, std::make_integer_sequence<int, T::kStages - 1>{});
+        CHAINLAB_LANES err5[l] = err3[l] = 0.0;
+        for (int i = 0; i < M; ++i) {
+            alignas(64) double b[L], e[L];
+            CHAINLAB_LANES b[l] = e[l] = 0.0;
+            addSolution<0>(b, e, i);
+            CHAINLAB_LANES {
+                const double e3 =
+                    b[l] - T::bhh1 * k[0][i][l] - T::bhh9 * k[8][i][l] - T::bhh12 * k[11][i][l];
+                const double xv = x[i][l] + hs[l] * b[l];
+                xn[i][l] = xv;
+                const double ax = std::fabs(x[i][l]), an = std::fabs(xv);
+                const double sk = atol[l] + rtol[l] * (ax < an ? an : ax);
+                const double q5 = (e[l] / sk) * (e[l] / sk), q3 = (e3 / sk) * (e3 / sk);
+                err5[l] = err5[l] < q5 ? q5 : err5[l];
+                err3[l] = err3[l] < q3 ? q3 : err3[l];
+            }
+        }
+        // err and err^(1/8) lane by lane: sqrt and pow are library calls (errno) that do not
+        // vectorise.
+        alignas(64) double errv[L], fac11v[L];
+        for (int l = 0; l < L; ++l) {
+            double deno = err5[l] + 0.01 * err3[l];
+            if (deno <= 0.0) deno = 1.0;
+            const double err = std::fabs(hs[l]) * err5[l] / std::sqrt(deno);
+            errv[l] = err;
+            fac11v[l] = kExactLanes ? std::pow(err, 0.125) : std::sqrt(std::sqrt(std::sqrt(err)));
+        }
+        CHAINLAB_LANES {
+            const double hh = hs[l], err = errv[l], fac11 = fac11v[l];
+            const bool finite = err < HUGE_VAL;  // false for inf and NaN
+            const double q = fac11 / kSafe;
+            // std::max(kFacc2, std::min(kFacc1, q)) and the other min/max as selects.
+            const double qc = q < kFacc1 ? q : kFacc1;
+            const double fac = kFacc2 < qc ? qc : kFacc2;
+            double hAccept = hh / fac;
+            hAccept = rejected[l] != 0.0 && hh < hAccept ? hh : hAccept;
+            const double hReject = finite ? hh / qc : 0.1 * hh;
+            const bool ok = finite && err <= 1.0 && busy[l] != 0.0;
+            const double hNext = ok ? hAccept : hReject;
+            const double at = std::fabs(t[l]);
+            const bool under = !ok && std::fabs(hNext) < 1e-14 * (1.0 < at ? at : 1.0);
+            h[l] = busy[l] != 0.0 ? hNext : h[l];
+            rejected[l] = ok ? 0.0 : 1.0;
+            accepted[l] = ok ? 1.0 : 0.0;
+            failed[l] = busy[l] != 0.0 && under ? 1.0 : 0.0;
+        }
+    }
+
+    // The FSAL stage of the accepted lanes, x_old ← x ← x_new, k_1 ↔ k_13; then the checks of
+    // sampleOnGrid (non-finite state, step underflow: failure) and whether the step holds a
+    // sample or τ_end (dense output needed).
+    CHAINLAB_LANE_INLINE void acceptStep() {
+        rhs(xn, k[12], xe[12], ve[12]);
+        alignas(64) double bad[L];
+        CHAINLAB_LANES bad[l] = 0.0;
+        for (int i = 0; i < M; ++i) {
+            CHAINLAB_LANES {
+                const bool a = accepted[l] != 0.0;
+                const double xo = x[i][l], xv = xn[i][l], k0 = k[0][i][l], k12 = k[12][i][l];
+                xOld[i][l] = a ? xo : xOld[i][l];
+                x[i][l] = a ? xv : xo;
+                k[0][i][l] = a ? k12 : k0;
+                k[12][i][l] = a ? k0 : k12;
+                bad[l] = std::fabs(xv) < HUGE_VAL ? bad[l] : 1.0;
+            }
+        }
+        CHAINLAB_LANES {
+            const bool a = accepted[l] != 0.0;
+            const double t0 = t[l], tn = t0 + hs[l];
+            tOld[l] = a ? t0 : tOld[l];
+            t[l] = a ? tn : t0;
+            lastStep[l] = a ? hs[l] : lastStep[l];
+            const double at = std::fabs(tn);
+            const bool tiny = h[l] < 1e-13 * (1.0 < at ? at : 1.0);
+            failed[l] = a && (bad[l] != 0.0 || tiny) ? 1.0 : failed[l];
+            dense[l] = a && (nextSampleTau[l] <= tn || tn >= tauEnd[l]) ? 1.0 : 0.0;
+        }
+    }
+
+    template <int R, int J>
+    CHAINLAB_LANE_INLINE void addDense(double (&sum)[L], const Block* const* kp, int i) {
+        if constexpr (J < 16) {
+            if constexpr (T::d[R][J] != 0.0) {
+                constexpr double dj = T::d[R][J];
+                const double* kj = (*kp[J])[i];
+                CHAINLAB_LANES sum[l] += lastStep[l] * dj * kj[l];
+            }
+            addDense<R, J + 1>(sum, kp, i);
+        }
+    }
+    template <int R>
+    CHAINLAB_LANE_INLINE void denseRow(const Block* const* kp) {
+        for (int i = 0; i < M; ++i) {
+            alignas(64) double sum[L];
+            CHAINLAB_LANES sum[l] = 0.0;
+            addDense<R, 0>(sum, kp, i);
+            CHAINLAB_LANES cont[3 + R][i][l] = sum[l];
+        }
+    }
+
+    // Dop853Dense::prepareWith for every lane (after acceptStep: k[12] = f(t_old), k[0] =
+    // f(t_new), the reverse of the tableau's order).
+    CHAINLAB_LANE_INLINE void prepareDense() {
+        const Block* kp[16];
+        for (int j = 0; j < 16; ++j) kp[j] = &k[j];
+        kp[0] = &k[12];
+        kp[12] = &k[0];
+        stage<13>(xOld, lastStep, kp);
+        stage<14>(xOld, lastStep, kp);
+        stage<15>(xOld, lastStep, kp);
+        for (int i = 0; i < M; ++i) {
+            CHAINLAB_LANES {
+                const double hh = lastStep[l];
+                const double dy = x[i][l] - xOld[i][l];
+                const double bspl = hh * k[12][i][l] - dy;
+                cont[0][i][l] = dy;
+                cont[1][i][l] = bspl;
+                cont[2][i][l] = dy - hh * k[0][i][l] - bspl;
+            }
+        }
+        denseRow<0>(kp);
+        denseRow<1>(kp);
+        denseRow<2>(kp);
+        denseRow<3>(kp);
+    }
+
+    // Dop853Dense::calc_state for lane l (scalar).
+    void stateAt(int l, double tau, double* out) const {
+        const double s = (tau - tOld[l]) / lastStep[l];
+        const double s1 = 1.0 - s;
+        for (int i = 0; i < M; ++i) {
+            const double* c[7];
+            for (int r = 0; r < 7; ++r) c[r] = &cont[r][i][l];
+            out[i] =
+                xOld[i][l] +
+                s * (*c[0] +
+                     s1 * (*c[1] +
+                           s * (*c[2] + s1 * (*c[3] + s * (*c[4] + s1 * (*c[5] + s * *c[6]))))));
+        }
+    }
+};
+
+}  // namespace chainlab::detail::lanes
