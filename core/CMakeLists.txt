@@ -15,8 +15,10 @@ add_library(chainlab_core
 add_library(chainlab::core ALIAS chainlab_core)
 target_include_directories(chainlab_core PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(FFTW3 REQUIRED IMPORTED_TARGET fftw3)  # the correlation's transforms
 target_link_libraries(chainlab_core PUBLIC Eigen3::Eigen Boost::headers nlohmann_json::nlohmann_json
-                                      PRIVATE OpenMP::OpenMP_CXX)
+                                      PRIVATE OpenMP::OpenMP_CXX PkgConfig::FFTW3)
 target_compile_options(chainlab_core PRIVATE ${CHAINLAB_WARNINGS})
 target_compile_definitions(chainlab_core PRIVATE
   CHAINLAB_SOURCE_PRESET_DIR="${PROJECT_SOURCE_DIR}/resources/presets"

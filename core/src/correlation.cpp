@@ -3,8 +3,13 @@
 #include <algorithm>
 #include <cmath>
 #include <complex>
+#include <cstring>
+#include <map>
+#include <mutex>
+#include <new>
+#include <stdexcept>
 
-#include <unsupported/Eigen/FFT>
+#include <fftw3.h>
 
 #include "correlation_engine.hpp"
 
@@ -17,8 +22,8 @@ namespace {
 // Below this many multiply-adds the direct sum is cheaper than three transforms.
 constexpr std::size_t kDirectLimit = 1u << 15;
 
-// The smallest N ≥ minimum that is a multiple of 4 (kissfft's fast real transform) with only
-// the factors 2, 3, 5 (its fast radices).
+// The smallest N ≥ minimum that is a multiple of 4 with only the factors 2, 3, 5 (FFTW's fast
+// codelets; the same sizes as with the kissfft of before).
 std::size_t fftSize(std::size_t minimum) {
     std::size_t best = 4;
     while (best < minimum) best *= 2;
@@ -32,10 +37,54 @@ std::size_t fftSize(std::size_t minimum) {
     return best;
 }
 
+struct FftwFree {
+    void operator()(void* p) const { fftw_free(p); }
+};
+template <class V>
+using FftwArray = std::unique_ptr<V[], FftwFree>;
+template <class V>
+FftwArray<V> fftwArray(std::size_t count) {
+    auto* p = static_cast<V*>(fftw_malloc(sizeof(V) * std::max<std::size_t>(count, 1)));
+    if (p == nullptr) throw std::bad_alloc();
+    return FftwArray<V>(p);
+}
+
+// One pair of plans per size for the whole process. FFTW's planner is not thread-safe, its
+// execution on new arrays is: plans are made under a mutex, on fftw_malloc'ed arrays (the
+// arrays they are executed on are fftw_malloc'ed too, so the SIMD alignment matches).
+struct Plans {
+    fftw_plan forward = nullptr;  // r2c, N reals -> N/2+1 complex
+    fftw_plan inverse = nullptr;  // c2r, unnormalised
+};
+Plans plansFor(std::size_t N) {
+    static std::mutex mutex;
+    static std::map<std::size_t, Plans> plans;
+    const std::lock_guard<std::mutex> lock(mutex);
+    Plans& p = plans[N];
+    if (p.forward == nullptr) {
+        const int n = static_cast<int>(N);
+        FftwArray<double> real = fftwArray<double>(N);
+        FftwArray<fftw_complex> spectrum = fftwArray<fftw_complex>(N / 2 + 1);
+        // FFTW_ESTIMATE: no timing runs, so the plan (and the rounding) is always the same.
+        p.forward = fftw_plan_dft_r2c_1d(n, real.get(), spectrum.get(), FFTW_ESTIMATE);
+        p.inverse = fftw_plan_dft_c2r_1d(n, spectrum.get(), real.get(), FFTW_ESTIMATE);
+        if (p.forward == nullptr || p.inverse == nullptr) throw std::runtime_error("FFTW plan");
+    }
+    return p;
+}
+
 }  // namespace
 
 struct CrossCorrelator::Fft {
-    Eigen::FFT<double> fft;
+    Plans plans;
+    FftwArray<double> input, output;  // N reals: padded series, inverse transform
+    FftwArray<fftw_complex> spectra;  // 3 cached spectra (window, 2 delayed) of N/2+1
+    FftwArray<fftw_complex> product;
+    std::size_t bins = 0;
+    std::complex<double>* slot(int k) {
+        return reinterpret_cast<std::complex<double>*>(spectra.get() +
+                                                       static_cast<std::size_t>(k) * bins);
+    }
 };
 
 CrossCorrelator::CrossCorrelator(std::size_t count, std::size_t windowSamples, std::size_t lags)
@@ -47,23 +96,32 @@ CrossCorrelator::CrossCorrelator(std::size_t count, std::size_t windowSamples, s
     if (!useFft_) return;
     N_ = fftSize(windowSamples + lags - 1);
     fft_ = std::make_unique<Fft>();
-    fft_->fft.SetFlag(Eigen::FFT<double>::HalfSpectrum);
-    fft_->fft.SetFlag(Eigen::FFT<double>::Unscaled);
-    buffer_.assign(N_, 0.0);
+    fft_->plans = plansFor(N_);
+    fft_->bins = N_ / 2 + 1;
+    fft_->input = fftwArray<double>(N_);
+    fft_->output = fftwArray<double>(N_);
+    fft_->spectra = fftwArray<fftw_complex>(3 * fft_->bins);
+    fft_->product = fftwArray<fftw_complex>(fft_->bins);
+    // The zero padding after the W + lags − 1 samples is never written again (an out-of-place
+    // r2c keeps its input).
+    std::fill(fft_->input.get(), fft_->input.get() + N_, 0.0);
+    window_.slot = 0;
+    delayed_[0].slot = 1;
+    delayed_[1].slot = 2;
 }
 
 CrossCorrelator::~CrossCorrelator() = default;
 
-const CrossCorrelator::Spectrum& CrossCorrelator::spectrum(const double* x, bool windowRole) {
+const std::complex<double>* CrossCorrelator::spectrum(const double* x, bool windowRole) {
     Cached* slot = nullptr;
     if (windowRole) {
         slot = &window_;
-        if (slot->x == x) return slot->s;
+        if (slot->x == x) return fft_->slot(slot->slot);
     } else {
         for (Cached& c : delayed_) {
             if (c.x == x) {
                 lastUse_[&c - delayed_] = ++clock_;
-                return c.s;
+                return fft_->slot(c.slot);
             }
         }
         const int lru = lastUse_[0] <= lastUse_[1] ? 0 : 1;
@@ -73,12 +131,13 @@ const CrossCorrelator::Spectrum& CrossCorrelator::spectrum(const double* x, bool
     // The last W + lags − 1 samples; the windowed role keeps only the last W of them.
     const std::size_t start = count_ - W_ - (lags_ - 1);
     const std::size_t head = windowRole ? lags_ - 1 : 0;
-    std::fill(buffer_.begin(), buffer_.end(), 0.0);
-    std::copy(x + start + head, x + count_, buffer_.begin() + static_cast<long>(head));
-    slot->s.resize(N_ / 2 + 1);
-    fft_->fft.fwd(slot->s.data(), buffer_.data(), static_cast<long>(N_));
+    double* in = fft_->input.get();
+    std::fill(in, in + head, 0.0);
+    std::memcpy(in + head, x + start + head, sizeof(double) * (count_ - start - head));
+    std::complex<double>* out = fft_->slot(slot->slot);
+    fftw_execute_dft_r2c(fft_->plans.forward, in, reinterpret_cast<fftw_complex*>(out));
     slot->x = x;
-    return slot->s;
+    return out;
 }
 
 CorrelationCurve CrossCorrelator::correlate(const double* xi, const double* xj) {
@@ -89,17 +148,19 @@ CorrelationCurve CrossCorrelator::correlate(const double* xi, const double* xj) 
     curve.shift.resize(lags_);
     curve.r.resize(lags_);
     if (useFft_) {
-        const Spectrum& A = spectrum(xi, true);
-        const Spectrum& B = spectrum(xj, false);
-        product_.resize(A.size());
-        for (std::size_t k = 0; k < A.size(); ++k) {
+        const std::complex<double>* A = spectrum(xi, true);
+        const std::complex<double>* B = spectrum(xj, false);
+        fftw_complex* P = fft_->product.get();
+        for (std::size_t k = 0; k < fft_->bins; ++k) {
             // A·conj(B) spelled out: std::complex's operator* checks for NaN/inf per product.
             const double ar = A[k].real(), ai = A[k].imag(), br = B[k].real(), bi = B[k].imag();
-            product_[k] = {ar * br + ai * bi, ai * br - ar * bi};
+            P[k][0] = ar * br + ai * bi;
+            P[k][1] = ai * br - ar * bi;
         }
-        fft_->fft.inv(buffer_.data(), product_.data(), static_cast<long>(N_));
+        double* r = fft_->output.get();
+        fftw_execute_dft_c2r(fft_->plans.inverse, P, r);  // destroys P: scratch
         const double scale = norm / static_cast<double>(N_);
-        for (std::size_t J = 0; J < lags_; ++J) curve.r[J] = buffer_[J] * scale;
+        for (std::size_t J = 0; J < lags_; ++J) curve.r[J] = r[J] * scale;
     } else {
         for (std::size_t J = 0; J < lags_; ++J) {
             const double* a = xi + first;

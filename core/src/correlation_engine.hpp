@@ -3,7 +3,9 @@
 // size N ≥ W + lags − 1: the windowed X_i sits at [lags−1, W+lags−1) of a zero-padded buffer,
 // the delayed X_j at [0, W+lags−1), and IFFT(A·conj(B))[J] is then exactly the lag-J sum (no
 // cyclic wrap reaches the first `lags` outputs). The spectra of a series are cached, so each
-// series is transformed once per role. Same results as the direct sum up to rounding.
+// series is transformed once per role. Same results as the direct sum up to rounding. The
+// transforms are FFTW's (plans made once per size with FFTW_ESTIMATE, so results do not depend
+// on timing; planning under a mutex, since sweeps analyse cells on several threads).
 #pragma once
 
 #include <complex>
@@ -28,22 +30,20 @@ class CrossCorrelator {
     CorrelationCurve correlate(const double* xi, const double* xj);
 
   private:
-    using Spectrum = std::vector<std::complex<double>>;
-    struct Fft;
-    const Spectrum& spectrum(const double* x, bool windowRole);
+    struct Fft;  // FFTW plans and SIMD-aligned buffers (correlation.cpp)
+    const std::complex<double>* spectrum(const double* x, bool windowRole);
 
     std::size_t count_, W_, lags_, N_ = 0;
     bool valid_ = false, useFft_ = false;
     std::unique_ptr<Fft> fft_;
-    std::vector<double> buffer_, r_;
+    std::vector<double> r_;
     struct Cached {
         const double* x = nullptr;
-        Spectrum s;
+        int slot = 0;  // spectrum storage in Fft
     };
     Cached window_;      // the last windowed series
     Cached delayed_[2];  // the last two delayed series, least recently used replaced (X_0 stays)
     std::size_t lastUse_[2] = {0, 0}, clock_ = 0;
-    Spectrum product_;
 };
 
 // Δτ_max and r_max of a curve whose r and shift are filled (shared with crossCorrelation).

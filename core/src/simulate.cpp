@@ -61,6 +61,10 @@ struct KernelSystem {
         kernel.rhsWithExciter<N>(y.data(), dydt.data(), xe[s], ve[s]);
         ++*count;
     }
+    void stageRaw(const double* y, double* dydt, int s) const {
+        kernel.rhsWithExciter<N>(y, dydt, xe[s], ve[s]);
+        ++*count;
+    }
 };
 
 template <std::size_t N>
@@ -70,7 +74,8 @@ class Dop853Engine final : public detail::DenseEngine {
                  std::uint64_t* count)
         : stepper_(run.atol, run.rtol, maxStep),
           system_{detail::ChainKernel(dynamics), count},
-          out_(dynamics.stateSize()) {
+          out_(dynamics.stateSize()),
+          tauEnd_(run.tauEnd) {
         stepper_.bind(&system_);
     }
     void initialize(const double* y, double tau, double dt) override {
@@ -78,7 +83,16 @@ class Dop853Engine final : public detail::DenseEngine {
         stepper_.initialize(y0, tau, dt);
     }
     std::pair<double, double> step() override { return stepper_.do_step(system_); }
-    void stateAt(double tau, double* y) override { stepper_.calc_state(tau, y); }
+    // The end of the run as a step of its own (where the peers land), not the interpolant,
+    // whose error is 10-30x the step's (W4). Short chains (N > 0) keep the interpolant until
+    // the SIMD lanes of maps (dop853_lanes.cpp), bit-identical with them, do the same.
+    void stateAt(double tau, double* y) override {
+        if (N == 0 && tau == tauEnd_) {
+            stepper_.exactStateAt(tau, y);
+        } else {
+            stepper_.calc_state(tau, y);
+        }
+    }
     const double* currentState() const override { return stepper_.current_state().data(); }
     double currentTime() const override { return stepper_.current_time(); }
     double currentStep() const override { return stepper_.current_time_step(); }
@@ -88,6 +102,7 @@ class Dop853Engine final : public detail::DenseEngine {
     detail::Dop853Dense<2 * N> stepper_;
     KernelSystem<N> system_;
     VectorState out_;
+    double tauEnd_;
 };
 
 using TridiagonalDense = odeint::rosenbrock4_dense_output<

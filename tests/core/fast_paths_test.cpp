@@ -1,15 +1,21 @@
 // The fast paths give the reference path's results within the tolerance: the inline kernel
 // equals ChainDynamics (rhs, Jacobian), DOP853 matches odeint's dopri5 on the sampled grid and
 // in the steady-state analysis, the tridiagonal Rosenbrock4 reproduces odeint's rosenbrock4 with
-// the dense LU step for step, and batch runs do not depend on the number of threads.
+// the dense LU step for step, and batch runs do not depend on the number of threads. DOP853's
+// stages on raw arrays equal those through vectors, the end of a run is a step of its own, and
+// the FFTW cross-correlation equals the direct lag sum and the kissfft transform it replaced.
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <cmath>
+#include <complex>
+#include <thread>
 #include <vector>
 
 #include <boost/numeric/odeint.hpp>
+#include <unsupported/Eigen/FFT>
 
+#include "../../core/src/correlation_engine.hpp"
 #include "../../core/src/rosenbrock_coefficients.hpp"
 #include "../../core/src/steppers/chain_kernel.hpp"
 #include "../../core/src/steppers/dop853.hpp"
@@ -270,6 +276,198 @@ TEST(FastPaths, ExciterAtStageTimesEqualsDirectEvaluation) {
     for (int s = 0; s < 16; ++s) {
         const double psi = kernel.Omega * detail::Dop853Tableau::c[s] * 0.3 + kernel.phase;
         EXPECT_NEAR(xe[s], kernel.a0 * std::cos(psi), 4e-16 * kernel.a0) << s;
+    }
+}
+
+// The chain kernel as a DOP853 system three ways: stages on raw arrays (the fast path), stages
+// through vectors, and a plain f(y, t) without hooks.
+template <std::size_t N>
+struct HookedKernel {
+    detail::ChainKernel kernel;
+    double xe[16] = {}, ve[16] = {};
+    void operator()(const std::vector<double>& y, std::vector<double>& f, double t) const {
+        kernel.rhs<N>(y.data(), f.data(), t);
+    }
+    void beginStep(double t, double h) {
+        kernel.exciterAt(t, h, detail::Dop853Tableau::c, 16, xe, ve);
+    }
+    void stage(const std::vector<double>& y, std::vector<double>& f, int s) const {
+        kernel.rhsWithExciter<N>(y.data(), f.data(), xe[s], ve[s]);
+    }
+};
+template <std::size_t N>
+struct RawKernel : HookedKernel<N> {
+    void stageRaw(const double* y, double* f, int s) const {
+        this->kernel.template rhsWithExciter<N>(y, f, this->xe[s], this->ve[s]);
+    }
+};
+
+template <std::size_t N, class A, class B>
+void expectSameTrajectory(std::size_t n, A a, B b) {
+    detail::Dop853Dense<2 * N> sa(1e-10, 1e-8, 0.7), sb(1e-10, 1e-8, 0.7);
+    sa.bind(&a);
+    sb.bind(&b);
+    std::vector<double> y0(2 * n, 0.0), ya(2 * n), yb(2 * n);
+    for (std::size_t i = 0; i < n; ++i) y0[i] = 0.25 - 0.01 * static_cast<double>(i);
+    sa.initialize(y0, 0.0, 0.01);
+    sb.initialize(y0, 0.0, 0.01);
+    for (int k = 0; k < 300; ++k) {
+        const auto spanA = sa.do_step(a);
+        const auto spanB = sb.do_step(b);
+        ASSERT_EQ(spanA, spanB) << k;
+        ASSERT_EQ(sa.current_state(), sb.current_state()) << k;
+        if (k % 7 == 0) {
+            const double t = 0.5 * (spanA.first + spanA.second);
+            sa.calc_state(t, ya);
+            sb.calc_state(t, yb);
+            ASSERT_EQ(ya, yb) << k;
+        }
+    }
+}
+
+TEST(FastPaths, Dop853StagesOnRawArraysEqualTheVectorInterfaces) {
+    Scenario s = basicScenario(10);
+    const ChainDynamics d10(s.buildChain(), s.excitation, s.friction);
+    const ChainDynamics d3(basicScenario(3).buildChain(), s.excitation, s.friction);
+    // n = 10 at run time, n = 3 fixed at compile time.
+    expectSameTrajectory<0>(10, RawKernel<0>{{detail::ChainKernel(d10)}},
+                            HookedKernel<0>{detail::ChainKernel(d10)});
+    expectSameTrajectory<3>(3, RawKernel<3>{{detail::ChainKernel(d3)}},
+                            HookedKernel<3>{detail::ChainKernel(d3)});
+    // Without hooks the exciter comes from libm at every stage: other roundings, other steps,
+    // so equal within the (tight) tolerance only.
+    detail::Dop853Dense<6> hooked(1e-13, 1e-13, 0.7), plain(1e-13, 1e-13, 0.7);
+    HookedKernel<3> h{detail::ChainKernel(d3)};
+    auto f = [&](const std::vector<double>& y, std::vector<double>& dy, double t) { h(y, dy, t); };
+    hooked.bind(&h);
+    plain.bind(&f);
+    const std::vector<double> y0{0.25, 0.25, 0.25, 0.0, 0.0, 0.0};
+    hooked.initialize(y0, 0.0, 0.01);
+    plain.initialize(y0, 0.0, 0.01);
+    while (hooked.current_time() < 50.0) hooked.do_step(h);
+    while (plain.current_time() < hooked.current_time()) plain.do_step(f);
+    std::vector<double> a(6), b(6);
+    hooked.calc_state(50.0, a);
+    plain.calc_state(50.0, b);
+    for (int i = 0; i < 6; ++i)
+        EXPECT_NEAR(a[static_cast<std::size_t>(i)], b[static_cast<std::size_t>(i)], 1e-10);
+}
+
+// exactStateAt is one step of its own from the start of the last step: the same numbers as a
+// fresh stepper's first step of that size, and far more accurate than the interpolant there.
+TEST(FastPaths, Dop853StateAtTheEndOfARunIsAStepNotTheInterpolant) {
+    auto system = [](const std::vector<double>& y, std::vector<double>& f, double) {
+        f[0] = y[1];
+        f[1] = -4.0 * y[0];
+    };
+    detail::Dop853Dense<2> stepper(1e-6, 1e-6, 0.0);
+    stepper.bind(&system);
+    stepper.initialize(std::vector<double>{1.0, 0.0}, 0.0, 0.4);
+    std::pair<double, double> span;
+    do {
+        span = stepper.do_step(system);
+    } while (span.second - span.first < 0.3);  // a long step, where the interpolant is weakest
+    const double t = span.first + 0.55 * (span.second - span.first);
+    std::vector<double> exact(2), dense(2), fresh(2);
+    stepper.exactStateAt(t, exact);
+    stepper.calc_state(t, dense);
+    const double errExact = std::fabs(exact[0] - std::cos(2.0 * t));
+    const double errDense = std::fabs(dense[0] - std::cos(2.0 * t));
+    EXPECT_LT(errExact, 0.2 * errDense);
+    // The same step by a new stepper started at the last step's start (accepted: smaller).
+    std::vector<double> x0(2);
+    stepper.calc_state(span.first, x0);
+    detail::Dop853Dense<2> again(1e-6, 1e-6, t - span.first);
+    again.bind(&system);
+    again.initialize(x0, span.first, t - span.first);
+    again.do_step(system);
+    EXPECT_EQ(again.current_state(), exact);
+    // The state at t_new is the step's own.
+    stepper.exactStateAt(span.second, exact);
+    EXPECT_EQ(exact, stepper.current_state());
+    // The stepper goes on as if nothing happened: the dense output still describes its step.
+    stepper.calc_state(t, fresh);
+    EXPECT_EQ(fresh, dense);
+}
+
+// Signals with several harmonics and a slow drift, so that no lag is special.
+std::vector<double> testSignal(std::size_t count, double phase) {
+    std::vector<double> x(count);
+    for (std::size_t I = 0; I < count; ++I) {
+        const double t = 2.0 * M_PI * static_cast<double>(I) / 200.0;
+        x[I] = 0.7 * std::cos(t + phase) + 0.2 * std::sin(3.0 * t - 2.0 * phase) +
+               1e-5 * static_cast<double>(I) + 0.05 * std::cos(0.37 * t);
+    }
+    return x;
+}
+
+// r(J) as the kissfft path before FFTW: N a power of two ≥ W + lags − 1 (any such N is exact).
+std::vector<double> kissCorrelation(const std::vector<double>& xi, const std::vector<double>& xj,
+                                    std::size_t W, std::size_t lags) {
+    const std::size_t count = xi.size(), span = W + lags - 1, start = count - span;
+    std::size_t N = 4;
+    while (N < span) N *= 2;
+    Eigen::FFT<double> fft;
+    fft.SetFlag(Eigen::FFT<double>::HalfSpectrum);
+    fft.SetFlag(Eigen::FFT<double>::Unscaled);
+    std::vector<double> a(N, 0.0), b(N, 0.0), r(N);
+    std::copy(xi.begin() + static_cast<long>(start + lags - 1), xi.end(),
+              a.begin() + static_cast<long>(lags - 1));
+    std::copy(xj.begin() + static_cast<long>(start), xj.end(), b.begin());
+    std::vector<std::complex<double>> A(N / 2 + 1), B(N / 2 + 1);
+    fft.fwd(A.data(), a.data(), static_cast<long>(N));
+    fft.fwd(B.data(), b.data(), static_cast<long>(N));
+    for (std::size_t k = 0; k < A.size(); ++k) A[k] *= std::conj(B[k]);
+    fft.inv(r.data(), A.data(), static_cast<long>(N));
+    r.resize(lags);
+    for (double& v : r) v /= static_cast<double>(N) * static_cast<double>(W);
+    return r;
+}
+
+TEST(FastPaths, FftwCorrelationEqualsTheDirectSumAndTheKissfftTransform) {
+    const std::size_t lags = 200, W = 20 * lags, count = W + 3 * lags;
+    const std::vector<double> x0 = testSignal(count, 0.0), x1 = testSignal(count, 1.1),
+                              x2 = testSignal(count, 2.3);
+    detail::CrossCorrelator correlator(count, W, lags);
+    // The analysis' order: (X_1, X_0), (X_1, X_0 again), (X_2, X_0), (X_2, X_1), (X_1, X_2).
+    const std::vector<std::pair<const std::vector<double>*, const std::vector<double>*>> pairs{
+        {&x1, &x0}, {&x1, &x0}, {&x2, &x0}, {&x2, &x1}, {&x1, &x2}};
+    for (const auto& [xi, xj] : pairs) {
+        const CorrelationCurve c = correlator.correlate(xi->data(), xj->data());
+        ASSERT_EQ(c.r.size(), lags);
+        const std::vector<double> kiss = kissCorrelation(*xi, *xj, W, lags);
+        for (std::size_t J = 0; J < lags; ++J) {
+            long double sum = 0.0L;
+            for (std::size_t I = count - W; I < count; ++I) {
+                sum += static_cast<long double>((*xi)[I]) * (*xj)[I - J];
+            }
+            EXPECT_NEAR(c.r[J], static_cast<double>(sum / W), 1e-12) << J;
+            EXPECT_NEAR(c.r[J], kiss[J], 1e-12) << J;
+        }
+        // crossCorrelation (a correlator of its own) gives the same curve.
+        const CorrelationCurve single = crossCorrelation(xi->data(), xj->data(), count, W, lags);
+        EXPECT_EQ(single.r, c.r);
+        EXPECT_EQ(single.dtauMax, c.dtauMax);
+    }
+}
+
+// Sweeps analyse cells on several threads: plans of several sizes made at once, same results.
+TEST(FastPaths, FftwCorrelationOnSeveralThreadsGivesTheSerialResults) {
+    const std::vector<std::size_t> periods{7, 11, 13, 20, 23, 29};
+    std::vector<std::vector<double>> serial(periods.size()), parallel(periods.size());
+    auto run = [&](std::size_t k, std::vector<std::vector<double>>& out) {
+        const std::size_t lags = 150, W = periods[k] * lags, count = W + lags;
+        const std::vector<double> a = testSignal(count, 0.3), b = testSignal(count, 0.9);
+        out[k] = crossCorrelation(a.data(), b.data(), count, W, lags).r;
+    };
+    std::vector<std::thread> threads;
+    for (std::size_t k = 0; k < periods.size(); ++k)
+        threads.emplace_back(run, k, std::ref(parallel));
+    for (std::thread& t : threads) t.join();
+    for (std::size_t k = 0; k < periods.size(); ++k) run(k, serial);
+    for (std::size_t k = 0; k < periods.size(); ++k) {
+        ASSERT_EQ(serial[k].size(), 150u);
+        EXPECT_EQ(parallel[k], serial[k]) << periods[k];
     }
 }
 

@@ -11,6 +11,14 @@
 
 #include "chainlab/dynamics.hpp"
 
+// The exciter's loop over stage offsets: one offset per SIMD lane, also at -O2 (OpenMP's simd
+// directive, as chainlab_core is built; plain loop otherwise).
+#if defined(_OPENMP)
+#define CHAINLAB_KERNEL_SIMD _Pragma("omp simd")
+#else
+#define CHAINLAB_KERNEL_SIMD
+#endif
+
 namespace chainlab::detail {
 
 // t[k] = (−1)^(k/2) / k!, the Taylor coefficient of d^k in sin d (k odd) and cos d (k even).
@@ -68,22 +76,26 @@ struct ChainKernel {
         const double psi = Omega * t + phase;
         const double C = std::cos(psi), S = std::sin(psi);
         const double w = Omega * h;
-        const bool small = std::fabs(w) <= 1.6;
+        const double* tk = kTaylor.t;
+        if (std::fabs(w) <= 1.6) {
+            // One offset per SIMD lane; per offset the Horner steps of the scalar loop.
+            CHAINLAB_KERNEL_SIMD
+            for (int s = 0; s < count; ++s) {
+                const double d = w * c[s];
+                const double z = d * d;
+                double ps = tk[21], pc = tk[22];
+                for (int k = 19; k >= 3; k -= 2) ps = tk[k] + z * ps;
+                for (int k = 20; k >= 2; k -= 2) pc = tk[k] + z * pc;
+                const double sd = d + d * z * ps;
+                const double cd = 1.0 + z * pc;
+                xe[s] = a0 * (C * cd - S * sd);
+                ve[s] = -a0 * Omega * (S * cd + C * sd);
+            }
+            return;
+        }
         for (int s = 0; s < count; ++s) {
             const double d = w * c[s];
-            double sd, cd;
-            if (small) {
-                const double z = d * d;
-                const double* t = kTaylor.t;
-                double ps = t[21], pc = t[22];
-                for (int k = 19; k >= 3; k -= 2) ps = t[k] + z * ps;
-                for (int k = 20; k >= 2; k -= 2) pc = t[k] + z * pc;
-                sd = d + d * z * ps;
-                cd = 1.0 + z * pc;
-            } else {
-                sd = std::sin(d);
-                cd = std::cos(d);
-            }
+            const double sd = std::sin(d), cd = std::cos(d);
             xe[s] = a0 * (C * cd - S * sd);
             ve[s] = -a0 * Omega * (S * cd + C * sd);
         }
@@ -156,3 +168,5 @@ struct ChainKernel {
 };
 
 }  // namespace chainlab::detail
+
+#undef CHAINLAB_KERNEL_SIMD

@@ -22,6 +22,17 @@
 
 #include <boost/numeric/odeint/stepper/stepper_categories.hpp>
 
+// The loops over components: vectorised also at -O2, whose cost model would keep them scalar
+// (needs OpenMP's simd directive: -fopenmp or -fopenmp-simd, as chainlab_core is built). Only
+// independent per-component operations and max-reductions (exact in any order) are in them.
+#if defined(_OPENMP)
+#define CHAINLAB_SIMD _Pragma("omp simd")
+#define CHAINLAB_SIMD_ERRORS _Pragma("omp simd reduction(max : e5max, e3max)")
+#else
+#define CHAINLAB_SIMD
+#define CHAINLAB_SIMD_ERRORS
+#endif
+
 namespace chainlab::detail {
 
 struct Dop853Tableau {
@@ -135,11 +146,129 @@ struct Dop853Tableau {
 
 // A system may offer beginStep(t, h) (called before the stages of each try) and stage(y, f, s)
 // (f at t + c_s h): the chain's exciter then costs one sincos per step instead of one per stage.
+// stageRaw(const double* y, double* f, int s) is the same on raw arrays: the stepper then writes
+// the stages straight into its contiguous stage storage (no copies).
 template <class S, class = void>
 struct HasStageHooks : std::false_type {};
 template <class S>
 struct HasStageHooks<S, std::void_t<decltype(std::declval<S&>().beginStep(0.0, 0.0))>>
     : std::true_type {};
+template <class S, class = void>
+struct HasRawStageHooks : std::false_type {};
+template <class S>
+struct HasRawStageHooks<
+    S, std::void_t<decltype(std::declval<S&>().beginStep(0.0, 0.0)),
+                   decltype(std::declval<S&>().stageRaw(std::declval<const double*>(),
+                                                        std::declval<double*>(), 0))>>
+    : std::true_type {};
+
+// The stage combinations y = base + h Σ_j a_{row,j} K_j, unrolled at compile time over the
+// non-zero entries of the tableau (in the order of j, the first term a_{row,0} K_0 being
+// non-zero in every row), one pass over the components. K holds stage j at K + j m, except
+// K_0 = f(t_old) at k0 and K_12 = f(t_new) at k12: the two take turns in slots 0 and 12, so that
+// FSAL needs no copy. The
+// arithmetic per component is that of the plain loops (same operations, same order), so the
+// results do not depend on how the loop over components is vectorised.
+namespace dop853 {
+using T = Dop853Tableau;
+
+template <int J>
+inline double stageValue(const double* __restrict k0, const double* __restrict k12,
+                         const double* __restrict K, std::size_t m, std::size_t i) {
+    if constexpr (J == 0) {
+        return k0[i];
+    } else if constexpr (J == 12) {
+        return k12[i];
+    } else {
+        return K[static_cast<std::size_t>(J) * m + i];
+    }
+}
+template <int Row, int... J>
+inline void combineRow(double* __restrict y, const double* __restrict base,
+                       const double* __restrict k0, const double* __restrict k12,
+                       const double* __restrict K, std::size_t m, double h,
+                       std::integer_sequence<int, J...>) {
+    static_cast<void>(k12);  // row 1 reads neither
+    static_cast<void>(K);
+    CHAINLAB_SIMD
+    for (std::size_t i = 0; i < m; ++i) {
+        double sum = T::a[Row][0] * k0[i];
+        // J + 1 = 1..Row-1; the zeros of the tableau drop out at compile time.
+        ((T::a[Row][J + 1] != 0.0
+              ? void(sum += T::a[Row][J + 1] * stageValue<J + 1>(k0, k12, K, m, i))
+              : void()),
+         ...);
+        y[i] = base[i] + h * sum;
+    }
+}
+template <int Row, std::size_t M>
+inline void combine(double* __restrict y, const double* __restrict base,
+                    const double* __restrict k0, const double* __restrict k12,
+                    const double* __restrict K, std::size_t m, double h) {
+    combineRow<Row>(y, base, k0, k12, K, M > 0 ? M : m, h,
+                    std::make_integer_sequence<int, Row - 1>{});
+}
+
+// 8th-order solution and the two error estimates of one try (row 12 of a, e5, bhh).
+template <std::size_t M, int... J>
+inline void solution(double* __restrict xn, const double* __restrict x, const double* __restrict k0,
+                     const double* __restrict K, std::size_t m, double h, double atol, double rtol,
+                     double& err5, double& err3, std::integer_sequence<int, J...>) {
+    const std::size_t mm = M > 0 ? M : m;
+    double e5max = 0.0, e3max = 0.0;
+    CHAINLAB_SIMD_ERRORS
+    for (std::size_t i = 0; i < mm; ++i) {
+        const auto k = [&](int j) {
+            return j == 0 ? k0[i] : K[static_cast<std::size_t>(j) * mm + i];
+        };
+        double b = T::a[12][0] * k(0), e = T::e5[0] * k(0);
+        ((T::a[12][J + 1] != 0.0 ? void(b += T::a[12][J + 1] * k(J + 1)) : void()), ...);
+        ((T::e5[J + 1] != 0.0 ? void(e += T::e5[J + 1] * k(J + 1)) : void()), ...);
+        const double e3 = b - T::bhh1 * k(0) - T::bhh9 * k(8) - T::bhh12 * k(11);
+        const double xi = x[i];
+        const double v = xi + h * b;
+        xn[i] = v;
+        const double sk = atol + rtol * std::max(std::fabs(xi), std::fabs(v));
+        e5max = std::max(e5max, (e / sk) * (e / sk));
+        e3max = std::max(e3max, (e3 / sk) * (e3 / sk));
+    }
+    err5 = e5max;
+    err3 = e3max;
+}
+
+// The 7 coefficients of the continuous extension from the 16 stages (K_0 = f(t_old),
+// K_12 = f(t_new)); cont holds coefficient r at cont + r m.
+template <std::size_t M, int... J>
+inline void denseCoefficients(double* __restrict cont, const double* __restrict xOld,
+                              const double* __restrict x, const double* __restrict k0,
+                              const double* __restrict k12, const double* __restrict K,
+                              std::size_t m, double h, std::integer_sequence<int, J...>) {
+    const std::size_t mm = M > 0 ? M : m;
+    // h d_{r,j} first, as the plain loops did; d_{r,0} is non-zero in every row.
+    constexpr auto D = [](int r, int j) { return T::d[r][j]; };
+    CHAINLAB_SIMD
+    for (std::size_t i = 0; i < mm; ++i) {
+        const auto k = [&](int j) {
+            return j == 0 ? k0[i] : j == 12 ? k12[i] : K[static_cast<std::size_t>(j) * mm + i];
+        };
+        const double dy = x[i] - xOld[i];
+        const double bspl = h * k(0) - dy;
+        cont[i] = dy;
+        cont[mm + i] = bspl;
+        cont[2 * mm + i] = dy - h * k(12) - bspl;
+        double o0 = (h * D(0, 0)) * k(0), o1 = (h * D(1, 0)) * k(0), o2 = (h * D(2, 0)) * k(0),
+               o3 = (h * D(3, 0)) * k(0);
+        ((D(0, J + 1) != 0.0 ? void(o0 += (h * D(0, J + 1)) * k(J + 1)) : void()), ...);
+        ((D(1, J + 1) != 0.0 ? void(o1 += (h * D(1, J + 1)) * k(J + 1)) : void()), ...);
+        ((D(2, J + 1) != 0.0 ? void(o2 += (h * D(2, J + 1)) * k(J + 1)) : void()), ...);
+        ((D(3, J + 1) != 0.0 ? void(o3 += (h * D(3, J + 1)) * k(J + 1)) : void()), ...);
+        cont[3 * mm + i] = o0;
+        cont[4 * mm + i] = o1;
+        cont[5 * mm + i] = o2;
+        cont[6 * mm + i] = o3;
+    }
+}
+}  // namespace dop853
 
 template <std::size_t M = 0>
 class Dop853Dense {
@@ -166,11 +295,14 @@ class Dop853Dense {
         x_ = std::move(start);
         xOld_.assign(m_, 0.0);
         tmp_.assign(m_, 0.0);
-        for (auto& k : k_) k.assign(m_, 0.0);
-        for (auto& f : cont_) f.assign(m_, 0.0);
+        K_.assign(16 * m_, 0.0);
+        cont_.assign(7 * m_, 0.0);
+        Kx_.clear();
         t_ = tOld_ = t0;
         h_ = dt0;
         haveDerivative_ = false;
+        cur_ = 0;
+        old_ = 12;
         reject_ = false;
         facOld_ = 1e-4;
     }
@@ -178,34 +310,20 @@ class Dop853Dense {
     // One accepted step (after as many rejected tries as needed): returns [t_old, t_new].
     template <class System>
     std::pair<double, double> do_step(System system) {
-        using T = Dop853Tableau;
         const std::size_t m = M > 0 ? M : m_;
+        double* K = K_.data();
+        double* k0 = K + cur_ * m;  // f(t_), FSAL from the last step
         if (!haveDerivative_) {
-            system(x_, k_[0], t_);
+            evaluate(system, x_.data(), k0, t_, -1);
             haveDerivative_ = true;
         }
         for (;;) {
             if (maxStep_ > 0.0 && h_ > maxStep_) h_ = maxStep_;
             const double h = h_;
-            if constexpr (HasStageHooks<System>::value) system.beginStep(t_, h);
-            for (int s = 1; s < T::kStages; ++s) stage(system, s, s, h);
-            // 8th-order solution into tmp_ (row 12 of a), error estimates on the fly.
+            stages(system, x_.data(), k0, K, t_, h);
             double err5 = 0.0, err3 = 0.0;
-            const double* k[12];
-            for (int j = 0; j < 12; ++j) k[j] = k_[static_cast<std::size_t>(j)].data();
-            for (std::size_t i = 0; i < m; ++i) {
-                double b = 0.0, e = 0.0;
-                for (int j = 0; j < 12; ++j) {
-                    b += T::a[12][j] * k[j][i];
-                    e += T::e5[j] * k[j][i];
-                }
-                const double e3 = b - T::bhh1 * k[0][i] - T::bhh9 * k[8][i] - T::bhh12 * k[11][i];
-                const double xn = x_[i] + h * b;
-                tmp_[i] = xn;
-                const double sk = atol_ + rtol_ * std::max(std::fabs(x_[i]), std::fabs(xn));
-                err5 = std::max(err5, (e / sk) * (e / sk));
-                err3 = std::max(err3, (e3 / sk) * (e3 / sk));
-            }
+            dop853::solution<M>(tmp_.data(), x_.data(), k0, K, m, h, atol_, rtol_, err5, err3,
+                                std::make_integer_sequence<int, 11>{});
             double deno = err5 + 0.01 * err3;
             if (deno <= 0.0) deno = 1.0;
             const double err = std::fabs(h) * err5 / std::sqrt(deno);
@@ -223,15 +341,12 @@ class Dop853Dense {
                 tOld_ = t_;
                 std::swap(xOld_, x_);
                 std::swap(x_, tmp_);
-                // FSAL: f(t+h, x_new) becomes k1 of the next step; keep the old k1 (and
-                // k13 = new derivative) for the dense output.
                 t_ = tOld_ + h;
-                if constexpr (HasStageHooks<System>::value) {
-                    system.stage(x_, k_[12], 12);  // c_12 = 1
-                } else {
-                    system(x_, k_[12], t_);
-                }
-                std::swap(k_[0], k_[12]);  // k_[12] now holds f at the start of the step
+                // f(t_new) (stage 12, c_12 = 1) into the other slot: K_0 of the next step; the
+                // dense output of this step reads f(t_old) from the old one.
+                old_ = cur_;
+                cur_ = 12 - cur_;
+                evaluate(system, x_.data(), K + cur_ * m, t_, 12);
                 denseReady_ = false;
                 if (reject_) hNew = std::min(hNew, h);
                 reject_ = false;
@@ -253,15 +368,37 @@ class Dop853Dense {
         if (!denseReady_) prepareDense();
         const double s = (t - tOld_) / lastStep_;
         const double s1 = 1.0 - s;
-        const double *c0 = cont_[0].data(), *c1 = cont_[1].data(), *c2 = cont_[2].data(),
-                     *c3 = cont_[3].data(), *c4 = cont_[4].data(), *c5 = cont_[5].data(),
-                     *c6 = cont_[6].data();
+        const double* c = cont_.data();
+        const double *c0 = c, *c1 = c + m, *c2 = c + 2 * m, *c3 = c + 3 * m, *c4 = c + 4 * m,
+                     *c5 = c + 5 * m, *c6 = c + 6 * m;
+        const double* xo = xOld_.data();
+        CHAINLAB_SIMD
         for (std::size_t i = 0; i < m; ++i) {
-            x[i] = xOld_[i] +
+            x[i] = xo[i] +
                    s * (c0[i] +
                         s1 * (c1[i] +
                               s * (c2[i] + s1 * (c3[i] + s * (c4[i] + s1 * (c5[i] + s * c6[i]))))));
         }
+    }
+
+    // The state at t in (t_old, t_new] of the last step as a step of its own from t_old (the
+    // 8th-order solution, 11 evaluations), not the 7th-order interpolant, whose error is 10–30
+    // times the step's: for the end of a run, where a peer's step lands exactly. The stepper's
+    // own state, stages and dense output are not changed.
+    template <class State>
+    void exactStateAt(double t, State& x) {
+        const std::size_t m = M > 0 ? M : m_;
+        const double h = t - tOld_;
+        if (t == t_ || !(h > 0.0) || h > lastStep_ || denseSystem_ == nullptr) {
+            if (t == t_) {
+                for (std::size_t i = 0; i < m; ++i) x[i] = x_[i];
+            } else {
+                calc_state(t, x);
+            }
+            return;
+        }
+        exactCall_(denseSystem_, *this, h);
+        for (std::size_t i = 0; i < m; ++i) x[i] = tmp2_[i];
     }
 
     const state_type& current_state() const { return x_; }
@@ -276,6 +413,9 @@ class Dop853Dense {
         denseCall_ = [](void* sys, Dop853Dense& self) {
             self.prepareWith(*static_cast<System*>(sys));
         };
+        exactCall_ = [](void* sys, Dop853Dense& self, double h) {
+            self.exactWith(*static_cast<System*>(sys), h);
+        };
     }
 
   private:
@@ -286,26 +426,62 @@ class Dop853Dense {
     static constexpr double kTolScale = 0.2;
     static constexpr double kSafe = 0.9, kFacc1 = 1.0 / 0.333, kFacc2 = 1.0 / 6.0;
 
-    // k_s = f(t + c_s h, x + h Σ_{j<rowEnd} a_{row,j} k_j) with the current x_.
+    // f = f(y) as stage s (s < 0: at time t with the system's own exciter).
     template <class System>
-    void stage(System& system, int row, int s, double h) {
-        using T = Dop853Tableau;
+    void evaluate(System& system, const double* y, double* f, double t, int s) {
         const std::size_t m = M > 0 ? M : m_;
-        const double* base = x_.data();
-        double* y = tmp_.data();
-        for (std::size_t i = 0; i < m; ++i) y[i] = 0.0;
-        for (int j = 0; j < row; ++j) {
-            const double aj = T::a[row][j];
-            if (aj == 0.0) continue;
-            const double* kj = k_[static_cast<std::size_t>(j)].data();
-            for (std::size_t i = 0; i < m; ++i) y[i] += aj * kj[i];
+        if constexpr (HasRawStageHooks<System>::value) {
+            if (s >= 0) {
+                system.stageRaw(y, f, s);
+                return;
+            }
         }
-        for (std::size_t i = 0; i < m; ++i) y[i] = base[i] + h * y[i];
+        // Generic systems take vectors: through scratch copies (tests, small systems).
+        yv_.assign(y, y + m);
+        fv_.resize(m);
         if constexpr (HasStageHooks<System>::value) {
-            system.stage(tmp_, k_[static_cast<std::size_t>(s)], row);
-        } else {
-            system(tmp_, k_[static_cast<std::size_t>(s)], t_ + T::c[row] * h);
+            if (s >= 0) {
+                system.stage(yv_, fv_, s);
+                std::copy(fv_.begin(), fv_.end(), f);
+                return;
+            }
         }
+        system(yv_, fv_, s >= 0 ? tStage_ + Dop853Tableau::c[s] * hStage_ : t);
+        std::copy(fv_.begin(), fv_.end(), f);
+    }
+
+    template <class System>
+    void begin(System& system, double t, double h) {
+        tStage_ = t;
+        hStage_ = h;
+        if constexpr (HasStageHooks<System>::value) system.beginStep(t, h);
+    }
+
+    // Stage Row (≠ 0, 12) into K + Row m.
+    template <int Row, class System>
+    void stage(System& system, const double* base, const double* k0, const double* k12, double* K,
+               double h) {
+        const std::size_t m = M > 0 ? M : m_;
+        dop853::combine<Row, M>(tmp_.data(), base, k0, k12, K, m, h);
+        evaluate(system, tmp_.data(), K + static_cast<std::size_t>(Row) * m, 0.0, Row);
+    }
+
+    // Stages 2..12 (rows 1..11) of a try from (t, base) with K_0 = f(t, base) at k0.
+    template <class System>
+    void stages(System& system, const double* base, const double* k0, double* K, double t,
+                double h) {
+        begin(system, t, h);
+        stage<1>(system, base, k0, nullptr, K, h);
+        stage<2>(system, base, k0, nullptr, K, h);
+        stage<3>(system, base, k0, nullptr, K, h);
+        stage<4>(system, base, k0, nullptr, K, h);
+        stage<5>(system, base, k0, nullptr, K, h);
+        stage<6>(system, base, k0, nullptr, K, h);
+        stage<7>(system, base, k0, nullptr, K, h);
+        stage<8>(system, base, k0, nullptr, K, h);
+        stage<9>(system, base, k0, nullptr, K, h);
+        stage<10>(system, base, k0, nullptr, K, h);
+        stage<11>(system, base, k0, nullptr, K, h);
     }
 
     void prepareDense() {
@@ -313,50 +489,34 @@ class Dop853Dense {
         denseCall_(denseSystem_, *this);
     }
 
-    // After a step, k_[12] holds f(t_old) and k_[0] f(t_new); the stages k_1..k_11 are those
-    // of the step. Rebuild the extended stage array in the order of the tableau.
+    // After a step, f(t_old) and f(t_new) are in slots old_ and cur_, K_1..K_11 are the stages
+    // of the step: add stages 13..15 (from x_old) and the coefficients.
     template <class System>
     void prepareWith(System& system) {
-        using T = Dop853Tableau;
         const std::size_t m = M > 0 ? M : m_;
         const double h = lastStep_;
-        std::swap(k_[0], k_[12]);  // k_[0] = f(t_old), k_[12] = f(t_new), as in the tableau
-        if constexpr (HasStageHooks<System>::value) system.beginStep(tOld_, h);
-        for (int s = 13; s < 16; ++s) {
-            double* y = tmp_.data();
-            for (std::size_t i = 0; i < m; ++i) y[i] = 0.0;
-            for (int j = 0; j < s; ++j) {
-                const double aj = T::a[s][j];
-                if (aj == 0.0) continue;
-                const double* kj = k_[static_cast<std::size_t>(j)].data();
-                for (std::size_t i = 0; i < m; ++i) y[i] += aj * kj[i];
-            }
-            for (std::size_t i = 0; i < m; ++i) y[i] = xOld_[i] + h * y[i];
-            if constexpr (HasStageHooks<System>::value) {
-                system.stage(tmp_, k_[static_cast<std::size_t>(s)], s);
-            } else {
-                system(tmp_, k_[static_cast<std::size_t>(s)], tOld_ + T::c[s] * h);
-            }
-        }
-        for (std::size_t i = 0; i < m; ++i) {
-            const double dy = x_[i] - xOld_[i];
-            const double bspl = h * k_[0][i] - dy;
-            cont_[0][i] = dy;
-            cont_[1][i] = bspl;
-            cont_[2][i] = dy - h * k_[12][i] - bspl;
-        }
-        for (int r = 0; r < 4; ++r) {
-            double* out = cont_[3 + static_cast<std::size_t>(r)].data();
-            for (std::size_t i = 0; i < m; ++i) out[i] = 0.0;
-            for (int j = 0; j < 16; ++j) {
-                const double dj = h * T::d[r][j];
-                if (dj == 0.0) continue;
-                const double* kj = k_[static_cast<std::size_t>(j)].data();
-                for (std::size_t i = 0; i < m; ++i) out[i] += dj * kj[i];
-            }
-        }
-        std::swap(k_[0], k_[12]);  // back: k_[0] = f(t_new) for the next step
+        double* K = K_.data();
+        const double *k0 = K + old_ * m, *k12 = K + cur_ * m;
+        begin(system, tOld_, h);
+        stage<13>(system, xOld_.data(), k0, k12, K, h);
+        stage<14>(system, xOld_.data(), k0, k12, K, h);
+        stage<15>(system, xOld_.data(), k0, k12, K, h);
+        dop853::denseCoefficients<M>(cont_.data(), xOld_.data(), x_.data(), k0, k12, K, m, h,
+                                     std::make_integer_sequence<int, 15>{});
         denseReady_ = true;
+    }
+
+    // One step of size h from (t_old, x_old) into tmp2_, on separate stage storage.
+    template <class System>
+    void exactWith(System& system, double h) {
+        const std::size_t m = M > 0 ? M : m_;
+        Kx_.resize(16 * m);
+        tmp2_.resize(m);
+        const double* k0 = K_.data() + old_ * m;  // f(t_old)
+        stages(system, xOld_.data(), k0, Kx_.data(), tOld_, h);
+        double err5 = 0.0, err3 = 0.0;
+        dop853::solution<M>(tmp2_.data(), xOld_.data(), k0, Kx_.data(), m, h, atol_, rtol_, err5,
+                            err3, std::make_integer_sequence<int, 11>{});
     }
 
     void checkUnderflow() const {
@@ -367,13 +527,21 @@ class Dop853Dense {
 
     double atol_, rtol_, maxStep_;
     std::size_t m_ = 0;
-    state_type x_, xOld_, tmp_;
-    std::array<state_type, 16> k_;
-    std::array<state_type, 7> cont_;
+    state_type x_, xOld_, tmp_, tmp2_;
+    std::vector<double> K_;        // stage j at K_ + j m (16 stages)
+    std::vector<double> cont_;     // dense-output coefficient r at cont_ + r m
+    std::vector<double> Kx_;       // stages of exactStateAt's step
+    std::vector<double> yv_, fv_;  // vector scratch for generic systems
     double t_ = 0.0, tOld_ = 0.0, h_ = 0.0, lastStep_ = 0.0, facOld_ = 1e-4;
+    double tStage_ = 0.0, hStage_ = 0.0;  // the try whose stages are being computed
+    std::size_t cur_ = 0, old_ = 12;      // slots of f(t_) and f(t_old): 0 and 12 in turn
     bool haveDerivative_ = false, reject_ = false, denseReady_ = false;
     void* denseSystem_ = nullptr;
     void (*denseCall_)(void*, Dop853Dense&) = nullptr;
+    void (*exactCall_)(void*, Dop853Dense&, double) = nullptr;
 };
 
 }  // namespace chainlab::detail
+
+#undef CHAINLAB_SIMD
+#undef CHAINLAB_SIMD_ERRORS
