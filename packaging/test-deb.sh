@@ -4,7 +4,9 @@
 # nothing is left in /usr. Exits non-zero on the first failure (the package is removed then too).
 #
 #   packaging/test-deb.sh <build dir>      as root; the build configured with the GUI, e.g.
-#   cmake -S . -B build/ship -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCHAINLAB_BUILD_TESTS=OFF
+#   cmake -S . -B build/ship -G Ninja -DCMAKE_BUILD_TYPE=Release -DCMAKE_INSTALL_PREFIX=/usr \
+#         -DCHAINLAB_BUILD_TESTS=OFF -DCHAINLAB_BUILD_BENCHMARKS=OFF
+# (the prefix as CPack's, /usr: the core compiles the install preset directory in).
 #
 # Needs (packaging/setup-debian.sh): dpkg-dev (dpkg-shlibdeps), xvfb, desktop-file-utils,
 # appstream, man-db, python3.
