@@ -124,7 +124,19 @@ struct LaneJob {
     std::atomic<std::size_t>* next = nullptr;
     std::vector<BatchResult>* results = nullptr;
     std::vector<char>* failed = nullptr;
+    std::vector<char>* done = nullptr;
+    const LaneBatchOptions* options = nullptr;
 };
+
+bool cancelled(const LaneBatchOptions& o) {
+    return o.cancel != nullptr && o.cancel->load(std::memory_order_relaxed);
+}
+
+void report(const LaneBatchOptions& o, std::size_t index, const BatchResult& result) {
+    if (!o.onResult) return;
+#pragma omp critical(chainlab_lanes_report)
+    o.onResult(index, result);
+}
 
 template <int N>
 class LaneWorker {
@@ -138,6 +150,7 @@ class LaneWorker {
         LaneGroup<N>& g = *g_;
         for (int l = 0; l < L; ++l) refill(l);
         while (busy_ > 0) {
+            if (cancelled(*job_.options)) return;
             ++stats_.iterations;
             stats_.busyLaneTries += static_cast<std::uint64_t>(busy_);
             tryStep(g);
@@ -217,6 +230,8 @@ class LaneWorker {
         r.outcome.stats.jacobianEvaluations = 0;
         r.summary = analyseSteadyState(window, s.run.samplesPerPeriod, s.analysis.windowPeriods,
                                        s.excitation.Omega, s.excitation.phase);
+        (*job_.done)[c.index] = 1;
+        report(*job_.options, c.index, r);
         --busy_;
     }
 
@@ -364,9 +379,9 @@ const char* laneIsa() {
 }
 
 std::vector<BatchResult> runBatchLanes(const std::vector<Scenario>& scenarios, int threads,
-                                       LaneRunStats* stats) {
+                                       LaneRunStats* stats, const LaneBatchOptions& options) {
     std::vector<BatchResult> results(scenarios.size());
-    std::vector<char> failed(scenarios.size(), 0);
+    std::vector<char> failed(scenarios.size(), 0), done(scenarios.size(), 0);
     std::vector<std::size_t> byN[kMaxLaneOscillators + 1], scalar;
     std::vector<double> cost(scenarios.size(), 0.0);
     for (std::size_t k = 0; k < scenarios.size(); ++k) {
@@ -386,7 +401,7 @@ std::vector<BatchResult> runBatchLanes(const std::vector<Scenario>& scenarios, i
         std::stable_sort(order.begin(), order.end(),
                          [&](std::size_t a, std::size_t b) { return cost[a] > cost[b]; });
         std::atomic<std::size_t> next{0};
-        const LaneJob job{&scenarios, &order, &next, &results, &failed};
+        const LaneJob job{&scenarios, &order, &next, &results, &failed, &done, &options};
         const int groups =
             std::max(1, std::min(useThreads, static_cast<int>((order.size() + L - 1) / L)));
 #pragma omp parallel num_threads(groups)
@@ -415,7 +430,15 @@ std::vector<BatchResult> runBatchLanes(const std::vector<Scenario>& scenarios, i
 #pragma omp parallel for schedule(dynamic, 1) num_threads(useThreads)
     for (int q = 0; q < count; ++q) {
         const std::size_t k = scalar[static_cast<std::size_t>(q)];
+        if (cancelled(options)) continue;
         results[k] = runAnalysed(scenarios[k]);
+        done[k] = 1;
+        report(options, k, results[k]);
+    }
+    for (std::size_t k = 0; k < scenarios.size(); ++k) {
+        if (done[k]) continue;
+        results[k] = BatchResult();
+        results[k].outcome.status = RunStatus::Cancelled;
     }
     if (stats != nullptr) {
         LaneRunStats total;

@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <vector>
 
@@ -149,6 +150,37 @@ TEST(Lanes, IneligibleCellsGoTheScalarWayAndRunBatchUsesLanes) {
         expectSameRun(lanes[k], ref, cells[k]);
         EXPECT_EQ(batch[k].endState, lanes[k].endState);
     }
+}
+
+TEST(Lanes, EveryFinishedCellIsReportedOnceAndCancelStopsTheBatch) {
+    const std::vector<Scenario> cells = smallMap();
+    std::vector<int> seen(cells.size(), 0);
+    detail::LaneBatchOptions options;
+    options.onResult = [&](std::size_t k, const BatchResult& r) {
+        ++seen[k];
+        EXPECT_EQ(r.outcome.status, RunStatus::Finished);
+    };
+    detail::runBatchLanes(cells, 2, nullptr, options);
+    EXPECT_EQ(std::count(seen.begin(), seen.end(), 1), static_cast<long>(cells.size()));
+
+    std::atomic<bool> cancel{false};
+    std::fill(seen.begin(), seen.end(), 0);
+    int reported = 0;
+    options.cancel = &cancel;
+    options.onResult = [&](std::size_t k, const BatchResult&) {
+        ++seen[k];
+        if (++reported == 3) cancel = true;
+    };
+    const std::vector<BatchResult> out = detail::runBatchLanes(cells, 1, nullptr, options);
+    std::size_t finished = 0;
+    for (std::size_t k = 0; k < cells.size(); ++k) {
+        const bool ok = out[k].outcome.status == RunStatus::Finished;
+        finished += ok ? 1 : 0;
+        EXPECT_EQ(seen[k], ok ? 1 : 0) << k;
+        if (!ok) EXPECT_EQ(out[k].outcome.status, RunStatus::Cancelled) << k;
+    }
+    EXPECT_GE(finished, 3u);
+    EXPECT_LT(finished, cells.size());
 }
 
 TEST(Lanes, ReportsTheInstructionSetItUses) {

@@ -9,7 +9,9 @@
 // AVX2 and plain x86-64 (function multiversioning), chosen at run time by the CPU.
 #pragma once
 
+#include <atomic>
 #include <cstdint>
+#include <functional>
 #include <vector>
 
 #include "chainlab/batch.hpp"
@@ -33,10 +35,19 @@ struct LaneRunStats {
 // Cells that lanes integrate: valid, n ≤ kMaxLaneOscillators, DOP853 without friction.
 bool laneEligible(const Scenario& scenario);
 
+// For a caller with a progress display and a cancel button (a map run): cancel is polled once
+// per lane-group iteration; the cells not finished then come back Cancelled. onResult is called
+// once per finished cell (any order, one call at a time, from the worker threads).
+struct LaneBatchOptions {
+    const std::atomic<bool>* cancel = nullptr;
+    std::function<void(std::size_t index, const BatchResult& result)> onResult;
+};
+
 // runBatch through lanes for the eligible cells (runAnalysed for the others); results in the
 // order of the scenarios, independent of the number of threads (0: all cores).
 std::vector<BatchResult> runBatchLanes(const std::vector<Scenario>& scenarios, int threads,
-                                       LaneRunStats* stats = nullptr);
+                                       LaneRunStats* stats = nullptr,
+                                       const LaneBatchOptions& options = {});
 
 // The instruction set the lane loops use on this CPU.
 const char* laneIsa();
