@@ -1,6 +1,7 @@
 // Google Benchmark suite of the core: right-hand side per call (reference ChainDynamics and the
 // inline kernel of the fast paths), one stepper step, W1–W5 end to end (shortened horizons by
-// default; --benchmark_filter=Full for the peers' horizons), the correlation on 1e6 samples.
+// default; --benchmark_filter=Full for the peers' horizons), the correlation on 1e6 samples and
+// those of one W4 oscillator.
 #include <benchmark/benchmark.h>
 
 #include <cmath>
@@ -9,6 +10,7 @@
 #include "chainlab/batch.hpp"
 #include "chainlab/correlation.hpp"
 #include "chainlab/dynamics.hpp"
+#include "correlation_engine.hpp"
 #include "steppers/chain_kernel.hpp"
 #include "steppers/dop853.hpp"
 #include "workloads.hpp"
@@ -59,14 +61,27 @@ void BM_RhsKernel(benchmark::State& state) {
 BENCHMARK(BM_RhsKernel<3>)->Args({3, 0});
 BENCHMARK(BM_RhsKernel<0>)->ArgsProduct({{3, 10, 1000}, {0, 1}});
 
-// One accepted DOP853 step (12 evaluations) plus its dense output (3 more) on W1 / W2 chains.
+// One accepted DOP853 step (12 evaluations) plus its dense output (3 more) on W1 / W2 chains,
+// through the stage hooks on raw arrays, as the simulation's fast path drives it.
+template <std::size_t N>
+struct StageSystem {
+    detail::ChainKernel k;
+    double xe[16] = {}, ve[16] = {};
+    void operator()(const std::vector<double>& y, std::vector<double>& f, double t) const {
+        k.rhs<N>(y.data(), f.data(), t);
+    }
+    void beginStep(double t, double h) { k.exciterAt(t, h, detail::Dop853Tableau::c, 16, xe, ve); }
+    void stage(const std::vector<double>& y, std::vector<double>& f, int s) const {
+        k.rhsWithExciter<N>(y.data(), f.data(), xe[s], ve[s]);
+    }
+    void stageRaw(const double* y, double* f, int s) const {
+        k.rhsWithExciter<N>(y, f, xe[s], ve[s]);
+    }
+};
 template <std::size_t N>
 void BM_Dop853Step(benchmark::State& state) {
     const ChainDynamics d = makeDynamics(N, false);
-    const detail::ChainKernel k(d);
-    auto system = [&k](const std::vector<double>& y, std::vector<double>& f, double t) {
-        k.rhs<N>(y.data(), f.data(), t);
-    };
+    StageSystem<N> system{detail::ChainKernel(d)};
     detail::Dop853Dense<2 * N> stepper(1e-10, 1e-8, 0.5);
     stepper.bind(&system);
     stepper.initialize(someState(N), 0.0, 0.01);
@@ -97,8 +112,7 @@ void runWorkload(benchmark::State& state, const char* name, double tauScale, Met
 
 // Shortened horizons (1/10) by default, so that the whole suite runs in about a minute.
 BENCHMARK_CAPTURE(runWorkload, W1, "W1", 0.1, Method::Automatic)->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(runWorkload, W1_dopri5, "W1", 0.1, Method::Dopri5)
-    ->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(runWorkload, W1_dopri5, "W1", 0.1, Method::Dopri5)->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(runWorkload, W2, "W2", 0.1, Method::Automatic)->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(runWorkload, W3, "W3", 0.1, Method::Automatic)->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(runWorkload, W4, "W4", 0.1, Method::Automatic)->Unit(benchmark::kMillisecond);
@@ -123,6 +137,30 @@ void BM_Correlation1e6(benchmark::State& state) {
     }
 }
 BENCHMARK(BM_Correlation1e6)->Unit(benchmark::kMillisecond);
+
+// The steady-state analysis' correlations of one W4 oscillator: window 20 periods of 200
+// samples, against X_0 and the left neighbour (4 transforms of 4320 points, FFTW).
+void BM_CorrelationW4Oscillator(benchmark::State& state) {
+    const std::size_t lags = 200, W = 20 * lags, count = W + 2 * lags, n = 64;
+    std::vector<std::vector<double>> x(n + 1, std::vector<double>(count));
+    for (std::size_t i = 0; i <= n; ++i) {
+        for (std::size_t I = 0; I < count; ++I) {
+            x[i][I] = std::cos(2.0 * M_PI * double(I) / double(lags) + 0.1 * double(i));
+        }
+    }
+    for (auto _ : state) {
+        // A correlator per analysis, as analyseSteadyState makes it.
+        detail::CrossCorrelator correlator(count, W, lags);
+        double sum = 0.0;
+        for (std::size_t i = 1; i <= n; ++i) {
+            sum += correlator.correlate(x[i].data(), x[0].data()).rMax;
+            sum += correlator.correlate(x[i].data(), x[i - 1].data()).rMax;
+        }
+        benchmark::DoNotOptimize(sum);
+    }
+    state.SetItemsProcessed(state.iterations() * static_cast<long>(n));
+}
+BENCHMARK(BM_CorrelationW4Oscillator)->Unit(benchmark::kMicrosecond);
 
 }  // namespace
 
