@@ -177,7 +177,9 @@ TEST(Lanes, EveryFinishedCellIsReportedOnceAndCancelStopsTheBatch) {
         const bool ok = out[k].outcome.status == RunStatus::Finished;
         finished += ok ? 1 : 0;
         EXPECT_EQ(seen[k], ok ? 1 : 0) << k;
-        if (!ok) EXPECT_EQ(out[k].outcome.status, RunStatus::Cancelled) << k;
+        if (!ok) {
+            EXPECT_EQ(out[k].outcome.status, RunStatus::Cancelled) << k;
+        }
     }
     EXPECT_GE(finished, 3u);
     EXPECT_LT(finished, cells.size());
