@@ -10,8 +10,11 @@
 // nothing else:
 //   release: QCoreApplication::postEvent wakes the receiving thread's GLib main context
 //            (g_main_context_wakeup, called through the PLT after the event is queued);
-//   acquire: a QEvent::MetaCall event is delivered (QInternal::EventNotifyCallback) in the
-//            thread whose context that is.
+//   acquire: a posted QEvent::MetaCall or QEvent::DeferredDelete is delivered
+//            (QInternal::EventNotifyCallback) in the thread whose context that is, or a
+//            QObject is destroyed there (its undelivered events, with the arguments the
+//            posting thread copied into them, are deleted by that thread).
+// QThreadPool::start(std::function) / waitForDone: the same for a pool task and its end.
 // And the way back: Qt reference-counts the slot object of a queued invokeMethod(functor) with
 // its own (invisible) atomics, so the posting thread may destroy the lambda, and free what it
 // captured, after the receiving thread used it. The posting thread's writes inside the queued
@@ -24,6 +27,8 @@
 #include <QCoreApplication>
 #include <QEvent>
 #include <QThread>
+#include <QThreadPool>
+#include <functional>
 
 extern "C" {
 // Weak: the preload is inherited by child processes that are not built with TSan (the
@@ -70,6 +75,41 @@ bool invokeMethodImpl(QObject* object, void* slot, Qt::ConnectionType type, void
     return ok;
 }
 
+// QThreadPool hands a task over and reports it done under its QMutex: release at start,
+// acquire when the task begins; release when it has returned (and its functor, with what it
+// captured, is destroyed), acquire when waitForDone returns true. Both are called by our code
+// through the PLT.
+void QThreadPool::start(std::function<void()> functionToRun, int priority) {
+    using Start = void (*)(QThreadPool*, std::function<void()>, int);
+    static const auto real =
+        reinterpret_cast<Start>(dlsym(RTLD_NEXT, "_ZN11QThreadPool5startESt8functionIFvvEEi"));
+    if (__tsan_release == nullptr || __tsan_acquire == nullptr)
+        return real(this, std::move(functionToRun), priority);
+    char* const key = reinterpret_cast<char*>(this);
+    // Built before the release: the wrapper itself is handed over too.
+    std::function<void()> task = [key, f = std::move(functionToRun)]() mutable {
+        __tsan_acquire(key);
+        f();
+        f = nullptr;
+        __tsan_release(key + 1);
+    };
+    __tsan_release(key);
+    real(this, std::move(task), priority);
+}
+
+bool QThreadPool::waitForDone(int msecs) {
+    using Wait = bool (*)(QThreadPool*, int);
+    static const auto real =
+        reinterpret_cast<Wait>(dlsym(RTLD_NEXT, "_ZN11QThreadPool11waitForDoneEi"));
+    const bool done = real(this, msecs);
+    if (done && __tsan_acquire != nullptr) __tsan_acquire(reinterpret_cast<char*>(this) + 1);
+    return done;
+}
+
+// qtHookData (Qt's private qhooks_p.h, exported): slot 4 is called from ~QObject, in the
+// destroying thread, before the object's undelivered posted events are deleted there.
+extern Q_DECL_IMPORT quintptr qtHookData[];
+
 namespace {
 
 // The context of the calling thread, as QEventDispatcherGlib pushed it (null: the default one).
@@ -80,13 +120,28 @@ _GMainContext* currentContext() {
 
 bool onEvent(void** data) {
     const auto* event = static_cast<const QEvent*>(data[1]);
-    if (event != nullptr && event->type() == QEvent::MetaCall) __tsan_acquire(currentContext());
+    // Posted events only: a queued call, and deleteLater (after QThread::quit, whose wake-up
+    // of the thread's context is the release).
+    if (event != nullptr &&
+        (event->type() == QEvent::MetaCall || event->type() == QEvent::DeferredDelete))
+        __tsan_acquire(currentContext());
     return false;  // never consumes the event
 }
 
+constexpr int kRemoveQObjectHook = 4;
+using RemoveQObjectHook = void (*)(QObject*);
+RemoveQObjectHook previousRemoveHook = nullptr;
+
+void onRemoveQObject(QObject* object) {
+    __tsan_acquire(currentContext());
+    if (previousRemoveHook != nullptr) previousRemoveHook(object);
+}
+
 __attribute__((constructor)) void installQueuedCallSync() {
-    if (__tsan_acquire != nullptr && __tsan_release != nullptr)
-        QInternal::registerCallback(QInternal::EventNotifyCallback, onEvent);
+    if (__tsan_acquire == nullptr || __tsan_release == nullptr) return;
+    QInternal::registerCallback(QInternal::EventNotifyCallback, onEvent);
+    previousRemoveHook = reinterpret_cast<RemoveQObjectHook>(qtHookData[kRemoveQObjectHook]);
+    qtHookData[kRemoveQObjectHook] = reinterpret_cast<quintptr>(&onRemoveQObject);
 }
 
 }  // namespace
