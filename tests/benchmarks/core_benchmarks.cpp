@@ -71,9 +71,6 @@ struct StageSystem {
         k.rhs<N>(y.data(), f.data(), t);
     }
     void beginStep(double t, double h) { k.exciterAt(t, h, detail::Dop853Tableau::c, 16, xe, ve); }
-    void stage(const std::vector<double>& y, std::vector<double>& f, int s) const {
-        k.rhsWithExciter<N>(y.data(), f.data(), xe[s], ve[s]);
-    }
     void stageRaw(const double* y, double* f, int s) const {
         k.rhsWithExciter<N>(y, f, xe[s], ve[s]);
     }

@@ -439,7 +439,7 @@ class Dop853Dense {
         // Generic systems take vectors: through scratch copies (tests, small systems).
         yv_.assign(y, y + m);
         fv_.resize(m);
-        if constexpr (HasStageHooks<System>::value) {
+        if constexpr (HasStageHooks<System>::value && !HasRawStageHooks<System>::value) {
             if (s >= 0) {
                 system.stage(yv_, fv_, s);
                 std::copy(fv_.begin(), fv_.end(), f);
