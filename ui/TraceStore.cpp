@@ -23,6 +23,14 @@ void copySample(const TraceChunk& from, std::size_t s, TraceChunk& to) {
     to.V.insert(to.V.end(), from.V.begin() + s * n, from.V.begin() + (s + 1) * n);
 }
 
+// All samples of `from`, appended in four bulk copies.
+void copyAll(const TraceChunk& from, TraceChunk& to) {
+    to.tau.insert(to.tau.end(), from.tau.begin(), from.tau.end());
+    to.x0.insert(to.x0.end(), from.x0.begin(), from.x0.end());
+    to.X.insert(to.X.end(), from.X.begin(), from.X.end());
+    to.V.insert(to.V.end(), from.V.begin(), from.V.end());
+}
+
 void reserveSamples(TraceChunk& c, std::size_t samples) {
     c.tau.reserve(samples);
     c.x0.reserve(samples);
@@ -115,9 +123,10 @@ void TraceStore::append(const TraceChunkPtr& chunk, const HistorySlicePtr& slice
     }
     if (history->strideAfter > stride_) beginThinning(history->strideAfter);
     received_ += chunk->samples();
-    // Thinning outpaces the new samples three to one, so the history never outgrows
-    // its budget by more than a block or two while it goes on.
-    if (thinning_) thinSome(std::max(3 * added, blockSamples_));
+    // Thinning scans old samples twice as fast as new ones come in: the history then never
+    // outgrows its budget by more than a block or two while it goes on, and is thinned well
+    // before the next doubling.
+    if (thinning_) thinSome(std::max(2 * added, blockSamples_ / 2));
 
     recent_.push_back(chunk);
     recentCount_ += chunk->samples();
@@ -151,7 +160,7 @@ void TraceStore::addPiece(const HistorySlice::Piece& piece) {
     if (tail_ && blocks_.back().stride == piece.stride && blocks_.back().end() == piece.first &&
         tail_->samples() + m <= blockSamples_) {
         // Reserved for a whole block: no reallocation, just an O(piece) copy.
-        for (std::size_t s = 0; s < m; ++s) copySample(p, s, *tail_);
+        copyAll(p, *tail_);
         return;
     }
     closeTail();
@@ -163,7 +172,7 @@ void TraceStore::addPiece(const HistorySlice::Piece& piece) {
         tail_ = std::make_shared<TraceChunk>();
         tail_->n = n_;
         reserveSamples(*tail_, blockSamples_);
-        for (std::size_t s = 0; s < m; ++s) copySample(p, s, *tail_);
+        copyAll(p, *tail_);
         blocks_.push_back({piece.first, piece.stride, tail_});
         historyBytes_ += chunkBytes(*tail_);
     }

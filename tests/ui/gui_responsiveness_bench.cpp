@@ -7,15 +7,18 @@
 // RSS of the process (VmHWM) along the way (issue #5: it may not grow without bound with τ_end).
 // Usage: QT_QPA_PLATFORM=offscreen gui_responsiveness_bench [seconds] [n ...]
 //        QT_QPA_PLATFORM=offscreen gui_responsiveness_bench rss [samples] [n]
+#include <sys/resource.h>
 #include <QApplication>
 #include <QElapsedTimer>
 #include <QEventLoop>
 #include <QFontDatabase>
 #include <QStandardPaths>
 #include <QTimer>
+
 #include <algorithm>
 #include <cstdio>
 #include <cstring>
+#include <ctime>
 #include <fstream>
 #include <functional>
 #include <string>
@@ -41,6 +44,26 @@ double procStatusMB(const char* field) {
         if (line.compare(0, len, field) == 0 && line.size() > len && line[len] == ':')
             return std::atof(line.c_str() + len + 1) / 1024.0;  // kB
     return -1.0;
+}
+
+// CPU time of the calling thread: unlike wall time, not inflated by a busy machine.
+double threadCpuMs() {
+    timespec ts{};
+    clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+    return static_cast<double>(ts.tv_sec) * 1e3 + static_cast<double>(ts.tv_nsec) / 1e6;
+}
+
+long involuntarySwitches() {
+    rusage u{};
+    getrusage(RUSAGE_THREAD, &u);
+    return u.ru_nivcsw;
+}
+
+double loadAverage() {
+    std::ifstream in("/proc/loadavg");
+    double l = -1.0;
+    in >> l;
+    return l;
 }
 
 // A real event loop (not a processEvents() spin, which starves the timers) for `ms`, or
@@ -120,10 +143,19 @@ void benchOnce(double seconds, std::size_t n) {
     QTimer probe;
     probe.setTimerType(Qt::PreciseTimer);
     probe.setInterval(1);
+    // Besides the wall-clock gap, the GUI thread's own CPU time between two ticks: what our
+    // code costs the GUI, whatever the load of the machine adds on top (descheduled time).
+    std::vector<double> cpuGaps;
+    double lastCpu = -1.0;
     QObject::connect(&probe, &QTimer::timeout, [&] {
         const qint64 now = probeClock.nsecsElapsed();
-        if (lastProbe >= 0) gaps.push_back((now - lastProbe) / 1e6);
+        const double cpu = threadCpuMs();
+        if (lastProbe >= 0) {
+            gaps.push_back((now - lastProbe) / 1e6);
+            cpuGaps.push_back(cpu - lastCpu);
+        }
         lastProbe = now;
+        lastCpu = cpu;
     });
     std::vector<double> refreshTimes;
     QElapsedTimer wall;
@@ -134,6 +166,9 @@ void benchOnce(double seconds, std::size_t n) {
     wall.start();
     probeClock.start();
     probe.start();
+    const double cpuStart = threadCpuMs();
+    const long switchesStart = involuntarySwitches();
+    const double loadStart = loadAverage();
     // Visit every plot tab in turn so each one's redraw cost is included.
     int tab = 0;
     QTimer tabs;
@@ -141,6 +176,8 @@ void benchOnce(double seconds, std::size_t n) {
     tabs.start(static_cast<int>(seconds * 1000 / 5));
     runLoop(static_cast<int>(seconds * 1000), nullptr);
     probe.stop();
+    const double guiCpuMs = threadCpuMs() - cpuStart;
+    const long switches = involuntarySwitches() - switchesStart;
     tabs.stop();
     const double tauReached = window.controller().tau();
     const std::uint64_t samples = window.controller().store().receivedSamples();
@@ -166,13 +203,15 @@ void benchOnce(double seconds, std::size_t n) {
     runLoop(5000, [&] { return !window.controller().isRunning(); });
 
     // Where a frame's time goes: each plot redrawn and painted, and the chain view.
-    std::printf("  per-frame cost (ms):");
+    std::printf("  per-frame cost (ms wall/cpu):");
     for (PlotBase* p : window.plots()) {
         p->setLive(true);
         QElapsedTimer c;
         c.start();
+        const double cpu0 = threadCpuMs();
         p->replot(QCustomPlot::rpImmediateRefresh);
-        std::printf(" %s %.1f;", qPrintable(p->title()), c.nsecsElapsed() / 1e6);
+        std::printf(" %s %.1f/%.1f;", qPrintable(p->title()), c.nsecsElapsed() / 1e6,
+                    threadCpuMs() - cpu0);
     }
     {
         ChainFrame frame;
@@ -180,12 +219,13 @@ void benchOnce(double seconds, std::size_t n) {
         st.latest(frame.tau, frame.x0, frame.X, frame.V);
         QElapsedTimer c;
         c.start();
+        const double cpu0 = threadCpuMs();
         for (int k = 0; k < 10; ++k) {
             frame.tau += 0.01;
             window.chainView()->showFrame(frame);
             window.chainView()->repaint();
         }
-        std::printf(" chain view %.1f\n", c.nsecsElapsed() / 1e7);
+        std::printf(" chain view %.1f/%.1f\n", c.nsecsElapsed() / 1e7, (threadCpuMs() - cpu0) / 10);
     }
 
     std::sort(gaps.begin(), gaps.end());
@@ -209,6 +249,14 @@ void benchOnce(double seconds, std::size_t n) {
         "  GUI probe (1 ms timer): %zu ticks, longest gap %.2f ms (stall %.2f ms), "
         "p99 %.2f ms, gaps > 17 ms: %zu\n",
         gaps.size(), maxGap, stall, p99, over16);
+    std::sort(cpuGaps.begin(), cpuGaps.end());
+    const double burstMax = cpuGaps.empty() ? 0.0 : cpuGaps.back();
+    const double burstP99 = cpuGaps.empty() ? 0.0 : cpuGaps[cpuGaps.size() * 99 / 100];
+    std::printf(
+        "  GUI thread: %.0f ms CPU in %.0f ms (%.0f%% of a core), %ld involuntary switches, "
+        "load average %.1f; its CPU time between probe ticks: longest %.2f ms, p99 %.2f ms\n",
+        guiCpuMs, seconds * 1e3, 100.0 * guiCpuMs / (seconds * 1e3), switches, loadStart, burstMax,
+        burstP99);
     std::printf("  plot refresh: %.1f Hz (%zu refreshes), longest interval %.1f ms\n", refreshHz,
                 refreshTimes.size(), worstFrame * 1e3);
     std::printf("  pause latency %.1f ms, cancel+restart latency %.1f ms\n", pauseMs, cancelMs);
@@ -217,9 +265,9 @@ void benchOnce(double seconds, std::size_t n) {
                 cancelMs <= 100 ? "met" : "MISSED");
     std::printf(
         "  summary n = %zu: stall %.1f ms, p99 %.2f ms, refresh %.1f Hz, %llu samples, "
-        "store %.1f MB, VmHWM %.1f MB\n",
+        "store %.1f MB, VmHWM %.1f MB; GUI CPU between ticks longest %.1f ms, p99 %.2f ms\n",
         n, stall, p99, refreshHz, static_cast<unsigned long long>(samples), memory / 1048576.0,
-        procStatusMB("VmHWM"));
+        procStatusMB("VmHWM"), burstMax, burstP99);
     std::fflush(stdout);
 }
 
