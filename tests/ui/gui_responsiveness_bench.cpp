@@ -173,7 +173,11 @@ void benchOnce(double seconds, std::size_t n) {
     int tab = 0;
     QTimer tabs;
     QObject::connect(&tabs, &QTimer::timeout, [&] { window.raisePlot(++tab % 5); });
-    tabs.start(static_cast<int>(seconds * 1000 / 5));
+    // CHAINLAB_BENCH_TAB=k stays on plot k instead, to tell a raised tab's first paint apart.
+    if (qEnvironmentVariableIsSet("CHAINLAB_BENCH_TAB"))
+        window.raisePlot(qEnvironmentVariableIntValue("CHAINLAB_BENCH_TAB"));
+    else
+        tabs.start(static_cast<int>(seconds * 1000 / 5));
     runLoop(static_cast<int>(seconds * 1000), nullptr);
     probe.stop();
     const double guiCpuMs = threadCpuMs() - cpuStart;
