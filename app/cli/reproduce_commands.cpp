@@ -358,6 +358,7 @@ int reproduceCommand(const Arguments& args) {
     if (fig == "fig13") return runExperiments(fig13(c.coarse), c);
     if (fig == "fig14") return runExperiments(fig14(c.coarse), c);
     if (fig == "fig16" || fig == "fig18") {
+        std::string error;
         const std::optional<Scenario> base = frictionBase(error);
         if (!base) return reportProblems({{"fig16 preset", error}});
         return runExperiments(fig == "fig16" ? fig16(c.coarse, *base) : fig18(c.coarse, *base), c);
