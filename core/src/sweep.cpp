@@ -8,12 +8,15 @@
 #include <cstdio>
 #include <cstdlib>
 #include <exception>
+#include <mutex>
 
 #include <nlohmann/json.hpp>
 
 #include "chainlab/analysis.hpp"
+#include "chainlab/batch.hpp"
 #include "chainlab/predictions.hpp"
 #include "chainlab/simulate.hpp"
+#include "steppers/dop853_lanes.hpp"
 
 namespace chainlab {
 
@@ -406,41 +409,17 @@ std::size_t SweepResult::count(CellStatus status) const {
         cells.begin(), cells.end(), [&](const SweepCell& c) { return c.status == status; }));
 }
 
-SweepCell runSweepCell(const SweepDefinition& d, std::size_t index,
-                       const std::atomic<bool>* cancel) {
-    SweepCell cell;
-    cell.values = cellValues(d, index);
-    cell.oscillators.resize(d.oscillators.size());
-    const Parsed<Scenario> parsed = cellScenario(d, index);
-    if (!parsed.ok()) {
-        cell.status = CellStatus::Failed;
-        cell.message = parsed.problems.empty() ? "invalid" : toString(parsed.problems.front());
-        return cell;
-    }
-    const Scenario& s = *parsed.value;
-    cell.Omega = s.excitation.Omega;
-    Simulator simulator(s);
-    WindowCollector collector(s.size(), analysisWindowStart(s), simulator.gridStep());
-    // Only the analysis window is kept: a cell's memory does not grow with τ_end.
-    const RunOutcome outcome = simulator.advanceTo(
-        s.run.tauEnd, [&](TraceChunkPtr chunk) { collector.add(*chunk); }, cancel);
-    if (outcome.status == RunStatus::Cancelled) {
-        cell.status = CellStatus::Cancelled;
-        return cell;
-    }
-    if (outcome.status == RunStatus::Failed) {
-        cell.status = CellStatus::Failed;
-        cell.message = outcome.message;
-        return cell;
-    }
-    const SteadyStateSummary summary =
-        analyseSteadyState(collector.window(), s.run.samplesPerPeriod, s.analysis.windowPeriods,
-                           simulator.excitation().Omega, simulator.excitation().phase);
+namespace {
+
+// The cell's figures from a finished run of its scenario s; false (cell failed) when the run
+// was too short for the steady-state window.
+void fillCell(const SweepDefinition& d, const Scenario& s, const SteadyStateSummary& summary,
+              SweepCell& cell) {
     if (!summary.valid) {
         cell.status = CellStatus::Failed;
         cell.message = "run too short for the steady-state window (τ_end below " +
                        std::to_string(s.analysis.windowPeriods + 1) + " periods)";
-        return cell;
+        return;
     }
     for (std::size_t k = 0; k < d.oscillators.size(); ++k) {
         const std::size_t i = d.oscillators[k] == kLastOscillator ? s.size() : d.oscillators[k];
@@ -459,6 +438,48 @@ SweepCell runSweepCell(const SweepDefinition& d, std::size_t index,
         c.regimeNeighbour = o.regime;
     }
     cell.status = CellStatus::Ok;
+}
+
+// The cell of a run that ended (finished, failed or cancelled).
+void cellFromOutcome(const SweepDefinition& d, const Scenario& s, const RunOutcome& outcome,
+                     const SteadyStateSummary& summary, SweepCell& cell) {
+    cell.Omega = s.excitation.Omega;
+    if (outcome.status == RunStatus::Cancelled) {
+        cell.status = CellStatus::Cancelled;
+    } else if (outcome.status == RunStatus::Failed) {
+        cell.status = CellStatus::Failed;
+        cell.message = outcome.message;
+    } else {
+        fillCell(d, s, summary, cell);
+    }
+}
+
+}  // namespace
+
+SweepCell runSweepCell(const SweepDefinition& d, std::size_t index,
+                       const std::atomic<bool>* cancel) {
+    SweepCell cell;
+    cell.values = cellValues(d, index);
+    cell.oscillators.resize(d.oscillators.size());
+    const Parsed<Scenario> parsed = cellScenario(d, index);
+    if (!parsed.ok()) {
+        cell.status = CellStatus::Failed;
+        cell.message = parsed.problems.empty() ? "invalid" : toString(parsed.problems.front());
+        return cell;
+    }
+    const Scenario& s = *parsed.value;
+    Simulator simulator(s);
+    WindowCollector collector(s.size(), analysisWindowStart(s), simulator.gridStep());
+    // Only the analysis window is kept: a cell's memory does not grow with τ_end.
+    const RunOutcome outcome = simulator.advanceTo(
+        s.run.tauEnd, [&](TraceChunkPtr chunk) { collector.add(*chunk); }, cancel);
+    SteadyStateSummary summary;
+    if (outcome.status == RunStatus::Finished) {
+        summary =
+            analyseSteadyState(collector.window(), s.run.samplesPerPeriod, s.analysis.windowPeriods,
+                               simulator.excitation().Omega, simulator.excitation().phase);
+    }
+    cellFromOutcome(d, s, outcome, summary, cell);
     return cell;
 }
 
@@ -485,12 +506,73 @@ SweepResult runSweep(const SweepDefinition& d, const SweepOptions& options) {
     result.threads = threads;
     SweepProgress progress;
     progress.total = total;
-    const auto cells = static_cast<long>(total);
+    std::mutex progressMutex;
+    // Called once per cell, after it is stored, from any worker thread.
+    auto cellDone = [&](std::size_t index) {
+        const std::lock_guard<std::mutex> lock(progressMutex);
+        ++progress.done;
+        if (result.cells[index].status == CellStatus::Failed) ++progress.failed;
+        progress.elapsedSeconds = std::chrono::duration<double>(Clock::now() - start).count();
+        progress.remainingSeconds = progress.elapsedSeconds *
+                                    static_cast<double>(total - progress.done) /
+                                    static_cast<double>(progress.done);
+        if (options.onCell) {
+            try {
+                options.onCell(index, result.cells[index], progress);
+            } catch (...) {
+                // A failing observer must not abort the sweep.
+            }
+        }
+    };
+
+    // Short chains without friction (most maps) go through the lane integrator, several cells
+    // per SIMD register with results bit-identical to a single run; the rest one by one.
+    std::vector<Scenario> laneScenarios;
+    std::vector<std::size_t> laneCells, otherCells;
+    for (std::size_t k = 0; k < total; ++k) {
+        const Parsed<Scenario> parsed = cellScenario(d, k);
+        if (parsed.ok() && detail::laneEligible(*parsed.value)) {
+            laneScenarios.push_back(*parsed.value);
+            laneCells.push_back(k);
+        } else {
+            otherCells.push_back(k);
+        }
+    }
+    if (!laneScenarios.empty()) {
+        std::vector<char> reported(laneCells.size(), 0);
+        detail::LaneBatchOptions laneOptions;
+        laneOptions.cancel = options.cancel;
+        laneOptions.onResult = [&](std::size_t j, const BatchResult& run) {
+            cellFromOutcome(d, laneScenarios[j], run.outcome, run.summary,
+                            result.cells[laneCells[j]]);
+            reported[j] = 1;
+            cellDone(laneCells[j]);
+        };
+        std::vector<BatchResult> runs;
+        try {
+            runs = detail::runBatchLanes(laneScenarios, threads, nullptr, laneOptions);
+        } catch (const std::exception& e) {
+            runs.assign(laneScenarios.size(), BatchResult());
+            for (BatchResult& run : runs) {
+                run.outcome.status = RunStatus::Failed;
+                run.outcome.message = std::string("internal error: ") + e.what();
+            }
+        }
+        // Cells that never ran (cancelled before they started) were not reported.
+        for (std::size_t j = 0; j < laneCells.size(); ++j) {
+            if (reported[j]) continue;
+            cellFromOutcome(d, laneScenarios[j], runs[j].outcome, runs[j].summary,
+                            result.cells[laneCells[j]]);
+            cellDone(laneCells[j]);
+        }
+    }
+
+    const auto others = static_cast<long>(otherCells.size());
     // One cell per chunk: cells differ in cost by orders of magnitude (n, friction), so a
     // static split would leave threads idle.
 #pragma omp parallel for schedule(dynamic, 1) num_threads(threads)
-    for (long k = 0; k < cells; ++k) {
-        const auto index = static_cast<std::size_t>(k);
+    for (long q = 0; q < others; ++q) {
+        const std::size_t index = otherCells[static_cast<std::size_t>(q)];
         SweepCell cell;
         if (options.cancel != nullptr && options.cancel->load()) {
             cell.values = cellValues(d, index);
@@ -508,22 +590,7 @@ SweepResult runSweep(const SweepDefinition& d, const SweepOptions& options) {
             }
         }
         result.cells[index] = std::move(cell);  // each thread writes its own element
-#pragma omp critical(chainlab_sweep_progress)
-        {
-            ++progress.done;
-            if (result.cells[index].status == CellStatus::Failed) ++progress.failed;
-            progress.elapsedSeconds = std::chrono::duration<double>(Clock::now() - start).count();
-            progress.remainingSeconds = progress.elapsedSeconds *
-                                        static_cast<double>(total - progress.done) /
-                                        static_cast<double>(progress.done);
-            if (options.onCell) {
-                try {
-                    options.onCell(index, result.cells[index], progress);
-                } catch (...) {
-                    // A failing observer must not abort the sweep.
-                }
-            }
-        }
+        cellDone(index);
     }
     result.wallSeconds = std::chrono::duration<double>(Clock::now() - start).count();
     return result;

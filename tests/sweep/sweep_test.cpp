@@ -112,6 +112,32 @@ TEST(SweepRun, NumbersDoNotDependOnTheThreadCount) {
     EXPECT_EQ(sweepCsv(a), sweepCsv(b));  // full-precision text: bit-identical numbers
 }
 
+TEST(SweepRun, LaneBatchedCellsEqualSingleSimulatorRunsBitForBit) {
+    // runSweep integrates short frictionless cells several at a time in SIMD lanes; each cell
+    // must be exactly what a Simulator run of that cell alone gives (runSweepCell).
+    SweepDefinition d = basicSweep("alpha", {0.5, 1.0, 1.7}, OmegaRule::Fixed, 600);
+    d.axes.push_back({"Omega", {0.4, 2.0736}});
+    d.base.chain.n = 3;
+    SweepOptions options;
+    options.threads = 2;
+    const SweepResult r = runSweep(d, options);
+    ASSERT_EQ(r.cells.size(), 6u);
+    for (std::size_t k = 0; k < r.cells.size(); ++k) {
+        const SweepCell single = runSweepCell(d, k);
+        ASSERT_EQ(r.cells[k].status, CellStatus::Ok) << k;
+        ASSERT_EQ(single.status, CellStatus::Ok) << k;
+        EXPECT_EQ(r.cells[k].Omega, single.Omega);
+        for (std::size_t o = 0; o < 3; ++o) {
+            const CellOscillator &a = r.cells[k].oscillators[o], &b = single.oscillators[o];
+            EXPECT_EQ(a.dtauMax, b.dtauMax) << k << " " << o;
+            EXPECT_EQ(a.rMax, b.rMax) << k << " " << o;
+            EXPECT_EQ(a.amplitude, b.amplitude) << k << " " << o;
+            EXPECT_EQ(a.harmonicAmplitude, b.harmonicAmplitude) << k << " " << o;
+            EXPECT_EQ(a.range, b.range) << k << " " << o;
+        }
+    }
+}
+
 TEST(SweepRun, AFailedCellIsRecordedAndTheOthersFinish) {
     // a0 = 1e300 overflows the cubic coupling (non-finite state); α = −1 is invalid.
     SweepDefinition d = basicSweep("a0", {0.5, 1e300, 0.7}, OmegaRule::Fixed, 500);
