@@ -23,6 +23,10 @@ ChainGLWidget::ChainGLWidget(GeometrySource source, QWidget* parent)
 
 ChainGLWidget::~ChainGLWidget() {
     releaseGl();
+    // ~QOpenGLWidget destroys the context after this object's members: its aboutToBeDestroyed
+    // must not call releaseGl on the half-destroyed widget (UBSan: vptr downcast).
+    if (QOpenGLContext* c = context())
+        disconnect(c, &QOpenGLContext::aboutToBeDestroyed, this, &ChainGLWidget::releaseGl);
     if (spareRenderer_ && spareContext_ && spareContext_->makeCurrent(spareSurface_.get())) {
         spareRenderer_->release();
         spareContext_->doneCurrent();
