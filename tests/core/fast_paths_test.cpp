@@ -172,7 +172,10 @@ TEST(FastPaths, TridiagonalRosenbrockReproducesOdeintRosenbrock4StepForStep) {
     const auto lastSample = static_cast<long>(std::floor(s.run.tauEnd / h + 1e-9));
     double worst = 0.0;
     std::vector<double> refSamples;
-    for (long k = 0; k <= lastSample; ++k) {
+    // The sample at τ = 0 is the initial state: before the first step the dense output has no
+    // interval to interpolate in (its previous state is uninitialised uBLAS storage).
+    for (std::size_t i = 0; i < 10; ++i) refSamples.push_back(y0[i]);
+    for (long k = 1; k <= lastSample; ++k) {
         while (stepper.current_time() < k * h) {
             stepper.do_step(std::make_pair(rhs, jac));
             ++steps;
@@ -185,10 +188,8 @@ TEST(FastPaths, TridiagonalRosenbrockReproducesOdeintRosenbrock4StepForStep) {
         for (double x : chunk->X) worst = std::max(worst, std::fabs(x - refSamples.at(at++)));
     });
     EXPECT_EQ(at, refSamples.size());
-    // The two LU orderings round differently and the friction law amplifies that (seen: 1e-9
-    // alone, up to 1e-5 after other tests or under ASan); both stay within the run tolerance
-    // of the solution, which is what this bounds. The step count shows it is one method.
-    EXPECT_LT(worst, 1e-4);
+    // Same method, same steps: only the two LU orderings round differently (seen: 2e-12).
+    EXPECT_LT(worst, 1e-9);
     EXPECT_NEAR(double(outcome.stats.steps), double(steps), 0.002 * double(steps));
 }
 
