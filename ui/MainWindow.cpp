@@ -92,7 +92,7 @@ MainWindow::MainWindow(const Options& options, QWidget* parent)
 
     refreshTimer_.setTimerType(Qt::PreciseTimer);
     connect(&refreshTimer_, &QTimer::timeout, this, &MainWindow::refreshTick);
-    refreshTimer_.start(33);
+    refreshTimer_.start(30);  // ~33 Hz, so that jitter stays above 30 Hz
     connect(&analysisTimer_, &QTimer::timeout, this, &MainWindow::analysisTick);
     analysisTimer_.start(500);
 
@@ -179,6 +179,9 @@ void MainWindow::buildDocks() {
             splitDockWidget(chain, dock, Qt::Vertical);
         else
             tabifyDockWidget(plotDocks_.front(), dock);
+        connect(dock, &QDockWidget::visibilityChanged, this, [this](bool visible) {
+            if (visible) drawnRevision_ = ~0ull;  // draw it on the next tick
+        });
         plotDocks_.push_back(dock);
     }
     plotDocks_.front()->raise();
@@ -454,7 +457,9 @@ void MainWindow::refreshTick() {
     drawnAnalysis_ = analysis;
     const PlotContext context = makeContext();
     for (PlotBase* p : plots_)
-        if (p->isVisible()) p->refresh(context);  // hidden tabs wait until raised
+        // A dock tab behind another is still isVisible(); only what is on screen is drawn,
+        // the others catch up when raised (visibilityChanged below).
+        if (!p->visibleRegion().isEmpty()) p->refresh(context);
     ChainFrame frame;
     if (store.latest(frame.tau, frame.x0, frame.X, frame.V)) {
         frame.frictionEnabled = controller_.scenario().friction.enabled;

@@ -277,8 +277,27 @@ void benchOnce(double seconds, std::size_t n) {
 
 }  // namespace
 
+// CHAINLAB_BENCH_SLOW=ms: names every GUI-thread event that takes longer (what stalls).
+class TimedApplication : public QApplication {
+  public:
+    using QApplication::QApplication;
+    bool notify(QObject* receiver, QEvent* event) override {
+        if (slowMs_ <= 0) return QApplication::notify(receiver, event);
+        const int type = event->type();
+        QElapsedTimer timer;
+        timer.start();
+        const bool handled = QApplication::notify(receiver, event);
+        const double ms = timer.nsecsElapsed() / 1e6;
+        if (ms > slowMs_)
+            std::fprintf(stderr, "slow event: %.1f ms, type %d, %s %s\n", ms, type,
+                         receiver->metaObject()->className(), qPrintable(receiver->objectName()));
+        return handled;
+    }
+    double slowMs_ = qEnvironmentVariableIntValue("CHAINLAB_BENCH_SLOW");
+};
+
 int main(int argc, char** argv) {
-    QApplication app(argc, argv);
+    TimedApplication app(argc, argv);
     QStandardPaths::setTestModeEnabled(true);
     QApplication::setOrganizationName(QStringLiteral("ChainLabBench"));
     if (QFontDatabase::families().contains(QStringLiteral("DejaVu Sans")))
