@@ -43,11 +43,7 @@ endfunction()
 
 if(omp_env)
   chainlab_tsan_test(sweep_tests sweep_tests)
-  # Left out: a step-for-step comparison with odeint's rosenbrock4 on a friction run, which the
-  # friction law amplifies to 0.37 (bound 1e-4) in this clang build. No TSan report; a numerical
-  # question for its owner, not a threading one.
-  chainlab_tsan_test(core_tests core_tests
-    --gtest_filter=-FastPaths.TridiagonalRosenbrockReproducesOdeintRosenbrock4StepForStep)
+  chainlab_tsan_test(core_tests core_tests)
 endif()
 
 # The GUI tests that run the SimulationWorker on its QThread (and the sweep dock's thread).
