@@ -277,23 +277,30 @@ void benchOnce(double seconds, std::size_t n) {
 
 }  // namespace
 
-// CHAINLAB_BENCH_SLOW=ms: names every GUI-thread event that takes longer (what stalls).
+// CHAINLAB_BENCH_SLOW=ms: names every GUI-thread event whose own CPU time (not wall time,
+// which a busy machine inflates) is longer: what stalls the GUI.
 class TimedApplication : public QApplication {
   public:
     using QApplication::QApplication;
     bool notify(QObject* receiver, QEvent* event) override {
-        if (slowMs_ <= 0) return QApplication::notify(receiver, event);
+        if (slowMs_ <= 0 || depth_ > 0) return QApplication::notify(receiver, event);
         const int type = event->type();
-        QElapsedTimer timer;
-        timer.start();
+        const QString name = QString::fromLatin1(receiver->metaObject()->className()) +
+                             QLatin1Char(' ') + receiver->objectName();
+        const double cpuStart = threadCpuMs();
+        ++depth_;
         const bool handled = QApplication::notify(receiver, event);
-        const double ms = timer.nsecsElapsed() / 1e6;
+        --depth_;
+        const double ms = threadCpuMs() - cpuStart;
         if (ms > slowMs_)
-            std::fprintf(stderr, "slow event: %.1f ms, type %d, %s %s\n", ms, type,
-                         receiver->metaObject()->className(), qPrintable(receiver->objectName()));
+            std::fprintf(stderr, "slow event: %.1f ms CPU, type %d, %s\n", ms, type,
+                         qPrintable(name));
         return handled;
     }
+
+  private:
     double slowMs_ = qEnvironmentVariableIntValue("CHAINLAB_BENCH_SLOW");
+    int depth_ = 0;  // outermost events only: nested ones are part of them
 };
 
 int main(int argc, char** argv) {
