@@ -81,7 +81,8 @@ struct CrossCorrelator::Fft {
     FftwArray<fftw_complex> spectra;  // 3 cached spectra (window, 2 delayed) of N/2+1
     FftwArray<fftw_complex> product;
     std::size_t bins = 0;
-    std::complex<double>* slot(int k) {
+    // Non-const on purpose: it hands out the spectra for writing.
+    std::complex<double>* slot(int k) {  // NOLINT(readability-make-member-function-const)
         return reinterpret_cast<std::complex<double>*>(spectra.get() +
                                                        static_cast<std::size_t>(k) * bins);
     }
