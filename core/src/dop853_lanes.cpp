@@ -3,6 +3,8 @@
 // which are compiled here once per ISA (function multiversioning) and chosen by the CPU.
 #include "steppers/dop853_lanes.hpp"
 
+#include "exciter_sampler.hpp"
+
 #include <omp.h>
 
 #include <algorithm>
@@ -37,48 +39,6 @@ using lanes::LaneGroup;
 
 namespace {
 
-// ExciterSampler of simulate.cpp (the same values of X_0 on the grid).
-class GridExciter {
-  public:
-    GridExciter() = default;
-    GridExciter(const Excitation& e, double h)
-        : a0_(e.a0),
-          Omega_(e.Omega),
-          phase_(e.phase),
-          h_(h),
-          cd_(std::cos(e.Omega * h)),
-          sd_(std::sin(e.Omega * h)) {}
-    double operator()(double tau) {
-        const auto I = static_cast<std::int64_t>(std::llround(tau / h_));
-        if (std::fabs(tau - static_cast<double>(I) * h_) > 1e-9 * h_) {
-            next_ = -1;
-            return a0_ * std::cos(Omega_ * tau + phase_);
-        }
-        if (I != next_ || I % kAnchor == 0) {
-            const std::int64_t anchor = I - I % kAnchor;
-            const double psi = Omega_ * (static_cast<double>(anchor) * h_) + phase_;
-            c_ = std::cos(psi);
-            s_ = std::sin(psi);
-            for (std::int64_t k = anchor; k < I; ++k) rotate();
-        } else {
-            rotate();
-        }
-        next_ = I + 1;
-        return a0_ * c_;
-    }
-
-  private:
-    static constexpr std::int64_t kAnchor = 64;
-    void rotate() {
-        const double c = c_ * cd_ - s_ * sd_;
-        s_ = s_ * cd_ + c_ * sd_;
-        c_ = c;
-    }
-    double a0_ = 0.0, Omega_ = 1.0, phase_ = 0.0, h_ = 1.0, cd_ = 1.0, sd_ = 0.0;
-    double c_ = 1.0, s_ = 0.0;
-    std::int64_t next_ = -1;
-};
-
 // The bookkeeping of the cell in one lane (scalar code).
 struct LaneCell {
     std::size_t index = 0;
@@ -89,7 +49,7 @@ struct LaneCell {
     std::uint64_t steps = 0, rhs = 0;
     SeriesWindow window;
     std::vector<double> rows;
-    GridExciter exciter;
+    ExciterSampler exciter;
 };
 
 // The numeric parts, one set of clones per n (target_clones does not take templates).
@@ -319,7 +279,7 @@ class LaneWorker {
         c.window.X[0].reserve(expected);
         c.rows.clear();
         c.rows.reserve(expected * N);
-        c.exciter = GridExciter(s.excitation, c.gridH);
+        c.exciter = ExciterSampler(s.excitation, c.gridH);
         if (first == 0) deliver(c, 0.0, y0);
         c.next = std::max<std::int64_t>(first, 1);
         g.nextSampleTau[l] = c.next <= c.last ? static_cast<double>(c.next) * c.gridH : HUGE_VAL;

@@ -11,6 +11,7 @@
 #include "chainlab/batch.hpp"
 #include "chainlab/dynamics.hpp"
 #include "dense_grid.hpp"
+#include "exciter_sampler.hpp"
 #include "steppers/chain_kernel.hpp"
 #include "steppers/dop853.hpp"
 #include "steppers/dop853_lanes.hpp"
@@ -146,49 +147,6 @@ std::unique_ptr<detail::DenseEngine> makeEngine(Method method, const ChainDynami
         detail::OdeintDenseEngine<decltype(stepper), VectorState, ExplicitSystem>>(
         stepper, ExplicitSystem{dynamics}, size);
 }
-
-// X_0 = a0 cos(Ωτ_I + φ) on the grid τ_I = I h by a rotation recurrence anchored with libm at
-// every I that is a multiple of kAnchor (drift < 1e-14 relative): the value depends on I only,
-// so runs that start sampling at different I give identical X_0.
-class ExciterSampler {
-  public:
-    ExciterSampler(const Excitation& e, double h)
-        : a0_(e.a0),
-          Omega_(e.Omega),
-          phase_(e.phase),
-          h_(h),
-          cd_(std::cos(e.Omega * h)),
-          sd_(std::sin(e.Omega * h)) {}
-    double operator()(double tau) {
-        const auto I = static_cast<std::int64_t>(std::llround(tau / h_));
-        if (std::fabs(tau - static_cast<double>(I) * h_) > 1e-9 * h_) {  // off the grid
-            next_ = -1;
-            return a0_ * std::cos(Omega_ * tau + phase_);
-        }
-        if (I != next_ || I % kAnchor == 0) {
-            const std::int64_t anchor = I - I % kAnchor;
-            const double psi = Omega_ * (static_cast<double>(anchor) * h_) + phase_;
-            c_ = std::cos(psi);
-            s_ = std::sin(psi);
-            for (std::int64_t k = anchor; k < I; ++k) rotate();
-        } else {
-            rotate();
-        }
-        next_ = I + 1;
-        return a0_ * c_;
-    }
-
-  private:
-    static constexpr std::int64_t kAnchor = 64;
-    void rotate() {
-        const double c = c_ * cd_ - s_ * sd_;
-        s_ = s_ * cd_ + c_ * sd_;
-        c_ = c;
-    }
-    double a0_, Omega_, phase_, h_, cd_, sd_;
-    double c_ = 1.0, s_ = 0.0;
-    std::int64_t next_ = -1;
-};
 
 std::string joinProblems(const std::vector<Problem>& problems) {
     std::string text = "invalid scenario:";
@@ -336,7 +294,7 @@ RunOutcome Simulator::advanceTo(double tauTarget, const ChunkSink& sink,
     };
     startChunk();
     const double* last = nullptr;
-    ExciterSampler exciter(s.excitation, s.grid.h);
+    detail::ExciterSampler exciter(s.excitation, s.grid.h);
     auto deliver = [&](double tau, const double* y) {
         chunk->tau.push_back(tau);
         chunk->x0.push_back(exciter(tau));
@@ -439,7 +397,7 @@ bool runWindowed(const Scenario& scenario, BatchResult& result) {
     window.X[0].reserve(expected);
     std::vector<double> rows;
     rows.reserve(expected * n);
-    ExciterSampler exciter(scenario.excitation, grid.h);
+    detail::ExciterSampler exciter(scenario.excitation, grid.h);
     auto deliver = [&](double tau, const double* state) {
         window.tau.push_back(tau);
         window.X[0].push_back(exciter(tau));
