@@ -27,11 +27,7 @@ using namespace chainlab;
 
 namespace {
 
-double cpuSeconds() {
-    timespec ts{};
-    clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
-    return double(ts.tv_sec) + 1e-9 * double(ts.tv_nsec);
-}
+using bench::cpuSeconds;
 
 std::vector<double> readRef(const std::string& name, std::size_t count) {
     const char* dir = std::getenv("PEER_REFDIR");

@@ -24,11 +24,7 @@ using namespace chainlab;
 
 namespace {
 
-double cpuSeconds() {
-    timespec ts{};
-    clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
-    return double(ts.tv_sec) + 1e-9 * double(ts.tv_nsec);
-}
+using bench::cpuSeconds;
 
 std::vector<BatchResult> runScalar(const std::vector<Scenario>& cells, int threads) {
     std::vector<BatchResult> out(cells.size());

@@ -2,6 +2,8 @@
 // SPEC §3), shared by the side-by-side runner and the Google Benchmark suite.
 #pragma once
 
+#include <time.h>
+
 #include <cmath>
 #include <string>
 #include <vector>
@@ -45,10 +47,18 @@ inline Workload makeWorkload(const std::string& name, double tauScale = 1.0) {
         const int G = 32;
         const double h = (3.0 - 0.1) / (G - 1);
         for (int k = 0; k < G * G; ++k) {  // the peers' order: α slow, Ω fast
-            w.cells.push_back(peerScenario(3, 0.1 + h * (k / G), 0.1 + h * (k % G), 3000 * tauScale));
+            w.cells.push_back(
+                peerScenario(3, 0.1 + h * (k / G), 0.1 + h * (k % G), 3000 * tauScale));
         }
     }
     return w;
+}
+
+// CPU seconds of the whole process (all threads): unlike wall time, not inflated by a busy machine.
+inline double cpuSeconds() {
+    timespec ts{};
+    clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
+    return double(ts.tv_sec) + 1e-9 * double(ts.tv_nsec);
 }
 
 }  // namespace chainlab::bench
