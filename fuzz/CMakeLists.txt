@@ -49,8 +49,10 @@ add_custom_target(fuzz-scenario
 # The same run as a test, labelled fuzz: `ctest -L fuzz` in this build (the top-level
 # enable_testing() needs CHAINLAB_BUILD_TESTS=ON; without it, ctest --test-dir <build>/fuzz).
 enable_testing()
+# A fixed seed: the same machine explores the same inputs on every run, so a red CI names a
+# real regression, not a lucky draw (the fuzz-scenario target above keeps libFuzzer's random seed).
 add_test(NAME fuzz_scenario
          COMMAND sh -c [[mkdir -p "$0" "$1" && shift && exec "$@"]] ${work} ${artifacts}
-                 ${fuzz_command})
+                 ${fuzz_command} -seed=1)
 math(EXPR fuzz_timeout "${CHAINLAB_FUZZ_SECONDS} + 120")
 set_tests_properties(fuzz_scenario PROPERTIES LABELS fuzz TIMEOUT ${fuzz_timeout})

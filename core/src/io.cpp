@@ -32,7 +32,7 @@ std::string typeName(const json& v) {
 
 // Reads one JSON object strictly: every key must be known, every value of the right type.
 class ObjectReader {
-public:
+  public:
     ObjectReader(const json& object, std::string path, std::vector<Problem>& problems)
         : object_(object), path_(std::move(path)), problems_(problems) {}
 
@@ -44,7 +44,9 @@ public:
     // Reports every key not in `known`.
     void rejectUnknown(const std::set<std::string>& known) {
         for (auto it = object_.begin(); it != object_.end(); ++it) {
-            if (known.count(it.key()) == 0) fail(field(it.key()), "unknown key");
+            if (known.count(it.key()) != 0) continue;
+            // An empty key still needs a name the message can point at.
+            fail(field(it.key().empty() ? std::string("\"\"") : it.key()), "unknown key");
         }
     }
     bool has(const std::string& key) const { return object_.contains(key); }
@@ -143,7 +145,7 @@ public:
         problems_.push_back({field, message});
     }
 
-private:
+  private:
     const json& object_;
     std::string path_;
     std::vector<Problem>& problems_;
@@ -176,8 +178,8 @@ void readChain(const json& j, Scenario& s, std::vector<Problem>& problems, bool&
         s.chain.kind = ChainKind::Links;
         ObjectReader l(r.at("links"), "chain.links", problems);
         if (!l.isObject()) return;
-        l.rejectUnknown({"alpha_left", "alpha_right", "beta_left", "beta_right", "gamma_left",
-                         "gamma_right"});
+        l.rejectUnknown(
+            {"alpha_left", "alpha_right", "beta_left", "beta_right", "gamma_left", "gamma_right"});
         Chain& c = s.chain.links;
         l.numbers("alpha_left", c.alphaLeft, true);
         l.numbers("alpha_right", c.alphaRight, true);
@@ -254,16 +256,22 @@ Parsed<Scenario> scenarioFromJson(const json& j) {
             v.numbers("oscillators", shown, false);
             for (double x : shown) {
                 const bool number = x >= 1 && x <= double(kMaxOscillators) && std::floor(x) == x;
-                if (number) s.shownOscillators.push_back(std::size_t(x));
-                else v.fail("view.oscillators", "entries must be oscillator numbers 1..n");
+                if (number)
+                    s.shownOscillators.push_back(std::size_t(x));
+                else
+                    v.fail("view.oscillators", "entries must be oscillator numbers 1..n");
             }
         }
     }
     bool dimensional = false;
-    if (top.has("chain")) readChain(j.at("chain"), s, problems, dimensional);
-    else problems.push_back({"chain", "is required"});
-    if (top.has("excitation")) readExcitation(j.at("excitation"), s, dimensional, problems);
-    else problems.push_back({"excitation", "is required"});
+    if (top.has("chain"))
+        readChain(j.at("chain"), s, problems, dimensional);
+    else
+        problems.push_back({"chain", "is required"});
+    if (top.has("excitation"))
+        readExcitation(j.at("excitation"), s, dimensional, problems);
+    else
+        problems.push_back({"excitation", "is required"});
     if (top.has("friction")) {
         ObjectReader f(j.at("friction"), "friction", problems);
         if (f.isObject()) {
@@ -287,8 +295,7 @@ Parsed<Scenario> scenarioFromJson(const json& j) {
             r.number("tau_end", s.run.tauEnd);
             long long spp = s.run.samplesPerPeriod;
             r.integer("samples_per_period", spp);
-            s.run.samplesPerPeriod =
-                static_cast<int>(std::clamp<long long>(spp, -1, 1LL << 30));
+            s.run.samplesPerPeriod = static_cast<int>(std::clamp<long long>(spp, -1, 1LL << 30));
             r.number("rtol", s.run.rtol);
             r.number("atol", s.run.atol);
             std::string method = methodName(s.run.method);
@@ -442,21 +449,19 @@ json scenarioToJson(const Scenario& s) {
     chain["n"] = s.chain.n;
     switch (s.chain.kind) {
         case ChainKind::Uniform:
-            chain["uniform"] = {{"alpha", s.chain.alpha},
-                                {"beta", s.chain.beta},
-                                {"gamma", s.chain.gamma}};
+            chain["uniform"] = {
+                {"alpha", s.chain.alpha}, {"beta", s.chain.beta}, {"gamma", s.chain.gamma}};
             break;
         case ChainKind::Links: {
             const Chain& c = s.chain.links;
-            chain["links"] = {{"alpha_left", c.alphaLeft},   {"alpha_right", c.alphaRight},
-                              {"beta_left", c.betaLeft},     {"beta_right", c.betaRight},
-                              {"gamma_left", c.gammaLeft},   {"gamma_right", c.gammaRight}};
+            chain["links"] = {{"alpha_left", c.alphaLeft}, {"alpha_right", c.alphaRight},
+                              {"beta_left", c.betaLeft},   {"beta_right", c.betaRight},
+                              {"gamma_left", c.gammaLeft}, {"gamma_right", c.gammaRight}};
             break;
         }
         case ChainKind::Dimensional: {
             const DimensionalChain& d = s.chain.dimensional;
-            chain["dimensional"] = {
-                {"m", d.m}, {"k", d.k}, {"kp", d.kp}, {"c", d.c}, {"g", d.g}};
+            chain["dimensional"] = {{"m", d.m}, {"k", d.k}, {"kp", d.kp}, {"c", d.c}, {"g", d.g}};
             break;
         }
     }
@@ -465,8 +470,10 @@ json scenarioToJson(const Scenario& s) {
     if (s.excitation.phase != 0.0) j["excitation"]["phase"] = s.excitation.phase;
     j["friction"] = {
         {"enabled", s.friction.enabled}, {"mu", s.friction.mu}, {"eta", s.friction.eta}};
-    if (s.initialX.size() == 1) j["initial"]["X0"] = s.initialX.front();
-    else j["initial"]["X0"] = s.initialX;
+    if (s.initialX.size() == 1)
+        j["initial"]["X0"] = s.initialX.front();
+    else
+        j["initial"]["X0"] = s.initialX;
     j["run"] = {{"tau_end", s.run.tauEnd},
                 {"samples_per_period", s.run.samplesPerPeriod},
                 {"rtol", s.run.rtol},
@@ -539,7 +546,9 @@ std::optional<std::string> readTextFile(const std::string& path, std::string* er
 
 AtomicFile::AtomicFile(std::string path) : path_(std::move(path)) {}
 
-AtomicFile::~AtomicFile() { discard(); }
+AtomicFile::~AtomicFile() {
+    discard();
+}
 
 bool AtomicFile::open(std::string* error) {
     discard();
@@ -595,8 +604,7 @@ void AtomicFile::discard() {
     }
 }
 
-bool writeFileAtomically(const std::string& path, const std::string& content,
-                         std::string* error) {
+bool writeFileAtomically(const std::string& path, const std::string& content, std::string* error) {
     AtomicFile file(path);
     if (!file.open(error)) return false;
     if (std::fwrite(content.data(), 1, content.size(), file.stream()) != content.size()) {
@@ -624,7 +632,9 @@ inline void appendField(std::string& out, double v, char separator) {
 
 TraceCsvWriter::TraceCsvWriter(std::string path, std::size_t n) : file_(std::move(path)), n_(n) {}
 
-bool TraceCsvWriter::open(std::string* error) { return file_.open(error); }
+bool TraceCsvWriter::open(std::string* error) {
+    return file_.open(error);
+}
 
 void TraceCsvWriter::write(const TraceChunk& chunk) {
     if (!headerWritten_) {
