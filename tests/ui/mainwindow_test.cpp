@@ -74,10 +74,8 @@ class MainWindowTest : public QObject {
         QByteArray saved = qgetenv("CHAINLAB_PRESET_DIR");
         qputenv("CHAINLAB_PRESET_DIR", CHAINLAB_SOURCE_PRESETS);
         const std::vector<PresetInfo> presets = listPresets();
-        if (presets.empty()) {
-            qputenv("CHAINLAB_PRESET_DIR", saved);
-            QSKIP("no presets in resources/presets yet");
-        }
+        if (presets.empty()) qputenv("CHAINLAB_PRESET_DIR", saved);
+        QVERIFY2(!presets.empty(), "no presets found in resources/presets");
         MainWindow w(options());
         for (const PresetInfo& p : presets) {
             QString error;
