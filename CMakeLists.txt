@@ -21,6 +21,8 @@ option(CHAINLAB_FAST "Fastest safe build: -O3 and link-time optimisation" OFF)
 option(CHAINLAB_NATIVE "Tune for this CPU (-march=native); not portable" OFF)
 option(CHAINLAB_WERROR "Treat warnings as errors" OFF)
 option(CHAINLAB_FUZZ "Build the libFuzzer targets in fuzz/ (clang only)" OFF)
+# The sanitizer build turns the clones off: the same source, a third of the compile time.
+option(CHAINLAB_LANE_CLONES "Compile the SIMD-lane stepper for AVX-512, AVX2 and x86-64 (chosen at run time)" ON)
 
 set(CHAINLAB_WARNINGS -Wall -Wextra -Wpedantic)
 if(CHAINLAB_WERROR)

@@ -24,3 +24,6 @@ target_compile_definitions(chainlab_core PRIVATE
   CHAINLAB_SOURCE_PRESET_DIR="${PROJECT_SOURCE_DIR}/resources/presets"
   CHAINLAB_INSTALL_PRESET_DIR="${CMAKE_INSTALL_FULL_DATADIR}/chainlab/presets")
 set_target_properties(chainlab_core PROPERTIES POSITION_INDEPENDENT_CODE ON)
+if(NOT CHAINLAB_LANE_CLONES)
+  target_compile_definitions(chainlab_core PRIVATE CHAINLAB_NO_LANE_CLONES)
+endif()
