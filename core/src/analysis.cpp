@@ -47,8 +47,22 @@ double analysisWindowStart(const Scenario& scenario) {
 
 SteadyStateSummary analyseSteadyState(const SeriesWindow& window, int samplesPerPeriod,
                                       int windowPeriods, double Omega, double exciterPhase) {
+    detail::WindowView view;
+    view.count = window.samples();
+    view.tau = window.tau.data();
+    for (const std::vector<double>& x : window.X) {
+        if (x.size() < view.count) return SteadyStateSummary{};  // a ragged window
+        view.X.push_back(x.data());
+    }
+    return detail::analyseWindow(view, samplesPerPeriod, windowPeriods, Omega, exciterPhase);
+}
+
+namespace detail {
+
+SteadyStateSummary analyseWindow(const WindowView& window, int samplesPerPeriod, int windowPeriods,
+                                 double Omega, double exciterPhase) {
     SteadyStateSummary summary;
-    const std::size_t count = window.samples();
+    const std::size_t count = window.count;
     const auto lags = static_cast<std::size_t>(std::max(1, samplesPerPeriod));
     if (window.X.empty() || count < 2 * lags) return summary;
     const std::size_t periods = std::min<std::size_t>(
@@ -58,7 +72,7 @@ SteadyStateSummary analyseSteadyState(const SeriesWindow& window, int samplesPer
     summary.valid = true;
     summary.windowSamples = W;
     const std::size_t n = window.X.size() - 1;
-    const std::vector<double>& x0 = window.X[0];
+    const double* x0 = window.X[0];
     bool allIn = n > 0, allAnti = n > 0;
     // e^{−iψ} on the window's samples, ψ = Ωτ + phase of X_0: the same for every oscillator.
     std::vector<double> cosPsi(W), sinPsi(W);
@@ -69,17 +83,17 @@ SteadyStateSummary analyseSteadyState(const SeriesWindow& window, int samplesPer
     }
     detail::CrossCorrelator correlator(count, W, lags);
     for (std::size_t i = 1; i <= n; ++i) {
-        const std::vector<double>& x = window.X[i];
+        const double* x = window.X[i];
         OscillatorSummary o;
         o.i = i;
-        const auto [lo, hi] = std::minmax_element(x.begin() + static_cast<long>(first), x.end());
+        const auto [lo, hi] = std::minmax_element(x + first, x + count);
         o.minX = *lo;
         o.maxX = *hi;
         o.range = o.maxX - o.minX;
         o.amplitude = 0.5 * o.range;
         // First harmonic at Ω over whole periods: (2/W) Σ X e^{−iψ}.
         double re = 0.0, im = 0.0;
-        const double* xw = x.data() + first;
+        const double* xw = x + first;
         for (std::size_t s = 0; s < W; ++s) {
             re += xw[s] * cosPsi[s];
             im += xw[s] * -sinPsi[s];
@@ -88,8 +102,8 @@ SteadyStateSummary analyseSteadyState(const SeriesWindow& window, int samplesPer
         sum *= 2.0 / static_cast<double>(W);
         o.harmonicAmplitude = std::abs(sum);
         o.harmonicPhase = std::arg(sum);
-        const CorrelationCurve vsExciter = correlator.correlate(x.data(), x0.data());
-        const CorrelationCurve vsNeighbour = correlator.correlate(x.data(), window.X[i - 1].data());
+        const CorrelationCurve vsExciter = correlator.correlate(x, x0);
+        const CorrelationCurve vsNeighbour = correlator.correlate(x, window.X[i - 1]);
         o.dtauMax = vsExciter.dtauMax;
         o.rMax = vsExciter.rMax;
         o.dtauMaxNeighbour = vsNeighbour.dtauMax;
@@ -103,5 +117,7 @@ SteadyStateSummary analyseSteadyState(const SeriesWindow& window, int samplesPer
     summary.chainRegime = allIn ? Regime::InPhase : allAnti ? Regime::AntiPhase : Regime::Neither;
     return summary;
 }
+
+}  // namespace detail
 
 }  // namespace chainlab

@@ -13,6 +13,7 @@
 #include <memory>
 #include <vector>
 
+#include "chainlab/analysis.hpp"
 #include "chainlab/correlation.hpp"
 
 namespace chainlab::detail {
@@ -45,6 +46,19 @@ class CrossCorrelator {
     Cached delayed_[2];  // the last two delayed series, least recently used replaced (X_0 stays)
     std::size_t lastUse_[2] = {0, 0}, clock_ = 0;
 };
+
+// A window of samples as analyseSteadyState reads it, wherever the series are stored: X[0] the
+// exciter X_0, X[i] the series of X_i, each of `count` samples at the times tau.
+struct WindowView {
+    std::size_t count = 0;
+    const double* tau = nullptr;
+    std::vector<const double*> X;
+};
+
+// analyseSteadyState on a view (the public one makes a view of its SeriesWindow): runs that
+// store their window otherwise (runAnalysed) get the same results bit for bit.
+SteadyStateSummary analyseWindow(const WindowView& window, int samplesPerPeriod, int windowPeriods,
+                                 double Omega, double exciterPhase);
 
 // Δτ_max and r_max of a curve whose r and shift are filled (shared with crossCorrelation).
 void locateMaximum(CorrelationCurve& curve);

@@ -2,24 +2,32 @@
 // them onto the uniform grid τ_I = I h. Shared by the full simulation and the slow flow.
 #pragma once
 
+#include <algorithm>
 #include <atomic>
 #include <cmath>
 #include <cstdint>
+#include <cstring>
 #include <exception>
 #include <functional>
+#include <memory>
+#include <new>
 #include <string>
 #include <utility>
 #include <vector>
+
+#if defined(__linux__)
+#include <sys/mman.h>
+#endif
 
 #include "chainlab/simulate.hpp"
 
 namespace chainlab::detail {
 
 class DenseEngine {
-public:
+  public:
     virtual ~DenseEngine() = default;
     virtual void initialize(const double* y, double tau, double dt) = 0;
-    virtual std::pair<double, double> step() = 0;  // one accepted step: [τ_old, τ_new]
+    virtual std::pair<double, double> step() = 0;     // one accepted step: [τ_old, τ_new]
     virtual void stateAt(double tau, double* y) = 0;  // dense output in the last step
     virtual const double* currentState() const = 0;
     virtual double currentTime() const = 0;
@@ -30,7 +38,7 @@ public:
 // Adapts any odeint dense-output stepper whose state is a contiguous vector type.
 template <class Dense, class State, class System>
 class OdeintDenseEngine final : public DenseEngine {
-public:
+  public:
     OdeintDenseEngine(Dense stepper, System system, std::size_t size)
         : stepper_(std::move(stepper)), system_(std::move(system)), y_(size), out_(size) {}
 
@@ -48,7 +56,7 @@ public:
     double currentStep() const override { return stepper_.current_time_step(); }
     std::size_t stateSize() const override { return y_.size(); }
 
-private:
+  private:
     Dense stepper_;
     System system_;
     State y_, out_;
@@ -115,5 +123,90 @@ inline GridResult sampleOnGrid(DenseEngine& engine, GridPosition& grid, double t
     }
     return result;
 }
+
+// Column-major storage for the samples of an analysis window: `columns` series of `rows`
+// samples, column c at column(c), in one block that is never zero-filled (every sample used is
+// written). A large block is mapped on its own with transparent huge pages: with 4 KiB pages
+// the 34 MB window of W4 (n = 1000) cost ~8000 page faults of ~15 µs each in this VM (~0.1 s,
+// more than the integration); with 2 MiB pages 17 faults (~3 ms, the kernel zeroing them).
+class ColumnBlock {
+  public:
+    ColumnBlock(std::size_t columns, std::size_t rows)
+        // An odd number of cache lines per column: the columns of one sample do not all fall
+        // into the same cache sets.
+        : stride_((((rows + 7) / 8) | 1) * 8), columns_(columns) {
+        const std::size_t count = std::max<std::size_t>(1, stride_ * columns);
+        bytes_ = count * sizeof(double);
+#if defined(__linux__) && defined(MADV_HUGEPAGE)
+        if (bytes_ >= kHugeFrom) {
+            mapped_ = (bytes_ + kHuge - 1) / kHuge * kHuge + kHuge;  // room to align
+            void* p =
+                mmap(nullptr, mapped_, PROT_READ | PROT_WRITE, MAP_PRIVATE | MAP_ANONYMOUS, -1, 0);
+            if (p == MAP_FAILED) throw std::bad_alloc();
+            map_ = p;
+            const auto address = reinterpret_cast<std::uintptr_t>(p);
+            auto* aligned = reinterpret_cast<char*>((address + kHuge - 1) / kHuge * kHuge);
+            // Only advice: without huge pages the block still works, with small pages.
+            madvise(aligned, mapped_ - kHuge, MADV_HUGEPAGE);
+            data_ = reinterpret_cast<double*>(aligned);
+            return;
+        }
+#endif
+        owned_.reset(new double[count]);  // default-initialised: not zeroed
+        data_ = owned_.get();
+    }
+    ~ColumnBlock() {
+#if defined(__linux__)
+        if (map_ != nullptr) munmap(map_, mapped_);
+#endif
+    }
+    ColumnBlock(const ColumnBlock&) = delete;
+    ColumnBlock& operator=(const ColumnBlock&) = delete;
+
+    double* column(std::size_t c) {
+        return data_ + c * stride_;
+    }
+    const double* column(std::size_t c) const {
+        return data_ + c * stride_;
+    }
+    std::size_t columns() const {
+        return columns_;
+    }
+
+  private:
+    static constexpr std::size_t kHuge = std::size_t(2) << 20, kHugeFrom = std::size_t(4) << 20;
+    std::size_t stride_, columns_, bytes_ = 0, mapped_ = 0;
+    void* map_ = nullptr;
+    std::unique_ptr<double[]> owned_;
+    double* data_ = nullptr;
+};
+
+// Fills columns 1..n of a ColumnBlock with the positions X_1..X_n of consecutive samples: a few
+// samples are staged as rows (contiguous copies), then written out column by column, whole
+// cache lines at a time, instead of n scattered stores per sample.
+class ColumnWriter {
+  public:
+    ColumnWriter(ColumnBlock& block, std::size_t n) : block_(block), n_(n), stage_(kStage * n) {}
+    void add(const double* x) {
+        std::memcpy(stage_.data() + staged_ * n_, x, sizeof(double) * n_);
+        if (++staged_ == kStage) flush();
+    }
+    void flush() {
+        for (std::size_t i = 0; i < n_; ++i) {
+            double* column = block_.column(i + 1) + written_;
+            const double* from = stage_.data() + i;
+            for (std::size_t s = 0; s < staged_; ++s) column[s] = from[s * n_];
+        }
+        written_ += staged_;
+        staged_ = 0;
+    }
+    std::size_t written() const { return written_ + staged_; }
+
+  private:
+    static constexpr std::size_t kStage = 8;  // one cache line of each column
+    ColumnBlock& block_;
+    std::size_t n_, written_ = 0, staged_ = 0;
+    std::vector<double> stage_;
+};
 
 }  // namespace chainlab::detail

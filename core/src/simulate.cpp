@@ -10,6 +10,7 @@
 
 #include "chainlab/batch.hpp"
 #include "chainlab/dynamics.hpp"
+#include "correlation_engine.hpp"
 #include "dense_grid.hpp"
 #include "exciter_sampler.hpp"
 #include "steppers/chain_kernel.hpp"
@@ -388,27 +389,33 @@ bool runWindowed(const Scenario& scenario, BatchResult& result) {
     while (first > 0 && static_cast<double>(first - 1) * grid.h >= from) --first;
     while (static_cast<double>(first) * grid.h < from) ++first;
     const auto last = static_cast<std::int64_t>(std::floor(scenario.run.tauEnd / grid.h + 1e-9));
-    // Samples row by row (one contiguous copy each), transposed into columns at the end.
+    // One block of columns (X_0, X_1..X_n) that the analysis reads where the sampler wrote.
     const auto expected = static_cast<std::size_t>(std::max<std::int64_t>(0, last - first + 1));
-    SeriesWindow window;
-    window.h = grid.h;
-    window.X.assign(n + 1, {});
-    window.tau.reserve(expected);
-    window.X[0].reserve(expected);
-    std::vector<double> rows;
-    rows.reserve(expected * n);
+    detail::ColumnBlock columns(n + 1, expected);
+    detail::ColumnWriter writer(columns, n);
+    std::vector<double> tauWindow;
+    tauWindow.reserve(expected);
+    double* x0Column = columns.column(0);
     detail::ExciterSampler exciter(scenario.excitation, grid.h);
+    bool overflow = false;  // more samples than the grid has: never expected, but then the
+                            // Simulator path runs
     auto deliver = [&](double tau, const double* state) {
-        window.tau.push_back(tau);
-        window.X[0].push_back(exciter(tau));
-        rows.insert(rows.end(), state, state + n);
+        if (tauWindow.size() == expected) {
+            overflow = true;
+            return;
+        }
+        x0Column[tauWindow.size()] = exciter(tau);
+        tauWindow.push_back(tau);
+        writer.add(state);
     };
     if (first == 0) deliver(0.0, y.data());
     grid.nextSample = std::max<std::int64_t>(first, 1);
     std::vector<double> scratch;
     const detail::GridResult run =
         detail::sampleOnGrid(*engine, grid, scenario.run.tauEnd, deliver, nullptr, scratch);
-    if (run.status != RunStatus::Finished) return false;  // the Simulator path reports it
+    if (run.status != RunStatus::Finished || overflow)
+        return false;  // the Simulator path
+                       // reports it
     // The state at exactly τ_end, as Simulator::stateAt.
     std::uint64_t steps = run.steps;
     const double tauEnd = scenario.run.tauEnd;
@@ -423,25 +430,20 @@ bool runWindowed(const Scenario& scenario, BatchResult& result) {
     } catch (const std::exception&) {
         return false;
     }
-    const std::size_t count = window.tau.size();
-    for (std::size_t i = 1; i <= n; ++i) window.X[i].resize(count);
-    constexpr std::size_t kBlock = 32;  // samples per block: the rows stay in cache
-    for (std::size_t k0 = 0; k0 < count; k0 += kBlock) {
-        const std::size_t k1 = std::min(count, k0 + kBlock);
-        for (std::size_t i = 0; i < n; ++i) {
-            double* column = window.X[i + 1].data();
-            for (std::size_t k = k0; k < k1; ++k) column[k] = rows[k * n + i];
-        }
-    }
+    writer.flush();
+    detail::WindowView window;
+    window.count = tauWindow.size();
+    window.tau = tauWindow.data();
+    for (std::size_t i = 0; i <= n; ++i) window.X.push_back(columns.column(i));
     result.outcome.status = RunStatus::Finished;
     result.outcome.tau = static_cast<double>(last) * grid.h;
     result.outcome.stats.method = scenario.resolvedMethod();
     result.outcome.stats.steps = steps;
     result.outcome.stats.rhsEvaluations = counters.rhs + dynamics.rhsEvaluations();
     result.outcome.stats.jacobianEvaluations = counters.jacobian + dynamics.jacobianEvaluations();
-    result.summary =
-        analyseSteadyState(window, scenario.run.samplesPerPeriod, scenario.analysis.windowPeriods,
-                           scenario.excitation.Omega, scenario.excitation.phase);
+    result.summary = detail::analyseWindow(window, scenario.run.samplesPerPeriod,
+                                           scenario.analysis.windowPeriods,
+                                           scenario.excitation.Omega, scenario.excitation.phase);
     return true;
 }
 
