@@ -242,7 +242,6 @@ class LaneWorker {
         g.rtol[l] = s.run.rtol * lanes::kTolScale;
         g.maxStep[l] = period / 4.0;
         g.t[l] = g.tOld[l] = 0.0;
-        g.phaseTau[l] = NAN;
         g.h[l] = c.gridH / 16.0;
         g.tauEnd[l] = c.tauEnd;
         double y0[M] = {}, f0[M];

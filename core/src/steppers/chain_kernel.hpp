@@ -10,6 +10,7 @@
 #include <cstdint>
 
 #include "chainlab/dynamics.hpp"
+#include "fast_math.hpp"
 
 // The exciter's loop over stage offsets: one offset per SIMD lane, also at -O2 (OpenMP's simd
 // directive, as chainlab_core is built; plain loop otherwise).
@@ -35,6 +36,23 @@ constexpr TaylorTable makeTaylorTable() {
     return table;
 }
 inline constexpr TaylorTable kTaylor = makeTaylorTable();
+
+// The Taylor polynomials of sin d and cos d for |d| ≤ |w|: sin up to d^top, cos up to d^(top+1),
+// top odd, the smallest whose next term |w|^(top+2)/(top+2)! is below 1e-18 (the bounds are
+// ((top+2)! 1e-18)^(1/(top+2)), rounded down); 21 up to kTaylorMaxOffset, libm beyond.
+constexpr double kTaylorMaxOffset = 1.6;
+inline __attribute__((always_inline)) double taylorTop(double w) {
+    const double a = std::fabs(w);  // selects, no branches: vectorises over lanes
+    double top = 21.0;
+    top = a <= 1.206 ? 19.0 : top;
+    top = a <= 0.895 ? 17.0 : top;
+    top = a <= 0.6267 ? 15.0 : top;
+    top = a <= 0.4052 ? 13.0 : top;
+    top = a <= 0.2337 ? 11.0 : top;
+    top = a <= 0.1134 ? 9.0 : top;
+    top = a <= 0.04147 ? 7.0 : top;
+    return top;
+}
 
 struct ChainKernel {
     std::size_t n = 0;
@@ -71,21 +89,24 @@ struct ChainKernel {
 
     // X_0, X_0' at the times t + c_s h, s < count, from one sincos at t: the offsets Ω c_s h
     // are small (|Ω h| ≤ π/2 for steps of at most T/4), so their sin/cos are short Taylor
-    // polynomials (truncation < 1e-18) and angle addition does the rest (a few ulp).
+    // polynomials (truncation < 1e-18, degree by |Ω h|) and angle addition does the rest (a few
+    // ulp). The phase's sincos is fastmath's, as in the SIMD lanes (bit-identical to them).
     void exciterAt(double t, double h, const double* c, int count, double* xe, double* ve) const {
         const double psi = Omega * t + phase;
-        const double C = std::cos(psi), S = std::sin(psi);
+        double S, C;
+        fastmath::sinCos(psi, S, C);
         const double w = Omega * h;
         const double* tk = kTaylor.t;
-        if (std::fabs(w) <= 1.6) {
-            // One offset per SIMD lane; per offset the Horner steps of the scalar loop.
+        if (std::fabs(w) <= kTaylorMaxOffset) {
+            const int top = static_cast<int>(taylorTop(w));
+            // One offset per SIMD lane; per offset the Horner steps of the lanes.
             CHAINLAB_KERNEL_SIMD
             for (int s = 0; s < count; ++s) {
                 const double d = w * c[s];
                 const double z = d * d;
-                double ps = tk[21], pc = tk[22];
-                for (int k = 19; k >= 3; k -= 2) ps = tk[k] + z * ps;
-                for (int k = 20; k >= 2; k -= 2) pc = tk[k] + z * pc;
+                double ps = tk[top], pc = tk[top + 1];
+                for (int k = top - 2; k >= 3; k -= 2) ps = tk[k] + z * ps;
+                for (int k = top - 1; k >= 2; k -= 2) pc = tk[k] + z * pc;
                 const double sd = d + d * z * ps;
                 const double cd = 1.0 + z * pc;
                 xe[s] = a0 * (C * cd - S * sd);
@@ -101,9 +122,12 @@ struct ChainKernel {
         }
     }
 
+    // Inlined into every stage of the steppers (a call per stage costs as much as n = 3's
+    // arithmetic).
     template <std::size_t N>
-    void rhsWithExciter(const double* __restrict y, double* __restrict f, double xe,
-                        double ve) const {
+    inline __attribute__((always_inline)) void rhsWithExciter(const double* __restrict y,
+                                                              double* __restrict f, double xe,
+                                                              double ve) const {
         const std::size_t m = N > 0 ? N : n;
         const double* __restrict X = y;
         const double* __restrict V = y + m;

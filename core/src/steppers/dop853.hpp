@@ -22,6 +22,8 @@
 
 #include <boost/numeric/odeint/stepper/stepper_categories.hpp>
 
+#include "fast_math.hpp"
+
 // The loops over components: vectorised also at -O2, whose cost model would keep them scalar
 // (needs OpenMP's simd directive: -fopenmp or -fopenmp-simd, as chainlab_core is built). Only
 // independent per-component operations and max-reductions (exact in any order) are in them.
@@ -333,7 +335,7 @@ class Dop853Dense {
                 checkUnderflow();
                 continue;
             }
-            const double fac11 = std::pow(err, 0.125);
+            const double fac11 = fastmath::root8(err);  // as the lanes: pow does not vectorise
             double fac = std::max(kFacc2, std::min(kFacc1, fac11 / kSafe));
             double hNew = h / fac;
             if (err <= 1.0) {

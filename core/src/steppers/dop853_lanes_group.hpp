@@ -4,12 +4,9 @@
 // dop853_lanes.cpp). The stage combinations, the 8th-order solution, the error norms, the step
 // control and the dense output are Dop853Dense's expressions in the same order (the zeros of the
 // tableau drop out at compile time, as they are skipped there) and the right-hand side is
-// ChainKernel's; with the exciter phase from libm and pow for err^(1/8), as there, every lane
-// computes the scalar stepper's numbers bit for bit (CHAINLAB_EXACT_LANES, the default).
-// CHAINLAB_EXACT_LANES=0 takes the phase from the vectorised sinCos below (within 1 ulp) and
-// err^(1/8) as sqrt(sqrt(sqrt(err))): ~30 % faster on W5, equal to the scalar path only to
-// rounding (steps within a few in 10^7, end states within the tolerance), which breaks the
-// tests that compare runBatch with single runs exactly.
+// ChainKernel's, with the same inline elementary functions (fast_math.hpp: the exciter's phase
+// by fastmath::sinCos, err^(1/8) by fastmath::root8), so every lane computes the scalar
+// stepper's numbers bit for bit.
 #pragma once
 
 #include <cmath>
@@ -20,6 +17,7 @@
 #include "chain_kernel.hpp"
 #include "dop853.hpp"
 #include "dop853_lanes.hpp"
+#include "fast_math.hpp"
 
 #define CHAINLAB_LANE_INLINE inline __attribute__((always_inline))
 // The loops over the lanes: independent by construction, vectorised whatever the cost model.
@@ -32,57 +30,6 @@ constexpr int L = kLanes;
 // Dop853Dense's tolerance scale and step-control constants (private there).
 constexpr double kTolScale = 0.2;
 constexpr double kSafe = 0.9, kFacc1 = 1.0 / 0.333, kFacc2 = 1.0 / 6.0;
-#ifndef CHAINLAB_EXACT_LANES
-#define CHAINLAB_EXACT_LANES 1
-#endif
-constexpr bool kExactLanes = CHAINLAB_EXACT_LANES != 0;
-
-// sin and cos of x (|x| < 2^30) for one lane, branch-free so that the lane loop vectorises.
-CHAINLAB_LANE_INLINE void sinCos(double x, double& s, double& c) {
-    constexpr double kTwoOverPi = 6.36619772367581382433e-01;
-    constexpr double kP1 = 1.57079632673412561417e+00;  // π/2 in three parts (fdlibm)
-    constexpr double kP2 = 6.07710050630396597660e-11;
-    constexpr double kP3 = 2.02226624871116645580e-21;
-    constexpr double kRound = 6755399441055744.0;  // 1.5 · 2^52: adding it rounds to an integer
-    const double shifted = x * kTwoOverPi + kRound;
-    std::int64_t bits;
-    std::memcpy(&bits, &shifted, sizeof bits);
-    const double q = shifted - kRound;
-    const double r = ((x - q * kP1) - q * kP2) - q * kP3;
-    const double z = r * r;
-    const double sr =
-        r +
-        r * z *
-            (-1.66666666666666324348e-01 +
-             z * (8.33333333332248946124e-03 +
-                  z * (-1.98412698298579493134e-04 +
-                       z * (2.75573137070700676789e-06 +
-                            z * (-2.50507602534068634195e-08 + z * 1.58969099521155010221e-10)))));
-    const double pc =
-        z * (4.16666666666666019037e-02 +
-             z * (-1.38888888888741095749e-03 +
-                  z * (2.48015872894767294178e-05 +
-                       z * (-2.75573143513906633035e-07 +
-                            z * (2.08757232129817482790e-09 + z * -1.13596475577881948265e-11)))));
-    const double hz = 0.5 * z, w = 1.0 - hz;
-    const double cr = w + (((1.0 - w) - hz) + z * pc);
-    const std::int64_t n = bits & 3;
-    const double s0 = (n & 1) ? cr : sr, c0 = (n & 1) ? sr : cr;
-    s = (n & 2) ? -s0 : s0;
-    c = ((n + 1) & 2) ? -c0 : c0;
-}
-
-// ps ← kTaylor.t[q] + z ps for q = Q, Q − 2, ..., down to 2 or 3 (ChainKernel::exciterAt's
-// loops), unrolled so that the loop over the lanes around it vectorises.
-template <int Q>
-CHAINLAB_LANE_INLINE double horner(double z, double p) {
-    if constexpr (Q >= 2) {
-        return horner<Q - 2>(z, kTaylor.t[Q] + z * p);
-    } else {
-        return p;
-    }
-}
-
 template <int N>
 struct LaneGroup {
     static constexpr int M = 2 * N;
@@ -95,7 +42,7 @@ struct LaneGroup {
     alignas(64) double a0[L], Om[L], ph[L], atol[L], rtol[L], maxStep[L];
     alignas(64) double t[L], h[L], hs[L], tOld[L], lastStep[L];
     alignas(64) double xe[16][L], ve[16][L];
-    alignas(64) double phaseTau[L], phaseCos[L], phaseSin[L];  // libm's at τ = phaseTau
+    alignas(64) double phaseCos[L], phaseSin[L];  // of Ω t + φ at the t of the last try
     alignas(64) double err5[L], err3[L];
     // Lane flags as 0/1 doubles (vectorise as masks): a cell in the lane, last try rejected,
     // this try accepted, the lane failed, dense output needed.
@@ -135,44 +82,114 @@ struct LaneGroup {
         }
     }
 
-    // ChainKernel::exciterAt(t, hs, c, 16) for every lane (phase by sinCos).
-    CHAINLAB_LANE_INLINE void exciter() {
-        alignas(64) double C[L], S[L], w[L];
-        if constexpr (kExactLanes) {
-            for (int l = 0; l < L; ++l) {  // libm, as the scalar stepper; a retry reuses it
-                if (t[l] != phaseTau[l]) {
-                    const double psi = Om[l] * t[l] + ph[l];
-                    phaseCos[l] = std::cos(psi);
-                    phaseSin[l] = std::sin(psi);
-                    phaseTau[l] = t[l];
-                }
-                C[l] = phaseCos[l];
-                S[l] = phaseSin[l];
+    // The phase of ChainKernel::exciterAt at the t of this try, for every lane.
+    CHAINLAB_LANE_INLINE void exciterPhase() {
+        CHAINLAB_LANES fastmath::sinCosReduced(Om[l] * t[l] + ph[l], phaseSin[l], phaseCos[l]);
+        for (int l = 0; l < L; ++l) {  // fastmath::sinCos's libm range (never in practice)
+            const double psi = Om[l] * t[l] + ph[l];
+            if (!(std::fabs(psi) <= fastmath::kSinCosLimit)) {
+                phaseSin[l] = std::sin(psi);
+                phaseCos[l] = std::cos(psi);
             }
-        } else {
-            CHAINLAB_LANES sinCos(Om[l] * t[l] + ph[l], S[l], C[l]);
         }
-        CHAINLAB_LANES w[l] = Om[l] * hs[l];
-        const double* tt = kTaylor.t;
-        for (int s = 0; s < 16; ++s) {
+    }
+
+    // ps ← t_q + z ps, pc ← t_{q+1} + z pc for q = Q, Q − 2, ..., 3 (ChainKernel::exciterAt's
+    // Horner loops), with the lane's coefficients cs, cc: zeros above the lane's own top keep the
+    // sums at +0 until its top coefficient, so the lane computes exactly the sum that starts
+    // there, as the scalar loop does.
+    template <int Q>
+    static CHAINLAB_LANE_INLINE void horner(double z, const double (*cs)[L], const double (*cc)[L],
+                                            int l, double& ps, double& pc) {
+        if constexpr (Q >= 3) {
+            ps = cs[(Q - 3) / 2][l] + z * ps;
+            pc = cc[(Q - 3) / 2][l] + z * pc;
+            horner<Q - 2>(z, cs, cc, l, ps, pc);
+        }
+    }
+    template <int Q>
+    CHAINLAB_LANE_INLINE void offsets(int from, int to, const double* w, const double* top) {
+        alignas(64) double cs[10][L], cc[10][L];  // t_q and t_{q+1} for q = 3, 5, ..., 21
+        for (int j = 0; j < 10; ++j) {
+            const double q = 3.0 + 2.0 * j;
+            const double ts = kTaylor.t[3 + 2 * j], tc = kTaylor.t[4 + 2 * j];
             CHAINLAB_LANES {
+                cs[j][l] = q <= top[l] ? ts : 0.0;
+                cc[j][l] = q <= top[l] ? tc : 0.0;
+            }
+        }
+        for (int s = from; s < to; ++s) {
+            CHAINLAB_LANES {
+                const double C = phaseCos[l], S = phaseSin[l];
                 const double d = w[l] * T::c[s];
                 const double z = d * d;
-                const double ps = horner<19>(z, tt[21]), pc = horner<20>(z, tt[22]);
+                double ps = 0.0, pc = 0.0;
+                horner<Q>(z, cs, cc, l, ps, pc);
+                pc = kTaylor.t[2] + z * pc;
                 const double sd = d + d * z * ps;
                 const double cd = 1.0 + z * pc;
-                xe[s][l] = a0[l] * (C[l] * cd - S[l] * sd);
-                ve[s][l] = -a0[l] * Om[l] * (S[l] * cd + C[l] * sd);
+                xe[s][l] = a0[l] * (C * cd - S * sd);
+                ve[s][l] = -a0[l] * Om[l] * (S * cd + C * sd);
             }
         }
+    }
+
+    // ChainKernel::exciterAt's X_0, X_0' for the stages from ≤ s < to of every lane, step hh,
+    // from the phase of exciterPhase; the Horner sums as long as the highest degree of the lanes.
+    CHAINLAB_LANE_INLINE void exciterOffsets(int from, int to, const double* hh) {
+        alignas(64) double w[L], top[L];
+        CHAINLAB_LANES {
+            w[l] = Om[l] * hh[l];
+            top[l] = taylorTop(w[l]);
+        }
+        double kmax = 7.0;
+        for (int l = 0; l < L; ++l) kmax = kmax < top[l] ? top[l] : kmax;
+        switch (static_cast<int>(kmax)) {
+            case 7:
+                offsets<7>(from, to, w, top);
+                break;
+            case 9:
+                offsets<9>(from, to, w, top);
+                break;
+            case 11:
+                offsets<11>(from, to, w, top);
+                break;
+            case 13:
+                offsets<13>(from, to, w, top);
+                break;
+            case 15:
+                offsets<15>(from, to, w, top);
+                break;
+            case 17:
+                offsets<17>(from, to, w, top);
+                break;
+            case 19:
+                offsets<19>(from, to, w, top);
+                break;
+            default:
+                offsets<21>(from, to, w, top);
+                break;
+        }
         for (int l = 0; l < L; ++l) {
-            if (std::fabs(w[l]) <= 1.6) continue;  // a step beyond T/4: libm for the offsets
-            for (int s = 0; s < 16; ++s) {
+            if (std::fabs(w[l]) <= kTaylorMaxOffset) continue;  // beyond T/4: libm, as there
+            for (int s = from; s < to; ++s) {
+                const double C = phaseCos[l], S = phaseSin[l];
                 const double d = w[l] * T::c[s];
                 const double sd = std::sin(d), cd = std::cos(d);
-                xe[s][l] = a0[l] * (C[l] * cd - S[l] * sd);
-                ve[s][l] = -a0[l] * Om[l] * (S[l] * cd + C[l] * sd);
+                xe[s][l] = a0[l] * (C * cd - S * sd);
+                ve[s][l] = -a0[l] * Om[l] * (S * cd + C * sd);
             }
+        }
+    }
+
+    // The stages of a try: 1..11 and 12 (c_12 = c_11 = 1: the same values); the dense output's
+    // 13..15 only in prepareDense. Stage 0 is FSAL's f(t_old).
+    CHAINLAB_LANE_INLINE void exciter() {
+        exciterPhase();
+        exciterOffsets(1, 12, hs);
+        CHAINLAB_LANES {
+            xe[12][l] = xe[11][l];
+            ve[12][l] = ve[11][l];
         }
     }
 
@@ -245,15 +262,13 @@ struct LaneGroup {
                 err3[l] = err3[l] < q3 ? q3 : err3[l];
             }
         }
-        // err and err^(1/8) lane by lane: sqrt and pow are library calls (errno) that do not
-        // vectorise.
         alignas(64) double errv[L], fac11v[L];
-        for (int l = 0; l < L; ++l) {
+        CHAINLAB_LANES {
             double deno = err5[l] + 0.01 * err3[l];
-            if (deno <= 0.0) deno = 1.0;
+            deno = deno <= 0.0 ? 1.0 : deno;
             const double err = std::fabs(hs[l]) * err5[l] / std::sqrt(deno);
             errv[l] = err;
-            fac11v[l] = kExactLanes ? std::pow(err, 0.125) : std::sqrt(std::sqrt(std::sqrt(err)));
+            fac11v[l] = fastmath::root8(err);
         }
         CHAINLAB_LANES {
             const double hh = hs[l], err = errv[l], fac11 = fac11v[l];
@@ -335,6 +350,7 @@ struct LaneGroup {
         for (int j = 0; j < 16; ++j) kp[j] = &k[j];
         kp[0] = &k[12];
         kp[12] = &k[0];
+        exciterOffsets(13, 16, lastStep);  // the phase is still the accepted try's, at t_old
         stage<13>(xOld, lastStep, kp);
         stage<14>(xOld, lastStep, kp);
         stage<15>(xOld, lastStep, kp);
