@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <complex>
+#include <limits>
 
 #include "correlation_engine.hpp"
 
@@ -74,36 +75,92 @@ SteadyStateSummary analyseWindow(const WindowView& window, int samplesPerPeriod,
     const std::size_t n = window.X.size() - 1;
     const double* x0 = window.X[0];
     bool allIn = n > 0, allAnti = n > 0;
-    // e^{−iψ} on the window's samples, ψ = Ωτ + phase of X_0: the same for every oscillator.
-    std::vector<double> cosPsi(W), sinPsi(W);
-    for (std::size_t s = 0; s < W; ++s) {
-        const double psi = Omega * window.tau[first + s] + exciterPhase;
+    // e^{−iψ}, ψ = Ωτ + phase of X_0, on the samples of the segment the correlations read (the
+    // window and its history of lags − 1 samples before it): the same for every oscillator.
+    const std::size_t history = lags - 1, segment = first - history;
+    std::vector<double> cosPsi(W + history), sinPsi(W + history);
+    double psiMax = 0.0;
+    for (std::size_t s = 0; s < W + history; ++s) {
+        const double psi = Omega * window.tau[segment + s] + exciterPhase;
         cosPsi[s] = std::cos(psi);
         sinPsi[s] = std::sin(psi);
+        psiMax = std::max(psiMax, std::fabs(psi));
     }
-    detail::CrossCorrelator correlator(count, W, lags);
+    const double* cosW = cosPsi.data() + history;
+    const double* sinW = sinPsi.data() + history;
+    // Against X_0: when X_0 is the exciter a0 cos ψ on the whole segment (to the rounding of ψ),
+    // r(J) = (a0/W) Σ X cos(ψ − θ_J) = (a0/W) (C cos θ_J + S sin θ_J), θ_J = Ω (τ_first −
+    // τ_{first−J}), with C, S the harmonic's sums: no transform. Otherwise (an Ω changed during
+    // the window) X_0 is correlated as any series.
+    double a0 = 0.0;
+    bool pureExciter = false;
+    {
+        double xc = 0.0, cc = 0.0;
+#pragma omp simd reduction(+ : xc, cc)
+        for (std::size_t s = 0; s < W; ++s) {
+            xc += x0[first + s] * cosW[s];
+            cc += cosW[s] * cosW[s];
+        }
+        if (cc > 0.25 * static_cast<double>(W)) {
+            a0 = xc / cc;
+            const double tolerance =
+                std::fabs(a0) * (1e-13 + 32.0 * std::numeric_limits<double>::epsilon() * psiMax);
+            pureExciter = true;
+            for (std::size_t s = 0; s < W + history && pureExciter; ++s) {
+                pureExciter = std::fabs(x0[segment + s] - a0 * cosPsi[s]) <= tolerance;
+            }
+        }
+    }
+    std::vector<double> cosTheta(lags), sinTheta(lags);
+    for (std::size_t J = 0; J < lags && pureExciter; ++J) {
+        const double theta = Omega * (window.tau[first] - window.tau[first - J]);
+        cosTheta[J] = std::cos(theta);
+        sinTheta[J] = std::sin(theta);
+    }
+    const double norm = 1.0 / static_cast<double>(W);
+    detail::SegmentCorrelator correlator(count, W, lags);
     for (std::size_t i = 1; i <= n; ++i) {
         const double* x = window.X[i];
         OscillatorSummary o;
         o.i = i;
-        const auto [lo, hi] = std::minmax_element(x + first, x + count);
-        o.minX = *lo;
-        o.maxX = *hi;
+        // Vectorised reductions (a finite window; its order of summation is fixed per build).
+        double lo = x[first], hi = x[first];
+#pragma omp simd reduction(min : lo) reduction(max : hi)
+        for (std::size_t s = first; s < count; ++s) {
+            lo = std::min(lo, x[s]);
+            hi = std::max(hi, x[s]);
+        }
+        o.minX = lo;
+        o.maxX = hi;
         o.range = o.maxX - o.minX;
         o.amplitude = 0.5 * o.range;
         // First harmonic at Ω over whole periods: (2/W) Σ X e^{−iψ}.
-        double re = 0.0, im = 0.0;
+        double C = 0.0, S = 0.0;
         const double* xw = x + first;
+#pragma omp simd reduction(+ : C, S)
         for (std::size_t s = 0; s < W; ++s) {
-            re += xw[s] * cosPsi[s];
-            im += xw[s] * -sinPsi[s];
+            C += xw[s] * cosW[s];
+            S += xw[s] * sinW[s];
         }
-        std::complex<double> sum(re, im);
+        std::complex<double> sum(C, -S);
         sum *= 2.0 / static_cast<double>(W);
         o.harmonicAmplitude = std::abs(sum);
         o.harmonicPhase = std::arg(sum);
-        const CorrelationCurve vsExciter = correlator.correlate(x, x0);
+        // The neighbour first: with X_0 transformed too, the correlator's cache then holds X_0,
+        // X_{i−1}, X_i when X_{i+1} comes, and replaces X_{i−1}.
         const CorrelationCurve vsNeighbour = correlator.correlate(x, window.X[i - 1]);
+        CorrelationCurve vsExciter;
+        if (pureExciter) {
+            vsExciter.shift.resize(lags);
+            vsExciter.r.resize(lags);
+            for (std::size_t J = 0; J < lags; ++J) {
+                vsExciter.shift[J] = static_cast<double>(J) / static_cast<double>(lags);
+                vsExciter.r[J] = a0 * norm * (C * cosTheta[J] + S * sinTheta[J]);
+            }
+            detail::locateMaximum(vsExciter);
+        } else {
+            vsExciter = correlator.correlate(x, x0);
+        }
         o.dtauMax = vsExciter.dtauMax;
         o.rMax = vsExciter.rMax;
         o.dtauMaxNeighbour = vsNeighbour.dtauMax;

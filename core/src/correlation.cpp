@@ -37,6 +37,17 @@ std::size_t fftSize(std::size_t minimum) {
     return best;
 }
 
+// For SegmentCorrelator: the smallest N ≥ minimum of the form 2^a or 5·2^a. FFTW_ESTIMATE's
+// plans for these ran at ~1 ns per point (r2c + c2r) here, those with 3² or 3³ at 1.4-1.8 ns:
+// for W4's segment (≥ 4398) 5120 points took 12 µs, 4500 (fftSize) 18 µs.
+std::size_t fastFftSize(std::size_t minimum) {
+    std::size_t p2 = 4;
+    while (p2 < minimum) p2 *= 2;
+    std::size_t p5 = 5 * 4;
+    while (p5 < minimum) p5 *= 2;
+    return std::min(p2, p5);
+}
+
 struct FftwFree {
     void operator()(void* p) const { fftw_free(p); }
 };
@@ -162,6 +173,118 @@ CorrelationCurve CrossCorrelator::correlate(const double* xi, const double* xj) 
         fftw_execute_dft_c2r(fft_->plans.inverse, P, r);  // destroys P: scratch
         const double scale = norm / static_cast<double>(N_);
         for (std::size_t J = 0; J < lags_; ++J) curve.r[J] = r[J] * scale;
+    } else {
+        for (std::size_t J = 0; J < lags_; ++J) {
+            const double* a = xi + first;
+            const double* b = xj + first - J;
+            double sum = 0.0;
+            for (std::size_t I = 0; I < W_; ++I) sum += a[I] * b[I];
+            curve.r[J] = sum * norm;
+        }
+    }
+    for (std::size_t J = 0; J < lags_; ++J) {
+        curve.shift[J] = static_cast<double>(J) / static_cast<double>(lags_);
+    }
+    locateMaximum(curve);
+    return curve;
+}
+
+struct SegmentCorrelator::Fft {
+    Plans plans;
+    FftwArray<double> input, output;
+    FftwArray<fftw_complex> spectra;  // kSlots cached spectra of N/2+1
+    FftwArray<fftw_complex> product;
+    std::size_t bins = 0;
+    // Non-const on purpose: it hands out the spectra for writing.
+    std::complex<double>* slot(int k) {  // NOLINT(readability-make-member-function-const)
+        return reinterpret_cast<std::complex<double>*>(spectra.get() +
+                                                       static_cast<std::size_t>(k) * bins);
+    }
+};
+
+SegmentCorrelator::SegmentCorrelator(std::size_t count, std::size_t windowSamples, std::size_t lags)
+    : count_(count), W_(windowSamples), lags_(lags) {
+    valid_ = lags > 0 && windowSamples > 0 && count >= windowSamples + lags - 1;
+    if (!valid_) return;
+    useFft_ = windowSamples * lags > kDirectLimit;
+    if (!useFft_) return;
+    N_ = fastFftSize(windowSamples + 2 * (lags - 1));
+    fft_ = std::make_unique<Fft>();
+    fft_->plans = plansFor(N_);
+    fft_->bins = N_ / 2 + 1;
+    fft_->input = fftwArray<double>(N_);
+    fft_->output = fftwArray<double>(N_);
+    fft_->spectra = fftwArray<fftw_complex>(kSlots * fft_->bins);
+    fft_->product = fftwArray<fftw_complex>(fft_->bins);
+    // The padding after the segment is never written again (an out-of-place r2c keeps its input).
+    std::fill(fft_->input.get(), fft_->input.get() + N_, 0.0);
+}
+
+SegmentCorrelator::~SegmentCorrelator() = default;
+
+const std::complex<double>* SegmentCorrelator::spectrum(const double* x) {
+    int lru = 0;
+    for (int k = 0; k < kSlots; ++k) {
+        if (cached_[k] == x) {
+            lastUse_[k] = ++clock_;
+            return fft_->slot(k);
+        }
+        if (lastUse_[k] < lastUse_[lru]) lru = k;
+    }
+    const std::size_t length = W_ + lags_ - 1;
+    std::memcpy(fft_->input.get(), x + (count_ - length), sizeof(double) * length);
+    std::complex<double>* out = fft_->slot(lru);
+    fftw_execute_dft_r2c(fft_->plans.forward, fft_->input.get(),
+                         reinterpret_cast<fftw_complex*>(out));
+    cached_[lru] = x;
+    lastUse_[lru] = ++clock_;
+    return out;
+}
+
+CorrelationCurve SegmentCorrelator::correlate(const double* xi, const double* xj) {
+    CorrelationCurve curve;
+    if (!valid_) return curve;
+    const double norm = 1.0 / static_cast<double>(W_);
+    const std::size_t first = count_ - W_;
+    curve.shift.resize(lags_);
+    curve.r.resize(lags_);
+    if (useFft_) {
+        const std::complex<double>* A = spectrum(xi);
+        const std::complex<double>* B = spectrum(xj);
+        fftw_complex* P = fft_->product.get();
+        for (std::size_t k = 0; k < fft_->bins; ++k) {
+            const double ar = A[k].real(), ai = A[k].imag(), br = B[k].real(), bi = B[k].imag();
+            P[k][0] = ar * br + ai * bi;
+            P[k][1] = ai * br - ar * bi;
+        }
+        double* r = fft_->output.get();
+        fftw_execute_dft_c2r(fft_->plans.inverse, P, r);  // destroys P: scratch
+        // The history: xi at segment indices m < lags − 1 (before the window), paired with xj
+        // at m − J.
+        const double* a = xi + (first - (lags_ - 1));
+        const double* b = xj + (first - (lags_ - 1));
+        const double scale = 1.0 / static_cast<double>(N_);
+        const std::size_t history = lags_ - 1;
+        for (std::size_t J = 0; J < lags_; ++J) {
+            // Σ_{m=J}^{lags−2} a[m] b[m−J] in 8 partial sums: a single sum is bound by the
+            // latency of its additions (this loop was a third of the analysis).
+            double s0 = 0.0, s1 = 0.0, s2 = 0.0, s3 = 0.0, s4 = 0.0, s5 = 0.0, s6 = 0.0, s7 = 0.0;
+            std::size_t m = J;
+            const double* bJ = b - J;
+            for (; m + 8 <= history; m += 8) {
+                s0 += a[m] * bJ[m];
+                s1 += a[m + 1] * bJ[m + 1];
+                s2 += a[m + 2] * bJ[m + 2];
+                s3 += a[m + 3] * bJ[m + 3];
+                s4 += a[m + 4] * bJ[m + 4];
+                s5 += a[m + 5] * bJ[m + 5];
+                s6 += a[m + 6] * bJ[m + 6];
+                s7 += a[m + 7] * bJ[m + 7];
+            }
+            double head = ((s0 + s4) + (s1 + s5)) + ((s2 + s6) + (s3 + s7));
+            for (; m < history; ++m) head += a[m] * bJ[m];
+            curve.r[J] = (r[J] * scale - head) * norm;
+        }
     } else {
         for (std::size_t J = 0; J < lags_; ++J) {
             const double* a = xi + first;

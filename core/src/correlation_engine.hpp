@@ -47,6 +47,36 @@ class CrossCorrelator {
     std::size_t lastUse_[2] = {0, 0}, clock_ = 0;
 };
 
+// The same curves as CrossCorrelator, for pairs whose delayed series is also, in another pair,
+// the windowed one (a chain against its left neighbours): each series is transformed once, over
+// its whole segment [count − W − lags + 1, count), zero-padded to N ≥ W + 2 lags − 2 so that
+// IFFT(A·conj(B))[J] is the lag-J sum over the whole segment without a cyclic wrap; the terms of
+// the window's history (the first lags − 1 samples of xi) are then subtracted, summed directly
+// (lags²/2 products, cheaper than a transform). One forward transform per series and one inverse
+// per pair, instead of two forward ones and an inverse. Same results up to rounding.
+class SegmentCorrelator {
+  public:
+    SegmentCorrelator(std::size_t count, std::size_t windowSamples, std::size_t lags);
+    ~SegmentCorrelator();
+    SegmentCorrelator(const SegmentCorrelator&) = delete;
+    SegmentCorrelator& operator=(const SegmentCorrelator&) = delete;
+
+    // As CrossCorrelator::correlate; the spectra of the last three series used are kept (by
+    // address, least recently used replaced): X_i against X_0 and X_{i−1} transforms only X_i.
+    CorrelationCurve correlate(const double* xi, const double* xj);
+
+  private:
+    static constexpr int kSlots = 3;
+    struct Fft;
+    const std::complex<double>* spectrum(const double* x);
+
+    std::size_t count_, W_, lags_, N_ = 0;
+    bool valid_ = false, useFft_ = false;
+    std::unique_ptr<Fft> fft_;
+    const double* cached_[kSlots] = {nullptr, nullptr, nullptr};
+    std::size_t lastUse_[kSlots] = {0, 0, 0}, clock_ = 0;
+};
+
 // A window of samples as analyseSteadyState reads it, wherever the series are stored: X[0] the
 // exciter X_0, X[i] the series of X_i, each of `count` samples at the times tau.
 struct WindowView {

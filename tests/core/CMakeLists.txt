@@ -8,6 +8,7 @@ set(CHAINLAB_CORE_TESTS
   simulator_test.cpp
   io_test.cpp
   lanes_test.cpp
+  window_analysis_test.cpp
   fast_math_test.cpp
 )
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/fast_paths_test.cpp)

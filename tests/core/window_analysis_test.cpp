@@ -1,0 +1,125 @@
+// The steady-state analysis' fast paths against the reference ones: runAnalysed (the window in
+// one column block, no trace) against runAnalysedTrace (every sample through chunks and a
+// WindowCollector) on a long chain (n = 1000, W4's set on a shorter run), and the analysis'
+// correlations (X_0 in closed form when it is the exciter's cosine, the neighbours with one
+// transform per series) against crossCorrelation, the pairwise reference, also when X_0 is not
+// the exciter's cosine (Ω changed during the window).
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <vector>
+
+#include "chainlab/analysis.hpp"
+#include "chainlab/batch.hpp"
+#include "chainlab/correlation.hpp"
+
+namespace chainlab {
+namespace {
+
+void expectSameSummary(const SteadyStateSummary& a, const SteadyStateSummary& b, double tol) {
+    ASSERT_EQ(a.valid, b.valid);
+    ASSERT_EQ(a.oscillators.size(), b.oscillators.size());
+    EXPECT_EQ(a.windowSamples, b.windowSamples);
+    EXPECT_EQ(a.chainRegime, b.chainRegime);
+    for (std::size_t i = 0; i < a.oscillators.size(); ++i) {
+        const OscillatorSummary &x = a.oscillators[i], &y = b.oscillators[i];
+        EXPECT_NEAR(x.amplitude, y.amplitude, tol) << i;
+        EXPECT_NEAR(x.minX, y.minX, tol) << i;
+        EXPECT_NEAR(x.maxX, y.maxX, tol) << i;
+        EXPECT_NEAR(x.harmonicAmplitude, y.harmonicAmplitude, tol) << i;
+        EXPECT_NEAR(x.harmonicPhase, y.harmonicPhase, tol) << i;
+        EXPECT_NEAR(x.dtauMax, y.dtauMax, tol) << i;
+        EXPECT_NEAR(x.rMax, y.rMax, tol) << i;
+        EXPECT_NEAR(x.dtauMaxNeighbour, y.dtauMaxNeighbour, tol) << i;
+        EXPECT_NEAR(x.rMaxNeighbour, y.rMaxNeighbour, tol) << i;
+        EXPECT_EQ(x.regime, y.regime) << i;
+        EXPECT_EQ(x.regimeVsExciter, y.regimeVsExciter) << i;
+    }
+}
+
+TEST(WindowAnalysis, LongChainWindowRunEqualsTheTraceRun) {
+    Scenario s = basicScenario(1000);  // W4: α 1, β 0.1, γ 0.02, a0 0.5, X_i0 0.25
+    s.excitation.Omega = 1.0;
+    s.run.rtol = 1e-8;
+    s.run.atol = 1e-10;
+    s.run.samplesPerPeriod = 200;
+    s.run.tauEnd = 160.0;  // the window (21 periods) plus a transient of 4.5 periods
+    const BatchResult fast = runAnalysed(s), full = runAnalysedTrace(s);
+    ASSERT_EQ(fast.outcome.status, RunStatus::Finished);
+    ASSERT_EQ(full.outcome.status, RunStatus::Finished);
+    EXPECT_EQ(fast.outcome.stats.steps, full.outcome.stats.steps);
+    EXPECT_EQ(fast.outcome.tau, full.outcome.tau);
+    EXPECT_EQ(fast.endState, full.endState);
+    ASSERT_TRUE(fast.summary.valid);
+    EXPECT_EQ(fast.summary.windowSamples, 4000u);
+    expectSameSummary(fast.summary, full.summary, 1e-12);
+    // Not trivially equal: the chain moves and its oscillators differ.
+    const OscillatorSummary &first = fast.summary.oscillators.front(),
+                            &last = fast.summary.oscillators.back();
+    EXPECT_GT(first.amplitude, 1e-3);
+    EXPECT_NE(first.rMax, last.rMax);
+}
+
+// A chain-like window: X_i = A_i cos(ψ − φ_i) + a second harmonic, ψ = Ωτ + phase; X_0 the
+// exciter a0 cos ψ plus `other` cos(1.1 Ωτ) (not the exciter's cosine, as after a live change of
+// Ω, when other ≠ 0).
+SeriesWindow syntheticWindow(std::size_t n, std::size_t count, double h, double Omega, double phase,
+                             double other) {
+    SeriesWindow w;
+    w.h = h;
+    w.X.assign(n + 1, {});
+    for (std::size_t I = 0; I < count; ++I) {
+        const double tau = 37.0 * h * 200 + static_cast<double>(I) * h;  // not at τ = 0
+        w.tau.push_back(tau);
+        w.X[0].push_back(0.5 * std::cos(Omega * tau + phase) + other * std::cos(1.1 * Omega * tau));
+        for (std::size_t i = 1; i <= n; ++i) {
+            const double d = static_cast<double>(i);
+            const double psi = Omega * tau + phase;
+            w.X[i].push_back((0.3 + 0.01 * d) * std::cos(psi - 0.37 * d) +
+                             0.05 * std::cos(2 * psi + 0.2 * d) + 0.01 * d);
+        }
+    }
+    return w;
+}
+
+void expectCorrelationsAsPairwise(const SeriesWindow& w, int lags, int periods, double Omega,
+                                  double phase) {
+    const SteadyStateSummary summary = analyseSteadyState(w, lags, periods, Omega, phase);
+    ASSERT_TRUE(summary.valid);
+    const std::size_t count = w.samples(), W = summary.windowSamples;
+    for (std::size_t i = 1; i < w.X.size(); ++i) {
+        const OscillatorSummary& o = summary.oscillators[i - 1];
+        const CorrelationCurve vs0 = crossCorrelation(w.X[i].data(), w.X[0].data(), count, W,
+                                                      static_cast<std::size_t>(lags));
+        const CorrelationCurve vsN = crossCorrelation(w.X[i].data(), w.X[i - 1].data(), count, W,
+                                                      static_cast<std::size_t>(lags));
+        EXPECT_NEAR(o.dtauMax, vs0.dtauMax, 1e-12) << i;
+        EXPECT_NEAR(o.rMax, vs0.rMax, 1e-12) << i;
+        EXPECT_NEAR(o.dtauMaxNeighbour, vsN.dtauMax, 1e-12) << i;
+        EXPECT_NEAR(o.rMaxNeighbour, vsN.rMax, 1e-12) << i;
+    }
+}
+
+TEST(WindowAnalysis, CorrelationsEqualThePairwiseOnes) {
+    const int lags = 200, periods = 20;
+    const double Omega = 1.3, phase = 0.4, h = 2 * M_PI / Omega / lags;
+    const std::size_t count = (periods + 1) * lags + 1;
+    // X_0 is the exciter's cosine: the closed form.
+    expectCorrelationsAsPairwise(syntheticWindow(12, count, h, Omega, phase, Omega), lags, periods,
+                                 Omega, phase);
+    // X_0 at another frequency (as after a live change of Ω): X_0 transformed as any series.
+    expectCorrelationsAsPairwise(syntheticWindow(12, count, h, Omega, phase, 1.1 * Omega), lags,
+                                 periods, Omega, phase);
+    // No excitation (a0 = 0 gives X_0 ≡ 0): zero curves against X_0.
+    SeriesWindow still = syntheticWindow(3, count, h, Omega, phase, 0.0);
+    for (double& x : still.X[0]) x = 0.0;
+    expectCorrelationsAsPairwise(still, lags, periods, Omega, phase);
+    // A short window (direct sums, no transforms).
+    const int few = 16;
+    const double hFew = 2 * M_PI / Omega / few;
+    expectCorrelationsAsPairwise(syntheticWindow(5, (periods + 1) * few, hFew, Omega, phase, 0.0),
+                                 few, periods, Omega, phase);
+}
+
+}  // namespace
+}  // namespace chainlab
