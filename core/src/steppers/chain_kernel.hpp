@@ -54,6 +54,16 @@ inline __attribute__((always_inline)) double taylorTop(double w) {
     return top;
 }
 
+// ps ← t_q + z ps, pc ← t_{q+1} + z pc for q = Q, Q − 2, ..., 3.
+template <int Q>
+inline __attribute__((always_inline)) void taylorHorner(double z, double& ps, double& pc) {
+    if constexpr (Q >= 3) {
+        ps = kTaylor.t[Q] + z * ps;
+        pc = kTaylor.t[Q + 1] + z * pc;
+        taylorHorner<Q - 2>(z, ps, pc);
+    }
+}
+
 struct ChainKernel {
     std::size_t n = 0;
     const double *aL = nullptr, *aR = nullptr, *bL = nullptr, *bR = nullptr, *gL = nullptr,
@@ -96,27 +106,48 @@ struct ChainKernel {
         double S, C;
         fastmath::sinCos(psi, S, C);
         const double w = Omega * h;
-        const double* tk = kTaylor.t;
         if (std::fabs(w) <= kTaylorMaxOffset) {
-            const int top = static_cast<int>(taylorTop(w));
-            // One offset per SIMD lane; per offset the Horner steps of the lanes.
-            CHAINLAB_KERNEL_SIMD
-            for (int s = 0; s < count; ++s) {
-                const double d = w * c[s];
-                const double z = d * d;
-                double ps = tk[top], pc = tk[top + 1];
-                for (int k = top - 2; k >= 3; k -= 2) ps = tk[k] + z * ps;
-                for (int k = top - 1; k >= 2; k -= 2) pc = tk[k] + z * pc;
-                const double sd = d + d * z * ps;
-                const double cd = 1.0 + z * pc;
-                xe[s] = a0 * (C * cd - S * sd);
-                ve[s] = -a0 * Omega * (S * cd + C * sd);
+            switch (static_cast<int>(taylorTop(w))) {
+                case 7:
+                    return offsets<7>(w, c, count, C, S, xe, ve);
+                case 9:
+                    return offsets<9>(w, c, count, C, S, xe, ve);
+                case 11:
+                    return offsets<11>(w, c, count, C, S, xe, ve);
+                case 13:
+                    return offsets<13>(w, c, count, C, S, xe, ve);
+                case 15:
+                    return offsets<15>(w, c, count, C, S, xe, ve);
+                case 17:
+                    return offsets<17>(w, c, count, C, S, xe, ve);
+                case 19:
+                    return offsets<19>(w, c, count, C, S, xe, ve);
+                default:
+                    return offsets<21>(w, c, count, C, S, xe, ve);
             }
-            return;
         }
         for (int s = 0; s < count; ++s) {
             const double d = w * c[s];
             const double sd = std::sin(d), cd = std::cos(d);
+            xe[s] = a0 * (C * cd - S * sd);
+            ve[s] = -a0 * Omega * (S * cd + C * sd);
+        }
+    }
+
+    // exciterAt's offsets with sin up to d^Top, cos up to d^(Top+1): one offset per SIMD lane,
+    // the Horner steps unrolled (the lanes' sums, dop853_lanes_group.hpp, are the same).
+    template <int Top>
+    void offsets(double w, const double* c, int count, double C, double S, double* xe,
+                 double* ve) const {
+        CHAINLAB_KERNEL_SIMD
+        for (int s = 0; s < count; ++s) {
+            const double d = w * c[s];
+            const double z = d * d;
+            double ps = kTaylor.t[Top], pc = kTaylor.t[Top + 1];
+            taylorHorner<Top - 2>(z, ps, pc);
+            pc = kTaylor.t[2] + z * pc;
+            const double sd = d + d * z * ps;
+            const double cd = 1.0 + z * pc;
             xe[s] = a0 * (C * cd - S * sd);
             ve[s] = -a0 * Omega * (S * cd + C * sd);
         }

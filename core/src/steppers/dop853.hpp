@@ -468,10 +468,13 @@ class Dop853Dense {
         evaluate(system, tmp_.data(), K + static_cast<std::size_t>(Row) * m, 0.0, Row);
     }
 
-    // Stages 2..12 (rows 1..11) of a try from (t, base) with K_0 = f(t, base) at k0.
+    // Stages 2..12 (rows 1..11) of a try from (t, base) with K_0 = f(t, base) at k0. Flattened:
+    // the system's stage hooks and the kernel inline into it (for n = 3 a call per stage costs as
+    // much as the stage's arithmetic). No memcpy calls for the kernel's dX = V copies of a
+    // run-time n (GCC's loop-pattern replacement: a libc call per stage, 9 % of W2).
     template <class System>
-    void stages(System& system, const double* base, const double* k0, double* K, double t,
-                double h) {
+    __attribute__((flatten, optimize("no-tree-loop-distribute-patterns"))) void stages(
+        System& system, const double* base, const double* k0, double* K, double t, double h) {
         begin(system, t, h);
         stage<1>(system, base, k0, nullptr, K, h);
         stage<2>(system, base, k0, nullptr, K, h);
