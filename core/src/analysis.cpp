@@ -22,6 +22,12 @@ void WindowCollector::clear() {
     for (auto& v : window_.V) v.clear();
 }
 
+void WindowCollector::reserve(std::size_t samples) {
+    window_.tau.reserve(samples);
+    for (auto& x : window_.X) x.reserve(samples);
+    for (auto& v : window_.V) v.reserve(samples);
+}
+
 void WindowCollector::add(const TraceChunk& chunk) {
     const std::size_t n = chunk.n;
     const double from = tauFrom_ - 1e-6 * window_.h;
@@ -44,6 +50,13 @@ double analysisWindowStart(const Scenario& scenario) {
     const double start = scenario.run.tauEnd - (scenario.analysis.windowPeriods + 1) * period -
                          0.5 * period / scenario.run.samplesPerPeriod;
     return std::max(0.0, start);
+}
+
+std::size_t windowSamplesExpected(const Scenario& scenario) {
+    const double h = scenario.excitation.period() / scenario.run.samplesPerPeriod;
+    if (!(h > 0.0) || !(scenario.run.tauEnd >= 0.0)) return 0;
+    const double span = scenario.run.tauEnd - analysisWindowStart(scenario);
+    return static_cast<std::size_t>(std::max(0.0, std::ceil(span / h))) + 2;
 }
 
 SteadyStateSummary analyseSteadyState(const SeriesWindow& window, int samplesPerPeriod,

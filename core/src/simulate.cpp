@@ -201,6 +201,13 @@ Simulator::Simulator(const Scenario& scenario, std::size_t chunkSamples)
     s.scenario = scenario;
     s.problems = validate(scenario);
     s.chunkSamples = std::max<std::size_t>(1, chunkSamples);
+    // At most ~4 MiB per chunk: a fresh 4096-sample chunk of n = 1000 was 65 MB of new pages
+    // (page faults cost ~15 µs each in this VM), whereas small chunks reuse the memory the sink
+    // has released. Long chains get more, smaller chunks (the GUI asks for 2 MiB ones anyway).
+    const std::size_t bytesPerSample =
+        sizeof(double) * (2 + 2 * std::max<std::size_t>(1, scenario.size()));
+    s.chunkSamples =
+        std::min(s.chunkSamples, std::max<std::size_t>(16, (4u << 20) / bytesPerSample));
     if (!s.problems.empty()) return;
     s.chain = scenario.buildChain();
     s.excitation = scenario.excitation;
@@ -453,6 +460,7 @@ BatchResult runAnalysedTrace(const Scenario& scenario) {
     BatchResult result;
     Simulator simulator(scenario);
     WindowCollector collector(scenario.size(), analysisWindowStart(scenario), simulator.gridStep());
+    collector.reserve(windowSamplesExpected(scenario));
     result.outcome = simulator.advanceTo(scenario.run.tauEnd,
                                          [&](TraceChunkPtr chunk) { collector.add(*chunk); });
     result.summary = analyseSteadyState(collector.window(), scenario.run.samplesPerPeriod,

@@ -18,6 +18,9 @@ class WindowCollector {
 public:
     WindowCollector(std::size_t n, double tauFrom, double gridStep);
     void add(const TraceChunk& chunk);
+    // Room for this many window samples (e.g. windowSamplesExpected()): no regrowth of the
+    // 2(n+1) series while collecting (copies and, for long chains, tens of MB of fresh pages).
+    void reserve(std::size_t samples);
     const SeriesWindow& window() const { return window_; }
     void clear();
 
@@ -29,6 +32,9 @@ private:
 // Where the analysis window of a run of length tauEnd starts: K periods for the window plus
 // one period of history for the delayed signal of the correlation.
 double analysisWindowStart(const Scenario& scenario);
+// How many grid samples a run of the scenario delivers from analysisWindowStart on (an upper
+// bound, for WindowCollector::reserve).
+std::size_t windowSamplesExpected(const Scenario& scenario);
 
 struct OscillatorSummary {
     std::size_t i = 0;  // 1..n

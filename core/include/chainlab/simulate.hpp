@@ -41,7 +41,8 @@ using ChunkSink = std::function<void(TraceChunkPtr)>;
 class Simulator {
 public:
     // The scenario must be valid (validate() empty); otherwise the first integration fails
-    // with the problems as its message.
+    // with the problems as its message. Chunks hold at most chunkSamples samples and at most
+    // about 4 MiB (fewer samples for long chains).
     explicit Simulator(const Scenario& scenario, std::size_t chunkSamples = 4096);
     ~Simulator();
     Simulator(const Simulator&) = delete;
