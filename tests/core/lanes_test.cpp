@@ -95,6 +95,28 @@ TEST(Lanes, EveryCellEqualsItsScalarRunAndThreadsDoNotMatter) {
     }
 }
 
+// One group of lanes whose steps need different Taylor degrees for the exciter's offsets
+// (Ω h from ~0.01 to ~1): the lanes with a lower degree than the group's still compute exactly
+// the scalar stepper's sums.
+TEST(Lanes, LanesOfDifferentExciterDegreesEqualTheirScalarRuns) {
+    std::vector<Scenario> cells;
+    for (double Omega : {0.1, 0.25, 0.5, 1.0, 1.5, 2.0, 2.5, 3.0}) {
+        Scenario s = basicScenario(3);
+        s.chain.alpha = 0.2 + 0.3 * Omega;
+        s.excitation.Omega = Omega;
+        s.run.tauEnd = 40.0 * s.excitation.period();
+        s.analysis.windowPeriods = 10;
+        cells.push_back(s);
+    }
+    detail::LaneRunStats stats;
+    const std::vector<BatchResult> out = detail::runBatchLanes(cells, 1, &stats);
+    EXPECT_EQ(stats.laneCells, cells.size());
+    for (std::size_t k = 0; k < cells.size(); ++k) {
+        SCOPED_TRACE(k);
+        expectSameRun(out[k], runAnalysed(cells[k]), cells[k]);
+    }
+}
+
 TEST(Lanes, AFailingLaneDoesNotDisturbTheOthers) {
     std::vector<Scenario> cells = smallMap();
     cells.resize(10);
