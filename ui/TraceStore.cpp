@@ -23,12 +23,49 @@ void copySample(const TraceChunk& from, std::size_t s, TraceChunk& to) {
     to.V.insert(to.V.end(), from.V.begin() + s * n, from.V.begin() + (s + 1) * n);
 }
 
-// All samples of `from`, appended in four bulk copies.
-void copyAll(const TraceChunk& from, TraceChunk& to) {
-    to.tau.insert(to.tau.end(), from.tau.begin(), from.tau.end());
-    to.x0.insert(to.x0.end(), from.x0.begin(), from.x0.end());
-    to.X.insert(to.X.end(), from.X.begin(), from.X.end());
-    to.V.insert(to.V.end(), from.V.begin(), from.V.end());
+// Samples `to` can hold without reallocating.
+std::size_t capacitySamples(const TraceChunk& c) {
+    const std::size_t n = std::max<std::size_t>(1, c.n);
+    return std::min({c.tau.capacity(), c.x0.capacity(), c.X.capacity() / n, c.V.capacity() / n});
+}
+
+// Appends samples [from, ...) of `src` to `to`, as many as its capacity takes (four bulk copies,
+// no reallocation); returns how many.
+std::size_t fillFrom(const TraceChunk& src, std::size_t from, TraceChunk& to) {
+    const std::size_t n = src.n;
+    const std::size_t m = std::min(src.samples() - from, capacitySamples(to) - to.samples());
+    const auto row = [n](std::size_t s) { return static_cast<std::ptrdiff_t>(s * n); };
+    const auto at = [](std::size_t s) { return static_cast<std::ptrdiff_t>(s); };
+    to.tau.insert(to.tau.end(), src.tau.begin() + at(from), src.tau.begin() + at(from + m));
+    to.x0.insert(to.x0.end(), src.x0.begin() + at(from), src.x0.begin() + at(from + m));
+    to.X.insert(to.X.end(), src.X.begin() + row(from), src.X.begin() + row(from + m));
+    to.V.insert(to.V.end(), src.V.begin() + row(from), src.V.begin() + row(from + m));
+    return m;
+}
+
+// Writes sample k of `src` as sample x of `to`: overwritten when x < to.samples(), else
+// appended (x == to.samples(), within its capacity). When to is src, x <= k: the thinning only
+// moves samples towards lower indices, so rows never overlap.
+void putSample(const TraceChunk& src, std::size_t k, TraceChunk& to, std::size_t x) {
+    const std::size_t n = src.n;
+    if (x < to.samples()) {
+        if (&src == &to && x == k) return;
+        to.tau[x] = src.tau[k];
+        to.x0[x] = src.x0[k];
+        std::copy_n(src.X.begin() + static_cast<std::ptrdiff_t>(k * n), n,
+                    to.X.begin() + static_cast<std::ptrdiff_t>(x * n));
+        std::copy_n(src.V.begin() + static_cast<std::ptrdiff_t>(k * n), n,
+                    to.V.begin() + static_cast<std::ptrdiff_t>(x * n));
+        return;
+    }
+    copySample(src, k, to);
+}
+
+void resizeSamples(TraceChunk& c, std::size_t samples) {
+    c.tau.resize(samples);
+    c.x0.resize(samples);
+    c.X.resize(samples * c.n);
+    c.V.resize(samples * c.n);
 }
 
 void reserveSamples(TraceChunk& c, std::size_t samples) {
@@ -90,7 +127,7 @@ std::size_t TraceStore::chunkBytes(const TraceChunk& c) {
 }
 
 void TraceStore::reset(std::size_t n, double gridStep, std::size_t recentSamples) {
-    releaseElsewhere(historyBytes_ + recentBytes_, blocks_, recent_);
+    releaseElsewhere(historyBytes_ + spareBytes_ + recentBytes_, blocks_, recent_, spare_);
     tail_.reset();
     n_ = n;
     h_ = gridStep;
@@ -105,6 +142,8 @@ void TraceStore::reset(std::size_t n, double gridStep, std::size_t recentSamples
     blockSamples_ = std::clamp<std::size_t>(kBlockBytes / bytesPerSample, 64, historyCapacity_);
     historyCount_ = 0;
     historyBytes_ = 0;
+    spareBytes_ = 0;
+    blocksTaken_ = 0;
     thinning_ = false;
     thinCursor_ = 0;
     // Nothing is reserved up front: the history grows block by block as the run goes.
@@ -123,10 +162,10 @@ void TraceStore::append(const TraceChunkPtr& chunk, const HistorySlicePtr& slice
     }
     if (history->strideAfter > stride_) beginThinning(history->strideAfter);
     received_ += chunk->samples();
-    // Thinning scans old samples twice as fast as new ones come in: the history then never
-    // outgrows its budget by more than a block or two while it goes on, and is thinned well
-    // before the next doubling.
-    if (thinning_) thinSome(std::max(2 * added, blockSamples_ / 2));
+    // Thinning scans old samples four times as fast as new ones come in (it copies only the
+    // kept half, in place): done after a quarter of the way to the next doubling, so the blocks
+    // it frees are spare before new data needs them.
+    if (thinning_) thinSome(std::max(4 * added, blockSamples_ / 2));
 
     recent_.push_back(chunk);
     recentCount_ += chunk->samples();
@@ -151,30 +190,45 @@ void TraceStore::closeTail() {
     tail_.reset();
 }
 
+std::shared_ptr<TraceChunk> TraceStore::takeBlock() {
+    // A pending thinning frees blocks: let it run ahead rather than take fresh memory.
+    while (spare_.empty() && thinning_) thinSome(blockSamples_);
+    if (!spare_.empty()) {
+        std::shared_ptr<TraceChunk> block = std::move(spare_.back());
+        spare_.pop_back();
+        spareBytes_ -= chunkBytes(*block);
+        return block;
+    }
+    auto block = std::make_shared<TraceChunk>();
+    block->n = n_;
+    reserveSamples(*block, blockSamples_);
+    ++blocksTaken_;
+    return block;
+}
+
 void TraceStore::addPiece(const HistorySlice::Piece& piece) {
     if (piece.stride > stride_) beginThinning(piece.stride);
     const TraceChunk& p = *piece.samples;
     const std::size_t m = p.samples();
     if (m == 0) return;
     historyCount_ += m;
-    if (tail_ && blocks_.back().stride == piece.stride && blocks_.back().end() == piece.first &&
-        tail_->samples() + m <= blockSamples_) {
-        // Reserved for a whole block: no reallocation, just an O(piece) copy.
-        copyAll(p, *tail_);
-        return;
-    }
-    closeTail();
-    if (2 * m >= blockSamples_) {
-        // Big enough to be a block of its own: linked, not copied.
+    if (spare_.empty() && !thinning_ && 2 * m >= blockSamples_) {
+        // Growing, and big enough to be a block of its own: linked, not copied (its pages were
+        // touched by the worker; fresh ones here would fault in the GUI thread).
         blocks_.push_back({piece.first, piece.stride, piece.samples});
         historyBytes_ += chunkBytes(p);
-    } else {
-        tail_ = std::make_shared<TraceChunk>();
-        tail_->n = n_;
-        reserveSamples(*tail_, blockSamples_);
-        copyAll(p, *tail_);
-        blocks_.push_back({piece.first, piece.stride, tail_});
+        tail_.reset();
+        ++blocksTaken_;
+        return;
+    }
+    std::size_t done = 0;
+    if (tail_ && blocks_.back().stride == piece.stride && blocks_.back().end() == piece.first)
+        done = fillFrom(p, 0, *tail_);  // its reserved room: an O(piece) copy
+    while (done < m) {
+        tail_ = takeBlock();
+        blocks_.push_back({piece.first + done * piece.stride, piece.stride, tail_});
         historyBytes_ += chunkBytes(*tail_);
+        done += fillFrom(p, done, *tail_);
     }
     if (piece.stride < stride_ && !thinning_) {
         thinning_ = true;
@@ -182,8 +236,11 @@ void TraceStore::addPiece(const HistorySlice::Piece& piece) {
     }
 }
 
-// Replaces runs of blocks finer than the stride by blocks of the samples whose index is a
-// multiple of it, scanning about budgetSamples samples per call.
+// Compacts runs of blocks finer than the stride, in place, to the samples whose index is a
+// multiple of it, scanning about budgetSamples samples per call. The kept samples are written
+// densely, block after block, from the first block of the run (or the room left in the thinned
+// block before it): a write never overtakes the read, so no sample is overwritten unread. The
+// blocks left empty become spare.
 void TraceStore::thinSome(std::size_t budgetSamples) {
     while (thinning_ && budgetSamples > 0) {
         while (thinCursor_ < blocks_.size() && blocks_[thinCursor_].stride >= stride_)
@@ -192,47 +249,69 @@ void TraceStore::thinSome(std::size_t budgetSamples) {
             thinning_ = false;
             break;
         }
-        // Which fine blocks go into one output block, and how many samples it keeps.
-        auto firstKept = [&](const Block& b) {
-            return static_cast<std::size_t>((stride_ - b.first % stride_) % stride_ / b.stride);
-        };
-        std::size_t j = thinCursor_, kept = 0, scanned = 0;
-        while (j < blocks_.size() && blocks_[j].stride < stride_ && scanned < budgetSamples) {
-            const Block& b = blocks_[j];
-            const std::size_t m = b.data->samples(), k0 = firstKept(b), ratio = stride_ / b.stride;
-            const std::size_t k = k0 < m ? (m - k0 + ratio - 1) / ratio : 0;
-            if (kept > 0 && kept + k > blockSamples_) break;
-            kept += k;
-            scanned += std::max<std::size_t>(1, m);
-            ++j;
+        const std::size_t from = thinCursor_;
+        std::size_t to = from, scanned = 0;
+        while (to < blocks_.size() && blocks_[to].stride < stride_ && scanned < budgetSamples) {
+            if (blocks_[to].data == tail_) closeTail();
+            scanned += std::max<std::size_t>(1, blocks_[to].data->samples());
+            ++to;
         }
-        auto out = std::make_shared<TraceChunk>();
-        out->n = n_;
-        reserveSamples(*out, kept);
-        std::uint64_t outFirst = 0;
-        for (std::size_t b = thinCursor_; b < j; ++b) {
-            const Block& block = blocks_[b];
-            const std::size_t ratio = stride_ / block.stride;
-            const std::size_t k0 = firstKept(block);
-            if (out->samples() == 0 && k0 < block.data->samples())
-                outFirst = block.first + k0 * block.stride;
-            for (std::size_t k = k0; k < block.data->samples(); k += ratio)
-                copySample(*block.data, k, *out);
-            historyCount_ -= block.data->samples();
-            historyBytes_ -= chunkBytes(*block.data);
-            if (block.data == tail_) closeTail();
+        // The first block written: the thinned one before, while it has room and joins on.
+        std::size_t d = from, x = 0;
+        if (from > 0) {
+            const Block& w = blocks_[from - 1];
+            const std::size_t k0 =
+                (stride_ - blocks_[from].first % stride_) % stride_ / blocks_[from].stride;
+            if (w.stride == stride_ && w.data != tail_ &&
+                w.end() == blocks_[from].first + k0 * blocks_[from].stride &&
+                w.data->samples() < capacitySamples(*w.data)) {
+                d = from - 1;
+                x = w.data->samples();
+            }
         }
-        const auto from = blocks_.begin() + static_cast<std::ptrdiff_t>(thinCursor_);
-        const auto to = blocks_.begin() + static_cast<std::ptrdiff_t>(j);
-        if (kept > 0) {
-            historyCount_ += kept;
-            historyBytes_ += chunkBytes(*out);
-            *from = Block{outFirst, stride_, std::move(out)};
-            blocks_.erase(from + 1, to);
-            ++thinCursor_;
-        } else {
-            blocks_.erase(from, to);
+        std::size_t cap = capacitySamples(*blocks_[d].data);
+        std::vector<std::uint64_t> firsts(to - from, 0);  // of the written blocks from `from` on
+        for (std::size_t r = from; r < to; ++r) {
+            const std::uint64_t first = blocks_[r].first;
+            const std::size_t stride = blocks_[r].stride, ratio = stride_ / stride;
+            const TraceChunk& src = *blocks_[r].data;
+            const std::size_t m = src.samples();
+            historyCount_ -= m;
+            for (std::size_t k = (stride_ - first % stride_) % stride_ / stride; k < m;
+                 k += ratio) {
+                if (x == cap) {
+                    resizeSamples(*blocks_[d].data, x);
+                    ++d;  // d <= r: the write is never ahead of the read
+                    x = 0;
+                    cap = capacitySamples(*blocks_[d].data);
+                }
+                if (x == 0) firsts[d - from] = first + k * stride;
+                putSample(src, k, *blocks_[d].data, x++);
+                ++historyCount_;
+            }
         }
+        // Blocks [from, end) hold the kept samples (end = from: none); the rest of the run is
+        // empty now.
+        std::size_t end = from;
+        if (x > 0) {
+            resizeSamples(*blocks_[d].data, x);
+            end = std::max(from, d + 1);
+        }
+        for (std::size_t b = from; b < end; ++b) {
+            blocks_[b].first = firsts[b - from];
+            blocks_[b].stride = stride_;
+        }
+        for (std::size_t b = end; b < to; ++b) {
+            // Kept, with its capacity, for new data.
+            std::shared_ptr<TraceChunk>& data = blocks_[b].data;
+            historyBytes_ -= chunkBytes(*data);
+            resizeSamples(*data, 0);
+            spareBytes_ += chunkBytes(*data);
+            spare_.push_back(std::move(data));
+        }
+        blocks_.erase(blocks_.begin() + static_cast<std::ptrdiff_t>(end),
+                      blocks_.begin() + static_cast<std::ptrdiff_t>(to));
+        thinCursor_ = end;
         budgetSamples -= std::min(budgetSamples, scanned);
     }
 }
@@ -296,7 +375,7 @@ double TraceStore::recentFirstTau() const {
 }
 
 std::size_t TraceStore::memoryBytes() const {
-    return historyBytes_ + recentBytes_ +
+    return historyBytes_ + spareBytes_ + recentBytes_ +
            (slowTau_.capacity() + slowA_.capacity() + slowPhi_.capacity()) * sizeof(double);
 }
 

@@ -7,7 +7,10 @@
 // Nothing the GUI thread does here is O(history): the worker decimates each chunk (it runs the
 // same HistoryDecimator, so it knows the stride), the store only links or copies the already
 // decimated samples (O(chunk)), and when the stride doubles the older blocks are thinned a few
-// at a time on the following appends, never all at once.
+// at a time on the following appends, never all at once. Nor does it take fresh memory once the
+// first doubling is behind it: blocks are thinned in place (keeping every 2nd sample only moves
+// data towards lower indices, so two blocks compact into one) and the blocks that empties are
+// kept for new data — fresh pages cost tens of ms per MB in page faults on a busy machine.
 #pragma once
 
 #include <cstddef>
@@ -27,12 +30,13 @@ struct TraceCurve {
 };
 
 // The decimated samples of one raw chunk: uniform pieces (global indices first, first + stride,
-// ...), two when the stride doubled inside the chunk. Immutable once posted.
+// ...), two when the stride doubled inside the chunk. Posted to one store, which takes the
+// pieces over (it may keep one as a history block and thin it in place): nobody else reads them.
 struct HistorySlice {
     struct Piece {
         std::uint64_t first = 0;
         std::size_t stride = 1;
-        TraceChunkPtr samples;
+        std::shared_ptr<TraceChunk> samples;
     };
     std::vector<Piece> pieces;
     std::uint64_t receivedAfter = 0;  // raw samples seen once this chunk is in
@@ -87,7 +91,11 @@ class TraceStore {
     bool thinningPending() const { return thinning_; }
     std::size_t recentSamples() const { return recentCount_; }
     std::size_t memoryBytes() const;
-    std::size_t historyBytes() const { return historyBytes_; }
+    // The history's blocks, the spare ones (emptied by thinning, kept for new data) included.
+    std::size_t historyBytes() const { return historyBytes_ + spareBytes_; }
+    // History blocks that came in as new memory (allocated here, or a worker's piece linked).
+    std::uint64_t blocksTaken() const { return blocksTaken_; }
+    std::size_t spareBlocks() const { return spare_.size(); }
 
     // The latest sample: τ, X_0, X_1..X_n, V_1..V_n.
     bool latest(double& tau, double& x0, std::vector<double>& X, std::vector<double>& V) const;
@@ -135,7 +143,7 @@ class TraceStore {
     struct Block {
         std::uint64_t first = 0;
         std::size_t stride = 1;
-        TraceChunkPtr data;
+        std::shared_ptr<TraceChunk> data;  // the store's own: thinned in place
         std::uint64_t end() const { return first + data->samples() * stride; }
     };
 
@@ -147,6 +155,8 @@ class TraceStore {
     void closeTail();
     void beginThinning(std::size_t stride);
     void thinSome(std::size_t budgetSamples);
+    // An empty block for new data: a spare one if any, else a fresh one of blockSamples_.
+    std::shared_ptr<TraceChunk> takeBlock();
     static std::size_t chunkBytes(const TraceChunk& c);
     // First block whose last τ is ≥ tau (blocks_.size() if none).
     std::size_t blockAtOrAfter(double tau) const;
@@ -170,7 +180,9 @@ class TraceStore {
     std::size_t stride_ = 1, historyCapacity_ = 0, blockSamples_ = 0;
     std::vector<Block> blocks_;
     std::shared_ptr<TraceChunk> tail_;  // blocks_.back().data while it is still filling
-    std::size_t historyCount_ = 0, historyBytes_ = 0;
+    std::vector<std::shared_ptr<TraceChunk>> spare_;  // emptied blocks, capacity kept
+    std::size_t historyCount_ = 0, historyBytes_ = 0, spareBytes_ = 0;
+    std::uint64_t blocksTaken_ = 0;
     bool thinning_ = false;       // some blocks are finer than stride_
     std::size_t thinCursor_ = 0;  // while thinning: blocks before it are at stride_
 

@@ -13,6 +13,7 @@
 #include <QEventLoop>
 #include <QFontDatabase>
 #include <QStandardPaths>
+#include <QThread>
 #include <QTimer>
 
 #include <algorithm>
@@ -57,6 +58,13 @@ long involuntarySwitches() {
     rusage u{};
     getrusage(RUSAGE_THREAD, &u);
     return u.ru_nivcsw;
+}
+
+// Page faults of the calling thread: fresh memory costs one per 4 kB, expensive on a VM.
+long minorFaults() {
+    rusage u{};
+    getrusage(RUSAGE_THREAD, &u);
+    return u.ru_minflt;
 }
 
 double loadAverage() {
@@ -168,6 +176,8 @@ void benchOnce(double seconds, std::size_t n) {
     probe.start();
     const double cpuStart = threadCpuMs();
     const long switchesStart = involuntarySwitches();
+    const long faultsStart = minorFaults();
+    const std::uint64_t blocksStart = window.controller().store().blocksTaken();
     const double loadStart = loadAverage();
     // Visit every plot tab in turn so each one's redraw cost is included.
     int tab = 0;
@@ -182,6 +192,8 @@ void benchOnce(double seconds, std::size_t n) {
     probe.stop();
     const double guiCpuMs = threadCpuMs() - cpuStart;
     const long switches = involuntarySwitches() - switchesStart;
+    const long faults = minorFaults() - faultsStart;
+    const std::uint64_t blocks = window.controller().store().blocksTaken() - blocksStart;
     tabs.stop();
     const double tauReached = window.controller().tau();
     const std::uint64_t samples = window.controller().store().receivedSamples();
@@ -261,6 +273,8 @@ void benchOnce(double seconds, std::size_t n) {
         "load average %.1f; its CPU time between probe ticks: longest %.2f ms, p99 %.2f ms\n",
         guiCpuMs, seconds * 1e3, 100.0 * guiCpuMs / (seconds * 1e3), switches, loadStart, burstMax,
         burstP99);
+    std::printf("  GUI thread page faults %ld; history blocks taken %llu (now %zu spare)\n", faults,
+                static_cast<unsigned long long>(blocks), window.controller().store().spareBlocks());
     std::printf("  plot refresh: %.1f Hz (%zu refreshes), longest interval %.1f ms\n", refreshHz,
                 refreshTimes.size(), worstFrame * 1e3);
     std::printf("  pause latency %.1f ms, cancel+restart latency %.1f ms\n", pauseMs, cancelMs);
@@ -278,12 +292,14 @@ void benchOnce(double seconds, std::size_t n) {
 }  // namespace
 
 // CHAINLAB_BENCH_SLOW=ms: names every GUI-thread event whose own CPU time (not wall time,
-// which a busy machine inflates) is longer: what stalls the GUI.
+// which a busy machine inflates) is longer: what stalls the GUI. notify() runs in every thread
+// with an event loop: the worker's (its whole run() is one event) is not the GUI's.
 class TimedApplication : public QApplication {
   public:
     using QApplication::QApplication;
     bool notify(QObject* receiver, QEvent* event) override {
-        if (slowMs_ <= 0 || depth_ > 0) return QApplication::notify(receiver, event);
+        if (slowMs_ <= 0 || depth_ > 0 || QThread::currentThread() != thread())
+            return QApplication::notify(receiver, event);
         const int type = event->type();
         const QString name = QString::fromLatin1(receiver->metaObject()->className()) +
                              QLatin1Char(' ') + receiver->objectName();
@@ -300,7 +316,7 @@ class TimedApplication : public QApplication {
 
   private:
     double slowMs_ = qEnvironmentVariableIntValue("CHAINLAB_BENCH_SLOW");
-    int depth_ = 0;  // outermost events only: nested ones are part of them
+    int depth_ = 0;  // GUI thread's outermost events only: nested ones are part of them
 };
 
 int main(int argc, char** argv) {

@@ -70,6 +70,40 @@ std::size_t expectedStride(std::uint64_t received, std::size_t capacity) {
     return s;
 }
 
+// Feeds samples [I, until) in chunks of chunkSize(k) (k = 0, 1, ...), decimated as the worker
+// does when `worker` is given, calling after(k) after each append; returns the samples fed.
+template <class ChunkSize, class After>
+std::uint64_t feed(TraceStore& store, std::uint64_t I, std::uint64_t until, ChunkSize chunkSize,
+                   HistoryDecimator* worker, After after) {
+    for (std::size_t k = 0; I < until; ++k) {
+        const std::size_t count =
+            static_cast<std::size_t>(std::min<std::uint64_t>(chunkSize(k), until - I));
+        const TraceChunkPtr c = makeChunk(store.n(), I, count);
+        store.append(c, worker ? worker->decimate(*c) : nullptr);
+        I += count;
+        after(k);
+    }
+    return I;
+}
+
+// The history after `received` samples equals an independent decimation: 0, S, 2S, ... below
+// `received`, with S the stride that keeps at most the capacity.
+void expectIndependentDecimation(const TraceStore& store, std::uint64_t received) {
+    ASSERT_FALSE(store.thinningPending());
+    const std::size_t S = store.historyStride();
+    EXPECT_EQ(S, expectedStride(received, store.historyCapacity()));
+    std::vector<std::uint64_t> expected;
+    for (std::uint64_t g = 0; g < received; g += S) expected.push_back(g);
+    EXPECT_EQ(historyIndices(store), expected);
+    EXPECT_EQ(store.historySamples(), expected.size());
+    EXPECT_LE(store.historySamples(), store.historyCapacity());
+}
+
+// The GUI's chunk size (SimulationWorker: about 2 MB, 16..4096 samples).
+std::size_t guiChunkSamples(std::size_t n) {
+    return std::clamp<std::size_t>((2u << 20) / bytesPerSample(n), 16, 4096);
+}
+
 }  // namespace
 
 TEST(TraceStore, MemoryStaysWithinBudgetAfterTenMillionSamples) {
@@ -79,15 +113,12 @@ TEST(TraceStore, MemoryStaysWithinBudgetAfterTenMillionSamples) {
     const std::size_t chunk = 4096;
     const std::uint64_t total = 10'000'000;
     std::size_t worstHistory = 0, worstTotal = 0;
-    std::uint64_t I = 0;
-    while (I < total) {
-        const std::size_t count =
-            static_cast<std::size_t>(std::min<std::uint64_t>(chunk, total - I));
-        store.append(makeChunk(n, I, count));
-        I += count;
-        worstHistory = std::max(worstHistory, store.historyBytes());
-        worstTotal = std::max(worstTotal, store.memoryBytes());
-    }
+    feed(
+        store, 0, total, [&](std::size_t) { return chunk; }, nullptr,
+        [&](std::size_t) {
+            worstHistory = std::max(worstHistory, store.historyBytes());
+            worstTotal = std::max(worstTotal, store.memoryBytes());
+        });
     EXPECT_EQ(store.receivedSamples(), total);
     // A block or two of slack while a thinning is under way, never the whole history twice.
     EXPECT_LE(worstHistory, budget + (3u << 20));
@@ -105,24 +136,13 @@ TEST(TraceStore, HistoryIsEveryStridethSampleOfTheRawStream) {
     TraceStore store(20000 * bytesPerSample(n));
     store.reset(n, kH, 500);
     ASSERT_EQ(store.historyCapacity(), 20000u);
-    std::uint64_t I = 0;
-    // Uneven chunk sizes, so doublings fall inside chunks; go on until the thinning is done.
-    std::size_t k = 0;
-    while (I < 1'500'000 || store.thinningPending()) {
-        const std::size_t count = 700 + 97 * (k++ % 13);
-        store.append(makeChunk(n, I, count));
-        I += count;
-    }
-    const std::size_t S = store.historyStride();
-    EXPECT_EQ(S, expectedStride(I, store.historyCapacity()));
-    EXPECT_GE(S, 64u);
-    // Independent decimation: 0, S, 2S, ... below the samples received.
-    std::vector<std::uint64_t> expected;
-    for (std::uint64_t g = 0; g < I; g += S) expected.push_back(g);
-    const std::vector<std::uint64_t> got = historyIndices(store);
-    EXPECT_EQ(got, expected);
-    EXPECT_EQ(store.historySamples(), expected.size());
-    EXPECT_LE(store.historySamples(), store.historyCapacity());
+    // Uneven chunk sizes, so doublings fall inside chunks; then on until the thinning is done.
+    const auto uneven = [](std::size_t k) { return 700 + 97 * (k % 13); };
+    std::uint64_t I = feed(store, 0, 1'500'000, uneven, nullptr, [](std::size_t) {});
+    while (store.thinningPending())
+        I = feed(store, I, I + 700, uneven, nullptr, [](std::size_t) {});
+    EXPECT_GE(store.historyStride(), 64u);
+    expectIndependentDecimation(store, I);
 }
 
 TEST(TraceStore, WorkerSlicesGiveTheSameHistoryAsTheStoreItself) {
@@ -144,6 +164,51 @@ TEST(TraceStore, WorkerSlicesGiveTheSameHistoryAsTheStoreItself) {
     EXPECT_EQ(sliced.historyStride(), direct.historyStride());
     EXPECT_EQ(historyIndices(sliced), historyIndices(direct));
     EXPECT_GT(sliced.historyStride(), 1u);
+}
+
+namespace {
+
+// Once the first doublings are behind it, the store recycles its blocks (thinned in place, the
+// emptied ones reused for new data): many more samples take no new block, its memory stays
+// within the budget, and the history is still every S-th sample of the stream. Fed as the GUI
+// does: the worker's slices, in the GUI's chunk sizes (at n = 100 its pieces are linked first).
+void expectSteadyStateTakesNoNewMemory(std::size_t n, std::uint64_t more) {
+    const std::size_t budget = 16u << 20;
+    TraceStore store(budget);
+    store.reset(n, kH, 2000);
+    HistoryDecimator worker;
+    worker.reset(n, store.historyCapacity());
+    // A slice of the worker ends with a part of a chunk: full and partial chunks in turn.
+    const std::size_t chunk = guiChunkSamples(n);
+    const auto size = [chunk](std::size_t k) {
+        return k % 2 == 0 ? chunk : 1 + chunk * (k * 37 % 101) / 101;
+    };
+    const auto nothing = [](std::size_t) {};
+    // Warm-up: past the second doubling and its thinning.
+    std::uint64_t I = feed(store, 0, 4 * store.historyCapacity(), size, &worker, nothing);
+    while (store.thinningPending()) I = feed(store, I, I + chunk, size, &worker, nothing);
+    ASSERT_GE(store.historyStride(), 4u);
+    const std::uint64_t taken = store.blocksTaken();
+    EXPECT_GE(taken, 8u);  // the budget holds a dozen or so blocks
+    std::size_t worst = 0;
+    I = feed(store, I, I + more, size, &worker,
+             [&](std::size_t) { worst = std::max(worst, store.historyBytes()); });
+    while (store.thinningPending()) I = feed(store, I, I + chunk, size, &worker, nothing);
+    EXPECT_EQ(store.blocksTaken(), taken) << "n = " << n;
+    // Slack: about a block (1 MB) and the worker's pieces linked whole while the store grew.
+    EXPECT_LE(worst, budget + (1u << 20) + 2 * chunk * bytesPerSample(n)) << "n = " << n;
+    EXPECT_GE(store.historyStride(), 32u);
+    expectIndependentDecimation(store, I);
+}
+
+}  // namespace
+
+TEST(TraceStore, SteadyStateTakesNoNewMemoryAtSmallN) {
+    expectSteadyStateTakesNoNewMemory(3, 10'000'000);
+}
+
+TEST(TraceStore, SteadyStateTakesNoNewMemoryAtLargeN) {
+    expectSteadyStateTakesNoNewMemory(100, 1'000'000);
 }
 
 TEST(TraceStore, ShortRunAllocatesLittle) {
