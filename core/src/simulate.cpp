@@ -175,8 +175,10 @@ struct Simulator::Impl {
     std::vector<double> scratch;
     SolverStats stats;
     std::uint64_t rhsBefore = 0, jacobianBefore = 0;  // counts of replaced dynamics
-    Counters kernelCounts;       // evaluations by the fast paths (not counted by ChainDynamics)
-    detail::ChainKernel kernel;  // the Rosenbrock system points at it
+    Counters kernelCounts;  // evaluations by the fast paths (not counted by ChainDynamics)
+    static constexpr std::size_t kChunkPool = 4;
+    std::vector<std::shared_ptr<TraceChunk>> chunkPool;  // delivered chunks, reused once released
+    detail::ChainKernel kernel;                          // the Rosenbrock system points at it
 
     void rebuildDynamics() {
         if (dynamics) {
@@ -287,9 +289,28 @@ RunOutcome Simulator::advanceTo(double tauTarget, const ChunkSink& sink,
         return outcome;
     }
     const std::size_t n = s.chain.size();
-    auto chunk = std::make_shared<TraceChunk>();
+    std::shared_ptr<TraceChunk> chunk;
     auto startChunk = [&] {
-        chunk = std::make_shared<TraceChunk>();
+        chunk.reset();
+        // A chunk that every sink has released is filled again: its memory is already mapped.
+        // A fresh one per chunk made glibc map (or grow the heap) and unmap (trim) it every
+        // time: ~15 µs per 4 KiB page fault in this VM, 3x the integration for n = 1000.
+        for (std::shared_ptr<TraceChunk>& pooled : s.chunkPool) {
+            if (pooled.use_count() == 1) {
+                // Pairs with the release of the last holder's decrement: its reads are done.
+                std::atomic_thread_fence(std::memory_order_acquire);
+                chunk = pooled;
+                chunk->tau.clear();
+                chunk->x0.clear();
+                chunk->X.clear();
+                chunk->V.clear();
+                break;
+            }
+        }
+        if (!chunk) {
+            chunk = std::make_shared<TraceChunk>();
+            if (s.chunkPool.size() < Impl::kChunkPool) s.chunkPool.push_back(chunk);
+        }
         chunk->n = n;
         chunk->tau.reserve(s.chunkSamples);
         chunk->x0.reserve(s.chunkSamples);
