@@ -50,9 +50,7 @@ void PhasePlot::clearRun() {
 
 void PhasePlot::refresh(const PlotContext& context) {
     const TraceStore& store = *context.store;
-    std::vector<std::size_t> chosen = context.chosen;
-    if (chosen.size() > kMaxShown) chosen.resize(kMaxShown);
-    const TraceChange change = traceChange(store, chosen);
+    const auto [chosen, change] = beginRefresh(context, kMaxShown);
     if (change == TraceChange::None) return;
     const std::size_t n = store.n();
     if (change == TraceChange::Chosen) {

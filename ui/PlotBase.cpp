@@ -47,6 +47,13 @@ PlotBase::TraceChange PlotBase::traceChange(const TraceStore& store,
     return TraceChange::Chosen;
 }
 
+PlotBase::RefreshStart PlotBase::beginRefresh(const PlotContext& context, std::size_t maxShown) {
+    RefreshStart start{context.chosen, TraceChange::None};
+    if (start.chosen.size() > maxShown) start.chosen.resize(maxShown);
+    start.change = traceChange(*context.store, start.chosen);
+    return start;
+}
+
 void PlotBase::forgetDrawn(bool chosenToo) {
     drawnRevision_ = ~0ull;
     if (chosenToo) chosenDrawn_ = false;

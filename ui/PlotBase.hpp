@@ -6,6 +6,8 @@
 #include <qcustomplot.h>
 #include <QColor>
 #include <QString>
+#include <limits>
+#include <vector>
 
 #include "PlotContext.hpp"
 
@@ -57,6 +59,14 @@ class PlotBase : public QCustomPlot {
     TraceChange traceChange(const TraceStore& store, const std::vector<std::size_t>& chosen);
     // The next traceChange() reports Data (or Chosen when chosenToo: curves to rebuild).
     void forgetDrawn(bool chosenToo);
+    // The opening of a trace plot's refresh: the chosen oscillators, at most maxShown of them,
+    // and what changed since the last draw (None: nothing to do; Chosen: rebuild the curves).
+    struct RefreshStart {
+        std::vector<std::size_t> chosen;
+        TraceChange change;
+    };
+    RefreshStart beginRefresh(const PlotContext& context,
+                              std::size_t maxShown = std::numeric_limits<std::size_t>::max());
 
   private:
     QString title_;

@@ -201,7 +201,7 @@ void SimulationController::onSlowFlow(chainlab::SlowFlowChunkPtr chunk, quint64 
         // Keep the slow flow cut where the first live edit made it stale.
         if (!markers_.empty()) store_.truncateSlowFlowAt(markers_.front().tau);
     }
-    store_.appendSlowFlow(*chunk, 1);
+    store_.appendSlowFlow(chunk);  // kept as delivered, no copy
 }
 
 void SimulationController::onProgress(double tau, double stepsPerSecond, quint64 generation) {

@@ -61,9 +61,7 @@ void SlowFlowPlot::clearRun() {
 
 void SlowFlowPlot::refresh(const PlotContext& context) {
     const TraceStore& store = *context.store;
-    std::vector<std::size_t> chosen = context.chosen;
-    if (chosen.size() > kMaxShown) chosen.resize(kMaxShown);
-    const TraceChange change = traceChange(store, chosen);
+    const auto [chosen, change] = beginRefresh(context, kMaxShown);
     if (change == TraceChange::None) return;
     const std::size_t n = store.n();
     if (change == TraceChange::Chosen) {
@@ -88,13 +86,12 @@ void SlowFlowPlot::refresh(const PlotContext& context) {
             }
         }
     }
-    const std::vector<double>& st = store.slowTau();
+    const std::size_t slowCount = store.slowSamples();
     const double tauLast = store.lastTau();
     const std::size_t m = chosen.size();
     hasData_ = false;
     // At most ~kMaxPoints of the slow flow (8 samples per period) per curve, up to the run's τ.
-    const std::size_t shown =
-        static_cast<std::size_t>(std::upper_bound(st.begin(), st.end(), tauLast) - st.begin());
+    const std::size_t shown = store.slowUpperBound(tauLast);
     for (std::size_t k = 0; k < m; ++k) {
         const std::size_t i = chosen[k];
         QVector<double> t, a, theta;
@@ -102,7 +99,7 @@ void SlowFlowPlot::refresh(const PlotContext& context) {
         for (std::size_t s = 0; s < shown; s += stride) {
             const double phiPrev = i > 1 ? store.slowPhi(s, i - 1) : 0.0;
             const double th = wrapPhase(store.slowPhi(s, i) - phiPrev);
-            t.push_back(st[s]);
+            t.push_back(store.slowTau(s));
             a.push_back(store.slowA(s, i));
             theta.push_back(th);
         }
@@ -113,7 +110,7 @@ void SlowFlowPlot::refresh(const PlotContext& context) {
     // e_i at the stored samples where the slow flow exists (X_i is the full solution).
     const double Omega = context.startExcitation.Omega;
     const double phase0 = context.startExcitation.phase;
-    const double tauFrom = st.empty() ? 0.0 : st.front();
+    const double tauFrom = slowCount == 0 ? 0.0 : store.slowTau(0);
     // Strided, not min/max: e_i needs X_i at exact sample times, and O(points) keeps the frame
     // cheap however long the history.
     const std::vector<TraceCurve> x = store.stridedPositions(tauFrom, chosen, 2 * kMaxPoints);
@@ -135,9 +132,10 @@ void SlowFlowPlot::refresh(const PlotContext& context) {
             r->axis(QCPAxis::atLeft)
                 ->setRange(y.lower - 0.05 * y.size(), y.upper + 0.05 * y.size());
         }
-        if (!st.empty())
+        if (slowCount > 0)
             amplitudeRect_->axis(QCPAxis::atBottom)
-                ->setRange(st.front(), std::max(st.front() + 1e-9, std::min(tauLast, st.back())));
+                ->setRange(tauFrom, std::max(tauFrom + 1e-9,
+                                             std::min(tauLast, store.slowTau(slowCount - 1))));
     }
     replot(QCustomPlot::rpQueuedReplot);
 }

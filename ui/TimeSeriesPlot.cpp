@@ -70,12 +70,12 @@ void TimeSeriesPlot::clearRun() {
 
 void TimeSeriesPlot::refresh(const PlotContext& context) {
     const TraceStore& store = *context.store;
-    const TraceChange change = traceChange(store, context.chosen);
+    const auto [chosen, change] = beginRefresh(context);
     if (change == TraceChange::None) return;
     const std::size_t n = store.n();
     const bool log = log_->isChecked();
     std::vector<std::size_t> which{0};
-    which.insert(which.end(), context.chosen.begin(), context.chosen.end());
+    which.insert(which.end(), chosen.begin(), chosen.end());
 
     if (change == TraceChange::Chosen || graphCount() != static_cast<int>(3 * which.size())) {
         clearGraphs();
@@ -110,17 +110,15 @@ void TimeSeriesPlot::refresh(const PlotContext& context) {
         hasData_ = hasData_ || !t.isEmpty();
     }
     // Envelopes ±a_i from the slow flow over the same range (a single +a_i on a log axis).
-    const std::vector<double>& st = store.slowTau();
-    const auto first = std::lower_bound(st.begin(), st.end(), tauFrom);
-    const auto last = std::upper_bound(st.begin(), st.end(), store.lastTau());
+    const std::size_t first = store.slowLowerBound(tauFrom);
+    const std::size_t last = store.slowUpperBound(store.lastTau());
     for (std::size_t k = 0; k < which.size(); ++k) {
         const std::size_t i = which[k];
         QVector<double> t, up, down;
         if (i > 0) {
-            for (auto it = first; it < last; ++it) {
-                const std::size_t s = static_cast<std::size_t>(it - st.begin());
+            for (std::size_t s = first; s < last; ++s) {
                 const double a = std::abs(store.slowA(s, i));
-                t.push_back(*it);
+                t.push_back(store.slowTau(s));
                 up.push_back(log ? std::max(a, kLogFloor) : a);
                 down.push_back(-a);
             }

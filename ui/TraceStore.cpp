@@ -317,44 +317,83 @@ void TraceStore::thinSome(std::size_t budgetSamples) {
 }
 
 void TraceStore::resetSlowFlow() {
-    slowTau_.clear();
-    slowA_.clear();
-    slowPhi_.clear();
+    releaseElsewhere(slowBytes_, slowChunks_);
+    slowStarts_.clear();
+    slowCount_ = 0;
+    slowBytes_ = 0;
     slowSeen_ = 0;
     slowLimit_ = std::numeric_limits<double>::infinity();
     ++revision_;
 }
 
-void TraceStore::appendSlowFlow(const SlowFlowChunk& chunk, std::size_t keepEvery) {
-    if (chunk.n != n_) return;
+void TraceStore::appendSlowFlow(const SlowFlowChunkPtr& chunk, std::size_t keepEvery) {
+    if (!chunk || chunk->n != n_ || chunk->samples() == 0) return;
     keepEvery = std::max<std::size_t>(1, keepEvery);
-    for (std::size_t s = 0; s < chunk.samples(); ++s, ++slowSeen_) {
-        if (slowSeen_ % keepEvery != 0 || chunk.tau[s] > slowLimit_) continue;
-        slowTau_.push_back(chunk.tau[s]);
-        slowA_.insert(slowA_.end(), chunk.a.begin() + s * n_, chunk.a.begin() + (s + 1) * n_);
-        slowPhi_.insert(slowPhi_.end(), chunk.phi.begin() + s * n_,
-                        chunk.phi.begin() + (s + 1) * n_);
+    SlowFlowChunkPtr kept = chunk;  // all samples kept: the worker's chunk itself
+    if (keepEvery > 1) {
+        auto some = std::make_shared<SlowFlowChunk>();
+        some->n = n_;
+        for (std::size_t s = 0; s < chunk->samples(); ++s) {
+            if ((slowSeen_ + s) % keepEvery != 0) continue;
+            some->tau.push_back(chunk->tau[s]);
+            some->a.insert(some->a.end(), chunk->a.begin() + s * n_,
+                           chunk->a.begin() + (s + 1) * n_);
+            some->phi.insert(some->phi.end(), chunk->phi.begin() + s * n_,
+                             chunk->phi.begin() + (s + 1) * n_);
+        }
+        kept = std::move(some);
     }
+    slowSeen_ += chunk->samples();
     ++revision_;
+    // Samples after the limit are dropped; τ grows, so so are all later chunks.
+    if (kept->samples() == 0 || slowCount_ < slowTotal() || kept->tau.front() > slowLimit_) return;
+    slowStarts_.push_back(slowTotal());
+    slowChunks_.push_back(kept);
+    slowBytes_ +=
+        (kept->tau.capacity() + kept->a.capacity() + kept->phi.capacity()) * sizeof(double);
+    slowCount_ += static_cast<std::size_t>(
+        std::upper_bound(kept->tau.begin(), kept->tau.end(), slowLimit_) - kept->tau.begin());
 }
 
 void TraceStore::truncateSlowFlowAt(double tau) {
     slowLimit_ = std::min(slowLimit_, tau);
-    const auto end = std::upper_bound(slowTau_.begin(), slowTau_.end(), slowLimit_);
-    const std::size_t keep = static_cast<std::size_t>(end - slowTau_.begin());
-    slowTau_.resize(keep);
-    slowA_.resize(keep * n_);
-    slowPhi_.resize(keep * n_);
+    slowCount_ = slowUpperBound(slowLimit_);
     ++revision_;
 }
 
+std::size_t TraceStore::slowTotal() const {
+    return slowChunks_.empty() ? 0 : slowStarts_.back() + slowChunks_.back()->samples();
+}
+
+std::size_t TraceStore::slowLowerBound(double tau) const {
+    std::size_t lo = 0, hi = slowCount_;
+    while (lo < hi) {
+        const std::size_t mid = lo + (hi - lo) / 2;
+        if (slowTau(mid) < tau)
+            lo = mid + 1;
+        else
+            hi = mid;
+    }
+    return lo;
+}
+
+std::size_t TraceStore::slowUpperBound(double tau) const {
+    std::size_t lo = 0, hi = slowCount_;
+    while (lo < hi) {
+        const std::size_t mid = lo + (hi - lo) / 2;
+        if (slowTau(mid) <= tau)
+            lo = mid + 1;
+        else
+            hi = mid;
+    }
+    return lo;
+}
+
 bool TraceStore::slowFlowAt(double tau, std::size_t i, double& a, double& phi) const {
-    if (slowTau_.size() < 2 || i < 1 || i > n_ || tau < slowTau_.front() || tau > slowTau_.back())
+    if (slowCount_ < 2 || i < 1 || i > n_ || tau < slowTau(0) || tau > slowTau(slowCount_ - 1))
         return false;
-    auto it = std::upper_bound(slowTau_.begin(), slowTau_.end(), tau);
-    std::size_t k = static_cast<std::size_t>(it - slowTau_.begin());
-    k = std::clamp<std::size_t>(k, 1, slowTau_.size() - 1);
-    const double t0 = slowTau_[k - 1], t1 = slowTau_[k];
+    const std::size_t k = std::clamp<std::size_t>(slowUpperBound(tau), 1, slowCount_ - 1);
+    const double t0 = slowTau(k - 1), t1 = slowTau(k);
     const double f = t1 > t0 ? (tau - t0) / (t1 - t0) : 0.0;
     a = slowA(k - 1, i) + f * (slowA(k, i) - slowA(k - 1, i));
     phi = slowPhi(k - 1, i) + f * (slowPhi(k, i) - slowPhi(k - 1, i));
@@ -375,8 +414,7 @@ double TraceStore::recentFirstTau() const {
 }
 
 std::size_t TraceStore::memoryBytes() const {
-    return historyBytes_ + spareBytes_ + recentBytes_ +
-           (slowTau_.capacity() + slowA_.capacity() + slowPhi_.capacity()) * sizeof(double);
+    return historyBytes_ + spareBytes_ + recentBytes_ + slowBytes_;
 }
 
 std::size_t TraceStore::blockAtOrAfter(double tau) const {

@@ -13,6 +13,7 @@
 // kept for new data — fresh pages cost tens of ms per MB in page faults on a busy machine.
 #pragma once
 
+#include <algorithm>
 #include <cstddef>
 #include <cstdint>
 #include <deque>
@@ -75,7 +76,7 @@ class TraceStore {
     // truncateSlowFlowAt(τ) are dropped: after a live change the slow flow of the initial
     // parameters no longer describes the run.
     void resetSlowFlow();
-    void appendSlowFlow(const SlowFlowChunk& chunk, std::size_t keepEvery);
+    void appendSlowFlow(const SlowFlowChunkPtr& chunk, std::size_t keepEvery = 1);
     void truncateSlowFlowAt(double tau);
 
     std::size_t n() const { return n_; }
@@ -126,12 +127,24 @@ class TraceStore {
                       &b.data->V[s * n_]);
     }
 
-    // Slow flow: τ, a_i, φ_i (oscillator i = 1..n).
-    const std::vector<double>& slowTau() const { return slowTau_; }
-    double slowA(std::size_t sample, std::size_t i) const { return slowA_[sample * n_ + i - 1]; }
-    double slowPhi(std::size_t sample, std::size_t i) const {
-        return slowPhi_[sample * n_ + i - 1];
+    // Slow flow: τ, a_i, φ_i (oscillator i = 1..n), samples 0..slowSamples()-1. Kept as the
+    // chunks delivered (no copy: one growing array would be copied whole as it grows).
+    std::size_t slowSamples() const { return slowCount_; }
+    double slowTau(std::size_t sample) const {
+        const SlowAt at = slowAt(sample);
+        return at.chunk->tau[at.s];
     }
+    double slowA(std::size_t sample, std::size_t i) const {
+        const SlowAt at = slowAt(sample);
+        return at.chunk->a[at.s * n_ + i - 1];
+    }
+    double slowPhi(std::size_t sample, std::size_t i) const {
+        const SlowAt at = slowAt(sample);
+        return at.chunk->phi[at.s * n_ + i - 1];
+    }
+    // The first slow-flow sample with τ ≥ tau (lower) or τ > tau (upper); slowSamples() if none.
+    std::size_t slowLowerBound(double tau) const;
+    std::size_t slowUpperBound(double tau) const;
     // Linear interpolation of a_i, φ_i at τ; false outside the computed range.
     bool slowFlowAt(double tau, std::size_t i, double& a, double& phi) const;
 
@@ -166,6 +179,17 @@ class TraceStore {
         std::size_t begin, end;
     };
     std::vector<Segment> segments(double tauFrom) const;
+    struct SlowAt {
+        const SlowFlowChunk* chunk;
+        std::size_t s;
+    };
+    std::size_t slowTotal() const;  // samples held, the truncated ones included
+    SlowAt slowAt(std::size_t sample) const {
+        const std::size_t c = static_cast<std::size_t>(
+            std::upper_bound(slowStarts_.begin(), slowStarts_.end(), sample) - slowStarts_.begin() -
+            1);
+        return {slowChunks_[c].get(), sample - slowStarts_[c]};
+    }
 
     std::size_t budget_;
     std::size_t n_ = 0;
@@ -186,7 +210,9 @@ class TraceStore {
     bool thinning_ = false;       // some blocks are finer than stride_
     std::size_t thinCursor_ = 0;  // while thinning: blocks before it are at stride_
 
-    std::vector<double> slowTau_, slowA_, slowPhi_;
+    std::vector<SlowFlowChunkPtr> slowChunks_;
+    std::vector<std::size_t> slowStarts_;  // sample index of each chunk's first sample
+    std::size_t slowCount_ = 0, slowBytes_ = 0;
     std::uint64_t slowSeen_ = 0;
     double slowLimit_ = 0.0;
 };

@@ -303,3 +303,56 @@ TEST(TraceStore, ResetForgetsTheRun) {
     EXPECT_EQ(historyIndices(store).size(), 10u);
     EXPECT_EQ(store.firstTau(), 0.0);
 }
+
+TEST(TraceStore, SlowFlowKeepsTheChunksTruncatesAndInterpolates) {
+    const std::size_t n = 2;
+    TraceStore store;
+    store.reset(n, kH, 100);
+    // Four chunks of 100 samples on τ = s/2: a_i = τ + i, φ_i = −i·τ.
+    auto slowChunk = [n](std::size_t first, std::size_t count) {
+        auto c = std::make_shared<SlowFlowChunk>();
+        c->n = n;
+        for (std::size_t s = first; s < first + count; ++s) {
+            const double tau = 0.5 * static_cast<double>(s);
+            c->tau.push_back(tau);
+            for (std::size_t i = 1; i <= n; ++i) {
+                c->a.push_back(tau + static_cast<double>(i));
+                c->phi.push_back(-static_cast<double>(i) * tau);
+            }
+        }
+        return SlowFlowChunkPtr(c);
+    };
+    for (std::size_t k = 0; k < 4; ++k) store.appendSlowFlow(slowChunk(100 * k, 100));
+    ASSERT_EQ(store.slowSamples(), 400u);
+    EXPECT_EQ(store.slowTau(150), 75.0);
+    EXPECT_EQ(store.slowA(250, 2), 127.0);
+    EXPECT_EQ(store.slowPhi(399, 1), -199.5);
+    EXPECT_EQ(store.slowLowerBound(75.0), 150u);
+    EXPECT_EQ(store.slowLowerBound(75.1), 151u);
+    EXPECT_EQ(store.slowUpperBound(75.0), 151u);
+    EXPECT_EQ(store.slowUpperBound(1e9), 400u);
+    double a = 0.0, phi = 0.0;
+    ASSERT_TRUE(store.slowFlowAt(49.75, 1, a, phi));  // across the first chunk boundary
+    EXPECT_DOUBLE_EQ(a, 50.75);
+    EXPECT_DOUBLE_EQ(phi, -49.75);
+    // After a live edit at τ = 100 the later samples are dropped, and later chunks too.
+    store.truncateSlowFlowAt(100.0);
+    EXPECT_EQ(store.slowSamples(), 201u);
+    EXPECT_EQ(store.slowTau(200), 100.0);
+    store.appendSlowFlow(slowChunk(400, 100));
+    EXPECT_EQ(store.slowSamples(), 201u);
+    EXPECT_FALSE(store.slowFlowAt(120.0, 1, a, phi));
+    // A recomputed slow flow (restart) starts over, still cut at the edit.
+    store.resetSlowFlow();
+    EXPECT_EQ(store.slowSamples(), 0u);
+    store.truncateSlowFlowAt(100.0);
+    store.appendSlowFlow(slowChunk(0, 150));
+    store.appendSlowFlow(slowChunk(150, 150));
+    EXPECT_EQ(store.slowSamples(), 201u);
+    // Every 2nd sample only.
+    store.resetSlowFlow();
+    store.appendSlowFlow(slowChunk(0, 101), 2);
+    store.appendSlowFlow(slowChunk(101, 100), 2);
+    ASSERT_EQ(store.slowSamples(), 101u);
+    EXPECT_EQ(store.slowTau(51), 51.0);
+}
