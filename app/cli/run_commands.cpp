@@ -104,6 +104,7 @@ int simulateCommand(const Arguments& args) {
     const auto start = std::chrono::steady_clock::now();
     Simulator simulator(s);
     WindowCollector collector(s.size(), analysisWindowStart(s), simulator.gridStep());
+    collector.reserve(windowSamplesExpected(s));  // no regrowth copies of the window
     const RunOutcome outcome = simulator.advanceTo(
         s.run.tauEnd,
         [&](TraceChunkPtr chunk) {

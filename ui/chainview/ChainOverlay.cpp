@@ -26,7 +26,15 @@ QRectF boxAround(const QPointF& anchor, int alignment) {
 
 QImage paintChainOverlay(const ChainGeometry& geometry, const QSize& devicePixels, double dpr,
                          std::vector<QRect>* inked) {
-    QImage image(devicePixels, QImage::Format_RGBA8888_Premultiplied);
+    QImage image;
+    paintChainOverlay(geometry, devicePixels, dpr, image, inked);
+    return image;
+}
+
+void paintChainOverlay(const ChainGeometry& geometry, const QSize& devicePixels, double dpr,
+                       QImage& image, std::vector<QRect>* inked) {
+    if (image.size() != devicePixels || image.format() != QImage::Format_RGBA8888_Premultiplied)
+        image = QImage(devicePixels, QImage::Format_RGBA8888_Premultiplied);
     image.fill(Qt::transparent);
     QPainter painter(&image);
     painter.setRenderHint(QPainter::TextAntialiasing, true);
@@ -51,7 +59,6 @@ QImage paintChainOverlay(const ChainGeometry& geometry, const QSize& devicePixel
             if (!r.isEmpty()) inked->push_back(r);
         }
     }
-    return image;
 }
 
 }  // namespace chainlab::ui

@@ -18,5 +18,9 @@ namespace chainlab::ui {
 // the renderer uploads and composites only those.
 QImage paintChainOverlay(const ChainGeometry& geometry, const QSize& devicePixels, double dpr,
                          std::vector<QRect>* inked = nullptr);
+// The same into `target`, reallocated only when its size or format differ: a renderer that
+// keeps its target touches no fresh memory per frame (page faults on the GUI thread).
+void paintChainOverlay(const ChainGeometry& geometry, const QSize& devicePixels, double dpr,
+                       QImage& target, std::vector<QRect>* inked = nullptr);
 
 }  // namespace chainlab::ui

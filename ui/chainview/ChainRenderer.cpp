@@ -197,6 +197,9 @@ struct ChainRenderer::Gl {
     GLuint fbo = 0, colourBuffer = 0;
     QSize fboSize;
     std::vector<unsigned char> pixels;  // read-back buffer, kept between frames
+    // Kept between frames too (fresh pages fault on every frame otherwise); a caller still
+    // holding last frame's image makes QImage detach, so a returned image never changes.
+    QImage overlayImage, frameImage;
 
     GLuint compile(GLenum type, const std::string& source, QString* error) {
         const GLuint shader = f.glCreateShader(type);
@@ -367,7 +370,8 @@ void ChainRenderer::render(const ChainGeometry& geometry, unsigned fbo, const QS
 
     if (!geometry.labels.empty()) {
         std::vector<QRect> inked;
-        const QImage overlay = paintChainOverlay(geometry, devicePixels, dpr, &inked);
+        paintChainOverlay(geometry, devicePixels, dpr, gl.overlayImage, &inked);
+        const QImage& overlay = gl.overlayImage;
         f.glActiveTexture(GL_TEXTURE0);
         f.glBindTexture(GL_TEXTURE_2D, gl.overlayTexture);
         if (gl.overlaySize != devicePixels) {
@@ -434,7 +438,8 @@ QImage ChainRenderer::renderToImage(const ChainGeometry& geometry, const QSize& 
     f.glReadPixels(0, 0, w, h, GL_BGRA, GL_UNSIGNED_INT_8_8_8_8_REV, gl.pixels.data());
     f.glBindFramebuffer(GL_FRAMEBUFFER, 0);
     // GL rows start at the bottom; QImage rows at the top.
-    QImage image(w, h, QImage::Format_RGB32);
+    QImage& image = gl.frameImage;
+    if (image.size() != devicePixels) image = QImage(w, h, QImage::Format_RGB32);
     for (int y = 0; y < h; ++y)
         std::memcpy(image.scanLine(y),
                     gl.pixels.data() + static_cast<std::size_t>(h - 1 - y) * rowBytes, rowBytes);
