@@ -24,7 +24,8 @@
 
 #include "steppers/dop853_lanes_group.hpp"
 
-#if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__) && defined(__ELF__)
+#if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__) && defined(__ELF__) && \
+    !defined(CHAINLAB_NO_LANE_CLONES)  // CMake option CHAINLAB_LANE_CLONES
 #define CHAINLAB_LANE_CLONES \
     __attribute__((target_clones("arch=x86-64-v4", "arch=x86-64-v3", "default")))
 #define CHAINLAB_LANE_X86 1

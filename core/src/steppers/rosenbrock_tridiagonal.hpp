@@ -21,7 +21,7 @@
 namespace chainlab::detail {
 
 class TridiagonalRosenbrock4 {
-public:
+  public:
     using value_type = double;
     using state_type = std::vector<double>;
     using deriv_type = state_type;
@@ -119,7 +119,7 @@ public:
         resize(x.size());
     }
 
-private:
+  private:
     void evaluate(const System& sys, const state_type& y, double t) {
         sys.kernel->rhs<0>(y.data(), dxdtnew_.data(), t);
         *sys.rhsCount += 1;
