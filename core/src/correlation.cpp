@@ -86,10 +86,15 @@ Plans plansFor(std::size_t N) {
 
 }  // namespace
 
-struct CrossCorrelator::Fft {
+namespace {
+
+// The transforms' workspace of both correlators: N reals in (padded series) and out (inverse
+// transform), cached spectra of N/2+1 bins (CrossCorrelator: window + 2 delayed; SegmentCorrelator:
+// kSlots), and their product.
+struct FftWorkspace {
     Plans plans;
-    FftwArray<double> input, output;  // N reals: padded series, inverse transform
-    FftwArray<fftw_complex> spectra;  // 3 cached spectra (window, 2 delayed) of N/2+1
+    FftwArray<double> input, output;
+    FftwArray<fftw_complex> spectra;
     FftwArray<fftw_complex> product;
     std::size_t bins = 0;
     // Non-const on purpose: it hands out the spectra for writing.
@@ -98,6 +103,10 @@ struct CrossCorrelator::Fft {
                                                        static_cast<std::size_t>(k) * bins);
     }
 };
+
+}  // namespace
+
+struct CrossCorrelator::Fft : FftWorkspace {};
 
 CrossCorrelator::CrossCorrelator(std::size_t count, std::size_t windowSamples, std::size_t lags)
     : count_(count), W_(windowSamples), lags_(lags) {
@@ -189,18 +198,7 @@ CorrelationCurve CrossCorrelator::correlate(const double* xi, const double* xj) 
     return curve;
 }
 
-struct SegmentCorrelator::Fft {
-    Plans plans;
-    FftwArray<double> input, output;
-    FftwArray<fftw_complex> spectra;  // kSlots cached spectra of N/2+1
-    FftwArray<fftw_complex> product;
-    std::size_t bins = 0;
-    // Non-const on purpose: it hands out the spectra for writing.
-    std::complex<double>* slot(int k) {  // NOLINT(readability-make-member-function-const)
-        return reinterpret_cast<std::complex<double>*>(spectra.get() +
-                                                       static_cast<std::size_t>(k) * bins);
-    }
-};
+struct SegmentCorrelator::Fft : FftWorkspace {};
 
 SegmentCorrelator::SegmentCorrelator(std::size_t count, std::size_t windowSamples, std::size_t lags)
     : count_(count), W_(windowSamples), lags_(lags) {
