@@ -116,9 +116,10 @@ void SlowFlowPlot::refresh(const PlotContext& context) {
     const std::vector<TraceCurve> x = store.stridedPositions(tauFrom, chosen, 2 * kMaxPoints);
     for (std::size_t k = 0; k < m; ++k) {
         QVector<double> t, e;
+        std::size_t cursor = 0;  // x[k].t increases: the slow-flow interval only moves forward
         for (std::size_t j = 0; j < x[k].t.size(); ++j) {
             double a, phi;
-            if (!store.slowFlowAt(x[k].t[j], chosen[k], a, phi)) continue;
+            if (!store.slowFlowAt(x[k].t[j], chosen[k], a, phi, &cursor)) continue;
             t.push_back(x[k].t[j]);
             e.push_back(x[k].y[j] - reconstructedPosition(a, phi + phase0, Omega, x[k].t[j]));
         }

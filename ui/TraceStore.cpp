@@ -389,10 +389,20 @@ std::size_t TraceStore::slowUpperBound(double tau) const {
     return lo;
 }
 
-bool TraceStore::slowFlowAt(double tau, std::size_t i, double& a, double& phi) const {
+bool TraceStore::slowFlowAt(double tau, std::size_t i, double& a, double& phi,
+                            std::size_t* cursor) const {
     if (slowCount_ < 2 || i < 1 || i > n_ || tau < slowTau(0) || tau > slowTau(slowCount_ - 1))
         return false;
-    const std::size_t k = std::clamp<std::size_t>(slowUpperBound(tau), 1, slowCount_ - 1);
+    // k = the first sample with τ > tau, kept within [1, count − 1] (the interval's right end).
+    std::size_t k;
+    if (cursor) {
+        k = std::clamp<std::size_t>(*cursor, 1, slowCount_ - 1);
+        while (k > 1 && slowTau(k - 1) > tau) --k;
+        while (k < slowCount_ - 1 && slowTau(k) <= tau) ++k;
+        *cursor = k;
+    } else {
+        k = std::clamp<std::size_t>(slowUpperBound(tau), 1, slowCount_ - 1);
+    }
     const double t0 = slowTau(k - 1), t1 = slowTau(k);
     const double f = t1 > t0 ? (tau - t0) / (t1 - t0) : 0.0;
     a = slowA(k - 1, i) + f * (slowA(k, i) - slowA(k - 1, i));

@@ -145,8 +145,11 @@ class TraceStore {
     // The first slow-flow sample with τ ≥ tau (lower) or τ > tau (upper); slowSamples() if none.
     std::size_t slowLowerBound(double tau) const;
     std::size_t slowUpperBound(double tau) const;
-    // Linear interpolation of a_i, φ_i at τ; false outside the computed range.
-    bool slowFlowAt(double tau, std::size_t i, double& a, double& phi) const;
+    // Linear interpolation of a_i, φ_i at τ; false outside the computed range. A caller asking
+    // at increasing τ passes a cursor (start at 0): the search then walks from the last interval
+    // instead of bisecting every time (same result).
+    bool slowFlowAt(double tau, std::size_t i, double& a, double& phi,
+                    std::size_t* cursor = nullptr) const;
 
     // Writes the stored trace (decimated history, then full-resolution recent samples) as CSV.
     bool writeCsv(const std::string& path, std::string* error) const;

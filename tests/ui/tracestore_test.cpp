@@ -335,6 +335,17 @@ TEST(TraceStore, SlowFlowKeepsTheChunksTruncatesAndInterpolates) {
     ASSERT_TRUE(store.slowFlowAt(49.75, 1, a, phi));  // across the first chunk boundary
     EXPECT_DOUBLE_EQ(a, 50.75);
     EXPECT_DOUBLE_EQ(phi, -49.75);
+    // With a cursor (a plot asking at increasing τ, then once backwards): the same values as the
+    // bisection, the interpolation exact on this linear data, sample times included.
+    std::size_t cursor = 0;
+    for (double tau : {0.0, 0.2, 0.5, 49.75, 50.0, 50.1, 120.3, 199.5, 10.25, 10.5}) {
+        double ac = 0.0, pc = 0.0;
+        ASSERT_TRUE(store.slowFlowAt(tau, 2, a, phi));
+        ASSERT_TRUE(store.slowFlowAt(tau, 2, ac, pc, &cursor));
+        EXPECT_EQ(ac, a) << tau;
+        EXPECT_EQ(pc, phi) << tau;
+        EXPECT_DOUBLE_EQ(ac, tau + 2.0) << tau;
+    }
     // After a live edit at τ = 100 the later samples are dropped, and later chunks too.
     store.truncateSlowFlowAt(100.0);
     EXPECT_EQ(store.slowSamples(), 201u);
