@@ -394,15 +394,18 @@ bool TraceStore::slowFlowAt(double tau, std::size_t i, double& a, double& phi,
     if (slowCount_ < 2 || i < 1 || i > n_ || tau < slowTau(0) || tau > slowTau(slowCount_ - 1))
         return false;
     // k = the first sample with τ > tau, kept within [1, count − 1] (the interval's right end).
-    std::size_t k;
-    if (cursor) {
-        k = std::clamp<std::size_t>(*cursor, 1, slowCount_ - 1);
-        while (k > 1 && slowTau(k - 1) > tau) --k;
-        while (k < slowCount_ - 1 && slowTau(k) <= tau) ++k;
-        *cursor = k;
-    } else {
-        k = std::clamp<std::size_t>(slowUpperBound(tau), 1, slowCount_ - 1);
-    }
+    // With a cursor: a few steps from the last interval, else (a sparse caller on a dense slow
+    // flow, or backwards) the bisection — a walk over the whole gap would cost O(samples).
+    std::size_t k = cursor ? std::clamp<std::size_t>(*cursor, 1, slowCount_ - 1) : 0;
+    const bool inside = [&] {
+        if (!cursor || slowTau(k - 1) > tau) return false;
+        for (int steps = 0; steps < 8; ++steps, ++k) {
+            if (k == slowCount_ - 1 || slowTau(k) > tau) return true;
+        }
+        return false;
+    }();
+    if (!inside) k = std::clamp<std::size_t>(slowUpperBound(tau), 1, slowCount_ - 1);
+    if (cursor) *cursor = k;
     const double t0 = slowTau(k - 1), t1 = slowTau(k);
     const double f = t1 > t0 ? (tau - t0) / (t1 - t0) : 0.0;
     a = slowA(k - 1, i) + f * (slowA(k, i) - slowA(k - 1, i));

@@ -146,7 +146,7 @@ class TraceStore {
     std::size_t slowLowerBound(double tau) const;
     std::size_t slowUpperBound(double tau) const;
     // Linear interpolation of a_i, φ_i at τ; false outside the computed range. A caller asking
-    // at increasing τ passes a cursor (start at 0): the search then walks from the last interval
+    // at increasing τ passes a cursor (start at 0): the search then starts from the last interval
     // instead of bisecting every time (same result).
     bool slowFlowAt(double tau, std::size_t i, double& a, double& phi,
                     std::size_t* cursor = nullptr) const;

@@ -338,7 +338,7 @@ TEST(TraceStore, SlowFlowKeepsTheChunksTruncatesAndInterpolates) {
     // With a cursor (a plot asking at increasing τ, then once backwards): the same values as the
     // bisection, the interpolation exact on this linear data, sample times included.
     std::size_t cursor = 0;
-    for (double tau : {0.0, 0.2, 0.5, 49.75, 50.0, 50.1, 120.3, 199.5, 10.25, 10.5}) {
+    for (double tau : {0.0, 0.2, 0.5, 1.0, 1.25, 49.75, 50.0, 50.1, 120.3, 199.5, 10.25, 10.5}) {
         double ac = 0.0, pc = 0.0;
         ASSERT_TRUE(store.slowFlowAt(tau, 2, a, phi));
         ASSERT_TRUE(store.slowFlowAt(tau, 2, ac, pc, &cursor));
