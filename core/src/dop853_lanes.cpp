@@ -22,6 +22,7 @@
 #pragma GCC optimize("fp-contract=off", "no-math-errno")
 #endif
 
+#include "steppers/dop853_chain.hpp"
 #include "steppers/dop853_lanes_group.hpp"
 
 #if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__) && defined(__ELF__) && \
@@ -48,6 +49,8 @@ struct LaneCell {
     double gridH = 0.0, tauEnd = 0.0;
     std::int64_t next = 0, last = 0;
     std::uint64_t steps = 0, rhs = 0;
+    double denseStep = NAN;  // t_old of the last step whose dense output was counted
+    bool haveEnd = false;    // the end state is in the result
     SeriesWindow window;
     std::vector<double> rows;
     ExciterSampler exciter;
@@ -135,35 +138,99 @@ class LaneWorker {
                 }
                 anyDense = anyDense || g.dense[l] != 0.0;
             }
-            if (!anyDense) continue;
-            ++stats_.denseIterations;
-            prepareDense(g);
+            if (anyDense) {
+                ++stats_.denseIterations;
+                prepareDense(g);
+                for (int l = 0; l < L; ++l) {
+                    if (g.dense[l] != 0.0) sample(l);
+                }
+            }
             for (int l = 0; l < L; ++l) {
-                if (g.dense[l] != 0.0) sample(l);
+                if (g.accepted[l] != 0.0 && g.t[l] >= cells_[l].tauEnd) end(l);
             }
         }
     }
 
   private:
+    // The samples in the lane's last step from the dense output, a sample at τ_end as the end
+    // state (Dop853Engine::stateAt: the exact end step).
     void sample(int l) {
         LaneGroup<N>& g = *g_;
         LaneCell& c = cells_[l];
-        c.rhs += 3;
         double state[M];
         while (c.next <= c.last && static_cast<double>(c.next) * c.gridH <= g.t[l]) {
             const double tau = static_cast<double>(c.next) * c.gridH;
-            g.stateAt(l, tau, state);
-            deliver(c, tau, state);
+            if (tau == c.tauEnd) {
+                endState(l);
+                deliver(c, tau, (*job_.results)[c.index].endState.data());
+            } else {
+                countDense(l);
+                g.stateAt(l, tau, state);
+                deliver(c, tau, state);
+            }
             ++c.next;
         }
         g.nextSampleTau[l] = c.next <= c.last ? static_cast<double>(c.next) * c.gridH : HUGE_VAL;
-        if (g.t[l] >= c.tauEnd) {
-            BatchResult& r = (*job_.results)[c.index];
-            r.endState.resize(M);
-            g.stateAt(l, c.tauEnd, r.endState.data());
-            finish(c);
-            refill(l);
+    }
+
+    // The 3 evaluations of the dense output, counted once per step in which it is used, as the
+    // scalar stepper prepares it on its first interpolation.
+    void countDense(int l) {
+        LaneCell& c = cells_[l];
+        if (c.denseStep == g_->tOld[l]) return;
+        c.rhs += 3;
+        c.denseStep = g_->tOld[l];
+    }
+
+    // The state at exactly τ_end into the cell's result, as Dop853Dense::exactStateAt takes it:
+    // a step of its own from the start of the last step (the scalar stepper's code on this
+    // lane's numbers), the interpolant only where that gives up.
+    void endState(int l) {
+        LaneGroup<N>& g = *g_;
+        LaneCell& c = cells_[l];
+        if (c.haveEnd) return;
+        c.haveEnd = true;
+        std::vector<double>& out = (*job_.results)[c.index].endState;
+        out.resize(M);
+        const double h = c.tauEnd - g.tOld[l];
+        if (c.tauEnd == g.t[l]) {
+            for (int i = 0; i < M; ++i) out[static_cast<std::size_t>(i)] = g.x[i][l];
+        } else if (!(h > 0.0) || h > g.lastStep[l]) {
+            if (g.dense[l] == 0.0) prepareDense(g);  // (recomputes the others' the same)
+            countDense(l);
+            g.stateAt(l, c.tauEnd, out.data());
+        } else {
+            double xo[M], k0[M];
+            for (int i = 0; i < M; ++i) {
+                xo[i] = g.xOld[i][l];
+                k0[i] = g.k[12][i][l];  // f(t_old) after acceptStep
+            }
+            KernelSystem<N> system{cellKernel(c), &c.rhs};
+            endStepper_.stepFrom(system, xo, k0, g.tOld[l], h, out.data());
         }
+    }
+
+    // A lane past τ_end: its end state, the analysis, the lane refilled.
+    void end(int l) {
+        endState(l);
+        finish(cells_[l]);
+        refill(l);
+    }
+
+    static ChainKernel cellKernel(const LaneCell& c) {
+        const Scenario& s = *c.scenario;
+        ChainKernel kernel;
+        kernel.n = N;
+        kernel.aL = c.chain.alphaLeft.data();
+        kernel.aR = c.chain.alphaRight.data();
+        kernel.bL = c.chain.betaLeft.data();
+        kernel.bR = c.chain.betaRight.data();
+        kernel.gL = c.chain.gammaLeft.data();
+        kernel.gR = c.chain.gammaRight.data();
+        kernel.a0 = s.excitation.a0;
+        kernel.Omega = s.excitation.Omega;
+        kernel.phase = s.excitation.phase;
+        return kernel;
     }
 
     static void deliver(LaneCell& c, double tau, const double* state) {
@@ -227,6 +294,8 @@ class LaneWorker {
         c.tauEnd = s.run.tauEnd;
         c.steps = 0;
         c.rhs = 1;  // the derivative at τ = 0
+        c.denseStep = NAN;
+        c.haveEnd = false;
         for (int i = 0; i < N; ++i) {
             const auto u = static_cast<std::size_t>(i);
             g.aL[i][l] = c.chain.alphaLeft[u];
@@ -244,24 +313,12 @@ class LaneWorker {
         g.maxStep[l] = period / 4.0;
         g.t[l] = g.tOld[l] = 0.0;
         g.h[l] = c.gridH / 16.0;
-        g.tauEnd[l] = c.tauEnd;
         double y0[M] = {}, f0[M];
         const std::vector<double> x0 = s.initialDisplacements();
         for (int i = 0; i < N; ++i) y0[i] = x0[static_cast<std::size_t>(i)];
         for (int i = 0; i < M; ++i) g.x[i][l] = y0[i];
         // The first derivative as Dop853Dense takes it: the kernel at τ = 0 with libm's exciter.
-        ChainKernel kernel;
-        kernel.n = N;
-        kernel.aL = c.chain.alphaLeft.data();
-        kernel.aR = c.chain.alphaRight.data();
-        kernel.bL = c.chain.betaLeft.data();
-        kernel.bR = c.chain.betaRight.data();
-        kernel.gL = c.chain.gammaLeft.data();
-        kernel.gR = c.chain.gammaRight.data();
-        kernel.a0 = s.excitation.a0;
-        kernel.Omega = s.excitation.Omega;
-        kernel.phase = s.excitation.phase;
-        kernel.rhs<N>(y0, f0, 0.0);
+        cellKernel(c).rhs<N>(y0, f0, 0.0);
         for (int i = 0; i < M; ++i) g.k[0][i][l] = f0[i];
 
         // The window as runWindowed takes it.
@@ -297,7 +354,7 @@ class LaneWorker {
         }
         g.a0[l] = g.ph[l] = g.t[l] = g.tOld[l] = 0.0;
         g.Om[l] = g.h[l] = g.maxStep[l] = g.lastStep[l] = g.atol[l] = g.rtol[l] = 1.0;
-        g.nextSampleTau[l] = g.tauEnd[l] = HUGE_VAL;
+        g.nextSampleTau[l] = HUGE_VAL;
     }
 
     LaneJob job_;
@@ -305,6 +362,7 @@ class LaneWorker {
     std::unique_ptr<LaneGroup<N>> g_;
     LaneCell cells_[L];
     int busy_ = 0;
+    Dop853Dense<M> endStepper_{1.0, 1.0};  // only its stepFrom: the exact end of a cell
 };
 
 template <int N>

@@ -15,6 +15,7 @@
 #include "exciter_sampler.hpp"
 #include "steppers/chain_kernel.hpp"
 #include "steppers/dop853.hpp"
+#include "steppers/dop853_chain.hpp"
 #include "steppers/dop853_lanes.hpp"
 #include "steppers/rosenbrock_tridiagonal.hpp"
 
@@ -45,29 +46,9 @@ struct ExplicitSystem {
         dynamics->rhs(y.data(), dydt.data(), tau);
     }
 };
-// The explicit fast path: DOP853 on the inline kernel, with n fixed at compile time for short
-// chains (maps run thousands of n = 3 integrations).
-template <std::size_t N>
-struct KernelSystem {
-    detail::ChainKernel kernel;
-    std::uint64_t* count;
-    double xe[16] = {}, ve[16] = {};  // X_0, X_0' at the stage times of the current step
-    void operator()(const VectorState& y, VectorState& dydt, double tau) const {
-        kernel.rhs<N>(y.data(), dydt.data(), tau);
-        ++*count;
-    }
-    void beginStep(double t, double h) {
-        kernel.exciterAt(t, h, detail::Dop853Tableau::c, 16, xe, ve);
-    }
-    void stage(const VectorState& y, VectorState& dydt, int s) const {
-        kernel.rhsWithExciter<N>(y.data(), dydt.data(), xe[s], ve[s]);
-        ++*count;
-    }
-    void stageRaw(const double* y, double* dydt, int s) const {
-        kernel.rhsWithExciter<N>(y, dydt, xe[s], ve[s]);
-        ++*count;
-    }
-};
+// The explicit fast path: DOP853 on the inline kernel (steppers/dop853_chain.hpp), with n fixed
+// at compile time for short chains (maps run thousands of n = 3 integrations).
+using detail::KernelSystem;
 
 template <std::size_t N>
 class Dop853Engine final : public detail::DenseEngine {
@@ -77,20 +58,28 @@ class Dop853Engine final : public detail::DenseEngine {
         : stepper_(run.atol, run.rtol, maxStep),
           system_{detail::ChainKernel(dynamics), count},
           out_(dynamics.stateSize()),
+          end_(dynamics.stateSize()),
           tauEnd_(run.tauEnd) {
         stepper_.bind(&system_);
     }
     void initialize(const double* y, double tau, double dt) override {
         VectorState y0(y, y + out_.size());
         stepper_.initialize(y0, tau, dt);
+        endStep_ = {NAN, NAN};
     }
     std::pair<double, double> step() override { return stepper_.do_step(system_); }
     // The end of the run as a step of its own (where the peers land), not the interpolant,
-    // whose error is 10-30x the step's (W4). Short chains (N > 0) keep the interpolant until
-    // the SIMD lanes of maps (dop853_lanes.cpp), bit-identical with them, do the same.
+    // whose error is 10-30x the step's (W4); the SIMD lanes of maps (dop853_lanes.cpp) end with
+    // the same step, bit for bit.
     void stateAt(double tau, double* y) override {
-        if (N == 0 && tau == tauEnd_) {
-            stepper_.exactStateAt(tau, y);
+        if (tau == tauEnd_) {
+            // Once per step (a grid sample at τ_end, then the end state).
+            const std::pair<double, double> step(stepper_.previous_time(), stepper_.current_time());
+            if (step != endStep_) {
+                stepper_.exactStateAt(tau, end_);
+                endStep_ = step;
+            }
+            std::copy(end_.begin(), end_.end(), y);
         } else {
             stepper_.calc_state(tau, y);
         }
@@ -103,8 +92,9 @@ class Dop853Engine final : public detail::DenseEngine {
   private:
     detail::Dop853Dense<2 * N> stepper_;
     KernelSystem<N> system_;
-    VectorState out_;
+    VectorState out_, end_;  // end_: the state at τ_end, exact, of the step endStep_
     double tauEnd_;
+    std::pair<double, double> endStep_{NAN, NAN};
 };
 
 using TridiagonalDense = odeint::rosenbrock4_dense_output<

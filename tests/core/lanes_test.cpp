@@ -9,8 +9,10 @@
 #include <cmath>
 #include <vector>
 
+#include "../../core/src/steppers/dop853_chain.hpp"
 #include "../../core/src/steppers/dop853_lanes.hpp"
 #include "chainlab/batch.hpp"
+#include "chainlab/dynamics.hpp"
 
 namespace chainlab {
 namespace {
@@ -205,6 +207,59 @@ TEST(Lanes, EveryFinishedCellIsReportedOnceAndCancelStopsTheBatch) {
     }
     EXPECT_GE(finished, 3u);
     EXPECT_LT(finished, cells.size());
+}
+
+// Dop853Engine's stepper for cell s, stepped past τ_end: the end state as a step of its own from
+// the last step's start (exactStateAt), the 7th-order interpolant there, and a reference for
+// that last stretch (the same start, 1e-14 tolerances).
+template <std::size_t N>
+void endStates(const Scenario& s, std::vector<double>& exact, std::vector<double>& dense,
+               std::vector<double>& reference) {
+    const ChainDynamics dynamics(s.buildChain(), s.excitation, s.friction);
+    std::uint64_t count = 0;
+    detail::KernelSystem<N> system{detail::ChainKernel(dynamics), &count};
+    detail::Dop853Dense<2 * N> stepper(s.run.atol, s.run.rtol, s.excitation.period() / 4.0);
+    stepper.bind(&system);
+    std::vector<double> y0(2 * N, 0.0);
+    const std::vector<double> x0 = s.initialDisplacements();
+    std::copy(x0.begin(), x0.end(), y0.begin());
+    stepper.initialize(y0, 0.0, s.excitation.period() / s.run.samplesPerPeriod / 16.0);
+    while (stepper.current_time() < s.run.tauEnd) stepper.do_step(system);
+    exact.resize(2 * N);
+    dense.resize(2 * N);
+    stepper.exactStateAt(s.run.tauEnd, exact);
+    stepper.calc_state(s.run.tauEnd, dense);
+    std::vector<double> start(2 * N);
+    stepper.calc_state(stepper.previous_time(), start);  // x_old exactly (s = 0)
+    detail::Dop853Dense<2 * N> fine(1e-14, 1e-14, 0.0);
+    fine.bind(&system);
+    fine.initialize(start, stepper.previous_time(), 1e-3);
+    while (fine.current_time() < s.run.tauEnd) fine.do_step(system);
+    reference.resize(2 * N);
+    fine.exactStateAt(s.run.tauEnd, reference);
+}
+
+// The state at τ_end is a step of its own to τ_end (where a peer's last step lands), not the
+// interpolant (10-30x the step's error): in the lanes and in the scalar path for n ≤ 4 alike.
+TEST(Lanes, EndStateIsAStepOfItsOwnToTauEnd) {
+    std::vector<Scenario> cells = smallMap();
+    cells.resize(12);
+    const std::vector<BatchResult> lanes = detail::runBatchLanes(cells, 1);
+    double errExact = 0.0, errDense = 0.0;
+    for (std::size_t k = 0; k < cells.size(); ++k) {
+        SCOPED_TRACE(k);
+        ASSERT_EQ(cells[k].size(), 3u);
+        std::vector<double> exact, dense, reference;
+        endStates<3>(cells[k], exact, dense, reference);
+        EXPECT_EQ(lanes[k].endState, exact);
+        EXPECT_EQ(runAnalysed(cells[k]).endState, exact);
+        EXPECT_NE(exact, dense);
+        for (std::size_t i = 0; i < exact.size(); ++i) {
+            errExact = std::max(errExact, std::fabs(exact[i] - reference[i]));
+            errDense = std::max(errDense, std::fabs(dense[i] - reference[i]));
+        }
+    }
+    EXPECT_LT(errExact, 0.3 * errDense);
 }
 
 TEST(Lanes, ReportsTheInstructionSetItUses) {

@@ -403,6 +403,22 @@ class Dop853Dense {
         for (std::size_t i = 0; i < m; ++i) x[i] = tmp2_[i];
     }
 
+    // One step of size h from (t, x), f(t, x) = k0, into out (the 8th-order solution, 11
+    // evaluations), on separate stage storage: exactStateAt's step, also for callers that hold
+    // the start of a step themselves (the SIMD lanes' end of a run). The stepper's own state,
+    // stages and dense output are not changed.
+    template <class System>
+    void stepFrom(System& system, const double* x, const double* k0, double t, double h,
+                  double* out) {
+        const std::size_t m = M > 0 ? M : m_;
+        Kx_.resize(16 * m);
+        tmp_.resize(m);  // a stage's argument (after a step it holds nothing that is used)
+        stages(system, x, k0, Kx_.data(), t, h);
+        double err5 = 0.0, err3 = 0.0;
+        dop853::solution<M>(out, x, k0, Kx_.data(), m, h, atol_, rtol_, err5, err3,
+                            std::make_integer_sequence<int, 11>{});
+    }
+
     const state_type& current_state() const { return x_; }
     double current_time() const { return t_; }
     double current_time_step() const { return h_; }
@@ -511,17 +527,12 @@ class Dop853Dense {
         denseReady_ = true;
     }
 
-    // One step of size h from (t_old, x_old) into tmp2_, on separate stage storage.
+    // One step of size h from (t_old, x_old) into tmp2_.
     template <class System>
     void exactWith(System& system, double h) {
         const std::size_t m = M > 0 ? M : m_;
-        Kx_.resize(16 * m);
         tmp2_.resize(m);
-        const double* k0 = K_.data() + old_ * m;  // f(t_old)
-        stages(system, xOld_.data(), k0, Kx_.data(), tOld_, h);
-        double err5 = 0.0, err3 = 0.0;
-        dop853::solution<M>(tmp2_.data(), xOld_.data(), k0, Kx_.data(), m, h, atol_, rtol_, err5,
-                            err3, std::make_integer_sequence<int, 11>{});
+        stepFrom(system, xOld_.data(), K_.data() + old_ * m, tOld_, h, tmp2_.data());
     }
 
     void checkUnderflow() const {

@@ -47,7 +47,7 @@ struct LaneGroup {
     // Lane flags as 0/1 doubles (vectorise as masks): a cell in the lane, last try rejected,
     // this try accepted, the lane failed, dense output needed.
     alignas(64) double busy[L], rejected[L], accepted[L], failed[L], dense[L];
-    alignas(64) double nextSampleTau[L], tauEnd[L];  // +inf: no more samples
+    alignas(64) double nextSampleTau[L];  // +inf: no more samples
 
     // ChainKernel::rhsWithExciter, lane by lane.
     CHAINLAB_LANE_INLINE void rhs(const Block& Y, Block& F, const double* xs, const double* vs) {
@@ -293,7 +293,7 @@ struct LaneGroup {
 
     // The FSAL stage of the accepted lanes, x_old ← x ← x_new, k_1 ↔ k_13; then the checks of
     // sampleOnGrid (non-finite state, step underflow: failure) and whether the step holds a
-    // sample or τ_end (dense output needed).
+    // sample (dense output needed; τ_end is a step of its own, dop853_lanes.cpp).
     CHAINLAB_LANE_INLINE void acceptStep() {
         rhs(xn, k[12], xe[12], ve[12]);
         alignas(64) double bad[L];
@@ -318,7 +318,7 @@ struct LaneGroup {
             const double at = std::fabs(tn);
             const bool tiny = h[l] < 1e-13 * (1.0 < at ? at : 1.0);
             failed[l] = a && (bad[l] != 0.0 || tiny) ? 1.0 : failed[l];
-            dense[l] = a && (nextSampleTau[l] <= tn || tn >= tauEnd[l]) ? 1.0 : 0.0;
+            dense[l] = a && nextSampleTau[l] <= tn ? 1.0 : 0.0;
         }
     }
 
