@@ -102,9 +102,17 @@ struct ChainKernel {
     // polynomials (truncation < 1e-18, degree by |Ω h|) and angle addition does the rest (a few
     // ulp). The phase's sincos is fastmath's, as in the SIMD lanes (bit-identical to them).
     void exciterAt(double t, double h, const double* c, int count, double* xe, double* ve) const {
-        const double psi = Omega * t + phase;
         double S, C;
-        fastmath::sinCos(psi, S, C);
+        exciterPhase(t, S, C);
+        exciterOffsets(h, c, count, C, S, xe, ve);
+    }
+    // exciterAt in two parts: sin, cos of the phase Ω t + φ at the step's start, then the stage
+    // offsets from them (a stepper adds its dense-output stages later from the same phase).
+    void exciterPhase(double t, double& S, double& C) const {
+        fastmath::sinCos(Omega * t + phase, S, C);
+    }
+    void exciterOffsets(double h, const double* c, int count, double C, double S, double* xe,
+                        double* ve) const {
         const double w = Omega * h;
         if (std::fabs(w) <= kTaylorMaxOffset) {
             switch (static_cast<int>(taylorTop(w))) {

@@ -155,6 +155,13 @@ struct HasStageHooks : std::false_type {};
 template <class S>
 struct HasStageHooks<S, std::void_t<decltype(std::declval<S&>().beginStep(0.0, 0.0))>>
     : std::true_type {};
+// beginDense(t, h) (before the dense output's stages 13..15 of the step (t, h)): then beginStep
+// need only prepare the stages of a try (1..12).
+template <class S, class = void>
+struct HasDenseHook : std::false_type {};
+template <class S>
+struct HasDenseHook<S, std::void_t<decltype(std::declval<S&>().beginDense(0.0, 0.0))>>
+    : std::true_type {};
 template <class S, class = void>
 struct HasRawStageHooks : std::false_type {};
 template <class S>
@@ -518,7 +525,13 @@ class Dop853Dense {
         const double h = lastStep_;
         double* K = K_.data();
         const double *k0 = K + old_ * m, *k12 = K + cur_ * m;
-        begin(system, tOld_, h);
+        if constexpr (HasDenseHook<System>::value) {
+            tStage_ = tOld_;
+            hStage_ = h;
+            system.beginDense(tOld_, h);
+        } else {
+            begin(system, tOld_, h);
+        }
         stage<13>(system, xOld_.data(), k0, k12, K, h);
         stage<14>(system, xOld_.data(), k0, k12, K, h);
         stage<15>(system, xOld_.data(), k0, k12, K, h);
