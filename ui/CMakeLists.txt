@@ -19,6 +19,8 @@ add_library(chainlab_ui STATIC
   SimulationWorker.cpp SimulationWorker.hpp
   SimulationController.cpp SimulationController.hpp
   LiveAnalysis.cpp LiveAnalysis.hpp
+  BackgroundPriority.hpp
+  DotThinning.cpp DotThinning.hpp
   PlotBase.cpp PlotBase.hpp PlotContext.hpp
   TimeSeriesPlot.cpp TimeSeriesPlot.hpp
   PhasePlot.cpp PhasePlot.hpp

@@ -5,6 +5,7 @@
 #include <QFileInfo>
 #include <QSvgGenerator>
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 
 #include "chainlab/io.hpp"
@@ -33,7 +34,16 @@ PlotBase::PlotBase(const QString& title, QWidget* parent) : QCustomPlot(parent),
     connect(this, &QCustomPlot::mouseMove, this, [this](QMouseEvent* e) {
         if (e->buttons() & Qt::LeftButton) userView_ = true;
     });
+    // Any replot, whoever asked for it, draws what a staged refresh left pending.
+    connect(this, &QCustomPlot::beforeReplot, this, [this] { replotPending_ = false; });
     applyFonts();
+}
+
+void PlotBase::requestReplot() {
+    if (staged_)
+        replotPending_ = true;
+    else
+        replot(QCustomPlot::rpQueuedReplot);
 }
 
 PlotBase::TraceChange PlotBase::traceChange(const TraceStore& store,

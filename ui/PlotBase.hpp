@@ -9,6 +9,7 @@
 #include <limits>
 #include <vector>
 
+#include "DotThinning.hpp"
 #include "PlotContext.hpp"
 
 namespace chainlab::ui {
@@ -33,6 +34,11 @@ class PlotBase : public QCustomPlot {
     // antialiased polylines cost tens of ms per frame); a stopped run is drawn smooth.
     void setLive(bool live);
     bool presentation() const { return presentation_; }
+    // The main window draws a live frame in steps (each plot's refresh, then its replot, as
+    // separate events) so that no single event holds the GUI thread for long: a staged plot's
+    // refresh only marks the replot it needs, and the window replots it in the next step.
+    void setStagedReplot(bool staged) { staged_ = staged; }
+    bool replotPending() const { return replotPending_; }
 
     // Writes PNG, PDF or SVG (by the file's extension) atomically.
     bool exportTo(const QString& path, QString* error, int width = 1200, int height = 800);
@@ -52,6 +58,8 @@ class PlotBase : public QCustomPlot {
     void addMarkers(QCPAxisRect* rect, const std::vector<LiveMarker>& markers, bool labels);
     // Subclasses call it once their axis rects exist.
     void applyFonts();
+    // The end of a refresh that changed something: a queued replot, or a pending one if staged.
+    void requestReplot();
 
     // The one "anything new to draw?" check of the trace plots: compares the store's revision
     // and the chosen oscillators with those last drawn, and remembers the new ones.
@@ -76,6 +84,8 @@ class PlotBase : public QCustomPlot {
     quint64 drawnRevision_ = ~0ull;
     std::vector<std::size_t> drawnChosen_;
     bool chosenDrawn_ = false;
+    bool staged_ = false;
+    bool replotPending_ = false;
 };
 
 // "X_3" and the like in the paper's notation with a real subscript digit where one exists.

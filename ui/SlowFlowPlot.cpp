@@ -50,9 +50,36 @@ SlowFlowPlot::SlowFlowPlot(QWidget* parent) : PlotBase(tr("Slow flow"), parent) 
     legend->setLayer(QStringLiteral("legend"));
     legend->setBrush(QColor(255, 255, 255, 210));
     applyFonts();
+    // Every replot, export included, thins the θ dots to the pixels it is about to draw: a
+    // zoom, a pan or a resize while paused gets dots as dense as before.
+    connect(this, &QCustomPlot::afterLayout, this, &SlowFlowPlot::thinDots);
+}
+
+void SlowFlowPlot::thinDots() {
+    const QCPRange x = phaseRect_->axis(QCPAxis::atBottom)->range();
+    const QCPRange y = phaseRect_->axis(QCPAxis::atLeft)->range();
+    const DotGrid grid{x.lower,
+                       x.upper,
+                       y.lower,
+                       y.upper,
+                       static_cast<double>(phaseRect_->width()),
+                       static_cast<double>(phaseRect_->height()),
+                       2.0 * lineScale()};
+    if (thetaThinned_ && grid == thinnedFor_) return;
+    const int m = static_cast<int>(thetaT_.size());
+    for (int k = 0; k < m && m + k < graphCount(); ++k) {
+        QVector<double> t = thetaT_[static_cast<std::size_t>(k)];
+        QVector<double> v = thetaV_[static_cast<std::size_t>(k)];
+        thinDotsToCells(grid, t, v);
+        graph(m + k)->setData(t, v, true);
+    }
+    thinnedFor_ = grid;
+    thetaThinned_ = true;
 }
 
 void SlowFlowPlot::clearRun() {
+    thetaT_.clear();
+    thetaV_.clear();
     clearGraphs();
     forgetDrawn(true);
     hasData_ = false;
@@ -88,8 +115,15 @@ void SlowFlowPlot::refresh(const PlotContext& context) {
     }
     const std::size_t slowCount = store.slowSamples();
     const double tauLast = store.lastTau();
+    const double tauFrom = slowCount == 0 ? 0.0 : store.slowTau(0);
+    QCPRange view = phaseRect_->axis(QCPAxis::atBottom)->range();
+    if (!userView() && slowCount > 0)
+        view = QCPRange(tauFrom,
+                        std::max(tauFrom + 1e-9, std::min(tauLast, store.slowTau(slowCount - 1))));
     const std::size_t m = chosen.size();
     hasData_ = false;
+    thetaT_.assign(m, {});
+    thetaV_.assign(m, {});
     // At most ~kMaxPoints of the slow flow (8 samples per period) per curve, up to the run's τ.
     const std::size_t shown = store.slowUpperBound(tauLast);
     for (std::size_t k = 0; k < m; ++k) {
@@ -104,13 +138,14 @@ void SlowFlowPlot::refresh(const PlotContext& context) {
             theta.push_back(th);
         }
         graph(static_cast<int>(k))->setData(t, a, true);
-        graph(static_cast<int>(m + k))->setData(t, theta, true);
         hasData_ = hasData_ || !t.isEmpty();
+        thetaT_[k] = std::move(t);
+        thetaV_[k] = std::move(theta);
     }
+    thetaThinned_ = false;  // drawn by thinDots() once the layout of this replot is known
     // e_i at the stored samples where the slow flow exists (X_i is the full solution).
     const double Omega = context.startExcitation.Omega;
     const double phase0 = context.startExcitation.phase;
-    const double tauFrom = slowCount == 0 ? 0.0 : store.slowTau(0);
     // Strided, not min/max: e_i needs X_i at exact sample times, and O(points) keeps the frame
     // cheap however long the history.
     const std::vector<TraceCurve> x = store.stridedPositions(tauFrom, chosen, 2 * kMaxPoints);
@@ -133,12 +168,9 @@ void SlowFlowPlot::refresh(const PlotContext& context) {
             r->axis(QCPAxis::atLeft)
                 ->setRange(y.lower - 0.05 * y.size(), y.upper + 0.05 * y.size());
         }
-        if (slowCount > 0)
-            amplitudeRect_->axis(QCPAxis::atBottom)
-                ->setRange(tauFrom, std::max(tauFrom + 1e-9,
-                                             std::min(tauLast, store.slowTau(slowCount - 1))));
+        if (slowCount > 0) amplitudeRect_->axis(QCPAxis::atBottom)->setRange(view);
     }
-    replot(QCustomPlot::rpQueuedReplot);
+    requestReplot();
 }
 
 }  // namespace chainlab::ui

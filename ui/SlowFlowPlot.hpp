@@ -17,10 +17,16 @@ class SlowFlowPlot : public PlotBase {
     bool hasData() const override { return hasData_; }
 
   private:
+    void thinDots();
+
     QCPAxisRect* amplitudeRect_;
     QCPAxisRect* phaseRect_;
     QCPAxisRect* errorRect_;
     bool hasData_ = false;
+    // θ_i as refreshed, before thinning to the pixels of the axis rect (graphs m..2m-1).
+    std::vector<QVector<double>> thetaT_, thetaV_;
+    DotGrid thinnedFor_;
+    bool thetaThinned_ = false;
 };
 
 }  // namespace chainlab::ui

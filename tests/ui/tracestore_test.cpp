@@ -8,8 +8,12 @@
 #include <cstdint>
 #include <limits>
 #include <memory>
+#include <random>
+#include <set>
+#include <utility>
 #include <vector>
 
+#include "DotThinning.hpp"
 #include "TraceStore.hpp"
 
 using namespace chainlab;
@@ -366,4 +370,69 @@ TEST(TraceStore, SlowFlowKeepsTheChunksTruncatesAndInterpolates) {
     store.appendSlowFlow(slowChunk(101, 100), 2);
     ASSERT_EQ(store.slowSamples(), 101u);
     EXPECT_EQ(store.slowTau(51), 51.0);
+}
+
+// The slow-flow plot's θ dots thinned to their pixels: the cells the dots cover are the same
+// before and after (nothing visible is lost), no two kept dots share a cell, the kept dots are
+// a subsequence of the input, and dots off the y range are all kept.
+TEST(DotThinning, KeepsOneDotPerCoveredCellAndNothingElse) {
+    const DotGrid grid{100.0, 300.0, -3.3, 3.3, 640.0, 180.0, 2.0};
+    const auto cellOf = [&](double t, double v) {
+        return std::make_pair(std::floor((t - grid.xLower) / (grid.xUpper - grid.xLower) *
+                                         grid.widthPx / grid.cellPx),
+                              std::floor((v - grid.yLower) / (grid.yUpper - grid.yLower) *
+                                         grid.heightPx / grid.cellPx));
+    };
+    std::mt19937 rng(7);
+    std::normal_distribution<double> jitter(0.0, 0.01);
+    std::uniform_real_distribution<double> anywhere(-3.2, 3.2);
+    QVector<double> t, v;
+    // A steady θ (thousands of dots on one row), a drifting one, scattered ones, some off the
+    // range (left and right of the view too), and a NaN.
+    for (int k = 0; k < 6000; ++k) {
+        t.push_back(50.0 + 0.05 * k);
+        const double steady = 1.2 + jitter(rng);
+        v.push_back(k % 10 < 7 ? steady : k % 10 < 9 ? -2.0 + 0.0007 * k : anywhere(rng));
+    }
+    v[17] = 5.0;
+    v[4000] = -9.0;
+    v[4500] = std::numeric_limits<double>::quiet_NaN();
+    const QVector<double> t0 = t, v0 = v;
+    thinDotsToCells(grid, t, v);
+
+    ASSERT_EQ(t.size(), v.size());
+    EXPECT_LT(t.size(), t0.size() / 2);  // most dots were redundant
+    std::set<std::pair<double, double>> before, after;
+    std::size_t offRangeBefore = 0, offRangeAfter = 0;
+    for (int k = 0; k < t0.size(); ++k) {
+        if (!(v0[k] >= grid.yLower && v0[k] < grid.yUpper)) {
+            ++offRangeBefore;
+            continue;
+        }
+        before.insert(cellOf(t0[k], v0[k]));
+    }
+    int j = 0;  // kept dots appear in the input in the same order
+    for (int k = 0; k < t.size(); ++k) {
+        while (j < t0.size() &&
+               !(t0[j] == t[k] && (v0[j] == v[k] || (std::isnan(v0[j]) && std::isnan(v[k])))))
+            ++j;
+        ASSERT_LT(j, t0.size()) << "dot " << k << " is not from the input, in order";
+        ++j;
+        if (!(v[k] >= grid.yLower && v[k] < grid.yUpper)) {
+            ++offRangeAfter;
+            continue;
+        }
+        EXPECT_TRUE(after.insert(cellOf(t[k], v[k])).second) << "two dots in one cell, " << k;
+    }
+    EXPECT_EQ(after, before);
+    EXPECT_EQ(offRangeAfter, offRangeBefore);
+    EXPECT_EQ(offRangeBefore, 3u);
+}
+
+TEST(DotThinning, AnEmptyOrDegenerateGridKeepsEverything) {
+    QVector<double> t{1.0, 1.0, 1.0}, v{0.5, 0.5, 0.5};
+    thinDotsToCells(DotGrid{}, t, v);  // not laid out yet: no pixels to thin to
+    EXPECT_EQ(t.size(), 3);
+    thinDotsToCells(DotGrid{0.0, 1.0, 0.0, 1.0, 100.0, 100.0, 2.0}, t, v);
+    EXPECT_EQ(t.size(), 1);
 }
