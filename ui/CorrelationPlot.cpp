@@ -39,7 +39,7 @@ void CorrelationPlot::refresh(const PlotContext& context) {
     hasData_ = false;
     if (!result || result->curves.empty()) {
         summary_->setText(tr("waiting for the steady window…"));
-        replot(QCustomPlot::rpQueuedReplot);
+        requestReplot();
         return;
     }
     const std::size_t n = context.n();
@@ -74,7 +74,7 @@ void CorrelationPlot::refresh(const PlotContext& context) {
         const QCPRange r = yAxis->range();
         yAxis->setRange(r.lower - 0.08 * r.size(), r.upper + 0.3 * r.size());
     }
-    replot(QCustomPlot::rpQueuedReplot);
+    requestReplot();
 }
 
 }  // namespace chainlab::ui

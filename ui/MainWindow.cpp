@@ -13,6 +13,7 @@
 #include <QTextBrowser>
 #include <QToolBar>
 #include <QVBoxLayout>
+#include <algorithm>
 #include <cmath>
 
 #include "CorrelationPlot.hpp"
@@ -90,9 +91,15 @@ MainWindow::MainWindow(const Options& options, QWidget* parent)
     // One state of friction between the chain view's toggle and the panel.
     connect(chainView_, &ChainView::frictionChanged, panel_, &ParameterPanel::setFriction);
 
+    refreshTimer_.setObjectName(QStringLiteral("refreshTimer"));  // named for the GUI bench
+    analysisTimer_.setObjectName(QStringLiteral("analysisTimer"));
+    frameTimer_.setObjectName(QStringLiteral("frameTimer"));
     refreshTimer_.setTimerType(Qt::PreciseTimer);
     connect(&refreshTimer_, &QTimer::timeout, this, &MainWindow::refreshTick);
-    refreshTimer_.start(30);  // ~33 Hz, so that jitter stays above 30 Hz
+    refreshTimer_.start(30);     // ~33 Hz, so that jitter stays above 30 Hz
+    frameTimer_.setInterval(0);  // the next step on the next pass of the event loop
+    connect(&frameTimer_, &QTimer::timeout, this, &MainWindow::runFrameStep);
+    for (PlotBase* p : plots_) p->setStagedReplot(true);
     connect(&analysisTimer_, &QTimer::timeout, this, &MainWindow::analysisTick);
     analysisTimer_.start(500);
 
@@ -450,29 +457,65 @@ PlotContext MainWindow::makeContext() const {
 
 void MainWindow::refreshTick() {
     updateStatus();
+    // The last frame is still being drawn (a loaded machine): its remaining steps come first.
+    if (nextFrameStep_ < frameSteps_.size()) return;
     const TraceStore& store = controller_.store();
     const AnalysisResult* analysis = analysis_.latest().get();
-    if (store.revision() == drawnRevision_ && analysis == drawnAnalysis_) return;
-    drawnRevision_ = store.revision();
-    drawnAnalysis_ = analysis;
-    const PlotContext context = makeContext();
+    const bool dataChanged = store.revision() != drawnRevision_ || analysis != drawnAnalysis_;
+    std::vector<PlotBase*> onScreen;
+    // A dock tab behind another is still isVisible(); only what is on screen is drawn, the
+    // others catch up when raised (visibilityChanged).
     for (PlotBase* p : plots_)
-        // A dock tab behind another is still isVisible(); only what is on screen is drawn,
-        // the others catch up when raised (visibilityChanged below).
-        if (!p->visibleRegion().isEmpty()) p->refresh(context);
-    ChainFrame frame;
-    if (store.latest(frame.tau, frame.x0, frame.X, frame.V)) {
-        frame.frictionEnabled = controller_.scenario().friction.enabled;
-        if (analysis && analysis->summary.valid) {
-            for (const OscillatorSummary& o : analysis->summary.oscillators) {
-                frame.phase.push_back(o.harmonicPhase);
-                frame.amplitude.push_back(o.harmonicAmplitude);
-            }
-        }
-        chainView_->showFrame(frame);
+        if (!p->visibleRegion().isEmpty()) onScreen.push_back(p);
+    const bool replotPending = std::any_of(onScreen.begin(), onScreen.end(),
+                                           [](const PlotBase* p) { return p->replotPending(); });
+    if (!dataChanged && !replotPending) return;
+    frameSteps_.clear();
+    nextFrameStep_ = 0;
+    if (dataChanged) {
+        drawnRevision_ = store.revision();
+        drawnAnalysis_ = analysis;
+        auto context = std::make_shared<const PlotContext>(makeContext());
+        for (PlotBase* p : onScreen) frameSteps_.push_back([p, context] { p->refresh(*context); });
     }
-    ++refreshes_;
-    emit refreshed();
+    // The replots after all refreshes: a refresh costs a few ms, a replot up to ~10.
+    for (PlotBase* p : onScreen)
+        frameSteps_.push_back([p] {
+            if (p->replotPending()) p->replot();
+        });
+    if (dataChanged) frameSteps_.push_back([this] { showChainFrame(); });
+    frameSteps_.push_back([this] {
+        ++refreshes_;
+        emit refreshed();
+    });
+    runFrameStep();
+    frameTimer_.start();
+}
+
+void MainWindow::runFrameStep() {
+    if (nextFrameStep_ >= frameSteps_.size()) {
+        frameTimer_.stop();
+        return;
+    }
+    // Moved out first: a step may start a new frame (a nested event loop in a test).
+    const std::function<void()> step = std::move(frameSteps_[nextFrameStep_++]);
+    step();
+    if (nextFrameStep_ >= frameSteps_.size()) frameTimer_.stop();
+}
+
+void MainWindow::showChainFrame() {
+    const TraceStore& store = controller_.store();
+    const AnalysisResult* analysis = analysis_.latest().get();
+    ChainFrame frame;
+    if (!store.latest(frame.tau, frame.x0, frame.X, frame.V)) return;
+    frame.frictionEnabled = controller_.scenario().friction.enabled;
+    if (analysis && analysis->summary.valid) {
+        for (const OscillatorSummary& o : analysis->summary.oscillators) {
+            frame.phase.push_back(o.harmonicPhase);
+            frame.amplitude.push_back(o.harmonicAmplitude);
+        }
+    }
+    chainView_->showFrame(frame);
 }
 
 void MainWindow::refreshAll() {

@@ -11,6 +11,7 @@
 #include <QProgressBar>
 #include <QSlider>
 #include <QTimer>
+#include <functional>
 #include <memory>
 #include <vector>
 
@@ -106,6 +107,9 @@ class MainWindow : public QMainWindow {
     void onStateChanged();
     void onRunRestarted();
     void refreshTick();
+    // One step of the frame refreshTick() planned; the timer calls it until the frame is drawn.
+    void runFrameStep();
+    void showChainFrame();
     void analysisTick();
     void updateStatus();
     void updateActions();
@@ -164,6 +168,12 @@ class MainWindow : public QMainWindow {
     QToolBar* recoveryBar_ = nullptr;
     QLabel* recoveryLabel_ = nullptr;
     QTimer refreshTimer_, analysisTimer_;
+    // A live frame is drawn in steps (status, each visible plot's refresh, its replot, the
+    // chain view), one per pass of the event loop, so that the GUI thread never holds on to
+    // one long event: input and timers get their turn between the steps.
+    QTimer frameTimer_;
+    std::vector<std::function<void()>> frameSteps_;
+    std::size_t nextFrameStep_ = 0;
     quint64 refreshes_ = 0;
     quint64 drawnRevision_ = ~0ull;
     const AnalysisResult* drawnAnalysis_ = nullptr;

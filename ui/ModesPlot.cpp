@@ -1,5 +1,7 @@
 #include "ModesPlot.hpp"
 
+#include "BackgroundPriority.hpp"
+
 #include <QMetaObject>
 #include <algorithm>
 #include <cmath>
@@ -51,6 +53,7 @@ void ModesPlot::refresh(const PlotContext& context) {
         busy_ = true;
         ModesPlot* self = this;  // the destructor waits for the pool
         pool_.start([self, chain, a0] {
+            lowerThreadPriority(BackgroundWork::Auxiliary);
             auto c = std::make_shared<Computed>();
             c->chain = chain;
             c->a0 = a0;
@@ -141,7 +144,7 @@ void ModesPlot::redraw(const PlotContext& context) {
         const QCPRange y = yAxis->range();
         yAxis->setRange(y.lower / 2.0, y.upper * 3.0);
     }
-    replot(QCustomPlot::rpQueuedReplot);
+    requestReplot();
 }
 
 }  // namespace chainlab::ui

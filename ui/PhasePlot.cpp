@@ -94,7 +94,7 @@ void PhasePlot::refresh(const PlotContext& context) {
         hasData_ = hasData_ || count > 1;
     }
     autoRange();
-    replot(QCustomPlot::rpQueuedReplot);
+    requestReplot();
 }
 
 }  // namespace chainlab::ui

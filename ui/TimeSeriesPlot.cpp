@@ -134,7 +134,7 @@ void TimeSeriesPlot::refresh(const PlotContext& context) {
         xAxis->setRange(std::max(curves[0].t.front(), store.lastTau() - periods_->value() * period),
                         store.lastTau());
     }
-    replot(QCustomPlot::rpQueuedReplot);
+    requestReplot();
 }
 
 }  // namespace chainlab::ui
