@@ -1,5 +1,7 @@
 #include "LiveAnalysis.hpp"
 
+#include "BackgroundPriority.hpp"
+
 #include <QMetaObject>
 #include <cmath>
 
@@ -47,6 +49,7 @@ bool LiveAnalysis::request(const TraceStore& store, const Excitation& excitation
     LiveAnalysis* self = this;
     pool_.start([self, chunks = std::move(chunks), chosen, n, h, lags, tauFrom, excitation,
                  windowPeriods, generation, job] {
+        lowerThreadPriority(BackgroundWork::Auxiliary);
         auto result = std::make_shared<AnalysisResult>();
         result->generation = generation;
         result->Omega = excitation.Omega;

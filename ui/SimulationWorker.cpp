@@ -1,5 +1,7 @@
 #include "SimulationWorker.hpp"
 
+#include "BackgroundPriority.hpp"
+
 #include <QThread>
 #include <algorithm>
 #include <chrono>
@@ -87,6 +89,7 @@ void SimulationWorker::computeSlowFlow(double horizon) {
     slowFlowHorizon_ = horizon;
     const quint64 generation = generation_;
     slowPool_.start([this, slow, generation] {
+        lowerThreadPriority(BackgroundWork::Auxiliary);
         bool first = true;
         simulateSlowFlow(
             slow,
@@ -132,6 +135,7 @@ bool SimulationWorker::applyPendingEdits() {
 }
 
 void SimulationWorker::run(double tauTarget, quint64 generation, quint64 runId) {
+    lowerThreadPriority(BackgroundWork::Simulation);
     if (!simulator_ || generation != generation_ || generation != latestGeneration_.load()) {
         emit stopped(static_cast<int>(RunStatus::Cancelled), QString(), 0.0, generation);
         return;

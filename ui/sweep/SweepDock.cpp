@@ -1,5 +1,7 @@
 #include "SweepDock.hpp"
 
+#include "BackgroundPriority.hpp"
+
 #include <QComboBox>
 #include <QDoubleSpinBox>
 #include <QFileDialog>
@@ -259,6 +261,7 @@ bool SweepDock::start() {
     }
     Run* run = run_.get();
     run->thread = QThread::create([run] {
+        lowerThreadPriority(BackgroundWork::Simulation);
         SweepOptions options;
         options.threads = run->threads;
         options.cancel = &run->cancel;

@@ -1,0 +1,34 @@
+// Compute threads (the simulation worker, the slow flow, the live analysis, sweeps) run at a
+// lower priority than the GUI thread, so that on a busy machine (2 cores: the worker on one,
+// the GUI, the slow flow and the analysis sharing the other) the scheduler runs the GUI first
+// and its timers and input stay on time. Qt's QThread::setPriority does nothing for ordinary
+// threads on Linux (SCHED_OTHER has one static priority), so the thread's nice value is raised
+// instead; Linux keeps one per thread, and threads started from it (OpenMP's) inherit it.
+#pragma once
+
+#if defined(__linux__)
+#include <sys/resource.h>
+#include <sys/syscall.h>
+#include <unistd.h>
+#endif
+
+namespace chainlab::ui {
+
+// How much less than the GUI thread a background thread gets.
+enum class BackgroundWork { Simulation = 4, Auxiliary = 8 };
+
+// Lowers the calling thread's priority to `work` below the process's base (idempotent: the
+// nice value is absolute, so a pooled thread that runs the call again stays where it was).
+inline void lowerThreadPriority(BackgroundWork work) {
+#if defined(__linux__)
+    const auto tid = static_cast<id_t>(::syscall(SYS_gettid));
+    static const int base = ::getpriority(PRIO_PROCESS, static_cast<id_t>(::getpid()));
+    const int target = base + static_cast<int>(work);
+    if (::getpriority(PRIO_PROCESS, tid) < target)
+        ::setpriority(PRIO_PROCESS, tid, target > 19 ? 19 : target);
+#else
+    (void)work;
+#endif
+}
+
+}  // namespace chainlab::ui
