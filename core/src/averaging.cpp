@@ -22,17 +22,20 @@ void SlowFlow::rhs(const double* s, double* ds) const {
     const double W = excitation_.Omega;
     const double inv2W = 1.0 / (2.0 * W);
     const double c38W = 3.0 / (8.0 * W);
-    // Left-link quantities of oscillator i are those of the right link of i-1: carry them.
+    // Left-link quantities of oscillator i are those of the right link of i-1: carry them, so
+    // one sine and cosine per link (cos 2θ from them) instead of six libm calls per oscillator
+    // (at n = 100 the slow flow competed with the GUI for a core).
+    if (n == 0) return;
     double aPrev = excitation_.a0;
-    double phiPrev = excitation_.phase;  // φ_0 (zero unless Ω was changed live)
+    const double theta1 = phi[0] - excitation_.phase;  // φ_0 is zero unless Ω was changed live
+    double SL = std::sin(theta1), CL = std::cos(theta1);
     for (std::size_t i = 0; i < n; ++i) {
         const double ai = a[i];
         const bool last = i + 1 == n;
         const double aNext = last ? 0.0 : a[i + 1];
-        const double thetaL = phi[i] - phiPrev;
         const double thetaR = last ? 0.0 : phi[i + 1] - phi[i];
-        const double SL = std::sin(thetaL), CL = std::cos(thetaL), C2L = std::cos(2 * thetaL);
-        const double SR = std::sin(thetaR), CR = std::cos(thetaR), C2R = std::cos(2 * thetaR);
+        const double SR = last ? 0.0 : std::sin(thetaR), CR = last ? 1.0 : std::cos(thetaR);
+        const double C2L = (CL - SL) * (CL + SL), C2R = (CR - SR) * (CR + SR);
         const double aL = chain_.alphaLeft[i], aR = chain_.alphaRight[i];
         const double bL = chain_.betaLeft[i], bR = chain_.betaRight[i];
         const double gL = chain_.gammaLeft[i], gR = chain_.gammaRight[i];
@@ -49,12 +52,12 @@ void SlowFlow::rhs(const double* s, double* ds) const {
                               3 * aPrev * ai * ai * CL + aPrev * aPrev * ai * C2L;
         const double cubicR = 2 * aNext * aNext * ai + ai * ai * ai - aNext * aNext * aNext * CR -
                               3 * aNext * ai * ai * CR + aNext * aNext * ai * C2R;
-        dphi[i] = delta +
-                  (-aL * inv2W * aPrev * CL - aR * inv2W * aNext * CR + bL * c38W * cubicL +
-                   bR * c38W * cubicR - 0.5 * gL * aPrev * SL + 0.5 * gR * aNext * SR) /
-                      ai;
+        dphi[i] = delta + (-aL * inv2W * aPrev * CL - aR * inv2W * aNext * CR + bL * c38W * cubicL +
+                           bR * c38W * cubicR - 0.5 * gL * aPrev * SL + 0.5 * gR * aNext * SR) /
+                              ai;
         aPrev = ai;
-        phiPrev = phi[i];
+        SL = SR;
+        CL = CR;
     }
 }
 
