@@ -36,6 +36,29 @@ using namespace chainlab::ui;
 
 namespace {
 
+// With CHAINLAB_BENCH_SLOW set: the GUI events (over 0.3 ms of CPU) since the last probe tick,
+// and those of the longest gaps, to tell what a stall is made of.
+struct EventCost {
+    QString what;
+    double cpuMs;
+};
+std::vector<EventCost> eventsSinceProbe;
+struct GapRecord {
+    double wallMs = 0.0, cpuMs = 0.0;
+    std::vector<EventCost> events;
+};
+std::vector<GapRecord> worstGaps;  // the 3 longest, longest first
+
+void noteGap(double wallMs, double cpuMs) {
+    if (worstGaps.size() < 3 || wallMs > worstGaps.back().wallMs) {
+        worstGaps.push_back({wallMs, cpuMs, eventsSinceProbe});
+        std::sort(worstGaps.begin(), worstGaps.end(),
+                  [](const GapRecord& a, const GapRecord& b) { return a.wallMs > b.wallMs; });
+        if (worstGaps.size() > 3) worstGaps.pop_back();
+    }
+    eventsSinceProbe.clear();
+}
+
 // A field of /proc/self/status in MB (VmHWM: peak resident set, VmRSS: now).
 double procStatusMB(const char* field) {
     std::ifstream in("/proc/self/status");
@@ -161,6 +184,7 @@ void benchOnce(double seconds, std::size_t n) {
         if (lastProbe >= 0) {
             gaps.push_back((now - lastProbe) / 1e6);
             cpuGaps.push_back(cpu - lastCpu);
+            noteGap(gaps.back(), cpuGaps.back());
         }
         lastProbe = now;
         lastCpu = cpu;
@@ -179,6 +203,7 @@ void benchOnce(double seconds, std::size_t n) {
     const long faultsStart = minorFaults();
     const std::uint64_t blocksStart = window.controller().store().blocksTaken();
     const double loadStart = loadAverage();
+    worstGaps.clear();
     // Visit every plot tab in turn so each one's redraw cost is included.
     int tab = 0;
     QTimer tabs;
@@ -244,6 +269,11 @@ void benchOnce(double seconds, std::size_t n) {
         std::printf(" chain view %.1f/%.1f\n", c.nsecsElapsed() / 1e7, (threadCpuMs() - cpu0) / 10);
     }
 
+    for (const GapRecord& g : worstGaps) {
+        std::printf("  gap %.1f ms wall, %.1f ms GUI CPU:", g.wallMs, g.cpuMs);
+        for (const EventCost& e : g.events) std::printf(" [%s %.1f]", qPrintable(e.what), e.cpuMs);
+        std::printf("\n");
+    }
     std::sort(gaps.begin(), gaps.end());
     const double maxGap = gaps.empty() ? 0.0 : gaps.back();
     const double p99 = gaps.empty() ? 0.0 : gaps[gaps.size() * 99 / 100];
@@ -308,6 +338,8 @@ class TimedApplication : public QApplication {
         const bool handled = QApplication::notify(receiver, event);
         --depth_;
         const double ms = threadCpuMs() - cpuStart;
+        if (ms > 0.3)
+            eventsSinceProbe.push_back({QString::number(type) + QLatin1Char(' ') + name, ms});
         if (ms > slowMs_)
             std::fprintf(stderr, "slow event: %.1f ms CPU, type %d, %s\n", ms, type,
                          qPrintable(name));
