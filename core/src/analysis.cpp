@@ -6,6 +6,7 @@
 #include <limits>
 
 #include "correlation_engine.hpp"
+#include "steppers/fast_math.hpp"
 
 namespace chainlab {
 
@@ -92,12 +93,25 @@ SteadyStateSummary analyseWindow(const WindowView& window, int samplesPerPeriod,
     // window and its history of lags − 1 samples before it): the same for every oscillator.
     const std::size_t history = lags - 1, segment = first - history;
     std::vector<double> cosPsi(W + history), sinPsi(W + history);
+    // fastmath's sincos (< 1 ulp, as libm's; vectorised), libm beyond its range.
     double psiMax = 0.0;
+    double* cosP = cosPsi.data();
+    double* sinP = sinPsi.data();
+    const double* tauSegment = window.tau + segment;
+#pragma omp simd reduction(max : psiMax)
     for (std::size_t s = 0; s < W + history; ++s) {
-        const double psi = Omega * window.tau[segment + s] + exciterPhase;
-        cosPsi[s] = std::cos(psi);
-        sinPsi[s] = std::sin(psi);
+        const double psi = Omega * tauSegment[s] + exciterPhase;
+        detail::fastmath::sinCosReduced(psi, sinP[s], cosP[s]);
         psiMax = std::max(psiMax, std::fabs(psi));
+    }
+    if (!(psiMax <= detail::fastmath::kSinCosLimit)) {
+        for (std::size_t s = 0; s < W + history; ++s) {
+            const double psi = Omega * tauSegment[s] + exciterPhase;
+            if (!(std::fabs(psi) <= detail::fastmath::kSinCosLimit)) {
+                cosPsi[s] = std::cos(psi);
+                sinPsi[s] = std::sin(psi);
+            }
+        }
     }
     const double* cosW = cosPsi.data() + history;
     const double* sinW = sinPsi.data() + history;

@@ -157,7 +157,7 @@ class LaneWorker {
     void sample(int l) {
         LaneGroup<N>& g = *g_;
         LaneCell& c = cells_[l];
-        double state[M];
+        double state[N];
         while (c.next <= c.last && static_cast<double>(c.next) * c.gridH <= g.t[l]) {
             const double tau = static_cast<double>(c.next) * c.gridH;
             if (tau == c.tauEnd) {
@@ -165,7 +165,7 @@ class LaneWorker {
                 deliver(c, tau, (*job_.results)[c.index].endState.data());
             } else {
                 countDense(l);
-                g.stateAt(l, tau, state);
+                g.stateAt(l, tau, state, N);  // the window holds positions only
                 deliver(c, tau, state);
             }
             ++c.next;

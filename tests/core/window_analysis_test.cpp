@@ -121,5 +121,52 @@ TEST(WindowAnalysis, CorrelationsEqualThePairwiseOnes) {
                                  few, periods, Omega, phase);
 }
 
+// The first harmonic (2/W) Σ X e^{−iψ} with e^{−iψ} by fastmath's sincos (vectorised) equals the
+// sums with libm's cos and sin within 1e-12, also where the phase is beyond fastmath's range (libm
+// there), and the closed-form correlation against X_0 still equals the pairwise one.
+TEST(WindowAnalysis, HarmonicWithFastSinCosEqualsLibmSums) {
+    const int lags = 200, periods = 20;
+    const double Omega = 2.0736, phase = 0.3;
+    const double h = 2 * M_PI / Omega / lags;
+    const std::size_t count = (periods + 1) * lags + 1;
+    for (double tau0 : {2900.0, 2.5e5, 1.6e6 / Omega - 60.0}) {  // the last one straddles 1.6e6
+        SCOPED_TRACE(tau0);
+        SeriesWindow w = syntheticWindow(4, count, h, Omega, phase, 0.0);
+        for (std::size_t I = 0; I < count; ++I) {
+            w.tau[I] = tau0 + static_cast<double>(I) * h;
+            const double psi = Omega * w.tau[I] + phase;
+            w.X[0][I] = 0.5 * std::cos(psi);
+            for (std::size_t i = 1; i < w.X.size(); ++i) {
+                const double d = static_cast<double>(i);
+                w.X[i][I] = (0.3 + 0.01 * d) * std::cos(psi - 0.37 * d) +
+                            0.05 * std::sin(2 * psi + 0.2 * d) + 0.01 * d;
+            }
+        }
+        const SteadyStateSummary summary = analyseSteadyState(w, lags, periods, Omega, phase);
+        ASSERT_TRUE(summary.valid);
+        const std::size_t W = summary.windowSamples, first = count - W;
+        for (std::size_t i = 1; i < w.X.size(); ++i) {
+            double C = 0.0, S = 0.0;
+            for (std::size_t q = first; q < count; ++q) {
+                const double psi = Omega * w.tau[q] + phase;
+                C += w.X[i][q] * std::cos(psi);
+                S += w.X[i][q] * std::sin(psi);
+            }
+            const double amplitude = 2.0 / static_cast<double>(W) * std::hypot(C, S);
+            const OscillatorSummary& o = summary.oscillators[i - 1];
+            EXPECT_NEAR(o.harmonicAmplitude, amplitude, 1e-12) << i;
+            EXPECT_NEAR(o.harmonicPhase, std::atan2(-S, C), 1e-12) << i;
+            EXPECT_NEAR(o.harmonicAmplitude, 0.3 + 0.01 * static_cast<double>(i), 1e-6) << i;
+            // (At τ ~ 1e5 and beyond, the closed form's θ_J = Ω (τ_first − τ_{first−J}) differs
+            // from the grid's J h by the rounding of τ, with libm's sincos as well: not here.)
+            if (tau0 > 1e4) continue;
+            const CorrelationCurve vs0 = crossCorrelation(w.X[i].data(), w.X[0].data(), count, W,
+                                                          static_cast<std::size_t>(lags));
+            EXPECT_NEAR(o.rMax, vs0.rMax, 1e-12) << i;
+            EXPECT_NEAR(o.dtauMax, vs0.dtauMax, 1e-12) << i;
+        }
+    }
+}
+
 }  // namespace
 }  // namespace chainlab

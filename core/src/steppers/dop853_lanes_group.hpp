@@ -370,11 +370,12 @@ struct LaneGroup {
         denseRow<3>(kp);
     }
 
-    // Dop853Dense::calc_state for lane l (scalar).
-    void stateAt(int l, double tau, double* out) const {
+    // Dop853Dense::calc_state for lane l (scalar): components 0 ≤ i < count (N: the positions,
+    // all the window takes).
+    void stateAt(int l, double tau, double* out, int count = M) const {
         const double s = (tau - tOld[l]) / lastStep[l];
         const double s1 = 1.0 - s;
-        for (int i = 0; i < M; ++i) {
+        for (int i = 0; i < count; ++i) {
             const double* c[7];
             for (int r = 0; r < 7; ++r) c[r] = &cont[r][i][l];
             out[i] =
