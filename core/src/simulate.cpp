@@ -50,6 +50,40 @@ struct ExplicitSystem {
 // at compile time for short chains (maps run thousands of n = 3 integrations).
 using detail::KernelSystem;
 
+// Long chains (n > 4, run-time n): the stepper's loops over components compiled also for AVX2
+// and AVX-512 (4 or 8 doubles a vector instead of SSE2's 2), chosen at run time by the CPU; the
+// 8-wide clones only for long loops (n ≥ 64: for n = 10 the remainders of 8-wide loops cost
+// more than they gain). No FMA contraction (AVX-512F would contract a·b + c): every operation
+// rounds as on plain x86-64, so the results do not depend on the CPU or the clone.
+#if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__) && defined(__ELF__) && \
+    !defined(CHAINLAB_NO_LANE_CLONES)  // CMake option CHAINLAB_LANE_CLONES
+#define CHAINLAB_STEP_CLONES(...)                       \
+    __attribute__((target_clones(__VA_ARGS__), flatten, \
+                   optimize("fp-contract=off", "no-tree-loop-distribute-patterns")))
+#else
+#define CHAINLAB_STEP_CLONES(...) \
+    __attribute__((flatten, optimize("no-tree-loop-distribute-patterns")))
+#endif
+constexpr std::size_t kWideFrom = 64;
+CHAINLAB_STEP_CLONES("avx2", "default")
+std::pair<double, double> stepLong(detail::Dop853Dense<0>& stepper, KernelSystem<0>& system) {
+    return stepper.do_step(system);
+}
+CHAINLAB_STEP_CLONES("avx512f", "avx2", "default")
+std::pair<double, double> stepWide(detail::Dop853Dense<0>& stepper, KernelSystem<0>& system) {
+    return stepper.do_step(system);
+}
+CHAINLAB_STEP_CLONES("avx2", "default")
+void stateAtLong(detail::Dop853Dense<0>& stepper, KernelSystem<0>& system, double tau, double* y) {
+    stepper.prepareDenseWith(system);
+    stepper.calc_state(tau, y);
+}
+CHAINLAB_STEP_CLONES("avx512f", "avx2", "default")
+void stateAtWide(detail::Dop853Dense<0>& stepper, KernelSystem<0>& system, double tau, double* y) {
+    stepper.prepareDenseWith(system);
+    stepper.calc_state(tau, y);
+}
+
 template <std::size_t N>
 class Dop853Engine final : public detail::DenseEngine {
   public:
@@ -59,7 +93,8 @@ class Dop853Engine final : public detail::DenseEngine {
           system_{detail::ChainKernel(dynamics), count},
           out_(dynamics.stateSize()),
           end_(dynamics.stateSize()),
-          tauEnd_(run.tauEnd) {
+          tauEnd_(run.tauEnd),
+          wide_(dynamics.size() >= kWideFrom) {
         stepper_.bind(&system_);
     }
     void initialize(const double* y, double tau, double dt) override {
@@ -67,7 +102,13 @@ class Dop853Engine final : public detail::DenseEngine {
         stepper_.initialize(y0, tau, dt);
         endStep_ = {NAN, NAN};
     }
-    std::pair<double, double> step() override { return stepper_.do_step(system_); }
+    std::pair<double, double> step() override {
+        if constexpr (N == 0) {
+            return wide_ ? stepWide(stepper_, system_) : stepLong(stepper_, system_);
+        } else {
+            return stepper_.do_step(system_);
+        }
+    }
     // The end of the run as a step of its own (where the peers land), not the interpolant,
     // whose error is 10-30x the step's (W4); the SIMD lanes of maps (dop853_lanes.cpp) end with
     // the same step, bit for bit.
@@ -80,6 +121,12 @@ class Dop853Engine final : public detail::DenseEngine {
                 endStep_ = step;
             }
             std::copy(end_.begin(), end_.end(), y);
+        } else if constexpr (N == 0) {
+            if (wide_) {
+                stateAtWide(stepper_, system_, tau, y);
+            } else {
+                stateAtLong(stepper_, system_, tau, y);
+            }
         } else {
             stepper_.calc_state(tau, y);
         }
@@ -94,6 +141,7 @@ class Dop853Engine final : public detail::DenseEngine {
     KernelSystem<N> system_;
     VectorState out_, end_;  // end_: the state at τ_end, exact, of the step endStep_
     double tauEnd_;
+    bool wide_;  // the 8-wide clones (n ≥ kWideFrom)
     std::pair<double, double> endStep_{NAN, NAN};
 };
 

@@ -370,6 +370,13 @@ class Dop853Dense {
         }
     }
 
+    // The dense output's stages and coefficients of the last step if not done yet (calc_state
+    // does it through the bound system; this on the caller's, e.g. from a clone for another ISA).
+    template <class System>
+    void prepareDenseWith(System& system) {
+        if (!denseReady_) prepareWith(system);
+    }
+
     // Dense output (7th order) at t in [t_old, t_new] of the last step.
     template <class State>
     void calc_state(double t, State& x) {
