@@ -65,7 +65,7 @@ struct LaneCell {
         g.acceptStep();                                            \
     }                                                              \
     CHAINLAB_LANE_CLONES void prepareDense##NN(LaneGroup<NN>& g) { \
-        g.prepareDense();                                          \
+        g.prepareDense<NN>();                                      \
     }                                                              \
     void tryStep(LaneGroup<NN>& g) {                               \
         tryStep##NN(g);                                            \
@@ -75,6 +75,9 @@ struct LaneCell {
     }                                                              \
     void prepareDense(LaneGroup<NN>& g) {                          \
         prepareDense##NN(g);                                       \
+    }                                                              \
+    void prepareDenseState(LaneGroup<NN>& g) {                     \
+        g.prepareDense<2 * NN>();                                  \
     }
 CHAINLAB_LANE_FUNCTIONS(1)
 CHAINLAB_LANE_FUNCTIONS(2)
@@ -140,7 +143,7 @@ class LaneWorker {
             }
             if (anyDense) {
                 ++stats_.denseIterations;
-                prepareDense(g);
+                prepareDense(g);  // for the positions
                 for (int l = 0; l < L; ++l) {
                     if (g.dense[l] != 0.0) sample(l);
                 }
@@ -196,7 +199,7 @@ class LaneWorker {
         if (c.tauEnd == g.t[l]) {
             for (int i = 0; i < M; ++i) out[static_cast<std::size_t>(i)] = g.x[i][l];
         } else if (!(h > 0.0) || h > g.lastStep[l]) {
-            if (g.dense[l] == 0.0) prepareDense(g);  // (recomputes the others' the same)
+            prepareDenseState(g);  // the whole state (recomputes the others' the same)
             countDense(l);
             g.stateAt(l, c.tauEnd, out.data());
         } else {

@@ -333,9 +333,9 @@ struct LaneGroup {
             addDense<R, J + 1>(sum, kp, i);
         }
     }
-    template <int R>
+    template <int R, int C>
     CHAINLAB_LANE_INLINE void denseRow(const Block* const* kp) {
-        for (int i = 0; i < M; ++i) {
+        for (int i = 0; i < C; ++i) {
             alignas(64) double sum[L];
             CHAINLAB_LANES sum[l] = 0.0;
             addDense<R, 0>(sum, kp, i);
@@ -344,7 +344,9 @@ struct LaneGroup {
     }
 
     // Dop853Dense::prepareWith for every lane (after acceptStep: k[12] = f(t_old), k[0] =
-    // f(t_new), the reverse of the tableau's order).
+    // f(t_new), the reverse of the tableau's order), the coefficients of components i < C only
+    // (C = N: the positions, all the window's samples take; M: the whole state).
+    template <int C>
     CHAINLAB_LANE_INLINE void prepareDense() {
         const Block* kp[16];
         for (int j = 0; j < 16; ++j) kp[j] = &k[j];
@@ -354,7 +356,7 @@ struct LaneGroup {
         stage<13>(xOld, lastStep, kp);
         stage<14>(xOld, lastStep, kp);
         stage<15>(xOld, lastStep, kp);
-        for (int i = 0; i < M; ++i) {
+        for (int i = 0; i < C; ++i) {
             CHAINLAB_LANES {
                 const double hh = lastStep[l];
                 const double dy = x[i][l] - xOld[i][l];
@@ -364,10 +366,10 @@ struct LaneGroup {
                 cont[2][i][l] = dy - hh * k[0][i][l] - bspl;
             }
         }
-        denseRow<0>(kp);
-        denseRow<1>(kp);
-        denseRow<2>(kp);
-        denseRow<3>(kp);
+        denseRow<0, C>(kp);
+        denseRow<1, C>(kp);
+        denseRow<2, C>(kp);
+        denseRow<3, C>(kp);
     }
 
     // Dop853Dense::calc_state for lane l (scalar): components 0 ≤ i < count (N: the positions,
