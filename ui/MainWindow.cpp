@@ -352,6 +352,21 @@ void MainWindow::buildStatusBar() {
     statusBar()->addPermanentWidget(progress_);
 }
 
+void MainWindow::showEvent(QShowEvent* event) {
+    QMainWindow::showEvent(event);
+    if (tabsPrepared_) return;
+    tabsPrepared_ = true;
+    // A plot tab's first showing polishes it and sends its first resize (~20 ms of GUI time
+    // each, page faults for fresh buffers mostly): done here, once, rather than as a stall
+    // when the user first raises the tab during a run. Nothing paints in between.
+    QDockWidget* front = nullptr;
+    for (QDockWidget* dock : plotDocks_)
+        if (!dock->visibleRegion().isEmpty()) front = dock;
+    for (QDockWidget* dock : plotDocks_)
+        if (dock != front && !tabifiedDockWidgets(dock).isEmpty()) dock->raise();
+    if (front) front->raise();
+}
+
 void MainWindow::raisePlot(int index) {
     if (index < 0 || index >= static_cast<int>(plotDocks_.size())) return;
     plotDocks_[static_cast<std::size_t>(index)]->show();

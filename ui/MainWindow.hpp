@@ -96,6 +96,7 @@ class MainWindow : public QMainWindow {
 
   protected:
     void closeEvent(QCloseEvent* event) override;
+    void showEvent(QShowEvent* event) override;
 
   private:
     void buildDocks();
@@ -174,6 +175,7 @@ class MainWindow : public QMainWindow {
     QTimer frameTimer_;
     std::vector<std::function<void()>> frameSteps_;
     std::size_t nextFrameStep_ = 0;
+    bool tabsPrepared_ = false;
     quint64 refreshes_ = 0;
     quint64 drawnRevision_ = ~0ull;
     const AnalysisResult* drawnAnalysis_ = nullptr;

@@ -207,12 +207,19 @@ void benchOnce(double seconds, std::size_t n) {
     // Visit every plot tab in turn so each one's redraw cost is included.
     int tab = 0;
     QTimer tabs;
-    QObject::connect(&tabs, &QTimer::timeout, [&] { window.raisePlot(++tab % 5); });
+    QObject::connect(&tabs, &QTimer::timeout, [&] {
+        const double cpu0 = threadCpuMs();
+        window.raisePlot(++tab % 5);
+        if (qEnvironmentVariableIsSet("CHAINLAB_BENCH_SLOW"))
+            std::fprintf(stderr, "raise plot %d: %.1f ms CPU\n", tab % 5, threadCpuMs() - cpu0);
+    });
     // CHAINLAB_BENCH_TAB=k stays on plot k instead, to tell a raised tab's first paint apart.
     if (qEnvironmentVariableIsSet("CHAINLAB_BENCH_TAB"))
         window.raisePlot(qEnvironmentVariableIntValue("CHAINLAB_BENCH_TAB"));
     else
-        tabs.start(static_cast<int>(seconds * 1000 / 5));
+        tabs.start(qEnvironmentVariableIsSet("CHAINLAB_BENCH_TAB_MS")
+                       ? qEnvironmentVariableIntValue("CHAINLAB_BENCH_TAB_MS")
+                       : static_cast<int>(seconds * 1000 / 5));
     runLoop(static_cast<int>(seconds * 1000), nullptr);
     probe.stop();
     const double guiCpuMs = threadCpuMs() - cpuStart;

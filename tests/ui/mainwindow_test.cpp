@@ -54,6 +54,10 @@ class MainWindowTest : public QObject {
             QVERIFY2(docks.contains(QLatin1String(title)), title);
         QVERIFY(w.analysisMenu() != nullptr);
         QVERIFY(w.runAction()->isEnabled());
+        // The plot tabs prepared at the first show leave the time series in front, alone.
+        for (std::size_t k = 0; k < w.plots().size(); ++k)
+            QVERIFY2(w.plots()[k]->visibleRegion().isEmpty() == (k != 0),
+                     qPrintable(w.plots()[k]->title()));
     }
 
     void presetLoadsWithItsNote() {
