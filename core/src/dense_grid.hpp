@@ -82,7 +82,8 @@ inline GridResult sampleOnGrid(DenseEngine& engine, GridPosition& grid, double t
                                const SampleSink& sink, const std::atomic<bool>* cancel,
                                std::vector<double>& scratch) {
     GridResult result;
-    scratch.resize(engine.stateSize());
+    const std::size_t size = engine.stateSize();  // (a virtual call: not once per component)
+    scratch.resize(size);
     const auto lastSample = static_cast<std::int64_t>(std::floor(tauTarget / grid.h + 1e-9));
     try {
         while (grid.nextSample <= lastSample) {
@@ -100,7 +101,9 @@ inline GridResult sampleOnGrid(DenseEngine& engine, GridPosition& grid, double t
             engine.step();
             ++result.steps;
             const double* y = engine.currentState();
-            for (std::size_t i = 0; i < engine.stateSize(); ++i) {
+            bool finite = true;  // one vectorised pass, the message only when it failed
+            for (std::size_t i = 0; i < size; ++i) finite &= std::isfinite(y[i]);
+            for (std::size_t i = 0; i < size && !finite; ++i) {
                 if (!std::isfinite(y[i])) {
                     result.status = RunStatus::Failed;
                     result.message = "the solution became non-finite near τ = " +
