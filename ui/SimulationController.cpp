@@ -1,5 +1,7 @@
 #include "SimulationController.hpp"
 
+#include <QElapsedTimer>
+
 #include <QMetaObject>
 #include <algorithm>
 #include <cmath>
@@ -37,6 +39,9 @@ bool sameFriction(const Friction& a, const Friction& b) {
     return a.enabled == b.enabled && a.mu == b.mu && a.eta == b.eta;
 }
 
+// GUI time per pass of the event loop for appending received chunks.
+constexpr double kDrainBudgetMs = 3.0;
+
 }  // namespace
 
 SimulationController::SimulationController(QObject* parent) : QObject(parent) {
@@ -51,6 +56,9 @@ SimulationController::SimulationController(QObject* parent) : QObject(parent) {
     connect(worker_, &SimulationWorker::progress, this, &SimulationController::onProgress);
     connect(worker_, &SimulationWorker::liveEditApplied, this, &SimulationController::onLiveEdit);
     connect(worker_, &SimulationWorker::stopped, this, &SimulationController::onStopped);
+    drainTimer_.setObjectName(QStringLiteral("chunkDrainTimer"));
+    drainTimer_.setInterval(0);
+    connect(&drainTimer_, &QTimer::timeout, this, [this] { drainChunks(kDrainBudgetMs); });
     thread_.setObjectName(QStringLiteral("chainlab-simulation"));
     thread_.start();
     scenario_ = basicScenario(3);
@@ -84,6 +92,7 @@ void SimulationController::reset() {
 void SimulationController::restart(bool keepRunning) {
     const quint64 generation = ++generation_;
     worker_->supersede(generation);
+    dropPendingChunks();
     runsInFlight_ = 0;
     stepTarget_ = -1.0;
     markers_.clear();
@@ -186,11 +195,33 @@ SimulationController::EditKind SimulationController::applyEdit(const Scenario& e
 
 void SimulationController::onChunk(chainlab::TraceChunkPtr chunk,
                                    chainlab::ui::HistorySlicePtr history, quint64 generation) {
-    worker_->chunkConsumed();
-    if (generation != generation_) return;
-    // O(chunk): the worker has decimated it already.
-    store_.append(chunk, history);
-    tau_ = store_.lastTau();
+    if (generation != generation_) {
+        worker_->chunkConsumed();
+        return;
+    }
+    pendingChunks_.push_back({std::move(chunk), std::move(history)});
+    if (!drainTimer_.isActive()) drainTimer_.start();
+}
+
+void SimulationController::drainChunks(double budgetMs) {
+    QElapsedTimer spent;
+    spent.start();
+    while (!pendingChunks_.empty()) {
+        const PendingChunk next = std::move(pendingChunks_.front());
+        pendingChunks_.pop_front();
+        worker_->chunkConsumed();
+        // O(chunk): the worker has decimated it already.
+        store_.append(next.chunk, next.history);
+        tau_ = store_.lastTau();
+        if (budgetMs >= 0.0 && spent.nsecsElapsed() > budgetMs * 1e6) break;
+    }
+    if (pendingChunks_.empty()) drainTimer_.stop();
+}
+
+void SimulationController::dropPendingChunks() {
+    for (std::size_t k = 0; k < pendingChunks_.size(); ++k) worker_->chunkConsumed();
+    pendingChunks_.clear();
+    drainTimer_.stop();
 }
 
 void SimulationController::onSlowFlow(chainlab::SlowFlowChunkPtr chunk, quint64 generation,
@@ -225,6 +256,7 @@ void SimulationController::onLiveEdit(double tau, double a0, double Omega, doubl
 void SimulationController::onStopped(int status, const QString& message, double tau,
                                      quint64 generation) {
     if (generation != generation_) return;
+    drainChunks(-1.0);  // what the run delivered is in the store before it counts as stopped
     runsInFlight_ = std::max(0, runsInFlight_ - 1);
     if (tau > 0.0) tau_ = std::max(tau_, tau);
     if (runsInFlight_ > 0) return;  // a newer run request is queued behind this one

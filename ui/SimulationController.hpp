@@ -7,6 +7,8 @@
 #include <QObject>
 #include <QString>
 #include <QThread>
+#include <QTimer>
+#include <deque>
 #include <vector>
 
 #include "SimulationWorker.hpp"
@@ -72,8 +74,21 @@ class SimulationController : public QObject {
     void onLiveEdit(double tau, double a0, double Omega, double phase, const QString& what,
                     quint64 generation);
     void onStopped(int status, const QString& message, double tau, quint64 generation);
+    // Appends the chunks received so far to the store, for at most budgetMs of GUI time
+    // (the rest on the next pass of the event loop); budgetMs < 0: all of them.
+    void drainChunks(double budgetMs);
+    void dropPendingChunks();
 
     QThread thread_;
+    // Chunks received but not yet in the store. At n = 3 the worker delivers ~1000 chunks a
+    // second; appended in the event that brought them, several landed in one pass of the
+    // event loop (10+ ms). Each counts against the worker's back-pressure until appended.
+    struct PendingChunk {
+        TraceChunkPtr chunk;
+        HistorySlicePtr history;
+    };
+    std::deque<PendingChunk> pendingChunks_;
+    QTimer drainTimer_;
     SimulationWorker* worker_ = nullptr;
     TraceStore store_;
     Scenario scenario_;
