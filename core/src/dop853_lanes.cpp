@@ -414,7 +414,12 @@ std::vector<BatchResult> runBatchLanes(const std::vector<Scenario>& scenarios, i
         }
     }
     const int useThreads = threads > 0 ? threads : omp_get_max_threads();
-    std::vector<LaneRunStats> perThread(static_cast<std::size_t>(useThreads));
+    // One cache line each: the workers count into them every iteration (adjacent counters of
+    // two threads in one line went back and forth between the cores at every step).
+    struct alignas(64) ThreadStats {
+        LaneRunStats s;
+    };
+    std::vector<ThreadStats> perThread(static_cast<std::size_t>(useThreads));
     for (std::size_t n = 1; n <= kMaxLaneOscillators; ++n) {
         std::vector<std::size_t>& order = byN[n];
         if (order.empty()) continue;
@@ -427,7 +432,7 @@ std::vector<BatchResult> runBatchLanes(const std::vector<Scenario>& scenarios, i
             std::max(1, std::min(useThreads, static_cast<int>((order.size() + L - 1) / L)));
 #pragma omp parallel num_threads(groups)
         {
-            LaneRunStats& st = perThread[static_cast<std::size_t>(omp_get_thread_num())];
+            LaneRunStats& st = perThread[static_cast<std::size_t>(omp_get_thread_num())].s;
             switch (n) {
                 case 1:
                     runLanes<1>(job, st);
@@ -463,7 +468,8 @@ std::vector<BatchResult> runBatchLanes(const std::vector<Scenario>& scenarios, i
     }
     if (stats != nullptr) {
         LaneRunStats total;
-        for (const LaneRunStats& s : perThread) {
+        for (const ThreadStats& t : perThread) {
+            const LaneRunStats& s = t.s;
             total.laneCells += s.laneCells;
             total.laneFailures += s.laneFailures;
             total.iterations += s.iterations;
