@@ -161,40 +161,61 @@ const std::complex<double>* CrossCorrelator::spectrum(const double* x, bool wind
     return out;
 }
 
+namespace {
+
+// r_J = (1/W) Σ_I xi[first + I] · xj[first + I − J]: small windows, where a transform costs more.
+void directCorrelation(const double* xi, const double* xj, std::size_t first, std::size_t W,
+                       std::size_t lags, std::vector<double>& r) {
+    const double norm = 1.0 / static_cast<double>(W);
+    for (std::size_t J = 0; J < lags; ++J) {
+        const double* a = xi + first;
+        const double* b = xj + first - J;
+        double sum = 0.0;
+        for (std::size_t I = 0; I < W; ++I) sum += a[I] * b[I];
+        r[J] = sum * norm;
+    }
+}
+
+// P = A·conj(B), bin by bin, spelled out: std::complex's operator* checks for NaN/inf per
+// product.
+void crossSpectrum(const std::complex<double>* A, const std::complex<double>* B, fftw_complex* P,
+                   std::size_t bins) {
+    for (std::size_t k = 0; k < bins; ++k) {
+        const double ar = A[k].real(), ai = A[k].imag(), br = B[k].real(), bi = B[k].imag();
+        P[k][0] = ar * br + ai * bi;
+        P[k][1] = ai * br - ar * bi;
+    }
+}
+
+// The lags as fractions of the period, and the maximum.
+void finishCurve(CorrelationCurve& curve) {
+    const std::size_t lags = curve.r.size();
+    curve.shift.resize(lags);
+    for (std::size_t J = 0; J < lags; ++J)
+        curve.shift[J] = static_cast<double>(J) / static_cast<double>(lags);
+    locateMaximum(curve);
+}
+
+}  // namespace
+
 CorrelationCurve CrossCorrelator::correlate(const double* xi, const double* xj) {
     CorrelationCurve curve;
     if (!valid_) return curve;
-    const double norm = 1.0 / static_cast<double>(W_);
     const std::size_t first = count_ - W_;
-    curve.shift.resize(lags_);
     curve.r.resize(lags_);
     if (useFft_) {
         const std::complex<double>* A = spectrum(xi, true);
         const std::complex<double>* B = spectrum(xj, false);
-        fftw_complex* P = fft_->product.get();
-        for (std::size_t k = 0; k < fft_->bins; ++k) {
-            // A·conj(B) spelled out: std::complex's operator* checks for NaN/inf per product.
-            const double ar = A[k].real(), ai = A[k].imag(), br = B[k].real(), bi = B[k].imag();
-            P[k][0] = ar * br + ai * bi;
-            P[k][1] = ai * br - ar * bi;
-        }
+        crossSpectrum(A, B, fft_->product.get(), fft_->bins);
         double* r = fft_->output.get();
-        fftw_execute_dft_c2r(fft_->plans.inverse, P, r);  // destroys P: scratch
+        fftw_execute_dft_c2r(fft_->plans.inverse, fft_->product.get(), r);  // destroys P
+        const double norm = 1.0 / static_cast<double>(W_);
         const double scale = norm / static_cast<double>(N_);
         for (std::size_t J = 0; J < lags_; ++J) curve.r[J] = r[J] * scale;
     } else {
-        for (std::size_t J = 0; J < lags_; ++J) {
-            const double* a = xi + first;
-            const double* b = xj + first - J;
-            double sum = 0.0;
-            for (std::size_t I = 0; I < W_; ++I) sum += a[I] * b[I];
-            curve.r[J] = sum * norm;
-        }
+        directCorrelation(xi, xj, first, W_, lags_, curve.r);
     }
-    for (std::size_t J = 0; J < lags_; ++J) {
-        curve.shift[J] = static_cast<double>(J) / static_cast<double>(lags_);
-    }
-    locateMaximum(curve);
+    finishCurve(curve);
     return curve;
 }
 
@@ -244,19 +265,13 @@ CorrelationCurve SegmentCorrelator::correlate(const double* xi, const double* xj
     if (!valid_) return curve;
     const double norm = 1.0 / static_cast<double>(W_);
     const std::size_t first = count_ - W_;
-    curve.shift.resize(lags_);
     curve.r.resize(lags_);
     if (useFft_) {
         const std::complex<double>* A = spectrum(xi);
         const std::complex<double>* B = spectrum(xj);
-        fftw_complex* P = fft_->product.get();
-        for (std::size_t k = 0; k < fft_->bins; ++k) {
-            const double ar = A[k].real(), ai = A[k].imag(), br = B[k].real(), bi = B[k].imag();
-            P[k][0] = ar * br + ai * bi;
-            P[k][1] = ai * br - ar * bi;
-        }
+        crossSpectrum(A, B, fft_->product.get(), fft_->bins);
         double* r = fft_->output.get();
-        fftw_execute_dft_c2r(fft_->plans.inverse, P, r);  // destroys P: scratch
+        fftw_execute_dft_c2r(fft_->plans.inverse, fft_->product.get(), r);  // destroys P
         // The history: xi at segment indices m < lags − 1 (before the window), paired with xj
         // at m − J.
         const double* a = xi + (first - (lags_ - 1));
@@ -284,18 +299,9 @@ CorrelationCurve SegmentCorrelator::correlate(const double* xi, const double* xj
             curve.r[J] = (r[J] * scale - head) * norm;
         }
     } else {
-        for (std::size_t J = 0; J < lags_; ++J) {
-            const double* a = xi + first;
-            const double* b = xj + first - J;
-            double sum = 0.0;
-            for (std::size_t I = 0; I < W_; ++I) sum += a[I] * b[I];
-            curve.r[J] = sum * norm;
-        }
+        directCorrelation(xi, xj, first, W_, lags_, curve.r);
     }
-    for (std::size_t J = 0; J < lags_; ++J) {
-        curve.shift[J] = static_cast<double>(J) / static_cast<double>(lags_);
-    }
-    locateMaximum(curve);
+    finishCurve(curve);
     return curve;
 }
 
