@@ -1,7 +1,6 @@
 #include "SimulationController.hpp"
 
 #include <QElapsedTimer>
-
 #include <QMetaObject>
 #include <algorithm>
 #include <cmath>

@@ -116,10 +116,6 @@ void SlowFlowPlot::refresh(const PlotContext& context) {
     const std::size_t slowCount = store.slowSamples();
     const double tauLast = store.lastTau();
     const double tauFrom = slowCount == 0 ? 0.0 : store.slowTau(0);
-    QCPRange view = phaseRect_->axis(QCPAxis::atBottom)->range();
-    if (!userView() && slowCount > 0)
-        view = QCPRange(tauFrom,
-                        std::max(tauFrom + 1e-9, std::min(tauLast, store.slowTau(slowCount - 1))));
     const std::size_t m = chosen.size();
     hasData_ = false;
     thetaT_.assign(m, {});
@@ -168,7 +164,10 @@ void SlowFlowPlot::refresh(const PlotContext& context) {
             r->axis(QCPAxis::atLeft)
                 ->setRange(y.lower - 0.05 * y.size(), y.upper + 0.05 * y.size());
         }
-        if (slowCount > 0) amplitudeRect_->axis(QCPAxis::atBottom)->setRange(view);
+        if (slowCount > 0)
+            amplitudeRect_->axis(QCPAxis::atBottom)
+                ->setRange(tauFrom, std::max(tauFrom + 1e-9,
+                                             std::min(tauLast, store.slowTau(slowCount - 1))));
     }
     requestReplot();
 }
