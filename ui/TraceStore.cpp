@@ -365,28 +365,31 @@ std::size_t TraceStore::slowTotal() const {
     return slowChunks_.empty() ? 0 : slowStarts_.back() + slowChunks_.back()->samples();
 }
 
+// Bisections over the chunks' first τ, then within one chunk's τ array: O(log chunks + log
+// chunk) with plain array reads (an index bisection looked up the chunk of every probe).
+template <class Bound>
+std::size_t TraceStore::slowBound(double tau, Bound bound) const {
+    if (slowCount_ == 0) return 0;
+    const auto after = std::upper_bound(
+        slowChunks_.begin(), slowChunks_.end(), tau,
+        [](double t, const SlowFlowChunkPtr& chunk) { return t < chunk->tau.front(); });
+    // Chunks are non-empty; the bound lies in the last chunk that starts at or before τ.
+    const std::size_t c = after == slowChunks_.begin()
+                              ? 0
+                              : static_cast<std::size_t>(after - slowChunks_.begin()) - 1;
+    const std::vector<double>& t = slowChunks_[c]->tau;
+    const auto within = static_cast<std::size_t>(bound(t.begin(), t.end(), tau) - t.begin());
+    return std::min(slowStarts_[c] + within, slowCount_);
+}
+
 std::size_t TraceStore::slowLowerBound(double tau) const {
-    std::size_t lo = 0, hi = slowCount_;
-    while (lo < hi) {
-        const std::size_t mid = lo + (hi - lo) / 2;
-        if (slowTau(mid) < tau)
-            lo = mid + 1;
-        else
-            hi = mid;
-    }
-    return lo;
+    return slowBound(
+        tau, [](auto first, auto last, double t) { return std::lower_bound(first, last, t); });
 }
 
 std::size_t TraceStore::slowUpperBound(double tau) const {
-    std::size_t lo = 0, hi = slowCount_;
-    while (lo < hi) {
-        const std::size_t mid = lo + (hi - lo) / 2;
-        if (slowTau(mid) <= tau)
-            lo = mid + 1;
-        else
-            hi = mid;
-    }
-    return lo;
+    return slowBound(
+        tau, [](auto first, auto last, double t) { return std::upper_bound(first, last, t); });
 }
 
 bool TraceStore::slowFlowAt(double tau, std::size_t i, double& a, double& phi,

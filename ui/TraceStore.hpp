@@ -187,6 +187,8 @@ class TraceStore {
         std::size_t s;
     };
     std::size_t slowTotal() const;  // samples held, the truncated ones included
+    template <class Bound>
+    std::size_t slowBound(double tau, Bound bound) const;
     SlowAt slowAt(std::size_t sample) const {
         const std::size_t c = static_cast<std::size_t>(
             std::upper_bound(slowStarts_.begin(), slowStarts_.end(), sample) - slowStarts_.begin() -

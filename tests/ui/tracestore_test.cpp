@@ -335,6 +335,24 @@ TEST(TraceStore, SlowFlowKeepsTheChunksTruncatesAndInterpolates) {
     EXPECT_EQ(store.slowLowerBound(75.1), 151u);
     EXPECT_EQ(store.slowUpperBound(75.0), 151u);
     EXPECT_EQ(store.slowUpperBound(1e9), 400u);
+    // The bounds against a scan of the samples: at every sample time (chunk boundaries
+    // included), between them, before the first and after the last.
+    const auto scanBounds = [&store](double tau) {
+        std::size_t lower = 0, upper = 0;
+        for (std::size_t s = 0; s < store.slowSamples(); ++s) {
+            lower += store.slowTau(s) < tau;
+            upper += store.slowTau(s) <= tau;
+        }
+        return std::make_pair(lower, upper);
+    };
+    const auto checkBounds = [&] {
+        for (double tau = -1.0; tau <= 201.0; tau += 0.25) {
+            const auto [lower, upper] = scanBounds(tau);
+            EXPECT_EQ(store.slowLowerBound(tau), lower) << tau;
+            EXPECT_EQ(store.slowUpperBound(tau), upper) << tau;
+        }
+    };
+    checkBounds();
     double a = 0.0, phi = 0.0;
     ASSERT_TRUE(store.slowFlowAt(49.75, 1, a, phi));  // across the first chunk boundary
     EXPECT_DOUBLE_EQ(a, 50.75);
@@ -354,6 +372,7 @@ TEST(TraceStore, SlowFlowKeepsTheChunksTruncatesAndInterpolates) {
     store.truncateSlowFlowAt(100.0);
     EXPECT_EQ(store.slowSamples(), 201u);
     EXPECT_EQ(store.slowTau(200), 100.0);
+    checkBounds();  // the counted samples end inside a chunk
     store.appendSlowFlow(slowChunk(400, 100));
     EXPECT_EQ(store.slowSamples(), 201u);
     EXPECT_FALSE(store.slowFlowAt(120.0, 1, a, phi));
