@@ -29,6 +29,8 @@ class DenseEngine {
     virtual void initialize(const double* y, double tau, double dt) = 0;
     virtual std::pair<double, double> step() = 0;     // one accepted step: [τ_old, τ_new]
     virtual void stateAt(double tau, double* y) = 0;  // dense output in the last step
+    // The first half of the state (the positions) at least, for an analysis window.
+    virtual void positionsAt(double tau, double* y) { stateAt(tau, y); }
     virtual const double* currentState() const = 0;
     virtual double currentTime() const = 0;
     virtual double currentStep() const = 0;
@@ -78,9 +80,10 @@ struct GridResult {
 
 // Steps `engine` and delivers every grid sample up to tauTarget (inclusive, within rounding).
 // The engine must have been initialised at or before grid.tau().
+// positionsOnly: the sink reads the positions only (DenseEngine::positionsAt).
 inline GridResult sampleOnGrid(DenseEngine& engine, GridPosition& grid, double tauTarget,
                                const SampleSink& sink, const std::atomic<bool>* cancel,
-                               std::vector<double>& scratch) {
+                               std::vector<double>& scratch, bool positionsOnly = false) {
     GridResult result;
     const std::size_t size = engine.stateSize();  // (a virtual call: not once per component)
     scratch.resize(size);
@@ -89,7 +92,11 @@ inline GridResult sampleOnGrid(DenseEngine& engine, GridPosition& grid, double t
         while (grid.nextSample <= lastSample) {
             const double tauSample = grid.tau();
             if (engine.currentTime() >= tauSample) {
-                engine.stateAt(tauSample, scratch.data());
+                if (positionsOnly) {
+                    engine.positionsAt(tauSample, scratch.data());
+                } else {
+                    engine.stateAt(tauSample, scratch.data());
+                }
                 sink(tauSample, scratch.data());
                 ++grid.nextSample;
                 continue;

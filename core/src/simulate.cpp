@@ -83,6 +83,18 @@ void stateAtWide(detail::Dop853Dense<0>& stepper, KernelSystem<0>& system, doubl
     stepper.prepareDenseWith(system);
     stepper.calc_state(tau, y);
 }
+CHAINLAB_STEP_CLONES("avx2", "default")
+void positionsAtLong(detail::Dop853Dense<0>& stepper, KernelSystem<0>& system, double tau,
+                     double* y, std::size_t n) {
+    stepper.prepareDenseWith(system, n);
+    stepper.calcComponents(tau, y, n);
+}
+CHAINLAB_STEP_CLONES("avx512f", "avx2", "default")
+void positionsAtWide(detail::Dop853Dense<0>& stepper, KernelSystem<0>& system, double tau,
+                     double* y, std::size_t n) {
+    stepper.prepareDenseWith(system, n);
+    stepper.calcComponents(tau, y, n);
+}
 
 template <std::size_t N>
 class Dop853Engine final : public detail::DenseEngine {
@@ -129,6 +141,22 @@ class Dop853Engine final : public detail::DenseEngine {
             }
         } else {
             stepper_.calc_state(tau, y);
+        }
+    }
+    // The window's samples: the dense output of the positions only (its coefficients too).
+    void positionsAt(double tau, double* y) override {
+        const std::size_t n = out_.size() / 2;
+        if (tau == tauEnd_) {
+            stateAt(tau, y);
+        } else if constexpr (N == 0) {
+            if (wide_) {
+                positionsAtWide(stepper_, system_, tau, y, n);
+            } else {
+                positionsAtLong(stepper_, system_, tau, y, n);
+            }
+        } else {
+            stepper_.prepareDenseWith(system_, N);
+            stepper_.calcComponents(tau, y, N);
         }
     }
     const double* currentState() const override { return stepper_.current_state().data(); }
@@ -478,7 +506,7 @@ bool runWindowed(const Scenario& scenario, BatchResult& result) {
     grid.nextSample = std::max<std::int64_t>(first, 1);
     std::vector<double> scratch;
     const detail::GridResult run =
-        detail::sampleOnGrid(*engine, grid, scenario.run.tauEnd, deliver, nullptr, scratch);
+        detail::sampleOnGrid(*engine, grid, scenario.run.tauEnd, deliver, nullptr, scratch, true);
     if (run.status != RunStatus::Finished || overflow)
         return false;  // the Simulator path
                        // reports it

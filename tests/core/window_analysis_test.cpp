@@ -9,9 +9,11 @@
 #include <cmath>
 #include <vector>
 
+#include "../../core/src/steppers/dop853_chain.hpp"
 #include "chainlab/analysis.hpp"
 #include "chainlab/batch.hpp"
 #include "chainlab/correlation.hpp"
+#include "chainlab/dynamics.hpp"
 
 namespace chainlab {
 namespace {
@@ -166,6 +168,45 @@ TEST(WindowAnalysis, HarmonicWithFastSinCosEqualsLibmSums) {
             EXPECT_NEAR(o.dtauMax, vs0.dtauMax, 1e-12) << i;
         }
     }
+}
+
+// The window's samples from the dense output of the positions only (prepareDenseWith(n), then
+// calcComponents) are calc_state's positions bit for bit, and a calc_state after them still
+// gives the whole state (the coefficients are completed).
+template <std::size_t N>
+void expectPositionsAsFullDenseOutput(std::size_t n) {
+    const Scenario s = basicScenario(n);
+    const ChainDynamics dynamics(s.buildChain(), s.excitation, s.friction);
+    std::uint64_t count = 0;
+    detail::KernelSystem<N> system{detail::ChainKernel(dynamics), &count};
+    detail::Dop853Dense<2 * N> a(1e-10, 1e-8, 1.0), b(1e-10, 1e-8, 1.0);
+    a.bind(&system);
+    b.bind(&system);
+    std::vector<double> y0(2 * n, 0.0);
+    const std::vector<double> x0 = s.initialDisplacements();
+    std::copy(x0.begin(), x0.end(), y0.begin());
+    a.initialize(y0, 0.0, 0.01);
+    b.initialize(y0, 0.0, 0.01);
+    std::vector<double> positions(n), full(2 * n), again(2 * n);
+    for (int k = 0; k < 40; ++k) {
+        const std::pair<double, double> span = a.do_step(system);
+        b.do_step(system);
+        for (double f : {0.2, 0.5, 0.9}) {
+            const double t = span.first + f * (span.second - span.first);
+            a.prepareDenseWith(system, n);
+            a.calcComponents(t, positions.data(), n);
+            b.calc_state(t, full);
+            EXPECT_EQ(positions, std::vector<double>(full.begin(), full.begin() + n)) << k;
+            a.calc_state(t, again);
+            EXPECT_EQ(again, full) << k;
+        }
+    }
+    EXPECT_GT(std::fabs(full[n]), 0.0);  // the chain moves
+}
+
+TEST(WindowAnalysis, PositionsOnlyDenseOutputEqualsTheFullOne) {
+    expectPositionsAsFullDenseOutput<3>(3);
+    expectPositionsAsFullDenseOutput<0>(12);
 }
 
 }  // namespace

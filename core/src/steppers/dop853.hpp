@@ -246,17 +246,18 @@ inline void solution(double* __restrict xn, const double* __restrict x, const do
 }
 
 // The 7 coefficients of the continuous extension from the 16 stages (K_0 = f(t_old),
-// K_12 = f(t_new)); cont holds coefficient r at cont + r m.
+// K_12 = f(t_new)) for the components i < count; cont holds coefficient r at cont + r m.
 template <std::size_t M, int... J>
 inline void denseCoefficients(double* __restrict cont, const double* __restrict xOld,
                               const double* __restrict x, const double* __restrict k0,
                               const double* __restrict k12, const double* __restrict K,
-                              std::size_t m, double h, std::integer_sequence<int, J...>) {
+                              std::size_t m, std::size_t count, double h,
+                              std::integer_sequence<int, J...>) {
     const std::size_t mm = M > 0 ? M : m;
     // h d_{r,j} first, as the plain loops did; d_{r,0} is non-zero in every row.
     constexpr auto D = [](int r, int j) { return T::d[r][j]; };
     CHAINLAB_SIMD
-    for (std::size_t i = 0; i < mm; ++i) {
+    for (std::size_t i = 0; i < count; ++i) {
         const auto k = [&](int j) {
             return j == 0 ? k0[i] : j == 12 ? k12[i] : K[static_cast<std::size_t>(j) * mm + i];
         };
@@ -310,6 +311,7 @@ class Dop853Dense {
         t_ = tOld_ = t0;
         h_ = dt0;
         haveDerivative_ = false;
+        denseCount_ = 0;
         cur_ = 0;
         old_ = 12;
         reject_ = false;
@@ -356,7 +358,7 @@ class Dop853Dense {
                 old_ = cur_;
                 cur_ = 12 - cur_;
                 evaluate(system, x_.data(), K + cur_ * m, t_, 12);
-                denseReady_ = false;
+                denseCount_ = 0;
                 if (reject_) hNew = std::min(hNew, h);
                 reject_ = false;
                 lastStep_ = h;
@@ -374,14 +376,38 @@ class Dop853Dense {
     // does it through the bound system; this on the caller's, e.g. from a clone for another ISA).
     template <class System>
     void prepareDenseWith(System& system) {
-        if (!denseReady_) prepareWith(system);
+        const std::size_t m = M > 0 ? M : m_;
+        if (denseCount_ < m) prepareWith(system, m);
+    }
+    // Those of the components i < count only (the positions of a chain: what an analysis
+    // window takes), for calcComponents.
+    template <class System>
+    void prepareDenseWith(System& system, std::size_t count) {
+        if (denseCount_ < count) prepareWith(system, count);
+    }
+    // calc_state's dense output for the components i < count, after prepareDenseWith(count).
+    void calcComponents(double t, double* x, std::size_t count) const {
+        const std::size_t m = M > 0 ? M : m_;
+        const double s = (t - tOld_) / lastStep_;
+        const double s1 = 1.0 - s;
+        const double* c = cont_.data();
+        const double *c0 = c, *c1 = c + m, *c2 = c + 2 * m, *c3 = c + 3 * m, *c4 = c + 4 * m,
+                     *c5 = c + 5 * m, *c6 = c + 6 * m;
+        const double* xo = xOld_.data();
+        CHAINLAB_SIMD
+        for (std::size_t i = 0; i < count; ++i) {
+            x[i] = xo[i] +
+                   s * (c0[i] +
+                        s1 * (c1[i] +
+                              s * (c2[i] + s1 * (c3[i] + s * (c4[i] + s1 * (c5[i] + s * c6[i]))))));
+        }
     }
 
     // Dense output (7th order) at t in [t_old, t_new] of the last step.
     template <class State>
     void calc_state(double t, State& x) {
         const std::size_t m = M > 0 ? M : m_;
-        if (!denseReady_) prepareDense();
+        if (denseCount_ < m) prepareDense();
         const double s = (t - tOld_) / lastStep_;
         const double s1 = 1.0 - s;
         const double* c = cont_.data();
@@ -528,6 +554,10 @@ class Dop853Dense {
     // of the step: add stages 13..15 (from x_old) and the coefficients.
     template <class System>
     void prepareWith(System& system) {
+        prepareWith(system, M > 0 ? M : m_);
+    }
+    template <class System>
+    void prepareWith(System& system, std::size_t count) {
         const std::size_t m = M > 0 ? M : m_;
         const double h = lastStep_;
         double* K = K_.data();
@@ -542,9 +572,9 @@ class Dop853Dense {
         stage<13>(system, xOld_.data(), k0, k12, K, h);
         stage<14>(system, xOld_.data(), k0, k12, K, h);
         stage<15>(system, xOld_.data(), k0, k12, K, h);
-        dop853::denseCoefficients<M>(cont_.data(), xOld_.data(), x_.data(), k0, k12, K, m, h,
+        dop853::denseCoefficients<M>(cont_.data(), xOld_.data(), x_.data(), k0, k12, K, m, count, h,
                                      std::make_integer_sequence<int, 15>{});
-        denseReady_ = true;
+        denseCount_ = count;
     }
 
     // One step of size h from (t_old, x_old) into tmp2_.
@@ -571,7 +601,8 @@ class Dop853Dense {
     double t_ = 0.0, tOld_ = 0.0, h_ = 0.0, lastStep_ = 0.0, facOld_ = 1e-4;
     double tStage_ = 0.0, hStage_ = 0.0;  // the try whose stages are being computed
     std::size_t cur_ = 0, old_ = 12;      // slots of f(t_) and f(t_old): 0 and 12 in turn
-    bool haveDerivative_ = false, reject_ = false, denseReady_ = false;
+    std::size_t denseCount_ = 0;          // components of the last step's dense output ready
+    bool haveDerivative_ = false, reject_ = false;
     void* denseSystem_ = nullptr;
     void (*denseCall_)(void*, Dop853Dense&) = nullptr;
     void (*exactCall_)(void*, Dop853Dense&, double) = nullptr;
