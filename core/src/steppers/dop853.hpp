@@ -408,19 +408,7 @@ class Dop853Dense {
     void calc_state(double t, State& x) {
         const std::size_t m = M > 0 ? M : m_;
         if (denseCount_ < m) prepareDense();
-        const double s = (t - tOld_) / lastStep_;
-        const double s1 = 1.0 - s;
-        const double* c = cont_.data();
-        const double *c0 = c, *c1 = c + m, *c2 = c + 2 * m, *c3 = c + 3 * m, *c4 = c + 4 * m,
-                     *c5 = c + 5 * m, *c6 = c + 6 * m;
-        const double* xo = xOld_.data();
-        CHAINLAB_SIMD
-        for (std::size_t i = 0; i < m; ++i) {
-            x[i] = xo[i] +
-                   s * (c0[i] +
-                        s1 * (c1[i] +
-                              s * (c2[i] + s1 * (c3[i] + s * (c4[i] + s1 * (c5[i] + s * c6[i]))))));
-        }
+        calcComponents(t, &x[0], m);
     }
 
     // The state at t in (t_old, t_new] of the last step as a step of its own from t_old (the
