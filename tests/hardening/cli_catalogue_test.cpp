@@ -7,8 +7,18 @@
 
 #include <fstream>
 #include <optional>
-#include <regex>
 #include <set>
+
+// GCC 12 with -fsanitize=address reports a false -Wmaybe-uninitialized inside std::regex's
+// std::function moves (libstdc++ headers); the asan preset's build stays warnings-clean.
+#if defined(__GNUC__) && !defined(__clang__)
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
+#include <regex>
+#pragma GCC diagnostic pop
+#else
+#include <regex>
+#endif
 
 #include <nlohmann/json.hpp>
 

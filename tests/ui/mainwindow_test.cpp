@@ -96,12 +96,20 @@ class MainWindowTest : public QObject {
         w.show();
         QVERIFY(QTest::qWaitForWindowExposed(&w));
         QVERIFY(w.loadPreset(QStringLiteral("test-basic")));
+        double lastTauWhenFinished = -1.0;
+        connect(&w.controller(), &SimulationController::stateChanged, this, [&] {
+            if (w.controller().state() == SimulationController::State::Finished)
+                lastTauWhenFinished = w.controller().store().lastTau();
+        });
         w.controller().run();
         QTRY_VERIFY_WITH_TIMEOUT(w.controller().state() == SimulationController::State::Finished,
                                  30000);
         // The last sample of the grid h = T/64 lies within one step of τ_end.
         QVERIFY(w.controller().tau() <= 300.0);
         QVERIFY(w.controller().tau() > 300.0 - w.controller().store().gridStep());
+        // Every chunk the run delivered is in the store when it reports Finished (the chunks
+        // are appended by a drain timer; a stop drains them first).
+        QVERIFY(lastTauWhenFinished > 300.0 - w.controller().store().gridStep());
         // Each plot tab, raised in turn, draws on the refresh timer.
         for (int k = 0; k < 5; ++k) {
             w.raisePlot(k);
