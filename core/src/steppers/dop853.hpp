@@ -278,6 +278,24 @@ inline void denseCoefficients(double* __restrict cont, const double* __restrict 
         cont[6 * mm + i] = o3;
     }
 }
+// PI step-size control (Gustafsson's stabilisation, DOP853's parameter β; Hairer, Wanner,
+// "Solving ODEs II" §IV.2): h_new = h / (err^(1/8 − β/5) / err_old^β / safe). With β = 0
+// (DOP853's default) 13-18 % of the tries of W1, W2 and W4 were rejected: the elementary
+// controller overshoots the error's swing over the drive's period. β = 5/128, next to the
+// 0.04 Hairer gives for DOPRI5, makes both powers chains of square roots (exact, vectorised, no
+// pow): with q = err^(1/128), err^(15/128) = err^(1/8) / q, err_old^β = q_old^5.
+// err^(15/128) from r8 = err^(1/8), q = err^(1/128); 0 for err = 0.
+inline double piPower(double r8, double q) {
+    return q > 0.0 ? r8 / q : 0.0;
+}
+// The divisor err_old^β safe of the next try from the accepted try's q, err_old being taken at
+// least 1e-4 (Hairer's code): q at least (1e-4)^(1/128) (the same 7 square roots, rounded).
+constexpr double kQOldMin = 0.930572040929699;
+inline double piDivisor(double q, double safe) {
+    const double qo = q < kQOldMin ? kQOldMin : q;
+    const double q2 = qo * qo;
+    return q2 * q2 * qo * safe;
+}
 }  // namespace dop853
 
 template <std::size_t M = 0>
@@ -315,7 +333,7 @@ class Dop853Dense {
         cur_ = 0;
         old_ = 12;
         reject_ = false;
-        facOld_ = 1e-4;
+        piDivisor_ = dop853::piDivisor(0.0, kSafe);
     }
 
     // One accepted step (after as many rejected tries as needed): returns [t_old, t_new].
@@ -344,11 +362,14 @@ class Dop853Dense {
                 checkUnderflow();
                 continue;
             }
-            const double fac11 = fastmath::root8(err);  // as the lanes: pow does not vectorise
-            double fac = std::max(kFacc2, std::min(kFacc1, fac11 / kSafe));
+            // As the lanes: pow does not vectorise.
+            const double r8 = fastmath::root8(err);
+            const double q = std::sqrt(std::sqrt(std::sqrt(std::sqrt(r8))));
+            const double fac11 = dop853::piPower(r8, q);
+            double fac = std::max(kFacc2, std::min(kFacc1, fac11 / piDivisor_));
             double hNew = h / fac;
             if (err <= 1.0) {
-                facOld_ = std::max(err, 1e-4);
+                piDivisor_ = dop853::piDivisor(q, kSafe);
                 tOld_ = t_;
                 std::swap(xOld_, x_);
                 std::swap(x_, tmp_);
@@ -586,7 +607,8 @@ class Dop853Dense {
     std::vector<double> cont_;     // dense-output coefficient r at cont_ + r m
     std::vector<double> Kx_;       // stages of exactStateAt's step
     std::vector<double> yv_, fv_;  // vector scratch for generic systems
-    double t_ = 0.0, tOld_ = 0.0, h_ = 0.0, lastStep_ = 0.0, facOld_ = 1e-4;
+    double t_ = 0.0, tOld_ = 0.0, h_ = 0.0, lastStep_ = 0.0;
+    double piDivisor_ = 1.0;              // err_old^β safe of the PI control (dop853::piDivisor)
     double tStage_ = 0.0, hStage_ = 0.0;  // the try whose stages are being computed
     std::size_t cur_ = 0, old_ = 12;      // slots of f(t_) and f(t_old): 0 and 12 in turn
     std::size_t denseCount_ = 0;          // components of the last step's dense output ready
