@@ -336,9 +336,12 @@ class Dop853Dense {
         piDivisor_ = dop853::piDivisor(0.0, kSafe);
     }
 
-    // One accepted step (after as many rejected tries as needed): returns [t_old, t_new].
+    // One accepted step (after as many rejected tries as needed): returns [t_old, t_new]. The
+    // system by reference, not by value as odeint's steppers take it: the chain's system with
+    // its stage offsets is ~300 bytes, copied at every step (2.5 % of W1); its hooks' cache is
+    // keyed by the try (KernelSystem::beginDense), so sharing one system is safe.
     template <class System>
-    std::pair<double, double> do_step(System system) {
+    std::pair<double, double> do_step(System&& system) {
         const std::size_t m = M > 0 ? M : m_;
         double* K = K_.data();
         double* k0 = K + cur_ * m;  // f(t_), FSAL from the last step
