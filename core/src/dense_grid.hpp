@@ -31,6 +31,15 @@ class DenseEngine {
     virtual void stateAt(double tau, double* y) = 0;  // dense output in the last step
     // The first half of the state (the positions) at least, for an analysis window.
     virtual void positionsAt(double tau, double* y) { stateAt(tau, y); }
+    // The positions at the `count` times taus of the last step (none at the run's end) into
+    // out[i stride + s], i < n: the samples of a step at once, into one column per oscillator.
+    // False: not offered (then positionsAt, sample by sample).
+    virtual bool positionsBatch(const double* taus, std::size_t count, double* out,
+                                std::size_t stride) {
+        static_cast<void>(taus), static_cast<void>(count), static_cast<void>(out);
+        static_cast<void>(stride);
+        return false;
+    }
     virtual const double* currentState() const = 0;
     virtual double currentTime() const = 0;
     virtual double currentStep() const = 0;
@@ -65,6 +74,9 @@ class OdeintDenseEngine final : public DenseEngine {
 };
 
 using SampleSink = std::function<void(double tau, const double* y)>;
+// The grid samples of one step at once (taus, count): false when it did not take them (then
+// they go one by one to the SampleSink).
+using BatchSink = std::function<bool(const double* taus, std::size_t count)>;
 
 struct GridPosition {
     double h = 0.0;               // grid step
@@ -81,16 +93,30 @@ struct GridResult {
 // Steps `engine` and delivers every grid sample up to tauTarget (inclusive, within rounding).
 // The engine must have been initialised at or before grid.tau().
 // positionsOnly: the sink reads the positions only (DenseEngine::positionsAt).
+// batch (optional): takes the samples of a step at once where it can.
 inline GridResult sampleOnGrid(DenseEngine& engine, GridPosition& grid, double tauTarget,
                                const SampleSink& sink, const std::atomic<bool>* cancel,
-                               std::vector<double>& scratch, bool positionsOnly = false) {
+                               std::vector<double>& scratch, bool positionsOnly = false,
+                               const BatchSink* batch = nullptr) {
     GridResult result;
     const std::size_t size = engine.stateSize();  // (a virtual call: not once per component)
     scratch.resize(size);
     const auto lastSample = static_cast<std::int64_t>(std::floor(tauTarget / grid.h + 1e-9));
+    std::vector<double> taus;
     try {
         while (grid.nextSample <= lastSample) {
             const double tauSample = grid.tau();
+            if (batch != nullptr && engine.currentTime() >= tauSample) {
+                taus.clear();
+                for (GridPosition g = grid; g.nextSample <= lastSample; ++g.nextSample) {
+                    if (g.tau() > engine.currentTime()) break;
+                    taus.push_back(g.tau());
+                }
+                if ((*batch)(taus.data(), taus.size())) {
+                    grid.nextSample += static_cast<std::int64_t>(taus.size());
+                    continue;
+                }
+            }
             if (engine.currentTime() >= tauSample) {
                 if (positionsOnly) {
                     engine.positionsAt(tauSample, scratch.data());
@@ -182,6 +208,9 @@ class ColumnBlock {
     std::size_t columns() const {
         return columns_;
     }
+    std::size_t stride() const {  // column(c + 1) − column(c)
+        return stride_;
+    }
 
   private:
     static constexpr std::size_t kHuge = std::size_t(2) << 20, kHugeFrom = std::size_t(4) << 20;
@@ -211,6 +240,14 @@ class ColumnWriter {
         staged_ = 0;
     }
     std::size_t written() const { return written_ + staged_; }
+    // The next `count` rows for a writer of their own (after the staged ones): where they go in
+    // column c is block.column(c) + the returned row.
+    std::size_t reserve(std::size_t count) {
+        flush();
+        const std::size_t row = written_;
+        written_ += count;
+        return row;
+    }
 
   private:
     static constexpr std::size_t kStage = 8;  // one cache line of each column

@@ -96,6 +96,21 @@ void positionsAtWide(detail::Dop853Dense<0>& stepper, KernelSystem<0>& system, d
     stepper.calcComponents(tau, y, n);
 }
 
+CHAINLAB_STEP_CLONES("avx2", "default")
+void positionsBatchLong(detail::Dop853Dense<0>& stepper, KernelSystem<0>& system,
+                        const double* taus, std::size_t count, double* out, std::size_t stride,
+                        std::size_t n) {
+    stepper.prepareDenseWith(system, n);
+    stepper.calcComponentsAt(taus, count, out, stride, n);
+}
+CHAINLAB_STEP_CLONES("avx512f", "avx2", "default")
+void positionsBatchWide(detail::Dop853Dense<0>& stepper, KernelSystem<0>& system,
+                        const double* taus, std::size_t count, double* out, std::size_t stride,
+                        std::size_t n) {
+    stepper.prepareDenseWith(system, n);
+    stepper.calcComponentsAt(taus, count, out, stride, n);
+}
+
 template <std::size_t N>
 class Dop853Engine final : public detail::DenseEngine {
   public:
@@ -158,6 +173,26 @@ class Dop853Engine final : public detail::DenseEngine {
             stepper_.prepareDenseWith(system_, N);
             stepper_.calcComponents(tau, y, N);
         }
+    }
+    bool positionsBatch(const double* taus, std::size_t count, double* out,
+                        std::size_t stride) override {
+        // Short chains only: there the cost per sample (W1: ~0.15 µs, 11 % of the run) is the
+        // calls, not the values; for long ones the sample-by-sample staging (ColumnWriter: whole
+        // cache lines per column) was faster (W4 +5 % with batches).
+        const std::size_t n = out_.size() / 2;
+        if (n >= kWideFrom) return false;
+        if (count == 0 || taus[count - 1] == tauEnd_) return false;  // the exact end step
+        if constexpr (N == 0) {
+            if (wide_) {
+                positionsBatchWide(stepper_, system_, taus, count, out, stride, n);
+            } else {
+                positionsBatchLong(stepper_, system_, taus, count, out, stride, n);
+            }
+        } else {
+            stepper_.prepareDenseWith(system_, N);
+            stepper_.calcComponentsAt(taus, count, out, stride, N);
+        }
+        return true;
     }
     const double* currentState() const override { return stepper_.current_state().data(); }
     double currentTime() const override { return stepper_.current_time(); }
@@ -502,11 +537,25 @@ bool runWindowed(const Scenario& scenario, BatchResult& result) {
         tauWindow.push_back(tau);
         writer.add(state);
     };
+    // The samples of a step at once, straight into their columns (DOP853's dense output).
+    const detail::BatchSink batch = [&](const double* taus, std::size_t count) {
+        if (n == 0 || tauWindow.size() + count > expected) return false;  // deliver decides
+        const std::size_t row = tauWindow.size();
+        if (!engine->positionsBatch(taus, count, columns.column(1) + row, columns.stride())) {
+            return false;
+        }
+        writer.reserve(count);
+        for (std::size_t k = 0; k < count; ++k) {
+            x0Column[tauWindow.size()] = exciter(taus[k]);
+            tauWindow.push_back(taus[k]);
+        }
+        return true;
+    };
     if (first == 0) deliver(0.0, y.data());
     grid.nextSample = std::max<std::int64_t>(first, 1);
     std::vector<double> scratch;
-    const detail::GridResult run =
-        detail::sampleOnGrid(*engine, grid, scenario.run.tauEnd, deliver, nullptr, scratch, true);
+    const detail::GridResult run = detail::sampleOnGrid(*engine, grid, scenario.run.tauEnd, deliver,
+                                                        nullptr, scratch, true, &batch);
     if (run.status != RunStatus::Finished || overflow)
         return false;  // the Simulator path
                        // reports it

@@ -188,9 +188,23 @@ void expectPositionsAsFullDenseOutput(std::size_t n) {
     a.initialize(y0, 0.0, 0.01);
     b.initialize(y0, 0.0, 0.01);
     std::vector<double> positions(n), full(2 * n), again(2 * n);
+    // calcComponentsAt: 20 times of a step at once into columns of stride 23.
+    const std::size_t times = 20, stride = 23;
+    std::vector<double> ts(times), columns(n * stride);
     for (int k = 0; k < 40; ++k) {
         const std::pair<double, double> span = a.do_step(system);
         b.do_step(system);
+        for (std::size_t j = 0; j < times; ++j) {
+            ts[j] = span.first + (span.second - span.first) * static_cast<double>(j + 1) / times;
+        }
+        a.prepareDenseWith(system, n);
+        a.calcComponentsAt(ts.data(), times, columns.data(), stride, n);
+        for (std::size_t j = 0; j < times; ++j) {
+            a.calcComponents(ts[j], positions.data(), n);
+            for (std::size_t i = 0; i < n; ++i) {
+                ASSERT_EQ(columns[i * stride + j], positions[i]) << k << " " << j << " " << i;
+            }
+        }
         for (double f : {0.2, 0.5, 0.9}) {
             const double t = span.first + f * (span.second - span.first);
             a.prepareDenseWith(system, n);
@@ -207,6 +221,7 @@ void expectPositionsAsFullDenseOutput(std::size_t n) {
 TEST(WindowAnalysis, PositionsOnlyDenseOutputEqualsTheFullOne) {
     expectPositionsAsFullDenseOutput<3>(3);
     expectPositionsAsFullDenseOutput<0>(12);
+    expectPositionsAsFullDenseOutput<0>(21);  // tiles of 8 components and a remainder
 }
 
 }  // namespace

@@ -427,6 +427,49 @@ class Dop853Dense {
         }
     }
 
+    // calcComponents at the `count` times ts of the last step into out[i stride + s] (the
+    // window's samples of a step, for a store of one column per component): the coefficients
+    // are read once per step, not once per sample; the same arithmetic per value.
+    void calcComponentsAt(const double* ts, std::size_t count, double* out, std::size_t stride,
+                          std::size_t comps) const {
+        const std::size_t m = M > 0 ? M : m_;
+        const double* c = cont_.data();
+        const double *c0 = c, *c1 = c + m, *c2 = c + 2 * m, *c3 = c + 3 * m, *c4 = c + 4 * m,
+                     *c5 = c + 5 * m, *c6 = c + 6 * m;
+        const double* xo = xOld_.data();
+        constexpr std::size_t kTimes = 16, kComps = 8;  // a tile of values, then transposed
+        for (std::size_t s0 = 0; s0 < count; s0 += kTimes) {
+            const std::size_t ns = std::min(kTimes, count - s0);
+            double sv[kTimes], s1v[kTimes];
+            for (std::size_t k = 0; k < ns; ++k) {
+                sv[k] = (ts[s0 + k] - tOld_) / lastStep_;
+                s1v[k] = 1.0 - sv[k];
+            }
+            for (std::size_t i0 = 0; i0 < comps; i0 += kComps) {
+                const std::size_t ni = std::min(kComps, comps - i0);
+                double tile[kTimes][kComps];
+                for (std::size_t k = 0; k < ns; ++k) {
+                    const double s = sv[k], s1 = s1v[k];
+                    CHAINLAB_SIMD
+                    for (std::size_t j = 0; j < ni; ++j) {
+                        const std::size_t i = i0 + j;
+                        tile[k][j] =
+                            xo[i] +
+                            s * (c0[i] +
+                                 s1 *
+                                     (c1[i] +
+                                      s * (c2[i] +
+                                           s1 * (c3[i] + s * (c4[i] + s1 * (c5[i] + s * c6[i]))))));
+                    }
+                }
+                for (std::size_t j = 0; j < ni; ++j) {
+                    double* column = out + (i0 + j) * stride + s0;
+                    for (std::size_t k = 0; k < ns; ++k) column[k] = tile[k][j];
+                }
+            }
+        }
+    }
+
     // Dense output (7th order) at t in [t_old, t_new] of the last step.
     template <class State>
     void calc_state(double t, State& x) {
