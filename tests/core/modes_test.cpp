@@ -1,9 +1,10 @@
 // SPEC §4 natural frequencies, mode shapes, and the linear damped response (complex solve).
 #include <gtest/gtest.h>
 
+#include <complex>
 #include <random>
 
-#include <Eigen/Dense>
+#include <Eigen/Core>
 
 #include "chainlab/modes.hpp"
 
@@ -38,20 +39,35 @@ TEST(NaturalFrequencies, UniformN10MatchesSpec) {
     for (int k = 0; k < 10; ++k) EXPECT_NEAR(m.frequencies[k], expected[k], 5e-5) << k;
 }
 
-TEST(NaturalFrequencies, SymmetrisedPathAgreesWithGeneralEigenSolver) {
+// How many eigenvalues of the tridiagonal K lie below λ: the sign changes of the Sturm sequence
+// of its leading minors, as ratios q_i = p_i / p_{i-1} (LAPACK's dstebz count). It holds for the
+// non-symmetric K of a chain because K(i, i-1) K(i-1, i) > 0 makes it similar to a symmetric
+// tridiagonal matrix; it uses K's entries only, not the symmetrised path under test.
+int eigenvaluesBelow(const Eigen::MatrixXd& K, double lambda) {
+    int count = 0;
+    double q = 1.0;
+    for (Eigen::Index i = 0; i < K.rows(); ++i) {
+        q = K(i, i) - lambda - (i > 0 ? K(i, i - 1) * K(i - 1, i) / q : 0.0);
+        if (q == 0.0) q = -1e-300;  // λ is an eigenvalue of a leading block: count it below
+        if (q < 0.0) ++count;
+    }
+    return count;
+}
+
+TEST(NaturalFrequencies, SymmetrisedPathAgreesWithTheSturmCountOfK) {
     std::mt19937 rng(7);
     for (int trial = 0; trial < 5; ++trial) {
         const Chain c = randomPhysicalChain(8, rng);
         const NaturalModes m = naturalModes(c);
         const Eigen::MatrixXd K = stiffnessMatrix(c);
-        Eigen::EigenSolver<Eigen::MatrixXd> general(K);
-        std::vector<double> reference;
+        ASSERT_EQ(m.frequencies.size(), 8u);
+        // Ω_k² is the k-th eigenvalue of K to 1e-10 (relative): exactly k below just under it,
+        // k + 1 just above; so none is missed, repeated or out of order.
         for (int k = 0; k < 8; ++k) {
-            EXPECT_NEAR(general.eigenvalues()(k).imag(), 0.0, 1e-9);
-            reference.push_back(std::sqrt(general.eigenvalues()(k).real()));
+            const double lambda = m.frequencies[k] * m.frequencies[k];
+            EXPECT_EQ(eigenvaluesBelow(K, lambda * (1 - 1e-10)), k) << trial << " " << k;
+            EXPECT_EQ(eigenvaluesBelow(K, lambda * (1 + 1e-10)), k + 1) << trial << " " << k;
         }
-        std::sort(reference.begin(), reference.end());
-        for (int k = 0; k < 8; ++k) EXPECT_NEAR(m.frequencies[k], reference[k], 1e-9);
         // Each shape is an eigenvector of the (non-symmetric) K: K v = Ω² v.
         for (int k = 0; k < 8; ++k) {
             const Eigen::Map<const Eigen::VectorXd> v(m.shapes[k].data(), 8);
@@ -69,18 +85,23 @@ TEST(ModeShapes, LowestInPhaseHighestAlternating) {
     }
 }
 
-TEST(LinearResponse, ThomasSolveAgreesWithDenseComplexSolve) {
+TEST(LinearResponse, ThomasSolveSatisfiesTheDenseComplexSystem) {
+    // (K − Ω² I + iΩ G) Z = b, b = (α_{1,0} + iΩ γ_{1,0}) a0 e_1, with K and G as dense
+    // matrices: the residual of the tridiagonal solve, row by row over all n columns.
     std::mt19937 rng(11);
     const Chain c = randomPhysicalChain(12, rng);
+    const Eigen::MatrixXd K = stiffnessMatrix(c), G = dampingMatrix(c);
     for (double W : {0.3, 1.1, 2.7}) {
         const auto Z = linearResponse(c, 0.7, W);
-        const Eigen::MatrixXcd A = stiffnessMatrix(c).cast<std::complex<double>>() -
-                                   W * W * Eigen::MatrixXcd::Identity(12, 12) +
-                                   std::complex<double>(0, W) * dampingMatrix(c);
-        Eigen::VectorXcd b = Eigen::VectorXcd::Zero(12);
-        b(0) = (c.alphaLeft[0] + std::complex<double>(0, W) * c.gammaLeft[0]) * 0.7;
-        const Eigen::VectorXcd reference = A.partialPivLu().solve(b);
-        for (int i = 0; i < 12; ++i) EXPECT_LT(std::abs(Z[i] - reference(i)), 1e-10);
+        ASSERT_EQ(Z.size(), 12u);
+        const std::complex<double> iW(0.0, W);
+        for (int i = 0; i < 12; ++i) {
+            std::complex<double> r = i == 0 ? -(c.alphaLeft[0] + iW * c.gammaLeft[0]) * 0.7 : 0.0;
+            for (int j = 0; j < 12; ++j) {
+                r += (K(i, j) - (i == j ? W * W : 0.0) + iW * G(i, j)) * Z[j];
+            }
+            EXPECT_LT(std::abs(r), 1e-11) << W << " row " << i;
+        }
     }
 }
 

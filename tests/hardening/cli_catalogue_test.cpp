@@ -8,17 +8,7 @@
 #include <fstream>
 #include <optional>
 #include <set>
-
-// GCC 12 with -fsanitize=address reports a false -Wmaybe-uninitialized inside std::regex's
-// std::function moves (libstdc++ headers); the asan preset's build stays warnings-clean.
-#if defined(__GNUC__) && !defined(__clang__)
-#pragma GCC diagnostic push
-#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
-#include <regex>
-#pragma GCC diagnostic pop
-#else
-#include <regex>
-#endif
+#include <string>
 
 #include <nlohmann/json.hpp>
 
@@ -27,6 +17,25 @@
 
 namespace chainlab::hardening {
 namespace {
+
+// Plain string scans instead of <regex>: std::regex costs this file 40 s of compile time under
+// ASan, for three patterns.
+std::string replaceAll(std::string text, const std::string& from, const std::string& to) {
+    for (std::size_t at = text.find(from); at != std::string::npos;
+         at = text.find(from, at + to.size())) {
+        text.replace(at, from.size(), to);
+    }
+    return text;
+}
+bool isNameChar(char ch, bool first) {
+    return (ch >= 'a' && ch <= 'z') || (!first && ((ch >= '0' && ch <= '9') || ch == '-'));
+}
+// The length of the name [a-z][a-z0-9-]* at text[at], 0 if none.
+std::size_t nameLength(const std::string& text, std::size_t at) {
+    std::size_t end = at;
+    while (end < text.size() && isNameChar(text[end], end == at)) ++end;
+    return end - at;
+}
 
 // One scratch tree per case: cwd/ (the process's directory, holding case.json), out/ (where it
 // is told to write), and the captured stdout/stderr beside them.
@@ -120,9 +129,8 @@ TEST_P(BadCommand, ExitsTwoNamingTheCulprit) {
     c.write("a-file", "not a directory\n");
     std::vector<std::string> args;
     for (std::string a : GetParam().args) {
-        a = std::regex_replace(a, std::regex("\\{out\\}"), c.out().string());
-        a = std::regex_replace(a, std::regex("\\{cwd\\}"), c.cwd().string());
-        args.push_back(a);
+        args.push_back(
+            replaceAll(replaceAll(a, "{out}", c.out().string()), "{cwd}", c.cwd().string()));
     }
     const Outcome o = c.cli(args);
     expectRefused(c, o, GetParam().field);
@@ -139,7 +147,7 @@ std::vector<std::string> simulate(std::vector<std::string> more) {
 
 INSTANTIATE_TEST_SUITE_P(
     Catalogue, BadCommand,
-    ::testing::Values(
+    ::testing::ValuesIn(std::vector<BadCommandLine>{
         BadCommandLine{"unknown_command", {"simulat"}, "\"simulat\""},
         BadCommandLine{"unknown_option", simulate({"--frobnicate"}), "--frobnicate"},
         BadCommandLine{"option_without_value", {"simulate", "--csv"}, "--csv"},
@@ -204,7 +212,7 @@ INSTANTIATE_TEST_SUITE_P(
                         "excitation.a0:0.1:0.2:0.1", "--csv", "{out}/m.csv"},
                        "--x"},
         BadCommandLine{
-            "reproduce_unknown_figure", {"reproduce", "fig99", "--out", "{out}/r"}, "fig99"}),
+            "reproduce_unknown_figure", {"reproduce", "fig99", "--out", "{out}/r"}, "fig99"}}),
     [](const ::testing::TestParamInfo<BadCommandLine>& info) { return info.param.name; });
 
 // A CSV trace is consistent when it has the header and only complete rows of finite numbers
@@ -345,10 +353,12 @@ std::vector<std::string> commandNames() {
     std::vector<std::string> names;
     const std::string table = o.out.substr(o.out.find("commands:\n") + 10);
     std::istringstream lines(table);
-    const std::regex row("^  ([a-z][a-z0-9-]*)  +.*");
+    // Rows "  NAME  description": two spaces, a name, at least two spaces.
     for (std::string line; std::getline(lines, line) && !line.empty();) {
-        std::smatch m;
-        if (std::regex_match(line, m, row)) names.push_back(m[1]);
+        const std::size_t length = line.rfind("  ", 0) == 0 ? nameLength(line, 2) : 0;
+        if (length > 0 && line.compare(2 + length, 2, "  ") == 0) {
+            names.push_back(line.substr(2, length));
+        }
     }
     return names;
 }
@@ -392,10 +402,14 @@ TEST(CliConventions, EveryCommandHasHelpListingOnlyOptionsItTakes) {
         // option that does not exist, the complaint is about the latter (or the stray value).
         const std::string usage = c.cli({name, "--help"}).out;
         std::set<std::string> options;
-        const std::regex option("(^|[ \\[(|])(--[a-z][a-z0-9-]*)");
-        for (auto it = std::sregex_iterator(usage.begin(), usage.end(), option);
-             it != std::sregex_iterator(); ++it) {
-            options.insert((*it)[2]);
+        // Every "--name" at the start or after one of " [(|".
+        for (std::size_t at = usage.find("--"); at != std::string::npos;
+             at = usage.find("--", at + 2)) {
+            const std::size_t length = nameLength(usage, at + 2);
+            if (length > 0 &&
+                (at == 0 || std::string(" [(|").find(usage[at - 1]) != std::string::npos)) {
+                options.insert(usage.substr(at, 2 + length));
+            }
         }
         options.erase("--help");
         for (const std::string& opt : options) {
