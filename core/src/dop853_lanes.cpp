@@ -316,7 +316,7 @@ class LaneWorker {
         g.maxStep[l] = period / 4.0;
         g.t[l] = g.tOld[l] = 0.0;
         g.h[l] = c.gridH / 16.0;
-        g.piDivisor[l] = dop853::piDivisor(0.0, lanes::kSafe);
+        g.piLogDivisor[l] = dop853::piLogDivisor(dop853::kLogOldMin);
         double y0[M] = {}, f0[M];
         const std::vector<double> x0 = s.initialDisplacements();
         for (int i = 0; i < N; ++i) y0[i] = x0[static_cast<std::size_t>(i)];
@@ -357,8 +357,8 @@ class LaneWorker {
             g.aL[i][l] = g.aR[i][l] = g.bL[i][l] = g.bR[i][l] = g.gL[i][l] = g.gR[i][l] = 0.0;
         }
         g.a0[l] = g.ph[l] = g.t[l] = g.tOld[l] = 0.0;
-        g.Om[l] = g.h[l] = g.maxStep[l] = g.lastStep[l] = g.atol[l] = g.rtol[l] = g.piDivisor[l] =
-            1.0;
+        g.Om[l] = g.h[l] = g.maxStep[l] = g.lastStep[l] = g.atol[l] = g.rtol[l] = 1.0;
+        g.piLogDivisor[l] = 0.0;
         g.nextSampleTau[l] = HUGE_VAL;
     }
 

@@ -472,5 +472,40 @@ TEST(FastPaths, FftwCorrelationOnSeveralThreadsGivesTheSerialResults) {
     }
 }
 
+// The step control's powers (dop853::piFactor): log2Approx within 3.5e-3 of log2 on the normal
+// doubles (0 and denormals far below every clamp), exp2Approx within 6e-5 relative
+// on the range the factors take, and the factors clamped to [1/6, 1/0.333] as Hairer's.
+TEST(FastPaths, StepFactorPowersHoldTheirBounds) {
+    double worstLog = 0.0;
+    for (double x = 2.3e-308; x < 1e308; x *= 1.0137) {
+        worstLog = std::max(worstLog, std::fabs(detail::fastmath::log2Approx(x) - std::log2(x)));
+    }
+    EXPECT_LT(worstLog, 3.5e-3);
+    EXPECT_EQ(detail::fastmath::log2Approx(1.0), 0.0);
+    EXPECT_EQ(detail::fastmath::log2Approx(0.25), -2.0);
+    EXPECT_LT(detail::fastmath::log2Approx(0.0), -1000.0);
+    EXPECT_LT(detail::fastmath::log2Approx(1e-310), -1000.0);
+    double worstExp = 0.0;
+    for (double y = -130.0; y <= 10.0; y += 0.0173) {
+        worstExp =
+            std::max(worstExp, std::fabs(detail::fastmath::exp2Approx(y) / std::exp2(y) - 1.0));
+    }
+    EXPECT_LT(worstExp, 6e-5);
+    EXPECT_EQ(detail::fastmath::exp2Approx(-3.0), 0.125);
+    const double divisor = detail::dop853::piLogDivisor(std::log2(0.3));
+    for (double err : {0.0, 1e-300, 1e-12, 0.01, 0.3, 1.0, 50.0, 1e30}) {
+        const double l = detail::fastmath::log2Approx(err);
+        const double fac = detail::dop853::piFactor(l, divisor);
+        EXPECT_GE(fac, (1.0 / 6.0) * (1.0 - 1e-4)) << err;
+        EXPECT_LE(fac, (1.0 / 0.333) * (1.0 + 1e-4)) << err;
+        // Against the powers themselves: err^(15/128) / err_old^β / safe, clamped.
+        const double exact = std::pow(err, 15.0 / 128.0) / std::pow(0.3, 5.0 / 128.0) / 0.9;
+        const double clamped = std::max(1.0 / 6.0, std::min(1.0 / 0.333, exact));
+        EXPECT_NEAR(fac / clamped, 1.0, 1e-3) << err;
+    }
+    EXPECT_NEAR(detail::dop853::piRejectFactor(detail::fastmath::log2Approx(2.0)),
+                std::pow(2.0, 15.0 / 128.0) / 0.9, 1e-3);
+}
+
 }  // namespace
 }  // namespace chainlab

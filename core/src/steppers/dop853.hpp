@@ -282,19 +282,26 @@ inline void denseCoefficients(double* __restrict cont, const double* __restrict 
 // "Solving ODEs II" §IV.2): h_new = h / (err^(1/8 − β/5) / err_old^β / safe). With β = 0
 // (DOP853's default) 13-18 % of the tries of W1, W2 and W4 were rejected: the elementary
 // controller overshoots the error's swing over the drive's period. β = 5/128, next to the
-// 0.04 Hairer gives for DOPRI5, makes both powers chains of square roots (exact, vectorised, no
-// pow): with q = err^(1/128), err^(15/128) = err^(1/8) / q, err_old^β = q_old^5.
-// err^(15/128) from r8 = err^(1/8), q = err^(1/128); 0 for err = 0.
-inline double piPower(double r8, double q) {
-    return q > 0.0 ? r8 / q : 0.0;
+// 0.04 Hairer gives for DOPRI5. The powers in log2, by fastmath's log2Approx / exp2Approx
+// (factors within ~1e-3; vectorised; the same in the lanes): the next try waits for them, and
+// pow, or chains of 7 square roots, took 9 % of W1's time.
+constexpr double kLogSafe = -0.15200309344504995;   // log2 0.9
+constexpr double kLogFacc1 = 1.5864059175908247;    // log2 (1 / 0.333): the largest decrease
+constexpr double kLogFacc2 = -2.584962500721156;    // log2 (1 / 6): the largest increase
+constexpr double kLogOldMin = -13.287712379549449;  // log2 1e-4: err_old taken at least 1e-4
+// log2 (err_old^β safe) from an accepted try's l = log2 err.
+inline double piLogDivisor(double l) {
+    return (5.0 / 128.0) * (l < kLogOldMin ? kLogOldMin : l) + kLogSafe;
 }
-// The divisor err_old^β safe of the next try from the accepted try's q, err_old being taken at
-// least 1e-4 (Hairer's code): q at least (1e-4)^(1/128) (the same 7 square roots, rounded).
-constexpr double kQOldMin = 0.930572040929699;
-inline double piDivisor(double q, double safe) {
-    const double qo = q < kQOldMin ? kQOldMin : q;
-    const double q2 = qo * qo;
-    return q2 * q2 * qo * safe;
+// h_new = h / piFactor after an accepted try (l = log2 err), h / piRejectFactor after a
+// rejected one (Hairer's h / min(facc1, err^(1/8 − β/5) / safe)).
+inline double piFactor(double l, double logDivisor) {
+    const double q = (15.0 / 128.0) * l - logDivisor;
+    return fastmath::exp2Approx(q < kLogFacc2 ? kLogFacc2 : q < kLogFacc1 ? q : kLogFacc1);
+}
+inline double piRejectFactor(double l) {
+    const double q = (15.0 / 128.0) * l - kLogSafe;
+    return fastmath::exp2Approx(q < kLogFacc1 ? q : kLogFacc1);
 }
 }  // namespace dop853
 
@@ -333,7 +340,7 @@ class Dop853Dense {
         cur_ = 0;
         old_ = 12;
         reject_ = false;
-        piDivisor_ = dop853::piDivisor(0.0, kSafe);
+        piLogDivisor_ = dop853::piLogDivisor(dop853::kLogOldMin);
     }
 
     // One accepted step (after as many rejected tries as needed): returns [t_old, t_new]. The
@@ -365,14 +372,10 @@ class Dop853Dense {
                 checkUnderflow();
                 continue;
             }
-            // As the lanes: pow does not vectorise.
-            const double r8 = fastmath::root8(err);
-            const double q = std::sqrt(std::sqrt(std::sqrt(std::sqrt(r8))));
-            const double fac11 = dop853::piPower(r8, q);
-            double fac = std::max(kFacc2, std::min(kFacc1, fac11 / piDivisor_));
-            double hNew = h / fac;
+            const double logErr = fastmath::log2Approx(err);  // as the lanes
+            double hNew = h / dop853::piFactor(logErr, piLogDivisor_);
             if (err <= 1.0) {
-                piDivisor_ = dop853::piDivisor(q, kSafe);
+                piLogDivisor_ = dop853::piLogDivisor(logErr);
                 tOld_ = t_;
                 std::swap(xOld_, x_);
                 std::swap(x_, tmp_);
@@ -389,7 +392,7 @@ class Dop853Dense {
                 h_ = hNew;
                 return {tOld_, t_};
             }
-            hNew = h / std::min(kFacc1, fac11 / kSafe);
+            hNew = h / dop853::piRejectFactor(logErr);
             reject_ = true;
             h_ = hNew;
             checkUnderflow();
@@ -536,8 +539,7 @@ class Dop853Dense {
     // GSL's rk8pd: at equal rtol/atol its global error was 2-3x larger on W1/W2. Measured on
     // W1/W2 (compare_peers.sh), tolerances scaled by 0.2 give a smaller error than rk8pd's at
     // fewer evaluations (16 % more steps than unscaled, 8th order: 5^(1/8) = 1.22).
-    static constexpr double kTolScale = 0.2;
-    static constexpr double kSafe = 0.9, kFacc1 = 1.0 / 0.333, kFacc2 = 1.0 / 6.0;
+    static constexpr double kTolScale = 0.2;  // (the step control's constants: dop853::kLog*)
 
     // f = f(y) as stage s (s < 0: at time t with the system's own exciter).
     template <class System>
@@ -654,7 +656,7 @@ class Dop853Dense {
     std::vector<double> Kx_;       // stages of exactStateAt's step
     std::vector<double> yv_, fv_;  // vector scratch for generic systems
     double t_ = 0.0, tOld_ = 0.0, h_ = 0.0, lastStep_ = 0.0;
-    double piDivisor_ = 1.0;              // err_old^β safe of the PI control (dop853::piDivisor)
+    double piLogDivisor_ = 0.0;           // log2 (err_old^β safe) of the PI control
     double tStage_ = 0.0, hStage_ = 0.0;  // the try whose stages are being computed
     std::size_t cur_ = 0, old_ = 12;      // slots of f(t_) and f(t_old): 0 and 12 in turn
     std::size_t denseCount_ = 0;          // components of the last step's dense output ready

@@ -5,7 +5,7 @@
 // control and the dense output are Dop853Dense's expressions in the same order (the zeros of the
 // tableau drop out at compile time, as they are skipped there) and the right-hand side is
 // ChainKernel's, with the same inline elementary functions (fast_math.hpp: the exciter's phase
-// by fastmath::sinCos, err^(1/8) by fastmath::root8), so every lane computes the scalar
+// by fastmath::sinCos, the step factors by dop853::piFactor), so every lane computes the scalar
 // stepper's numbers bit for bit.
 #pragma once
 
@@ -27,9 +27,8 @@ namespace chainlab::detail::lanes {
 
 using T = Dop853Tableau;
 constexpr int L = kLanes;
-// Dop853Dense's tolerance scale and step-control constants (private there).
+// Dop853Dense's tolerance scale (private there).
 constexpr double kTolScale = 0.2;
-constexpr double kSafe = 0.9, kFacc1 = 1.0 / 0.333, kFacc2 = 1.0 / 6.0;
 template <int N>
 struct LaneGroup {
     static constexpr int M = 2 * N;
@@ -44,7 +43,7 @@ struct LaneGroup {
     alignas(64) double xe[16][L], ve[16][L];
     alignas(64) double phaseCos[L], phaseSin[L];  // of Ω t + φ at the t of the last try
     alignas(64) double err5[L], err3[L];
-    alignas(64) double piDivisor[L];  // err_old^β safe of the PI control
+    alignas(64) double piLogDivisor[L];  // log2 (err_old^β safe) of the PI control
     // Lane flags as 0/1 doubles (vectorise as masks): a cell in the lane, last try rejected,
     // this try accepted, the lane failed, dense output needed.
     alignas(64) double busy[L], rejected[L], accepted[L], failed[L], dense[L];
@@ -263,30 +262,22 @@ struct LaneGroup {
                 err3[l] = err3[l] < q3 ? q3 : err3[l];
             }
         }
-        alignas(64) double errv[L], fac11v[L], qv[L];
+        alignas(64) double errv[L], logv[L];
         CHAINLAB_LANES {
             double deno = err5[l] + 0.01 * err3[l];
             deno = deno <= 0.0 ? 1.0 : deno;
             const double err = std::fabs(hs[l]) * err5[l] / std::sqrt(deno);
             errv[l] = err;
-            // Dop853Dense's PI control (dop853::piPower): err^(15/128).
-            const double r8 = fastmath::root8(err);
-            const double q = std::sqrt(std::sqrt(std::sqrt(std::sqrt(r8))));
-            fac11v[l] = dop853::piPower(r8, q);
-            qv[l] = q;
+            logv[l] = fastmath::log2Approx(err);  // Dop853Dense's PI control
         }
         CHAINLAB_LANES {
-            const double hh = hs[l], err = errv[l], fac11 = fac11v[l];
+            const double hh = hs[l], err = errv[l], logErr = logv[l];
             const bool finite = err < HUGE_VAL;  // false for inf and NaN
-            const double q = fac11 / piDivisor[l], qr = fac11 / kSafe;
-            // std::max(kFacc2, std::min(kFacc1, q)) and the other min/max as selects.
-            const double qc = q < kFacc1 ? q : kFacc1;
-            const double fac = kFacc2 < qc ? qc : kFacc2;
-            double hAccept = hh / fac;
+            double hAccept = hh / dop853::piFactor(logErr, piLogDivisor[l]);
             hAccept = rejected[l] != 0.0 && hh < hAccept ? hh : hAccept;
-            const double hReject = finite ? hh / (qr < kFacc1 ? qr : kFacc1) : 0.1 * hh;
+            const double hReject = finite ? hh / dop853::piRejectFactor(logErr) : 0.1 * hh;
             const bool ok = finite && err <= 1.0 && busy[l] != 0.0;
-            piDivisor[l] = ok ? dop853::piDivisor(qv[l], kSafe) : piDivisor[l];
+            piLogDivisor[l] = ok ? dop853::piLogDivisor(logErr) : piLogDivisor[l];
             const double hNext = ok ? hAccept : hReject;
             const double at = std::fabs(t[l]);
             const bool under = !ok && std::fabs(hNext) < 1e-14 * (1.0 < at ? at : 1.0);

@@ -78,4 +78,35 @@ inline __attribute__((always_inline)) double root8(double x) {
     return std::sqrt(std::sqrt(std::sqrt(x)));
 }
 
+// log2 x for x ≥ 0 within 3.5e-3 (0 and denormals: about −1023): the exponent's bits and a
+// cubic of the mantissa (exact at 1 and 2). exp2 y for |y| ≤ 1000 within 6e-5 relative: a
+// quartic times 2^round(y). Integer steps by 2^52 tricks (no int64 ↔ double conversion, which
+// SSE2 and AVX2 lack): they vectorise. For step-size factors, which need no more.
+inline __attribute__((always_inline)) double log2Approx(double x) {
+    std::uint64_t b;
+    std::memcpy(&b, &x, sizeof b);
+    const std::uint64_t eb = (b >> 52) | 0x4330000000000000ULL;  // 2^52 + biased exponent
+    double e;
+    std::memcpy(&e, &eb, sizeof e);
+    e -= 4503599627370496.0 + 1023.0;
+    b = (b & 0x000FFFFFFFFFFFFFULL) | 0x3FF0000000000000ULL;
+    double mantissa;
+    std::memcpy(&mantissa, &b, sizeof mantissa);
+    const double t = mantissa - 1.0;  // log2(1 + t), t in [0, 1)
+    return e + t * (1.4328760 + t * (-0.6257894 + t * 0.1929134));
+}
+inline __attribute__((always_inline)) double exp2Approx(double y) {
+    constexpr double kMagic = 6755399441055744.0;  // 1.5 2^52: y + kMagic rounds y
+    const double shifted = y + kMagic;
+    const double r = shifted - kMagic;
+    const double f = y - r;  // in [−0.5, 0.5]
+    const double p = 1.0 + f * (0.6931472 + f * (0.2402265 + f * (0.0555041 + f * 0.0096181)));
+    std::uint64_t k;
+    std::memcpy(&k, &shifted, sizeof k);
+    const std::uint64_t scale = (k + 1023) << 52;  // k's low bits: round(y), two's complement
+    double s;
+    std::memcpy(&s, &scale, sizeof s);
+    return p * s;
+}
+
 }  // namespace chainlab::detail::fastmath
