@@ -219,7 +219,9 @@ CorrelationCurve CrossCorrelator::correlate(const double* xi, const double* xj) 
     return curve;
 }
 
-struct SegmentCorrelator::Fft : FftWorkspace {};
+struct SegmentCorrelator::Fft : FftWorkspace {
+    std::vector<double> reversed, head;  // the history's terms (correlate)
+};
 
 SegmentCorrelator::SegmentCorrelator(std::size_t count, std::size_t windowSamples, std::size_t lags)
     : count_(count), W_(windowSamples), lags_(lags) {
@@ -278,26 +280,23 @@ CorrelationCurve SegmentCorrelator::correlate(const double* xi, const double* xj
         const double* b = xj + (first - (lags_ - 1));
         const double scale = 1.0 / static_cast<double>(N_);
         const std::size_t history = lags_ - 1;
-        for (std::size_t J = 0; J < lags_; ++J) {
-            // Σ_{m=J}^{lags−2} a[m] b[m−J] in 8 partial sums: a single sum is bound by the
-            // latency of its additions (this loop was a third of the analysis).
-            double s0 = 0.0, s1 = 0.0, s2 = 0.0, s3 = 0.0, s4 = 0.0, s5 = 0.0, s6 = 0.0, s7 = 0.0;
-            std::size_t m = J;
-            const double* bJ = b - J;
-            for (; m + 8 <= history; m += 8) {
-                s0 += a[m] * bJ[m];
-                s1 += a[m + 1] * bJ[m + 1];
-                s2 += a[m + 2] * bJ[m + 2];
-                s3 += a[m + 3] * bJ[m + 3];
-                s4 += a[m + 4] * bJ[m + 4];
-                s5 += a[m + 5] * bJ[m + 5];
-                s6 += a[m + 6] * bJ[m + 6];
-                s7 += a[m + 7] * bJ[m + 7];
-            }
-            double head = ((s0 + s4) + (s1 + s5)) + ((s2 + s6) + (s3 + s7));
-            for (; m < history; ++m) head += a[m] * bJ[m];
-            curve.r[J] = (r[J] * scale - head) * norm;
+        // head[J] = Σ_{m=J}^{lags−2} a[m] b[m−J], for all J at once: with b reversed (rb[k] =
+        // b[history − 1 − k]) b[m − J] = rb[history − 1 − m + J] runs forward in J, so each m
+        // adds a[m] rb[...] to head[0..m] in one vectorised pass (a sum per J in 8 partial sums
+        // spilled registers: 80 % of correlate, 13 % of W4).
+        std::vector<double>& rb = fft_->reversed;
+        std::vector<double>& head = fft_->head;
+        rb.resize(history);
+        head.assign(lags_, 0.0);
+        for (std::size_t k = 0; k < history; ++k) rb[k] = b[history - 1 - k];
+        double* h = head.data();
+        for (std::size_t m = 0; m < history; ++m) {
+            const double am = a[m];
+            const double* src = rb.data() + (history - 1 - m);
+#pragma omp simd
+            for (std::size_t J = 0; J <= m; ++J) h[J] += am * src[J];
         }
+        for (std::size_t J = 0; J < lags_; ++J) curve.r[J] = (r[J] * scale - h[J]) * norm;
     } else {
         directCorrelation(xi, xj, first, W_, lags_, curve.r);
     }
