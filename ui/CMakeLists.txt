@@ -2,6 +2,19 @@
 # linked by chainlab_ui) can share the colours without linking back to chainlab_ui.
 set(CMAKE_AUTOMOC ON)
 
+# One precompiled header of Qt Widgets/PrintSupport and QCustomPlot for every target that
+# includes them: qcustomplot.h pulls in whole Qt modules, 5 s of each of ~50 translation units'
+# 6-12 s. chainlab_sweepui (ui/sweep) builds it: it has the fewest Qt definitions (Core, Gui,
+# Widgets, PrintSupport), and GCC takes a header precompiled with fewer macros but refuses one
+# with a macro the user lacks (CMake's -Winvalid-pch reports that). The same warning flags
+# matter too: -Wpedantic changes a predefined macro (__cpp_runtime_arrays).
+option(CHAINLAB_PCH "Precompile the Qt and QCustomPlot headers of the GUI targets" ON)
+function(chainlab_use_qt_pch target)
+  if(CHAINLAB_PCH)
+    target_precompile_headers(${target} REUSE_FROM chainlab_sweepui)
+  endif()
+endfunction()
+
 add_library(chainlab_palette STATIC Palette.cpp Palette.hpp)
 target_include_directories(chainlab_palette PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>)
 target_link_libraries(chainlab_palette PUBLIC Qt6::Gui)
@@ -53,3 +66,4 @@ if(TARGET chainlab_sweepui)
 endif()
 target_compile_definitions(chainlab_ui PUBLIC CHAINLAB_VERSION_STRING="${PROJECT_VERSION}")
 target_compile_options(chainlab_ui PRIVATE ${CHAINLAB_WARNINGS})
+chainlab_use_qt_pch(chainlab_ui)

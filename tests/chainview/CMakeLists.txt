@@ -53,6 +53,7 @@ if(TARGET chainlab AND TARGET chainlab_ui)
   add_executable(chainview_gui_smoke_test test_gui_smoke.cpp test_main.cpp)
   target_link_libraries(chainview_gui_smoke_test PRIVATE chainlab_ui GTest::gtest Qt6::Test)
   target_compile_options(chainview_gui_smoke_test PRIVATE ${CHAINLAB_WARNINGS})
+  chainlab_use_qt_pch(chainview_gui_smoke_test)
   target_compile_definitions(chainview_gui_smoke_test PRIVATE
     CHAINLAB_GUI_EXE="$<TARGET_FILE:chainlab>")
   add_dependencies(chainview_gui_smoke_test chainlab)

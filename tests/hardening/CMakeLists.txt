@@ -22,6 +22,7 @@ if(TARGET chainlab_ui)
   add_executable(hardening_session_catalogue session_catalogue_test.cpp)
   target_link_libraries(hardening_session_catalogue PRIVATE chainlab::ui GTest::gtest_main)
   target_compile_options(hardening_session_catalogue PRIVATE ${CHAINLAB_WARNINGS})
+  chainlab_use_qt_pch(hardening_session_catalogue)
   gtest_discover_tests(hardening_session_catalogue TEST_PREFIX "hardening." DISCOVERY_TIMEOUT 60
     PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=offscreen")
 endif()

@@ -33,6 +33,7 @@ if(TARGET chainlab_sweepui)
   add_executable(sweep_ui_tests sweep_ui_test.cpp)
   target_link_libraries(sweep_ui_tests PRIVATE chainlab_sweepui Qt6::Test)
   target_compile_options(sweep_ui_tests PRIVATE ${CHAINLAB_WARNINGS})
+  chainlab_use_qt_pch(sweep_ui_tests)
   set_target_properties(sweep_ui_tests PROPERTIES AUTOMOC ON)
   add_test(NAME sweep_ui_tests COMMAND sweep_ui_tests)
   set_tests_properties(sweep_ui_tests PROPERTIES LABELS "sweep;ui"

@@ -5,6 +5,7 @@ function(chainlab_gui_test name)
   add_executable(${name} ${name}.cpp ui_test_support.hpp)
   target_link_libraries(${name} PRIVATE chainlab::ui Qt6::Test)
   target_compile_options(${name} PRIVATE ${CHAINLAB_WARNINGS})
+  chainlab_use_qt_pch(${name})
   target_compile_definitions(${name} PRIVATE
     CHAINLAB_GUI_EXECUTABLE="$<TARGET_FILE:chainlab>"
     CHAINLAB_SOURCE_PRESETS="${PROJECT_SOURCE_DIR}/resources/presets")
@@ -22,10 +23,12 @@ add_dependencies(screenshot_test chainlab)
 add_executable(gui_responsiveness_bench gui_responsiveness_bench.cpp)
 target_link_libraries(gui_responsiveness_bench PRIVATE chainlab::ui)
 target_compile_options(gui_responsiveness_bench PRIVATE ${CHAINLAB_WARNINGS})
+chainlab_use_qt_pch(gui_responsiveness_bench)
 
 # The store's bounded history (no GUI needed).
 add_executable(tracestore_test tracestore_test.cpp)
 target_link_libraries(tracestore_test PRIVATE chainlab::ui GTest::gtest_main)
 target_compile_options(tracestore_test PRIVATE ${CHAINLAB_WARNINGS})
+chainlab_use_qt_pch(tracestore_test)
 gtest_discover_tests(tracestore_test TEST_PREFIX "ui.tracestore." DISCOVERY_TIMEOUT 60
   PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=offscreen" LABELS gui)
