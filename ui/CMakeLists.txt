@@ -7,7 +7,8 @@ set(CMAKE_AUTOMOC ON)
 # 6-12 s. chainlab_sweepui (ui/sweep) builds it: it has the fewest Qt definitions (Core, Gui,
 # Widgets, PrintSupport), and GCC takes a header precompiled with fewer macros but refuses one
 # with a macro the user lacks (CMake's -Winvalid-pch reports that). The same warning flags
-# matter too: -Wpedantic changes a predefined macro (__cpp_runtime_arrays).
+# matter too: -Wpedantic changes a predefined macro (__cpp_runtime_arrays). Off in the clang
+# tsan preset, whose compiler checks a precompiled header's macros by other rules.
 option(CHAINLAB_PCH "Precompile the Qt and QCustomPlot headers of the GUI targets" ON)
 function(chainlab_use_qt_pch target)
   if(CHAINLAB_PCH)
