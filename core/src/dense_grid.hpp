@@ -165,6 +165,9 @@ inline GridResult sampleOnGrid(DenseEngine& engine, GridPosition& grid, double t
 // written). A large block is mapped on its own with transparent huge pages: with 4 KiB pages
 // the 34 MB window of W4 (n = 1000) cost ~8000 page faults of ~15 µs each in this VM (~0.1 s,
 // more than the integration); with 2 MiB pages 17 faults (~3 ms, the kernel zeroing them).
+// When a block is freed, its thread keeps the mapping (one per thread) for the next window of
+// about the same size: the runs of a sweep or map of long chains then take no new pages (the
+// kernel zeroing W4's fresh window was 10 % of the run). The memory is released at thread exit.
 class ColumnBlock {
   public:
     ColumnBlock(std::size_t columns, std::size_t rows)
@@ -175,16 +178,21 @@ class ColumnBlock {
         bytes_ = count * sizeof(double);
 #if defined(__linux__) && defined(MADV_HUGEPAGE)
         if (bytes_ >= kHugeFrom) {
-            mapped_ = (bytes_ + kHuge - 1) / kHuge * kHuge + kHuge;  // room to align
-            void* p =
-                mmap(nullptr, mapped_, PROT_READ | PROT_WRITE, MAP_PRIVATE | MAP_ANONYMOUS, -1, 0);
-            if (p == MAP_FAILED) throw std::bad_alloc();
-            map_ = p;
-            const auto address = reinterpret_cast<std::uintptr_t>(p);
-            auto* aligned = reinterpret_cast<char*>((address + kHuge - 1) / kHuge * kHuge);
-            // Only advice: without huge pages the block still works, with small pages.
-            madvise(aligned, mapped_ - kHuge, MADV_HUGEPAGE);
-            data_ = reinterpret_cast<double*>(aligned);
+            const std::size_t needed = (bytes_ + kHuge - 1) / kHuge * kHuge + kHuge;  // to align
+            SpareMapping& spare = spareMapping();
+            if (spare.map != nullptr && spare.bytes >= needed && spare.bytes <= 2 * needed) {
+                map_ = std::exchange(spare.map, nullptr);  // already advised
+                mapped_ = spare.bytes;
+            } else {
+                void* p = mmap(nullptr, needed, PROT_READ | PROT_WRITE, MAP_PRIVATE | MAP_ANONYMOUS,
+                               -1, 0);
+                if (p == MAP_FAILED) throw std::bad_alloc();
+                map_ = p;
+                mapped_ = needed;
+                // Only advice: without huge pages the block still works, with small pages.
+                madvise(alignedStart(), mapped_ - kHuge, MADV_HUGEPAGE);
+            }
+            data_ = reinterpret_cast<double*>(alignedStart());
             return;
         }
 #endif
@@ -193,7 +201,7 @@ class ColumnBlock {
     }
     ~ColumnBlock() {
 #if defined(__linux__)
-        if (map_ != nullptr) munmap(map_, mapped_);
+        if (map_ != nullptr) spareMapping().keep(map_, mapped_);
 #endif
     }
     ColumnBlock(const ColumnBlock&) = delete;
@@ -213,6 +221,29 @@ class ColumnBlock {
     }
 
   private:
+    // The mapping a thread keeps from its last large block (the newest replaces an older one).
+    struct SpareMapping {
+        void* map = nullptr;
+        std::size_t bytes = 0;
+        void keep(void* newer, std::size_t newerBytes) {
+#if defined(__linux__)
+            if (map != nullptr) munmap(map, bytes);
+#endif
+            map = newer;
+            bytes = newerBytes;
+        }
+        ~SpareMapping() {
+            keep(nullptr, 0);
+        }
+    };
+    static SpareMapping& spareMapping() {
+        thread_local SpareMapping spare;
+        return spare;
+    }
+    char* alignedStart() const {
+        const auto address = reinterpret_cast<std::uintptr_t>(map_);
+        return reinterpret_cast<char*>((address + kHuge - 1) / kHuge * kHuge);
+    }
     static constexpr std::size_t kHuge = std::size_t(2) << 20, kHugeFrom = std::size_t(4) << 20;
     std::size_t stride_, columns_, bytes_ = 0, mapped_ = 0;
     void* map_ = nullptr;

@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <thread>
 #include <vector>
 
 #include "../../core/src/steppers/dop853_chain.hpp"
@@ -82,6 +83,33 @@ SeriesWindow syntheticWindow(std::size_t n, std::size_t count, double h, double 
         }
     }
     return w;
+}
+
+// A window of more than 4 MB is mapped on its own, and its thread keeps the mapping for the
+// next window (ColumnBlock): a run on a reused mapping, which still holds another run's samples,
+// gives bit for bit what the same run gives on a fresh thread.
+TEST(WindowAnalysis, AReusedWindowMappingGivesTheResultsOfAFreshOne) {
+    const auto scenario = [](std::size_t n, double x0) {
+        Scenario s = basicScenario(n);  // 4200 samples of n + 1 columns: 5.1 and 4.7 MB
+        s.excitation.Omega = 1.0;
+        s.run.samplesPerPeriod = 200;
+        s.run.tauEnd = 140.0;
+        s.initialX = {x0};
+        return s;
+    };
+    const Scenario first = scenario(150, 0.4), second = scenario(140, 0.25);
+    BatchResult fresh;
+    std::thread([&] { fresh = runAnalysed(second); }).join();
+    const BatchResult before = runAnalysed(first);  // leaves its mapping to this thread
+    const BatchResult reused = runAnalysed(second);
+    ASSERT_EQ(before.outcome.status, RunStatus::Finished);
+    ASSERT_EQ(reused.outcome.status, RunStatus::Finished);
+    ASSERT_TRUE(reused.summary.valid);
+    EXPECT_EQ(reused.summary.windowSamples, 4000u);  // 20 periods of the 21 held
+    EXPECT_EQ(reused.endState, fresh.endState);
+    expectSameSummary(reused.summary, fresh.summary, 0.0);
+    // The two runs differ, so stale samples would show.
+    EXPECT_NE(before.summary.oscillators[1].amplitude, reused.summary.oscillators[1].amplitude);
 }
 
 void expectCorrelationsAsPairwise(const SeriesWindow& w, int lags, int periods, double Omega,
