@@ -96,15 +96,9 @@ void positionsAtWide(detail::Dop853Dense<0>& stepper, KernelSystem<0>& system, d
     stepper.calcComponents(tau, y, n);
 }
 
+// (Batches are taken for n < kWideFrom only: no 8-wide clone.)
 CHAINLAB_STEP_CLONES("avx2", "default")
 void positionsBatchLong(detail::Dop853Dense<0>& stepper, KernelSystem<0>& system,
-                        const double* taus, std::size_t count, double* out, std::size_t stride,
-                        std::size_t n) {
-    stepper.prepareDenseWith(system, n);
-    stepper.calcComponentsAt(taus, count, out, stride, n);
-}
-CHAINLAB_STEP_CLONES("avx512f", "avx2", "default")
-void positionsBatchWide(detail::Dop853Dense<0>& stepper, KernelSystem<0>& system,
                         const double* taus, std::size_t count, double* out, std::size_t stride,
                         std::size_t n) {
     stepper.prepareDenseWith(system, n);
@@ -183,11 +177,7 @@ class Dop853Engine final : public detail::DenseEngine {
         if (n >= kWideFrom) return false;
         if (count == 0 || taus[count - 1] == tauEnd_) return false;  // the exact end step
         if constexpr (N == 0) {
-            if (wide_) {
-                positionsBatchWide(stepper_, system_, taus, count, out, stride, n);
-            } else {
-                positionsBatchLong(stepper_, system_, taus, count, out, stride, n);
-            }
+            positionsBatchLong(stepper_, system_, taus, count, out, stride, n);
         } else {
             stepper_.prepareDenseWith(system_, N);
             stepper_.calcComponentsAt(taus, count, out, stride, N);

@@ -18,11 +18,11 @@ struct KernelSystem {
     ChainKernel kernel;
     std::uint64_t* count;
     double xe[16] = {}, ve[16] = {};  // X_0, X_0' at the stage times of the current step
+    double tStep = 0.0, hStep = 0.0, S = 0.0, C = 1.0;  // the last try and its phase
     void operator()(const std::vector<double>& y, std::vector<double>& dydt, double tau) const {
         kernel.rhs<N>(y.data(), dydt.data(), tau);
         ++*count;
     }
-    double tStep = 0.0, hStep = 0.0, S = 0.0, C = 1.0;  // the last try and its phase
     // The stages of a try: 1..11, and 12 (c_12 = c_11 = 1, the same values); stage 0 is FSAL's.
     void beginStep(double t, double h) {
         kernel.exciterPhase(t, S, C);
