@@ -56,7 +56,7 @@ if(TARGET chainlab AND TARGET chainlab_ui)
   chainlab_use_qt_pch(chainview_gui_smoke_test)
   target_compile_definitions(chainview_gui_smoke_test PRIVATE
     CHAINLAB_GUI_EXE="$<TARGET_FILE:chainlab>")
-  add_dependencies(chainview_gui_smoke_test chainlab)
+  chainlab_needs_program(chainview_gui_smoke_test chainlab)
   add_test(NAME chainview_gui_smoke COMMAND chainview_gui_smoke_test
            WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
   set_tests_properties(chainview_gui_smoke PROPERTIES

@@ -33,9 +33,10 @@ target_link_libraries(hardening_cli_catalogue PRIVATE GTest::gtest_main nlohmann
 target_compile_options(hardening_cli_catalogue PRIVATE ${CHAINLAB_WARNINGS})
 target_compile_definitions(hardening_cli_catalogue PRIVATE
   CHAINLAB_EXPECTED_VERSION="${PROJECT_VERSION}")
-add_dependencies(hardening_cli_catalogue chainlab-cli)
+chainlab_needs_program(hardening_cli_catalogue chainlab-cli)
+chainlab_program_path(chainlab-cli cli_path)
 gtest_discover_tests(hardening_cli_catalogue TEST_PREFIX "hardening." DISCOVERY_TIMEOUT 60
-  PROPERTIES ENVIRONMENT "CHAINLAB_CLI=$<TARGET_FILE:chainlab-cli>;ASAN_OPTIONS=detect_leaks=0"
+  PROPERTIES ENVIRONMENT "CHAINLAB_CLI=${cli_path};ASAN_OPTIONS=detect_leaks=0"
              TIMEOUT 300)
 
 # Desktop entry and AppStream metadata, as shipped (both validators are Debian packages

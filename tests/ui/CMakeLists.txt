@@ -18,7 +18,7 @@ endfunction()
 chainlab_gui_test(mainwindow_test)
 chainlab_gui_test(session_test)
 chainlab_gui_test(screenshot_test)
-add_dependencies(screenshot_test chainlab)
+chainlab_needs_program(screenshot_test chainlab)
 
 add_executable(gui_responsiveness_bench gui_responsiveness_bench.cpp)
 target_link_libraries(gui_responsiveness_bench PRIVATE chainlab::ui)
