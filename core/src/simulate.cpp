@@ -59,7 +59,7 @@ using detail::KernelSystem;
     !defined(CHAINLAB_NO_LANE_CLONES)  // CMake option CHAINLAB_LANE_CLONES
 #define CHAINLAB_STEP_CLONES(...)                       \
     __attribute__((target_clones(__VA_ARGS__), flatten, \
-                   optimize("fp-contract=off", "no-tree-loop-distribute-patterns")))
+                   optimize("O3", "fp-contract=off", "no-tree-loop-distribute-patterns")))
 #else
 #define CHAINLAB_STEP_CLONES(...) \
     __attribute__((flatten, optimize("no-tree-loop-distribute-patterns")))
