@@ -54,15 +54,19 @@ using detail::KernelSystem;
 // and AVX-512 (4 or 8 doubles a vector instead of SSE2's 2), chosen at run time by the CPU; the
 // 8-wide clones only for long loops (n ≥ 64: for n = 10 the remainders of 8-wide loops cost
 // more than they gain). No FMA contraction (AVX-512F would contract a·b + c): every operation
-// rounds as on plain x86-64, so the results do not depend on the CPU or the clone.
+// rounds as on plain x86-64, so the results do not depend on the CPU or the clone. At -O3 also
+// in the default -O2 build (W4 -30 %; without -ffast-math the rounding is the same).
 #if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__) && defined(__ELF__) && \
     !defined(CHAINLAB_NO_LANE_CLONES)  // CMake option CHAINLAB_LANE_CLONES
 #define CHAINLAB_STEP_CLONES(...)                       \
     __attribute__((target_clones(__VA_ARGS__), flatten, \
                    optimize("O3", "fp-contract=off", "no-tree-loop-distribute-patterns")))
+// The short chains' stepper (n ≤ 4, one ISA) at -O3 too, inlined whole: W1 -36 % at -O2.
+#define CHAINLAB_STEP_O3 __attribute__((flatten, optimize("O3", "fp-contract=off")))
 #else
 #define CHAINLAB_STEP_CLONES(...) \
     __attribute__((flatten, optimize("no-tree-loop-distribute-patterns")))
+#define CHAINLAB_STEP_O3
 #endif
 constexpr std::size_t kWideFrom = 64;
 CHAINLAB_STEP_CLONES("avx2", "default")
@@ -123,7 +127,7 @@ class Dop853Engine final : public detail::DenseEngine {
         stepper_.initialize(y0, tau, dt);
         endStep_ = {NAN, NAN};
     }
-    std::pair<double, double> step() override {
+    CHAINLAB_STEP_O3 std::pair<double, double> step() override {
         if constexpr (N == 0) {
             return wide_ ? stepWide(stepper_, system_) : stepLong(stepper_, system_);
         } else {
