@@ -20,8 +20,10 @@ function(chainlab_needs_program test program)
   set_property(TARGET ${test} APPEND PROPERTY LINK_DEPENDS ${path})
 endfunction()
 
-# Each folder adds its own tests; folders owned by other work land as they appear.
-foreach(dir core paper cli ui chainview sweep hardening benchmarks sanitizers)
+# Each folder adds its own tests; folders owned by other work land as they appear. The folders
+# with the longest compiles first: Debian's ninja 1.11 starts jobs in the order of the build
+# file, so the CLI catalogue test (25-30 s) added last compiled alone at the end of both builds.
+foreach(dir hardening cli core paper ui chainview sweep benchmarks sanitizers)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)
     if(dir STREQUAL "benchmarks" AND NOT CHAINLAB_BUILD_BENCHMARKS)
       continue()
