@@ -21,9 +21,10 @@ function(chainlab_needs_program test program)
 endfunction()
 
 # Each folder adds its own tests; folders owned by other work land as they appear. The folders
-# with the longest compiles first: Debian's ninja 1.11 starts jobs in the order of the build
-# file, so the CLI catalogue test (25-30 s) added last compiled alone at the end of both builds.
-foreach(dir hardening cli core paper ui chainview sweep benchmarks sanitizers)
+# with the longest compiles first (core: fast_paths_test.cpp, hardening: the CLI catalogue):
+# Debian's ninja 1.11 starts jobs in the order of the build file, and either one added last
+# compiled alone at the end of a build (25-46 s).
+foreach(dir core hardening cli paper ui chainview sweep benchmarks sanitizers)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)
     if(dir STREQUAL "benchmarks" AND NOT CHAINLAB_BUILD_BENCHMARKS)
       continue()
