@@ -548,8 +548,11 @@ bool runWindowed(const Scenario& scenario, BatchResult& result) {
     if (first == 0) deliver(0.0, y.data());
     grid.nextSample = std::max<std::int64_t>(first, 1);
     std::vector<double> scratch;
-    const detail::GridResult run = detail::sampleOnGrid(*engine, grid, scenario.run.tauEnd, deliver,
-                                                        nullptr, scratch, true, &batch);
+    // Batches only where the engine takes them (short chains): the sampler would otherwise list
+    // a step's sample times again at every sample of a long chain, for a refusal.
+    const detail::GridResult run =
+        detail::sampleOnGrid(*engine, grid, scenario.run.tauEnd, deliver, nullptr, scratch, true,
+                             n < kWideFrom ? &batch : nullptr);
     if (run.status != RunStatus::Finished || overflow)
         return false;  // the Simulator path
                        // reports it
