@@ -6,6 +6,7 @@
 #include <limits>
 
 #include "correlation_engine.hpp"
+#include "simd_clones.hpp"
 #include "steppers/fast_math.hpp"
 
 namespace chainlab {
@@ -74,6 +75,64 @@ SteadyStateSummary analyseSteadyState(const SeriesWindow& window, int samplesPer
 
 namespace detail {
 
+namespace {
+
+// e^{−iψ} on the segment's samples, ψ = Ω τ + phase: fastmath's sincos (< 1 ulp, as libm's;
+// lanes independent, so the same in every clone); returns max |ψ|.
+CHAINLAB_CLONES("avx512f", "avx2", "default")
+double exciterPhasors(const double* tau, std::size_t count, double Omega, double phase,
+                      double* cosPsi, double* sinPsi) {
+    double psiMax = 0.0;
+#pragma omp simd reduction(max : psiMax)
+    for (std::size_t s = 0; s < count; ++s) {
+        const double psi = Omega * tau[s] + phase;
+        detail::fastmath::sinCosReduced(psi, sinPsi[s], cosPsi[s]);
+        psiMax = std::max(psiMax, std::fabs(psi));
+    }
+    return psiMax;
+}
+
+// One oscillator's window x[0..W): its extremes and the first harmonic's sums Σ x cos ψ and
+// Σ x sin ψ. The sums in 8 partial sums, added in a fixed order: the same on every CPU and in
+// every clone (a vectorised reduction would sum in as many parts as a vector has lanes).
+struct WindowMoments {
+    double lo, hi, C, S;
+};
+CHAINLAB_CLONES("avx512f", "avx2", "default")
+WindowMoments windowMoments(const double* x, const double* cosPsi, const double* sinPsi,
+                            std::size_t W) {
+    constexpr std::size_t kParts = 8;
+    double lo[kParts], hi[kParts], C[kParts] = {}, S[kParts] = {};
+    for (std::size_t k = 0; k < kParts; ++k) lo[k] = hi[k] = x[0];
+    std::size_t s = 0;
+    for (; s + kParts <= W; s += kParts) {
+        for (std::size_t k = 0; k < kParts; ++k) {
+            const double v = x[s + k];
+            lo[k] = std::min(lo[k], v);
+            hi[k] = std::max(hi[k], v);
+            C[k] += v * cosPsi[s + k];
+            S[k] += v * sinPsi[s + k];
+        }
+    }
+    for (std::size_t k = 0; s + k < W; ++k) {
+        const double v = x[s + k];
+        lo[k] = std::min(lo[k], v);
+        hi[k] = std::max(hi[k], v);
+        C[k] += v * cosPsi[s + k];
+        S[k] += v * sinPsi[s + k];
+    }
+    WindowMoments m{lo[0], hi[0], 0.0, 0.0};
+    for (std::size_t k = 1; k < kParts; ++k) {
+        m.lo = std::min(m.lo, lo[k]);
+        m.hi = std::max(m.hi, hi[k]);
+    }
+    m.C = ((C[0] + C[1]) + (C[2] + C[3])) + ((C[4] + C[5]) + (C[6] + C[7]));
+    m.S = ((S[0] + S[1]) + (S[2] + S[3])) + ((S[4] + S[5]) + (S[6] + S[7]));
+    return m;
+}
+
+}  // namespace
+
 SteadyStateSummary analyseWindow(const WindowView& window, int samplesPerPeriod, int windowPeriods,
                                  double Omega, double exciterPhase) {
     SteadyStateSummary summary;
@@ -93,17 +152,10 @@ SteadyStateSummary analyseWindow(const WindowView& window, int samplesPerPeriod,
     // window and its history of lags − 1 samples before it): the same for every oscillator.
     const std::size_t history = lags - 1, segment = first - history;
     std::vector<double> cosPsi(W + history), sinPsi(W + history);
-    // fastmath's sincos (< 1 ulp, as libm's; vectorised), libm beyond its range.
-    double psiMax = 0.0;
-    double* cosP = cosPsi.data();
-    double* sinP = sinPsi.data();
+    // libm beyond fastmath's range.
     const double* tauSegment = window.tau + segment;
-#pragma omp simd reduction(max : psiMax)
-    for (std::size_t s = 0; s < W + history; ++s) {
-        const double psi = Omega * tauSegment[s] + exciterPhase;
-        detail::fastmath::sinCosReduced(psi, sinP[s], cosP[s]);
-        psiMax = std::max(psiMax, std::fabs(psi));
-    }
+    const double psiMax =
+        exciterPhasors(tauSegment, W + history, Omega, exciterPhase, cosPsi.data(), sinPsi.data());
     if (!(psiMax <= detail::fastmath::kSinCosLimit)) {
         for (std::size_t s = 0; s < W + history; ++s) {
             const double psi = Omega * tauSegment[s] + exciterPhase;
@@ -150,25 +202,13 @@ SteadyStateSummary analyseWindow(const WindowView& window, int samplesPerPeriod,
         const double* x = window.X[i];
         OscillatorSummary o;
         o.i = i;
-        // Vectorised reductions (a finite window; its order of summation is fixed per build).
-        double lo = x[first], hi = x[first];
-#pragma omp simd reduction(min : lo) reduction(max : hi)
-        for (std::size_t s = first; s < count; ++s) {
-            lo = std::min(lo, x[s]);
-            hi = std::max(hi, x[s]);
-        }
-        o.minX = lo;
-        o.maxX = hi;
+        const WindowMoments moments = windowMoments(x + first, cosW, sinW, W);
+        o.minX = moments.lo;
+        o.maxX = moments.hi;
         o.range = o.maxX - o.minX;
         o.amplitude = 0.5 * o.range;
         // First harmonic at Ω over whole periods: (2/W) Σ X e^{−iψ}.
-        double C = 0.0, S = 0.0;
-        const double* xw = x + first;
-#pragma omp simd reduction(+ : C, S)
-        for (std::size_t s = 0; s < W; ++s) {
-            C += xw[s] * cosW[s];
-            S += xw[s] * sinW[s];
-        }
+        const double C = moments.C, S = moments.S;
         std::complex<double> sum(C, -S);
         sum *= 2.0 / static_cast<double>(W);
         o.harmonicAmplitude = std::abs(sum);

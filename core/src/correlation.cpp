@@ -12,6 +12,7 @@
 #include <fftw3.h>
 
 #include "correlation_engine.hpp"
+#include "simd_clones.hpp"
 
 namespace chainlab {
 
@@ -177,7 +178,8 @@ void directCorrelation(const double* xi, const double* xj, std::size_t first, st
 }
 
 // P = A·conj(B), bin by bin, spelled out: std::complex's operator* checks for NaN/inf per
-// product.
+// product. Lanes independent: the same on every CPU (simd_clones.hpp).
+CHAINLAB_CLONES("avx512f", "avx2", "default")
 void crossSpectrum(const std::complex<double>* A, const std::complex<double>* B, fftw_complex* P,
                    std::size_t bins) {
     for (std::size_t k = 0; k < bins; ++k) {
@@ -218,6 +220,27 @@ CorrelationCurve CrossCorrelator::correlate(const double* xi, const double* xj) 
     finishCurve(curve);
     return curve;
 }
+
+namespace {
+
+// head[J] = Σ_{m=J}^{history−1} a[m] b[m−J], J ≤ history, for all J at once: with b reversed
+// (rb[k] = b[history − 1 − k]) b[m − J] = rb[history − 1 − m + J] runs forward in J, so each m
+// adds a[m] rb[...] to head[0..m] in one vectorised pass. Each head[J] sums its m in order, so
+// the lanes are independent: the same on every CPU. (At SSE2 these passes were 70 % of
+// SegmentCorrelator::correlate, 7 % of W4.)
+CHAINLAB_CLONES("avx512f", "avx2", "default")
+void historyTerms(const double* a, const double* b, std::size_t history, double* rb, double* head) {
+    for (std::size_t k = 0; k < history; ++k) rb[k] = b[history - 1 - k];
+    for (std::size_t J = 0; J <= history; ++J) head[J] = 0.0;
+    for (std::size_t m = 0; m < history; ++m) {
+        const double am = a[m];
+        const double* src = rb + (history - 1 - m);
+#pragma omp simd
+        for (std::size_t J = 0; J <= m; ++J) head[J] += am * src[J];
+    }
+}
+
+}  // namespace
 
 struct SegmentCorrelator::Fft : FftWorkspace {
     std::vector<double> reversed, head;  // the history's terms (correlate)
@@ -276,26 +299,13 @@ CorrelationCurve SegmentCorrelator::correlate(const double* xi, const double* xj
         fftw_execute_dft_c2r(fft_->plans.inverse, fft_->product.get(), r);  // destroys P
         // The history: xi at segment indices m < lags − 1 (before the window), paired with xj
         // at m − J.
-        const double* a = xi + (first - (lags_ - 1));
-        const double* b = xj + (first - (lags_ - 1));
-        const double scale = 1.0 / static_cast<double>(N_);
         const std::size_t history = lags_ - 1;
-        // head[J] = Σ_{m=J}^{lags−2} a[m] b[m−J], for all J at once: with b reversed (rb[k] =
-        // b[history − 1 − k]) b[m − J] = rb[history − 1 − m + J] runs forward in J, so each m
-        // adds a[m] rb[...] to head[0..m] in one vectorised pass (a sum per J in 8 partial sums
-        // spilled registers: 80 % of correlate, 13 % of W4).
-        std::vector<double>& rb = fft_->reversed;
-        std::vector<double>& head = fft_->head;
-        rb.resize(history);
-        head.assign(lags_, 0.0);
-        for (std::size_t k = 0; k < history; ++k) rb[k] = b[history - 1 - k];
-        double* h = head.data();
-        for (std::size_t m = 0; m < history; ++m) {
-            const double am = a[m];
-            const double* src = rb.data() + (history - 1 - m);
-#pragma omp simd
-            for (std::size_t J = 0; J <= m; ++J) h[J] += am * src[J];
-        }
+        fft_->reversed.resize(history);
+        fft_->head.resize(lags_);
+        double* h = fft_->head.data();
+        historyTerms(xi + (first - history), xj + (first - history), history, fft_->reversed.data(),
+                     h);
+        const double scale = 1.0 / static_cast<double>(N_);
         for (std::size_t J = 0; J < lags_; ++J) curve.r[J] = (r[J] * scale - h[J]) * norm;
     } else {
         directCorrelation(xi, xj, first, W_, lags_, curve.r);

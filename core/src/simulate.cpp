@@ -13,6 +13,7 @@
 #include "correlation_engine.hpp"
 #include "dense_grid.hpp"
 #include "exciter_sampler.hpp"
+#include "simd_clones.hpp"
 #include "steppers/chain_kernel.hpp"
 #include "steppers/dop853.hpp"
 #include "steppers/dop853_chain.hpp"
@@ -51,49 +52,35 @@ struct ExplicitSystem {
 using detail::KernelSystem;
 
 // Long chains (n > 4, run-time n): the stepper's loops over components compiled also for AVX2
-// and AVX-512 (4 or 8 doubles a vector instead of SSE2's 2), chosen at run time by the CPU; the
-// 8-wide clones only for long loops (n ≥ 64: for n = 10 the remainders of 8-wide loops cost
-// more than they gain). No FMA contraction (AVX-512F would contract a·b + c): every operation
-// rounds as on plain x86-64, so the results do not depend on the CPU or the clone. At -O3 also
-// in the default -O2 build (W4 -30 %; without -ffast-math the rounding is the same).
-#if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__) && defined(__ELF__) && \
-    !defined(CHAINLAB_NO_LANE_CLONES)  // CMake option CHAINLAB_LANE_CLONES
-#define CHAINLAB_STEP_CLONES(...)                       \
-    __attribute__((target_clones(__VA_ARGS__), flatten, \
-                   optimize("O3", "fp-contract=off", "no-tree-loop-distribute-patterns")))
-// The short chains' stepper (n ≤ 4, one ISA) at -O3 too, inlined whole: W1 -36 % at -O2.
-#define CHAINLAB_STEP_O3 __attribute__((flatten, optimize("O3", "fp-contract=off")))
-#else
-#define CHAINLAB_STEP_CLONES(...) \
-    __attribute__((flatten, optimize("no-tree-loop-distribute-patterns")))
-#define CHAINLAB_STEP_O3
-#endif
+// and AVX-512 (simd_clones.hpp); the 8-wide clones only for long loops (n ≥ 64: for n = 10 the
+// remainders of 8-wide loops cost more than they gain). At -O3 also in the default -O2 build
+// (W4 -30 %; the rounding is the same).
 constexpr std::size_t kWideFrom = 64;
-CHAINLAB_STEP_CLONES("avx2", "default")
+CHAINLAB_CLONES("avx2", "default")
 std::pair<double, double> stepLong(detail::Dop853Dense<0>& stepper, KernelSystem<0>& system) {
     return stepper.do_step(system);
 }
-CHAINLAB_STEP_CLONES("avx512f", "avx2", "default")
+CHAINLAB_CLONES("avx512f", "avx2", "default")
 std::pair<double, double> stepWide(detail::Dop853Dense<0>& stepper, KernelSystem<0>& system) {
     return stepper.do_step(system);
 }
-CHAINLAB_STEP_CLONES("avx2", "default")
+CHAINLAB_CLONES("avx2", "default")
 void stateAtLong(detail::Dop853Dense<0>& stepper, KernelSystem<0>& system, double tau, double* y) {
     stepper.prepareDenseWith(system);
     stepper.calc_state(tau, y);
 }
-CHAINLAB_STEP_CLONES("avx512f", "avx2", "default")
+CHAINLAB_CLONES("avx512f", "avx2", "default")
 void stateAtWide(detail::Dop853Dense<0>& stepper, KernelSystem<0>& system, double tau, double* y) {
     stepper.prepareDenseWith(system);
     stepper.calc_state(tau, y);
 }
-CHAINLAB_STEP_CLONES("avx2", "default")
+CHAINLAB_CLONES("avx2", "default")
 void positionsAtLong(detail::Dop853Dense<0>& stepper, KernelSystem<0>& system, double tau,
                      double* y, std::size_t n) {
     stepper.prepareDenseWith(system, n);
     stepper.calcComponents(tau, y, n);
 }
-CHAINLAB_STEP_CLONES("avx512f", "avx2", "default")
+CHAINLAB_CLONES("avx512f", "avx2", "default")
 void positionsAtWide(detail::Dop853Dense<0>& stepper, KernelSystem<0>& system, double tau,
                      double* y, std::size_t n) {
     stepper.prepareDenseWith(system, n);
@@ -101,7 +88,7 @@ void positionsAtWide(detail::Dop853Dense<0>& stepper, KernelSystem<0>& system, d
 }
 
 // (Batches are taken for n < kWideFrom only: no 8-wide clone.)
-CHAINLAB_STEP_CLONES("avx2", "default")
+CHAINLAB_CLONES("avx2", "default")
 void positionsBatchLong(detail::Dop853Dense<0>& stepper, KernelSystem<0>& system,
                         const double* taus, std::size_t count, double* out, std::size_t stride,
                         std::size_t n) {
@@ -127,7 +114,7 @@ class Dop853Engine final : public detail::DenseEngine {
         stepper_.initialize(y0, tau, dt);
         endStep_ = {NAN, NAN};
     }
-    CHAINLAB_STEP_O3 std::pair<double, double> step() override {
+    CHAINLAB_O3 std::pair<double, double> step() override {
         if constexpr (N == 0) {
             return wide_ ? stepWide(stepper_, system_) : stepLong(stepper_, system_);
         } else {
