@@ -79,6 +79,40 @@ TEST(FastPaths, KernelEqualsReferenceRhsAndJacobian) {
     for (std::size_t i = 0; i < 6; ++i) EXPECT_NEAR(a[i], b[i], 1e-14);
 }
 
+// A uniform chain's interior loop reads its coefficients from registers: the same numbers as the
+// loop over the coefficient arrays, bit for bit, and the flag only where every interior link is
+// the same.
+TEST(FastPaths, UniformInteriorKernelEqualsTheGeneralLoop) {
+    Excitation e;
+    e.a0 = 0.5;
+    e.Omega = 1.3;
+    for (std::size_t n : {3u, 10u, 1000u}) {
+        const ChainDynamics uniform(uniformChain(n, 1.0, 0.1, 0.02), e, Friction{});
+        detail::ChainKernel kernel(uniform);
+        ASSERT_TRUE(kernel.uniformInterior) << n;
+        std::vector<double> y(2 * n), fast(2 * n), general(2 * n), reference(2 * n);
+        for (std::size_t i = 0; i < 2 * n; ++i) y[i] = 0.4 * std::sin(1.0 + 1.7 * double(i));
+        kernel.rhs<0>(y.data(), fast.data(), 0.9);
+        kernel.uniformInterior = false;
+        kernel.rhs<0>(y.data(), general.data(), 0.9);
+        uniform.rhs(y.data(), reference.data(), 0.9);
+        for (std::size_t i = 0; i < 2 * n; ++i) {
+            EXPECT_EQ(fast[i], general[i]) << n << " " << i;
+            EXPECT_NEAR(fast[i], reference[i], 1e-14) << n << " " << i;
+        }
+        // One interior link different (its right coefficient, the next one's left): not uniform.
+        Chain c = uniformChain(n, 1.0, 0.1, 0.02);
+        c.gammaRight[n / 2] = c.gammaLeft[n / 2 + 1] = 0.03;
+        const ChainDynamics perturbed(c, e, Friction{});
+        EXPECT_FALSE(detail::ChainKernel(perturbed).uniformInterior) << n;
+    }
+    // The end links (to the exciter, the free end) may differ: still uniform inside.
+    Chain c = uniformChain(5, 1.0, 0.1, 0.02);
+    c.alphaLeft[0] = 3.0;
+    c.betaLeft[4] = 0.7;
+    EXPECT_TRUE(detail::ChainKernel(ChainDynamics(c, e, Friction{})).uniformInterior);
+}
+
 struct Sampled {
     std::vector<double> X;
     RunOutcome outcome;

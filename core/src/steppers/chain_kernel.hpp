@@ -72,6 +72,11 @@ struct ChainKernel {
     bool friction = false;
     double frictionScale = 0.0;  // 2μ/π
     double eta = 0.0;
+    // Every interior oscillator 0 < i < n − 1 has the same six coefficients (a uniform chain):
+    // its loop then reads them from registers, not six arrays per stage (for n = 1000, 48 KB of
+    // the ~200 KB a stage reads). The same operations on the same values: the same results.
+    bool uniformInterior = false;
+    double alpha = 0.0, beta = 0.0, gamma = 0.0;
 
     // Points into dynamics' own coefficient vectors: the kernel lives no longer than it.
     explicit ChainKernel(const ChainDynamics& dynamics)
@@ -87,7 +92,17 @@ struct ChainKernel {
           phase(dynamics.excitation().phase),
           friction(dynamics.friction().enabled),
           frictionScale(2.0 * dynamics.friction().mu / M_PI),
-          eta(dynamics.friction().eta) {}
+          eta(dynamics.friction().eta) {
+        if (n < 3) return;
+        alpha = aL[1];
+        beta = bL[1];
+        gamma = gL[1];
+        uniformInterior = true;
+        for (std::size_t i = 1; i + 1 < n && uniformInterior; ++i) {
+            uniformInterior = aL[i] == alpha && aR[i] == alpha && bL[i] == beta && bR[i] == beta &&
+                              gL[i] == gamma && gR[i] == gamma;
+        }
+    }
     ChainKernel() = default;
 
     // y = [X_1..X_n, V_1..V_n], f = dy/dτ; y and f do not alias.
@@ -182,10 +197,19 @@ struct ChainKernel {
                 dV[0] = -aL[0] * dl + aR[0] * dr - bL[0] * dl * dl * dl + bR[0] * dr * dr * dr -
                         gL[0] * (V[0] - ve) + gR[0] * (V[1] - V[0]);
             }
-            for (std::size_t i = 1; i + 1 < m; ++i) {
-                const double dl = X[i] - X[i - 1], dr = X[i + 1] - X[i];
-                dV[i] = -aL[i] * dl + aR[i] * dr - bL[i] * dl * dl * dl + bR[i] * dr * dr * dr -
-                        gL[i] * (V[i] - V[i - 1]) + gR[i] * (V[i + 1] - V[i]);
+            if (uniformInterior) {
+                const double a = alpha, b = beta, g = gamma;
+                for (std::size_t i = 1; i + 1 < m; ++i) {
+                    const double dl = X[i] - X[i - 1], dr = X[i + 1] - X[i];
+                    dV[i] = -a * dl + a * dr - b * dl * dl * dl + b * dr * dr * dr -
+                            g * (V[i] - V[i - 1]) + g * (V[i + 1] - V[i]);
+                }
+            } else {
+                for (std::size_t i = 1; i + 1 < m; ++i) {
+                    const double dl = X[i] - X[i - 1], dr = X[i + 1] - X[i];
+                    dV[i] = -aL[i] * dl + aR[i] * dr - bL[i] * dl * dl * dl + bR[i] * dr * dr * dr -
+                            gL[i] * (V[i] - V[i - 1]) + gR[i] * (V[i + 1] - V[i]);
+                }
             }
             const std::size_t k = m - 1;  // no right link
             const double dl = X[k] - X[k - 1];
