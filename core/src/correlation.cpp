@@ -223,20 +223,27 @@ CorrelationCurve CrossCorrelator::correlate(const double* xi, const double* xj) 
 
 namespace {
 
-// head[J] = Σ_{m=J}^{history−1} a[m] b[m−J], J ≤ history, for all J at once: with b reversed
-// (rb[k] = b[history − 1 − k]) b[m − J] = rb[history − 1 − m + J] runs forward in J, so each m
-// adds a[m] rb[...] to head[0..m] in one vectorised pass. Each head[J] sums its m in order, so
-// the lanes are independent: the same on every CPU. (At SSE2 these passes were 70 % of
-// SegmentCorrelator::correlate, 7 % of W4.)
+// The history's extra zeros after rb (historyTerms).
+constexpr std::size_t kHistoryBlock = 32;
+
+// head[J] = Σ_{m=J}^{history−1} a[m] b[m−J], J ≤ history: with b reversed (rb[k] =
+// b[history − 1 − k]) b[m − J] = rb[history − 1 − m + J] runs forward in J, so a block of 32
+// lags takes a[m] rb[...] for every m into 32 sums held in registers (4 AVX-512 vectors). The
+// terms m < J of a block read the zeros after rb and add ±0 to a sum that is still +0. Each
+// head[J] sums its m in order: the lanes are independent, the same on every CPU. (Passes of
+// head[0..m] += a[m] rb[...] at SSE2 were 70 % of SegmentCorrelator::correlate, 7 % of W4.)
 CHAINLAB_CLONES("avx512f", "avx2", "default")
 void historyTerms(const double* a, const double* b, std::size_t history, double* rb, double* head) {
     for (std::size_t k = 0; k < history; ++k) rb[k] = b[history - 1 - k];
-    for (std::size_t J = 0; J <= history; ++J) head[J] = 0.0;
-    for (std::size_t m = 0; m < history; ++m) {
-        const double am = a[m];
-        const double* src = rb + (history - 1 - m);
-#pragma omp simd
-        for (std::size_t J = 0; J <= m; ++J) head[J] += am * src[J];
+    for (std::size_t k = history; k < history + kHistoryBlock; ++k) rb[k] = 0.0;
+    for (std::size_t J0 = 0; J0 <= history; J0 += kHistoryBlock) {
+        double sum[kHistoryBlock] = {};
+        for (std::size_t m = J0; m < history; ++m) {
+            const double am = a[m];
+            const double* src = rb + (history - 1 - m + J0);
+            for (std::size_t k = 0; k < kHistoryBlock; ++k) sum[k] += am * src[k];
+        }
+        for (std::size_t k = 0; k < kHistoryBlock && J0 + k <= history; ++k) head[J0 + k] = sum[k];
     }
 }
 
@@ -300,7 +307,7 @@ CorrelationCurve SegmentCorrelator::correlate(const double* xi, const double* xj
         // The history: xi at segment indices m < lags − 1 (before the window), paired with xj
         // at m − J.
         const std::size_t history = lags_ - 1;
-        fft_->reversed.resize(history);
+        fft_->reversed.resize(history + kHistoryBlock);
         fft_->head.resize(lags_);
         double* h = fft_->head.data();
         historyTerms(xi + (first - history), xj + (first - history), history, fft_->reversed.data(),

@@ -73,6 +73,10 @@ class OdeintDenseEngine final : public DenseEngine {
     State y_, out_;
 };
 
+// Every y[i], i < size, finite (simulate.cpp: vectorised for the CPU at hand; the sampler checks
+// each step's state, 2000 components a step for n = 1000).
+bool allFinite(const double* y, std::size_t size);
+
 using SampleSink = std::function<void(double tau, const double* y)>;
 // The grid samples of one step at once (taus, count): false when it did not take them (then
 // they go one by one to the SampleSink).
@@ -134,8 +138,7 @@ inline GridResult sampleOnGrid(DenseEngine& engine, GridPosition& grid, double t
             engine.step();
             ++result.steps;
             const double* y = engine.currentState();
-            bool finite = true;  // one vectorised pass, the message only when it failed
-            for (std::size_t i = 0; i < size; ++i) finite &= std::isfinite(y[i]);
+            const bool finite = allFinite(y, size);  // the message only when it failed
             for (std::size_t i = 0; i < size && !finite; ++i) {
                 if (!std::isfinite(y[i])) {
                     result.status = RunStatus::Failed;
@@ -270,7 +273,6 @@ class ColumnWriter {
         written_ += staged_;
         staged_ = 0;
     }
-    std::size_t written() const { return written_ + staged_; }
     // The next `count` rows for a writer of their own (after the staged ones): where they go in
     // column c is block.column(c) + the returned row.
     std::size_t reserve(std::size_t count) {

@@ -3,6 +3,7 @@
 #include <omp.h>
 
 #include <algorithm>
+#include <cfloat>
 #include <cmath>
 #include <optional>
 
@@ -34,6 +35,14 @@ const char* runStatusName(RunStatus status) {
             return "failed";
     }
     return "failed";
+}
+
+CHAINLAB_CLONES("avx512f", "avx2", "default")
+bool detail::allFinite(const double* y, std::size_t size) {
+    int finite = 1;
+#pragma omp simd reduction(& : finite)
+    for (std::size_t i = 0; i < size; ++i) finite &= std::fabs(y[i]) <= DBL_MAX;  // NaN: false
+    return finite != 0;
 }
 
 namespace {
