@@ -40,6 +40,8 @@ class DenseEngine {
         static_cast<void>(stride);
         return false;
     }
+    // positionsBatch taken (but for the end step): short chains on DOP853.
+    virtual bool offersBatches() const { return false; }
     virtual const double* currentState() const = 0;
     virtual double currentTime() const = 0;
     virtual double currentStep() const = 0;

@@ -184,6 +184,7 @@ class Dop853Engine final : public detail::DenseEngine {
         }
         return true;
     }
+    bool offersBatches() const override { return !wide_; }
     const double* currentState() const override { return stepper_.current_state().data(); }
     double currentTime() const override { return stepper_.current_time(); }
     double currentStep() const override { return stepper_.current_time_step(); }
@@ -544,11 +545,11 @@ bool runWindowed(const Scenario& scenario, BatchResult& result) {
     if (first == 0) deliver(0.0, y.data());
     grid.nextSample = std::max<std::int64_t>(first, 1);
     std::vector<double> scratch;
-    // Batches only where the engine takes them (short chains): the sampler would otherwise list
-    // a step's sample times again at every sample of a long chain, for a refusal.
+    // Batches only where the engine takes them (short chains on DOP853): the sampler would
+    // otherwise list a step's sample times again at every sample, for a refusal.
     const detail::GridResult run =
         detail::sampleOnGrid(*engine, grid, scenario.run.tauEnd, deliver, nullptr, scratch, true,
-                             n < kWideFrom ? &batch : nullptr);
+                             engine->offersBatches() ? &batch : nullptr);
     if (run.status != RunStatus::Finished || overflow)
         return false;  // the Simulator path
                        // reports it
