@@ -75,9 +75,16 @@ class OdeintDenseEngine final : public DenseEngine {
     State y_, out_;
 };
 
-// Every y[i], i < size, finite (simulate.cpp: vectorised for the CPU at hand; the sampler checks
-// each step's state, 2000 components a step for n = 1000).
-bool allFinite(const double* y, std::size_t size);
+// Every y[i], i < size, finite. The sampler checks each step's state: long states (2000
+// components a step for n = 1000) in one pass vectorised for the CPU at hand (simulate.cpp),
+// short ones inline (a call cost W1 5 %).
+bool allFiniteLong(const double* y, std::size_t size);
+inline bool allFinite(const double* y, std::size_t size) {
+    if (size >= 64) return allFiniteLong(y, size);
+    bool finite = true;
+    for (std::size_t i = 0; i < size; ++i) finite &= std::isfinite(y[i]);
+    return finite;
+}
 
 using SampleSink = std::function<void(double tau, const double* y)>;
 // The grid samples of one step at once (taus, count): false when it did not take them (then

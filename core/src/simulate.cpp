@@ -38,7 +38,7 @@ const char* runStatusName(RunStatus status) {
 }
 
 CHAINLAB_CLONES("avx512f", "avx2", "default")
-bool detail::allFinite(const double* y, std::size_t size) {
+bool detail::allFiniteLong(const double* y, std::size_t size) {
     int finite = 1;
 #pragma omp simd reduction(& : finite)
     for (std::size_t i = 0; i < size; ++i) finite &= std::fabs(y[i]) <= DBL_MAX;  // NaN: false
