@@ -314,8 +314,8 @@ TEST(FastPaths, ExciterAtStageTimesEqualsDirectEvaluation) {
     }
 }
 
-// The chain kernel as a DOP853 system three ways: stages on raw arrays (the fast path), stages
-// through vectors, and a plain f(y, t) without hooks.
+// The chain kernel as a DOP853 system four ways: stages on raw arrays (the fast path), with the
+// second-order hook, through vectors, and a plain f(y, t) without hooks.
 template <std::size_t N>
 struct HookedKernel {
     detail::ChainKernel kernel;
@@ -334,6 +334,15 @@ template <std::size_t N>
 struct RawKernel : HookedKernel<N> {
     void stageRaw(const double* y, double* f, int s) const {
         this->kernel.template rhsWithExciter<N>(y, f, this->xe[s], this->ve[s]);
+    }
+};
+
+// With the second-order hook: the stepper writes the stage's velocities as the positions'
+// derivatives itself (long states).
+template <std::size_t N>
+struct SecondOrderKernel : RawKernel<N> {
+    void stageSecondOrder(const double* X, const double* V, double* A, int s) const {
+        this->kernel.template accelerations<N>(X, V, A, this->xe[s], this->ve[s]);
     }
 };
 
@@ -369,6 +378,12 @@ TEST(FastPaths, Dop853StagesOnRawArraysEqualTheVectorInterfaces) {
                             HookedKernel<0>{detail::ChainKernel(d10)});
     expectSameTrajectory<3>(3, RawKernel<3>{{detail::ChainKernel(d3)}},
                             HookedKernel<3>{detail::ChainKernel(d3)});
+    // n = 100 and 10: velocities written by the stepper (from 128 components) or copied.
+    for (std::size_t n : {100u, 10u}) {
+        const ChainDynamics dn(basicScenario(n).buildChain(), s.excitation, s.friction);
+        expectSameTrajectory<0>(n, SecondOrderKernel<0>{{{detail::ChainKernel(dn)}}},
+                                HookedKernel<0>{detail::ChainKernel(dn)});
+    }
     // Without hooks the exciter comes from libm at every stage: other roundings, other steps,
     // so equal within the (tight) tolerance only.
     detail::Dop853Dense<6> hooked(1e-13, 1e-13, 0.7), plain(1e-13, 1e-13, 0.7);

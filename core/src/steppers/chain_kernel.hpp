@@ -183,11 +183,29 @@ struct ChainKernel {
                                                               double* __restrict f, double xe,
                                                               double ve) const {
         const std::size_t m = N > 0 ? N : n;
-        const double* __restrict X = y;
-        const double* __restrict V = y + m;
-        double* __restrict dX = f;
-        double* __restrict dV = f + m;
-        for (std::size_t i = 0; i < m; ++i) dX[i] = V[i];
+        rhsParts<N, true>(y, y + m, f, f + m, xe, ve);
+    }
+    // The second half of the right-hand side, A = V' (X, V of the n oscillators apart).
+    template <std::size_t N>
+    inline __attribute__((always_inline)) void accelerations(const double* __restrict X,
+                                                             const double* __restrict V,
+                                                             double* __restrict A, double xe,
+                                                             double ve) const {
+        rhsParts<N, false>(X, V, nullptr, A, xe, ve);
+    }
+    // dX = V (if Velocities) and dV = V'.
+    template <std::size_t N, bool Velocities>
+    inline __attribute__((always_inline)) void rhsParts(const double* __restrict X,
+                                                        const double* __restrict V,
+                                                        double* __restrict dX,
+                                                        double* __restrict dV, double xe,
+                                                        double ve) const {
+        const std::size_t m = N > 0 ? N : n;
+        if constexpr (Velocities) {
+            for (std::size_t i = 0; i < m; ++i) dX[i] = V[i];
+        } else {
+            static_cast<void>(dX);
+        }
         if (m == 1) {
             const double dl = X[0] - xe;
             dV[0] = -aL[0] * dl - bL[0] * dl * dl * dl - gL[0] * (V[0] - ve);

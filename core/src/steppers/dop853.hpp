@@ -162,6 +162,16 @@ struct HasDenseHook : std::false_type {};
 template <class S>
 struct HasDenseHook<S, std::void_t<decltype(std::declval<S&>().beginDense(0.0, 0.0))>>
     : std::true_type {};
+// A second-order system y = [X, V], X' = V (the chain): stageSecondOrder(X, V, A, s) writes
+// only A = V' at stage s, from X and V in separate arrays. The stepper then writes a stage's
+// velocities straight into the first half of its derivative, K_s^X = V_s, instead of a copy of
+// them made by the right-hand side at every stage (the same numbers).
+template <class S, class = void>
+struct HasSecondOrderStage : std::false_type {};
+template <class S>
+struct HasSecondOrderStage<S, std::void_t<decltype(std::declval<S&>().stageSecondOrder(
+                                  std::declval<const double*>(), std::declval<const double*>(),
+                                  std::declval<double*>(), 0))>> : std::true_type {};
 template <class S, class = void>
 struct HasRawStageHooks : std::false_type {};
 template <class S>
@@ -192,15 +202,20 @@ inline double stageValue(const double* __restrict k0, const double* __restrict k
         return K[static_cast<std::size_t>(J) * m + i];
     }
 }
-template <int Row, int... J>
+// Part: all components [0, m), the first half [0, half) or the second [half, m) (y[i] for those
+// i only; m is also the stride of K).
+enum class Part { All, First, Second };
+template <int Row, Part P, int... J>
 inline void combineRow(double* __restrict y, const double* __restrict base,
                        const double* __restrict k0, const double* __restrict k12,
-                       const double* __restrict K, std::size_t m, double h,
+                       const double* __restrict K, std::size_t m, double h, std::size_t half,
                        std::integer_sequence<int, J...>) {
     static_cast<void>(k12);  // row 1 reads neither
     static_cast<void>(K);
+    static_cast<void>(half);
+    const std::size_t from = P == Part::Second ? half : 0, to = P == Part::First ? half : m;
     CHAINLAB_SIMD
-    for (std::size_t i = 0; i < m; ++i) {
+    for (std::size_t i = from; i < to; ++i) {
         double sum = T::a[Row][0] * k0[i];
         // J + 1 = 1..Row-1; the zeros of the tableau drop out at compile time.
         ((T::a[Row][J + 1] != 0.0
@@ -210,12 +225,12 @@ inline void combineRow(double* __restrict y, const double* __restrict base,
         y[i] = base[i] + h * sum;
     }
 }
-template <int Row, std::size_t M>
+template <int Row, std::size_t M, Part P = Part::All>
 inline void combine(double* __restrict y, const double* __restrict base,
                     const double* __restrict k0, const double* __restrict k12,
-                    const double* __restrict K, std::size_t m, double h) {
-    combineRow<Row>(y, base, k0, k12, K, M > 0 ? M : m, h,
-                    std::make_integer_sequence<int, Row - 1>{});
+                    const double* __restrict K, std::size_t m, double h, std::size_t half = 0) {
+    combineRow<Row, P>(y, base, k0, k12, K, M > 0 ? M : m, h, half,
+                       std::make_integer_sequence<int, Row - 1>{});
 }
 
 // 8th-order solution and the two error estimates of one try (row 12 of a, e5, bhh).
@@ -540,6 +555,7 @@ class Dop853Dense {
     // W1/W2 (compare_peers.sh), tolerances scaled by 0.2 give a smaller error than rk8pd's at
     // fewer evaluations (16 % more steps than unscaled, 8th order: 5^(1/8) = 1.22).
     static constexpr double kTolScale = 0.2;  // (the step control's constants: dop853::kLog*)
+    static constexpr std::size_t kSecondOrderFrom = 128;  // components (n = 64)
 
     // f = f(y) as stage s (s < 0: at time t with the system's own exciter).
     template <class System>
@@ -577,8 +593,23 @@ class Dop853Dense {
     void stage(System& system, const double* base, const double* k0, const double* k12, double* K,
                double h) {
         const std::size_t m = M > 0 ? M : m_;
+        double* f = K + static_cast<std::size_t>(Row) * m;
+        if constexpr (HasSecondOrderStage<System>::value && M == 0) {
+            // Long states only (W4 -2 to -5 %): for short ones two loops cost more than the
+            // copy (W2 +8 %).
+            if (m >= kSecondOrderFrom) {
+                // The positions into tmp_, the velocities straight into f's first half
+                // (f − n + i for component i ≥ n): they are K_Row^X.
+                const std::size_t n = m / 2;
+                dop853::combine<Row, M, dop853::Part::First>(tmp_.data(), base, k0, k12, K, m, h,
+                                                             n);
+                dop853::combine<Row, M, dop853::Part::Second>(f - n, base, k0, k12, K, m, h, n);
+                system.stageSecondOrder(tmp_.data(), f, f + n, Row);
+                return;
+            }
+        }
         dop853::combine<Row, M>(tmp_.data(), base, k0, k12, K, m, h);
-        evaluate(system, tmp_.data(), K + static_cast<std::size_t>(Row) * m, 0.0, Row);
+        evaluate(system, tmp_.data(), f, 0.0, Row);
     }
 
     // Stages 2..12 (rows 1..11) of a try from (t, base) with K_0 = f(t, base) at k0. Flattened:

@@ -46,6 +46,10 @@ struct KernelSystem {
         kernel.rhsWithExciter<N>(y.data(), dydt.data(), xe[s], ve[s]);
         ++*count;
     }
+    void stageSecondOrder(const double* X, const double* V, double* A, int s) const {
+        kernel.accelerations<N>(X, V, A, xe[s], ve[s]);
+        ++*count;
+    }
     void stageRaw(const double* y, double* dydt, int s) const {
         kernel.rhsWithExciter<N>(y, dydt, xe[s], ve[s]);
         ++*count;
