@@ -267,6 +267,8 @@ SegmentCorrelator::SegmentCorrelator(std::size_t count, std::size_t windowSample
     fft_->output = fftwArray<double>(N_);
     fft_->spectra = fftwArray<fftw_complex>(kSlots * fft_->bins);
     fft_->product = fftwArray<fftw_complex>(fft_->bins);
+    fft_->reversed.resize(lags - 1 + kHistoryBlock);
+    fft_->head.resize(lags);
     // The padding after the segment is never written again (an out-of-place r2c keeps its input).
     std::fill(fft_->input.get(), fft_->input.get() + N_, 0.0);
 }
@@ -307,8 +309,6 @@ CorrelationCurve SegmentCorrelator::correlate(const double* xi, const double* xj
         // The history: xi at segment indices m < lags − 1 (before the window), paired with xj
         // at m − J.
         const std::size_t history = lags_ - 1;
-        fft_->reversed.resize(history + kHistoryBlock);
-        fft_->head.resize(lags_);
         double* h = fft_->head.data();
         historyTerms(xi + (first - history), xj + (first - history), history, fft_->reversed.data(),
                      h);
