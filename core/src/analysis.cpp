@@ -33,7 +33,38 @@ void WindowCollector::reserve(std::size_t samples) {
 void WindowCollector::add(const TraceChunk& chunk) {
     const std::size_t n = chunk.n;
     const double from = tauFrom_ - 1e-6 * window_.h;
-    for (std::size_t s = 0; s < chunk.samples(); ++s) {
+    const std::size_t count = chunk.samples();
+    // A chunk's samples are in time order, so those it gives the window are its last ones:
+    // appended series by series, one tight loop each, instead of 2n + 2 push_backs per sample
+    // (a third of a traced run of W4). Samples out of order take the loop below.
+    std::size_t first = 0;
+    while (first < count && chunk.tau[first] < from) ++first;
+    bool ordered = true;
+    for (std::size_t s = first; s < count && ordered; ++s) ordered = !(chunk.tau[s] < from);
+    if (ordered) {
+        const std::size_t added = count - first;
+        if (added == 0) return;
+        window_.tau.insert(window_.tau.end(), chunk.tau.begin() + first, chunk.tau.end());
+        window_.X[0].insert(window_.X[0].end(), chunk.x0.begin() + first, chunk.x0.end());
+        window_.V[0].resize(window_.V[0].size() + added, 0.0);  // X_0' is not in the chunk
+        const auto extend = [added](std::vector<double>& series) {
+            const std::size_t at = series.size();
+            series.resize(at + added);
+            return series.data() + at;
+        };
+        for (std::size_t i = 0; i < n; ++i) {
+            double* x = extend(window_.X[i + 1]);
+            double* v = extend(window_.V[i + 1]);
+            const double* cx = chunk.X.data() + first * n + i;
+            const double* cv = chunk.V.data() + first * n + i;
+            for (std::size_t s = 0; s < added; ++s) {
+                x[s] = cx[s * n];
+                v[s] = cv[s * n];
+            }
+        }
+        return;
+    }
+    for (std::size_t s = 0; s < count; ++s) {
         const double tau = chunk.tau[s];
         if (tau < from) continue;
         window_.tau.push_back(tau);

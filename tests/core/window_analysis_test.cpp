@@ -130,6 +130,50 @@ void expectCorrelationsAsPairwise(const SeriesWindow& w, int lags, int periods, 
     }
 }
 
+// The collector takes exactly the samples with τ ≥ its start (within 1e-6 of a grid step), in
+// the order given, from chunks in time order (appended series by series) and from a chunk whose
+// samples are not (sample by sample): the same window as a plain per-sample selection.
+TEST(WindowAnalysis, CollectorTakesTheSamplesFromItsStartOn) {
+    const std::size_t n = 4;
+    const double h = 0.1, from = 1.0;
+    auto chunkOf = [&](const std::vector<double>& taus) {
+        TraceChunk c;
+        c.n = n;
+        c.tau = taus;
+        for (double t : taus) {
+            c.x0.push_back(std::cos(t));
+            for (std::size_t i = 0; i < n; ++i) {
+                c.X.push_back(t + 0.01 * double(i));
+                c.V.push_back(-t - 0.01 * double(i));
+            }
+        }
+        return c;
+    };
+    const std::vector<std::vector<double>> chunks = {
+        {0.5, 0.6},                   // before the start: nothing
+        {0.9, 1.0 - 1e-8, 1.1, 1.2},  // straddles it (1 − 1e-8 is within 1e-6 h)
+        {1.3, 1.4},                   // all in
+        {1.5, 0.95, 1.6}};            // out of order: 0.95 is left out
+    WindowCollector collector(n, from, h);
+    std::vector<double> expected;
+    for (const auto& taus : chunks) {
+        collector.add(chunkOf(taus));
+        for (double t : taus)
+            if (t >= from - 1e-6 * h) expected.push_back(t);
+    }
+    const SeriesWindow& w = collector.window();
+    ASSERT_EQ(w.tau, expected);
+    ASSERT_EQ(w.X.size(), n + 1);
+    for (std::size_t s = 0; s < expected.size(); ++s) {
+        EXPECT_EQ(w.X[0][s], std::cos(expected[s]));
+        EXPECT_EQ(w.V[0][s], 0.0);
+        for (std::size_t i = 0; i < n; ++i) {
+            EXPECT_EQ(w.X[i + 1][s], expected[s] + 0.01 * double(i)) << s << " " << i;
+            EXPECT_EQ(w.V[i + 1][s], -expected[s] - 0.01 * double(i)) << s << " " << i;
+        }
+    }
+}
+
 TEST(WindowAnalysis, CorrelationsEqualThePairwiseOnes) {
     const int lags = 200, periods = 20;
     const double Omega = 1.3, phase = 0.4, h = 2 * M_PI / Omega / lags;
