@@ -79,8 +79,9 @@ class OdeintDenseEngine final : public DenseEngine {
 // components a step for n = 1000) in one pass vectorised for the CPU at hand (simulate.cpp),
 // short ones inline (a call cost W1 5 %).
 bool allFiniteLong(const double* y, std::size_t size);
+constexpr std::size_t kAllFiniteLongFrom = 64;  // components
 inline bool allFinite(const double* y, std::size_t size) {
-    if (size >= 64) return allFiniteLong(y, size);
+    if (size >= kAllFiniteLongFrom) return allFiniteLong(y, size);
     bool finite = true;
     for (std::size_t i = 0; i < size; ++i) finite &= std::isfinite(y[i]);
     return finite;

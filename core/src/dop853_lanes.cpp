@@ -311,8 +311,8 @@ class LaneWorker {
         g.a0[l] = s.excitation.a0;
         g.Om[l] = s.excitation.Omega;
         g.ph[l] = s.excitation.phase;
-        g.atol[l] = s.run.atol * lanes::kTolScale;
-        g.rtol[l] = s.run.rtol * lanes::kTolScale;
+        g.atol[l] = s.run.atol * dop853::kTolScale;
+        g.rtol[l] = s.run.rtol * dop853::kTolScale;
         g.maxStep[l] = period / 4.0;
         g.t[l] = g.tOld[l] = 0.0;
         g.h[l] = c.gridH / 16.0;

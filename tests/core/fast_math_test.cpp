@@ -76,24 +76,6 @@ TEST(FastMath, SinCosBeyondItsRangeIsLibmAndNonFiniteStaysNonFinite) {
     EXPECT_TRUE(std::isnan(s) && std::isnan(c));
 }
 
-TEST(FastMath, EighthRootIsWithinTwoUlpOfPow) {
-    std::mt19937_64 rng(8);
-    std::uniform_real_distribution<double> exponent(-40.0, 12.0);
-    double worst = 0.0;
-    for (int k = 0; k < 100000; ++k) {
-        const double x = std::pow(10.0, exponent(rng));
-        worst = std::max(
-            worst, ulps(detail::fastmath::root8(x),
-                        std::pow(static_cast<long double>(x), static_cast<long double>(0.125))));
-    }
-    EXPECT_LT(worst, 2.0);  // measured 0.97
-    EXPECT_EQ(detail::fastmath::root8(0.0), 0.0);
-    EXPECT_EQ(detail::fastmath::root8(1.0), 1.0);
-    EXPECT_EQ(detail::fastmath::root8(256.0), 2.0);
-    EXPECT_TRUE(std::isinf(detail::fastmath::root8(INFINITY)));
-    EXPECT_TRUE(std::isnan(detail::fastmath::root8(NAN)));
-}
-
 // X_0 = a0 cos(ψ + Ω c_s h), X_0' = −a0 Ω sin(ψ + Ω c_s h), ψ = fl(Ω t + φ) as the kernel rounds
 // it (the phase's own rounding is the argument's, common to every way of computing X_0).
 TEST(FastMath, ExciterAtTheStageTimesIsWithinAFewUlpOfLongDouble) {

@@ -300,6 +300,12 @@ inline void denseCoefficients(double* __restrict cont, const double* __restrict 
 // 0.04 Hairer gives for DOPRI5. The powers in log2, by fastmath's log2Approx / exp2Approx
 // (factors within ~1e-3; vectorised; the same in the lanes): the next try waits for them, and
 // pow, or chains of 7 square roots, took 9 % of W1's time.
+// DOP853's estimate (5th order against 3rd) is less conservative than the 7th-order one of
+// GSL's rk8pd: at equal rtol/atol its global error was 2-3x larger on W1/W2. Measured on W1/W2
+// (compare_peers.sh), tolerances scaled by 0.2 give a smaller error than rk8pd's at fewer
+// evaluations (16 % more steps than unscaled, 8th order: 5^(1/8) = 1.22). The scalar stepper
+// and the SIMD lanes both scale by it.
+constexpr double kTolScale = 0.2;
 constexpr double kLogSafe = -0.15200309344504995;   // log2 0.9
 constexpr double kLogFacc1 = 1.5864059175908247;    // log2 (1 / 0.333): the largest decrease
 constexpr double kLogFacc2 = -2.584962500721156;    // log2 (1 / 6): the largest increase
@@ -332,7 +338,7 @@ class Dop853Dense {
     static constexpr order_type order_value = 8;
 
     Dop853Dense(double atol, double rtol, double maxStep = 0.0)
-        : atol_(atol * kTolScale), rtol_(rtol * kTolScale), maxStep_(maxStep) {}
+        : atol_(atol * dop853::kTolScale), rtol_(rtol * dop853::kTolScale), maxStep_(maxStep) {}
 
     order_type order() const { return order_value; }
 
@@ -550,11 +556,6 @@ class Dop853Dense {
     }
 
   private:
-    // DOP853's estimate (5th order against 3rd) is less conservative than the 7th-order one of
-    // GSL's rk8pd: at equal rtol/atol its global error was 2-3x larger on W1/W2. Measured on
-    // W1/W2 (compare_peers.sh), tolerances scaled by 0.2 give a smaller error than rk8pd's at
-    // fewer evaluations (16 % more steps than unscaled, 8th order: 5^(1/8) = 1.22).
-    static constexpr double kTolScale = 0.2;  // (the step control's constants: dop853::kLog*)
     static constexpr std::size_t kSecondOrderFrom = 128;  // components (n = 64)
 
     // f = f(y) as stage s (s < 0: at time t with the system's own exciter).

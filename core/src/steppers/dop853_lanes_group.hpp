@@ -27,8 +27,6 @@ namespace chainlab::detail::lanes {
 
 using T = Dop853Tableau;
 constexpr int L = kLanes;
-// Dop853Dense's tolerance scale (private there).
-constexpr double kTolScale = 0.2;
 template <int N>
 struct LaneGroup {
     static constexpr int M = 2 * N;

@@ -3,7 +3,7 @@
 // that the two compute the same numbers bit for bit while the lane loops vectorise (libm's sin,
 // cos and pow are calls that do not). Only +, −, ×, ÷, sqrt and integer bit operations, each
 // correctly rounded in IEEE double: the same on every ISA as long as a·b + c is not contracted
-// into an FMA (dop853_lanes.cpp turns contraction off; the scalar path is built for plain x86-64).
+// into an FMA (dop853_lanes.cpp and the clones of simd_clones.hpp turn contraction off).
 #pragma once
 
 #include <cmath>
@@ -70,12 +70,6 @@ inline void sinCos(double x, double& s, double& c) {
         s = std::sin(x);
         c = std::cos(x);
     }
-}
-
-// x^(1/8) for the step-size control, x ≥ 0 (or NaN, inf): three correctly rounded square roots
-// (within 1.5 ulp of the root), where pow is a library call that does not vectorise.
-inline __attribute__((always_inline)) double root8(double x) {
-    return std::sqrt(std::sqrt(std::sqrt(x)));
 }
 
 // log2 x for x ≥ 0 within 3.5e-3 (0 and denormals: about −1023): the exponent's bits and a
