@@ -13,6 +13,7 @@ add_library(chainlab_core
   src/presets.cpp
   src/sweep.cpp
   src/dop853_lanes.cpp
+  src/response.cpp
   src/section.cpp
   src/bifurcation.cpp
   src/lyapunov.cpp

@@ -173,6 +173,36 @@ void prepareWindowAnalysis(std::size_t count, int samplesPerPeriod, int windowPe
     const SegmentCorrelator plans(count, periods * lags, lags);
 }
 
+namespace {
+
+// The window's stroboscopic points, one per period from its first sample: X_i there and, in
+// place of V_i/Ω, X_i a quarter period later. The window holds no velocities; for a harmonic
+// motion X(τ + T/4) = V(τ)/Ω exactly (so the amplitude scale is the classification's), and a
+// period-p motion repeats both.
+ResponseClassification classifyWindow(const WindowView& window, std::size_t first, std::size_t lags,
+                                      std::size_t periods, double Omega, double a0) {
+    const std::size_t n = window.X.size() - 1;
+    const std::size_t quarter = std::max<std::size_t>(1, (lags + 2) / 4);
+    std::vector<double> states(2 * n * periods);
+    for (std::size_t k = 0; k < periods; ++k) {
+        const std::size_t at = first + k * lags;
+        double* point = states.data() + 2 * n * k;
+        for (std::size_t i = 0; i < n; ++i) {
+            point[i] = window.X[i + 1][at];
+            point[n + i] = Omega * window.X[i + 1][std::min(at + quarter, window.count - 1)];
+        }
+    }
+    SectionPoints points;
+    points.n = n;
+    points.Omega = Omega;
+    points.a0 = a0;
+    points.count = periods;
+    points.states = states.data();
+    return classifyResponse(points);
+}
+
+}  // namespace
+
 SteadyStateSummary analyseWindow(const WindowView& window, int samplesPerPeriod, int windowPeriods,
                                  double Omega, double exciterPhase) {
     SteadyStateSummary summary;
@@ -279,6 +309,7 @@ SteadyStateSummary analyseWindow(const WindowView& window, int samplesPerPeriod,
         summary.oscillators.push_back(o);
     }
     summary.chainRegime = allIn ? Regime::InPhase : allAnti ? Regime::AntiPhase : Regime::Neither;
+    summary.response = classifyWindow(window, first, lags, periods, Omega, std::fabs(a0));
     return summary;
 }
 

@@ -716,6 +716,7 @@ json runSummaryToJson(const SteadyStateSummary& summary, const RunOutcome& outco
     j["oscillators"] = oscillators;
     j["regime"] = regimeName(summary.chainRegime);
     j["analysis_valid"] = summary.valid;
+    if (summary.valid) j["response"] = classificationToJson(summary.response);
     j["window_samples"] = summary.windowSamples;
     j["status"] = runStatusName(outcome.status);
     j["tau_end"] = tauEnd;

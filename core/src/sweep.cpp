@@ -451,6 +451,7 @@ void fillCell(const SweepDefinition& d, const Scenario& s, const SteadyStateSumm
         c.regime = o.regimeVsExciter;
         c.regimeNeighbour = o.regime;
     }
+    cell.response = summary.response;
     cell.status = CellStatus::Ok;
 }
 
@@ -610,7 +611,7 @@ std::string sweepCsv(const SweepResult& result) {
             out.append(quantity).append(l).append(",");
         }
     }
-    out += "status\n";
+    out += "response,period,status\n";
     for (const SweepCell& cell : result.cells) {
         for (double v : cell.values) out += numberField(v) + ",";
         for (std::size_t k = 0; k < d.oscillators.size(); ++k) {
@@ -621,7 +622,12 @@ std::string sweepCsv(const SweepResult& result) {
                    numberField(o.amplitude) + "," + numberField(o.range) + "," +
                    (computed ? regimeName(o.regime) : "") + ",";
         }
-        out += csvField(statusText(cell)) + "\n";
+        if (cell.response) {
+            out += responseLabel(*cell.response) + "," + std::to_string(cell.response->period);
+        } else {
+            out += ",";
+        }
+        out += "," + csvField(statusText(cell)) + "\n";
     }
     return out;
 }
@@ -719,6 +725,7 @@ json sweepResultToJson(const SweepResult& r) {
                          {"status", cellStatusName(c.status)},
                          {"message", c.message},
                          {"oscillators", oscillators}});
+        if (c.response) cells.back()["response"] = classificationToJson(*c.response);
     }
     return {{"schema", kSweepSchema},
             {"kind", "chainlab-sweep"},
@@ -794,6 +801,15 @@ Parsed<SweepResult> sweepResultFromJson(const json& j) {
             x.range = numberFrom(o, "range");
             regimeFromName(o.value("regime", std::string()), x.regime);
             regimeFromName(o.value("regime_neighbour", std::string()), x.regimeNeighbour);
+        }
+        if (c.contains("response")) {
+            ResponseClassification response;
+            if (!classificationFromJson(c["response"], response)) {
+                out.problems.push_back(
+                    {"cells[" + std::to_string(k) + "].response", "unknown response class"});
+                return out;
+            }
+            cell.response = response;
         }
         r.cells.push_back(std::move(cell));
     }

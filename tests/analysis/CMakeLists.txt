@@ -6,6 +6,7 @@ add_executable(analysis_tests
   bifurcation_test.cpp
   lyapunov_test.cpp
   spectrum_test.cpp
+  window_response_test.cpp
 )
 target_link_libraries(analysis_tests PRIVATE chainlab::core GTest::gtest_main
                                              nlohmann_json::nlohmann_json)

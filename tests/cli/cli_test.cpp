@@ -49,6 +49,8 @@ TEST_F(Cli, SimulatePresetWritesTheDocumentedJsonAndCsv) {
     readback::expectSummaryMatches(j, core);
     EXPECT_EQ(j["window_samples"], 20 * 200);
     EXPECT_EQ(j["regime"], "anti-phase");
+    EXPECT_EQ(j["response"]["class"], chainlab::responseLabel(core.summary.response));
+    EXPECT_EQ(j["response"]["period"], core.summary.response.period);
     // X3 as in the paper test (independent reference 0.2472149893, Δτ_max 0.424460450).
     EXPECT_NEAR(j["oscillators"][2]["harmonic_amplitude"].get<double>(), 0.2472149893, 1e-8);
     EXPECT_NEAR(j["oscillators"][2]["dtau_max"].get<double>(), 0.424460450, 1e-6);
@@ -289,15 +291,16 @@ TEST_F(Cli, SweepCsvCellsAreTheRunsOfTheirScenarios) {
     ASSERT_EQ(r.code, 0) << r.err;
     const auto rows = csvFields(chainlab::readTextFile(path("s.csv")).value_or(""));
     ASSERT_EQ(rows.size(), 4u);
-    EXPECT_EQ(rows[0], (std::vector<std::string>{"a0", "dtau_max_2", "r_max_2", "amplitude_2",
-                                                 "range_2", "regime_2", "dtau_max_3", "r_max_3",
-                                                 "amplitude_3", "range_3", "regime_3", "status"}));
+    EXPECT_EQ(rows[0],
+              (std::vector<std::string>{"a0", "dtau_max_2", "r_max_2", "amplitude_2", "range_2",
+                                        "regime_2", "dtau_max_3", "r_max_3", "amplitude_3",
+                                        "range_3", "regime_3", "response", "period", "status"}));
     for (std::size_t k = 1; k < rows.size(); ++k) {
         const std::vector<std::string>& row = rows[k];
-        ASSERT_EQ(row.size(), 12u) << "cell " << k;
+        ASSERT_EQ(row.size(), 14u) << "cell " << k;
         const double a0 = 0.3 + 0.1 * static_cast<double>(k - 1);
         EXPECT_NEAR(std::stod(row[0]), a0, 1e-15);
-        EXPECT_EQ(row[11], "ok");
+        EXPECT_EQ(row[13], "ok");
         // The cell is the preset at that a0, Ω from Eq. 35, run to τ = 600 and analysed.
         chainlab::Scenario s = presetScenario("fig6b");
         s.excitation.a0 = std::stod(row[0]);
@@ -316,6 +319,8 @@ TEST_F(Cli, SweepCsvCellsAreTheRunsOfTheirScenarios) {
             EXPECT_NEAR(std::stod(f[3]), o.range, 1e-10) << "a0 " << a0 << " X" << o.i;
             EXPECT_EQ(f[4], chainlab::regimeName(o.regimeVsExciter)) << "a0 " << a0;
         }
+        EXPECT_EQ(row[11], chainlab::responseLabel(core.summary.response)) << "a0 " << a0;
+        EXPECT_EQ(row[12], std::to_string(core.summary.response.period)) << "a0 " << a0;
     }
 }
 

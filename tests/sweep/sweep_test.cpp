@@ -194,13 +194,16 @@ TEST(SweepFiles, CsvHeaderAndJsonRoundTrip) {
     const std::string csv = sweepCsv(r);
     EXPECT_EQ(csv.substr(0, csv.find('\n')),
               "n,dtau_max_1,r_max_1,amplitude_1,range_1,regime_1,dtau_max_last,r_max_last,"
-              "amplitude_last,range_last,regime_last,status");
+              "amplitude_last,range_last,regime_last,response,period,status");
     EXPECT_EQ(at(r, 1, 1).i, 3u);  // "last" follows n
     const Parsed<SweepResult> back = sweepResultFromJson(sweepResultToJson(r));
     ASSERT_TRUE(back.ok()) << toString(back.problems.front());
     EXPECT_EQ(sweepCsv(*back.value), csv);
     EXPECT_EQ(back.value->definition.base.size(), 3u);
     EXPECT_EQ(back.value->cells[1].Omega, r.cells[1].Omega);
+    ASSERT_TRUE(back.value->cells[1].response.has_value());
+    EXPECT_EQ(back.value->cells[1].response->kind, r.cells[1].response->kind);
+    EXPECT_EQ(back.value->cells[1].response->mismatch, r.cells[1].response->mismatch);
 }
 
 TEST(SweepFiles, ForeignJsonIsRejected) {

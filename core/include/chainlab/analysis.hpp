@@ -9,13 +9,14 @@
 
 #include "chainlab/correlation.hpp"
 #include "chainlab/model.hpp"
+#include "chainlab/response.hpp"
 #include "chainlab/trace.hpp"
 
 namespace chainlab {
 
 // Collects the samples with τ ≥ tauFrom from the chunks of a run (column-major, exciter first).
 class WindowCollector {
-public:
+  public:
     WindowCollector(std::size_t n, double tauFrom, double gridStep);
     void add(const TraceChunk& chunk);
     // Room for this many window samples (e.g. windowSamplesExpected()): no regrowth of the
@@ -24,7 +25,7 @@ public:
     const SeriesWindow& window() const { return window_; }
     void clear();
 
-private:
+  private:
     double tauFrom_;
     SeriesWindow window_;
 };
@@ -53,6 +54,9 @@ struct SteadyStateSummary {
     std::size_t windowSamples = 0;
     std::vector<OscillatorSummary> oscillators;
     Regime chainRegime = Regime::Neither;  // all neighbours in-phase / all anti-phase
+    // Period-p, quasi-periodic or not settled, from the window's stroboscopic points (one per
+    // period, p up to half the window's periods; the default tolerance of response.hpp).
+    ResponseClassification response;
 };
 
 // window: column-major series with the exciter at index 0; samplesPerPeriod the grid's lags;

@@ -116,6 +116,8 @@ struct SweepCell {
     CellStatus status = CellStatus::Pending;
     std::string message;                      // why it failed
     std::vector<CellOscillator> oscillators;  // one per definition.oscillators
+    // The response class of the cell's steady-state window (analysis.hpp); none unless Ok.
+    std::optional<ResponseClassification> response;
 };
 
 struct SweepResult {
@@ -147,8 +149,9 @@ struct SweepOptions {
 SweepResult runSweep(const SweepDefinition& definition, const SweepOptions& options = {});
 
 // CSV, one row per cell: the swept parameter name(s), then per chosen oscillator
-// dtau_max_<i>, r_max_<i>, amplitude_<i>, range_<i>, regime_<i> (<i> as oscillatorLabel), and
-// last status ("ok", "failed: reason", "cancelled", "pending"). Values not computed are empty.
+// dtau_max_<i>, r_max_<i>, amplitude_<i>, range_<i>, regime_<i> (<i> as oscillatorLabel), the
+// response class and its period (0 unless periodic), and last status ("ok", "failed: reason",
+// "cancelled", "pending"). Values not computed are empty.
 std::string sweepCsv(const SweepResult& result);
 
 // JSON: {"schema": 1, "kind": "chainlab-sweep", "definition": {...}, "cells": [...]}, with the
