@@ -62,10 +62,12 @@ const std::vector<Command>& commands() {
          "  --omega-from prediction  Omega of each cell from Eq. 35 (Eq. 29 mean if not uniform)\n"
          "  --oscillators LIST     oscillators reported (default last; last = n of each cell)\n"
          "  --csv FILE             one row per cell: parameter, dtau_max_<i>, r_max_<i>,\n"
-         "                         amplitude_<i>, range_<i>, regime_<i> per oscillator, status\n"
+         "                         amplitude_<i>, range_<i>, regime_<i> per oscillator,\n"
+         "                         response, period (the cell's class), status\n"
          "  --json FILE            definition + results (reloadable by the GUI)\n"
          "  --png FILE             plot (offscreen); --plot dtau_max (default), r_max,\n"
-         "                         amplitude, range, dtau_max_neighbour, r_max_neighbour\n"
+         "                         amplitude, range, dtau_max_neighbour, r_max_neighbour,\n"
+         "                         period (a map coloured by response period)\n"
          "  --threads N            parallel cells (default: all cores); progress on stderr\n"
          "  --load FILE            re-plot a saved --json result (with --csv/--png), no run\n",
          sweepCommand},

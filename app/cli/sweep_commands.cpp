@@ -92,7 +92,8 @@ bool writePng(const SweepResult& result, const std::string& path, const std::str
     ui::FigureOptions figure;
     if (!writers->sweepQuantityFromName(quantity, figure.quantity)) {
         error = "unknown quantity \"" + quantity +
-                "\" (dtau_max, r_max, amplitude, range, dtau_max_neighbour, r_max_neighbour)";
+                "\" (dtau_max, r_max, amplitude, range, dtau_max_neighbour, r_max_neighbour, "
+                "period)";
         return false;
     }
     figure.title = title.empty() ? writers->sweepFigureTitle(result.definition) : title;

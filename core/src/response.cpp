@@ -44,6 +44,30 @@ double meanOf(const std::vector<double>& v, std::size_t from, std::size_t to) {
     return to > from ? sum / static_cast<double>(to - from) : 0.0;
 }
 
+// q of the least-squares line through log d_k, d_k ≈ d_0 q^k (1 unless all are positive).
+double decayPerPeriod(const std::vector<double>& distances) {
+    const std::size_t m = distances.size();
+    if (m < 3) return 1.0;
+    double sk = 0.0, sy = 0.0;
+    for (std::size_t k = 0; k < m; ++k) {
+        if (!(distances[k] > 0.0)) return 1.0;
+        sk += static_cast<double>(k);
+        sy += std::log(distances[k]);
+    }
+    const double meanK = sk / static_cast<double>(m), meanY = sy / static_cast<double>(m);
+    double skk = 0.0, sky = 0.0;
+    for (std::size_t k = 0; k < m; ++k) {
+        const double dk = static_cast<double>(k) - meanK;
+        skk += dk * dk;
+        sky += dk * (std::log(distances[k]) - meanY);
+    }
+    return std::exp(sky / skk);
+}
+
+// Successor distances that fall by more than this factor over the points along the fitted
+// exponential are a transient.
+constexpr double kDecayFactor = 0.8;
+
 }  // namespace
 
 const char* responseKindName(ResponseKind kind) {
@@ -130,6 +154,12 @@ ResponseClassification classifyResponse(const SectionPoints& section,
     const double early = meanOf(distances, 0, third);
     const double late = meanOf(distances, distances.size() - third, distances.size());
     c.contraction = early > 0.0 ? late / early : 1.0;
+    c.decayPerPeriod = decayPerPeriod(distances);
+    // A weakly damped transient (beating modes, say) contracts by less than half over a short
+    // window, yet its distances trend down: not settled either. An invariant torus or a
+    // chaotic set has no trend.
+    const bool decaying =
+        std::pow(c.decayPerPeriod, static_cast<double>(distances.size() - 1)) < kDecayFactor;
     if (largestLyapunov) {
         const double lambda = *largestLyapunov;
         if (lambda > settings.lyapunovThreshold)
@@ -140,15 +170,19 @@ ResponseClassification classifyResponse(const SectionPoints& section,
             c.kind = ResponseKind::NotSettled;
         return c;
     }
-    c.kind =
-        spiralling || c.contraction < 0.5 ? ResponseKind::NotSettled : ResponseKind::QuasiPeriodic;
+    c.kind = spiralling || c.contraction < 0.5 || decaying ? ResponseKind::NotSettled
+                                                           : ResponseKind::QuasiPeriodic;
     return c;
 }
 
 json classificationToJson(const ResponseClassification& c) {
-    json j = {{"class", responseLabel(c)},  {"period", c.period},
-              {"mismatch", c.mismatch},     {"tolerance", c.tolerance},
-              {"amplitude_scale", c.scale}, {"contraction", c.contraction}};
+    json j = {{"class", responseLabel(c)},
+              {"period", c.period},
+              {"mismatch", c.mismatch},
+              {"tolerance", c.tolerance},
+              {"amplitude_scale", c.scale},
+              {"contraction", c.contraction},
+              {"decay_per_period", c.decayPerPeriod}};
     j["largest_lyapunov"] = c.largestLyapunov ? json(*c.largestLyapunov) : json(nullptr);
     return j;
 }
@@ -177,6 +211,7 @@ bool classificationFromJson(const json& j, ResponseClassification& c) {
     read.tolerance = number("tolerance", 0.0);
     read.scale = number("amplitude_scale", 0.0);
     read.contraction = number("contraction", 1.0);
+    read.decayPerPeriod = number("decay_per_period", 1.0);
     if (j.contains("largest_lyapunov") && j["largest_lyapunov"].is_number()) {
         read.largestLyapunov = j["largest_lyapunov"].get<double>();
     }

@@ -263,5 +263,28 @@ TEST(ResponseClass, QuasiPeriodicNotSettledAndChaoticFromTheExponent) {
     EXPECT_EQ(classifyResponse(syntheticSection({{0.1, 0.0}})).kind, ResponseKind::NotSettled);
 }
 
+TEST(ResponseClass, SlowlyDecayingBeatOverAShortWindowIsNotSettled) {
+    // Two modes beating around a fixed point, decaying by 1.5 % a period: over 20 points the
+    // successor distances shrink by a quarter only, but along an exponential.
+    const auto points = [](double decay) {
+        std::vector<std::pair<double, double>> p;
+        for (int k = 0; k < 20; ++k) {
+            const double r = 0.2 * std::pow(decay, k);
+            p.push_back({0.3 + r * (std::cos(2.1 * k) + 0.6 * std::cos(0.7 * k)),
+                         r * (std::sin(2.1 * k) + 0.6 * std::sin(0.7 * k))});
+        }
+        return syntheticSection(p);
+    };
+    const ResponseClassification transient = classifyResponse(points(0.985));
+    EXPECT_EQ(transient.kind, ResponseKind::NotSettled) << responseLabel(transient);
+    EXPECT_GT(transient.contraction, 0.5);  // the halving test alone would miss it
+    // The beat scatters the fitted rate about the true one.
+    EXPECT_NEAR(transient.decayPerPeriod, 0.985, 0.05);
+    // The same beat without decay is an invariant torus of two incommensurate rotations.
+    const ResponseClassification torus = classifyResponse(points(1.0));
+    EXPECT_EQ(torus.kind, ResponseKind::QuasiPeriodic) << responseLabel(torus);
+    EXPECT_NEAR(torus.decayPerPeriod, 1.0, 0.05);
+}
+
 }  // namespace
 }  // namespace chainlab

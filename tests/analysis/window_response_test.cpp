@@ -11,6 +11,7 @@
 #include "chainlab/batch.hpp"
 #include "chainlab/modes.hpp"
 #include "chainlab/section.hpp"
+#include "chainlab/sweep.hpp"
 
 namespace chainlab {
 namespace {
@@ -88,6 +89,18 @@ TEST(WindowResponse, HarmonicAndSubharmonicResponsesOfUedasOscillator) {
         EXPECT_EQ(responseLabel(classifyResponse(section)), c.label)
             << "k = " << c.k << ", B = " << c.B;
     }
+}
+
+TEST(WindowResponse, EverySweepCellKeepsItsClass) {
+    SweepDefinition d;
+    d.base = ueda(0.1, 4.0, 400, 32);
+    d.axes = {{"a0", {4.0, 6.0}}};  // B = a0 at Ω = 1
+    d.oscillators = {1};
+    const SweepResult r = runSweep(d);
+    ASSERT_EQ(r.count(CellStatus::Ok), 2u);
+    ASSERT_TRUE(r.cells[0].response && r.cells[1].response);
+    EXPECT_EQ(responseLabel(*r.cells[0].response), "period-1");
+    EXPECT_EQ(responseLabel(*r.cells[1].response), "period-3");
 }
 
 TEST(WindowResponse, UedaAttractorIsNotPeriodic) {

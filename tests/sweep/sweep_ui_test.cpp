@@ -146,9 +146,7 @@ class SweepUiTest : public QObject {
         // Δτ_max and r_max keep their underscore (as in the GUI); unknown marks stay.
         QCOMPARE(QString::fromStdString(typesetSymbols("Δτ_max, r_max, X_q, a^b")),
                  QStringLiteral("Δτ_max, r_max, X_q, a^b"));
-        for (SweepQuantity q : {SweepQuantity::DtauMax, SweepQuantity::RMax,
-                                SweepQuantity::Amplitude, SweepQuantity::Range,
-                                SweepQuantity::DtauMaxNeighbour, SweepQuantity::RMaxNeighbour}) {
+        for (SweepQuantity q : kSweepQuantities) {
             const QString label = QString::fromStdString(sweepQuantityLabel(q));
             QVERIFY2(!label.contains(QLatin1String("X_")) && !label.contains('^'),
                      qPrintable(label));
@@ -177,6 +175,44 @@ class SweepUiTest : public QObject {
         QCOMPARE(mapPlot.predictionName(), QStringLiteral("Ω⁽²⁾, Eq. 35"));
         QCOMPARE(mapPlot.colorScale()->axis()->label(), QStringLiteral("Δτ_max/T (Xᵢ vs X₀), X₃"));
         QCOMPARE(mapPlot.xAxis->label(), QStringLiteral("α"));
+    }
+
+    // A map by response period: one flat colour per period, not periodic apart, failed cells
+    // grey; the colour scale names the chain's period, not an oscillator's.
+    void mapPlotColoursCellsByPeriod() {
+        SweepResult r = syntheticResult({{"a0", {1.0, 2.0, 3.0, 4.0, 5.0}}, {"Omega", {1.0}}}, {3});
+        const int periods[] = {1, 2, 3, 0};
+        for (std::size_t k = 0; k < 4; ++k) {
+            ResponseClassification c;
+            c.period = periods[k];
+            c.kind = c.period > 0 ? ResponseKind::Periodic : ResponseKind::QuasiPeriodic;
+            r.cells[k].response = c;
+        }
+        r.cells[4].status = CellStatus::Failed;
+        MapPlot plot;
+        plot.setResult(&r);
+        FigureOptions options;
+        options.quantity = SweepQuantity::Period;
+        plot.setOptions(options);
+        plot.rebuild();
+        QCPColorMapData* data = plot.colorMap()->data();
+        QList<QRgb> colours;
+        for (int ix = 0; ix < 4; ++ix) {
+            QCOMPARE(data->cell(ix, 0), double(periods[ix]));
+            colours.push_back(
+                plot.colorMap()->gradient().color(data->cell(ix, 0), plot.colorMap()->dataRange()));
+        }
+        QVERIFY(std::isnan(data->cell(4, 0)));
+        for (int a = 0; a < 4; ++a)
+            for (int b = a + 1; b < 4; ++b) QVERIFY2(colours[a] != colours[b], "periods alike");
+        // Each period is one level: p ± 0.4 has p's colour.
+        const QCPRange range = plot.colorMap()->dataRange();
+        QCOMPARE(plot.colorMap()->gradient().color(2.4, range),
+                 plot.colorMap()->gradient().color(2.0, range));
+        QCOMPARE(plot.colorScale()->axis()->label(),
+                 QStringLiteral("response period p (0: not periodic)"));
+        QCOMPARE(QString::fromStdString(sweepQuantityName(SweepQuantity::Period)),
+                 QStringLiteral("period"));
     }
 
     // A sweep's figure is titled by what was swept, not by its base preset's title.

@@ -14,7 +14,29 @@ bool isShift(SweepQuantity q) {
     return q == SweepQuantity::DtauMax || q == SweepQuantity::DtauMaxNeighbour;
 }
 
+// The largest period a map tells apart by colour (the classification's maximum).
+constexpr int kMaxShownPeriod = 16;
+
+// Periods as classes: one flat colour per p (a level each), not periodic (0) dark grey, period 1
+// pale, then the Okabe–Ito hues, which stay distinct for the short periods that matter most.
+QCPColorGradient periodGradient() {
+    QCPColorGradient gradient;
+    gradient.clearColorStops();
+    gradient.setLevelCount(kMaxShownPeriod + 1);
+    for (int p = 0; p <= kMaxShownPeriod; ++p) {
+        const double t = static_cast<double>(p) / kMaxShownPeriod;
+        QColor colour = p == 0   ? QColor(64, 64, 64)
+                        : p == 1 ? QColor(240, 240, 225)
+                                 : oscillatorColour(static_cast<std::size_t>((p - 2) % 8 + 1), 8);
+        gradient.setColorStopAt(t, colour);
+    }
+    gradient.setNanHandling(QCPColorGradient::nhNanColor);
+    gradient.setNanColor(QColor(200, 200, 200));
+    return gradient;
+}
+
 QCPColorGradient gradientFor(SweepQuantity q) {
+    if (q == SweepQuantity::Period) return periodGradient();
     QCPColorGradient gradient;
     gradient.clearColorStops();
     const int stops = 16;
@@ -111,6 +133,9 @@ void MapPlot::rebuild() {
     map_->setInterpolate(false);
     if (isShift(options_.quantity)) {
         map_->setDataRange(QCPRange(0.0, 1.0));
+    } else if (options_.quantity == SweepQuantity::Period) {
+        // Level p spans [p − ½, p + ½]: integer ticks at the middle of each colour.
+        map_->setDataRange(QCPRange(-0.5, kMaxShownPeriod + 0.5));
     } else {
         map_->rescaleDataRange(true);
     }
@@ -118,8 +143,11 @@ void MapPlot::rebuild() {
         (a == 0 ? xAxis : yAxis)
             ->setLabel(QString::fromStdString(sweepAxisLabel(d.axes[a].parameter)));
     const std::size_t i = d.oscillators[slot];
+    // The period is the whole chain's; the other quantities are the oscillator's.
     scale_->axis()->setLabel(QString::fromStdString(sweepQuantityLabel(options_.quantity)) +
-                             QStringLiteral(", ") + oscillatorName(i));
+                             (options_.quantity == SweepQuantity::Period
+                                  ? QString()
+                                  : QStringLiteral(", ") + oscillatorName(i)));
     QVector<double> t, px, py;
     const QVector<QPointF> curve = predictionCurve();
     for (int k = 0; k < curve.size(); ++k) {

@@ -128,9 +128,7 @@ void SweepDock::buildForm(QWidget* panel) {
     threads_->setSpecialValueText(tr("all cores"));
     form->addRow(tr("Threads"), threads_);
     quantity_ = new QComboBox;
-    for (SweepQuantity q : {SweepQuantity::DtauMax, SweepQuantity::RMax, SweepQuantity::Range,
-                            SweepQuantity::Amplitude, SweepQuantity::DtauMaxNeighbour,
-                            SweepQuantity::RMaxNeighbour}) {
+    for (SweepQuantity q : kSweepQuantities) {
         quantity_->addItem(QString::fromStdString(sweepQuantityLabel(q)), static_cast<int>(q));
     }
     form->addRow(tr("Plot"), quantity_);

@@ -26,6 +26,8 @@ const char* sweepQuantityName(SweepQuantity q) {
             return "dtau_max_neighbour";
         case SweepQuantity::RMaxNeighbour:
             return "r_max_neighbour";
+        case SweepQuantity::Period:
+            return "period";
     }
     return "?";
 }
@@ -44,6 +46,8 @@ std::string sweepQuantityLabel(SweepQuantity q) {
             return typesetSymbols("Δτ_max/T (X_i vs X_i−1)");
         case SweepQuantity::RMaxNeighbour:
             return typesetSymbols("r_max (X_i vs X_i−1)");
+        case SweepQuantity::Period:
+            return "response period p (0: not periodic)";
     }
     return "";
 }
@@ -163,9 +167,7 @@ std::string sweepFigureTitle(const SweepDefinition& d) {
 }
 
 bool sweepQuantityFromName(const std::string& name, SweepQuantity& quantity) {
-    for (SweepQuantity q :
-         {SweepQuantity::DtauMax, SweepQuantity::RMax, SweepQuantity::Amplitude,
-          SweepQuantity::Range, SweepQuantity::DtauMaxNeighbour, SweepQuantity::RMaxNeighbour}) {
+    for (SweepQuantity q : kSweepQuantities) {
         if (name == sweepQuantityName(q)) {
             quantity = q;
             return true;
@@ -191,6 +193,8 @@ double cellQuantity(const SweepCell& cell, std::size_t slot, SweepQuantity q) {
             return o.dtauMaxNeighbour;
         case SweepQuantity::RMaxNeighbour:
             return o.rMaxNeighbour;
+        case SweepQuantity::Period:
+            return cell.response ? static_cast<double>(cell.response->period) : NAN;
     }
     return NAN;
 }

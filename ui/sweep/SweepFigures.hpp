@@ -12,8 +12,25 @@
 
 namespace chainlab::ui {
 
-// What a sweep or map plot shows for each oscillator of a cell.
-enum class SweepQuantity { DtauMax, RMax, Amplitude, Range, DtauMaxNeighbour, RMaxNeighbour };
+// What a sweep or map plot shows for each oscillator of a cell. Period is the cell's response
+// period p (the same for every oscillator; 0 for a response that is not periodic).
+enum class SweepQuantity {
+    DtauMax,
+    RMax,
+    Amplitude,
+    Range,
+    DtauMaxNeighbour,
+    RMaxNeighbour,
+    Period
+};
+// Every quantity, in the order the GUI lists them.
+constexpr SweepQuantity kSweepQuantities[] = {SweepQuantity::DtauMax,
+                                              SweepQuantity::RMax,
+                                              SweepQuantity::Range,
+                                              SweepQuantity::Amplitude,
+                                              SweepQuantity::DtauMaxNeighbour,
+                                              SweepQuantity::RMaxNeighbour,
+                                              SweepQuantity::Period};
 const char* sweepQuantityName(SweepQuantity quantity);   // "dtau_max", "r_max", ...
 std::string sweepQuantityLabel(SweepQuantity quantity);  // "Δτ_max/T (Xᵢ vs X₀)", ...
 bool sweepQuantityFromName(const std::string& name, SweepQuantity& quantity);

@@ -5,7 +5,9 @@
 // motion X_i = a_i cos(Ωτ + φ_i) exactly max a_i; a0 when larger, so that a chain at rest has a
 // scale) and, for p > 1, the p points of the cycle are at least 10 tolerances apart (closer ones
 // are a transient still spiralling into a shorter cycle). Otherwise: not settled while the
-// points still contract towards a cycle (or spiral into one), quasi-periodic when they do not;
+// points still contract towards a cycle (or spiral into one): their successor distances halve
+// over the points, or the exponential fitted to them falls by a fifth or more; quasi-periodic
+// when they do not;
 // telling chaos from quasi-periodicity needs the largest Lyapunov exponent, which the
 // classification takes when known.
 #pragma once
@@ -36,6 +38,7 @@ struct ResponseClassification {
     double scale = 0.0;            // A
     double tolerance = 0.0;        // the one applied (relative)
     double contraction = 1.0;      // successor distances, last third / first third of the points
+    double decayPerPeriod = 1.0;   // q of the exponential d_k ≈ d_0 q^k fitted to them
     double separation = INFINITY;  // closest two points of the last p-cycle / A (p > 1)
     std::optional<double> largestLyapunov;
 };
