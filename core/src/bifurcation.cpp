@@ -188,6 +188,7 @@ void runDirection(const BifurcationDefinition& d, const SweepParameter& paramete
         }
         cell.response = classifyResponse(section, d.classification);
         cell.status = CellStatus::Ok;
+        cell.endState = section.endState;
         carried = section.endState;
         reporter.report(cell);
     }
@@ -294,12 +295,167 @@ json bifurcationResultToJson(const BifurcationResult& result) {
                         {{"oscillator", oscillators[j]}, {"X", cell.X[j]}, {"V", cell.V[j]}});
                 }
                 c["points"] = points;
+                c["end_state"] = cell.endState;
             }
             cells.push_back(c);
         }
     }
     return {{"schema", 1},    {"kind", "chainlab-bifurcation"},     {"definition", definition},
             {"cells", cells}, {"wall_seconds", result.wallSeconds}, {"threads", result.threads}};
+}
+
+namespace {
+
+// A number of the document, NaN for null (how NaN and infinities are written) or absent.
+double numberOr(const json& j, const char* key, double fallback = kNotComputed) {
+    if (!j.is_object() || !j.contains(key) || !j[key].is_number()) return fallback;
+    return j[key].get<double>();
+}
+
+bool numbers(const json& j, std::vector<double>& out) {
+    if (!j.is_array()) return false;
+    out.clear();
+    for (const json& v : j) {
+        if (!v.is_number()) return false;
+        out.push_back(v.get<double>());
+    }
+    return true;
+}
+
+ResponseClassification classificationFromJson(const json& j) {
+    ResponseClassification c;
+    const std::string label = j.value("class", std::string());
+    if (label.rfind("period-", 0) == 0) {
+        c.kind = ResponseKind::Periodic;
+        c.period = j.value("period", 0);
+    } else if (label == "quasi-periodic") {
+        c.kind = ResponseKind::QuasiPeriodic;
+    } else if (label == "chaotic") {
+        c.kind = ResponseKind::Chaotic;
+    }
+    c.mismatch = numberOr(j, "mismatch");
+    c.tolerance = numberOr(j, "tolerance");
+    c.scale = numberOr(j, "amplitude_scale");
+    c.contraction = numberOr(j, "contraction");
+    if (j.contains("largest_lyapunov") && j["largest_lyapunov"].is_number()) {
+        c.largestLyapunov = j["largest_lyapunov"].get<double>();
+    }
+    return c;
+}
+
+Parsed<BifurcationResult> readResult(const json& j) {
+    Parsed<BifurcationResult> out;
+    auto fail = [&](const std::string& field, const std::string& message) {
+        out.problems.push_back({field, message});
+        return out;
+    };
+    if (!j.is_object() || j.value("kind", std::string()) != "chainlab-bifurcation") {
+        return fail("kind",
+                    "not a ChainLab bifurcation result (\"kind\": \"chainlab-bifurcation\")");
+    }
+    if (j.value("schema", 0) != 1) return fail("schema", "must be 1");
+    const json def = j.value("definition", json());
+    if (!def.is_object()) return fail("definition", "must be an object");
+    BifurcationResult r;
+    BifurcationDefinition& d = r.definition;
+    const Parsed<Scenario> base = scenarioFromJson(def.value("base", json()));
+    if (!base.ok()) {
+        for (const Problem& p : base.problems)
+            out.problems.push_back({"definition.base." + p.field, p.message});
+        return out;
+    }
+    d.base = *base.value;
+    d.parameter = def.value("parameter", std::string());
+    if (!numbers(def.value("values", json()), d.values)) {
+        return fail("definition.values", "must be an array of numbers");
+    }
+    if (!directionsFromName(def.value("direction", std::string()), d.directions)) {
+        return fail("definition.direction", "must be \"up\", \"down\" or \"both\"");
+    }
+    d.oscillators.clear();
+    for (const json& o : def.value("oscillators", json::array())) {
+        if (!o.is_number_unsigned() || o.get<std::size_t>() < 1) {
+            return fail("definition.oscillators", "must be oscillators 1..n");
+        }
+        d.oscillators.push_back(o.get<std::size_t>());
+    }
+    const json section = def.value("section", json::object());
+    d.section.transientPeriods = section.value("transient_periods", d.section.transientPeriods);
+    d.section.periods = section.value("periods", d.section.periods);
+    d.section.phase = section.value("phase", d.section.phase);
+    const json classification = def.value("classification", json::object());
+    d.classification.maxPeriod = classification.value("max_period", d.classification.maxPeriod);
+    d.classification.tolerance = classification.value("tolerance", d.classification.tolerance);
+    for (const Problem& p : validateBifurcation(d)) {
+        out.problems.push_back({"definition." + p.field, p.message});
+    }
+    if (!out.problems.empty()) return out;
+    const json cells = j.value("cells", json());
+    if (!cells.is_array()) return fail("cells", "must be an array");
+    const std::size_t n = d.base.size();
+    for (std::size_t k = 0; k < cells.size(); ++k) {
+        const json& c = cells[k];
+        const std::string field = "cells[" + std::to_string(k) + "]";
+        if (!c.is_object()) return fail(field, "must be an object");
+        BifurcationCell cell;
+        cell.value = numberOr(c, "value");
+        const std::string direction = c.value("direction", std::string());
+        if (direction != "up" && direction != "down") {
+            return fail(field + ".direction", "must be \"up\" or \"down\"");
+        }
+        cell.direction = direction == "up" ? SweepDirection::Up : SweepDirection::Down;
+        const std::string status = c.value("status", std::string());
+        bool known = false;
+        for (CellStatus s :
+             {CellStatus::Pending, CellStatus::Ok, CellStatus::Failed, CellStatus::Cancelled}) {
+            if (status == cellStatusName(s)) {
+                cell.status = s;
+                known = true;
+            }
+        }
+        if (!known) return fail(field + ".status", "unknown \"" + status + "\"");
+        cell.message = c.value("message", std::string());
+        cell.continued = c.value("continued", false);
+        if (cell.status == CellStatus::Ok) {
+            const json points = c.value("points", json());
+            if (!points.is_array() || points.size() != d.oscillators.size()) {
+                return fail(field + ".points", "needs one entry per oscillator");
+            }
+            for (const json& p : points) {
+                std::vector<double> X, V;
+                if (!p.is_object() || !numbers(p.value("X", json()), X) ||
+                    !numbers(p.value("V", json()), V) || X.size() != V.size()) {
+                    return fail(field + ".points", "needs arrays X and V of one length");
+                }
+                cell.X.push_back(std::move(X));
+                cell.V.push_back(std::move(V));
+            }
+            if (c.contains("end_state") &&
+                (!numbers(c["end_state"], cell.endState) || cell.endState.size() != 2 * n)) {
+                return fail(field + ".end_state",
+                            "must hold 2n = " + std::to_string(2 * n) + " numbers");
+            }
+            cell.response = classificationFromJson(c.value("classification", json::object()));
+        }
+        (cell.direction == SweepDirection::Up ? r.up : r.down).push_back(cell.value);
+        (cell.direction == SweepDirection::Up ? r.upCells : r.downCells).push_back(std::move(cell));
+    }
+    r.wallSeconds = numberOr(j, "wall_seconds", 0.0);
+    r.threads = j.value("threads", 1);
+    out.value = std::move(r);
+    return out;
+}
+
+}  // namespace
+
+Parsed<BifurcationResult> bifurcationResultFromJson(const json& j) {
+    try {
+        return readResult(j);
+    } catch (const json::exception& e) {  // a key of the wrong type
+        Parsed<BifurcationResult> out;
+        out.problems.push_back({"bifurcation", std::string("malformed: ") + e.what()});
+        return out;
+    }
 }
 
 }  // namespace chainlab

@@ -224,5 +224,83 @@ TEST(Bifurcation, CsvAndJsonHoldEveryPointOfEveryChosenOscillator) {
     EXPECT_TRUE(j["cells"][0]["classification"].contains("class"));
 }
 
+// A short chain not yet settled (a few periods of transient), so that consecutive periods differ
+// and the end state is not any section point.
+BifurcationDefinition unsettledChainSweep() {
+    BifurcationDefinition d;
+    d.base = basicScenario(3);
+    d.values = {2.0, 2.04, 2.08};
+    d.oscillators = {1, kLastOscillator};
+    d.section.transientPeriods = 3;
+    d.section.periods = 4;
+    return d;
+}
+
+TEST(Bifurcation, EachCellEndsInTheStateTheContinuedNextCellStartsFrom) {
+    const BifurcationDefinition d = unsettledChainSweep();
+    const BifurcationResult r = runBifurcation(d);
+    ASSERT_EQ(r.count(CellStatus::Ok), 6u);
+    const SweepParameter omega = *parseSweepParameter("Omega");
+    const std::size_t n = d.base.size();
+    for (const auto* cells : {&r.upCells, &r.downCells}) {
+        for (std::size_t c = 0; c + 1 < cells->size(); ++c) {
+            const BifurcationCell& cell = (*cells)[c];
+            const BifurcationCell& next = (*cells)[c + 1];
+            ASSERT_EQ(cell.endState.size(), 2 * n);
+            ASSERT_TRUE(next.continued);
+            // The next cell rerun by hand from this cell's end state gives its stored points.
+            Scenario s = d.base;
+            ASSERT_FALSE(applySweepParameter(s, omega, next.value));
+            s.initialX.assign(cell.endState.begin(), cell.endState.begin() + 3);
+            s.initialV.assign(cell.endState.begin() + 3, cell.endState.end());
+            const StroboscopicSection rerun = stroboscopicSection(s, d.section);
+            ASSERT_EQ(rerun.points(), next.X[0].size());
+            for (std::size_t j = 0; j < d.oscillators.size(); ++j) {
+                const std::size_t i = j == 0 ? 0 : n - 1;
+                for (std::size_t k = 0; k < rerun.points(); ++k) {
+                    EXPECT_NEAR(rerun.X(k, i), next.X[j][k], 1e-9) << c << " " << j << " " << k;
+                    EXPECT_NEAR(rerun.V(k, i), next.V[j][k], 1e-9) << c << " " << j << " " << k;
+                }
+            }
+            EXPECT_EQ(rerun.endState, next.endState);
+        }
+    }
+}
+
+TEST(Bifurcation, JsonReadsBackToTheSameResult) {
+    BifurcationDefinition d = unsettledChainSweep();
+    d.values.push_back(-1.0);  // Omega < 0: a failed cell with its message
+    const BifurcationResult r = runBifurcation(d);
+    ASSERT_EQ(r.count(CellStatus::Failed), 2u);
+    const nlohmann::json j = bifurcationResultToJson(r);
+    const Parsed<BifurcationResult> back = bifurcationResultFromJson(j);
+    ASSERT_TRUE(back.ok()) << toString(back.problems.front());
+    EXPECT_EQ(bifurcationCsv(*back.value), bifurcationCsv(r));
+    EXPECT_EQ(back.value->up, r.up);
+    EXPECT_EQ(back.value->down, r.down);
+    EXPECT_EQ(back.value->definition.oscillators, (std::vector<std::size_t>{1, 3}));
+    for (std::size_t c = 0; c < r.upCells.size(); ++c) {
+        const BifurcationCell& a = r.upCells[c];
+        const BifurcationCell& b = back.value->upCells[c];
+        EXPECT_EQ(b.status, a.status);
+        EXPECT_EQ(b.message, a.message);
+        EXPECT_EQ(b.continued, a.continued);
+        EXPECT_EQ(b.endState, a.endState);
+        EXPECT_EQ(responseLabel(b.response), responseLabel(a.response));
+    }
+    EXPECT_EQ(bifurcationResultToJson(*back.value), j);
+    // Damaged documents are refused by field.
+    nlohmann::json bad = j;
+    bad["cells"][1]["end_state"].erase(0);
+    EXPECT_EQ(bifurcationResultFromJson(bad).problems.at(0).field, "cells[1].end_state");
+    bad = j;
+    bad["definition"]["oscillators"] = {7};
+    EXPECT_EQ(bifurcationResultFromJson(bad).problems.at(0).field, "definition.oscillators");
+    bad = j;
+    bad["definition"]["direction"] = 3;
+    EXPECT_EQ(bifurcationResultFromJson(bad).problems.at(0).field, "bifurcation");
+    EXPECT_EQ(bifurcationResultFromJson(nlohmann::json::object()).problems.at(0).field, "kind");
+}
+
 }  // namespace
 }  // namespace chainlab

@@ -52,6 +52,9 @@ struct BifurcationCell {
     bool continued = false;  // started from the previous cell's end state
     // Per chosen oscillator j, the section's X and V: X[j][k], V[j][k].
     std::vector<std::vector<double>> X, V;
+    // The state [X_1..X_n, V_1..V_n] at the end of the cell, a whole number of periods: the next
+    // cell's start, and where a run of this cell's scenario continues in step. Empty unless ok.
+    std::vector<double> endState;
     ResponseClassification response;
 };
 
@@ -80,7 +83,10 @@ BifurcationResult runBifurcation(const BifurcationDefinition& definition,
 std::string bifurcationCsv(const BifurcationResult& result);
 
 // {"kind": "chainlab-bifurcation", "definition": {...}, "cells": [...]} with the base scenario
-// in scenario format, each cell with its status, class and points.
+// in scenario format, each cell with its status, class, points and end state.
 nlohmann::json bifurcationResultToJson(const BifurcationResult& result);
+// The result back (a saved session, an exported file): problems by field when the document is
+// not a bifurcation result or its definition is invalid.
+Parsed<BifurcationResult> bifurcationResultFromJson(const nlohmann::json& json);
 
 }  // namespace chainlab
