@@ -1,6 +1,7 @@
 #include "SweepDock.hpp"
 
 #include "BackgroundPriority.hpp"
+#include "DockForm.hpp"
 
 #include <QComboBox>
 #include <QDoubleSpinBox>
@@ -40,21 +41,6 @@ struct SweepDock::Run {
 namespace {
 
 const char* const kParameters[] = {"a0", "Omega", "alpha", "beta", "gamma", "mu", "eta", "n", "X0"};
-
-QString clock(double seconds) {
-    if (!std::isfinite(seconds)) return QStringLiteral("—");
-    const int s = static_cast<int>(std::lround(seconds));
-    return s < 3600 ? QStringLiteral("%1:%2").arg(s / 60).arg(s % 60, 2, 10, QChar('0'))
-                    : QStringLiteral("%1 h %2 min").arg(s / 3600).arg((s % 3600) / 60);
-}
-
-QDoubleSpinBox* numberBox(double value) {
-    auto* box = new QDoubleSpinBox;
-    box->setDecimals(5);
-    box->setRange(-1e6, 1e6);
-    box->setValue(value);
-    return box;
-}
 
 }  // namespace
 
@@ -319,7 +305,7 @@ void SweepDock::pollRun() {
                              .arg(result_.count(CellStatus::Ok))
                              .arg(result_.count(CellStatus::Failed))
                              .arg(result_.count(CellStatus::Cancelled))
-                             .arg(clock(result_.wallSeconds))
+                             .arg(durationText(result_.wallSeconds))
                              .arg(result_.threads));
         for (const SweepCell& c : result_.cells) {
             if (c.status == CellStatus::Failed) {
@@ -339,8 +325,8 @@ void SweepDock::pollRun() {
                          .arg(p.done)
                          .arg(p.total)
                          .arg(p.failed)
-                         .arg(clock(p.elapsedSeconds))
-                         .arg(clock(p.remainingSeconds)));
+                         .arg(durationText(p.elapsedSeconds))
+                         .arg(durationText(p.remainingSeconds)));
     replot();
 }
 

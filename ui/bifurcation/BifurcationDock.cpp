@@ -1,0 +1,606 @@
+#include "BifurcationDock.hpp"
+
+#include "BackgroundPriority.hpp"
+#include "DockForm.hpp"
+
+#include <QComboBox>
+#include <QDoubleSpinBox>
+#include <QFile>
+#include <QFileDialog>
+#include <QFormLayout>
+#include <QHBoxLayout>
+#include <QLabel>
+#include <QLineEdit>
+#include <QMenu>
+#include <QProgressBar>
+#include <QPushButton>
+#include <QSpinBox>
+#include <QSplitter>
+#include <QThread>
+#include <QVBoxLayout>
+#include <algorithm>
+#include <atomic>
+#include <cstdio>
+#include <mutex>
+#include <tuple>
+
+namespace chainlab::ui {
+
+// The worker: runBifurcation on a QThread; finished cells wait in `ready` until the GUI's poll
+// timer takes them (the GUI redraws on a timer, never per cell).
+struct BifurcationDock::Run {
+    BifurcationDefinition definition;
+    std::atomic<bool> cancel{false};
+    std::atomic<bool> done{false};
+    std::mutex mutex;
+    std::vector<BifurcationCell> ready;
+    SweepProgress progress;
+    BifurcationResult final;
+    QThread* thread = nullptr;
+    // Cells of each direction placed so far: a direction reports its cells in order.
+    std::size_t upPlaced = 0, downPlaced = 0;
+};
+
+namespace {
+
+// The parameters a continuation can follow (not n, which resizes the state, nor the initial
+// state, which is what is carried over), as parseSweepParameter names them.
+const char* const kParameters[] = {"Omega", "a0", "alpha", "beta", "gamma", "mu", "eta"};
+
+// Core's field names as the form labels them.
+std::string formField(const std::string& field) {
+    static const std::pair<const char*, const char*> names[] = {
+        {"param", "Parameter"},
+        {"values", "Values"},
+        {"oscillators", "Oscillators"},
+        {"--oscillators", "Oscillators"},
+        {"section.transient_periods", "Transient periods"},
+        {"section.periods", "Points per value"},
+        {"section.phase", "Section phase"}};
+    for (const auto& [core, label] : names) {
+        if (field == core) return label;
+    }
+    return field;
+}
+
+QString problemLines(const std::vector<Problem>& problems) {
+    QStringList lines;
+    for (const Problem& p : problems) lines << QString::fromStdString(toString(p));
+    return lines.join('\n');
+}
+
+// Writes through a sibling file renamed into place, so that a failed export leaves no half file.
+template <typename Save>
+bool saveAtomically(const QString& path, Save save) {
+    const QString partial = path + QStringLiteral(".partial");
+    if (!save(partial)) {
+        QFile::remove(partial);
+        return false;
+    }
+    return std::rename(QFile::encodeName(partial).constData(),
+                       QFile::encodeName(path).constData()) == 0;
+}
+
+}  // namespace
+
+BifurcationDock::BifurcationDock(QWidget* parent) : QDockWidget(tr("Bifurcation diagram"), parent) {
+    setObjectName(QStringLiteral("BifurcationDock"));
+    base_ = basicScenario(3);
+    auto* splitter = new QSplitter(Qt::Horizontal);
+    auto* panel = new QWidget;
+    buildForm(panel);
+    splitter->addWidget(panel);
+    plot_ = new BifurcationPlot;
+    plot_->setResult(&result_);
+    splitter->addWidget(plot_);
+    splitter->setStretchFactor(1, 1);
+    setWidget(splitter);
+    connect(plot_, &BifurcationPlot::cellClicked, this, &BifurcationDock::openCell);
+    poll_.setInterval(100);
+    connect(&poll_, &QTimer::timeout, this, &BifurcationDock::pollRun);
+    updateSpacing();
+}
+
+BifurcationDock::~BifurcationDock() {
+    if (run_ && run_->thread != nullptr) {
+        run_->cancel = true;
+        run_->thread->wait();
+        delete run_->thread;
+    }
+}
+
+void BifurcationDock::buildForm(QWidget* panel) {
+    auto* form = new QFormLayout;
+    parameter_ = new QComboBox;
+    for (const char* name : kParameters)
+        parameter_->addItem(QString::fromStdString(sweepAxisLabel(name)),
+                            QString::fromLatin1(name));
+    parameter_->setToolTip(
+        tr("The scenario parameter swept: Ω the exciter's frequency, a0 its "
+           "amplitude (Eq. 7); α, β, γ need a uniform chain; μ, η turn dry "
+           "friction on (Eq. 43)"));
+    form->addRow(tr("Parameter"), parameter_);
+    from_ = numberBox(1.9);
+    from_->setToolTip(
+        tr("The smallest value (the start of the sweep up, the end of the sweep down)"));
+    to_ = numberBox(2.3);
+    to_->setToolTip(tr("The largest value"));
+    auto* range = new QHBoxLayout;
+    range->addWidget(from_);
+    range->addWidget(new QLabel(QStringLiteral("…")));
+    range->addWidget(to_);
+    form->addRow(tr("From … to"), range);
+    spacing_ = new QComboBox;
+    spacing_->addItem(tr("step"), QStringLiteral("step"));
+    spacing_->addItem(tr("count"), QStringLiteral("count"));
+    spacing_->setToolTip(
+        tr("Space the values by a step (from, from + step, … up to to) or as a "
+           "number of evenly spaced values from … to"));
+    step_ = numberBox(0.02);
+    step_->setToolTip(tr("The distance between neighbouring values; must be positive"));
+    count_ = new QSpinBox;
+    count_->setRange(1, 100000);
+    count_->setValue(21);
+    count_->setToolTip(tr("How many evenly spaced values, the ends included"));
+    auto* spacing = new QHBoxLayout;
+    spacing->addWidget(spacing_);
+    spacing->addWidget(step_);
+    spacing->addWidget(count_);
+    form->addRow(tr("Values by"), spacing);
+    direction_ = new QComboBox;
+    for (auto d :
+         {BifurcationDirections::Both, BifurcationDirections::Up, BifurcationDirections::Down}) {
+        direction_->addItem(tr(directionsName(d)), QString::fromLatin1(directionsName(d)));
+    }
+    direction_->setToolTip(
+        tr("Sweep up (increasing values), down, or both ways in parallel: each "
+           "value starts from the end state of the previous one, so the two "
+           "directions follow different branches inside a hysteresis loop"));
+    form->addRow(tr("Direction"), direction_);
+    oscillators_ = new QLineEdit(QStringLiteral("n"));
+    oscillators_->setToolTip(
+        tr("Comma-separated oscillators i whose X_i are plotted, 1..n; \"n\" "
+           "(or \"last\") is the last one, e.g. \"1,n\""));
+    form->addRow(tr("Oscillators"), oscillators_);
+    transient_ = new QSpinBox;
+    transient_->setRange(0, 1000000);
+    transient_->setValue(200);
+    transient_->setSuffix(tr(" T"));
+    transient_->setToolTip(
+        tr("Periods T = 2π/Ω integrated at each value before the first section "
+           "point, for the response to settle on its branch"));
+    form->addRow(tr("Transient periods"), transient_);
+    points_ = new QSpinBox;
+    points_->setRange(1, 100000);
+    points_->setValue(32);
+    points_->setToolTip(
+        tr("Section points per value, one per period: a period-p response shows "
+           "p dots, a quasi-periodic or chaotic one a band"));
+    form->addRow(tr("Points per value"), points_);
+    phase_ = new QDoubleSpinBox;
+    phase_->setDecimals(3);
+    phase_->setRange(0.0, 0.999);
+    phase_->setSingleStep(0.05);
+    phase_->setToolTip(
+        tr("Where in the period the points are taken: τ_s/T in [0, 1), the "
+           "section at τ = τ_s + kT"));
+    form->addRow(tr("Section phase"), phase_);
+    runButton_ = new QPushButton(tr("Run"));
+    runButton_->setToolTip(tr("Compute the diagram in the background from the base scenario"));
+    cancelButton_ = new QPushButton(tr("Cancel"));
+    cancelButton_->setToolTip(tr("Stop the run at its next step; the cells done are kept"));
+    cancelButton_->setEnabled(false);
+    auto* exportButton = new QPushButton(tr("Export…"));
+    exportButton->setToolTip(
+        tr("The points as CSV, the whole result as JSON, the figure as PNG or "
+           "PDF"));
+    auto* exportMenu = new QMenu(exportButton);
+    for (const QString& kind : {QStringLiteral("CSV"), QStringLiteral("JSON"),
+                                QStringLiteral("PNG"), QStringLiteral("PDF")}) {
+        exportMenu->addAction(kind, this, [this, kind] { chooseAndExport(kind); });
+    }
+    exportButton->setMenu(exportMenu);
+    auto* buttons = new QHBoxLayout;
+    buttons->addWidget(runButton_);
+    buttons->addWidget(cancelButton_);
+    buttons->addWidget(exportButton);
+    progress_ = new QProgressBar;
+    progress_->setRange(0, 1);
+    progress_->setValue(0);
+    status_ = new QLabel(tr("Not run"));
+    status_->setWordWrap(true);
+    problems_ = new QLabel;
+    problems_->setWordWrap(true);
+    problems_->setStyleSheet(QStringLiteral("color: #b00020"));
+    auto* hint =
+        new QLabel(tr("Hover over a dot for its response; click it to open that state "
+                      "in the main window and run it."));
+    hint->setWordWrap(true);
+    auto* layout = new QVBoxLayout(panel);
+    layout->addLayout(form);
+    layout->addLayout(buttons);
+    layout->addWidget(progress_);
+    layout->addWidget(status_);
+    layout->addWidget(problems_);
+    layout->addWidget(hint);
+    layout->addStretch(1);
+    connect(spacing_, &QComboBox::currentIndexChanged, this, &BifurcationDock::updateSpacing);
+    connect(runButton_, &QPushButton::clicked, this, [this] { start(); });
+    connect(cancelButton_, &QPushButton::clicked, this, &BifurcationDock::cancel);
+}
+
+void BifurcationDock::updateSpacing() {
+    const bool byStep = spacing_->currentIndex() == 0;
+    step_->setVisible(byStep);
+    count_->setVisible(!byStep);
+}
+
+void BifurcationDock::setBaseScenario(const Scenario& scenario) {
+    base_ = scenario;
+}
+
+Parsed<BifurcationDefinition> BifurcationDock::definitionFromForm() const {
+    Parsed<BifurcationDefinition> out;
+    BifurcationDefinition d;
+    d.base = base_;
+    d.parameter = parameter_->currentData().toString().toStdString();
+    const double from = from_->value(), to = to_->value();
+    if (to < from) out.problems.push_back({"To", "must not be below From"});
+    if (spacing_->currentIndex() == 0) {
+        if (!(step_->value() > 0)) {
+            out.problems.push_back({"Step", "must be positive"});
+        } else if (to >= from) {
+            d.values = rangeValues(from, to, step_->value());
+            if (d.values.empty()) out.problems.push_back({"Step", "gives too many values"});
+        }
+    } else if (to >= from) {
+        const int count = count_->value();
+        for (int k = 0; k < count; ++k) {
+            d.values.push_back(count == 1 ? from : from + (to - from) * k / (count - 1));
+        }
+    }
+    directionsFromName(direction_->currentData().toString().toStdString(), d.directions);
+    const auto list = parseOscillatorList(oscillators_->text().trimmed().toStdString());
+    if (list.ok()) d.oscillators = *list.value;
+    for (const Problem& p : list.problems) out.problems.push_back({"Oscillators", p.message});
+    d.section.transientPeriods = transient_->value();
+    d.section.periods = points_->value();
+    d.section.phase = phase_->value();
+    if (out.problems.empty()) {
+        for (const Problem& p : validateBifurcation(d))
+            out.problems.push_back({formField(p.field), p.message});
+    }
+    if (out.problems.empty()) out.value = d;
+    return out;
+}
+
+void BifurcationDock::setDefinition(const BifurcationDefinition& d) {
+    base_ = d.base;
+    const int p = parameter_->findData(QString::fromStdString(d.parameter));
+    if (p >= 0) parameter_->setCurrentIndex(p);
+    if (!d.values.empty()) {
+        const auto [lo, hi] = std::minmax_element(d.values.begin(), d.values.end());
+        from_->setValue(*lo);
+        to_->setValue(*hi);
+        count_->setValue(static_cast<int>(d.values.size()));
+        if (d.values.size() > 1) step_->setValue((*hi - *lo) / double(d.values.size() - 1));
+        spacing_->setCurrentIndex(1);
+    }
+    direction_->setCurrentIndex(
+        direction_->findData(QString::fromLatin1(directionsName(d.directions))));
+    QStringList labels;
+    for (std::size_t i : d.oscillators)
+        labels << (i == kLastOscillator ? QStringLiteral("n") : QString::number(i));
+    oscillators_->setText(labels.join(','));
+    transient_->setValue(d.section.transientPeriods);
+    points_->setValue(d.section.periods);
+    phase_->setValue(d.section.phase);
+}
+
+bool BifurcationDock::start() {
+    if (isRunning()) return false;
+    const Parsed<BifurcationDefinition> d = definitionFromForm();
+    problems_->clear();
+    if (!d.ok()) {
+        problems_->setText(problemLines(d.problems));
+        return false;
+    }
+    if (run_ && run_->thread != nullptr) {
+        run_->thread->wait();
+        delete run_->thread;
+    }
+    run_ = std::make_unique<Run>();
+    run_->definition = *d.value;
+    // Every cell pending, in the order each direction runs them, so the diagram fills in.
+    result_ = BifurcationResult{};
+    result_.definition = *d.value;
+    std::vector<double> sorted = d.value->values;
+    std::sort(sorted.begin(), sorted.end());
+    if (d.value->directions != BifurcationDirections::Down) result_.up = sorted;
+    if (d.value->directions != BifurcationDirections::Up)
+        result_.down.assign(sorted.rbegin(), sorted.rend());
+    for (auto [values, cells, direction] :
+         {std::tuple{&result_.up, &result_.upCells, SweepDirection::Up},
+          {&result_.down, &result_.downCells, SweepDirection::Down}}) {
+        for (double v : *values) {
+            BifurcationCell cell;
+            cell.value = v;
+            cell.direction = direction;
+            cells->push_back(cell);
+        }
+    }
+    Run* run = run_.get();
+    run->thread = QThread::create([run] {
+        lowerThreadPriority(BackgroundWork::Simulation);
+        BifurcationOptions options;
+        options.cancel = &run->cancel;
+        options.onCell = [run](const BifurcationCell& cell, const SweepProgress& p) {
+            std::lock_guard<std::mutex> lock(run->mutex);
+            run->ready.push_back(cell);
+            run->progress = p;
+        };
+        BifurcationResult r = runBifurcation(run->definition, options);
+        std::lock_guard<std::mutex> lock(run->mutex);
+        run->final = std::move(r);
+        run->done = true;
+    });
+    const std::size_t total = result_.upCells.size() + result_.downCells.size();
+    progress_->setRange(0, static_cast<int>(total));
+    progress_->setValue(0);
+    status_->setText(tr("Starting %1 cells…").arg(total));
+    runButton_->setEnabled(false);
+    cancelButton_->setEnabled(true);
+    plot_->forgetUserView();
+    plot_->rebuild();
+    run->thread->start();
+    poll_.start();
+    return true;
+}
+
+void BifurcationDock::cancel() {
+    if (run_) run_->cancel = true;
+}
+
+bool BifurcationDock::isRunning() const {
+    return run_ && run_->thread != nullptr && !run_->done;
+}
+
+void BifurcationDock::pollRun() {
+    if (!run_) return;
+    std::vector<BifurcationCell> ready;
+    SweepProgress p;
+    bool done = false;
+    {
+        std::lock_guard<std::mutex> lock(run_->mutex);
+        ready.swap(run_->ready);
+        p = run_->progress;
+        done = run_->done;
+    }
+    if (done) {
+        finishRun();
+        return;
+    }
+    for (BifurcationCell& cell : ready) {
+        const bool up = cell.direction == SweepDirection::Up;
+        std::vector<BifurcationCell>& cells = up ? result_.upCells : result_.downCells;
+        std::size_t& placed = up ? run_->upPlaced : run_->downPlaced;
+        if (placed < cells.size()) cells[placed++] = std::move(cell);
+    }
+    if (ready.empty()) return;
+    progress_->setValue(static_cast<int>(p.done));
+    status_->setText(tr("%1 / %2 cells, %3 failed — elapsed %4, remaining ~%5")
+                         .arg(p.done)
+                         .arg(p.total)
+                         .arg(p.failed)
+                         .arg(durationText(p.elapsedSeconds))
+                         .arg(durationText(p.remainingSeconds)));
+    plot_->rebuild();
+}
+
+void BifurcationDock::finishRun() {
+    run_->thread->wait();
+    result_ = std::move(run_->final);
+    poll_.stop();
+    runButton_->setEnabled(true);
+    cancelButton_->setEnabled(false);
+    status_->setText(tr("%1 ok, %2 failed, %3 cancelled in %4")
+                         .arg(result_.count(CellStatus::Ok))
+                         .arg(result_.count(CellStatus::Failed))
+                         .arg(result_.count(CellStatus::Cancelled))
+                         .arg(durationText(result_.wallSeconds)));
+    progress_->setValue(progress_->maximum());
+    showFailures();
+    plot_->rebuild();
+    emit finished();
+}
+
+void BifurcationDock::showFailures() {
+    QStringList lines;
+    std::size_t failed = 0;
+    const int cells = static_cast<int>(result_.upCells.size() + result_.downCells.size());
+    for (int index = 0; index < cells; ++index) {
+        if (plot_->cell(index)->status != CellStatus::Failed) continue;
+        if (++failed <= 3) lines << plot_->cellDescription(index);
+    }
+    if (failed > 3) lines << tr("… and %1 more").arg(failed - 3);
+    problems_->setText(failed == 0 ? QString()
+                                   : tr("%1 failed:\n%2").arg(failed).arg(lines.join('\n')));
+}
+
+void BifurcationDock::setResult(const BifurcationResult& result) {
+    if (isRunning()) return;
+    result_ = result;
+    setDefinition(result.definition);
+    const std::size_t total = result_.upCells.size() + result_.downCells.size();
+    progress_->setRange(0, std::max(1, static_cast<int>(total)));
+    progress_->setValue(
+        static_cast<int>(result_.count(CellStatus::Ok) + result_.count(CellStatus::Failed)));
+    status_->setText(tr("Loaded: %1 ok, %2 failed of %3 cells")
+                         .arg(result_.count(CellStatus::Ok))
+                         .arg(result_.count(CellStatus::Failed))
+                         .arg(total));
+    showFailures();
+    plot_->forgetUserView();
+    plot_->rebuild();
+}
+
+QString BifurcationDock::statusText() const {
+    return status_->text();
+}
+
+QString BifurcationDock::problemsText() const {
+    return problems_->text();
+}
+
+void BifurcationDock::openCell(int index) {
+    const BifurcationCell* cell = plot_->cell(index);
+    if (cell == nullptr) return;
+    const BifurcationDefinition& d = result_.definition;
+    const std::size_t n = d.base.size();
+    if (cell->status != CellStatus::Ok || cell->endState.size() != 2 * n) {
+        problems_->setText(tr("%1: no end state to open").arg(plot_->cellDescription(index)));
+        return;
+    }
+    Scenario s = d.base;
+    const std::optional<SweepParameter> p = parseSweepParameter(d.parameter);
+    if (!p) return;
+    if (const std::optional<Problem> problem = applySweepParameter(s, *p, cell->value)) {
+        problems_->setText(QString::fromStdString(toString(*problem)));
+        return;
+    }
+    s.initialX.assign(cell->endState.begin(), cell->endState.begin() + static_cast<long>(n));
+    s.initialV.assign(cell->endState.begin() + static_cast<long>(n), cell->endState.end());
+    s.title = (d.base.title.empty() ? std::string("Bifurcation diagram") : d.base.title) + " — " +
+              plot_->cellDescription(index).toStdString() + " branch";
+    emit openScenarioRequested(s);
+}
+
+nlohmann::json BifurcationDock::formToJson() const {
+    return {{"parameter", parameter_->currentData().toString().toStdString()},
+            {"from", from_->value()},
+            {"to", to_->value()},
+            {"spacing", spacing_->currentData().toString().toStdString()},
+            {"step", step_->value()},
+            {"count", count_->value()},
+            {"direction", direction_->currentData().toString().toStdString()},
+            {"oscillators", oscillators_->text().toStdString()},
+            {"transient_periods", transient_->value()},
+            {"points", points_->value()},
+            {"phase", phase_->value()}};
+}
+
+void BifurcationDock::formFromJson(const nlohmann::json& form) {
+    if (!form.is_object()) return;
+    auto number = [&](const char* key, auto* box) {
+        if (form.contains(key) && form[key].is_number()) box->setValue(form[key].get<double>());
+    };
+    auto choice = [&](const char* key, QComboBox* box) {
+        if (!form.contains(key) || !form[key].is_string()) return;
+        const int k = box->findData(QString::fromStdString(form[key].get<std::string>()));
+        if (k >= 0) box->setCurrentIndex(k);
+    };
+    choice("parameter", parameter_);
+    number("from", from_);
+    number("to", to_);
+    choice("spacing", spacing_);
+    number("step", step_);
+    if (form.contains("count") && form["count"].is_number_integer())
+        count_->setValue(form["count"].get<int>());
+    choice("direction", direction_);
+    if (form.contains("oscillators") && form["oscillators"].is_string())
+        oscillators_->setText(QString::fromStdString(form["oscillators"].get<std::string>()));
+    if (form.contains("transient_periods") && form["transient_periods"].is_number_integer())
+        transient_->setValue(form["transient_periods"].get<int>());
+    if (form.contains("points") && form["points"].is_number_integer())
+        points_->setValue(form["points"].get<int>());
+    number("phase", phase_);
+}
+
+nlohmann::json BifurcationDock::toJson() const {
+    nlohmann::json j = {{"form", formToJson()}, {"base", scenarioToJson(base_)}};
+    const bool any = !result_.upCells.empty() || !result_.downCells.empty();
+    j["result"] = any ? bifurcationResultToJson(result_) : nlohmann::json();
+    return j;
+}
+
+bool BifurcationDock::fromJson(const nlohmann::json& j, QString* error) {
+    if (!j.is_object()) {
+        if (error) *error = tr("bifurcation state must be an object");
+        return false;
+    }
+    // Everything is read before anything is replaced: a bad part leaves the dock as it was.
+    std::optional<Scenario> base;
+    if (j.contains("base")) {
+        const Parsed<Scenario> b = scenarioFromJson(j["base"]);
+        if (!b.ok()) {
+            if (error) *error = tr("base: %1").arg(problemLines(b.problems));
+            return false;
+        }
+        base = *b.value;
+    }
+    std::optional<BifurcationResult> result;
+    if (j.contains("result") && !j["result"].is_null()) {
+        const Parsed<BifurcationResult> r = bifurcationResultFromJson(j["result"]);
+        if (!r.ok()) {
+            if (error) *error = problemLines(r.problems);
+            return false;
+        }
+        result = *r.value;
+    }
+    if (isRunning()) {
+        if (error) *error = tr("a bifurcation diagram is being computed");
+        return false;
+    }
+    if (result) setResult(*result);
+    if (base) base_ = *base;
+    formFromJson(j.value("form", nlohmann::json()));
+    return true;
+}
+
+bool BifurcationDock::exportCsv(const QString& path, QString* error) const {
+    std::string message;
+    if (writeFileAtomically(QFile::encodeName(path).toStdString(), bifurcationCsv(result_),
+                            &message))
+        return true;
+    if (error) *error = QString::fromStdString(message);
+    return false;
+}
+
+bool BifurcationDock::exportJson(const QString& path, QString* error) const {
+    std::string message;
+    if (writeFileAtomically(QFile::encodeName(path).toStdString(),
+                            bifurcationResultToJson(result_).dump(1) + "\n", &message))
+        return true;
+    if (error) *error = QString::fromStdString(message);
+    return false;
+}
+
+bool BifurcationDock::exportPng(const QString& path) const {
+    return saveAtomically(path, [this](const QString& p) { return plot_->savePng(p, 1200, 800); });
+}
+
+bool BifurcationDock::exportPdf(const QString& path) const {
+    return saveAtomically(path, [this](const QString& p) { return plot_->savePdf(p, 1200, 800); });
+}
+
+void BifurcationDock::chooseAndExport(const QString& kind) {
+    const QString suffix = kind.toLower();
+    const QString path = QFileDialog::getSaveFileName(
+        this, tr("Export bifurcation diagram as %1").arg(kind),
+        QStringLiteral("bifurcation.") + suffix, QStringLiteral("%1 (*.%2)").arg(kind, suffix));
+    if (path.isEmpty()) return;
+    QString error;
+    bool ok = false;
+    if (kind == QLatin1String("CSV"))
+        ok = exportCsv(path, &error);
+    else if (kind == QLatin1String("JSON"))
+        ok = exportJson(path, &error);
+    else if (kind == QLatin1String("PNG"))
+        ok = exportPng(path);
+    else
+        ok = exportPdf(path);
+    problems_->setText(ok ? QString()
+                          : tr("Export failed: %1").arg(error.isEmpty() ? path : error));
+}
+
+}  // namespace chainlab::ui
