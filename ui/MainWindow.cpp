@@ -34,6 +34,9 @@
 #ifdef CHAINLAB_HAVE_SWEEPUI
 #include "SweepDock.hpp"
 #endif
+#ifdef CHAINLAB_HAVE_BIFURCATIONUI
+#include "BifurcationDock.hpp"
+#endif
 
 namespace chainlab::ui {
 
@@ -220,6 +223,14 @@ void MainWindow::buildDocks() {
     connect(sweep, &SweepDock::openScenarioRequested, this, &MainWindow::openScenario);
     sweepDock_ = sweep;
 #endif
+#ifdef CHAINLAB_HAVE_BIFURCATIONUI
+    auto* bifurcation = new BifurcationDock(this);
+    addDockWidget(Qt::BottomDockWidgetArea, bifurcation);
+    bifurcation->hide();
+    // A clicked dot opens its cell's state here, ready to run on.
+    connect(bifurcation, &BifurcationDock::openScenarioRequested, this, &MainWindow::openScenario);
+    bifurcationDock_ = bifurcation;
+#endif
     resizeDocks({params, chain}, {380, 1000}, Qt::Horizontal);
 }
 
@@ -238,6 +249,15 @@ void MainWindow::buildActions() {
         sweep->show();
         sweep->raise();
     });
+#endif
+#ifdef CHAINLAB_HAVE_BIFURCATIONUI
+    QAction* bifurcation = analysisMenu_->addAction(tr("Bifurcation diagram…"), this, [this] {
+        auto* dock = static_cast<BifurcationDock*>(bifurcationDock_);
+        if (!dock->isRunning()) dock->setBaseScenario(panel_->scenario());
+        dock->show();
+        dock->raise();
+    });
+    bifurcation->setShortcut(QKeySequence(QStringLiteral("Ctrl+B")));
 #endif
 
     fileMenu_->addAction(tr("&Open session or scenario…"), QKeySequence::Open, this,

@@ -160,7 +160,8 @@ class MainWindow : public QMainWindow {
     ModesPlot* modes_ = nullptr;
     std::vector<PlotBase*> plots_;
     std::vector<QDockWidget*> plotDocks_;
-    QDockWidget* sweepDock_ = nullptr;  // ui/sweep's SweepDock when it is built
+    QDockWidget* sweepDock_ = nullptr;        // ui/sweep's SweepDock when it is built
+    QDockWidget* bifurcationDock_ = nullptr;  // ui/bifurcation's BifurcationDock, likewise
     QMenu* fileMenu_ = nullptr;
     QMenu* recentMenu_ = nullptr;
     QMenu* runMenu_ = nullptr;

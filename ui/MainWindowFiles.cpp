@@ -26,6 +26,9 @@
 #ifdef CHAINLAB_HAVE_SWEEPUI
 #include "SweepDock.hpp"
 #endif
+#ifdef CHAINLAB_HAVE_BIFURCATIONUI
+#include "BifurcationDock.hpp"
+#endif
 #include "chainview/ChainView.hpp"
 
 namespace chainlab::ui {
@@ -143,6 +146,11 @@ Session MainWindow::currentSession() const {
     const auto* sweep = static_cast<const SweepDock*>(sweepDock_);
     if (sweep != nullptr && !sweep->result().cells.empty()) s.sweep = sweep->toJson();
 #endif
+#ifdef CHAINLAB_HAVE_BIFURCATIONUI
+    const auto* bifurcation = static_cast<const BifurcationDock*>(bifurcationDock_);
+    if (bifurcation != nullptr && bifurcation->result().count(CellStatus::Ok) > 0)
+        s.bifurcation = bifurcation->toJson();
+#endif
     return s;
 }
 
@@ -167,6 +175,16 @@ bool MainWindow::openSessionFile(const QString& path, QString* error) {
         QString sweepError;
         if (!static_cast<SweepDock*>(sweepDock_)->fromJson(parsed.value->sweep, &sweepError)) {
             if (error) *error = tr("sweep: %1").arg(sweepError);
+            return false;
+        }
+    }
+#endif
+#ifdef CHAINLAB_HAVE_BIFURCATIONUI
+    if (bifurcationDock_ != nullptr && !parsed.value->bifurcation.is_null()) {
+        QString message;
+        auto* dock = static_cast<BifurcationDock*>(bifurcationDock_);
+        if (!dock->fromJson(parsed.value->bifurcation, &message)) {
+            if (error) *error = tr("bifurcation: %1").arg(message);
             return false;
         }
     }

@@ -17,6 +17,7 @@ nlohmann::json sessionToJson(const Session& session) {
     nlohmann::json j = {
         {"schema", kSessionSchema}, {"scenario", scenarioToJson(session.scenario)}, {"view", view}};
     if (!session.sweep.is_null()) j["sweep"] = session.sweep;
+    if (!session.bifurcation.is_null()) j["bifurcation"] = session.bifurcation;
     return j;
 }
 
@@ -45,7 +46,8 @@ Parsed<Session> sessionFromJson(const nlohmann::json& json) {
     }
     for (const auto& [key, value] : json.items()) {
         (void)value;
-        if (key != "schema" && key != "scenario" && key != "view" && key != "sweep")
+        if (key != "schema" && key != "scenario" && key != "view" && key != "sweep" &&
+            key != "bifurcation")
             problem(key, "unknown key");
     }
     if (!json.contains("scenario")) {
@@ -98,6 +100,12 @@ Parsed<Session> sessionFromJson(const nlohmann::json& json) {
             session.sweep = json["sweep"];
         else
             problem("sweep", "must be an object");
+    }
+    if (json.contains("bifurcation")) {
+        if (json["bifurcation"].is_object())
+            session.bifurcation = json["bifurcation"];
+        else
+            problem("bifurcation", "must be an object");
     }
     if (result.problems.empty()) result.value = session;
     return result;

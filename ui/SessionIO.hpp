@@ -1,7 +1,8 @@
 // Session files (.chainlab): JSON {"schema": 1, "scenario": <core scenario document>,
-// "view": {...}, "sweep": {...}}; "sweep" (optional) is the sweep/map dock's own document,
-// checked by the dock when it is loaded. The scenario goes through core io (scenarioToJson /
-// scenarioFromJson, strict), the view settings are checked here; files are written atomically.
+// "view": {...}, "sweep": {...}, "bifurcation": {...}}; "sweep" and "bifurcation" (optional)
+// are the sweep/map and bifurcation docks' own documents, checked by the dock when loaded. The
+// scenario goes through core io (scenarioToJson / scenarioFromJson, strict), the view settings are
+// checked here; files are written atomically.
 #pragma once
 
 #include <QString>
@@ -31,7 +32,8 @@ struct ViewSettings {
 struct Session {
     Scenario scenario;
     ViewSettings view;
-    nlohmann::json sweep;  // null when there is none
+    nlohmann::json sweep;        // null when there is none
+    nlohmann::json bifurcation;  // the bifurcation dock's document, likewise
 };
 
 nlohmann::json sessionToJson(const Session& session);
