@@ -224,6 +224,19 @@ void BifurcationDock::buildForm(QWidget* panel) {
     layout->addWidget(problems_);
     layout->addWidget(hint);
     layout->addStretch(1);
+    // Named for tests and scripts, as the form labels them.
+    const std::pair<QWidget*, const char*> names[] = {{parameter_, "parameter"},
+                                                      {from_, "from"},
+                                                      {to_, "to"},
+                                                      {spacing_, "spacing"},
+                                                      {step_, "step"},
+                                                      {count_, "count"},
+                                                      {direction_, "direction"},
+                                                      {oscillators_, "oscillators"},
+                                                      {transient_, "transient"},
+                                                      {points_, "points"},
+                                                      {phase_, "phase"}};
+    for (const auto& [widget, name] : names) widget->setObjectName(QString::fromLatin1(name));
     connect(spacing_, &QComboBox::currentIndexChanged, this, &BifurcationDock::updateSpacing);
     connect(runButton_, &QPushButton::clicked, this, [this] { start(); });
     connect(cancelButton_, &QPushButton::clicked, this, &BifurcationDock::cancel);
