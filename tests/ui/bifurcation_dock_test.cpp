@@ -3,7 +3,10 @@
 // that cell's state, bad input refused at the form, cancel, the session round trip, and the
 // main window's menu entry.
 #include <QAction>
+#include <QDir>
 #include <QDoubleSpinBox>
+#include <QFile>
+#include <QImage>
 #include <QLineEdit>
 #include <QMenu>
 #include <QSignalSpy>
@@ -261,6 +264,35 @@ class BifurcationDockTest : public QObject {
         QVERIFY(!restored.fromJson(bad, &error));
         QVERIFY2(error.contains(QStringLiteral("cells[0].end_state")), qPrintable(error));
         QCOMPARE(bifurcationCsv(restored.result()), bifurcationCsv(dock.result()));
+    }
+
+    void exportsAndReloads() {
+        BifurcationDock dock;
+        dock.setDefinition(smallChainDiagram());
+        QVERIFY(runToEnd(dock));
+        QTemporaryDir dir;
+        const QString csv = dir.filePath(QStringLiteral("b.csv"));
+        const QString json = dir.filePath(QStringLiteral("b.json"));
+        const QString png = dir.filePath(QStringLiteral("b.png"));
+        const QString pdf = dir.filePath(QStringLiteral("b.pdf"));
+        QString error;
+        QVERIFY2(dock.exportCsv(csv, &error), qPrintable(error));
+        QVERIFY2(dock.exportJson(json, &error), qPrintable(error));
+        QVERIFY(dock.exportPng(png));
+        QVERIFY(dock.exportPdf(pdf));
+        QFile csvFile(csv);
+        QVERIFY(csvFile.open(QIODevice::ReadOnly));
+        QCOMPARE(csvFile.readAll().toStdString(), bifurcationCsv(dock.result()));
+        QCOMPARE(QImage(png).width(), 1200);
+        QFile pdfFile(pdf);
+        QVERIFY(pdfFile.open(QIODevice::ReadOnly));
+        QVERIFY(pdfFile.read(4) == "%PDF");
+        QCOMPARE(QDir(dir.path()).entryList(QDir::Files).size(), 4);  // no partial files left
+        BifurcationDock loaded;
+        QVERIFY2(loaded.loadJson(json, &error), qPrintable(error));
+        QCOMPARE(bifurcationCsv(loaded.result()), bifurcationCsv(dock.result()));
+        QVERIFY(!loaded.loadJson(csv, &error));
+        QVERIFY2(error.startsWith(QStringLiteral("kind:")), qPrintable(error));
     }
 
     void theMainWindowOpensTheDockAndKeepsItInTheSession() {

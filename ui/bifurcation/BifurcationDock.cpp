@@ -199,6 +199,13 @@ void BifurcationDock::buildForm(QWidget* panel) {
                                 QStringLiteral("PNG"), QStringLiteral("PDF")}) {
         exportMenu->addAction(kind, this, [this, kind] { chooseAndExport(kind); });
     }
+    exportMenu->addAction(tr("Load results (JSON)…"), this, [this] {
+        const QString path = QFileDialog::getOpenFileName(this, tr("Load a bifurcation diagram"),
+                                                          QString(), tr("JSON (*.json)"));
+        if (path.isEmpty()) return;
+        QString error;
+        if (!loadJson(path, &error)) problems_->setText(error);
+    });
     exportButton->setMenu(exportMenu);
     auto* buttons = new QHBoxLayout;
     buttons->addWidget(runButton_);
@@ -586,6 +593,26 @@ bool BifurcationDock::exportJson(const QString& path, QString* error) const {
         return true;
     if (error) *error = QString::fromStdString(message);
     return false;
+}
+
+bool BifurcationDock::loadJson(const QString& path, QString* error) {
+    std::string message;
+    const std::optional<std::string> text =
+        readTextFile(QFile::encodeName(path).toStdString(), &message);
+    if (!text) {
+        if (error) *error = QString::fromStdString(message);
+        return false;
+    }
+    const nlohmann::json j = nlohmann::json::parse(*text, nullptr, false);
+    const Parsed<BifurcationResult> r = bifurcationResultFromJson(j);
+    if (!r.ok() || isRunning()) {
+        if (error)
+            *error =
+                r.ok() ? tr("a bifurcation diagram is being computed") : problemLines(r.problems);
+        return false;
+    }
+    setResult(*r.value);
+    return true;
 }
 
 bool BifurcationDock::exportPng(const QString& path) const {

@@ -55,6 +55,8 @@ class BifurcationDock : public QDockWidget {
 
     bool exportCsv(const QString& path, QString* error = nullptr) const;
     bool exportJson(const QString& path, QString* error = nullptr) const;
+    // Shows a result exported as JSON (here or by `chainlab-cli bifurcation --json`).
+    bool loadJson(const QString& path, QString* error = nullptr);
     bool exportPng(const QString& path) const;
     bool exportPdf(const QString& path) const;
 
