@@ -38,13 +38,15 @@ QUrl withoutFragment(QUrl url) {
 
 struct ViewSection {
     const char* objectName;  // as MainWindow and SweepDock name their docks and bars
-    const char* section;
+    const char* section;     // a section number, or a heading's anchor (a subsection)
 };
 constexpr ViewSection kViewSections[] = {
-    {"ParametersDock", "5.2"}, {"ChainViewDock", "5.3"},   {"TimeSeriesDock", "5.4"},
-    {"PhaseDock", "5.5"},      {"CorrelationDock", "5.6"}, {"SlowFlowDock", "5.7"},
-    {"ModesDock", "5.8"},      {"OscillatorsDock", "5.9"}, {"NotesDock", "5.9"},
-    {"SweepDock", "5.10"},     {"RunToolBar", "5.11"},
+    {"ParametersDock", "5.2"},  {"ChainViewDock", "5.3"},
+    {"TimeSeriesDock", "5.4"},  {"PhaseDock", "5.5"},
+    {"CorrelationDock", "5.6"}, {"SlowFlowDock", "5.7"},
+    {"ModesDock", "5.8"},       {"OscillatorsDock", "5.9"},
+    {"NotesDock", "5.9"},       {"SweepDock", "5.10"},
+    {"RunToolBar", "5.11"},     {"BifurcationDock", "bifurcation-diagram"},
 };
 
 }  // namespace
