@@ -158,6 +158,25 @@ class BifurcationDockTest : public QObject {
         for (std::size_t k = 0; k < 8; ++k) QVERIFY(std::fabs(yUp0[k] - yDown0[k]) < 1e-6);
     }
 
+    void failedCellsAreNamedUnderTheForm() {
+        BifurcationDock dock;
+        BifurcationDefinition d = smallChainDiagram();
+        d.parameter = "a0";
+        d.values = {-0.1, 0.3};  // a0 < 0 cannot run; the other value goes on
+        dock.setDefinition(d);
+        QVERIFY(runToEnd(dock));
+        QCOMPARE(dock.result().count(CellStatus::Failed), std::size_t{2});
+        QCOMPARE(dock.result().count(CellStatus::Ok), std::size_t{2});
+        QVERIFY2(dock.problemsText().startsWith(QStringLiteral("2 failed:\na0 = -0.1, up: failed: "
+                                                               "excitation.a0")),
+                 qPrintable(dock.problemsText()));
+        // A failed cell has no dots and opens nothing.
+        QSignalSpy opened(&dock, &BifurcationDock::openScenarioRequested);
+        dock.openCell(0);
+        QCOMPARE(opened.count(), 0);
+        QCOMPARE(dock.plot()->graph(0)->data()->size(), 4);
+    }
+
     void aClickOnADotOpensThatCellsState() {
         BifurcationDock dock;
         dock.setDefinition(smallChainDiagram());

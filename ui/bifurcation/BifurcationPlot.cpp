@@ -65,8 +65,7 @@ void BifurcationPlot::rebuild() {
     const BifurcationDefinition& d = result_->definition;
     title_->setText(QString::fromStdString(bifurcationFigureTitle(d)));
     xAxis->setLabel(QString::fromStdString(sweepAxisLabel(d.parameter)));
-    yAxis->setLabel(
-        QString::fromStdString(typesetSymbols("X_i at τ_s + kT (stroboscopic section)")));
+    yAxis->setLabel(tr("Xᵢ at τ = τₛ + kT (stroboscopic section)"));
     const QCPScatterStyle::ScatterShape shapes[] = {
         QCPScatterStyle::ssDisc, QCPScatterStyle::ssCross, QCPScatterStyle::ssTriangle,
         QCPScatterStyle::ssSquare, QCPScatterStyle::ssDiamond};
@@ -79,7 +78,15 @@ void BifurcationPlot::rebuild() {
             QCPGraph* graph = addGraph();
             graph->setLineStyle(QCPGraph::lsNone);
             graph->setPen(QPen(colour, 1.2));
-            graph->setScatterStyle(QCPScatterStyle(shapes[slot % 5], colour, colour, 4.0));
+            // Up as open marks around down's filled ones: where the branches agree both show.
+            const QCPScatterStyle::ScatterShape shape = shapes[slot % 5];
+            if (direction == SweepDirection::Up) {
+                graph->setScatterStyle(QCPScatterStyle(
+                    shape == QCPScatterStyle::ssDisc ? QCPScatterStyle::ssCircle : shape, colour,
+                    Qt::white, 7.5));
+            } else {
+                graph->setScatterStyle(QCPScatterStyle(shape, colour, colour, 4.0));
+            }
             graph->setName(oscillatorName(resolved(d.oscillators[slot], d.base.size())) + ' ' +
                            QString::fromLatin1(directionName(direction)));
             QVector<double> x, y;

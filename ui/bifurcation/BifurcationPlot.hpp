@@ -1,7 +1,8 @@
 // The bifurcation diagram: the section points X_i of every cell against the swept parameter,
 // as dots, one graph per chosen oscillator and direction. The directions are told apart by
-// colour (up and down, two Okabe–Ito colours of the Palette), the oscillators by the dot's
-// shape, so that the hysteresis loop between the two jumps shows as two colours side by side.
+// colour (up and down, two Okabe–Ito colours of the Palette) and mark (up open and larger, down
+// filled inside it, so both show where the branches agree), the oscillators by the mark's shape:
+// the hysteresis loop between the two jumps shows as two colours side by side.
 // Hovering over a dot names its cell (value, direction, response class); clicking one reports
 // the cell (ClickToCell: a drag pans, a double-click resets the view).
 #pragma once
