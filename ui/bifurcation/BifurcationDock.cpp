@@ -220,7 +220,7 @@ void BifurcationDock::buildForm(QWidget* panel) {
     problems_->setWordWrap(true);
     problems_->setStyleSheet(QStringLiteral("color: #b00020"));
     auto* hint =
-        new QLabel(tr("Hover over a dot for its response; click it to open that state "
+        new QLabel(tr("Hover over a mark for its response; click it to open that state "
                       "in the main window and run it."));
     hint->setWordWrap(true);
     auto* layout = new QVBoxLayout(panel);
