@@ -53,7 +53,6 @@ std::string formField(const std::string& field) {
         {"param", "Parameter"},
         {"values", "Values"},
         {"oscillators", "Oscillators"},
-        {"--oscillators", "Oscillators"},
         {"section.transient_periods", "Transient periods"},
         {"section.periods", "Points per value"},
         {"section.phase", "Section phase"}};
