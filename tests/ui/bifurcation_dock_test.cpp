@@ -11,6 +11,7 @@
 #include <QMenu>
 #include <QSignalSpy>
 #include <QTemporaryDir>
+#include <QToolTip>
 #include <QtTest>
 #include <cmath>
 
@@ -135,6 +136,8 @@ class BifurcationDockTest : public QObject {
         const double inside = up.value;  // Ω = 1.132, between the folds 1.084 and 1.170
         QVERIFY(inside > 1.084 + 0.02 && inside < 1.170 - 0.02);
         QCOMPARE(down.value, inside);
+        QCOMPARE(dock.plot()->cellDescription(static_cast<int>(mid)),
+                 QStringLiteral("Ω = 1.132, up: period-1"));
         QVERIFY2(amplitude(up) > 3 * amplitude(down),
                  qPrintable(QStringLiteral("%1 vs %2").arg(amplitude(up)).arg(amplitude(down))));
         // Outside the loop both directions end on the one response.
@@ -193,6 +196,13 @@ class BifurcationDockTest : public QObject {
         QVERIFY(hit >= 0);
         const BifurcationCell* cell = plot->cell(hit);
         QCOMPARE(cell->value, 2.05);
+        // Hovering names the cell and its response.
+        QTest::mouseMove(plot, pixel.toPoint());
+        QTRY_COMPARE(QToolTip::text(), plot->cellDescription(hit));
+        QVERIFY2(
+            QToolTip::text().startsWith(QStringLiteral("Ω = 2.05, ")) &&
+                QToolTip::text().contains(QString::fromStdString(responseLabel(cell->response))),
+            qPrintable(QToolTip::text()));
         QSignalSpy opened(&dock, &BifurcationDock::openScenarioRequested);
         QTest::mouseClick(plot, Qt::LeftButton, Qt::NoModifier, pixel.toPoint());
         QVERIFY(opened.wait(5000));
