@@ -1,6 +1,7 @@
 #include "DockForm.hpp"
 
 #include <QDoubleSpinBox>
+#include <QStringList>
 #include <cmath>
 
 namespace chainlab::ui {
@@ -18,6 +19,12 @@ QString durationText(double seconds) {
     const int s = static_cast<int>(std::lround(seconds));
     return s < 3600 ? QStringLiteral("%1:%2").arg(s / 60).arg(s % 60, 2, 10, QChar('0'))
                     : QStringLiteral("%1 h %2 min").arg(s / 3600).arg((s % 3600) / 60);
+}
+
+QString problemLines(const std::vector<Problem>& problems) {
+    QStringList lines;
+    for (const Problem& p : problems) lines << QString::fromStdString(toString(p));
+    return lines.join('\n');
 }
 
 }  // namespace chainlab::ui

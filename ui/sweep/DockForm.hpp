@@ -3,6 +3,9 @@
 #pragma once
 
 #include <QString>
+#include <vector>
+
+#include "chainlab/model.hpp"
 
 class QDoubleSpinBox;
 
@@ -12,5 +15,7 @@ namespace chainlab::ui {
 QDoubleSpinBox* numberBox(double value);
 // "m:ss" below an hour, "h h m min" above; "—" when not known (not finite).
 QString durationText(double seconds);
+// Problems as the lines shown under a form, "field: message" each.
+QString problemLines(const std::vector<Problem>& problems);
 
 }  // namespace chainlab::ui
