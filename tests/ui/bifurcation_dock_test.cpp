@@ -214,6 +214,8 @@ class BifurcationDockTest : public QObject {
                  std::vector<double>(cell->endState.begin(), cell->endState.begin() + 3));
         QCOMPARE(s.initialV, std::vector<double>(cell->endState.begin() + 3, cell->endState.end()));
         QVERIFY(validate(s).empty());
+        QCOMPARE(QString::fromStdString(s.title),
+                 QStringLiteral("Bifurcation diagram — Ω = 2.05, down branch"));
         // A drag pans instead.
         QTest::mousePress(plot, Qt::LeftButton, Qt::NoModifier, pixel.toPoint());
         QTest::mouseMove(plot, pixel.toPoint() + QPoint(60, 0));

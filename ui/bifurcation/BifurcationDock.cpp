@@ -470,7 +470,9 @@ void BifurcationDock::openCell(int index) {
     s.initialX.assign(cell->endState.begin(), cell->endState.begin() + static_cast<long>(n));
     s.initialV.assign(cell->endState.begin() + static_cast<long>(n), cell->endState.end());
     s.title = (d.base.title.empty() ? std::string("Bifurcation diagram") : d.base.title) + " — " +
-              plot_->cellDescription(index).toStdString() + " branch";
+              sweepAxisLabel(d.parameter) + " = " +
+              QString::number(cell->value, 'g', 6).toStdString() + ", " +
+              directionName(cell->direction) + " branch";
     emit openScenarioRequested(s);
 }
 
