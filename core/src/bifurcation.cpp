@@ -322,27 +322,6 @@ bool numbers(const json& j, std::vector<double>& out) {
     return true;
 }
 
-ResponseClassification classificationFromJson(const json& j) {
-    ResponseClassification c;
-    const std::string label = j.value("class", std::string());
-    if (label.rfind("period-", 0) == 0) {
-        c.kind = ResponseKind::Periodic;
-        c.period = j.value("period", 0);
-    } else if (label == "quasi-periodic") {
-        c.kind = ResponseKind::QuasiPeriodic;
-    } else if (label == "chaotic") {
-        c.kind = ResponseKind::Chaotic;
-    }
-    c.mismatch = numberOr(j, "mismatch");
-    c.tolerance = numberOr(j, "tolerance");
-    c.scale = numberOr(j, "amplitude_scale");
-    c.contraction = numberOr(j, "contraction");
-    if (j.contains("largest_lyapunov") && j["largest_lyapunov"].is_number()) {
-        c.largestLyapunov = j["largest_lyapunov"].get<double>();
-    }
-    return c;
-}
-
 Parsed<BifurcationResult> readResult(const json& j) {
     Parsed<BifurcationResult> out;
     auto fail = [&](const std::string& field, const std::string& message) {
@@ -435,7 +414,10 @@ Parsed<BifurcationResult> readResult(const json& j) {
                 return fail(field + ".end_state",
                             "must hold 2n = " + std::to_string(2 * n) + " numbers");
             }
-            cell.response = classificationFromJson(c.value("classification", json::object()));
+            if (!classificationFromJson(c.value("classification", json::object()),
+                                        cell.response)) {
+                return fail(field + ".classification", "unknown response class");
+            }
         }
         (cell.direction == SweepDirection::Up ? r.up : r.down).push_back(cell.value);
         (cell.direction == SweepDirection::Up ? r.upCells : r.downCells).push_back(std::move(cell));
