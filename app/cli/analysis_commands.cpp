@@ -96,28 +96,7 @@ int lyapunovCommand(const Arguments& args) {
                   << r.message << " (at τ = " << r.tau << ", nothing written)\n";
         return interrupted() ? 130 : kExitSolverFailed;
     }
-    nlohmann::json j;
-    j["lyapunov_exponents"] = r.exponents;
-    j["convergence"] = r.convergence;
-    j["convergence_band"] = r.convergenceBand;
-    double sum = 0.0;
-    for (double l : r.exponents) sum += l;
-    j["sum"] = sum;
-    j["trace_jacobian"] = r.traceJacobian;
-    const LyapunovVerdict verdict = classifyByLargestExponent(r.exponents[0], r.convergenceBand[0]);
-    j["verdict"] = lyapunovVerdictName(verdict);
-    j["chaos_threshold"] = kChaosThreshold;
-    j["finished"] = r.finished;
-    if (!r.finished) j["message"] = r.message;
-    j["periods"] = r.periods;
-    j["transient_periods"] = settings.transientPeriods;
-    j["period"] = scenario->excitation.period();
-    j["tau_end"] = r.tau;
-    j["solver"] = {{"method", methodName(r.method)},
-                   {"rtol", scenario->run.rtol},
-                   {"atol", scenario->run.atol},
-                   {"steps", r.steps},
-                   {"rhs_evaluations", r.rhsEvaluations}};
+    nlohmann::json j = lyapunovSummaryToJson(*scenario, settings, r);
     j["wall_time_s"] = seconds;
     if (const int written = writeOrPrint(options, "json", j.dump(2) + "\n"); written != kExitOk) {
         return written;

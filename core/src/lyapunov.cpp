@@ -4,10 +4,12 @@
 #include <cmath>
 #include <numeric>
 #include <random>
+#include <sstream>
 
 #include <Eigen/Dense>
 #include <boost/numeric/odeint.hpp>
 #include <boost/numeric/odeint/stepper/rosenbrock4_controller.hpp>
+#include <nlohmann/json.hpp>
 
 #include "steppers/tangent_rosenbrock.hpp"
 #include "tangent_system.hpp"
@@ -96,7 +98,8 @@ std::vector<Problem> validateLyapunov(const Scenario& scenario, const LyapunovSe
 }
 
 LyapunovResult lyapunovExponents(const Scenario& scenario, const LyapunovSettings& settings,
-                                 const std::atomic<bool>* cancel) {
+                                 const std::atomic<bool>* cancel,
+                                 const LyapunovProgress& onPeriod) {
     LyapunovResult result;
     const std::vector<Problem> problems = validateLyapunov(scenario, settings);
     if (!problems.empty()) {
@@ -159,6 +162,7 @@ LyapunovResult lyapunovExponents(const Scenario& scenario, const LyapunovSetting
                 for (std::size_t k = 0; k < vectors; ++k) running[k].push_back(growth[k] / span);
                 result.traceJacobian = (data[system.size() - 1] - traceAtStart) / span;
             }
+            if (onPeriod) onPeriod(p + 1, total);
         }
     };
     if (!scenario.friction.enabled) {
@@ -228,6 +232,51 @@ LyapunovVerdict classifyByLargestExponent(double largestExponent, double converg
     if (largestExponent - band > threshold) return LyapunovVerdict::Chaotic;
     if (largestExponent + band < threshold) return LyapunovVerdict::Regular;
     return LyapunovVerdict::Undecided;
+}
+
+nlohmann::json lyapunovSummaryToJson(const Scenario& scenario, const LyapunovSettings& settings,
+                                     const LyapunovResult& r) {
+    nlohmann::json j;
+    j["lyapunov_exponents"] = r.exponents;
+    j["convergence"] = r.convergence;
+    j["convergence_band"] = r.convergenceBand;
+    j["sum"] = std::accumulate(r.exponents.begin(), r.exponents.end(), 0.0);
+    j["trace_jacobian"] = r.traceJacobian;
+    const LyapunovVerdict verdict =
+        r.exponents.empty() ? LyapunovVerdict::Undecided
+                            : classifyByLargestExponent(r.exponents[0], r.convergenceBand[0]);
+    j["verdict"] = lyapunovVerdictName(verdict);
+    j["chaos_threshold"] = kChaosThreshold;
+    j["finished"] = r.finished;
+    if (!r.finished) j["message"] = r.message;
+    j["periods"] = r.periods;
+    j["transient_periods"] = settings.transientPeriods;
+    j["period"] = scenario.excitation.period();
+    j["tau_end"] = r.tau;
+    j["solver"] = {{"method", methodName(r.method)},
+                   {"rtol", scenario.run.rtol},
+                   {"atol", scenario.run.atol},
+                   {"steps", r.steps},
+                   {"rhs_evaluations", r.rhsEvaluations}};
+    return j;
+}
+
+std::string lyapunovConvergenceCsv(const Scenario& scenario, const LyapunovSettings& settings,
+                                   const LyapunovResult& r) {
+    std::ostringstream out;
+    out.precision(17);
+    out << "p,tau";
+    for (std::size_t k = 0; k < r.convergence.size(); ++k) out << ",lambda_" << k + 1;
+    out << "\n";
+    const double period = scenario.excitation.period();
+    for (int p = 0; p < r.periods; ++p) {
+        out << p + 1 << ',' << (settings.transientPeriods + p + 1) * period;
+        for (const std::vector<double>& series : r.convergence) {
+            out << ',' << series[static_cast<std::size_t>(p)];
+        }
+        out << "\n";
+    }
+    return out.str();
 }
 
 }  // namespace chainlab

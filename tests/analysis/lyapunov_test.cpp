@@ -12,6 +12,8 @@
 
 #include <Eigen/Dense>
 #include <boost/numeric/odeint.hpp>
+#include <nlohmann/json.hpp>
+#include <sstream>
 
 #include "../../core/src/steppers/tangent_rosenbrock.hpp"
 #include "../../core/src/tangent_system.hpp"
@@ -448,6 +450,70 @@ TEST(Lyapunov, CancelStopsBeforeAccumulating) {
     const LyapunovResult r = lyapunovExponents(ueda(), LyapunovSettings{}, &cancel);
     EXPECT_FALSE(r.finished);
     EXPECT_EQ(r.message, "cancelled");
+}
+
+TEST(Lyapunov, ProgressReportsEveryPeriodAndStopsWithACancel) {
+    Scenario s = singleOscillator(1.0, 0.0, 0.1, 0.5, 0.7);
+    LyapunovSettings settings;
+    settings.transientPeriods = 3;
+    settings.periods = 7;
+    std::vector<int> done;
+    const LyapunovResult r = lyapunovExponents(s, settings, nullptr, [&](int d, int total) {
+        EXPECT_EQ(total, 10);
+        done.push_back(d);
+    });
+    ASSERT_TRUE(r.finished) << r.message;
+    ASSERT_EQ(done.size(), 10u);
+    for (std::size_t k = 0; k < done.size(); ++k) EXPECT_EQ(done[k], int(k) + 1);
+    // A cancel raised from the callback ends the run at the next period.
+    std::atomic<bool> cancel{false};
+    int calls = 0;
+    const LyapunovResult stopped = lyapunovExponents(s, settings, &cancel, [&](int d, int) {
+        ++calls;
+        if (d == 5) cancel = true;
+    });
+    EXPECT_FALSE(stopped.finished);
+    EXPECT_EQ(calls, 5);
+    EXPECT_EQ(stopped.periods, 2);
+}
+
+TEST(Lyapunov, SummaryJsonAndConvergenceCsvHoldTheResult) {
+    const double gamma = 0.1;
+    Scenario s = singleOscillator(1.0, 0.0, gamma, 0.5, 0.7);
+    LyapunovSettings settings;
+    settings.exponents = 2;
+    settings.transientPeriods = 4;
+    settings.periods = 50;
+    const LyapunovResult r = lyapunovExponents(s, settings);
+    ASSERT_TRUE(r.finished) << r.message;
+    const nlohmann::json j = lyapunovSummaryToJson(s, settings, r);
+    EXPECT_EQ(j["lyapunov_exponents"].get<std::vector<double>>(), r.exponents);
+    EXPECT_NEAR(j["sum"].get<double>(), -gamma, 1e-8);
+    EXPECT_NEAR(j["trace_jacobian"].get<double>(), -gamma, 1e-12);
+    EXPECT_EQ(j["verdict"], "regular");
+    EXPECT_EQ(j["periods"], 50);
+    EXPECT_EQ(j["transient_periods"], 4);
+    EXPECT_EQ(j["convergence"].size(), 2u);
+    EXPECT_EQ(j["solver"]["method"], "dopri5");
+    EXPECT_FALSE(j.contains("message"));
+    std::istringstream csv(lyapunovConvergenceCsv(s, settings, r));
+    std::string line;
+    std::getline(csv, line);
+    EXPECT_EQ(line, "p,tau,lambda_1,lambda_2");
+    int rows = 0;
+    std::string last;
+    while (std::getline(csv, line)) {
+        ++rows;
+        last = line;
+    }
+    EXPECT_EQ(rows, 50);
+    double p = 0, tau = 0, l1 = 0, l2 = 0;
+    char comma = 0;
+    std::istringstream(last) >> p >> comma >> tau >> comma >> l1 >> comma >> l2;
+    EXPECT_EQ(p, 50);
+    EXPECT_NEAR(tau, 54 * 2 * M_PI / 0.7, 1e-9);
+    EXPECT_DOUBLE_EQ(l1, r.exponents[0]);
+    EXPECT_DOUBLE_EQ(l2, r.exponents[1]);
 }
 
 TEST(LyapunovVerdict, ThresholdAndBand) {

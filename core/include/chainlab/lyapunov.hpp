@@ -12,8 +12,11 @@
 
 #include <atomic>
 #include <cstdint>
+#include <functional>
 #include <string>
 #include <vector>
+
+#include <nlohmann/json_fwd.hpp>
 
 #include "chainlab/dynamics.hpp"
 #include "chainlab/model.hpp"
@@ -48,10 +51,15 @@ struct LyapunovResult {
 // "exponents", "transient_periods", "periods".
 std::vector<Problem> validateLyapunov(const Scenario& scenario, const LyapunovSettings& settings);
 
+// Called on the computing thread after each forcing period (transient included): periods done,
+// and their total transientPeriods + periods.
+using LyapunovProgress = std::function<void(int done, int total)>;
+
 // The scenario must pass validateLyapunov (otherwise finished = false with the problems as the
 // message); the run starts from its initial state and uses its rtol and atol.
 LyapunovResult lyapunovExponents(const Scenario& scenario, const LyapunovSettings& settings,
-                                 const std::atomic<bool>* cancel = nullptr);
+                                 const std::atomic<bool>* cancel = nullptr,
+                                 const LyapunovProgress& onPeriod = {});
 
 // out = J(y, τ) dy in O(n), with the exciter prescribed (δX_0 = 0); y, dy, out hold
 // stateSize() doubles, out may not alias y or dy.
@@ -67,5 +75,14 @@ const char* lyapunovVerdictName(LyapunovVerdict verdict);  // "regular", "chaoti
 constexpr double kChaosThreshold = 1e-3;
 LyapunovVerdict classifyByLargestExponent(double largestExponent, double convergenceBand = 0.0,
                                           double threshold = kChaosThreshold);
+
+// The `lyapunov --json` document: lyapunov_exponents, convergence, convergence_band, sum,
+// trace_jacobian, verdict, chaos_threshold, finished (message when not), periods,
+// transient_periods, period, tau_end, solver {method, rtol, atol, steps, rhs_evaluations}.
+nlohmann::json lyapunovSummaryToJson(const Scenario& scenario, const LyapunovSettings& settings,
+                                     const LyapunovResult& result);
+// The running estimates as CSV: p (periods accumulated), tau, lambda_1 … lambda_m.
+std::string lyapunovConvergenceCsv(const Scenario& scenario, const LyapunovSettings& settings,
+                                   const LyapunovResult& result);
 
 }  // namespace chainlab
