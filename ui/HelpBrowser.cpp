@@ -44,7 +44,7 @@ constexpr ViewSection kViewSections[] = {
     {"ParametersDock", "5.2"}, {"ChainViewDock", "5.3"},   {"TimeSeriesDock", "5.4"},
     {"PhaseDock", "5.5"},      {"CorrelationDock", "5.6"}, {"SlowFlowDock", "5.7"},
     {"ModesDock", "5.8"},      {"OscillatorsDock", "5.9"}, {"NotesDock", "5.9"},
-    {"SweepDock", "5.10"},     {"RunToolBar", "5.11"},
+    {"SweepDock", "5.10"},     {"RunToolBar", "5.11"},     {"LyapunovDock", "5.18"},
 };
 
 }  // namespace

@@ -21,6 +21,7 @@
 #include "About.hpp"
 #include "CorrelationPlot.hpp"
 #include "HelpBrowser.hpp"
+#include "LyapunovPanel.hpp"
 #include "ModesPlot.hpp"
 #include "OscillatorChooser.hpp"
 #include "Palette.hpp"
@@ -209,6 +210,10 @@ void MainWindow::buildDocks() {
         });
         plotDocks_.push_back(dock);
     }
+    auto* lyapunov = new LyapunovPanel(this);
+    lyapunov->setScenarioSource([this] { return panel_->scenario(); });
+    addDockWidget(Qt::RightDockWidgetArea, lyapunov);
+    tabifyDockWidget(plotDocks_.back(), lyapunov);
     plotDocks_.front()->raise();
     resizeDocks({chain, plotDocks_.front()}, {230, 600}, Qt::Vertical);
 #ifdef CHAINLAB_HAVE_SWEEPUI
@@ -239,6 +244,12 @@ void MainWindow::buildActions() {
         sweep->raise();
     });
 #endif
+    analysisMenu_->addAction(tr("&Lyapunov exponents…"),
+                             QKeySequence(QStringLiteral("Ctrl+Shift+L")), this, [this] {
+                                 auto* lyapunov = findChild<LyapunovPanel*>();
+                                 lyapunov->show();
+                                 lyapunov->raise();
+                             });
 
     fileMenu_->addAction(tr("&Open session or scenario…"), QKeySequence::Open, this,
                          &MainWindow::openSessionDialog);

@@ -20,6 +20,7 @@ chainlab_gui_test(session_test)
 chainlab_gui_test(desktop_test)
 chainlab_gui_test(screenshot_test)
 chainlab_gui_test(helpbrowser_test)
+chainlab_gui_test(lyapunov_panel_test)
 chainlab_needs_program(screenshot_test chainlab)
 
 add_executable(gui_responsiveness_bench gui_responsiveness_bench.cpp)

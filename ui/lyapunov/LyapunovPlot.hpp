@@ -1,0 +1,32 @@
+// The running estimates of the Lyapunov exponents against the periods accumulated: one line per
+// exponent (largest first, the oscillator colours in turn), the λ = 0 line that separates
+// contraction from chaos, wheel zoom and drag pan, double-click back to the automatic view.
+#pragma once
+
+#include <qcustomplot.h>
+
+#include "chainlab/lyapunov.hpp"
+
+namespace chainlab::ui {
+
+class LyapunovPlot : public QCustomPlot {
+    Q_OBJECT
+  public:
+    explicit LyapunovPlot(QWidget* parent = nullptr);
+
+    void setResult(const LyapunovResult& result);  // copies the curves
+    void clear();
+    void resetView();
+    int curveCount() const { return graphCount(); }
+
+  protected:
+    void mouseDoubleClickEvent(QMouseEvent* event) override;
+
+  private:
+    QCPItemStraightLine* zero_ = nullptr;
+};
+
+// "λ₁", "λ₁₂": the exponent's symbol with its index k (from 1) as subscript digits.
+QString exponentSymbol(std::size_t k);
+
+}  // namespace chainlab::ui

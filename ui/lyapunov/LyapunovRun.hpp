@@ -1,0 +1,45 @@
+// One Lyapunov computation in the background: core lyapunovExponents on a QThread with a cancel
+// flag; the periods done are read by a GUI-thread timer and the result is handed over when the
+// thread ends (finished() is emitted on the GUI thread, never per period).
+#pragma once
+
+#include <QObject>
+#include <QTimer>
+#include <memory>
+
+#include "chainlab/lyapunov.hpp"
+
+namespace chainlab::ui {
+
+class LyapunovRun : public QObject {
+    Q_OBJECT
+  public:
+    explicit LyapunovRun(QObject* parent = nullptr);
+    ~LyapunovRun() override;  // cancels and waits for a running computation
+
+    // False while one is running. The settings must have passed validateLyapunov.
+    bool start(const Scenario& scenario, const LyapunovSettings& settings);
+    void cancel();
+    bool isRunning() const;
+    // Blocks until the running computation ends (tests); true when it did within the time.
+    bool wait(int milliseconds);
+
+    const LyapunovResult& result() const { return result_; }
+    const Scenario& scenario() const { return scenario_; }
+    const LyapunovSettings& settings() const { return settings_; }
+
+  signals:
+    void progress(int done, int total);  // forcing periods, transient included
+    void finished();                     // result() holds the outcome (done, cancelled, failed)
+
+  private:
+    struct Worker;  // the thread and what it shares with the GUI thread
+    std::unique_ptr<Worker> worker_;
+    Scenario scenario_;
+    LyapunovSettings settings_;
+    LyapunovResult result_;
+    QTimer poll_;
+    void pollWorker();
+};
+
+}  // namespace chainlab::ui
