@@ -41,6 +41,9 @@ std::optional<Problem> fromPython(py::handle value, const std::string& field, js
         out = nullptr;
     } else if (py::isinstance<py::bool_>(value)) {
         out = value.cast<bool>();
+    } else if (py::hasattr(value, "tolist") && py::hasattr(value, "dtype")) {
+        // NumPy arrays and scalars, before the integer test: an array has __index__ too.
+        return fromPython(value.attr("tolist")(), field, out);
     } else if (py::isinstance<py::int_>(value) ||
                (!py::isinstance<py::float_>(value) && PyIndex_Check(value.ptr()))) {
         const py::int_ integer = py::reinterpret_steal<py::int_>(PyNumber_Index(value.ptr()));
@@ -79,8 +82,6 @@ std::optional<Problem> fromPython(py::handle value, const std::string& field, js
             }
             out.push_back(std::move(converted));
         }
-    } else if (py::hasattr(value, "tolist") && py::hasattr(value, "dtype")) {
-        return fromPython(value.attr("tolist")(), field, out);
     } else {
         return Problem{
             field, "cannot be given as a Python " +

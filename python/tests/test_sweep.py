@@ -105,3 +105,10 @@ def test_an_exception_in_the_progress_callback_stops_the_sweep():
     assert len(calls) == 1
     # The module is usable afterwards.
     assert chainlab.sweep("a0", [0.5], preset="fig6b", **SHORT).status == ["ok"]
+
+
+def test_numpy_values_are_read_as_numbers():
+    values = np.array([0.2, 0.4])
+    r = chainlab.sweep("a0", values, preset="fig6b", **{"run.tau_end": 100,
+                                                        "analysis.window_periods": 5})
+    np.testing.assert_array_equal(r.axes[0], values)
