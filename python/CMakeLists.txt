@@ -13,6 +13,10 @@ pybind11_add_module(chainlab_python MODULE NO_EXTRAS
   src/run_bindings.cpp
   src/linear_bindings.cpp
   src/sweep_bindings.cpp
+  src/section_bindings.cpp
+  src/lyapunov_bindings.cpp
+  src/spectrum_bindings.cpp
+  src/bifurcation_bindings.cpp
 )
 set_target_properties(chainlab_python PROPERTIES OUTPUT_NAME chainlab)
 target_link_libraries(chainlab_python PRIVATE chainlab::core nlohmann_json::nlohmann_json)

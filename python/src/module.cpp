@@ -1,5 +1,6 @@
-// The Python module `chainlab`: scenarios, runs, linear analysis, sweeps and maps on the core
-// library that chainlab-cli and the GUI use, with the same validation and the same numbers.
+// The Python module `chainlab`: scenarios, runs, linear analysis, sweeps and maps, sections,
+// Lyapunov exponents, spectra and bifurcation diagrams on the core library that chainlab-cli
+// and the GUI use, with the same validation and the same numbers.
 #include <pybind11/pybind11.h>
 
 #include "bindings.hpp"
@@ -20,12 +21,17 @@ J. Zhejiang Univ. Sci. A 18, 2017), scripted from Python on the core of chainlab
 
 Scenarios: :func:`scenario`, :class:`Scenario`, :func:`presets`. Runs: :func:`simulate`,
 :func:`slowflow`. Linear chain: :func:`modes`, :func:`response`. Many runs: :func:`sweep`,
-:func:`map`. Bad input raises :class:`ScenarioError` (a ValueError) naming each field; a solver
-failure :class:`SolverError`; Ctrl+C stops a computation with KeyboardInterrupt.)doc";
+:func:`map`. Nonlinear dynamics: :func:`section`, :func:`lyapunov`, :func:`spectrum`,
+:func:`bifurcation`. Bad input raises :class:`ScenarioError` (a ValueError) naming each field;
+a solver failure :class:`SolverError`; Ctrl+C stops a computation with KeyboardInterrupt.)doc";
     m.attr("__version__") = CHAINLAB_VERSION;
     chainlab::python::registerScenarioError(m);
     chainlab::python::bindScenario(m);
     chainlab::python::bindRuns(m);
     chainlab::python::bindLinear(m);
     chainlab::python::bindSweeps(m);
+    chainlab::python::bindSection(m);
+    chainlab::python::bindLyapunov(m);
+    chainlab::python::bindSpectrum(m);
+    chainlab::python::bindBifurcation(m);
 }

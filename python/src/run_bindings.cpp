@@ -140,8 +140,9 @@ py::ssize_t rows(const std::vector<double>& data, std::size_t n) {
     return static_cast<py::ssize_t>(n == 0 ? 0 : data.size() / n);
 }
 
-// A failed run raises SolverError with the result (the data up to the failure) attached.
 PyObject* solverErrorType = nullptr;
+
+}  // namespace
 
 [[noreturn]] void raiseSolverError(const std::string& message, py::object result) {
     py::object error = py::reinterpret_borrow<py::object>(solverErrorType)(message);
@@ -149,6 +150,8 @@ PyObject* solverErrorType = nullptr;
     PyErr_SetObject(solverErrorType, error.ptr());
     throw py::error_already_set();
 }
+
+namespace {
 
 const char* const kSimulateDoc = R"doc(
 Integrates the full equations of motion (Eq. 7; Eq. 43 with friction) from tau = 0 to

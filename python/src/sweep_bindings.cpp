@@ -2,7 +2,6 @@
 // (sweep.hpp; the paper's Figs. 9-11, 13, 14, 16, 18), as `chainlab-cli sweep` / `map`: the
 // same axis specs, Ω rule, oscillator list and validation; cells in parallel (OpenMP) without
 // the GIL, an optional progress callback, Ctrl+C cancelling the running cells.
-#include <mutex>
 #include <string>
 #include <vector>
 
@@ -11,12 +10,14 @@
 #include <pybind11/stl.h>
 #include <nlohmann/json.hpp>
 
+#include "analysis_arguments.hpp"
 #include "arrays.hpp"
 #include "bindings.hpp"
 #include "chainlab/io.hpp"
 #include "chainlab/sweep.hpp"
 #include "interruptible.hpp"
 #include "json_bridge.hpp"
+#include "progress_relay.hpp"
 #include "scenario_source.hpp"
 
 namespace py = pybind11;
@@ -75,18 +76,9 @@ SweepResult runDefinition(SweepDefinition& definition, const SweepArguments& arg
         }
     }
     if (!args.oscillators.is_none()) {
-        std::string text;
-        if (py::isinstance<py::str>(args.oscillators) ||
-            py::isinstance<py::int_>(args.oscillators)) {
-            text = py::str(args.oscillators).cast<std::string>();
-        } else {
-            for (const py::handle item : args.oscillators) {
-                text += (text.empty() ? "" : ",") + py::str(item).cast<std::string>();
-            }
+        if (auto list = oscillatorsArgument(args.oscillators, problems)) {
+            definition.oscillators = std::move(*list);
         }
-        const auto list = parseOscillatorList(text);
-        if (list.ok()) definition.oscillators = *list.value;
-        for (const Problem& p : list.problems) problems.push_back({"oscillators", p.message});
     }
     if (args.threads < 0 || args.threads > 1024) problems.push_back({"threads", "must be 0..1024"});
     if (problems.empty()) {
@@ -94,35 +86,19 @@ SweepResult runDefinition(SweepDefinition& definition, const SweepArguments& arg
     }
     if (!problems.empty()) raiseProblems(problems);
 
-    std::mutex progressMutex;
-    SweepProgress latest;
-    std::size_t reported = 0;  // a call once the first cell is done
+    ProgressRelay relay;
     SweepOptions options;
     options.threads = args.threads;
     options.onCell = [&](std::size_t, const SweepCell&, const SweepProgress& p) {
-        const std::lock_guard<std::mutex> lock(progressMutex);
-        latest = p;
+        relay.record(p);
     };
-    std::function<void()> poll;
-    if (!args.progress.is_none()) {
-        poll = [&] {
-            SweepProgress p;
-            {
-                const std::lock_guard<std::mutex> lock(progressMutex);
-                p = latest;
-            }
-            if (p.done == reported) return;
-            reported = p.done;
-            args.progress(p.done, p.total, p.failed, p.elapsedSeconds, p.remainingSeconds);
-        };
-    }
     return runInterruptible<SweepResult>(
         [&](const std::atomic<bool>& cancel) {
             SweepOptions withCancel = options;
             withCancel.cancel = &cancel;
             return runSweep(definition, withCancel);
         },
-        poll);
+        relay.poll(args.progress));
 }
 
 // Cells × oscillators of one quantity, shaped (nx, k) for a sweep and (ny, nx, k) for a map.

@@ -15,6 +15,8 @@ EXPECTED = {
     "fig9_sweep.py": ["fig9a_a0.csv"],
     "fig13_map.py": ["fig13a_alpha_Omega.csv"],
     "fig16_friction.py": ["fig16_a0.csv"],
+    "duffing_hysteresis_and_chaos.py": ["duffing_bifurcation.csv", "duffing_amplitudes.csv",
+                                        "ueda_section.csv"],
 }
 
 
@@ -44,7 +46,8 @@ def rows(path):
 
 
 def test_every_example_is_tested(examples_dir):
-    assert sorted(p.name for p in examples_dir.glob("fig*.py")) == sorted(EXPECTED)
+    scripts = [p.name for p in examples_dir.glob("*.py") if p.name != "example_support.py"]
+    assert sorted(scripts) == sorted(EXPECTED)
 
 
 @pytest.mark.parametrize("name", sorted(EXPECTED))
@@ -77,3 +80,15 @@ def test_example_runs_coarse(examples_dir, tmp_path, name):
         line = next(l for l in stdout.splitlines() if l.startswith("peaks of |Z_1|"))
         peaks = [float(v) for v in line.split("=")[1].split()]
         assert peaks == pytest.approx([0.5176, 1.4142, 1.9319], abs=0.011)
+    if name == "duffing_hysteresis_and_chaos.py":
+        amplitudes = {round(float(r["Omega"]), 3): r
+                      for r in rows(tmp_path / "duffing_amplitudes.csv")}
+        # Inside the hysteresis loop (folds 1.084, 1.170) up and down are on different branches.
+        inside = amplitudes[1.12]
+        assert float(inside["amplitude_up"]) > 2 * float(inside["amplitude_down"])
+        outside = amplitudes[1.02]
+        assert float(outside["amplitude_up"]) == pytest.approx(float(outside["amplitude_down"]),
+                                                               rel=1e-3)
+        assert "Ueda: section of 300 points: chaotic" in stdout
+        exponent = float(stdout.split("Ueda: lambda_1 = ")[1].split()[0])
+        assert 0.06 < exponent < 0.14  # Ueda's attractor: about 0.1
