@@ -649,6 +649,7 @@ void MainWindow::setPresentationMode(bool on) {
     f.setPointSizeF(on ? 14.0 : 9.5);
     QApplication::setFont(f);
     for (PlotBase* p : plots_) p->setPresentation(on);
+    for (LyapunovPanel* l : findChildren<LyapunovPanel*>()) l->plot()->setPresentation(on);
     if (on)
         showFullScreen();
     else

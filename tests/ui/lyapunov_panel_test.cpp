@@ -77,7 +77,7 @@ class LyapunovPanelTest : public QObject {
         QCOMPARE(progress->value(), progress->maximum());
         QCOMPARE(progress->maximum(), 410);
 
-        // As shown, to the table's 6 significant digits.
+        // As shown, to the table's 4 significant digits (−0.04999, −0.05001).
         QCOMPARE(panel.table()->rowCount(), 2);
         for (int row = 0; row < 2; ++row) {
             const double shown = cellValue(panel.table(), row, 1);
@@ -120,6 +120,12 @@ class LyapunovPanelTest : public QObject {
         const QString png = dir.filePath(QStringLiteral("l.png"));
         QVERIFY2(panel.exportPng(png, &error), qPrintable(error));
         QCOMPARE(QImage(png).size(), QSize(1200, 800));
+
+        // Presentation mode, as the other plots: larger fonts, thicker curves.
+        const double normal = panel.plot()->graph(0)->pen().widthF();
+        panel.plot()->setPresentation(true);
+        QCOMPARE(panel.plot()->graph(0)->pen().widthF(), 2 * normal);
+        QVERIFY(panel.plot()->xAxis->labelFont().pointSizeF() > 15.0);
     }
 
     void badSettingsNameTheFieldAndDoNotRun() {
@@ -223,6 +229,9 @@ class LyapunovPanelTest : public QObject {
         panel->exponentsBox()->setValue(3);
         QVERIFY(!panel->start());
         QVERIFY(panel->problemsText().contains(QStringLiteral("2n = 2")));
+        w.setPresentationMode(true);
+        QVERIFY(panel->plot()->presentation());
+        w.setPresentationMode(false);
         panel->exponentsBox()->setValue(2);
         panel->transientBox()->setValue(10);
         panel->periodsBox()->setValue(400);

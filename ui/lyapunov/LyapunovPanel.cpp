@@ -35,8 +35,9 @@ QString formLabel(const std::string& field) {
     return QObject::tr("Scenario %1").arg(QString::fromStdString(field));
 }
 
+// Four significant digits in the panel (UI.md); the exports have full precision.
 QString number(double value) {
-    return QString::number(value, 'g', 6);
+    return QString::number(value, 'g', 4);
 }
 
 const char* const kBadField = "QSpinBox, QCheckBox { border: 1px solid #b00020; }";

@@ -1,6 +1,7 @@
 // The running estimates of the Lyapunov exponents against the periods accumulated: one line per
 // exponent (largest first, the oscillator colours in turn), the λ = 0 line that separates
-// contraction from chaos, wheel zoom and drag pan, double-click back to the automatic view.
+// contraction from chaos, wheel zoom and drag pan, double-click back to the automatic view, and
+// the plots' presentation mode (larger fonts, thicker lines).
 #pragma once
 
 #include <qcustomplot.h>
@@ -17,6 +18,8 @@ class LyapunovPlot : public QCustomPlot {
     void setResult(const LyapunovResult& result);  // copies the curves
     void clear();
     void resetView();
+    void setPresentation(bool on);
+    bool presentation() const { return presentation_; }
     int curveCount() const { return graphCount(); }
 
   protected:
@@ -24,6 +27,8 @@ class LyapunovPlot : public QCustomPlot {
 
   private:
     QCPItemStraightLine* zero_ = nullptr;
+    bool presentation_ = false;
+    void applyStyle();  // fonts and line widths for the mode
 };
 
 // "λ₁", "λ₁₂": the exponent's symbol with its index k (from 1) as subscript digits.
