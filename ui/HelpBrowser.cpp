@@ -47,6 +47,7 @@ constexpr ViewSection kViewSections[] = {
     {"ModesDock", "5.8"},       {"OscillatorsDock", "5.9"},
     {"NotesDock", "5.9"},       {"SweepDock", "5.10"},
     {"RunToolBar", "5.11"},     {"BifurcationDock", "bifurcation-diagram"},
+    {"LyapunovDock", "5.18"},
 };
 
 }  // namespace

@@ -21,6 +21,7 @@
 #include "About.hpp"
 #include "CorrelationPlot.hpp"
 #include "HelpBrowser.hpp"
+#include "LyapunovPanel.hpp"
 #include "ModesPlot.hpp"
 #include "OscillatorChooser.hpp"
 #include "Palette.hpp"
@@ -212,6 +213,10 @@ void MainWindow::buildDocks() {
         });
         plotDocks_.push_back(dock);
     }
+    auto* lyapunov = new LyapunovPanel(this);
+    lyapunov->setScenarioSource([this] { return panel_->scenario(); });
+    addDockWidget(Qt::RightDockWidgetArea, lyapunov);
+    tabifyDockWidget(plotDocks_.back(), lyapunov);
     plotDocks_.front()->raise();
     resizeDocks({chain, plotDocks_.front()}, {230, 600}, Qt::Vertical);
 #ifdef CHAINLAB_HAVE_SWEEPUI
@@ -259,6 +264,12 @@ void MainWindow::buildActions() {
     });
     bifurcation->setShortcut(QKeySequence(QStringLiteral("Ctrl+B")));
 #endif
+    analysisMenu_->addAction(tr("&Lyapunov exponents…"),
+                             QKeySequence(QStringLiteral("Ctrl+Shift+L")), this, [this] {
+                                 auto* lyapunov = findChild<LyapunovPanel*>();
+                                 lyapunov->show();
+                                 lyapunov->raise();
+                             });
 
     fileMenu_->addAction(tr("&Open session or scenario…"), QKeySequence::Open, this,
                          &MainWindow::openSessionDialog);
@@ -658,6 +669,7 @@ void MainWindow::setPresentationMode(bool on) {
     f.setPointSizeF(on ? 14.0 : 9.5);
     QApplication::setFont(f);
     for (PlotBase* p : plots_) p->setPresentation(on);
+    for (LyapunovPanel* l : findChildren<LyapunovPanel*>()) l->plot()->setPresentation(on);
     if (on)
         showFullScreen();
     else
