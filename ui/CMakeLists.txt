@@ -39,6 +39,9 @@ add_library(chainlab_ui STATIC
   TimeSeriesPlot.cpp TimeSeriesPlot.hpp
   PhasePlot.cpp PhasePlot.hpp
   CorrelationPlot.cpp CorrelationPlot.hpp
+  SectionPlot.cpp SectionPlot.hpp OscillatorBox.hpp
+  SpectrumPlot.cpp SpectrumPlot.hpp
+  ResponseStatus.cpp ResponseStatus.hpp
   SlowFlowPlot.cpp SlowFlowPlot.hpp
   ModesPlot.cpp ModesPlot.hpp
   FrictionLawPlot.cpp FrictionLawPlot.hpp

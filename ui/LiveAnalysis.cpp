@@ -62,6 +62,7 @@ bool LiveAnalysis::request(const TraceStore& store, const Excitation& excitation
         }
         result->summary =
             analyseSteadyState(w, lags, windowPeriods, excitation.Omega, excitation.phase);
+        result->spectrum = amplitudeSpectrum(w, lags, windowPeriods, excitation.Omega);
         const std::size_t L = static_cast<std::size_t>(lags);
         if (w.samples() >= 2 * L) {
             // Whole periods after one period of history for the delayed X_0.

@@ -1,6 +1,7 @@
 // Steady-state analysis of the running trace off the GUI thread: over the last K periods,
-// core::analyseSteadyState (amplitudes, phases, Δτ_max, r_max, regime) and the correlation
-// curves r_i0(Δτ) (Eq. 39) of the chosen oscillators. One job at a time on a private pool; a
+// core::analyseSteadyState (amplitudes, phases, Δτ_max, r_max, regime, response class), the
+// correlation curves r_i0(Δτ) (Eq. 39) of the chosen oscillators and the amplitude spectra of
+// X_1..X_n (one FFT of K·S samples each). One job at a time on a private pool; a
 // job takes shared pointers to the immutable chunks, so the GUI thread copies nothing.
 #pragma once
 
@@ -13,6 +14,7 @@
 #include "chainlab/analysis.hpp"
 #include "chainlab/correlation.hpp"
 #include "chainlab/model.hpp"
+#include "chainlab/spectrum.hpp"
 
 namespace chainlab::ui {
 
@@ -23,6 +25,7 @@ struct AnalysisResult {
     SteadyStateSummary summary;
     std::vector<std::size_t> curveOscillators;  // 1..n
     std::vector<CorrelationCurve> curves;       // r_i0 for each of curveOscillators
+    AmplitudeSpectrum spectrum;                 // of the last K whole periods, no bins if fewer
 };
 using AnalysisResultPtr = std::shared_ptr<const AnalysisResult>;
 

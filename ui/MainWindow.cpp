@@ -27,7 +27,10 @@
 #include "Palette.hpp"
 #include "ParameterPanel.hpp"
 #include "PhasePlot.hpp"
+#include "ResponseStatus.hpp"
+#include "SectionPlot.hpp"
 #include "SlowFlowPlot.hpp"
+#include "SpectrumPlot.hpp"
 #include "TimeSeriesPlot.hpp"
 #include "WindowSize.hpp"
 #include "chainlab/correlation.hpp"
@@ -183,10 +186,16 @@ void MainWindow::buildDocks() {
     correlation_ = new CorrelationPlot;
     slowFlow_ = new SlowFlowPlot;
     modes_ = new ModesPlot;
-    plots_ = {timeSeries_, phase_, correlation_, slowFlow_, modes_};
-    const QStringList names = {QStringLiteral("TimeSeriesDock"), QStringLiteral("PhaseDock"),
+    auto* section = new SectionPlot;
+    section->follow(controller_);
+    auto* spectrum = new SpectrumPlot;
+    plots_ = {timeSeries_, phase_, correlation_, slowFlow_, modes_, section, spectrum};
+    const QStringList names = {QStringLiteral("TimeSeriesDock"),  QStringLiteral("PhaseDock"),
                                QStringLiteral("CorrelationDock"), QStringLiteral("SlowFlowDock"),
-                               QStringLiteral("ModesDock")};
+                               QStringLiteral("ModesDock"),       QStringLiteral("SectionDock"),
+                               QStringLiteral("SpectrumDock")};
+    // The section beside the phase portrait, the spectrum beside the correlation.
+    const std::vector<std::size_t> besides = {0, 0, 0, 0, 0, 1, 2};
     for (std::size_t k = 0; k < plots_.size(); ++k) {
         PlotBase* plot = plots_[k];
         auto* box = new QWidget;
@@ -195,6 +204,8 @@ void MainWindow::buildDocks() {
         auto* row = new QHBoxLayout;
         if (plot == timeSeries_) row->addWidget(timeSeries_->controls());
         if (plot == phase_) row->addWidget(phase_->controls());
+        if (plot == section) row->addWidget(section->controls());
+        if (plot == spectrum) row->addWidget(spectrum->controls());
         row->addStretch();
         auto* reset = new QPushButton(tr("Reset view"));
         reset->setToolTip(tr("Back to automatic ranges (or double-click the plot)"));
@@ -207,7 +218,7 @@ void MainWindow::buildDocks() {
         if (k == 0)
             splitDockWidget(chain, dock, Qt::Vertical);
         else
-            tabifyDockWidget(plotDocks_.front(), dock);
+            tabifyDockWidget(plotDocks_[besides[k]], dock);
         connect(dock, &QDockWidget::visibilityChanged, this, [this](bool visible) {
             if (visible) drawnRevision_ = ~0ull;  // draw it on the next tick
         });
@@ -407,6 +418,8 @@ void MainWindow::buildStatusBar() {
     statusBar()->addPermanentWidget(rateLabel_);
     statusBar()->addPermanentWidget(dtauLabel_);
     statusBar()->addPermanentWidget(memoryLabel_);
+    responseLabel_ = new ResponseStatus;
+    statusBar()->addPermanentWidget(responseLabel_);
     statusBar()->addPermanentWidget(progress_);
 }
 
@@ -641,6 +654,7 @@ void MainWindow::updateStatus() {
     progress_->setValue(end > 0 ? static_cast<int>(std::lround(1000.0 * std::min(1.0, tau / end)))
                                 : 0);
     const AnalysisResultPtr& a = analysis_.latest();
+    responseLabel_->showAnalysis(a.get());
     if (a && a->summary.valid && !a->summary.oscillators.empty()) {
         const OscillatorSummary& last = a->summary.oscillators.back();
         dtauLabel_->setText(QStringLiteral("Δτ_max(%1) = %2")

@@ -36,6 +36,7 @@ class PhasePlot;
 class CorrelationPlot;
 class SlowFlowPlot;
 class ModesPlot;
+class ResponseStatus;
 
 class MainWindow : public QMainWindow {
     Q_OBJECT
@@ -180,6 +181,7 @@ class MainWindow : public QMainWindow {
     QLabel* rateLabel_ = nullptr;
     QLabel* dtauLabel_ = nullptr;
     QLabel* memoryLabel_ = nullptr;
+    ResponseStatus* responseLabel_ = nullptr;
     QProgressBar* progress_ = nullptr;
     QToolBar* recoveryBar_ = nullptr;
     QLabel* recoveryLabel_ = nullptr;

@@ -220,6 +220,7 @@ void SimulationController::drainChunks(double budgetMs) {
         // O(chunk): the worker has decimated it already.
         store_.append(next.chunk, next.history);
         tau_ = store_.lastTau();
+        emit chunkAppended(next.chunk);
         if (budgetMs >= 0.0 && spent.nsecsElapsed() > budgetMs * 1e6) break;
     }
     if (pendingChunks_.empty()) drainTimer_.stop();

@@ -66,6 +66,9 @@ class SimulationController : public QObject {
     void liveEditApplied(double tau, const QString& what);
     void failed(const QString& message);
     void slowFlowFailed(const QString& message);
+    // Each chunk as it enters the store (views that must see every sample, not only the
+    // latest ones the store keeps at full resolution).
+    void chunkAppended(const chainlab::TraceChunkPtr& chunk);
 
   private:
     void restart(bool keepRunning);

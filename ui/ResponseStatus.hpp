@@ -1,0 +1,24 @@
+// The status bar's response class of the latest live analysis (response.hpp, from the steady
+// window's stroboscopic points): "period-1", "period-3", "quasi-periodic", "not settled", with
+// the mismatch and the tolerance it was held to in the tooltip.
+#pragma once
+
+#include <QLabel>
+
+#include "LiveAnalysis.hpp"
+
+namespace chainlab::ui {
+
+class ResponseStatus : public QLabel {
+    Q_OBJECT
+  public:
+    explicit ResponseStatus(QWidget* parent = nullptr);
+    // Shows the class of `result` (none: a dash).
+    void showAnalysis(const AnalysisResult* result);
+
+  private:
+    const AnalysisResult* shown_ = nullptr;
+    bool shownOnce_ = false;
+};
+
+}  // namespace chainlab::ui
