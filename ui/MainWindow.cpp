@@ -194,9 +194,10 @@ void MainWindow::buildDocks() {
                                QStringLiteral("CorrelationDock"), QStringLiteral("SlowFlowDock"),
                                QStringLiteral("ModesDock"),       QStringLiteral("SectionDock"),
                                QStringLiteral("SpectrumDock")};
-    // The section beside the phase portrait, the spectrum beside the correlation.
-    const std::vector<std::size_t> besides = {0, 0, 0, 0, 0, 1, 2};
-    for (std::size_t k = 0; k < plots_.size(); ++k) {
+    // Tab order: the section after the phase portrait, the spectrum after the correlation.
+    const std::vector<std::size_t> tabOrder = {0, 1, 5, 2, 6, 3, 4};
+    plotDocks_.assign(plots_.size(), nullptr);
+    for (std::size_t k : tabOrder) {
         PlotBase* plot = plots_[k];
         auto* box = new QWidget;
         auto* v = new QVBoxLayout(box);
@@ -218,11 +219,11 @@ void MainWindow::buildDocks() {
         if (k == 0)
             splitDockWidget(chain, dock, Qt::Vertical);
         else
-            tabifyDockWidget(plotDocks_[besides[k]], dock);
+            tabifyDockWidget(plotDocks_.front(), dock);
         connect(dock, &QDockWidget::visibilityChanged, this, [this](bool visible) {
             if (visible) drawnRevision_ = ~0ull;  // draw it on the next tick
         });
-        plotDocks_.push_back(dock);
+        plotDocks_[k] = dock;
     }
     auto* lyapunov = new LyapunovPanel(this);
     lyapunov->setScenarioSource([this] { return panel_->scenario(); });

@@ -45,7 +45,7 @@ SpectrumPlot::SpectrumPlot(QWidget* parent) : PlotBase(tr("Spectrum"), parent) {
     peakDots_->setName(tr("peaks"));
     legend->setVisible(true);
     legend->setBrush(QColor(255, 255, 255, 210));
-    axisRect()->insetLayout()->setInsetAlignment(0, Qt::AlignTop | Qt::AlignRight);
+    axisRect()->insetLayout()->setInsetAlignment(0, Qt::AlignBottom | Qt::AlignRight);
     peakList_ = new QCPItemText(this);
     peakList_->setPositionAlignment(Qt::AlignLeft | Qt::AlignBottom);
     peakList_->position->setType(QCPItemPosition::ptAxisRectRatio);

@@ -80,6 +80,17 @@ class SectionSpectrumTest : public QObject {
         QCOMPARE(spectrum->windowTitle(), QStringLiteral("Spectrum"));
         QVERIFY(w.tabifiedDockWidgets(section).contains(
             w.findChild<QDockWidget*>(QStringLiteral("PhaseDock"))));
+        // The section's tab follows the phase portrait's, the spectrum's the correlation's.
+        QStringList tabs;
+        for (QTabBar* bar : w.findChildren<QTabBar*>())
+            if (bar->count() > tabs.size()) {
+                tabs.clear();
+                for (int k = 0; k < bar->count(); ++k) tabs << bar->tabText(k);
+            }
+        QCOMPARE(tabs.indexOf(QStringLiteral("Section")),
+                 tabs.indexOf(QStringLiteral("Phase portrait")) + 1);
+        QCOMPARE(tabs.indexOf(QStringLiteral("Spectrum")),
+                 tabs.indexOf(QStringLiteral("Correlation")) + 1);
         QCOMPARE(w.plots()[kSectionTab]->title(), QStringLiteral("Section"));
         QCOMPARE(w.plots()[kSpectrumTab]->title(), QStringLiteral("Spectrum"));
         // Axis labels with the oscillator's symbol.
