@@ -41,13 +41,21 @@ struct ViewSection {
     const char* section;     // a section number, or a heading's anchor (a subsection)
 };
 constexpr ViewSection kViewSections[] = {
-    {"ParametersDock", "5.2"},  {"ChainViewDock", "5.3"},
-    {"TimeSeriesDock", "5.4"},  {"PhaseDock", "5.5"},
-    {"CorrelationDock", "5.6"}, {"SlowFlowDock", "5.7"},
-    {"ModesDock", "5.8"},       {"OscillatorsDock", "5.9"},
-    {"NotesDock", "5.9"},       {"SweepDock", "5.10"},
-    {"RunToolBar", "5.11"},     {"BifurcationDock", "bifurcation-diagram"},
+    {"ParametersDock", "5.2"},
+    {"ChainViewDock", "5.3"},
+    {"TimeSeriesDock", "5.4"},
+    {"PhaseDock", "5.5"},
+    {"CorrelationDock", "5.6"},
+    {"SlowFlowDock", "5.7"},
+    {"ModesDock", "5.8"},
+    {"OscillatorsDock", "5.9"},
+    {"NotesDock", "5.9"},
+    {"SweepDock", "5.10"},
+    {"RunToolBar", "5.11"},
+    {"BifurcationDock", "bifurcation-diagram"},
     {"LyapunovDock", "5.18"},
+    {"SectionDock", "section-tab"},
+    {"SpectrumDock", "spectrum-tab"},
 };
 
 }  // namespace

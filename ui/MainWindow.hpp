@@ -1,8 +1,9 @@
 // The main window (UI.md layout): docks for the parameter panel, preset notes, the oscillator
-// list, the chain view and the five plots (time series, phase, correlation, slow flow, modes),
-// every dock movable and the layout remembered with QSettings; the run toolbar with speed
-// control; the status bar with τ, steps per second, Δτ_max and the live regime. One refresh
-// timer (~30 Hz) redraws what is visible from the TraceStore; never per sample.
+// list, the chain view and the plots (time series, phase, correlation, slow flow, modes, section,
+// spectrum), every dock movable and the layout remembered with QSettings; the run toolbar with
+// speed control; the status bar with τ, steps per second, Δτ_max, the response class and the live
+// regime. One refresh timer (~30 Hz) redraws what is visible from the TraceStore; never per
+// sample.
 #pragma once
 
 #include <QLabel>
