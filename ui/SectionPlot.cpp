@@ -61,6 +61,10 @@ SectionPlot::SectionPlot(QWidget* parent) : PlotBase(tr("Section"), parent) {
     caption_->setBrush(QColor(255, 255, 255, 200));
     caption_->setPadding(QMargins(4, 2, 4, 2));
     caption_->setText(tr("no section point yet"));
+    setToolTip(
+        tr("Stroboscopic section: (Xᵢ, Xᵢ′) once per forcing period T at τ = (k + φ)T, "
+           "older points lighter, the latest circled. One point: T-periodic; p points: "
+           "period-p; a closed curve: quasi-periodic"));
     applyFonts();
 }
 
@@ -191,9 +195,12 @@ void SectionPlot::refresh(const PlotContext& context) {
         const double from = (double(nextIndex_) - 0.5) * h_;
         for (const TraceChunkPtr& c : context.store->recentChunks(from)) collect(*c);
     }
+    const bool omegaEdited = context.excitation.Omega != context.startExcitation.Omega;
     const std::size_t i = oscillator();
-    if (revision_ == drawnRevision_ && i == drawnOscillator_ && skip_->value() == drawnSkip_)
+    if (revision_ == drawnRevision_ && i == drawnOscillator_ && skip_->value() == drawnSkip_ &&
+        omegaEdited == omegaEdited_)
         return;
+    omegaEdited_ = omegaEdited;
     draw(i);
 }
 
@@ -245,7 +252,10 @@ void SectionPlot::draw(std::size_t i) {
                           .arg(last.period)
                           .arg(oscillatorLabel(i))
                           .arg(last.X, 0, 'g', 6)
-                          .arg(last.V, 0, 'g', 6));
+                          .arg(last.V, 0, 'g', 6) +
+                      (omegaEdited_ ? tr("\nΩ edited live: taken every T = 2π/Ω of the run's "
+                                         "start (the sampling grid's)")
+                                    : QString()));
     autoRange();
     if (!userView()) {
         // A settled section is one point: show it in a box of a few percent of its size, not

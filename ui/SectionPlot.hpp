@@ -76,6 +76,7 @@ class SectionPlot : public PlotBase {
     std::size_t drawnOscillator_ = 0;
     int drawnSkip_ = -1;
     bool hasData_ = false;
+    bool omegaEdited_ = false;  // Ω changed live: the points still come every T of the start
 };
 
 }  // namespace chainlab::ui
