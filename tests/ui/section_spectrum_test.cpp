@@ -1,16 +1,20 @@
 // The stroboscopic section, the spectrum and the response class of a live run against closed
 // forms: a linear chain (β = 0) settles on the linear steady state X_i = Re(Z_i e^{iΩτ}) (one
 // section point, one spectral line at Ω of amplitude |Z_i|, "period-1"); a Duffing chain has
-// its 3Ω harmonic, as core's spectrum of the same run has it; hidden plots are not redrawn.
+// its 3Ω harmonic, as core's spectrum of the same run has it; Ueda's 1/3 subharmonic is
+// "period-3", three section points and a line at Ω/3; hidden plots are not redrawn.
 #include <QDockWidget>
 #include <QElapsedTimer>
 #include <QLabel>
 #include <QtTest>
+#include <algorithm>
+#include <cmath>
 #include <complex>
 
 #include "MainWindow.hpp"
 #include "SectionPlot.hpp"
 #include "SpectrumPlot.hpp"
+#include "chainlab/model.hpp"
 #include "chainlab/modes.hpp"
 #include "chainlab/spectrum.hpp"
 #include "ui_test_support.hpp"
@@ -34,6 +38,26 @@ Scenario linearChain(int periods) {
     // Half a step past the last sample of the last period: the run ends on index periods·S − 1.
     const double h = s.excitation.period() / 64;
     s.run.tauEnd = (periods * 64 - 0.5) * h;
+    return s;
+}
+
+// Ueda's oscillator u'' + k u' + u³ = B cos τ in u = X_1 − X_0 (one mass, a left link only),
+// from u = 2.5, u' = 0.
+Scenario ueda(double k, double B) {
+    Scenario s = basicScenario(1);
+    s.chain.kind = ChainKind::Links;
+    s.chain.n = 1;
+    s.chain.links.alphaLeft = {0.0};
+    s.chain.links.alphaRight = {0.0};
+    s.chain.links.betaLeft = {1.0};
+    s.chain.links.betaRight = {0.0};
+    s.chain.links.gammaLeft = {k};
+    s.chain.links.gammaRight = {0.0};
+    s.excitation.a0 = B;
+    s.excitation.Omega = 1.0;
+    s.initialX = {2.5 + B};  // X_0(0) = a0
+    s.run.rtol = 1e-10;
+    s.run.atol = 1e-12;
     return s;
 }
 
@@ -222,6 +246,48 @@ class SectionSpectrumTest : public QObject {
             }));
             QVERIFY(plot->toolTip().contains(QStringLiteral("3Ω")));
         }
+    }
+
+    void uedasSubharmonicIsPeriodThreeEverywhere() {
+        // u'' + 0.1 u' + u³ = 6 cos τ from u = 2.5: Ueda's 1/3 subharmonic (core's window test).
+        MainWindow w(options());
+        w.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&w));
+        Scenario s = ueda(0.1, 6.0);
+        s.analysis.windowPeriods = 30;  // a multiple of 3: Ω/3 falls on a bin
+        const int periods = 400;
+        const double h = s.excitation.period() / s.run.samplesPerPeriod;
+        s.run.tauEnd = (periods * s.run.samplesPerPeriod - 0.5) * h;
+        QVERIFY(runToEnd(w, s));
+        QVERIFY(awaitFinalAnalysis(w));
+        auto* response = w.findChild<QLabel*>(QStringLiteral("responseLabel"));
+        QTRY_COMPARE(response->text(), QStringLiteral("response: period-3"));
+        // The section: three points visited in turn.
+        w.raisePlot(kSectionTab);
+        auto* section = qobject_cast<SectionPlot*>(w.plots()[kSectionTab]);
+        section->setSkipPeriods(periods - 30);
+        QTRY_VERIFY_WITH_TIMEOUT(section->hasData(), 10000);
+        const std::vector<SectionPlot::Point> p = section->shownPoints();
+        QCOMPARE(p.size(), std::size_t(30));
+        double scale = 0.0;
+        for (const SectionPlot::Point& q : p) scale = std::max(scale, std::hypot(q.X, q.V));
+        for (std::size_t k = 0; k + 3 < p.size(); ++k) {
+            QVERIFY(std::hypot(p[k + 3].X - p[k].X, p[k + 3].V - p[k].V) < 1e-4 * scale);
+            QVERIFY(std::hypot(p[k + 1].X - p[k].X, p[k + 1].V - p[k].V) > 1e-2 * scale);
+        }
+        // The spectrum: a line at Ω/3, not a harmonic, among the largest.
+        w.raisePlot(kSpectrumTab);
+        auto* spectrum = qobject_cast<SpectrumPlot*>(w.plots()[kSpectrumTab]);
+        QTRY_VERIFY_WITH_TIMEOUT(spectrum->hasData(), 10000);
+        const std::vector<SpectralPeak>& peaks = spectrum->peaks();
+        QVERIFY(peaks.size() >= 2);
+        const auto third = std::find_if(peaks.begin(), peaks.end(), [](const SpectralPeak& q) {
+            return std::abs(q.harmonic - 1.0 / 3.0) < 1e-12;
+        });
+        QVERIFY(third != peaks.end());
+        QVERIFY(!third->isHarmonic);
+        QVERIFY(third->amplitude > 1e-2 * peaks.front().amplitude);
+        QVERIFY(spectrum->peakText().contains(QStringLiteral("0.3333 Ω")));
     }
 
     void hiddenPlotsAreNotRedrawnAndTheWindowStaysResponsive() {
