@@ -7,6 +7,7 @@ set(CMAKE_AUTOMOC ON)
 add_library(chainlab_bifurcationui STATIC
   BifurcationPlot.cpp BifurcationPlot.hpp
   BifurcationDock.cpp BifurcationDock.hpp BifurcationDockFiles.cpp
+  DynamicsFigures.cpp DynamicsFigures.hpp
 )
 target_include_directories(chainlab_bifurcationui PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>)
 target_link_libraries(chainlab_bifurcationui PUBLIC chainlab_sweepui)

@@ -218,11 +218,10 @@ bool ensureGuiApplication(std::string* error) {
     return true;
 }
 
-namespace {
-
-// Saves through a temporary file so that a failed save leaves no half-written PNG.
-bool savePlot(QCustomPlot& plot, const FigureOptions& options, const std::string& path,
-              std::string* error) {
+// Through a temporary file renamed over the target (atomic on POSIX): a failed save leaves no
+// half-written PNG and keeps the old one.
+bool savePlotPng(QCustomPlot& plot, const FigureOptions& options, const std::string& path,
+                 std::string* error) {
     const QString target = QString::fromStdString(path);
     const QString temporary = target + QStringLiteral(".part.png");
     if (!plot.savePng(temporary, options.width, options.height)) {
@@ -230,16 +229,13 @@ bool savePlot(QCustomPlot& plot, const FigureOptions& options, const std::string
         if (error) *error = "cannot write " + path;
         return false;
     }
-    QFile::remove(target);
-    if (!QFile::rename(temporary, target)) {
+    if (std::rename(temporary.toLocal8Bit().constData(), path.c_str()) != 0) {
         QFile::remove(temporary);
         if (error) *error = "cannot rename to " + path;
         return false;
     }
     return true;
 }
-
-}  // namespace
 
 bool writeSweepPng(const SweepResult& result, const FigureOptions& options, const std::string& path,
                    std::string* error) {
@@ -249,7 +245,7 @@ bool writeSweepPng(const SweepResult& result, const FigureOptions& options, cons
     plot.setResult(&result);
     plot.setOptions(options);
     plot.rebuild();
-    return savePlot(plot, options, path, error);
+    return savePlotPng(plot, options, path, error);
 }
 
 bool writeMapPng(const SweepResult& result, const FigureOptions& options, const std::string& path,
@@ -264,7 +260,7 @@ bool writeMapPng(const SweepResult& result, const FigureOptions& options, const 
     plot.setResult(&result);
     plot.setOptions(options);
     plot.rebuild();
-    return savePlot(plot, options, path, error);
+    return savePlotPng(plot, options, path, error);
 }
 
 bool writeCurvesPng(const std::vector<Curve>& curves, const std::string& xLabel,
@@ -294,7 +290,7 @@ bool writeCurvesPng(const std::vector<Curve>& curves, const std::string& xLabel,
     plot.rescaleAxes();
     if (options.yMax > options.yMin) plot.yAxis->setRange(options.yMin, options.yMax);
     plot.replot();
-    return savePlot(plot, options, path, error);
+    return savePlotPng(plot, options, path, error);
 }
 
 }  // namespace chainlab::ui

@@ -69,5 +69,8 @@ QString oscillatorName(std::size_t oscillator);
 // The slots a figure shows: options.shown or all of the definition's oscillators.
 std::vector<std::size_t> shownSlots(const SweepDefinition& definition,
                                     const FigureOptions& options);
+// Saves a figure as a PNG of options.width × options.height, atomically (no partial file).
+bool savePlotPng(QCustomPlot& plot, const FigureOptions& options, const std::string& path,
+                 std::string* error);
 
 }  // namespace chainlab::ui
