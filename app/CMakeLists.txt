@@ -6,15 +6,17 @@ add_executable(chainlab-cli
   cli/reproduce_commands.cpp
   cli/section_commands.cpp
   cli/analysis_commands.cpp
+  cli/figure_output.cpp
 )
 target_link_libraries(chainlab-cli PRIVATE chainlab::core)
 target_compile_options(chainlab-cli PRIVATE ${CHAINLAB_WARNINGS})
 target_compile_definitions(chainlab-cli PRIVATE CHAINLAB_VERSION="${PROJECT_VERSION}")
-# PNG output of sweep/map/reproduce through the GUI's plot classes, in a plugin that the CLI
-# loads only when a figure is asked for (figure_writers.hpp): the CLI itself links no Qt.
+# PNG output (sweep, map, reproduce, section, bifurcation, spectrum) through the GUI's plot
+# classes, in a plugin that the CLI loads only when a figure is asked for (figure_writers.hpp):
+# the CLI itself links no Qt.
 if(TARGET chainlab_sweepui)
   add_library(chainlab_figures MODULE cli/figure_plugin.cpp)
-  target_link_libraries(chainlab_figures PRIVATE chainlab_sweepui)
+  target_link_libraries(chainlab_figures PRIVATE chainlab_sweepui chainlab_bifurcationui)
   target_compile_options(chainlab_figures PRIVATE ${CHAINLAB_WARNINGS})
   set_target_properties(chainlab_figures PROPERTIES
     PREFIX "" OUTPUT_NAME chainlab-figures CXX_VISIBILITY_PRESET hidden
@@ -23,7 +25,8 @@ if(TARGET chainlab_sweepui)
   file(RELATIVE_PATH figures_installed ${CMAKE_INSTALL_FULL_BINDIR}
        ${CMAKE_INSTALL_FULL_LIBDIR}/chainlab/${figures_file})
   target_sources(chainlab-cli PRIVATE cli/figure_writers.cpp)
-  target_include_directories(chainlab-cli PRIVATE ${PROJECT_SOURCE_DIR}/ui/sweep)
+  target_include_directories(chainlab-cli PRIVATE ${PROJECT_SOURCE_DIR}/ui/sweep
+                                                 ${PROJECT_SOURCE_DIR}/ui/bifurcation)
   target_compile_definitions(chainlab-cli PRIVATE CHAINLAB_CLI_PLOTS=1
     CHAINLAB_FIGURES_PLUGIN_NAME="${figures_file}"
     CHAINLAB_FIGURES_PLUGIN_INSTALLED="${figures_installed}")

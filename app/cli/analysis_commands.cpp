@@ -13,6 +13,7 @@
 #include "chainlab/spectrum.hpp"
 #include "cli_common.hpp"
 #include "commands.hpp"
+#include "figure_output.hpp"
 
 namespace chainlab::cli {
 
@@ -112,10 +113,11 @@ int spectrumCommand(const Arguments& args) {
     InterruptGuard guard;
     Options options;
     int code = kExitOk;
-    if (!parseOrReport(options, args,
-                       withScenarioOptions({"csv", "json", "transient-periods", "periods",
-                                            "harmonics", "peak-floor"}),
-                       {}, code)) {
+    if (!parseOrReport(
+            options, args,
+            withScenarioOptions({"csv", "json", "transient-periods", "periods", "harmonics",
+                                 "peak-floor", "png", "png-size", "oscillators"}),
+            {}, code)) {
         return code;
     }
     std::vector<Problem> problems;
@@ -144,6 +146,13 @@ int spectrumCommand(const Arguments& args) {
             problems.push_back(p);
         }
     }
+    const std::optional<PngRequest> png = readPngRequest(options, problems);
+    if (options.has("oscillators") && !png) {
+        problems.push_back({"--oscillators", "chooses what --png draws (the CSV has them all)"});
+    }
+    const std::vector<std::size_t> drawn =
+        scenario && png ? figureOscillators(options, scenario->size(), problems)
+                        : std::vector<std::size_t>{};
     if (!scenario || !problems.empty() || !checkOutputs(options, {"csv", "json"}, problems)) {
         return reportProblems(problems);
     }
@@ -158,7 +167,7 @@ int spectrumCommand(const Arguments& args) {
     }
     const AmplitudeSpectrum& s = run.spectrum;
     const std::size_t n = s.oscillators();
-    if (options.has("csv") || !options.has("json")) {
+    if (options.has("csv") || (!options.has("json") && !png)) {
         std::string text = "omega";
         for (std::size_t i = 1; i <= n; ++i) text += ",X" + std::to_string(i);
         text += "\n";
@@ -200,6 +209,10 @@ int spectrumCommand(const Arguments& args) {
         if (!writeFileAtomically(options.get("json"), j.dump(2) + "\n", &error)) {
             return reportProblems({{"--json", error}});
         }
+    }
+    std::string error;
+    if (png && !writeSpectrumFigure(*png, *scenario, s, drawn, harmonics, error)) {
+        return reportProblems({{"--png", error}});
     }
     return kExitOk;
 }

@@ -8,8 +8,10 @@ bool quantityFromName(const std::string& name, chainlab::ui::SweepQuantity& quan
 }
 
 const chainlab::cli::FigureWriters kWriters{
-    &chainlab::ui::writeSweepPng, &chainlab::ui::writeMapPng, &chainlab::ui::writeCurvesPng,
-    &quantityFromName, &chainlab::ui::sweepFigureTitle};
+    &chainlab::ui::writeSweepPng,       &chainlab::ui::writeMapPng,
+    &chainlab::ui::writeCurvesPng,      &quantityFromName,
+    &chainlab::ui::sweepFigureTitle,    &chainlab::ui::writeSectionPng,
+    &chainlab::ui::writeBifurcationPng, &chainlab::ui::writeSpectrumPng};
 
 }  // namespace
 

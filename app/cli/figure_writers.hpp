@@ -1,4 +1,5 @@
-// The figure writers of the CLI (sweep, map and curve PNGs through the GUI's plot classes), in
+// The figure writers of the CLI (sweep, map, curve, section, bifurcation and spectrum PNGs
+// through the GUI's plot classes), in
 // a plugin loaded when a figure is first asked for: a run that writes no figure loads no Qt
 // (its ~50 libraries took most of a short run's process time).
 #pragma once
@@ -6,7 +7,8 @@
 #include <string>
 #include <vector>
 
-#include "SweepFigures.hpp"  // Qt-free: the figure types
+#include "DynamicsFigures.hpp"  // Qt-free, as SweepFigures.hpp
+#include "SweepFigures.hpp"     // Qt-free: the figure types
 #include "chainlab/sweep.hpp"
 
 namespace chainlab::cli {
@@ -21,6 +23,17 @@ struct FigureWriters {
                            const std::string& path, std::string* error);
     bool (*sweepQuantityFromName)(const std::string& name, ui::SweepQuantity& quantity);
     std::string (*sweepFigureTitle)(const SweepDefinition& definition);
+    bool (*writeSectionPng)(const Scenario& scenario, const StroboscopicSection& section,
+                            const ResponseClassification& response,
+                            const std::vector<std::size_t>& oscillators,
+                            const ui::FigureOptions& options, const std::string& path,
+                            std::string* error);
+    bool (*writeBifurcationPng)(const BifurcationResult& result, const ui::FigureOptions& options,
+                                const std::string& path, std::string* error);
+    bool (*writeSpectrumPng)(const Scenario& scenario, const AmplitudeSpectrum& spectrum,
+                             const std::vector<std::size_t>& oscillators, int harmonics,
+                             const ui::FigureOptions& options, const std::string& path,
+                             std::string* error);
 };
 
 // The entry point the plugin exports (extern "C", no arguments, returns FigureWriters*).

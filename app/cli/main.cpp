@@ -81,6 +81,7 @@ const std::vector<Command>& commands() {
         {"section", "stroboscopic (Poincare) section at tau_s + kT and the response class",
          "usage: chainlab-cli section [SCENARIO] [--transient-periods P] [--periods K]\n"
          "                            [--phase F] [--tolerance E] [--csv FILE] [--json FILE]\n"
+         "                            [--png FILE [--png-size WxH] [--oscillators LIST]]\n"
          "                            [--quiet]\n"
          "  --transient-periods P  periods integrated before the first point (default 200)\n"
          "  --periods K            points, one per period T = 2 pi/Omega (default 64)\n"
@@ -88,7 +89,11 @@ const std::vector<Command>& commands() {
          "  --tolerance E          period-p when every point returns within E of the orbit's\n"
          "                         amplitude scale after p periods, p <= 16 (default 1e-4)\n"
          "  --csv FILE             columns k,tau,X1..Xn,V1..Vn\n"
-         "  --json FILE            settings, classification, points, end state, solver stats\n",
+         "  --json FILE            settings, classification, points, end state, solver stats\n"
+         "  --png FILE             X_i against X_i' = dX_i/dtau, one colour per oscillator,\n"
+         "                         titled with Omega and the response class (offscreen)\n"
+         "  --png-size WxH         the PNG's size in pixels (default 900x600)\n"
+         "  --oscillators LIST     the oscillators drawn, e.g. 1,last (default all)\n",
          sectionCommand},
         {"bifurcation", "section points over a parameter swept up and/or down (hysteresis)",
          "usage: chainlab-cli bifurcation [SCENARIO] --param NAME (--from A --to B --step H |\n"
@@ -96,12 +101,15 @@ const std::vector<Command>& commands() {
          "                                [--oscillators 1,3|last] [--transient-periods P]\n"
          "                                [--periods K] [--phase F] [--tolerance E]\n"
          "                                [--csv FILE] [--json FILE] [--threads N] [--quiet]\n"
+         "                                [--png FILE [--png-size WxH]]\n"
          "  --param NAME           a0, Omega, alpha, beta, gamma (uniform chains), mu, eta\n"
          "  --direction            up/down: each value starts from the end state of the one\n"
          "                         before; both (default): the two in parallel\n"
-         "  --oscillators LIST     oscillators reported (default last)\n"
+         "  --oscillators LIST     oscillators reported and drawn (default last)\n"
          "  --csv FILE             columns parameter,direction,oscillator,X,V (one row a point)\n"
          "  --json FILE            definition, and per cell its status, class and points\n"
+         "  --png FILE             the diagram as the GUI draws it: X_i against the parameter,\n"
+         "                         up and down in two colours (--png-size WxH, default 900x600)\n"
          "  section options as for `section` (defaults: 200 transient periods, 64 points)\n",
          bifurcationCommand},
         {"reproduce", "run one of the paper's experiments and write its CSV and PNG",
@@ -121,18 +129,23 @@ const std::vector<Command>& commands() {
          "  the largest exceeds 1e-3 by more than its band); with friction the implicit\n"
          "  rosenbrock4 integrates (stiff tangent dynamics)\n",
          lyapunovCommand},
-        {"spectrum", "amplitude spectrum of X1..Xn over whole periods of the steady state (CSV)",
+        {"spectrum",
+         "amplitude spectrum of X1..Xn over whole periods of the steady state (CSV, PNG)",
          "usage: chainlab-cli spectrum [SCENARIO] [--periods P] [--transient-periods K]\n"
          "                             [--csv FILE] [--json FILE] [--harmonics H]\n"
-         "                             [--peak-floor R]\n"
+         "                             [--peak-floor R] [--png FILE [--png-size WxH]\n"
+         "                             [--oscillators LIST]]\n"
          "  --periods P            whole forcing periods transformed (default\n"
          "                         analysis.window_periods); bins omega = k Omega / P\n"
          "  --transient-periods K  periods discarded first (default: the run's tau_end less P)\n"
          "  --csv FILE             columns omega,X1..Xn: one-sided amplitudes in units of X\n"
-         "                         (stdout when neither --csv nor --json is given)\n"
+         "                         (stdout when none of --csv, --json, --png is given)\n"
          "  --json FILE            per oscillator the amplitudes at k Omega (k = 0..H, default\n"
          "                         10) and the peaks with their harmonic numbers omega/Omega\n"
-         "  --peak-floor R         peaks listed down to R times the largest (default 1e-4)\n",
+         "  --peak-floor R         peaks listed down to R times the largest (default 1e-4)\n"
+         "  --png FILE             log amplitude against omega up to (H + 1/2) Omega, the\n"
+         "                         harmonics k Omega dotted; --oscillators LIST drawn (default\n"
+         "                         all), --png-size WxH (default 900x600)\n",
          spectrumCommand},
         {"presets", "list the presets (one per figure of the paper, and teaching demos)",
          "usage: chainlab-cli presets [--paths]\n", presetsCommand},

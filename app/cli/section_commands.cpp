@@ -1,6 +1,6 @@
 // section and bifurcation: the stroboscopic (Poincaré) section of one run and its response
 // class (core section.hpp), and the sections over a range of one parameter swept up and down
-// (core bifurcation.hpp), as CSV and JSON.
+// (core bifurcation.hpp), as CSV, JSON and PNG.
 #include <unistd.h>
 
 #include <algorithm>
@@ -17,6 +17,7 @@
 #include "chainlab/section.hpp"
 #include "cli_common.hpp"
 #include "commands.hpp"
+#include "figure_output.hpp"
 
 namespace chainlab::cli {
 
@@ -80,6 +81,8 @@ int sectionCommand(const Arguments& args) {
     InterruptGuard guard;
     Options options;
     std::vector<std::string> valued = sectionValued();
+    valued.insert(valued.end(), pngOptions().begin(), pngOptions().end());
+    valued.push_back("oscillators");
     valued.insert(valued.end(), scenarioOptions().begin(), scenarioOptions().end());
     int code = kExitOk;
     if (!parseOrReport(options, args, valued, {"quiet"}, code)) return code;
@@ -88,6 +91,13 @@ int sectionCommand(const Arguments& args) {
     SectionSettings settings;
     ClassificationSettings classification;
     readSectionOptions(options, settings, classification, problems);
+    const std::optional<PngRequest> png = readPngRequest(options, problems);
+    if (options.has("oscillators") && !png) {
+        problems.push_back({"--oscillators", "chooses what --png draws (the CSV has them all)"});
+    }
+    const std::vector<std::size_t> drawn =
+        scenario && png ? figureOscillators(options, scenario->size(), problems)
+                        : std::vector<std::size_t>{};
     if (!scenario || !checkWritable(options, problems)) return reportProblems(problems);
     const auto start = std::chrono::steady_clock::now();
     const StroboscopicSection section = stroboscopicSection(*scenario, settings, &interruptFlag());
@@ -106,6 +116,9 @@ int sectionCommand(const Arguments& args) {
         if (!writeFileAtomically(options.get("json"), j.dump(2) + "\n", &error)) {
             return reportProblems({{"--json", error}});
         }
+    }
+    if (png && !writeSectionFigure(*png, *scenario, section, response, drawn, error)) {
+        return reportProblems({{"--png", error}});
     }
     if (!options.has("quiet")) {
         std::printf(
@@ -137,6 +150,7 @@ int bifurcationCommand(const Arguments& args) {
     InterruptGuard guard;
     Options options;
     std::vector<std::string> valued = sectionValued();
+    valued.insert(valued.end(), pngOptions().begin(), pngOptions().end());
     for (const char* o :
          {"param", "from", "to", "step", "values", "direction", "oscillators", "threads"}) {
         valued.push_back(o);
@@ -170,8 +184,9 @@ int bifurcationCommand(const Arguments& args) {
     }
     const long threads = options.integer("threads", problems).value_or(0);
     if (threads < 0 || threads > 1024) problems.push_back({"--threads", "must be 0..1024"});
-    if (!options.has("csv") && !options.has("json")) {
-        problems.push_back({"--csv", "give at least one of --csv, --json"});
+    const std::optional<PngRequest> png = readPngRequest(options, problems);
+    if (!options.has("csv") && !options.has("json") && !png) {
+        problems.push_back({"--csv", "give at least one of --csv, --json, --png"});
     }
     if (!scenario) return reportProblems(problems);
     if (problems.empty()) {
@@ -220,6 +235,9 @@ int bifurcationCommand(const Arguments& args) {
         !writeFileAtomically(options.get("json"), bifurcationResultToJson(result).dump(1) + "\n",
                              &error)) {
         return reportProblems({{"--json", error}});
+    }
+    if (png && !writeBifurcationFigure(*png, result, error)) {
+        return reportProblems({{"--png", error}});
     }
     const BifurcationCell* failed = nullptr;
     for (const auto* cells : {&result.upCells, &result.downCells}) {

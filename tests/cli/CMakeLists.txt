@@ -9,3 +9,15 @@ add_test(NAME cli.links_no_qt
          COMMAND ${CMAKE_COMMAND} -DBINARY=$<TARGET_FILE:chainlab-cli>
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/check_no_qt.cmake)
 set_tests_properties(cli.links_no_qt PROPERTIES LABELS cli)
+
+# The PNG figures of section, bifurcation and spectrum, read back with QImage (the test links
+# Qt; the CLI under test does not).
+if(TARGET chainlab_figures)
+  add_executable(cli_figure_tests figure_cli_test.cpp)
+  target_link_libraries(cli_figure_tests PRIVATE chainlab::core GTest::gtest_main Qt6::Gui)
+  target_compile_options(cli_figure_tests PRIVATE ${CHAINLAB_WARNINGS})
+  target_compile_definitions(cli_figure_tests PRIVATE CHAINLAB_CLI="$<TARGET_FILE:chainlab-cli>")
+  chainlab_needs_program(cli_figure_tests chainlab-cli)
+  gtest_discover_tests(cli_figure_tests PROPERTIES LABELS cli DISCOVERY_TIMEOUT 60
+                       ENVIRONMENT QT_QPA_PLATFORM=offscreen)
+endif()
