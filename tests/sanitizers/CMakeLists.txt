@@ -44,6 +44,8 @@ endfunction()
 if(omp_env)
   chainlab_tsan_test(sweep_tests sweep_tests)
   chainlab_tsan_test(core_tests core_tests)
+  # Bifurcation diagrams run their two directions on OpenMP threads.
+  chainlab_tsan_test(analysis_tests analysis_tests --gtest_filter=Bifurcation*:Lyapunov.Cancel*)
 endif()
 
 # The GUI tests that run the SimulationWorker on its QThread (and the sweep dock's thread).
@@ -54,8 +56,9 @@ if(CHAINLAB_BUILD_GUI)
   target_compile_options(chainlab_qt_tsan_sync PRIVATE ${CHAINLAB_WARNINGS} -fno-sanitize=thread)
   set(gui_env "QT_QPA_PLATFORM=offscreen;QT_LOGGING_RULES=qt.qpa.*=false"
               "LD_PRELOAD=$<TARGET_FILE:chainlab_qt_tsan_sync>")
-  foreach(t mainwindow_test session_test sweep_ui_tests)
-    if(TARGET ${t} AND (omp_env OR NOT t STREQUAL "sweep_ui_tests"))
+  foreach(t mainwindow_test session_test sweep_ui_tests bifurcation_dock_test lyapunov_panel_test
+            section_spectrum_test)
+    if(TARGET ${t} AND (omp_env OR NOT t MATCHES "^(sweep_ui_tests|bifurcation_dock_test)$"))
       add_test(NAME tsan.${t} COMMAND ${t})
       set_tests_properties(tsan.${t} PROPERTIES LABELS tsan TIMEOUT 900
                            ENVIRONMENT "${tsan_env};${omp_env};${gui_env}")
