@@ -85,17 +85,8 @@ const char* responseKindName(ResponseKind kind) {
 }
 
 std::string responseLabel(const ResponseClassification& c) {
-    switch (c.kind) {
-        case ResponseKind::Periodic:
-            return "period-" + std::to_string(c.period);
-        case ResponseKind::QuasiPeriodic:
-            return "quasi-periodic";
-        case ResponseKind::Chaotic:
-            return "chaotic";
-        case ResponseKind::NotSettled:
-            return "not settled";
-    }
-    return "not settled";
+    if (c.kind == ResponseKind::Periodic) return "period-" + std::to_string(c.period);
+    return responseKindName(c.kind);
 }
 
 ResponseClassification classifyResponse(const SectionPoints& section,

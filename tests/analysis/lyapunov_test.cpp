@@ -19,6 +19,7 @@
 #include "../../core/src/tangent_system.hpp"
 #include "chainlab/dynamics.hpp"
 #include "chainlab/lyapunov.hpp"
+#include "one_oscillator.hpp"
 
 namespace chainlab {
 namespace {
@@ -26,17 +27,7 @@ namespace {
 // One oscillator with only a left link: u = X_1 − X_0 obeys
 // u'' + γ u' + α u + β u³ = a0 Ω² cos Ωτ.
 Scenario singleOscillator(double alpha, double beta, double gamma, double a0, double Omega) {
-    Scenario s = basicScenario(1);
-    s.chain.kind = ChainKind::Links;
-    s.chain.n = 1;
-    s.chain.links.alphaLeft = {alpha};
-    s.chain.links.alphaRight = {0.0};
-    s.chain.links.betaLeft = {beta};
-    s.chain.links.betaRight = {0.0};
-    s.chain.links.gammaLeft = {gamma};
-    s.chain.links.gammaRight = {0.0};
-    s.excitation.a0 = a0;
-    s.excitation.Omega = Omega;
+    Scenario s = oneOscillatorScenario(alpha, beta, gamma, a0, Omega);
     s.run.rtol = 1e-10;
     s.run.atol = 1e-12;
     return s;

@@ -12,6 +12,7 @@
 #include "chainlab/dynamics.hpp"
 #include "chainlab/modes.hpp"
 #include "chainlab/spectrum.hpp"
+#include "one_oscillator.hpp"
 
 namespace chainlab {
 namespace {
@@ -112,17 +113,7 @@ TEST(SpectrumRun, DuffingOscillatorShowsItsThirdHarmonic) {
     // fundamental u ≈ A cos(Ωτ + φ) drives the third harmonic through βA³/4 cos 3(Ωτ + φ):
     // amplitude βA³ / (4 |α − 9Ω² + 3iγΩ|). X_0 has no 3Ω part, so X_1's 3Ω line is u's.
     const double alpha = 1.0, beta = 0.005, gamma = 0.05, a0 = 3.0, Omega = 0.5;
-    Scenario s = basicScenario(1);
-    s.chain.kind = ChainKind::Links;
-    s.chain.n = 1;
-    s.chain.links.alphaLeft = {alpha};
-    s.chain.links.alphaRight = {0.0};
-    s.chain.links.betaLeft = {beta};
-    s.chain.links.betaRight = {0.0};
-    s.chain.links.gammaLeft = {gamma};
-    s.chain.links.gammaRight = {0.0};
-    s.excitation.a0 = a0;
-    s.excitation.Omega = Omega;
+    Scenario s = oneOscillatorScenario(alpha, beta, gamma, a0, Omega);
     s.initialX = {a0};
     s.run.samplesPerPeriod = 128;
     s.run.rtol = 1e-11;

@@ -12,6 +12,7 @@
 #include "chainlab/modes.hpp"
 #include "chainlab/section.hpp"
 #include "chainlab/sweep.hpp"
+#include "one_oscillator.hpp"
 
 namespace chainlab {
 namespace {
@@ -20,17 +21,7 @@ namespace {
 // u'' + γ u' + α u + β u³ = a0 Ω² cos Ωτ.
 Scenario singleOscillator(double alpha, double beta, double gamma, double force, double Omega,
                           double u0) {
-    Scenario s = basicScenario(1);
-    s.chain.kind = ChainKind::Links;
-    s.chain.n = 1;
-    s.chain.links.alphaLeft = {alpha};
-    s.chain.links.alphaRight = {0.0};
-    s.chain.links.betaLeft = {beta};
-    s.chain.links.betaRight = {0.0};
-    s.chain.links.gammaLeft = {gamma};
-    s.chain.links.gammaRight = {0.0};
-    s.excitation.a0 = force / (Omega * Omega);
-    s.excitation.Omega = Omega;
+    Scenario s = oneOscillatorScenario(alpha, beta, gamma, force / (Omega * Omega), Omega);
     s.initialX = {u0 + s.excitation.a0};  // X_0(0) = a0
     s.run.rtol = 1e-10;
     s.run.atol = 1e-12;
