@@ -17,6 +17,7 @@ add_library(chainlab_core
   src/section.cpp
   src/bifurcation.cpp
   src/lyapunov.cpp
+  src/lyapunov_continuation.cpp
   src/spectrum.cpp
 )
 add_library(chainlab::core ALIAS chainlab_core)

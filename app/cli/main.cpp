@@ -56,6 +56,7 @@ const std::vector<Command>& commands() {
          "                          V1,V2,...) [--omega-from prediction|fixed]\n"
          "                          [--oscillators 1,2,3|last] [--csv FILE] [--json FILE]\n"
          "                          [--png FILE [--plot QUANTITY]] [--threads N]\n"
+         "                          [--lyapunov-periods N]\n"
          "  --param NAME           a0, Omega, alpha, beta, gamma (uniform chains), mu, eta\n"
          "                         (friction on), n (uniform chains), X0 (all X_i0), X0.<i>,\n"
          "                         V0 (all initial velocities V_i0), V0.<i>\n"
@@ -69,12 +70,16 @@ const std::vector<Command>& commands() {
          "                         amplitude, range, dtau_max_neighbour, r_max_neighbour,\n"
          "                         period (a map coloured by response period)\n"
          "  --threads N            parallel cells (default: all cores); progress on stderr\n"
+         "  --lyapunov-periods N   cells that are not periodic: chaotic, quasi-periodic or not\n"
+         "                         settled by the largest Lyapunov exponent over N periods\n"
+         "                         continuing the cell's run (default 0: off)\n"
          "  --load FILE            re-plot a saved --json result (with --csv/--png), no run\n",
          sweepCommand},
         {"map", "run a scenario over a grid of two parameters (Fig. 13)",
          "usage: chainlab-cli map [SCENARIO] --x NAME:FROM:TO:STEP --y NAME:FROM:TO:STEP\n"
          "                        [--omega-from ...] [--oscillators ...] [--csv FILE]\n"
          "                        [--json FILE] [--png FILE [--plot QUANTITY]] [--threads N]\n"
+         "                        [--lyapunov-periods N]\n"
          "  axes also as NAME=V1,V2,...; names and outputs as for sweep; the PNG maps the first\n"
          "  oscillator, with the Eq. 35 curve when one axis is Omega\n",
          mapCommand},
@@ -82,12 +87,15 @@ const std::vector<Command>& commands() {
          "usage: chainlab-cli section [SCENARIO] [--transient-periods P] [--periods K]\n"
          "                            [--phase F] [--tolerance E] [--csv FILE] [--json FILE]\n"
          "                            [--png FILE [--png-size WxH] [--oscillators LIST]]\n"
-         "                            [--quiet]\n"
+         "                            [--lyapunov-periods N] [--quiet]\n"
          "  --transient-periods P  periods integrated before the first point (default 200)\n"
          "  --periods K            points, one per period T = 2 pi/Omega (default 64)\n"
          "  --phase F              tau_s = F T, F in [0, 1) (default 0)\n"
          "  --tolerance E          period-p when every point returns within E of the orbit's\n"
          "                         amplitude scale after p periods, p <= 16 (default 1e-4)\n"
+         "  --lyapunov-periods N   a response that is not periodic: chaotic, quasi-periodic or\n"
+         "                         not settled by its largest Lyapunov exponent over N periods\n"
+         "                         after the section (default 0: off)\n"
          "  --csv FILE             columns k,tau,X1..Xn,V1..Vn\n"
          "  --json FILE            settings, classification, points, end state, solver stats\n"
          "  --png FILE             X_i against X_i' = dX_i/dtau, one colour per oscillator,\n"

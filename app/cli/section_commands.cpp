@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <atomic>
 #include <chrono>
+#include <cmath>
 #include <csignal>
 #include <cstdio>
 #include <iostream>
@@ -14,6 +15,7 @@
 
 #include "chainlab/bifurcation.hpp"
 #include "chainlab/io.hpp"
+#include "chainlab/lyapunov.hpp"
 #include "chainlab/section.hpp"
 #include "cli_common.hpp"
 #include "commands.hpp"
@@ -24,8 +26,8 @@ namespace chainlab::cli {
 namespace {
 
 const std::vector<std::string>& sectionValued() {
-    static const std::vector<std::string> v{"transient-periods", "periods", "phase",
-                                            "tolerance",         "csv",     "json"};
+    static const std::vector<std::string> v{"transient-periods", "periods", "phase", "tolerance",
+                                            "lyapunov-periods",  "csv",     "json"};
     return v;
 }
 
@@ -91,6 +93,10 @@ int sectionCommand(const Arguments& args) {
     SectionSettings settings;
     ClassificationSettings classification;
     readSectionOptions(options, settings, classification, problems);
+    const long lyapunovPeriods = options.integer("lyapunov-periods", problems).value_or(0);
+    if (lyapunovPeriods < 0 || lyapunovPeriods > 1000000) {
+        problems.push_back({"--lyapunov-periods", "must be between 0 (off) and 1e6"});
+    }
     const std::optional<PngRequest> png = readPngRequest(options, problems);
     if (options.has("oscillators") && !png) {
         problems.push_back({"--oscillators", "chooses what --png draws (the CSV has them all)"});
@@ -103,7 +109,14 @@ int sectionCommand(const Arguments& args) {
     const StroboscopicSection section = stroboscopicSection(*scenario, settings, &interruptFlag());
     const double seconds =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    const ResponseClassification response = classifyResponse(section, classification);
+    ResponseClassification response = classifyResponse(section, classification);
+    // The section's end state is a whole number of periods on: the exponent continues its run.
+    if (lyapunovPeriods > 0 && response.kind != ResponseKind::Periodic &&
+        section.outcome.status == RunStatus::Finished) {
+        const double lambda = largestExponentFrom(
+            *scenario, section.endState, 0.0, static_cast<int>(lyapunovPeriods), &interruptFlag());
+        if (std::isfinite(lambda)) applyLargestLyapunov(response, lambda, classification);
+    }
     std::string error;
     if (options.has("csv") &&
         !writeFileAtomically(options.get("csv"), sectionCsv(section), &error)) {

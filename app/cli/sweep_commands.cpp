@@ -3,6 +3,7 @@
 // the GUI's plot classes offscreen.
 #include <unistd.h>
 
+#include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <csignal>
@@ -33,8 +34,9 @@ std::string duration(double seconds) {
 }
 
 const std::vector<std::string>& commonValued() {
-    static const std::vector<std::string> v{"omega-from", "oscillators", "csv",     "json",
-                                            "png",        "plot",        "threads", "load"};
+    static const std::vector<std::string> v{"omega-from", "oscillators", "csv",
+                                            "json",       "png",         "plot",
+                                            "threads",    "load",        "lyapunov-periods"};
     return v;
 }
 
@@ -137,6 +139,9 @@ int runAndWrite(const Options& options, SweepDefinition definition,
     }
     const long threads = options.integer("threads", problems).value_or(0);
     if (threads < 0 || threads > 1024) problems.push_back({"--threads", "must be 0..1024"});
+    if (const auto periods = options.integer("lyapunov-periods", problems)) {
+        definition.lyapunovPeriods = static_cast<int>(std::clamp<long>(*periods, -1, 1L << 30));
+    }
     if (!options.has("csv") && !options.has("json") && !options.has("png")) {
         problems.push_back({"--csv", "give at least one of --csv, --json, --png"});
     }
@@ -145,9 +150,11 @@ int runAndWrite(const Options& options, SweepDefinition definition,
 #endif
     if (problems.empty()) {
         for (const Problem& p : validateSweep(definition)) {
-            problems.push_back(
-                {p.field == "param" || p.field == "x" || p.field == "y" ? "--" + p.field : p.field,
-                 p.message});
+            problems.push_back({p.field == "param" || p.field == "x" || p.field == "y"
+                                    ? "--" + p.field
+                                : p.field == "lyapunov_periods" ? "--lyapunov-periods"
+                                                                : p.field,
+                                p.message});
         }
     }
     for (const char* name : {"csv", "json", "png"}) {

@@ -70,6 +70,18 @@ constexpr double kDecayFactor = 0.8;
 
 }  // namespace
 
+void applyLargestLyapunov(ResponseClassification& c, double lambda,
+                          const ClassificationSettings& settings) {
+    c.largestLyapunov = lambda;
+    if (c.kind == ResponseKind::Periodic) return;
+    if (lambda > settings.lyapunovThreshold)
+        c.kind = ResponseKind::Chaotic;
+    else if (lambda >= -settings.lyapunovThreshold)
+        c.kind = ResponseKind::QuasiPeriodic;
+    else
+        c.kind = ResponseKind::NotSettled;
+}
+
 const char* responseKindName(ResponseKind kind) {
     switch (kind) {
         case ResponseKind::Periodic:
@@ -152,13 +164,7 @@ ResponseClassification classifyResponse(const SectionPoints& section,
     const bool decaying =
         std::pow(c.decayPerPeriod, static_cast<double>(distances.size() - 1)) < kDecayFactor;
     if (largestLyapunov) {
-        const double lambda = *largestLyapunov;
-        if (lambda > settings.lyapunovThreshold)
-            c.kind = ResponseKind::Chaotic;
-        else if (lambda >= -settings.lyapunovThreshold)
-            c.kind = ResponseKind::QuasiPeriodic;
-        else
-            c.kind = ResponseKind::NotSettled;
+        applyLargestLyapunov(c, *largestLyapunov, settings);
         return c;
     }
     c.kind = spiralling || c.contraction < 0.5 || decaying ? ResponseKind::NotSettled

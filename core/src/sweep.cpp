@@ -14,6 +14,7 @@
 
 #include "chainlab/analysis.hpp"
 #include "chainlab/batch.hpp"
+#include "chainlab/lyapunov.hpp"
 #include "chainlab/predictions.hpp"
 #include "chainlab/simulate.hpp"
 
@@ -304,6 +305,12 @@ std::size_t SweepDefinition::cellCount() const {
     return count;
 }
 
+namespace {
+
+constexpr int kMaxLyapunovPeriods = 1000000;
+
+}  // namespace
+
 std::vector<Problem> validateSweep(const SweepDefinition& d) {
     std::vector<Problem> problems;
     if (d.axes.empty() || d.axes.size() > 2) {
@@ -348,6 +355,10 @@ std::vector<Problem> validateSweep(const SweepDefinition& d) {
         if (d.isMap() && a == 1 && p->name == d.axes[0].parameter) {
             problems.push_back({"y", "must differ from x"});
         }
+    }
+    if (d.lyapunovPeriods < 0 || d.lyapunovPeriods > kMaxLyapunovPeriods) {
+        problems.push_back({"lyapunov_periods", "must be between 0 (off) and 1e6 (is " +
+                                                    std::to_string(d.lyapunovPeriods) + ")"});
     }
     if (d.oscillators.empty()) problems.push_back({"oscillators", "choose at least one"});
     for (std::size_t i : d.oscillators) {
@@ -455,6 +466,18 @@ void fillCell(const SweepDefinition& d, const Scenario& s, const SteadyStateSumm
     cell.status = CellStatus::Ok;
 }
 
+bool needsChaosTest(const SweepDefinition& d, const SweepCell& cell) {
+    return d.lyapunovPeriods > 0 && cell.status == CellStatus::Ok && cell.response &&
+           cell.response->kind != ResponseKind::Periodic;
+}
+
+// The largest exponent of the cell's attractor, from the state its run ended in (τ_end).
+void testForChaos(const SweepDefinition& d, const Scenario& s, const std::vector<double>& endState,
+                  SweepCell& cell, const std::atomic<bool>* cancel) {
+    const double lambda = largestExponentFrom(s, endState, s.run.tauEnd, d.lyapunovPeriods, cancel);
+    if (std::isfinite(lambda)) applyLargestLyapunov(*cell.response, lambda);
+}
+
 // The cell of a run that ended (finished, failed or cancelled).
 void cellFromOutcome(const SweepDefinition& d, const Scenario& s, const RunOutcome& outcome,
                      const SteadyStateSummary& summary, SweepCell& cell) {
@@ -484,6 +507,7 @@ SweepCell runSweepCell(const SweepDefinition& d, std::size_t index,
     }
     const BatchResult run = runAnalysed(*parsed.value, cancel);
     cellFromOutcome(d, *parsed.value, run.outcome, run.summary, cell);
+    if (needsChaosTest(d, cell)) testForChaos(d, *parsed.value, run.endState, cell, cancel);
     return cell;
 }
 
@@ -548,11 +572,25 @@ SweepResult runSweep(const SweepDefinition& d, const SweepOptions& options) {
     BatchOptions batch;
     batch.threads = threads;
     batch.cancel = options.cancel;
+    // Cells that need a chaos test wait for it (after the batch, in parallel) to be done.
+    std::vector<std::pair<std::size_t, std::vector<double>>> chaosTests;
     batch.onResult = [&](std::size_t j, const BatchResult& run, const BatchProgress&) {
-        cellFromOutcome(d, scenarios[j], run.outcome, run.summary, result.cells[batchCells[j]]);
+        SweepCell& cell = result.cells[batchCells[j]];
+        cellFromOutcome(d, scenarios[j], run.outcome, run.summary, cell);
+        if (needsChaosTest(d, cell)) {
+            chaosTests.emplace_back(j, run.endState);
+            return;
+        }
         cellDone(batchCells[j]);
     };
     runBatch(scenarios, batch);
+    const auto tests = static_cast<std::ptrdiff_t>(chaosTests.size());
+#pragma omp parallel for schedule(dynamic, 1) num_threads(threads)
+    for (std::ptrdiff_t t = 0; t < tests; ++t) {
+        const auto& [j, endState] = chaosTests[static_cast<std::size_t>(t)];
+        testForChaos(d, scenarios[j], endState, result.cells[batchCells[j]], options.cancel);
+        cellDone(batchCells[j]);
+    }
     result.wallSeconds = std::chrono::duration<double>(Clock::now() - start).count();
     return result;
 }
@@ -643,7 +681,8 @@ json sweepDefinitionToJson(const SweepDefinition& d) {
     return {{"scenario", scenarioToJson(d.base)},
             {"axes", axes},
             {"omega_rule", omegaRuleName(d.omegaRule)},
-            {"oscillators", oscillators}};
+            {"oscillators", oscillators},
+            {"lyapunov_periods", d.lyapunovPeriods}};
 }
 
 Parsed<SweepDefinition> sweepDefinitionFromJson(const json& j) {
@@ -683,6 +722,12 @@ Parsed<SweepDefinition> sweepDefinitionFromJson(const json& j) {
     const std::string rule = j.value("omega_rule", std::string("fixed"));
     if (!omegaRuleFromName(rule, d.omegaRule)) {
         out.problems.push_back({"definition.omega_rule", "unknown rule \"" + rule + "\""});
+    }
+    if (j.contains("lyapunov_periods")) {
+        if (j["lyapunov_periods"].is_number_integer())
+            d.lyapunovPeriods = j["lyapunov_periods"].get<int>();
+        else
+            out.problems.push_back({"definition.lyapunov_periods", "must be a whole number"});
     }
     d.oscillators.clear();
     for (const json& o : j.value("oscillators", json::array())) {

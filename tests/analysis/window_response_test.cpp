@@ -8,7 +8,10 @@
 #include <cmath>
 #include <complex>
 
+#include <nlohmann/json.hpp>
+
 #include "chainlab/batch.hpp"
+#include "chainlab/lyapunov.hpp"
 #include "chainlab/modes.hpp"
 #include "chainlab/section.hpp"
 #include "chainlab/sweep.hpp"
@@ -92,6 +95,49 @@ TEST(WindowResponse, EverySweepCellKeepsItsClass) {
     ASSERT_TRUE(r.cells[0].response && r.cells[1].response);
     EXPECT_EQ(responseLabel(*r.cells[0].response), "period-1");
     EXPECT_EQ(responseLabel(*r.cells[1].response), "period-3");
+}
+
+TEST(WindowResponse, SweepCellsThatAreNotPeriodicAreToldChaoticByTheirExponent) {
+    // Ueda's k = 0.05: B = 5 the 1/2 subharmonic (no exponent needed), B = 7.5 the chaotic
+    // attractor (λ1 ≈ 0.10, Sprott 2003).
+    SweepDefinition d;
+    d.base = ueda(0.05, 5.0, 300, 32);
+    d.axes = {{"a0", {5.0, 7.5}}};
+    d.oscillators = {1};
+    d.lyapunovPeriods = 1000;
+    const SweepResult r = runSweep(d);
+    ASSERT_EQ(r.count(CellStatus::Ok), 2u);
+    EXPECT_EQ(responseLabel(*r.cells[0].response), "period-2");
+    EXPECT_FALSE(r.cells[0].response->largestLyapunov.has_value());
+    EXPECT_EQ(responseLabel(*r.cells[1].response), "chaotic");
+    ASSERT_TRUE(r.cells[1].response->largestLyapunov.has_value());
+    EXPECT_NEAR(*r.cells[1].response->largestLyapunov, 0.10, 0.02);
+    // Kept in the files.
+    const Parsed<SweepResult> back = sweepResultFromJson(sweepResultToJson(r));
+    ASSERT_TRUE(back.ok());
+    EXPECT_EQ(back.value->definition.lyapunovPeriods, 1000);
+    EXPECT_EQ(responseLabel(*back.value->cells[1].response), "chaotic");
+    EXPECT_EQ(sweepCsv(*back.value), sweepCsv(r));
+}
+
+TEST(ContinuedScenario, ContinuesTheRunWhereItEnded) {
+    // From the state at a time that is no whole number of periods, the exciter keeps its phase.
+    Scenario s = ueda(0.1, 4.0, 0, 20);
+    s.run.tauEnd = 37.3;
+    const BatchResult first = runAnalysedTrace(s);
+    ASSERT_EQ(first.outcome.status, RunStatus::Finished);
+    Scenario continued = continuedScenario(s, first.endState, s.run.tauEnd);
+    continued.run.tauEnd = 20.0;
+    Scenario whole = s;
+    whole.run.tauEnd = 57.3;
+    const std::vector<double> a = runAnalysedTrace(continued).endState;
+    const std::vector<double> b = runAnalysedTrace(whole).endState;
+    ASSERT_EQ(a.size(), 2u);
+    ASSERT_EQ(b.size(), 2u);
+    for (std::size_t k = 0; k < 2; ++k) EXPECT_NEAR(a[k], b[k], 1e-7) << k;
+    Scenario unphased = continued;
+    unphased.excitation.phase = 0.0;
+    EXPECT_GT(std::fabs(runAnalysedTrace(unphased).endState[0] - b[0]), 1e-3);
 }
 
 TEST(WindowResponse, UedaAttractorIsNotPeriodic) {

@@ -69,6 +69,48 @@ TEST_F(SectionCli, SectionCsvAndJsonAreTheCoreSection) {
     EXPECT_NE(lines(read("rest.csv"))[1], csv[1]);
 }
 
+// Ueda's chaotic attractor, u'' + 0.05u' + u³ = 7.5 cos τ, as a one-oscillator links chain.
+constexpr const char* kUeda =
+    "--set 'chain={\"n\":1,\"links\":{\"alpha_left\":[0],\"alpha_right\":[0],"
+    "\"beta_left\":[1],\"beta_right\":[0],\"gamma_left\":[0.05],\"gamma_right\":[0]}}' "
+    "--set excitation.Omega=1 --set excitation.a0=7.5 --set initial.X0=10 "
+    "--set run.rtol=1e-9 --set run.atol=1e-11";
+
+TEST_F(SectionCli, LyapunovPeriodsTellChaosFromQuasiPeriodicity) {
+    const Result r = run(std::string("section ") + kUeda +
+                         " --transient-periods 100 --periods 40 --lyapunov-periods 800 --json " +
+                         path("u.json") + " --quiet");
+    ASSERT_EQ(r.code, 0) << r.err;
+    const json c = json::parse(read("u.json"))["classification"];
+    EXPECT_EQ(c["class"], "chaotic");
+    // Sprott (2003): 0.0999; a finite-time estimate scatters by about ±0.01.
+    EXPECT_NEAR(c["largest_lyapunov"].get<double>(), 0.10, 0.02);
+    // Without the exponent the same points are only "not periodic".
+    ASSERT_EQ(run(std::string("section ") + kUeda +
+                  " --transient-periods 100 --periods 40 --json " + path("v.json") + " --quiet")
+                  .code,
+              0);
+    const json plain = json::parse(read("v.json"))["classification"];
+    EXPECT_NE(plain["class"], "chaotic");
+    EXPECT_TRUE(plain["largest_lyapunov"].is_null());
+    // Sweep cells: the 1/2 subharmonic at B = 5 needs no exponent, B = 7.5 is chaotic.
+    ASSERT_EQ(run(std::string("sweep ") + kUeda +
+                  " --set run.tau_end=1900 --param a0 --values 5,7.5 --oscillators 1"
+                  " --lyapunov-periods 800 --csv " +
+                  path("s.csv"))
+                  .code,
+              0);
+    const std::vector<std::string> rows = lines(read("s.csv"));
+    ASSERT_EQ(rows.size(), 3u);
+    EXPECT_NE(rows[1].find(",period-2,2,ok"), std::string::npos) << rows[1];
+    EXPECT_NE(rows[2].find(",chaotic,0,ok"), std::string::npos) << rows[2];
+    const Result bad =
+        run("sweep --param a0 --values 1 --lyapunov-periods -1 --csv " + path("b.csv"));
+    EXPECT_EQ(bad.code, 2);
+    EXPECT_NE(bad.err.find("--lyapunov-periods"), std::string::npos) << bad.err;
+    EXPECT_FALSE(fs::exists(path("b.csv")));
+}
+
 TEST_F(SectionCli, BifurcationCsvAndJsonAreTheCoreDiagram) {
     const Result r =
         run("bifurcation --param Omega --from 2.0 --to 2.1 --step 0.05 --direction both "

@@ -44,8 +44,9 @@ endfunction()
 if(omp_env)
   chainlab_tsan_test(sweep_tests sweep_tests)
   chainlab_tsan_test(core_tests core_tests)
-  # Bifurcation diagrams run their two directions on OpenMP threads.
-  chainlab_tsan_test(analysis_tests analysis_tests --gtest_filter=Bifurcation*:Lyapunov.Cancel*)
+  # Bifurcation diagrams run their two directions on OpenMP threads; sweeps their cells' chaos
+  # tests after the batch.
+  chainlab_tsan_test(analysis_tests analysis_tests --gtest_filter=Bifurcation*:Lyapunov.Cancel*:WindowResponse.SweepCells*)
 endif()
 
 # The GUI tests that run the SimulationWorker on its QThread (and the sweep dock's thread).

@@ -61,6 +61,14 @@ LyapunovResult lyapunovExponents(const Scenario& scenario, const LyapunovSetting
                                  const std::atomic<bool>* cancel = nullptr,
                                  const LyapunovProgress& onPeriod = {});
 
+// The scenario's run continued from its state [X_1..X_n, V_1..V_n] at time tau (the end of a
+// run, a whole number of periods or not: the exciter keeps its phase): the scenario with that
+// initial state and the exciter's phase advanced by Ωτ, and its largest exponent over
+// `periods` periods after a few periods that align the tangent vector. NaN when it fails.
+Scenario continuedScenario(const Scenario& scenario, const std::vector<double>& state, double tau);
+double largestExponentFrom(const Scenario& scenario, const std::vector<double>& state, double tau,
+                           int periods, const std::atomic<bool>* cancel = nullptr);
+
 // out = J(y, τ) dy in O(n), with the exciter prescribed (δX_0 = 0); y, dy, out hold
 // stateSize() doubles, out may not alias y or dy.
 void tangentProduct(const ChainDynamics& dynamics, const double* y, double tau, const double* dy,

@@ -57,6 +57,12 @@ ResponseClassification classifyResponse(const SectionPoints& points,
                                         const ClassificationSettings& settings = {},
                                         std::optional<double> largestLyapunov = std::nullopt);
 
+// A response that is not periodic, told apart by its largest Lyapunov exponent λ: chaotic above
+// the threshold, quasi-periodic (a torus) within ± it, not settled (still converging, or a longer
+// period) below; λ is recorded. A periodic class stays.
+void applyLargestLyapunov(ResponseClassification& classification, double lambda,
+                          const ClassificationSettings& settings = {});
+
 // "period-1", "period-3", "quasi-periodic", "chaotic", "not settled".
 std::string responseLabel(const ResponseClassification& classification);
 const char* responseKindName(ResponseKind kind);  // "periodic", "quasi-periodic", ...

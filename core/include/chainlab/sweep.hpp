@@ -79,6 +79,9 @@ struct SweepDefinition {
     std::vector<SweepAxis> axes;  // one: a sweep; two: a map (axes[0] = x, axes[1] = y)
     OmegaRule omegaRule = OmegaRule::Fixed;
     std::vector<std::size_t> oscillators{kLastOscillator};
+    // > 0: a cell whose response is not periodic is told chaotic, quasi-periodic or not settled
+    // by its largest Lyapunov exponent over this many periods, continuing its run.
+    int lyapunovPeriods = 0;
 
     bool isMap() const { return axes.size() == 2; }
     std::size_t cellCount() const;
