@@ -414,8 +414,7 @@ Parsed<BifurcationResult> readResult(const json& j) {
                 return fail(field + ".end_state",
                             "must hold 2n = " + std::to_string(2 * n) + " numbers");
             }
-            if (!classificationFromJson(c.value("classification", json::object()),
-                                        cell.response)) {
+            if (!classificationFromJson(c.value("classification", json::object()), cell.response)) {
                 return fail(field + ".classification", "unknown response class");
             }
         }

@@ -22,8 +22,8 @@ typedef struct {
 } Model;
 
 /* X_i'' = the links' forces of SPEC §1; the last oscillator has doubled left links (SPEC §3). */
-static int rhs(double t, const double y[], double f[], void *p) {
-    const Model *m = p;
+static int rhs(double t, const double y[], double f[], void* p) {
+    const Model* m = p;
     const double xe = m->a0 * cos(m->Omega * t), ve = -m->a0 * m->Omega * sin(m->Omega * t);
     for (int k = 0; k < N; k++) {
         const double x = y[2 * k], v = y[2 * k + 1];
@@ -56,12 +56,12 @@ typedef struct {
 } Branch;
 
 /* One direction: values in the order given, each from the previous end state. */
-static Branch branch(const double *values, int count, int transient, int points) {
+static Branch branch(const double* values, int count, int transient, int points) {
     Branch b = {0};
     double y[DIM] = {0.25, 0, 0.25, 0, 0.25, 0};
-    gsl_odeiv2_step *s = gsl_odeiv2_step_alloc(gsl_odeiv2_step_rk8pd, DIM);
-    gsl_odeiv2_control *c = gsl_odeiv2_control_y_new(1e-10, 1e-8);
-    gsl_odeiv2_evolve *e = gsl_odeiv2_evolve_alloc(DIM);
+    gsl_odeiv2_step* s = gsl_odeiv2_step_alloc(gsl_odeiv2_step_rk8pd, DIM);
+    gsl_odeiv2_control* c = gsl_odeiv2_control_y_new(1e-10, 1e-8);
+    gsl_odeiv2_evolve* e = gsl_odeiv2_evolve_alloc(DIM);
     for (int v = 0; v < count; v++) {
         Model m = basic(values[v]);
         gsl_odeiv2_system sys = {rhs, NULL, DIM, &m};
@@ -91,13 +91,13 @@ static Branch branch(const double *values, int count, int transient, int points)
 }
 
 typedef struct {
-    const double *values;
+    const double* values;
     int count;
     Branch result;
 } Job;
 
-static void *run_job(void *p) {
-    Job *job = p;
+static void* run_job(void* p) {
+    Job* job = p;
     job->result = branch(job->values, job->count, 200, 100);
     return NULL;
 }
@@ -108,7 +108,7 @@ static double now_s(void) {
     return ts.tv_sec + 1e-9 * ts.tv_nsec;
 }
 
-int main(int argc, char **argv) {
+int main(int argc, char** argv) {
     const int count = argc > 1 ? atoi(argv[1]) : 400;
     const int repetitions = argc > 2 ? atoi(argv[2]) : 3;
     gsl_set_error_handler_off();
