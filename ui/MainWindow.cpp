@@ -34,6 +34,7 @@
 #include "TimeSeriesPlot.hpp"
 #include "WindowSize.hpp"
 #include "chainlab/correlation.hpp"
+#include "chainlab/io.hpp"
 #include "chainview/ChainView.hpp"
 #ifdef CHAINLAB_HAVE_SWEEPUI
 #include "SweepDock.hpp"
@@ -227,6 +228,8 @@ void MainWindow::buildDocks() {
     }
     auto* lyapunov = new LyapunovPanel(this);
     lyapunov->setScenarioSource([this] { return panel_->scenario(); });
+    // A new exponent may tell the live run's class.
+    connect(lyapunov, &LyapunovPanel::finished, this, [this] { exponentCheckedFor_ = nullptr; });
     addDockWidget(Qt::RightDockWidgetArea, lyapunov);
     tabifyDockWidget(plotDocks_.back(), lyapunov);
     plotDocks_.front()->raise();
@@ -476,6 +479,7 @@ void MainWindow::onPanelEdited() {
                 tr("restarted from τ = 0 (n, initial state or sampling changed)"));
     }
     showModelValues(s);
+    exponentCheckedFor_ = nullptr;
     setDirty(true);
     updateActions();
 }
@@ -497,6 +501,7 @@ void MainWindow::onRunRestarted() {
     for (PlotBase* p : plots_) p->clearRun();
     drawnRevision_ = ~0ull;
     drawnAnalysis_ = nullptr;
+    exponentCheckedFor_ = nullptr;
     updateReplaySource();
     updateStatus();
 }
@@ -655,7 +660,7 @@ void MainWindow::updateStatus() {
     progress_->setValue(end > 0 ? static_cast<int>(std::lround(1000.0 * std::min(1.0, tau / end)))
                                 : 0);
     const AnalysisResultPtr& a = analysis_.latest();
-    responseLabel_->showAnalysis(a.get());
+    responseLabel_->showAnalysis(a.get(), largestExponentOfLiveRun(a.get()));
     if (a && a->summary.valid && !a->summary.oscillators.empty()) {
         const OscillatorSummary& last = a->summary.oscillators.back();
         dtauLabel_->setText(QStringLiteral("Δτ_max(%1) = %2")
@@ -676,6 +681,23 @@ void MainWindow::updateStatus() {
         regimeBadge_->setText(QStringLiteral("—"));
         regimeBadge_->setStyleSheet(QString());
     }
+}
+
+std::optional<double> MainWindow::largestExponentOfLiveRun(const AnalysisResult* analysis) {
+    if (analysis == exponentCheckedFor_) return liveExponent_;
+    exponentCheckedFor_ = analysis;
+    liveExponent_.reset();
+    const auto* lyapunov = findChild<LyapunovPanel*>();
+    if (analysis == nullptr || lyapunov == nullptr || lyapunov->isRunning() ||
+        !lyapunov->result().finished || lyapunov->result().exponents.empty()) {
+        return liveExponent_;
+    }
+    // Only an exponent of the scenario the panel holds, which is the one running (the Lyapunov
+    // tab takes its scenario from the panel; an edit since makes it another system).
+    if (scenarioToJson(lyapunov->scenarioOfResult()) == scenarioToJson(panel_->scenario())) {
+        liveExponent_ = lyapunov->result().exponents.front();
+    }
+    return liveExponent_;
 }
 
 void MainWindow::setPresentationMode(bool on) {

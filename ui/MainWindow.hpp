@@ -14,6 +14,7 @@
 #include <QTimer>
 #include <functional>
 #include <memory>
+#include <optional>
 #include <vector>
 
 #include "Autosave.hpp"
@@ -183,6 +184,11 @@ class MainWindow : public QMainWindow {
     QLabel* dtauLabel_ = nullptr;
     QLabel* memoryLabel_ = nullptr;
     ResponseStatus* responseLabel_ = nullptr;
+    // λ1 of the Lyapunov tab when it was computed for the scenario running, checked once per
+    // analysis result.
+    std::optional<double> largestExponentOfLiveRun(const AnalysisResult* analysis);
+    const AnalysisResult* exponentCheckedFor_ = nullptr;
+    std::optional<double> liveExponent_;
     QProgressBar* progress_ = nullptr;
     QToolBar* recoveryBar_ = nullptr;
     QLabel* recoveryLabel_ = nullptr;

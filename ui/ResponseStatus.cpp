@@ -18,24 +18,30 @@ ResponseStatus::ResponseStatus(QWidget* parent) : QLabel(parent) {
     showAnalysis(nullptr);
 }
 
-void ResponseStatus::showAnalysis(const AnalysisResult* result) {
-    if (shownOnce_ && result == shown_) return;
+void ResponseStatus::showAnalysis(const AnalysisResult* result,
+                                  std::optional<double> largestExponent) {
+    if (shownOnce_ && result == shown_ && largestExponent == shownExponent_) return;
     shownOnce_ = true;
     shown_ = result;
+    shownExponent_ = largestExponent;
     const QString help = tr(kHelp);
     if (!result || !result->summary.valid) {
         setText(tr("response: –"));
         setToolTip(help);
         return;
     }
-    const ResponseClassification& c = result->summary.response;
+    ResponseClassification c = result->summary.response;
+    if (largestExponent) applyLargestLyapunov(c, *largestExponent);
     setText(tr("response: %1").arg(QString::fromStdString(responseLabel(c))));
     QString detail = tr("mismatch %1 (tolerance %2, relative to the amplitude scale A = %3)")
                          .arg(c.mismatch, 0, 'g', 3)
                          .arg(c.tolerance, 0, 'g', 3)
                          .arg(c.scale, 0, 'g', 4);
-    if (c.kind == ResponseKind::NotSettled || c.kind == ResponseKind::QuasiPeriodic)
+    if (c.kind != ResponseKind::Periodic)
         detail += tr("; contraction %1").arg(c.contraction, 0, 'g', 3);
+    if (c.largestLyapunov)
+        detail += tr("; largest Lyapunov exponent λ₁ = %1 τ⁻¹ (Lyapunov tab)")
+                      .arg(*c.largestLyapunov, 0, 'g', 3);
     setToolTip(QStringLiteral("%1\n\n%2 over τ ∈ [%3, %4]")
                    .arg(help, detail)
                    .arg(result->tauFrom, 0, 'f', 1)

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <QLabel>
+#include <optional>
 
 #include "LiveAnalysis.hpp"
 
@@ -13,11 +14,15 @@ class ResponseStatus : public QLabel {
     Q_OBJECT
   public:
     explicit ResponseStatus(QWidget* parent = nullptr);
-    // Shows the class of `result` (none: a dash).
-    void showAnalysis(const AnalysisResult* result);
+    // Shows the class of `result` (none: a dash); a response that is not periodic is told
+    // chaotic, quasi-periodic or not settled by the largest Lyapunov exponent of the same
+    // scenario when one is known.
+    void showAnalysis(const AnalysisResult* result,
+                      std::optional<double> largestExponent = std::nullopt);
 
   private:
     const AnalysisResult* shown_ = nullptr;
+    std::optional<double> shownExponent_;
     bool shownOnce_ = false;
 };
 

@@ -215,6 +215,25 @@ class SweepUiTest : public QObject {
                  QStringLiteral("period"));
     }
 
+    // The chaos test's periods: form → definition → form, and saved with the dock.
+    void chaosTestPeriodsGoIntoTheDefinition() {
+        SweepDock dock;
+        dock.setBaseScenario(basicScenario(3));
+        auto* periods = dock.findChild<QSpinBox*>(QStringLiteral("lyapunovPeriods"));
+        QVERIFY(periods);
+        QCOMPARE(periods->specialValueText(), QStringLiteral("off"));
+        QVERIFY(!periods->toolTip().isEmpty());
+        periods->setValue(500);
+        const Parsed<SweepDefinition> d = dock.definitionFromForm();
+        QVERIFY(d.ok());
+        QCOMPARE(d.value->lyapunovPeriods, 500);
+        SweepDock other;
+        nlohmann::json state = dock.toJson();
+        state["result"] = nullptr;  // no run yet: the form alone
+        QVERIFY(other.fromJson(state));
+        QCOMPARE(other.findChild<QSpinBox*>(QStringLiteral("lyapunovPeriods"))->value(), 500);
+    }
+
     // A sweep's figure is titled by what was swept, not by its base preset's title.
     void figuresAreTitledByTheSweep() {
         SweepDefinition fig9a;

@@ -6,11 +6,13 @@
 #include <QDockWidget>
 #include <QElapsedTimer>
 #include <QLabel>
+#include <QSignalSpy>
 #include <QtTest>
 #include <algorithm>
 #include <cmath>
 #include <complex>
 
+#include "LyapunovPanel.hpp"
 #include "MainWindow.hpp"
 #include "SectionPlot.hpp"
 #include "SpectrumPlot.hpp"
@@ -246,6 +248,42 @@ class SectionSpectrumTest : public QObject {
             }));
             QVERIFY(plot->toolTip().contains(QStringLiteral("3Ω")));
         }
+    }
+
+    // Ueda's attractor (k = 0.05, B = 7.5): the window's points alone say "not periodic"; once
+    // the Lyapunov tab has the exponent of this scenario (λ1 ≈ 0.10) the status bar says
+    // chaotic, and an edit of the scenario withdraws it.
+    void uedasAttractorIsChaoticOnceTheLyapunovTabHasItsExponent() {
+        MainWindow w(options());
+        w.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&w));
+        Scenario s = ueda(0.05, 7.5);
+        s.run.tauEnd = 200 * s.excitation.period();
+        QVERIFY(runToEnd(w, s));
+        QVERIFY(awaitFinalAnalysis(w));
+        auto* response = w.findChild<QLabel*>(QStringLiteral("responseLabel"));
+        QTRY_VERIFY(response->text() != QStringLiteral("response: –"));
+        QVERIFY2(!response->text().contains(QStringLiteral("period-")) &&
+                     !response->text().contains(QStringLiteral("chaotic")),
+                 qPrintable(response->text()));
+        auto* lyapunov = w.findChild<LyapunovPanel*>();
+        QVERIFY(lyapunov);
+        lyapunov->transientBox()->setValue(50);
+        lyapunov->periodsBox()->setValue(600);
+        QSignalSpy done(lyapunov, &LyapunovPanel::finished);
+        QVERIFY(lyapunov->start());
+        QVERIFY(done.wait(60000));
+        QVERIFY2(lyapunov->result().finished, lyapunov->result().message.c_str());
+        QVERIFY(std::abs(lyapunov->result().exponents.front() - 0.10) < 0.03);
+        QTRY_COMPARE(response->text(), QStringLiteral("response: chaotic"));
+        QVERIFY(response->toolTip().contains(QStringLiteral("λ₁")));
+        // Another forcing: the exponent is not this system's.
+        Scenario other = s;
+        other.excitation.a0 = 7.4;
+        other.initialX = {2.5 + 7.4};
+        QVERIFY(runToEnd(w, other));
+        QVERIFY(awaitFinalAnalysis(w));
+        QTRY_VERIFY(!response->text().contains(QStringLiteral("chaotic")));
     }
 
     void uedasSubharmonicIsPeriodThreeEverywhere() {

@@ -208,6 +208,7 @@ bool LyapunovPanel::start() {
     showProblems(settings.problems);
     if (!settings.ok()) return false;
     run_.start(scenario, *settings.value);
+    scenarioOfRun_ = scenario;
     clock_.start();
     progress_->setRange(0, settings.value->transientPeriods + settings.value->periods);
     progress_->setValue(0);

@@ -40,6 +40,8 @@ class LyapunovPanel : public QDockWidget {
     bool isRunning() const { return run_.isRunning(); }
     bool hasResult() const { return !run_.result().exponents.empty(); }
     const LyapunovResult& result() const { return run_.result(); }
+    // The scenario of the latest run (whose result() this is).
+    const Scenario& scenarioOfResult() const { return scenarioOfRun_; }
 
     bool exportCsv(const QString& path, QString* error = nullptr) const;
     bool exportJson(const QString& path, QString* error = nullptr) const;
@@ -64,6 +66,7 @@ class LyapunovPanel : public QDockWidget {
   private:
     std::function<Scenario()> source_;
     LyapunovRun run_;
+    Scenario scenarioOfRun_;
     QElapsedTimer clock_;
     double wallSeconds_ = 0.0;
 

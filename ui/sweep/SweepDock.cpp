@@ -109,6 +109,15 @@ void SweepDock::buildForm(QWidget* panel) {
     oscillators_ = new QLineEdit(QStringLiteral("1,2,last"));
     oscillators_->setToolTip(tr("Comma-separated oscillators i; \"last\" is X_n of each cell"));
     form->addRow(tr("Oscillators"), oscillators_);
+    lyapunovPeriods_ = new QSpinBox;
+    lyapunovPeriods_->setObjectName(QStringLiteral("lyapunovPeriods"));
+    lyapunovPeriods_->setRange(0, 1000000);
+    lyapunovPeriods_->setSingleStep(100);
+    lyapunovPeriods_->setSpecialValueText(tr("off"));
+    lyapunovPeriods_->setToolTip(
+        tr("Cells whose response is not periodic: chaotic, quasi-periodic or not settled by the "
+           "largest Lyapunov exponent over this many periods, continuing the cell's run"));
+    form->addRow(tr("Chaos test (periods)"), lyapunovPeriods_);
     threads_ = new QSpinBox;
     threads_->setRange(0, 256);
     threads_->setSpecialValueText(tr("all cores"));
@@ -191,6 +200,7 @@ Parsed<SweepDefinition> SweepDock::definitionFromForm() const {
         d.axes.push_back(axis);
     }
     omegaRuleFromName(omegaRule_->currentData().toString().toStdString(), d.omegaRule);
+    d.lyapunovPeriods = lyapunovPeriods_->value();
     const auto list = parseOscillatorList(oscillators_->text().toStdString());
     if (list.ok()) d.oscillators = *list.value;
     for (const Problem& p : list.problems) out.problems.push_back({"Oscillators", p.message});
@@ -211,6 +221,7 @@ void SweepDock::setDefinition(const SweepDefinition& d) {
         step_[a]->setValue(v.size() > 1 ? (v.back() - v.front()) / double(v.size() - 1) : 1.0);
     }
     omegaRule_->setCurrentIndex(d.omegaRule == OmegaRule::AntiPhasePrediction ? 1 : 0);
+    lyapunovPeriods_->setValue(d.lyapunovPeriods);
     QStringList labels;
     for (std::size_t i : d.oscillators) labels << QString::fromStdString(oscillatorLabel(i));
     oscillators_->setText(labels.join(','));
@@ -369,6 +380,7 @@ nlohmann::json SweepDock::toJson() const {
     j["result"] = sweepResultToJson(result_);
     j["quantity"] = sweepQuantityName(static_cast<SweepQuantity>(quantity_->currentData().toInt()));
     j["threads"] = threads_->value();
+    j["lyapunov_periods"] = lyapunovPeriods_->value();
     j["base"] = scenarioToJson(base_);
     return j;
 }
@@ -396,6 +408,9 @@ bool SweepDock::fromJson(const nlohmann::json& j, QString* error) {
         quantity_->setCurrentIndex(quantity_->findData(static_cast<int>(q)));
     }
     threads_->setValue(j.value("threads", 0));
+    if (j.contains("lyapunov_periods") && j["lyapunov_periods"].is_number_integer()) {
+        lyapunovPeriods_->setValue(j["lyapunov_periods"].get<int>());
+    }
     return true;
 }
 

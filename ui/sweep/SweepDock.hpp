@@ -77,6 +77,7 @@ class SweepDock : public QDockWidget {
     QDoubleSpinBox* step_[2] = {nullptr, nullptr};
     QComboBox* omegaRule_ = nullptr;
     QLineEdit* oscillators_ = nullptr;
+    QSpinBox* lyapunovPeriods_ = nullptr;
     QSpinBox* threads_ = nullptr;
     QComboBox* quantity_ = nullptr;
     QPushButton* runButton_ = nullptr;
