@@ -19,6 +19,8 @@ add_library(chainlab_core
   src/lyapunov.cpp
   src/lyapunov_continuation.cpp
   src/spectrum.cpp
+  src/flow_map.cpp
+  src/periodic_orbit.cpp
 )
 add_library(chainlab::core ALIAS chainlab_core)
 target_include_directories(chainlab_core PUBLIC

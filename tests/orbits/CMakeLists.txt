@@ -1,0 +1,10 @@
+# Periodic orbits of the full equations: shooting, Floquet multipliers and their continuation,
+# against closed forms (the linear chain, harmonic balance) and long runs.
+add_executable(orbit_tests
+  shooting_test.cpp
+)
+target_link_libraries(orbit_tests PRIVATE chainlab::core GTest::gtest_main
+                                          nlohmann_json::nlohmann_json)
+target_include_directories(orbit_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests)
+target_compile_options(orbit_tests PRIVATE ${CHAINLAB_WARNINGS})
+gtest_discover_tests(orbit_tests PROPERTIES LABELS orbits DISCOVERY_TIMEOUT 60)
