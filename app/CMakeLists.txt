@@ -6,6 +6,7 @@ add_executable(chainlab-cli
   cli/reproduce_commands.cpp
   cli/section_commands.cpp
   cli/analysis_commands.cpp
+  cli/floquet_commands.cpp
   cli/figure_output.cpp
 )
 target_link_libraries(chainlab-cli PRIVATE chainlab::core)

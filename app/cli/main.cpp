@@ -155,6 +155,22 @@ const std::vector<Command>& commands() {
          "                         harmonics k Omega dotted; --oscillators LIST drawn (default\n"
          "                         all), --png-size WxH (default 900x600)\n",
          spectrumCommand},
+        {"floquet", "a periodic orbit by shooting, its Floquet multipliers and stability",
+         "usage: chainlab-cli floquet [SCENARIO] [--state X1,..,Xn,V1,..,Vn | --slow-flow\n"
+         "                            a1,..,an,phi1,..,phin] [--periods K] [--segments M]\n"
+         "                            [--tolerance E] [--max-iterations I] [--rtol R]\n"
+         "                            [--atol A] [--threads N] [--json FILE] [--quiet]\n"
+         "  guess: by default the scenario's run to tau_end, carried on to tau = 0 mod T;\n"
+         "         --state the state at tau = 0 mod T; --slow-flow X_i = a_i cos phi_i,\n"
+         "         V_i = -Omega a_i sin phi_i\n"
+         "  --periods K            the orbit's period K T (default 1; 2 for a 1/2 subharmonic)\n"
+         "  --segments M           multiple shooting with M segments (default 1: single)\n"
+         "  --tolerance E          Newton stops at matching error <= E max(1, |x|) (1e-10)\n"
+         "  --rtol R --atol A      the period map's integration (default 1e-11, 1e-12)\n"
+         "  JSON: converged, state {X, V} at tau = 0 mod K T, multipliers [[re, im], ...]\n"
+         "  by decreasing modulus, moduli, stable (every |mu| < 1), iterations, residual,\n"
+         "  tolerance, solver; exit code 3 when Newton does not converge\n",
+         floquetCommand},
         {"presets", "list the presets (one per figure of the paper, and teaching demos)",
          "usage: chainlab-cli presets [--paths]\n", presetsCommand},
     };
