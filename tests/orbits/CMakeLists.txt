@@ -2,6 +2,7 @@
 # against closed forms (the linear chain, harmonic balance) and long runs.
 add_executable(orbit_tests
   shooting_test.cpp
+  period_doubling_test.cpp
 )
 target_link_libraries(orbit_tests PRIVATE chainlab::core GTest::gtest_main
                                           nlohmann_json::nlohmann_json)
