@@ -25,6 +25,12 @@ option(CHAINLAB_FUZZ "Build the libFuzzer targets in fuzz/ (clang only)" OFF)
 option(CHAINLAB_LANE_CLONES "Compile the SIMD-lane stepper for AVX-512, AVX2 and x86-64 (chosen at run time)" ON)
 include(python/detect.cmake)
 option(CHAINLAB_PYTHON "Build the Python module chainlab (python/, pybind11)" ${CHAINLAB_PYTHON_DEFAULT})
+# chainlab-cli under mpirun: a plugin, loaded only by processes an MPI launcher started.
+find_package(MPI QUIET COMPONENTS C)
+option(CHAINLAB_MPI "Build the CLI's MPI plugin (sweeps and maps over mpirun ranks)" ${MPI_C_FOUND})
+if(CHAINLAB_MPI AND NOT MPI_C_FOUND)
+  message(FATAL_ERROR "CHAINLAB_MPI=ON needs an MPI implementation (Debian: libopenmpi-dev)")
+endif()
 
 set(CHAINLAB_WARNINGS -Wall -Wextra -Wpedantic)
 if(CHAINLAB_WERROR)

@@ -7,6 +7,10 @@ add_executable(chainlab-cli
   cli/section_commands.cpp
   cli/analysis_commands.cpp
   cli/figure_output.cpp
+  cli/plugin_loader.cpp
+  cli/mpi_jobs.cpp
+  cli/distributed_sweep.cpp
+  cli/merge_command.cpp
 )
 target_link_libraries(chainlab-cli PRIVATE chainlab::core)
 target_compile_options(chainlab-cli PRIVATE ${CHAINLAB_WARNINGS})
@@ -33,6 +37,23 @@ if(TARGET chainlab_sweepui)
   target_link_libraries(chainlab-cli PRIVATE ${CMAKE_DL_LIBS})
   add_dependencies(chainlab-cli chainlab_figures)  # building the CLI builds its figures
   install(TARGETS chainlab_figures LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}/chainlab)
+endif()
+if(CHAINLAB_MPI)
+  add_library(chainlab_mpi MODULE cli/mpi_plugin.cpp)
+  target_link_libraries(chainlab_mpi PRIVATE MPI::MPI_C)
+  # The C API only: Open MPI's deprecated C++ bindings need a library this plugin does not link.
+  target_compile_definitions(chainlab_mpi PRIVATE OMPI_SKIP_MPICXX MPICH_SKIP_MPICXX)
+  target_compile_options(chainlab_mpi PRIVATE ${CHAINLAB_WARNINGS})
+  set_target_properties(chainlab_mpi PROPERTIES
+    PREFIX "" OUTPUT_NAME chainlab-mpi CXX_VISIBILITY_PRESET hidden
+    LIBRARY_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+  set(mpi_file chainlab-mpi${CMAKE_SHARED_MODULE_SUFFIX})
+  file(RELATIVE_PATH mpi_installed ${CMAKE_INSTALL_FULL_BINDIR}
+       ${CMAKE_INSTALL_FULL_LIBDIR}/chainlab/${mpi_file})
+  target_compile_definitions(chainlab-cli PRIVATE CHAINLAB_MPI_PLUGIN_NAME="${mpi_file}"
+    CHAINLAB_MPI_PLUGIN_INSTALLED="${mpi_installed}")
+  add_dependencies(chainlab-cli chainlab_mpi)
+  install(TARGETS chainlab_mpi LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}/chainlab)
 endif()
 if(CHAINLAB_BUILD_GUI)
   add_subdirectory(gui)

@@ -12,6 +12,7 @@ add_library(chainlab_core
   src/io.cpp
   src/presets.cpp
   src/sweep.cpp
+  src/sweep_shards.cpp
   src/dop853_lanes.cpp
   src/response.cpp
   src/section.cpp

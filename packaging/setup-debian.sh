@@ -11,6 +11,8 @@ packages=(
   # GUI and rendering
   qt6-base-dev qt6-base-dev-tools libqt6opengl6-dev qt6-svg-dev libqcustomplot-dev libqcustomplot2.1-qt6
   libgl-dev libegl-dev libegl-mesa0 libosmesa6-dev libglx-mesa0 libgl1-mesa-dri fonts-dejavu-core
+  # MPI: the CLI's plugin for sweeps and maps over mpirun ranks, and its tests
+  libopenmpi-dev openmpi-bin
   # Python module and its tests
   pybind11-dev python3-dev python3-numpy python3-pytest
   # tests and benchmarks

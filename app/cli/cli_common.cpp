@@ -222,9 +222,11 @@ bool interrupted() {
 InterruptGuard::InterruptGuard() {
     interruptRequested.store(false);
     std::signal(SIGINT, onInterrupt);
+    std::signal(SIGTERM, onInterrupt);  // what mpirun and batch schedulers send on Ctrl+C/kill
 }
 InterruptGuard::~InterruptGuard() {
     std::signal(SIGINT, SIG_DFL);
+    std::signal(SIGTERM, SIG_DFL);
 }
 
 }  // namespace chainlab::cli

@@ -64,13 +64,13 @@ std::string axisSpec(const Options& options, std::vector<Problem>& problems);
 // The command's own valued options followed by the scenario options.
 std::vector<std::string> withScenarioOptions(std::vector<std::string> valued);
 
-// Set by Ctrl+C while an InterruptGuard lives: a long run polls it as its cancel flag and ends
-// cleanly, with what it computed written (exit code 130).
+// Set by Ctrl+C (SIGINT) or SIGTERM while an InterruptGuard lives: a long run polls it as its
+// cancel flag and ends cleanly, with what it computed written (exit code 130).
 const std::atomic<bool>& interruptFlag();
 bool interrupted();
 class InterruptGuard {
   public:
-    InterruptGuard();  // clears the flag and takes SIGINT
+    InterruptGuard();  // clears the flag and takes SIGINT and SIGTERM
     ~InterruptGuard();
     InterruptGuard(const InterruptGuard&) = delete;
     InterruptGuard& operator=(const InterruptGuard&) = delete;

@@ -23,16 +23,19 @@ int sectionCommand(const Arguments& args);      // section_commands.cpp
 int bifurcationCommand(const Arguments& args);  // section_commands.cpp
 int lyapunovCommand(const Arguments& args);     // analysis_commands.cpp
 int spectrumCommand(const Arguments& args);     // analysis_commands.cpp
+int mergeCommand(const Arguments& args);        // merge_command.cpp
 
 // Shared by sweep, map and reproduce (sweep_commands.cpp): runs with a progress line on stderr
-// and Ctrl+C as cancel; writes a PNG through the GUI's plot classes when built with them.
+// and Ctrl+C as cancel, over every rank when started by mpirun (distributed_sweep.hpp), or only
+// `cells` (a shard) when given; writes a PNG through the GUI's plot classes when built with them.
 struct SweepRunReport {
     SweepResult result;
     bool interrupted = false;
     std::string firstFailure;
 };
 SweepRunReport runSweepWithProgress(const SweepDefinition& definition, int threads, bool quiet,
-                                    const std::string& label);
+                                    const std::string& label,
+                                    const std::vector<std::size_t>& cells = {});
 // An empty title: the figure is titled by the sweep (what was swept, Ω's rule, n).
 bool writePng(const SweepResult& result, const std::string& path, const std::string& quantity,
               const std::string& title, std::string& error);

@@ -6,6 +6,8 @@
 
 #include "cli_common.hpp"
 #include "commands.hpp"
+#include "distributed_sweep.hpp"
+#include "mpi_jobs.hpp"
 
 #ifndef CHAINLAB_VERSION
 #define CHAINLAB_VERSION "0.0.0"
@@ -73,15 +75,19 @@ const std::vector<Command>& commands() {
          "  --lyapunov-periods N   cells that are not periodic: chaotic, quasi-periodic or not\n"
          "                         settled by the largest Lyapunov exponent over N periods\n"
          "                         continuing the cell's run (default 0: off)\n"
-         "  --load FILE            re-plot a saved --json result (with --csv/--png), no run\n",
+         "  --shard K/N            run only shard K of N (cells K-1, K-1+N, ...; needs --json;\n"
+         "                         join the shards' files with `chainlab-cli merge`)\n"
+         "  --load FILE            re-plot a saved --json result (with --csv/--png), no run\n"
+         "  under mpirun -np N the cells are shared among the N ranks; rank 0 writes\n",
          sweepCommand},
         {"map", "run a scenario over a grid of two parameters (Fig. 13)",
          "usage: chainlab-cli map [SCENARIO] --x NAME:FROM:TO:STEP --y NAME:FROM:TO:STEP\n"
          "                        [--omega-from ...] [--oscillators ...] [--csv FILE]\n"
          "                        [--json FILE] [--png FILE [--plot QUANTITY]] [--threads N]\n"
-         "                        [--lyapunov-periods N]\n"
-         "  axes also as NAME=V1,V2,...; names and outputs as for sweep; the PNG maps the first\n"
-         "  oscillator, with the Eq. 35 curve when one axis is Omega\n",
+         "                        [--lyapunov-periods N] [--shard K/N]\n"
+         "  axes also as NAME=V1,V2,...; names and outputs as for sweep (--shard and mpirun\n"
+         "  too); the PNG maps the first oscillator, with the Eq. 35 curve when one axis is "
+         "Omega\n",
          mapCommand},
         {"section", "stroboscopic (Poincare) section at tau_s + kT and the response class",
          "usage: chainlab-cli section [SCENARIO] [--transient-periods P] [--periods K]\n"
@@ -124,7 +130,8 @@ const std::vector<Command>& commands() {
          "usage: chainlab-cli reproduce FIG --out DIR [--coarse] [--threads N] [--no-png]\n"
          "  FIG: fig5, fig9, fig10, fig11, fig13, fig14, fig16, fig18 (sweeps and maps at the\n"
          "       paper's ranges), or a single-run preset (fig2, fig6a, fig6b, fig7a, ...)\n"
-         "  --coarse               fewer values per sweep, for a quick look\n",
+         "  --coarse               fewer values per sweep, for a quick look\n"
+         "  under mpirun -np N the cells of its sweeps and maps are shared among the ranks\n",
          reproduceCommand},
         {"lyapunov", "Lyapunov exponents of the equations of motion (Benettin's method, JSON)",
          "usage: chainlab-cli lyapunov [SCENARIO] [--exponents M] [--transient-periods K]\n"
@@ -155,6 +162,12 @@ const std::vector<Command>& commands() {
          "                         harmonics k Omega dotted; --oscillators LIST drawn (default\n"
          "                         all), --png-size WxH (default 900x600)\n",
          spectrumCommand},
+        {"merge", "join the --json files of a sweep's or map's shards (--shard K/N)",
+         "usage: chainlab-cli merge PART.json [PART.json ...] [--csv FILE] [--json FILE]\n"
+         "                          [--png FILE [--plot QUANTITY]]\n"
+         "  writes what one run of the whole sweep or map writes; every cell must be in\n"
+         "  exactly one part\n",
+         mergeCommand},
         {"presets", "list the presets (one per figure of the paper, and teaching demos)",
          "usage: chainlab-cli presets [--paths]\n", presetsCommand},
     };
@@ -190,7 +203,9 @@ void printHelp(std::FILE* out = stdout) {
 
 }  // namespace chainlab::cli
 
-int main(int argc, char** argv) {
+namespace {
+
+int runCommand(int argc, char** argv) {
     using namespace chainlab::cli;
     if (argc < 2) {
         printHelp(stderr);  // a usage error: the help goes to stderr, stdout stays clean
@@ -216,4 +231,29 @@ int main(int argc, char** argv) {
     }
     std::cerr << "chainlab-cli: unknown command \"" << name << "\" (see chainlab-cli --help)\n";
     return kExitBadInput;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+    using namespace chainlab::cli;
+    if (!startedByMpiLauncher()) return runCommand(argc, argv);
+    // Under mpirun every rank starts here: rank 0 runs the command, the others serve its cells.
+    std::string error;
+    const MpiJobs* mpi = mpiJobs(&error);
+    if (mpi == nullptr) {
+        std::cerr << "chainlab-cli: started by an MPI launcher, but " << error << "\n";
+        return kExitBadInput;
+    }
+    if (mpi->rank != 0) {
+        {
+            const InterruptGuard guard;
+            mpi->serve(runJobCells);
+        }
+        mpi->finish(kExitOk);
+        return kExitOk;
+    }
+    const int code = runCommand(argc, argv);
+    mpi->finish(code);
+    return code;
 }

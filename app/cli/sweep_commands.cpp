@@ -12,8 +12,11 @@
 
 #include "chainlab/io.hpp"
 #include "chainlab/sweep.hpp"
+#include "chainlab/sweep_shards.hpp"
 #include "cli_common.hpp"
 #include "commands.hpp"
+#include "distributed_sweep.hpp"
+#include "mpi_jobs.hpp"
 #ifdef CHAINLAB_CLI_PLOTS
 #include "figure_writers.hpp"
 #endif
@@ -34,18 +37,20 @@ std::string duration(double seconds) {
 }
 
 const std::vector<std::string>& commonValued() {
-    static const std::vector<std::string> v{"omega-from", "oscillators", "csv",
-                                            "json",       "png",         "plot",
-                                            "threads",    "load",        "lyapunov-periods"};
+    static const std::vector<std::string> v{
+        "omega-from", "oscillators",      "csv",  "json", "png", "plot", "threads",
+        "load",       "lyapunov-periods", "shard"};
     return v;
 }
 
 }  // namespace
 
 SweepRunReport runSweepWithProgress(const SweepDefinition& definition, int threads, bool quiet,
-                                    const std::string& label) {
+                                    const std::string& label,
+                                    const std::vector<std::size_t>& cells) {
     SweepOptions options;
     options.threads = threads;
+    options.cells = cells;
     options.cancel = &interruptFlag();
     const bool tty = isatty(2) != 0;
     auto lastPrint = std::chrono::steady_clock::now() - std::chrono::seconds(10);
@@ -66,16 +71,27 @@ SweepRunReport runSweepWithProgress(const SweepDefinition& definition, int threa
     SweepRunReport report;
     {
         const InterruptGuard guard;
-        report.result = runSweep(definition, options);
+        const MpiJobs* mpi = mpiJobs();
+        if (mpi != nullptr && mpi->size > 1 && cells.empty()) {
+            std::string lost;
+            report.result = runSweepOverRanks(*mpi, definition, options, lost);
+            if (!lost.empty()) std::fprintf(stderr, "%s: %s\n", label.c_str(), lost.c_str());
+        } else {
+            report.result = runSweep(definition, options);
+        }
     }
     report.interrupted = interrupted();
     if (!quiet) {
         if (tty) std::fprintf(stderr, "\n");
-        std::fprintf(stderr, "%s: %zu ok, %zu failed, %zu cancelled in %s with %d threads\n",
-                     label.c_str(), report.result.count(CellStatus::Ok),
-                     report.result.count(CellStatus::Failed),
-                     report.result.count(CellStatus::Cancelled),
-                     duration(report.result.wallSeconds).c_str(), report.result.threads);
+        const MpiJobs* mpi = mpiJobs();
+        const std::string ranks = mpi != nullptr && mpi->size > 1 && cells.empty()
+                                      ? " on each of " + std::to_string(mpi->size) + " ranks"
+                                      : "";
+        std::fprintf(
+            stderr, "%s: %zu ok, %zu failed, %zu cancelled in %s with %d threads%s\n",
+            label.c_str(), report.result.count(CellStatus::Ok),
+            report.result.count(CellStatus::Failed), report.result.count(CellStatus::Cancelled),
+            duration(report.result.wallSeconds).c_str(), report.result.threads, ranks.c_str());
     }
     for (const SweepCell& c : report.result.cells) {
         if (c.status == CellStatus::Failed) {
@@ -145,6 +161,23 @@ int runAndWrite(const Options& options, SweepDefinition definition,
     if (!options.has("csv") && !options.has("json") && !options.has("png")) {
         problems.push_back({"--csv", "give at least one of --csv, --json, --png"});
     }
+    std::vector<std::size_t> cells;  // empty: all
+    if (options.has("shard")) {
+        const Parsed<Shard> shard = parseShard(options.get("shard"));
+        for (const Problem& p : shard.problems) problems.push_back({"--shard", p.message});
+        if (shard.ok()) {
+            cells = shardCells(definition.cellCount(), *shard.value);
+            if (cells.empty()) problems.push_back({"--shard", "this shard has no cells"});
+            if (!options.has("json")) {
+                problems.push_back(
+                    {"--json", "a shard needs --json (chainlab-cli merge reads it)"});
+            }
+            const MpiJobs* mpi = mpiJobs();
+            if (mpi != nullptr && mpi->size > 1) {
+                problems.push_back({"--shard", "is for separate jobs; under mpirun give no shard"});
+            }
+        }
+    }
 #ifndef CHAINLAB_CLI_PLOTS
     if (options.has("png")) problems.push_back({"--png", "needs the GUI build of ChainLab"});
 #endif
@@ -164,8 +197,11 @@ int runAndWrite(const Options& options, SweepDefinition definition,
         }
     }
     if (!problems.empty()) return reportProblems(problems);
-    const SweepRunReport report = runSweepWithProgress(definition, static_cast<int>(threads), false,
-                                                       definition.isMap() ? "map" : "sweep");
+    const SweepRunReport report =
+        runSweepWithProgress(definition, static_cast<int>(threads), false,
+                             std::string(definition.isMap() ? "map" : "sweep") +
+                                 (options.has("shard") ? " shard " + options.get("shard") : ""),
+                             cells);
     const SweepResult& result = report.result;
     std::string error;
     // What was computed is written, also after Ctrl+C (those cells say "cancelled").

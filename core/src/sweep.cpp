@@ -523,17 +523,25 @@ SweepResult runSweep(const SweepDefinition& d, const SweepOptions& options) {
         result.cells[k].values = cellValues(d, k);
         result.cells[k].oscillators.resize(d.oscillators.size());
     }
+    std::vector<std::size_t> toRun = options.cells;
+    if (toRun.empty()) {
+        toRun.resize(total);
+        for (std::size_t k = 0; k < total; ++k) toRun[k] = k;
+    }
+    toRun.erase(
+        std::remove_if(toRun.begin(), toRun.end(), [&](std::size_t k) { return k >= total; }),
+        toRun.end());
     if (!problems.empty()) {
-        for (SweepCell& c : result.cells) {
-            c.status = CellStatus::Failed;
-            c.message = toString(problems.front());
+        for (std::size_t k : toRun) {
+            result.cells[k].status = CellStatus::Failed;
+            result.cells[k].message = toString(problems.front());
         }
         return result;
     }
     const int threads = options.threads > 0 ? options.threads : omp_get_max_threads();
     result.threads = threads;
     SweepProgress progress;
-    progress.total = total;
+    progress.total = toRun.size();
     std::mutex progressMutex;
     // Called once per cell, after it is stored, from any worker thread.
     auto cellDone = [&](std::size_t index) {
@@ -542,7 +550,7 @@ SweepResult runSweep(const SweepDefinition& d, const SweepOptions& options) {
         if (result.cells[index].status == CellStatus::Failed) ++progress.failed;
         progress.elapsedSeconds = std::chrono::duration<double>(Clock::now() - start).count();
         progress.remainingSeconds = progress.elapsedSeconds *
-                                    static_cast<double>(total - progress.done) /
+                                    static_cast<double>(progress.total - progress.done) /
                                     static_cast<double>(progress.done);
         if (options.onCell) {
             try {
@@ -557,7 +565,7 @@ SweepResult runSweep(const SweepDefinition& d, const SweepOptions& options) {
     // values cannot be applied fails alone.
     std::vector<Scenario> scenarios;
     std::vector<std::size_t> batchCells;
-    for (std::size_t k = 0; k < total; ++k) {
+    for (std::size_t k : toRun) {
         Parsed<Scenario> parsed = cellScenario(d, k);
         if (parsed.ok()) {
             scenarios.push_back(std::move(*parsed.value));
@@ -747,31 +755,86 @@ Parsed<SweepDefinition> sweepDefinitionFromJson(const json& j) {
     return out;
 }
 
+json sweepCellToJson(const SweepCell& c) {
+    json oscillators = json::array();
+    for (const CellOscillator& o : c.oscillators) {
+        oscillators.push_back({{"i", o.i},
+                               {"dtau_max", number(o.dtauMax)},
+                               {"r_max", number(o.rMax)},
+                               {"dtau_max_neighbour", number(o.dtauMaxNeighbour)},
+                               {"r_max_neighbour", number(o.rMaxNeighbour)},
+                               {"amplitude", number(o.amplitude)},
+                               {"harmonic_amplitude", number(o.harmonicAmplitude)},
+                               {"range", number(o.range)},
+                               {"regime", regimeName(o.regime)},
+                               {"regime_neighbour", regimeName(o.regimeNeighbour)}});
+    }
+    json values = json::array();
+    for (double v : c.values) values.push_back(number(v));
+    json cell = {{"values", values},
+                 {"Omega", number(c.Omega)},
+                 {"status", cellStatusName(c.status)},
+                 {"message", c.message},
+                 {"oscillators", oscillators}};
+    if (c.response) cell["response"] = classificationToJson(*c.response);
+    return cell;
+}
+
+Parsed<SweepCell> sweepCellFromJson(const json& c, const SweepDefinition& d, std::size_t k) {
+    Parsed<SweepCell> out;
+    const std::string field = "cells[" + std::to_string(k) + "]";
+    SweepCell cell;
+    cell.values = cellValues(d, k);
+    if (!c.is_object()) {
+        out.problems.push_back({field, "must be an object"});
+        return out;
+    }
+    cell.Omega = numberFrom(c, "Omega");
+    const std::string status = c.value("status", std::string("pending"));
+    bool known = false;
+    for (CellStatus s :
+         {CellStatus::Pending, CellStatus::Ok, CellStatus::Failed, CellStatus::Cancelled}) {
+        if (status == cellStatusName(s)) {
+            cell.status = s;
+            known = true;
+        }
+    }
+    if (!known) {
+        out.problems.push_back({field + ".status", "unknown \"" + status + "\""});
+        return out;
+    }
+    cell.message = c.value("message", std::string());
+    const json oscillators = c.value("oscillators", json::array());
+    cell.oscillators.resize(d.oscillators.size());
+    for (std::size_t m = 0; m < cell.oscillators.size() && m < oscillators.size(); ++m) {
+        const json& o = oscillators[m];
+        CellOscillator& x = cell.oscillators[m];
+        x.i = o.value("i", std::size_t{0});
+        x.dtauMax = numberFrom(o, "dtau_max");
+        x.rMax = numberFrom(o, "r_max");
+        x.dtauMaxNeighbour = numberFrom(o, "dtau_max_neighbour");
+        x.rMaxNeighbour = numberFrom(o, "r_max_neighbour");
+        x.amplitude = numberFrom(o, "amplitude");
+        x.harmonicAmplitude = numberFrom(o, "harmonic_amplitude");
+        x.range = numberFrom(o, "range");
+        regimeFromName(o.value("regime", std::string()), x.regime);
+        regimeFromName(o.value("regime_neighbour", std::string()), x.regimeNeighbour);
+    }
+    if (c.contains("response")) {
+        ResponseClassification response;
+        if (!classificationFromJson(c["response"], response)) {
+            out.problems.push_back({field + ".response", "unknown response class"});
+            return out;
+        }
+        cell.response = response;
+    }
+    out.value = std::move(cell);
+    return out;
+}
+
 json sweepResultToJson(const SweepResult& r) {
     json cells = json::array();
-    for (const SweepCell& c : r.cells) {
-        json oscillators = json::array();
-        for (const CellOscillator& o : c.oscillators) {
-            oscillators.push_back({{"i", o.i},
-                                   {"dtau_max", number(o.dtauMax)},
-                                   {"r_max", number(o.rMax)},
-                                   {"dtau_max_neighbour", number(o.dtauMaxNeighbour)},
-                                   {"r_max_neighbour", number(o.rMaxNeighbour)},
-                                   {"amplitude", number(o.amplitude)},
-                                   {"harmonic_amplitude", number(o.harmonicAmplitude)},
-                                   {"range", number(o.range)},
-                                   {"regime", regimeName(o.regime)},
-                                   {"regime_neighbour", regimeName(o.regimeNeighbour)}});
-        }
-        json values = json::array();
-        for (double v : c.values) values.push_back(number(v));
-        cells.push_back({{"values", values},
-                         {"Omega", number(c.Omega)},
-                         {"status", cellStatusName(c.status)},
-                         {"message", c.message},
-                         {"oscillators", oscillators}});
-        if (c.response) cells.back()["response"] = classificationToJson(*c.response);
-    }
+    for (const SweepCell& c : r.cells) cells.push_back(sweepCellToJson(c));
     return {{"schema", kSweepSchema},
             {"kind", "chainlab-sweep"},
             {"definition", sweepDefinitionToJson(r.definition)},
@@ -808,55 +871,12 @@ Parsed<SweepResult> sweepResultFromJson(const json& j) {
         return out;
     }
     for (std::size_t k = 0; k < total; ++k) {
-        const json& c = cells[k];
-        SweepCell cell;
-        cell.values = cellValues(r.definition, k);
-        if (!c.is_object()) {
-            out.problems.push_back({"cells[" + std::to_string(k) + "]", "must be an object"});
+        Parsed<SweepCell> cell = sweepCellFromJson(cells[k], r.definition, k);
+        if (!cell.ok()) {
+            out.problems = cell.problems;
             return out;
         }
-        cell.Omega = numberFrom(c, "Omega");
-        const std::string status = c.value("status", std::string("pending"));
-        bool known = false;
-        for (CellStatus s :
-             {CellStatus::Pending, CellStatus::Ok, CellStatus::Failed, CellStatus::Cancelled}) {
-            if (status == cellStatusName(s)) {
-                cell.status = s;
-                known = true;
-            }
-        }
-        if (!known) {
-            out.problems.push_back(
-                {"cells[" + std::to_string(k) + "].status", "unknown \"" + status + "\""});
-            return out;
-        }
-        cell.message = c.value("message", std::string());
-        const json oscillators = c.value("oscillators", json::array());
-        cell.oscillators.resize(r.definition.oscillators.size());
-        for (std::size_t m = 0; m < cell.oscillators.size() && m < oscillators.size(); ++m) {
-            const json& o = oscillators[m];
-            CellOscillator& x = cell.oscillators[m];
-            x.i = o.value("i", std::size_t{0});
-            x.dtauMax = numberFrom(o, "dtau_max");
-            x.rMax = numberFrom(o, "r_max");
-            x.dtauMaxNeighbour = numberFrom(o, "dtau_max_neighbour");
-            x.rMaxNeighbour = numberFrom(o, "r_max_neighbour");
-            x.amplitude = numberFrom(o, "amplitude");
-            x.harmonicAmplitude = numberFrom(o, "harmonic_amplitude");
-            x.range = numberFrom(o, "range");
-            regimeFromName(o.value("regime", std::string()), x.regime);
-            regimeFromName(o.value("regime_neighbour", std::string()), x.regimeNeighbour);
-        }
-        if (c.contains("response")) {
-            ResponseClassification response;
-            if (!classificationFromJson(c["response"], response)) {
-                out.problems.push_back(
-                    {"cells[" + std::to_string(k) + "].response", "unknown response class"});
-                return out;
-            }
-            cell.response = response;
-        }
-        r.cells.push_back(std::move(cell));
+        r.cells.push_back(std::move(*cell.value));
     }
     out.value = std::move(r);
     return out;

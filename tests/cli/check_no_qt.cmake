@@ -1,5 +1,5 @@
-# ctest helper: chainlab-cli links no Qt library (its figures come from a plugin loaded on
-# demand, app/cli/figure_writers.hpp), so a run without figures does not pay for loading Qt.
+# ctest helper: chainlab-cli links no Qt library and no MPI (its figures and its MPI side are
+# plugins loaded on demand, app/cli/plugin_loader.hpp), so a plain run pays for loading neither.
 # Usage: cmake -DBINARY=<file> -P check_no_qt.cmake
 find_program(LDD ldd REQUIRED)
 execute_process(COMMAND ${LDD} ${BINARY} OUTPUT_VARIABLE libs RESULT_VARIABLE rc)
@@ -9,4 +9,7 @@ endif()
 if(libs MATCHES "libQt6|libQCustomPlot")
   message(FATAL_ERROR "${BINARY} links Qt:\n${libs}")
 endif()
-message(STATUS "links no Qt")
+if(libs MATCHES "libmpi")
+  message(FATAL_ERROR "${BINARY} links MPI:\n${libs}")
+endif()
+message(STATUS "links no Qt and no MPI")

@@ -31,8 +31,12 @@ class CliTest : public ::testing::Test {
 
     // CHAINLAB_CLI with the arguments, through the shell; stderr captured in the scratch folder.
     Result run(const std::string& arguments) const {
+        return runCommand(std::string(CHAINLAB_CLI) + " " + arguments);
+    }
+    // Any command line (e.g. the CLI under mpirun), the same way.
+    Result runCommand(const std::string& commandLine) const {
         const std::string errFile = (dir / "stderr.txt").string();
-        const std::string command = std::string(CHAINLAB_CLI) + " " + arguments + " 2>" + errFile;
+        const std::string command = commandLine + " 2>" + errFile;
         Result r;
         FILE* pipe = popen(command.c_str(), "r");
         char buffer[4096];

@@ -145,6 +145,9 @@ struct SweepOptions {
     // never two calls at once. Keep it short; it must not call runSweep.
     std::function<void(std::size_t index, const SweepCell& cell, const SweepProgress& progress)>
         onCell;
+    // Only these cells run (a shard of a job, a chunk of an MPI rank); the others stay Pending
+    // and are not counted in the progress. Empty: every cell.
+    std::vector<std::size_t> cells;
 };
 
 // Runs every cell. Cells not reached after a cancel are marked Cancelled. Problems of the
@@ -163,6 +166,11 @@ constexpr int kSweepSchema = 1;
 nlohmann::json sweepDefinitionToJson(const SweepDefinition& definition);
 Parsed<SweepDefinition> sweepDefinitionFromJson(const nlohmann::json& json);
 nlohmann::json sweepResultToJson(const SweepResult& result);
+// One cell as it appears in the result's "cells"; read back exactly (doubles round-trip).
+nlohmann::json sweepCellToJson(const SweepCell& cell);
+// Cell `index` of the definition from its JSON; problems name the field as cells[index].
+Parsed<SweepCell> sweepCellFromJson(const nlohmann::json& json, const SweepDefinition& definition,
+                                    std::size_t index);
 Parsed<SweepResult> sweepResultFromJson(const nlohmann::json& json);
 Parsed<SweepResult> loadSweepResultFile(const std::string& path);
 bool saveSweepResultFile(const std::string& path, const SweepResult& result,

@@ -1,0 +1,115 @@
+#include "distributed_sweep.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <thread>
+
+#include <nlohmann/json.hpp>
+
+#include "cli_common.hpp"
+
+namespace chainlab::cli {
+
+namespace {
+
+using nlohmann::json;
+
+// A job's definition parsed once per rank, not once per chunk.
+struct ParsedJob {
+    std::string text;
+    SweepDefinition definition;
+    int threads = 0;
+    bool ok = false;
+};
+
+int threadsPerRank(int asked, const MpiJobs& mpi) {
+    if (asked > 0) return asked;
+    const int cores = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+    return std::max(1, cores / std::max(1, mpi.localSize));
+}
+
+}  // namespace
+
+std::vector<std::string> runJobCells(const std::string& job,
+                                     const std::vector<std::size_t>& cells) {
+    static ParsedJob parsed;
+    if (parsed.text != job) {
+        parsed = ParsedJob{};
+        parsed.text = job;
+        const json j = json::parse(job, nullptr, false);
+        if (!j.is_discarded() && j.value("kind", std::string()) == "sweep") {
+            const Parsed<SweepDefinition> d =
+                sweepDefinitionFromJson(j.value("definition", json()));
+            if (d.ok()) {
+                parsed.definition = *d.value;
+                parsed.threads = j.value("threads", 0);
+                parsed.ok = true;
+            }
+        }
+    }
+    std::vector<std::string> payloads;
+    if (!parsed.ok) {
+        SweepCell failed;
+        failed.status = CellStatus::Failed;
+        failed.message = "this rank could not read the job";
+        payloads.assign(cells.size(), sweepCellToJson(failed).dump());
+        return payloads;
+    }
+    SweepOptions options;
+    options.threads = parsed.threads;
+    options.cancel = &interruptFlag();
+    options.cells = cells;
+    const SweepResult result = runSweep(parsed.definition, options);
+    for (std::size_t k : cells) payloads.push_back(sweepCellToJson(result.cells[k]).dump());
+    return payloads;
+}
+
+SweepResult runSweepOverRanks(const MpiJobs& mpi, const SweepDefinition& d,
+                              const SweepOptions& options, std::string& error) {
+    using Clock = std::chrono::steady_clock;
+    const auto start = Clock::now();
+    SweepResult result;
+    result.definition = d;
+    result.threads = threadsPerRank(options.threads, mpi);
+    const std::size_t total = d.cellCount();
+    result.cells.resize(total);
+    const json job = {
+        {"kind", "sweep"}, {"definition", sweepDefinitionToJson(d)}, {"threads", result.threads}};
+    // Chunks small enough that every rank gets many (the last ones even out the ranks' ends),
+    // large enough to fill each rank's threads and SIMD lanes.
+    const std::size_t ranks = static_cast<std::size_t>(std::max(1, mpi.size));
+    const std::size_t chunk = std::clamp<std::size_t>(total / (ranks * 16), 1, 256);
+    SweepProgress progress;
+    progress.total = total;
+    auto sink = [&](std::size_t index, const std::string& payload) {
+        if (index >= total) return;
+        const json j = json::parse(payload, nullptr, false);
+        Parsed<SweepCell> cell = sweepCellFromJson(j, d, index);
+        if (cell.ok()) {
+            result.cells[index] = std::move(*cell.value);
+        } else {
+            result.cells[index].status = CellStatus::Failed;
+            result.cells[index].message = "the cell's result did not arrive intact";
+        }
+        ++progress.done;
+        if (result.cells[index].status == CellStatus::Failed) ++progress.failed;
+        progress.elapsedSeconds = std::chrono::duration<double>(Clock::now() - start).count();
+        progress.remainingSeconds = progress.elapsedSeconds *
+                                    static_cast<double>(total - progress.done) /
+                                    static_cast<double>(progress.done);
+        if (options.onCell) options.onCell(index, result.cells[index], progress);
+    };
+    static const std::atomic<bool> never{false};
+    mpi.distribute(job.dump(), total, chunk, runJobCells, sink,
+                   options.cancel != nullptr ? *options.cancel : never, error);
+    for (std::size_t k = 0; k < total; ++k) {
+        SweepCell& cell = result.cells[k];
+        cell.values = cellValues(d, k);
+        cell.oscillators.resize(d.oscillators.size());
+        if (cell.status == CellStatus::Pending) cell.status = CellStatus::Cancelled;
+    }
+    result.wallSeconds = std::chrono::duration<double>(Clock::now() - start).count();
+    return result;
+}
+
+}  // namespace chainlab::cli

@@ -1,0 +1,24 @@
+// Sweeps and maps over the ranks of an MPI run (mpi_jobs.hpp): the job text every rank runs
+// cells of, and rank 0's assembly of the result that a single process would have computed.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "chainlab/sweep.hpp"
+#include "mpi_jobs.hpp"
+
+namespace chainlab::cli {
+
+// Runs the cells of any job text this file writes, on the calling rank, polling Ctrl+C (and
+// the launcher's SIGTERM) as cancel: the ChunkRunner of every rank.
+std::vector<std::string> runJobCells(const std::string& job, const std::vector<std::size_t>& cells);
+
+// The sweep's cells run over every rank (rank 0 included), the result assembled in cell order:
+// the same cells as runSweep's. options.threads (0: this machine's cores shared among its
+// ranks) are the threads per rank; cells not reached after a cancel or a lost rank are
+// Cancelled. options.onCell is called on this thread.
+SweepResult runSweepOverRanks(const MpiJobs& mpi, const SweepDefinition& definition,
+                              const SweepOptions& options, std::string& error);
+
+}  // namespace chainlab::cli
