@@ -24,6 +24,7 @@ int bifurcationCommand(const Arguments& args);  // section_commands.cpp
 int lyapunovCommand(const Arguments& args);     // analysis_commands.cpp
 int spectrumCommand(const Arguments& args);     // analysis_commands.cpp
 int mergeCommand(const Arguments& args);        // merge_command.cpp
+int floquetCommand(const Arguments& args);      // floquet_commands.cpp
 
 // Shared by sweep, map and reproduce (sweep_commands.cpp): runs with a progress line on stderr
 // and Ctrl+C as cancel, over every rank when started by mpirun (distributed_sweep.hpp), or only
