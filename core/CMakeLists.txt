@@ -23,6 +23,8 @@ add_library(chainlab_core
   src/continuation.cpp
   src/flow_map.cpp
   src/periodic_orbit.cpp
+  src/shooting_segments.cpp
+  src/orbit_continuation.cpp
 )
 add_library(chainlab::core ALIAS chainlab_core)
 target_include_directories(chainlab_core PUBLIC

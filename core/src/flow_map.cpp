@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <exception>
+#include <limits>
 
 #include <boost/numeric/odeint.hpp>
 #include <boost/numeric/odeint/stepper/rosenbrock4_controller.hpp>
@@ -18,6 +19,9 @@ namespace odeint = boost::numeric::odeint;
 namespace {
 
 using StateVector = std::vector<double>;
+
+// The smallest task (state and columns, in doubles) worth a thread: n = 8 in two blocks.
+constexpr std::size_t kParallelTaskSize = 128;
 
 }  // namespace
 
@@ -76,7 +80,12 @@ std::vector<FlowTaskResult> runFlowTasks(const ChainDynamics& dynamics,
     std::vector<FlowTaskResult> results(tasks.size());
     const long count = static_cast<long>(tasks.size());
     const int threads = settings.threads > 0 ? settings.threads : 0;
-#pragma omp parallel for schedule(dynamic, 1) num_threads(threads) if (threads != 1 && count > 1)
+    std::size_t smallest = std::numeric_limits<std::size_t>::max();
+    for (const FlowTask& t : tasks) smallest = std::min(smallest, t.start.size() * (1 + t.count));
+    // Short chains' tasks take microseconds: a parallel region would cost more than it saves,
+    // and far more on a machine with more threads than cores.
+    const bool parallel = threads != 1 && count > 1 && smallest >= kParallelTaskSize;
+#pragma omp parallel for schedule(dynamic, 1) num_threads(threads) if (parallel)
     for (long k = 0; k < count; ++k) {
         results[static_cast<std::size_t>(k)] =
             runFlowTask(dynamics, tasks[static_cast<std::size_t>(k)], settings);

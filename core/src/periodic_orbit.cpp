@@ -7,6 +7,7 @@
 #include <nlohmann/json.hpp>
 
 #include "chainlab/batch.hpp"
+#include "shooting_segments.hpp"
 
 namespace chainlab {
 
@@ -21,69 +22,17 @@ double maxNorm(const std::vector<double>& v) {
     return largest;
 }
 
-// The segments' flow maps at the current states and their matching errors.
-struct SegmentEvaluation {
-    bool ok = false;
-    std::string message;
-    std::vector<FlowMap> maps;                  // Φ_j and G_j, j = 0..M−1
-    std::vector<std::vector<double>> mismatch;  // Φ_j(x_j) − x_{j+1 mod M}
-    double error = 0.0;                         // the largest |mismatch| component
-    std::uint64_t steps = 0;
-};
-
-SegmentEvaluation evaluateSegments(const ChainDynamics& dynamics,
-                                   const std::vector<std::vector<double>>& x, double period,
-                                   const FlowSettings& flow) {
-    SegmentEvaluation e;
-    const std::size_t segments = x.size();
-    const double length = period / static_cast<double>(segments);
-    std::vector<FlowTask> tasks;
-    std::size_t blocks = 0;
-    for (std::size_t j = 0; j < segments; ++j) {
-        const double from = static_cast<double>(j) * length;
-        const double to = j + 1 == segments ? period : static_cast<double>(j + 1) * length;
-        const std::vector<FlowTask> segment = flowMapTasks(x[j], from, to, flow);
-        blocks = segment.size();
-        tasks.insert(tasks.end(), segment.begin(), segment.end());
-    }
-    // Segments × blocks in one parallel loop: no nested parallel regions.
-    const std::vector<FlowTaskResult> results = runFlowTasks(dynamics, tasks, flow);
-    for (std::size_t j = 0; j < segments; ++j) {
-        e.maps.push_back(assembleFlowMap(results.begin() + static_cast<long>(j * blocks), blocks));
-        e.steps += e.maps.back().steps;
-        if (!e.maps.back().ok) {
-            e.message = e.maps.back().message;
-            return e;
-        }
-    }
-    for (std::size_t j = 0; j < segments; ++j) {
-        const std::vector<double>& end = e.maps[j].state;
-        const std::vector<double>& next = x[(j + 1) % segments];
-        std::vector<double> d(end.size());
-        for (std::size_t i = 0; i < d.size(); ++i) d[i] = end[i] - next[i];
-        e.error = std::max(e.error, maxNorm(d));
-        e.mismatch.push_back(std::move(d));
-    }
-    e.ok = true;
-    return e;
-}
-
 // The Newton step of the matching conditions: rows of segment j hold G_j δx_j − δx_{j+1} =
 // −(Φ_j(x_j) − x_{j+1}); for M = 1 that is (M_P − I) δx = −(P(x) − x).
-std::vector<Eigen::VectorXd> newtonStep(const SegmentEvaluation& e) {
+std::vector<Eigen::VectorXd> newtonStep(const detail::SegmentEvaluation& e) {
     const std::size_t segments = e.maps.size();
     const auto m = static_cast<Eigen::Index>(e.mismatch.front().size());
-    const Eigen::Index size = m * static_cast<Eigen::Index>(segments);
-    Eigen::MatrixXd J = Eigen::MatrixXd::Zero(size, size);
-    Eigen::VectorXd rhs(size);
+    Eigen::VectorXd rhs(m * static_cast<Eigen::Index>(segments));
     for (std::size_t j = 0; j < segments; ++j) {
-        const Eigen::Index row = m * static_cast<Eigen::Index>(j);
-        const Eigen::Index next = m * static_cast<Eigen::Index>((j + 1) % segments);
-        J.block(row, row, m, m) += e.maps[j].jacobian;
-        J.block(row, next, m, m) -= Eigen::MatrixXd::Identity(m, m);
-        rhs.segment(row, m) = -Eigen::Map<const Eigen::VectorXd>(e.mismatch[j].data(), m);
+        rhs.segment(m * static_cast<Eigen::Index>(j), m) =
+            -Eigen::Map<const Eigen::VectorXd>(e.mismatch[j].data(), m);
     }
-    const Eigen::VectorXd delta = J.partialPivLu().solve(rhs);
+    const Eigen::VectorXd delta = detail::matchingJacobian(e).partialPivLu().solve(rhs);
     std::vector<Eigen::VectorXd> steps;
     for (std::size_t j = 0; j < segments; ++j) {
         steps.push_back(delta.segment(m * static_cast<Eigen::Index>(j), m));
@@ -189,7 +138,8 @@ PeriodicOrbit shootPeriodicOrbit(const Scenario& scenario, const std::vector<dou
         return s;
     };
 
-    SegmentEvaluation current = evaluateSegments(dynamics, x, orbit.period, settings.flow);
+    detail::SegmentEvaluation current =
+        detail::evaluateSegments(dynamics, x, orbit.period, settings.flow);
     orbit.steps += current.steps;
     orbit.state = x[0];
     if (!current.ok) {
@@ -223,7 +173,8 @@ PeriodicOrbit shootPeriodicOrbit(const Scenario& scenario, const std::vector<dou
                     trial[j][i] += lambda * delta[j][static_cast<Eigen::Index>(i)];
                 }
             }
-            SegmentEvaluation next = evaluateSegments(dynamics, trial, orbit.period, settings.flow);
+            detail::SegmentEvaluation next =
+                detail::evaluateSegments(dynamics, trial, orbit.period, settings.flow);
             orbit.steps += next.steps;
             if (next.ok && next.error < current.error) {
                 x = std::move(trial);

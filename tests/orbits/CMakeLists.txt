@@ -3,6 +3,7 @@
 add_executable(orbit_tests
   shooting_test.cpp
   period_doubling_test.cpp
+  orbit_continuation_test.cpp
 )
 target_link_libraries(orbit_tests PRIVATE chainlab::core GTest::gtest_main
                                           nlohmann_json::nlohmann_json)

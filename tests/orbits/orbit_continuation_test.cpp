@@ -1,0 +1,136 @@
+// Continuation of periodic orbits in Ω: the single Duffing oscillator's branch through its
+// bistable band turns at two folds within 2 % of the harmonic-balance folds, the middle part is
+// unstable, and the folds bracket the jumps of the bifurcation tool's up and down sweeps.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include <nlohmann/json.hpp>
+
+#include "analysis/one_oscillator.hpp"
+#include "chainlab/bifurcation.hpp"
+#include "chainlab/orbit_continuation.hpp"
+#include "orbits/harmonic_balance.hpp"
+
+namespace chainlab {
+namespace {
+
+OrbitContinuationResult duffingBranch(const HarmonicBalanceDuffing& hb) {
+    const Scenario s = oneOscillatorScenario(hb.alpha, hb.beta, hb.gamma, hb.a0, 1.0);
+    OrbitContinuationSettings settings;
+    settings.parameter = "Omega";
+    settings.from = 1.0;
+    settings.to = 1.25;
+    settings.amplitudeSamples = 32;
+    Scenario start = s;
+    start.excitation.Omega = settings.from;
+    return continueOrbits(s, hb.guess(start, hb.amplitudes(settings.from).front()), settings);
+}
+
+std::vector<double> foldsOf(const OrbitContinuationResult& r) {
+    std::vector<double> folds;
+    for (const ContinuationEvent& e : r.branch.events) {
+        if (e.name == "fold") folds.push_back(e.parameter);
+    }
+    std::sort(folds.begin(), folds.end());
+    return folds;
+}
+
+TEST(OrbitContinuation, DuffingFoldsAreTheHarmonicBalanceFolds) {
+    const HarmonicBalanceDuffing hb;
+    const std::vector<double> hbFolds = hb.folds();
+    ASSERT_EQ(hbFolds.size(), 2u);
+    const OrbitContinuationResult r = duffingBranch(hb);
+    ASSERT_TRUE(r.ok) << r.message;
+    EXPECT_EQ(r.branch.status, ContinuationStatus::ReachedEnd);
+    const std::vector<double> folds = foldsOf(r);
+    ASSERT_EQ(folds.size(), 2u);
+    EXPECT_NEAR(folds[0], hbFolds[0], 0.02 * hbFolds[0]);
+    EXPECT_NEAR(folds[1], hbFolds[1], 0.02 * hbFolds[1]);
+    // Stable up to the upper fold, unstable between the folds, stable after the lower one.
+    std::size_t events = 0;
+    for (const OrbitBranchPoint& p : r.points) {
+        if (!p.event.empty()) {
+            ++events;
+            continue;
+        }
+        EXPECT_EQ(p.stable, events != 1) << "Ω = " << p.parameter;
+        if (events == 1) {
+            EXPECT_GT(p.multipliers.front().real(), 1.0);
+        }
+    }
+    EXPECT_EQ(events, 2u);
+    EXPECT_LT(r.newtonIterationsPerPoint(), 4.0);
+    // The JSON lists both folds with their parameter.
+    const nlohmann::json j =
+        orbitContinuationToJson(oneOscillatorScenario(hb.alpha, hb.beta, hb.gamma, hb.a0, 1.0), r);
+    ASSERT_EQ(j.at("events").size(), 2u);
+    EXPECT_EQ(j["events"][0]["type"], "fold");
+    EXPECT_EQ(j["events"][0]["parameter"].get<double>(), r.branch.events[0].parameter);
+    EXPECT_EQ(j["branches"][0]["points"].size(), r.points.size());
+}
+
+double cellAmplitude(const BifurcationCell& cell) {
+    double a = 0.0;
+    for (std::size_t k = 0; k < cell.X[0].size(); ++k) {
+        a = std::max(a, std::hypot(cell.X[0][k], cell.V[0][k] / cell.value));
+    }
+    return a;
+}
+
+// The last cell's value before the largest change of amplitude, and the next cell's.
+std::pair<double, double> jumpOf(const std::vector<BifurcationCell>& cells) {
+    double largest = 0.0;
+    std::pair<double, double> at{NAN, NAN};
+    for (std::size_t c = 0; c + 1 < cells.size(); ++c) {
+        const double change = std::fabs(cellAmplitude(cells[c + 1]) - cellAmplitude(cells[c]));
+        if (change > largest) {
+            largest = change;
+            at = {cells[c].value, cells[c + 1].value};
+        }
+    }
+    return at;
+}
+
+TEST(OrbitContinuation, FoldsBracketTheJumpsOfTheUpAndDownSweeps) {
+    const HarmonicBalanceDuffing hb;
+    const std::vector<double> folds = foldsOf(duffingBranch(hb));
+    ASSERT_EQ(folds.size(), 2u);
+    BifurcationDefinition d;
+    d.base = oneOscillatorScenario(hb.alpha, hb.beta, hb.gamma, hb.a0, 1.0);
+    d.base.initialX = {0.0};
+    d.parameter = "Omega";
+    d.values = rangeValues(1.04, 1.21, 0.005);
+    d.oscillators = {1};
+    d.section.transientPeriods = 120;
+    d.section.periods = 4;
+    const BifurcationResult b = runBifurcation(d);
+    ASSERT_EQ(b.count(CellStatus::Ok), 2 * b.up.size());
+    // Sweeping up the resonant branch survives to the upper fold and falls off past it;
+    // sweeping down the small branch survives to the lower fold.
+    const auto [upBefore, upAfter] = jumpOf(b.upCells);
+    EXPECT_LE(upBefore, folds[1]);
+    EXPECT_GE(upAfter, folds[1]);
+    const auto [downBefore, downAfter] = jumpOf(b.downCells);
+    EXPECT_GE(downBefore, folds[0]);
+    EXPECT_LE(downAfter, folds[0]);
+}
+
+TEST(OrbitContinuation, BadInputIsReportedByField) {
+    OrbitContinuationSettings settings;
+    settings.parameter = "X0";
+    settings.from = 1.0;
+    settings.to = 1.1;
+    OrbitContinuationResult r = continueOrbits(basicScenario(3), {}, settings);
+    EXPECT_FALSE(r.ok);
+    EXPECT_NE(r.message.find("parameter"), std::string::npos) << r.message;
+    settings.parameter = "Omega";
+    settings.to = -1.0;
+    r = continueOrbits(basicScenario(3), {}, settings);
+    EXPECT_FALSE(r.ok);
+    EXPECT_NE(r.message.find("Omega"), std::string::npos) << r.message;
+}
+
+}  // namespace
+}  // namespace chainlab
