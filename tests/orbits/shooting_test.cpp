@@ -170,6 +170,48 @@ TEST(Shooting, TheTwoAttractorsOfTheBasicSetAtTheAntiPhaseFrequencyAreStable) {
     EXPECT_NEAR(a[2], 0.2472, 2e-3);
 }
 
+TEST(Shooting, WithFrictionTheOrbitIsAFixedPointOfTheSimulatorsPeriodMap) {
+    // Smoothed dry friction (Eq. 43) makes the variational equations stiff: the Rosenbrock path.
+    Scenario s = basicScenario(3);
+    s.friction.enabled = true;
+    s.friction.mu = 0.02;
+    s.friction.eta = 1e3;
+    s.chain.gamma = 0.1;
+    s.excitation.Omega = 1.7;
+    const double T = s.excitation.period();
+    Scenario transient = s;
+    transient.run.tauEnd = 40 * T;
+    const OrbitGuess guess = guessFromRun(transient);
+    ASSERT_FALSE(guess.state.empty()) << guess.message;
+    ShootingSettings single;
+    single.flow.rtol = 1e-10;
+    single.flow.atol = 1e-12;
+    const PeriodicOrbit orbit = shootPeriodicOrbit(s, guess.state, single);
+    ASSERT_TRUE(orbit.converged) << orbit.message;
+    EXPECT_TRUE(orbit.stable);
+    // The simulator's own run (its Rosenbrock with dense output) from the orbit's state comes
+    // back to it after whole periods.
+    Scenario check = s;
+    const std::size_t n = 3;
+    check.initialX.assign(orbit.state.begin(), orbit.state.begin() + n);
+    check.initialV.assign(orbit.state.begin() + n, orbit.state.end());
+    check.run.tauEnd = 3 * T;
+    check.run.rtol = 1e-11;
+    check.run.atol = 1e-13;
+    const BatchResult run = runAnalysed(check);
+    ASSERT_EQ(run.outcome.status, RunStatus::Finished) << run.outcome.message;
+    EXPECT_LT(maxDifference(run.endState, orbit.state), 1e-8);
+    // Multiple shooting from a rougher guess: the same orbit and multipliers.
+    ShootingSettings multiple = single;
+    multiple.segments = 3;
+    std::vector<double> rough = guess.state;
+    for (double& v : rough) v *= 1.05;
+    const PeriodicOrbit segmented = shootPeriodicOrbit(s, rough, multiple);
+    ASSERT_TRUE(segmented.converged) << segmented.message;
+    EXPECT_LT(maxDifference(segmented.state, orbit.state), 1e-8);
+    EXPECT_LT(std::abs(segmented.multipliers.front() - orbit.multipliers.front()), 1e-6);
+}
+
 TEST(Shooting, BadInputIsReportedByField) {
     const Scenario s = basicScenario(3);
     ShootingSettings settings;
