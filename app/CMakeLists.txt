@@ -10,7 +10,7 @@ add_executable(chainlab-cli
   cli/figure_output.cpp
   cli/plugin_loader.cpp
   cli/mpi_jobs.cpp
-  cli/distributed_sweep.cpp
+  cli/distributed_jobs.cpp
   cli/merge_command.cpp
 )
 target_link_libraries(chainlab-cli PRIVATE chainlab::core)

@@ -27,7 +27,7 @@ int mergeCommand(const Arguments& args);        // merge_command.cpp
 int floquetCommand(const Arguments& args);      // floquet_commands.cpp
 
 // Shared by sweep, map and reproduce (sweep_commands.cpp): runs with a progress line on stderr
-// and Ctrl+C as cancel, over every rank when started by mpirun (distributed_sweep.hpp), or only
+// and Ctrl+C as cancel, over every rank when started by mpirun (distributed_jobs.hpp), or only
 // `cells` (a shard) when given; writes a PNG through the GUI's plot classes when built with them.
 struct SweepRunReport {
     SweepResult result;

@@ -6,7 +6,7 @@
 
 #include "cli_common.hpp"
 #include "commands.hpp"
-#include "distributed_sweep.hpp"
+#include "distributed_jobs.hpp"
 #include "mpi_jobs.hpp"
 
 #ifndef CHAINLAB_VERSION

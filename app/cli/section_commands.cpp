@@ -19,7 +19,9 @@
 #include "chainlab/section.hpp"
 #include "cli_common.hpp"
 #include "commands.hpp"
+#include "distributed_jobs.hpp"
 #include "figure_output.hpp"
+#include "mpi_jobs.hpp"
 
 namespace chainlab::cli {
 
@@ -229,7 +231,13 @@ int bifurcationCommand(const Arguments& args) {
                      tty ? "   " : "\n");
         std::fflush(stderr);
     };
-    const BifurcationResult result = runBifurcation(definition, run);
+    const MpiJobs* mpi = mpiJobs();
+    std::string lost;
+    const BifurcationResult result =
+        mpi != nullptr && mpi->size > 1 && definition.directions == BifurcationDirections::Both
+            ? runBifurcationOverRanks(*mpi, definition, run, lost)
+            : runBifurcation(definition, run);
+    if (!lost.empty()) std::cerr << "bifurcation: " << lost << "\n";
     if (!quiet) {
         if (tty) std::fprintf(stderr, "\n");
         std::fprintf(stderr,

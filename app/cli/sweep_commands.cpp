@@ -15,7 +15,7 @@
 #include "chainlab/sweep_shards.hpp"
 #include "cli_common.hpp"
 #include "commands.hpp"
-#include "distributed_sweep.hpp"
+#include "distributed_jobs.hpp"
 #include "mpi_jobs.hpp"
 #ifdef CHAINLAB_CLI_PLOTS
 #include "figure_writers.hpp"

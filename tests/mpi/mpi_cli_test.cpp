@@ -113,6 +113,40 @@ TEST_F(MpiCli, ASweepWithChaosTestsOverTwoRanksEqualsOneProcess) {
     EXPECT_EQ(withoutRunFacts(read("two.json")), withoutRunFacts(read("one.json")));
 }
 
+TEST_F(MpiCli, ABifurcationDiagramsDirectionsOnTwoRanksEqualOneProcess) {
+    // The Duffing resonance of the basic set's first oscillator alone, up and down.
+    const std::string diagram =
+        " bifurcation --param Omega --from 1.8 --to 2.3 --step 0.05 --direction both"
+        " --transient-periods 40 --periods 6 --oscillators 1,3 --json ";
+    ASSERT_EQ(run(diagram + path("one.json") + " --csv " + path("one.csv")).code, 0);
+    const Result two = runCommand(kMpirun + CHAINLAB_CLI + diagram + path("two.json") + " --csv " +
+                                  path("two.csv"));
+    ASSERT_EQ(two.code, 0) << two.err;
+    const std::string csv = read("one.csv");
+    EXPECT_NE(csv.find(",up,"), std::string::npos);
+    EXPECT_NE(csv.find(",down,"), std::string::npos);
+    EXPECT_EQ(read("two.csv"), csv);
+    EXPECT_EQ(withoutRunFacts(read("two.json")), withoutRunFacts(read("one.json")));
+}
+
+TEST_F(MpiCli, ReproduceSharesItsMapsCells) {
+    const std::string fig = " reproduce fig13 --coarse --no-png --out ";
+    std::filesystem::create_directories(path("one"));
+    std::filesystem::create_directories(path("two"));
+    ASSERT_EQ(run(fig + path("one")).code, 0);
+    const Result two = runCommand(kMpirun + CHAINLAB_CLI + fig + path("two"));
+    ASSERT_EQ(two.code, 0) << two.err;
+    std::size_t compared = 0;
+    for (const auto& entry : std::filesystem::directory_iterator(path("one"))) {
+        if (entry.path().extension() != ".csv") continue;
+        EXPECT_EQ(read("two/" + entry.path().filename().string()),
+                  read("one/" + entry.path().filename().string()))
+            << entry.path();
+        ++compared;
+    }
+    EXPECT_GT(compared, 0u);
+}
+
 TEST_F(MpiCli, ShardsMergedAreTheWholeMap) {
     ASSERT_EQ(run(kMap + "--csv " + path("one.csv") + " --json " + path("one.json")).code, 0);
     for (int k = 1; k <= 3; ++k) {

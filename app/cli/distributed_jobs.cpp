@@ -1,4 +1,4 @@
-#include "distributed_sweep.hpp"
+#include "distributed_jobs.hpp"
 
 #include <algorithm>
 #include <chrono>
@@ -18,6 +18,8 @@ using nlohmann::json;
 struct ParsedJob {
     std::string text;
     SweepDefinition definition;
+    BifurcationDefinition bifurcation;
+    bool isBifurcation = false;
     int threads = 0;
     bool ok = false;
 };
@@ -37,22 +39,35 @@ std::vector<std::string> runJobCells(const std::string& job,
         parsed = ParsedJob{};
         parsed.text = job;
         const json j = json::parse(job, nullptr, false);
-        if (!j.is_discarded() && j.value("kind", std::string()) == "sweep") {
+        const std::string kind = j.is_discarded() ? "" : j.value("kind", std::string());
+        parsed.threads = j.is_discarded() ? 0 : j.value("threads", 0);
+        if (kind == "sweep") {
             const Parsed<SweepDefinition> d =
                 sweepDefinitionFromJson(j.value("definition", json()));
-            if (d.ok()) {
-                parsed.definition = *d.value;
-                parsed.threads = j.value("threads", 0);
-                parsed.ok = true;
-            }
+            if (d.ok()) parsed.definition = *d.value;
+            parsed.ok = d.ok();
+        } else if (kind == "bifurcation") {
+            const Parsed<BifurcationResult> r =
+                bifurcationResultFromJson(j.value("result", json()));
+            if (r.ok()) parsed.bifurcation = r.value->definition;
+            parsed.ok = r.ok();
+            parsed.isBifurcation = true;
         }
     }
     std::vector<std::string> payloads;
     if (!parsed.ok) {
-        SweepCell failed;
-        failed.status = CellStatus::Failed;
-        failed.message = "this rank could not read the job";
-        payloads.assign(cells.size(), sweepCellToJson(failed).dump());
+        payloads.assign(cells.size(), std::string());  // rank 0 marks these cells failed
+        return payloads;
+    }
+    if (parsed.isBifurcation) {
+        for (std::size_t k : cells) {
+            BifurcationDefinition one = parsed.bifurcation;
+            one.directions = k == 0 ? BifurcationDirections::Up : BifurcationDirections::Down;
+            BifurcationOptions options;
+            options.threads = 1;
+            options.cancel = &interruptFlag();
+            payloads.push_back(bifurcationResultToJson(runBifurcation(one, options)).dump());
+        }
         return payloads;
     }
     SweepOptions options;
@@ -107,6 +122,63 @@ SweepResult runSweepOverRanks(const MpiJobs& mpi, const SweepDefinition& d,
         cell.values = cellValues(d, k);
         cell.oscillators.resize(d.oscillators.size());
         if (cell.status == CellStatus::Pending) cell.status = CellStatus::Cancelled;
+    }
+    result.wallSeconds = std::chrono::duration<double>(Clock::now() - start).count();
+    return result;
+}
+
+}  // namespace chainlab::cli
+
+namespace chainlab::cli {
+
+BifurcationResult runBifurcationOverRanks(const MpiJobs& mpi, const BifurcationDefinition& d,
+                                          const BifurcationOptions& options, std::string& error) {
+    using Clock = std::chrono::steady_clock;
+    const auto start = Clock::now();
+    BifurcationResult result;
+    result.definition = d;
+    result.threads = 1;
+    BifurcationResult empty;
+    empty.definition = d;
+    const json job = {{"kind", "bifurcation"}, {"result", bifurcationResultToJson(empty)}};
+    bool arrived[2] = {false, false};
+    SweepProgress progress;
+    progress.total = 2 * d.values.size();
+    auto sink = [&](std::size_t direction, const std::string& payload) {
+        if (direction > 1) return;
+        const json j = json::parse(payload, nullptr, false);
+        Parsed<BifurcationResult> part = bifurcationResultFromJson(j);
+        if (!part.ok()) return;
+        arrived[direction] = true;
+        auto& cells = direction == 0 ? part.value->upCells : part.value->downCells;
+        (direction == 0 ? result.up : result.down) =
+            direction == 0 ? part.value->up : part.value->down;
+        for (const BifurcationCell& cell : cells) {
+            ++progress.done;
+            if (cell.status == CellStatus::Failed) ++progress.failed;
+            progress.elapsedSeconds = std::chrono::duration<double>(Clock::now() - start).count();
+            if (options.onCell) options.onCell(cell, progress);
+        }
+        (direction == 0 ? result.upCells : result.downCells) = std::move(cells);
+    };
+    static const std::atomic<bool> never{false};
+    mpi.distribute(job.dump(), 2, 1, runJobCells, sink,
+                   options.cancel != nullptr ? *options.cancel : never, error);
+    // A direction that did not come back: its values in the order it would have run them.
+    for (std::size_t direction = 0; direction < 2; ++direction) {
+        if (arrived[direction]) continue;
+        std::vector<double> values = d.values;
+        std::sort(values.begin(), values.end());
+        if (direction == 1) std::reverse(values.begin(), values.end());
+        auto& cells = direction == 0 ? result.upCells : result.downCells;
+        (direction == 0 ? result.up : result.down) = values;
+        for (double v : values) {
+            BifurcationCell cell;
+            cell.value = v;
+            cell.direction = direction == 0 ? SweepDirection::Up : SweepDirection::Down;
+            cell.status = CellStatus::Cancelled;
+            cells.push_back(cell);
+        }
     }
     result.wallSeconds = std::chrono::duration<double>(Clock::now() - start).count();
     return result;

@@ -1,10 +1,12 @@
-// Sweeps and maps over the ranks of an MPI run (mpi_jobs.hpp): the job text every rank runs
-// cells of, and rank 0's assembly of the result that a single process would have computed.
+// The jobs that the ranks of an MPI run share (mpi_jobs.hpp): sweeps and maps by cells,
+// bifurcation diagrams by direction. The job text every rank runs cells of, and rank 0's
+// assembly of the result that a single process would have computed.
 #pragma once
 
 #include <string>
 #include <vector>
 
+#include "chainlab/bifurcation.hpp"
 #include "chainlab/sweep.hpp"
 #include "mpi_jobs.hpp"
 
@@ -20,5 +22,12 @@ std::vector<std::string> runJobCells(const std::string& job, const std::vector<s
 // Cancelled. options.onCell is called on this thread.
 SweepResult runSweepOverRanks(const MpiJobs& mpi, const SweepDefinition& definition,
                               const SweepOptions& options, std::string& error);
+
+// Both directions of the diagram at once on two ranks (each a chain of cells continued from the
+// one before, so a direction is the unit). options.onCell is called once per direction's cells
+// as they arrive. A direction not returned (a cancel, a lost rank) is Cancelled.
+BifurcationResult runBifurcationOverRanks(const MpiJobs& mpi,
+                                          const BifurcationDefinition& definition,
+                                          const BifurcationOptions& options, std::string& error);
 
 }  // namespace chainlab::cli
