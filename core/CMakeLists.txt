@@ -20,6 +20,7 @@ add_library(chainlab_core
   src/lyapunov_continuation.cpp
   src/spectrum.cpp
   src/continuation.cpp
+  src/steady_states.cpp
 )
 add_library(chainlab::core ALIAS chainlab_core)
 target_include_directories(chainlab_core PUBLIC

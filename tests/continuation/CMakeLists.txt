@@ -2,6 +2,7 @@
 # Hopf and branch points; the slow flow's steady states and their branches.
 add_executable(continuation_tests
   continuation_engine_test.cpp
+  steady_states_test.cpp
 )
 target_link_libraries(continuation_tests PRIVATE chainlab::core GTest::gtest_main
                                                  nlohmann_json::nlohmann_json)
