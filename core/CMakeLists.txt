@@ -21,6 +21,8 @@ add_library(chainlab_core
   src/spectrum.cpp
   src/continuation.cpp
   src/steady_states.cpp
+  src/continuation_parameter.cpp
+  src/steady_state_continuation.cpp
 )
 add_library(chainlab::core ALIAS chainlab_core)
 target_include_directories(chainlab_core PUBLIC

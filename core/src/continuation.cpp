@@ -504,7 +504,8 @@ class Engine {
                 return;
             }
             if (next.point.newtonIterations <= o.fastIterations) {
-                h = std::min(h * o.stepGrowth, o.maxStep);
+                const double scale = next.x.lpNorm<Eigen::Infinity>();
+                h = std::min(h * o.stepGrowth, std::max(o.maxStep, o.maxStepRelative * scale));
             }
             current = std::move(next);
         }

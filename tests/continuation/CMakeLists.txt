@@ -3,6 +3,7 @@
 add_executable(continuation_tests
   continuation_engine_test.cpp
   steady_states_test.cpp
+  steady_state_continuation_test.cpp
 )
 target_link_libraries(continuation_tests PRIVATE chainlab::core GTest::gtest_main
                                                  nlohmann_json::nlohmann_json)

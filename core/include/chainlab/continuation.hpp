@@ -126,6 +126,10 @@ struct ContinuationOptions {
     double parameterMin = 0.0, parameterMax = 1.0;  // the branch stops on leaving this interval
     int direction = +1;  // the initial tangent's p-component has this sign
     double initialStep = 0.01, minStep = 1e-7, maxStep = 0.1;  // arclength, in (u, p) together
+    // > 0: the largest step grows to this fraction of |x|_∞ where that exceeds maxStep, so a
+    // branch through large states (a resonance bent far over) is not walked at the small
+    // states' resolution; the tangent-angle limit still bounds the turning per step.
+    double maxStepRelative = 0.0;
     double stepGrowth = 1.5;  // after a corrector that took ≤ fastIterations
     int fastIterations = 3;
     int maxNewtonIterations = 8;

@@ -1,0 +1,179 @@
+#include "chainlab/steady_state_continuation.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
+namespace chainlab {
+
+using Eigen::MatrixXd;
+using Eigen::VectorXd;
+
+namespace {
+
+std::string shortValue(double v) {
+    std::ostringstream out;
+    out.precision(6);
+    out << v;
+    return out.str();
+}
+
+}  // namespace
+
+ContinuationOptions slowFlowContinuationDefaults() {
+    ContinuationOptions options;
+    options.initialStep = 0.01;
+    options.maxStep = 0.05;
+    options.maxStepRelative = 0.02;
+    return options;
+}
+
+ContinuationProblem slowFlowContinuationProblem(const Scenario& base,
+                                                const ContinuationParameter& parameter) {
+    ContinuationProblem problem;
+    problem.dimension = 2 * base.size();
+    problem.spectrumKind = SpectrumKind::Eigenvalues;  // of F_u, the slow flow's Jacobian
+    const bool excitationOnly = parameter.kind == ContinuationParameter::Kind::Sweep &&
+                                (parameter.sweep.kind == SweepParameter::Kind::Omega ||
+                                 parameter.sweep.kind == SweepParameter::Kind::A0);
+    const Chain chain = base.buildChain();
+    problem.evaluate = [base, parameter, chain, excitationOnly](
+                           const VectorXd& u, double p, VectorXd& F, MatrixXd* Fu, VectorXd*) {
+        if (!std::isfinite(p)) return false;
+        Scenario s = base;
+        if (applyContinuationParameter(s, parameter, p)) return false;
+        if (excitationOnly && s.excitation.Omega <= 0.0) return false;
+        const CartesianSlowFlow flow(excitationOnly ? chain : s.buildChain(), s.excitation);
+        flow.rhs(u, F);
+        if (Fu != nullptr) flow.jacobian(u, *Fu);
+        return true;
+    };
+    return problem;
+}
+
+SteadyStateBranch continueSteadyStateBranch(const Scenario& base,
+                                            const ContinuationParameter& parameter,
+                                            const VectorXd& start, double from, double to,
+                                            ContinuationOptions options) {
+    options.parameterMin = std::min(from, to);
+    options.parameterMax = std::max(from, to);
+    options.direction = to >= from ? +1 : -1;
+    const ContinuationProblem problem = slowFlowContinuationProblem(base, parameter);
+    const ContinuationBranch branch = continueBranch(problem, start, from, options);
+    SteadyStateBranch out;
+    out.status = branch.status;
+    out.message = branch.message;
+    out.events = branch.events;
+    out.newtonIterations = branch.newtonIterations;
+    out.newtonIterationsPerPoint = branch.newtonIterationsPerPoint();
+    out.points.reserve(branch.points.size());
+    for (const ContinuationPoint& point : branch.points) {
+        SteadyStateBranchPoint b;
+        b.parameter = point.p;
+        b.cartesian = point.u;
+        polarFromCartesian(point.u, b.a, b.phi);
+        b.stable = point.stable;
+        b.stability =
+            classifySteadyState(point.spectrum, options.stabilityTolerance, &b.unstableCount);
+        b.newtonIterations = point.newtonIterations;
+        b.event = point.event;
+        out.points.push_back(std::move(b));
+    }
+    return out;
+}
+
+std::size_t SteadyStateContinuationResult::points() const {
+    std::size_t count = 0;
+    for (const SteadyStateBranch& b : branches) count += b.points.size();
+    return count;
+}
+
+long SteadyStateContinuationResult::newtonIterations() const {
+    long count = 0;
+    for (const SteadyStateBranch& b : branches) count += b.newtonIterations;
+    return count;
+}
+
+SteadyStateContinuationResult continueSteadyStates(const Scenario& base,
+                                                   const std::string& parameterName, double from,
+                                                   double to,
+                                                   const SteadyStateContinuationOptions& options) {
+    SteadyStateContinuationResult result;
+    result.from = from;
+    result.to = to;
+    std::string error;
+    const std::optional<ContinuationParameter> parameter =
+        parseContinuationParameter(parameterName, &error);
+    if (!parameter) {
+        result.problems.push_back({"--param", error});
+        return result;
+    }
+    result.parameter = *parameter;
+    if (parameter->isFriction()) {
+        result.problems.push_back(
+            {"--param", parameter->name + ": the averaged slow flow (Eqs. 18-19) has no friction "
+                                          "term (continue orbits of the full equations instead)"});
+        return result;
+    }
+    if (!std::isfinite(from) || !std::isfinite(to) || from == to) {
+        result.problems.push_back({"--from/--to", "need two different finite values"});
+        return result;
+    }
+    Scenario atFrom = base, atTo = base;
+    for (auto [scenario, value, field] :
+         {std::tuple{&atFrom, from, "--from"}, std::tuple{&atTo, to, "--to"}}) {
+        if (auto problem = applyContinuationParameter(*scenario, *parameter, value)) {
+            result.problems.push_back(*problem);
+            continue;
+        }
+        for (const Problem& p : slowFlowSteadyStateProblems(*scenario)) {
+            result.problems.push_back(
+                {p.field, p.message + " (at " + field + " " + shortValue(value) + ")"});
+        }
+    }
+    if (!result.problems.empty()) return result;
+
+    // A start already on a computed branch: the branches end exactly on the interval's bounds,
+    // so a state at a bound is on a branch when it equals that branch's point there.
+    auto reached = [&](const VectorXd& u, double bound) {
+        for (const SteadyStateBranch& b : result.branches) {
+            for (const SteadyStateBranchPoint& point : b.points) {
+                if (point.parameter != bound) continue;
+                const double scale = std::max(1.0, u.lpNorm<Eigen::Infinity>());
+                if ((point.cartesian - u).lpNorm<Eigen::Infinity>() <= 1e-6 * scale) return true;
+            }
+        }
+        return false;
+    };
+    auto cancelled = [&] {
+        const std::atomic<bool>* c = options.continuation.cancel;
+        return c != nullptr && c->load(std::memory_order_relaxed);
+    };
+    struct End {
+        const Scenario* scenario;
+        double value, other;
+    };
+    std::vector<End> ends{{&atFrom, from, to}};
+    if (options.fromBothEnds) ends.push_back({&atTo, to, from});
+    for (const End& end : ends) {
+        SteadyStateOptions search = options.search;
+        search.cancel = options.continuation.cancel;
+        const SteadyStatesResult states = findSteadyStates(*end.scenario, search);
+        for (std::size_t k = 0; k < states.states.size(); ++k) {
+            if (result.branches.size() >= options.maxBranches) break;
+            if (cancelled()) break;
+            const VectorXd& u = states.states[k].cartesian;
+            if (reached(u, end.value)) continue;
+            SteadyStateBranch branch = continueSteadyStateBranch(base, *parameter, u, end.value,
+                                                                 end.other, options.continuation);
+            branch.start = "state " + std::to_string(k + 1) + " of " +
+                           std::to_string(states.states.size()) + " at " + parameter->name + " = " +
+                           shortValue(end.value);
+            result.branches.push_back(std::move(branch));
+        }
+    }
+    result.cancelled = cancelled();
+    return result;
+}
+
+}  // namespace chainlab
