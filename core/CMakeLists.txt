@@ -12,6 +12,7 @@ add_library(chainlab_core
   src/io.cpp
   src/presets.cpp
   src/sweep.cpp
+  src/sweep_shards.cpp
   src/dop853_lanes.cpp
   src/response.cpp
   src/section.cpp
@@ -23,6 +24,8 @@ add_library(chainlab_core
   src/steady_states.cpp
   src/continuation_parameter.cpp
   src/steady_state_continuation.cpp
+  src/flow_map.cpp
+  src/periodic_orbit.cpp
 )
 add_library(chainlab::core ALIAS chainlab_core)
 target_include_directories(chainlab_core PUBLIC
