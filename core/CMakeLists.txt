@@ -21,6 +21,9 @@ add_library(chainlab_core
   src/lyapunov_continuation.cpp
   src/spectrum.cpp
   src/continuation.cpp
+  src/steady_states.cpp
+  src/continuation_parameter.cpp
+  src/steady_state_continuation.cpp
   src/flow_map.cpp
   src/periodic_orbit.cpp
 )
