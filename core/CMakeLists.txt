@@ -19,6 +19,9 @@ add_library(chainlab_core
   src/lyapunov.cpp
   src/lyapunov_continuation.cpp
   src/spectrum.cpp
+  src/attractor.cpp
+  src/basins.cpp
+  src/multistability.cpp
 )
 add_library(chainlab::core ALIAS chainlab_core)
 target_include_directories(chainlab_core PUBLIC

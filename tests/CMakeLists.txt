@@ -24,7 +24,7 @@ endfunction()
 # with the longest compiles first (core: fast_paths_test.cpp, hardening: the CLI catalogue):
 # Debian's ninja 1.11 starts jobs in the order of the build file, and either one added last
 # compiled alone at the end of a build (25-46 s).
-foreach(dir core hardening cli analysis paper ui chainview sweep benchmarks sanitizers)
+foreach(dir core hardening cli analysis paper ui chainview sweep basins benchmarks sanitizers)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)
     if(dir STREQUAL "benchmarks" AND NOT CHAINLAB_BUILD_BENCHMARKS)
       continue()

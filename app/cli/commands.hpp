@@ -23,6 +23,8 @@ int sectionCommand(const Arguments& args);      // section_commands.cpp
 int bifurcationCommand(const Arguments& args);  // section_commands.cpp
 int lyapunovCommand(const Arguments& args);     // analysis_commands.cpp
 int spectrumCommand(const Arguments& args);     // analysis_commands.cpp
+int basinsCommand(const Arguments& args);          // basin_commands.cpp
+int multistabilityCommand(const Arguments& args);  // basin_commands.cpp
 
 // Shared by sweep, map and reproduce (sweep_commands.cpp): runs with a progress line on stderr
 // and Ctrl+C as cancel; writes a PNG through the GUI's plot classes when built with them.

@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "BasinFigures.hpp"     // Qt-free, as SweepFigures.hpp
 #include "DynamicsFigures.hpp"  // Qt-free, as SweepFigures.hpp
 #include "SweepFigures.hpp"     // Qt-free: the figure types
 #include "chainlab/sweep.hpp"
@@ -34,6 +35,10 @@ struct FigureWriters {
                              const std::vector<std::size_t>& oscillators, int harmonics,
                              const ui::FigureOptions& options, const std::string& path,
                              std::string* error);
+    bool (*writeBasinPng)(const BasinMap& map, const ui::FigureOptions& options,
+                          const std::string& path, std::string* error);
+    bool (*writeMultistabilityPng)(const MultistabilityMap& map, const ui::FigureOptions& options,
+                                   const std::string& path, std::string* error);
 };
 
 // The entry point the plugin exports (extern "C", no arguments, returns FigureWriters*).

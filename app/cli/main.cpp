@@ -155,6 +155,47 @@ const std::vector<Command>& commands() {
          "                         harmonics k Omega dotted; --oscillators LIST drawn (default\n"
          "                         all), --png-size WxH (default 900x600)\n",
          spectrumCommand},
+        {"basins", "basins of attraction over two initial-state coordinates (CSV, JSON, PNG)",
+         "usage: chainlab-cli basins [SCENARIO] --x X0.1:-3:3:0.2 --y V0.1:-3:3:0.2\n"
+         "                           [--periods N] [--check-every C] [--points K]\n"
+         "                           [--max-cycle P] [--settle-tolerance E]\n"
+         "                           [--match-tolerance M] [--divergence-bound B]\n"
+         "                           [--csv FILE] [--json FILE] [--png FILE [--png-size WxH]]\n"
+         "                           [--threads N] [--quiet]\n"
+         "  --x, --y               initial-state coordinates X0.<i>, V0.<i>, X0 or V0 (all\n"
+         "                         oscillators), as NAME:FROM:TO:STEP or NAME=V1,V2,...\n"
+         "  --periods N            forcing periods a cell may run (default 300)\n"
+         "  --check-every C        the section points are classified every C periods (10)\n"
+         "  --points K             the last K points are classified (32)\n"
+         "  --max-cycle P          period-p attractors up to p = P (8)\n"
+         "  --settle-tolerance E   settled when the points return within E of their amplitude\n"
+         "                         scale after p periods (1e-4); the cell stops there\n"
+         "  --match-tolerance M    two cells reach one attractor when their cycles agree within\n"
+         "                         M of the amplitude scale, over every shift of the cycle (1e-2)\n"
+         "  --divergence-bound B   diverged when |X_i| or |V_i|/Omega exceeds B (1e4)\n"
+         "  --csv FILE             one row per cell: x, y, attractor id, label, period,\n"
+         "                         settled_at, boundary (-1 not settled, -2 diverged,\n"
+         "                         -3 cancelled)\n"
+         "  --json FILE            attractors (label, kind, period, amplitude per oscillator,\n"
+         "                         cells, fraction, section points) and the cells' ids\n"
+         "  --png FILE             the basins in categorical colours with a legend, the basin\n"
+         "                         boundary outlined\n",
+         basinsCommand},
+        {"multistability", "number of coexisting attractors over two parameters (CSV, JSON, PNG)",
+         "usage: chainlab-cli multistability [SCENARIO] --x Omega:1.9:2.3:0.02 --y a0:0.1:1:0.05\n"
+         "                                   [--starts K] [--seed S] [--box-x BX] [--box-v BV]\n"
+         "                                   [attractor options as for basins] [--csv FILE]\n"
+         "                                   [--json FILE] [--png FILE [--png-size WxH]]\n"
+         "                                   [--threads N] [--quiet]\n"
+         "  --x, --y               parameters a0, Omega, alpha, beta, gamma, mu, eta\n"
+         "  --starts K             initial states per cell (default 8), the same in every cell:\n"
+         "                         X_i0 uniform in [-BX, BX], V_i0 in [-BV, BV] (default 2, 2)\n"
+         "  --seed S               the states' seed (default 1; SplitMix64, reproducible)\n"
+         "  --csv FILE             one row per cell: x, y, attractors, not_settled, diverged,\n"
+         "                         cancelled, periods, status\n"
+         "  --json FILE            definition, starts, and per cell the attractors found\n"
+         "  --png FILE             the map coloured by the number of attractors\n",
+         multistabilityCommand},
         {"presets", "list the presets (one per figure of the paper, and teaching demos)",
          "usage: chainlab-cli presets [--paths]\n", presetsCommand},
     };

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdint>
 #include <exception>
+#include <functional>
 #include <memory>
 #include <string>
 #include <system_error>
@@ -58,8 +59,11 @@ std::thread prepareWindowAside(const detail::ColumnBlock& columns, std::size_t e
 // transient is only stepped (no dense output, no chunks), and the window's samples go straight
 // into the columns the analysis reads. The steps are those of Simulator::advanceTo (sampling
 // does not change the step sequence), so the window and the end state are the same.
+// A probe of one run (batch.hpp's StroboscopicProbe with the run's index bound).
+using RunProbe = std::function<bool(std::int64_t k, const double* state)>;
+
 WindowedEnd runWindowed(const Scenario& scenario, const std::atomic<bool>* cancel,
-                        bool prepareAside, BatchResult& result) {
+                        bool prepareAside, BatchResult& result, const RunProbe* probe = nullptr) {
     if (!validate(scenario).empty()) return WindowedEnd::Fallback;
     const Chain chain = scenario.buildChain();
     const ChainDynamics dynamics(chain, scenario.excitation, scenario.friction);
@@ -122,9 +126,7 @@ WindowedEnd runWindowed(const Scenario& scenario, const std::atomic<bool>* cance
     std::vector<double> scratch;
     // Batches only where the engine takes them (short chains on DOP853): the sampler would
     // otherwise list a step's sample times again at every sample, for a refusal.
-    const detail::GridResult run =
-        detail::sampleOnGrid(*engine, grid, scenario.run.tauEnd, deliver, cancel, scratch, true,
-                             engine->offersBatches() ? &batch : nullptr);
+    const auto* batchSink = engine->offersBatches() ? &batch : nullptr;
     const auto fillStats = [&](std::uint64_t steps) {
         result.outcome.stats.method = scenario.resolvedMethod();
         result.outcome.stats.steps = steps;
@@ -132,6 +134,53 @@ WindowedEnd runWindowed(const Scenario& scenario, const std::atomic<bool>* cance
         result.outcome.stats.jacobianEvaluations =
             counters.jacobian + dynamics.jacobianEvaluations();
     };
+    detail::GridResult run;
+    if (probe == nullptr) {
+        run = detail::sampleOnGrid(*engine, grid, scenario.run.tauEnd, deliver, cancel, scratch,
+                                   true, batchSink);
+    } else {
+        // The same steps, in segments from one period to the next: the window's samples up to
+        // τ_k, the steps on to τ_k when no sample asked for them, the state there by dense
+        // output.
+        std::vector<double> state(2 * n);
+        for (std::int64_t k = 1;; ++k) {
+            const double tauK = static_cast<double>(k) * period;
+            const bool atEnd = !(tauK < scenario.run.tauEnd);
+            const detail::GridResult segment =
+                detail::sampleOnGrid(*engine, grid, atEnd ? scenario.run.tauEnd : tauK, deliver,
+                                     cancel, scratch, true, batchSink);
+            run.steps += segment.steps;
+            if (segment.status != RunStatus::Finished) {
+                run.status = segment.status;
+                run.message = segment.message;
+                break;
+            }
+            if (atEnd) break;
+            while (engine->currentTime() < tauK) {
+                if (cancel != nullptr && cancel->load(std::memory_order_relaxed)) {
+                    run.status = RunStatus::Cancelled;
+                    break;
+                }
+                engine->step();
+                ++run.steps;
+                const double t = engine->currentTime();
+                if (!detail::allFinite(engine->currentState(), 2 * n) ||
+                    engine->currentStep() < 1e-13 * std::max(1.0, std::fabs(t))) {
+                    return WindowedEnd::Fallback;  // the Simulator path reports it
+                }
+            }
+            if (run.status != RunStatus::Finished) break;
+            engine->stateAt(tauK, state.data());
+            if ((*probe)(k, state.data())) {
+                result.outcome.status = RunStatus::Finished;
+                result.outcome.tau = tauK;
+                result.endState = state;
+                result.stoppedByProbe = true;
+                fillStats(run.steps);
+                return WindowedEnd::Finished;
+            }
+        }
+    }
     if (run.status == RunStatus::Cancelled) {
         result.outcome.status = RunStatus::Cancelled;
         result.outcome.tau = engine->currentTime();
@@ -198,10 +247,10 @@ BatchResult runAnalysedTrace(const Scenario& scenario, const std::atomic<bool>* 
 namespace {
 
 BatchResult runAnalysedWith(const Scenario& scenario, const std::atomic<bool>* cancel,
-                            bool prepareAside) {
+                            bool prepareAside, const RunProbe* probe = nullptr) {
     try {
         BatchResult result;
-        if (runWindowed(scenario, cancel, prepareAside, result) != WindowedEnd::Fallback) {
+        if (runWindowed(scenario, cancel, prepareAside, result, probe) != WindowedEnd::Fallback) {
             return result;
         }
         return runAnalysedTrace(scenario, cancel);  // invalid or failed: the Simulator's report
@@ -218,6 +267,15 @@ BatchResult runAnalysedWith(const Scenario& scenario, const std::atomic<bool>* c
 
 BatchResult runAnalysed(const Scenario& scenario, const std::atomic<bool>* cancel) {
     return runAnalysedWith(scenario, cancel, false);
+}
+
+BatchResult runAnalysedProbed(const Scenario& scenario, const std::atomic<bool>* cancel,
+                              const StroboscopicProbe& probe, std::size_t index) {
+    if (!probe) return runAnalysed(scenario, cancel);
+    const RunProbe bound = [&](std::int64_t k, const double* state) {
+        return probe(index, k, state);
+    };
+    return runAnalysedWith(scenario, cancel, false, &bound);
 }
 
 BatchResult runAnalysedAlone(const Scenario& scenario, const std::atomic<bool>* cancel) {

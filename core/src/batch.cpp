@@ -68,6 +68,7 @@ std::vector<BatchResult> runBatch(const std::vector<Scenario>& scenarios,
         std::vector<char> reported(scenarios.size(), 0);
         detail::LaneBatchOptions laneOptions;
         laneOptions.cancel = options.cancel;
+        if (options.probe) laneOptions.probe = &options.probe;
         laneOptions.onResult = [&](std::size_t index, const BatchResult& result) {
             reported[index] = 1;
             reporter(index, result);
@@ -94,8 +95,14 @@ std::vector<BatchResult> runBatch(const std::vector<Scenario>& scenarios,
 #pragma omp parallel for schedule(dynamic, 1) num_threads(threads)
     for (long k = 0; k < count; ++k) {
         const auto index = static_cast<std::size_t>(k);
-        results[index] =
-            cancelled(options) ? cancelledResult() : runAnalysed(scenarios[index], options.cancel);
+        if (cancelled(options)) {
+            results[index] = cancelledResult();
+        } else if (options.probe) {
+            results[index] =
+                runAnalysedProbed(scenarios[index], options.cancel, options.probe, index);
+        } else {
+            results[index] = runAnalysed(scenarios[index], options.cancel);
+        }
         reporter(index, results[index]);
     }
     return results;

@@ -51,33 +51,39 @@ struct LaneCell {
     std::uint64_t steps = 0, rhs = 0;
     double denseStep = NAN;  // t_old of the last step whose dense output was counted
     bool haveEnd = false;    // the end state is in the result
+    double period = 0.0;
+    std::int64_t probeK = 1;  // the next whole period for the probe
+    double probeTau = HUGE_VAL;
     SeriesWindow window;
     std::vector<double> rows;
     ExciterSampler exciter;
 };
 
 // The numeric parts, one set of clones per n (target_clones does not take templates).
-#define CHAINLAB_LANE_FUNCTIONS(NN)                                \
-    CHAINLAB_LANE_CLONES void tryStep##NN(LaneGroup<NN>& g) {      \
-        g.tryStep();                                               \
-    }                                                              \
-    CHAINLAB_LANE_CLONES void acceptStep##NN(LaneGroup<NN>& g) {   \
-        g.acceptStep();                                            \
-    }                                                              \
-    CHAINLAB_LANE_CLONES void prepareDense##NN(LaneGroup<NN>& g) { \
-        g.prepareDense<NN>();                                      \
-    }                                                              \
-    void tryStep(LaneGroup<NN>& g) {                               \
-        tryStep##NN(g);                                            \
-    }                                                              \
-    void acceptStep(LaneGroup<NN>& g) {                            \
-        acceptStep##NN(g);                                         \
-    }                                                              \
-    void prepareDense(LaneGroup<NN>& g) {                          \
-        prepareDense##NN(g);                                       \
-    }                                                              \
-    void prepareDenseState(LaneGroup<NN>& g) {                     \
-        g.prepareDense<2 * NN>();                                  \
+#define CHAINLAB_LANE_FUNCTIONS(NN)                                     \
+    CHAINLAB_LANE_CLONES void tryStep##NN(LaneGroup<NN>& g) {           \
+        g.tryStep();                                                    \
+    }                                                                   \
+    CHAINLAB_LANE_CLONES void acceptStep##NN(LaneGroup<NN>& g) {        \
+        g.acceptStep();                                                 \
+    }                                                                   \
+    CHAINLAB_LANE_CLONES void prepareDense##NN(LaneGroup<NN>& g) {      \
+        g.prepareDense<NN>();                                           \
+    }                                                                   \
+    CHAINLAB_LANE_CLONES void prepareDenseState##NN(LaneGroup<NN>& g) { \
+        g.prepareDense<2 * NN>();                                       \
+    }                                                                   \
+    void tryStep(LaneGroup<NN>& g) {                                    \
+        tryStep##NN(g);                                                 \
+    }                                                                   \
+    void acceptStep(LaneGroup<NN>& g) {                                 \
+        acceptStep##NN(g);                                              \
+    }                                                                   \
+    void prepareDense(LaneGroup<NN>& g) {                               \
+        prepareDense##NN(g);                                            \
+    }                                                                   \
+    void prepareDenseState(LaneGroup<NN>& g) {                          \
+        prepareDenseState##NN(g);                                       \
     }
 CHAINLAB_LANE_FUNCTIONS(1)
 CHAINLAB_LANE_FUNCTIONS(2)
@@ -148,6 +154,7 @@ class LaneWorker {
                     if (g.dense[l] != 0.0) sample(l);
                 }
             }
+            if (job_.options->probe != nullptr) probe();
             for (int l = 0; l < L; ++l) {
                 if (g.accepted[l] != 0.0 && g.t[l] >= cells_[l].tauEnd) end(l);
             }
@@ -174,6 +181,51 @@ class LaneWorker {
             ++c.next;
         }
         g.nextSampleTau[l] = c.next <= c.last ? static_cast<double>(c.next) * c.gridH : HUGE_VAL;
+    }
+
+    // The probe (batch.hpp) at the whole periods in the lanes' last steps, by dense output of
+    // the whole state; a cell it stops ends there and its lane is refilled.
+    void probe() {
+        LaneGroup<N>& g = *g_;
+        const StroboscopicProbe& look = *job_.options->probe;
+        bool prepared = false;
+        double state[M];
+        for (int l = 0; l < L; ++l) {
+            LaneCell& c = cells_[l];
+            if (g.accepted[l] == 0.0) continue;
+            while (c.probeTau <= g.t[l]) {
+                if (!prepared) {
+                    prepareDenseState(g);
+                    prepared = true;
+                }
+                countDense(l);
+                g.stateAt(l, c.probeTau, state);
+                if (look(c.index, c.probeK, state)) {
+                    stopByProbe(l, state);
+                    break;
+                }
+                ++c.probeK;
+                const double next = static_cast<double>(c.probeK) * c.period;
+                c.probeTau = next < c.tauEnd ? next : HUGE_VAL;
+            }
+        }
+    }
+
+    void stopByProbe(int l, const double* state) {
+        LaneCell& c = cells_[l];
+        BatchResult& r = (*job_.results)[c.index];
+        r.outcome.status = RunStatus::Finished;
+        r.outcome.tau = c.probeTau;
+        r.outcome.stats.method = Method::Dop853;
+        r.outcome.stats.steps = c.steps;
+        r.outcome.stats.rhsEvaluations = c.rhs;
+        r.outcome.stats.jacobianEvaluations = 0;
+        r.endState.assign(state, state + M);
+        r.stoppedByProbe = true;
+        (*job_.done)[c.index] = 1;
+        report(*job_.options, c.index, r);
+        --busy_;
+        refill(l);
     }
 
     // The 3 evaluations of the dense output, counted once per step in which it is used, as the
@@ -299,6 +351,9 @@ class LaneWorker {
         c.rhs = 1;  // the derivative at τ = 0
         c.denseStep = NAN;
         c.haveEnd = false;
+        c.period = period;
+        c.probeK = 1;
+        c.probeTau = period < c.tauEnd ? period : HUGE_VAL;
         for (int i = 0; i < N; ++i) {
             const auto u = static_cast<std::size_t>(i);
             g.aL[i][l] = c.chain.alphaLeft[u];
@@ -459,7 +514,9 @@ std::vector<BatchResult> runBatchLanes(const std::vector<Scenario>& scenarios, i
     for (int q = 0; q < count; ++q) {
         const std::size_t k = scalar[static_cast<std::size_t>(q)];
         if (cancelled(options)) continue;
-        results[k] = runAnalysed(scenarios[k], options.cancel);
+        results[k] = options.probe != nullptr
+                         ? runAnalysedProbed(scenarios[k], options.cancel, *options.probe, k)
+                         : runAnalysed(scenarios[k], options.cancel);
         done[k] = 1;
         report(options, k, results[k]);
     }

@@ -8,6 +8,7 @@
 
 #include <atomic>
 #include <cstddef>
+#include <cstdint>
 #include <functional>
 #include <vector>
 
@@ -23,7 +24,18 @@ struct BatchResult {
     // [X_1..X_n, V_1..V_n] at exactly τ_end (dense output) for a finished run; at the time
     // reached (outcome.tau) for a failed or cancelled one.
     std::vector<double> endState;
+    // The probe (BatchOptions::probe) ended the run at outcome.tau: summary not computed.
+    bool stoppedByProbe = false;
 };
+
+// A look at a run's state [X_1..X_n, V_1..V_n] at every whole forcing period τ_k = kT < τ_end
+// (k = 1, 2, ...; T = 2π/Ω), from the thread running it, in order of k; different runs call it
+// concurrently. Returning true ends the run at τ_k: Finished, stoppedByProbe, outcome.tau = τ_k
+// and endState that state. The states come from dense output, so taking them changes no step:
+// a run the probe never stops ends as it would without one. A run the SIMD lanes give up is run
+// again from τ = 0, so k may start over at 1.
+using StroboscopicProbe =
+    std::function<bool(std::size_t index, std::int64_t k, const double* state)>;
 
 struct BatchProgress {
     std::size_t done = 0, total = 0, failed = 0;
@@ -40,6 +52,7 @@ struct BatchOptions {
     // exception it throws is swallowed: an observer never stops the batch.
     std::function<void(std::size_t index, const BatchResult& result, const BatchProgress& progress)>
         onResult;
+    StroboscopicProbe probe;  // none: every run goes to τ_end
 };
 
 // Every scenario's result, in the order of the scenarios, independent of the number of
@@ -55,6 +68,9 @@ inline std::vector<BatchResult> runBatch(const std::vector<Scenario>& scenarios,
 // One run of the batch. No trace is kept, so the samples before the analysis window are not
 // computed (the steps are the same as with a trace).
 BatchResult runAnalysed(const Scenario& scenario, const std::atomic<bool>* cancel = nullptr);
+// runAnalysed with a batch's probe, as run `index` of the batch.
+BatchResult runAnalysedProbed(const Scenario& scenario, const std::atomic<bool>* cancel,
+                              const StroboscopicProbe& probe, std::size_t index);
 
 // runAnalysed for a run that has the machine to itself (the CLI's simulate, a script): the
 // window's memory and the analysis's transform plans are prepared on a second thread while the

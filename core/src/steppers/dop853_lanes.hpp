@@ -41,6 +41,7 @@ bool laneEligible(const Scenario& scenario);
 struct LaneBatchOptions {
     const std::atomic<bool>* cancel = nullptr;
     std::function<void(std::size_t index, const BatchResult& result)> onResult;
+    const StroboscopicProbe* probe = nullptr;  // batch.hpp; the states by the lane's dense output
 };
 
 // runBatch through lanes for the eligible cells (runAnalysed for the others); results in the

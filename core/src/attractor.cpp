@@ -1,0 +1,263 @@
+#include "chainlab/attractor.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace chainlab {
+
+std::vector<Problem> validateAttractorSettings(const AttractorSettings& s) {
+    std::vector<Problem> problems;
+    if (s.maxPeriods < 4 || s.maxPeriods > 10000000) {
+        problems.push_back(
+            {"max_periods", "must be between 4 and 1e7 (is " + std::to_string(s.maxPeriods) + ")"});
+    }
+    if (s.checkEvery < 1) problems.push_back({"check_every", "must be at least 1"});
+    if (s.maxCycle < 1 || s.maxCycle > 64) {
+        problems.push_back({"max_cycle", "must be between 1 and 64"});
+    }
+    if (s.points < 4 || s.points < 2 * s.maxCycle || s.points > 100000) {
+        problems.push_back({"points", "must be at least 4 and twice max_cycle (at most 1e5)"});
+    } else if (s.maxPeriods >= 4 && s.points > s.maxPeriods) {
+        problems.push_back({"points", "must not exceed max_periods"});
+    }
+    if (!(s.settleTolerance > 0.0 && s.settleTolerance < 1.0)) {
+        problems.push_back({"settle_tolerance", "must be in (0, 1)"});
+    }
+    if (!(s.matchTolerance > 0.0 && s.matchTolerance < 10.0)) {
+        problems.push_back({"match_tolerance", "must be in (0, 10)"});
+    }
+    if (!(s.divergenceBound > 0.0) || !std::isfinite(s.divergenceBound)) {
+        problems.push_back({"divergence_bound", "must be a positive number"});
+    }
+    return problems;
+}
+
+const char* attractorKindName(AttractorKind kind) {
+    switch (kind) {
+        case AttractorKind::Periodic:
+            return "periodic";
+        case AttractorKind::NotSettled:
+            return "not settled";
+        case AttractorKind::Diverged:
+            return "diverged";
+    }
+    return "not settled";
+}
+
+AttractorTracker::AttractorTracker(std::size_t n, double Omega, double a0,
+                                   const AttractorSettings& settings)
+    : n_(n), Omega_(Omega), a0_(a0), settings_(settings) {}
+
+bool AttractorTracker::add(std::int64_t k, const double* state) {
+    if (k <= last_) {  // the run started over
+        decided_ = false;
+        verdict_ = RunAttractor();
+    }
+    last_ = k;
+    if (decided_) return true;
+    const auto points = static_cast<std::int64_t>(settings_.points);
+    // Held while the run goes on only: a map has many more cells than running ones.
+    if (ring_.empty()) ring_.assign(static_cast<std::size_t>(points) * 2 * n_, 0.0);
+    double* slot = ring_.data() + static_cast<std::size_t>(k % points) * 2 * n_;
+    bool bounded = true;
+    for (std::size_t i = 0; i < 2 * n_; ++i) {
+        slot[i] = state[i];
+        const double value = i < n_ ? state[i] : state[i] / Omega_;
+        bounded = bounded && std::fabs(value) <= settings_.divergenceBound;
+    }
+    if (!bounded) {
+        verdict_.kind = AttractorKind::Diverged;
+        verdict_.settledAt = k;
+        verdict_.detail = "left the divergence bound";
+        decided_ = true;
+    } else if (k >= points && k % settings_.checkEvery == 0) {
+        decided_ = classifyLast();
+    }
+    if (decided_) std::vector<double>().swap(ring_);
+    return decided_;
+}
+
+// The last `points` states in order; periodic within the settle tolerance: settled.
+bool AttractorTracker::classifyLast() {
+    const auto points = static_cast<std::size_t>(settings_.points);
+    const std::size_t width = 2 * n_;
+    std::vector<double> ordered(points * width);
+    for (std::size_t j = 0; j < points; ++j) {
+        const std::int64_t k = last_ - static_cast<std::int64_t>(points - 1 - j);
+        const double* from = ring_.data() + static_cast<std::size_t>(k % settings_.points) * width;
+        std::copy(from, from + width, ordered.begin() + static_cast<std::ptrdiff_t>(j * width));
+    }
+    SectionPoints section;
+    section.n = n_;
+    section.Omega = Omega_;
+    section.a0 = a0_;
+    section.count = points;
+    section.states = ordered.data();
+    ClassificationSettings classification;
+    classification.maxPeriod = settings_.maxCycle;
+    classification.tolerance = settings_.settleTolerance;
+    const ResponseClassification c = classifyResponse(section, classification);
+    verdict_.settledAt = last_;
+    verdict_.scale = c.scale;
+    if (c.kind != ResponseKind::Periodic) {
+        verdict_.kind = AttractorKind::NotSettled;
+        verdict_.detail = responseKindName(c.kind);
+        return false;
+    }
+    verdict_.kind = AttractorKind::Periodic;
+    verdict_.period = c.period;
+    verdict_.detail.clear();
+    const auto p = static_cast<std::size_t>(c.period);
+    verdict_.cycle.assign(ordered.end() - static_cast<std::ptrdiff_t>(p * width), ordered.end());
+    return true;
+}
+
+RunAttractor AttractorTracker::finish(const BatchResult& result) {
+    if (result.outcome.status == RunStatus::Failed) {
+        verdict_ = RunAttractor();
+        verdict_.kind = AttractorKind::Diverged;
+        verdict_.settledAt = last_;
+        verdict_.detail = result.outcome.message;
+        return verdict_;
+    }
+    if (!decided_ && result.outcome.status == RunStatus::Finished &&
+        result.endState.size() == 2 * n_) {
+        // The end state at τ_end = maxPeriods T is the last point.
+        const std::int64_t end = std::max<std::int64_t>(last_ + 1, settings_.maxPeriods);
+        decided_ = add(end, result.endState.data());
+        if (!decided_ && end >= settings_.points) decided_ = classifyLast();
+        if (!decided_) {
+            decided_ = true;  // the last classification stands: not settled
+            if (verdict_.detail.empty()) verdict_.detail = "too few periods";
+            verdict_.kind = AttractorKind::NotSettled;
+        }
+    }
+    return verdict_;
+}
+
+Scenario attractorRunScenario(const Scenario& scenario, const AttractorSettings& settings) {
+    Scenario run = scenario;
+    run.run.tauEnd = static_cast<double>(settings.maxPeriods) * scenario.excitation.period();
+    run.analysis.windowPeriods = 1;
+    return run;
+}
+
+namespace {
+
+double pointDistance(const double* a, const double* b, std::size_t n, double Omega) {
+    double d = 0.0;
+    for (std::size_t i = 0; i < n; ++i) {
+        d = std::max(d, std::fabs(a[i] - b[i]));
+        d = std::max(d, std::fabs(a[n + i] - b[n + i]) / Omega);
+    }
+    return d;
+}
+
+}  // namespace
+
+double cycleDistance(const RunAttractor& a, const RunAttractor& b, std::size_t n, double Omega) {
+    const auto p = static_cast<std::size_t>(a.period);
+    if (a.period != b.period || p == 0 || a.cycle.size() != p * 2 * n ||
+        b.cycle.size() != p * 2 * n) {
+        return std::numeric_limits<double>::infinity();
+    }
+    double best = std::numeric_limits<double>::infinity();
+    for (std::size_t shift = 0; shift < p; ++shift) {
+        double worst = 0.0;
+        for (std::size_t j = 0; j < p && worst < best; ++j) {
+            worst = std::max(worst,
+                             pointDistance(a.cycle.data() + j * 2 * n,
+                                           b.cycle.data() + ((j + shift) % p) * 2 * n, n, Omega));
+        }
+        best = std::min(best, worst);
+    }
+    const double scale = std::max({a.scale, b.scale, 1e-300});
+    return best / scale;
+}
+
+AttractorCatalogue catalogueAttractors(const std::vector<RunAttractor>& runs,
+                                       const std::vector<char>& cancelled, std::size_t n,
+                                       double Omega, double matchTolerance) {
+    AttractorCatalogue catalogue;
+    std::vector<RunAttractor> representatives;
+    Attractor notSettled, diverged;
+    notSettled.id = kNotSettledId;
+    notSettled.label = "not settled";
+    notSettled.kind = AttractorKind::NotSettled;
+    diverged.id = kDivergedId;
+    diverged.label = "diverged";
+    diverged.kind = AttractorKind::Diverged;
+    catalogue.runIds.assign(runs.size(), kCancelledId);
+    std::size_t ended = 0;
+    for (std::size_t r = 0; r < runs.size(); ++r) {
+        if (r < cancelled.size() && cancelled[r]) continue;
+        ++ended;
+        const RunAttractor& run = runs[r];
+        if (run.kind != AttractorKind::Periodic) {
+            Attractor& c = run.kind == AttractorKind::Diverged ? diverged : notSettled;
+            if (c.cells++ == 0) c.firstRun = r;
+            catalogue.runIds[r] = c.id;
+            continue;
+        }
+        int id = -1;
+        for (std::size_t a = 0; a < representatives.size() && id < 0; ++a) {
+            if (cycleDistance(run, representatives[a], n, Omega) <= matchTolerance) {
+                id = static_cast<int>(a);
+            }
+        }
+        if (id < 0) {
+            id = static_cast<int>(representatives.size());
+            representatives.push_back(run);
+            Attractor a;
+            a.id = id;
+            a.label = "A" + std::to_string(id + 1);
+            a.period = run.period;
+            a.cycle = run.cycle;
+            a.scale = run.scale;
+            a.firstRun = r;
+            catalogue.attractors.push_back(a);
+        }
+        ++catalogue.attractors[static_cast<std::size_t>(id)].cells;
+        catalogue.runIds[r] = id;
+    }
+    catalogue.attractors.push_back(notSettled);
+    catalogue.attractors.push_back(diverged);
+    for (Attractor& a : catalogue.attractors) {
+        a.fraction = ended > 0 ? static_cast<double>(a.cells) / static_cast<double>(ended) : 0.0;
+    }
+    return catalogue;
+}
+
+void measureAttractorAmplitudes(std::vector<Attractor>& attractors, const Scenario& scenario,
+                                int threads) {
+    std::vector<Scenario> runs;
+    std::vector<std::size_t> which;
+    const std::size_t n = scenario.size();
+    for (std::size_t a = 0; a < attractors.size(); ++a) {
+        const Attractor& attractor = attractors[a];
+        if (attractor.kind != AttractorKind::Periodic || attractor.cycle.size() < 2 * n) continue;
+        Scenario s = scenario;
+        s.initialX.assign(attractor.cycle.begin(), attractor.cycle.begin() + n);
+        s.initialV.assign(attractor.cycle.begin() + n, attractor.cycle.begin() + 2 * n);
+        // Whole cycles, at least 8 periods, in the window.
+        const int cycles = std::max(1, (8 + attractor.period - 1) / attractor.period);
+        s.analysis.windowPeriods = cycles * attractor.period;
+        s.run.tauEnd = static_cast<double>(s.analysis.windowPeriods + 2) * s.excitation.period();
+        runs.push_back(s);
+        which.push_back(a);
+    }
+    const std::vector<BatchResult> results = runBatch(runs, threads);
+    for (std::size_t r = 0; r < results.size(); ++r) {
+        Attractor& attractor = attractors[which[r]];
+        attractor.amplitude.clear();
+        attractor.harmonicAmplitude.clear();
+        if (results[r].outcome.status != RunStatus::Finished || !results[r].summary.valid) continue;
+        for (const OscillatorSummary& o : results[r].summary.oscillators) {
+            attractor.amplitude.push_back(o.amplitude);
+            attractor.harmonicAmplitude.push_back(o.harmonicAmplitude);
+        }
+    }
+}
+
+}  // namespace chainlab

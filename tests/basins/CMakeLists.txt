@@ -1,0 +1,13 @@
+# Attractors, basins of attraction and multistability maps: the batch's stroboscopic probe, the
+# single Duffing oscillator's two attractors against harmonic balance, the linear chain's one,
+# the n = 3 basic set's two steady states, the classes of runs that do not settle or diverge.
+add_executable(basin_tests
+  probe_test.cpp
+  basin_test.cpp
+  multistability_test.cpp
+)
+target_link_libraries(basin_tests PRIVATE chainlab::core GTest::gtest_main
+                                          nlohmann_json::nlohmann_json)
+target_include_directories(basin_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests)
+target_compile_options(basin_tests PRIVATE ${CHAINLAB_WARNINGS})
+gtest_discover_tests(basin_tests PROPERTIES LABELS basins DISCOVERY_TIMEOUT 60)
