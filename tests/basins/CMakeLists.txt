@@ -11,3 +11,17 @@ target_link_libraries(basin_tests PRIVATE chainlab::core GTest::gtest_main
 target_include_directories(basin_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests)
 target_compile_options(basin_tests PRIVATE ${CHAINLAB_WARNINGS})
 gtest_discover_tests(basin_tests PROPERTIES LABELS basins DISCOVERY_TIMEOUT 60)
+
+# The commands end to end, as a process.
+add_executable(basin_cli_tests basin_cli_test.cpp)
+target_link_libraries(basin_cli_tests PRIVATE chainlab::core GTest::gtest_main
+                                              nlohmann_json::nlohmann_json)
+target_include_directories(basin_cli_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests)
+target_compile_options(basin_cli_tests PRIVATE ${CHAINLAB_WARNINGS})
+target_compile_definitions(basin_cli_tests PRIVATE CHAINLAB_CLI="$<TARGET_FILE:chainlab-cli>")
+if(TARGET chainlab_figures)
+  target_compile_definitions(basin_cli_tests PRIVATE CHAINLAB_TEST_FIGURES=1)
+endif()
+chainlab_needs_program(basin_cli_tests chainlab-cli)
+gtest_discover_tests(basin_cli_tests PROPERTIES LABELS "basins;cli" DISCOVERY_TIMEOUT 60
+                     ENVIRONMENT QT_QPA_PLATFORM=offscreen)
