@@ -28,6 +28,9 @@ add_library(chainlab_core
   src/periodic_orbit.cpp
   src/shooting_segments.cpp
   src/orbit_continuation.cpp
+  src/attractor.cpp
+  src/basins.cpp
+  src/multistability.cpp
 )
 add_library(chainlab::core ALIAS chainlab_core)
 target_include_directories(chainlab_core PUBLIC
