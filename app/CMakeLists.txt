@@ -7,6 +7,7 @@ add_executable(chainlab-cli
   cli/section_commands.cpp
   cli/analysis_commands.cpp
   cli/floquet_commands.cpp
+  cli/continuation_commands.cpp
   cli/figure_output.cpp
   cli/plugin_loader.cpp
   cli/mpi_jobs.cpp

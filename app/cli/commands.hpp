@@ -25,6 +25,8 @@ int lyapunovCommand(const Arguments& args);     // analysis_commands.cpp
 int spectrumCommand(const Arguments& args);     // analysis_commands.cpp
 int mergeCommand(const Arguments& args);        // merge_command.cpp
 int floquetCommand(const Arguments& args);      // floquet_commands.cpp
+int steadyCommand(const Arguments& args);       // continuation_commands.cpp
+int continueCommand(const Arguments& args);     // continuation_commands.cpp
 
 // Shared by sweep, map and reproduce (sweep_commands.cpp): runs with a progress line on stderr
 // and Ctrl+C as cancel, over every rank when started by mpirun (distributed_jobs.hpp), or only

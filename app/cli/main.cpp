@@ -184,6 +184,40 @@ const std::vector<Command>& commands() {
          "  by decreasing modulus, moduli, stable (every |mu| < 1), iterations, residual,\n"
          "  tolerance, solver; exit code 3 when Newton does not converge\n",
          floquetCommand},
+        {"steady", "steady states of the slow flow (Eqs. 18-19) and their stability",
+         "usage: chainlab-cli steady [SCENARIO] [--json FILE] [--random-starts N] [--seed S]\n"
+         "                           [--quiet]\n"
+         "  fixed points of the averaged equations in Cartesian amplitudes by Newton from the\n"
+         "  linear response, the initial state, rest and N seeded random starts (default 24),\n"
+         "  each repeated with the solutions found deflated; no friction term (friction off)\n"
+         "  --json FILE            states [{a, phi, stable, stability (stable, saddle: a real\n"
+         "                         unstable eigenvalue, unstable: complex pairs only),\n"
+         "                         unstable_count, eigenvalues [[re, im]], residual, start}]\n"
+         "  table on stdout: stability, max Re lambda, a_i, phi_i (X_i ~ a_i cos(Omega tau +\n"
+         "  phi_i))\n",
+         steadyCommand},
+        {"continue", "branches of steady states continued in a parameter: folds, Hopf points",
+         "usage: chainlab-cli continue [SCENARIO] --param NAME --from A --to B\n"
+         "                             [--method slowflow|orbit] [--csv FILE] [--json FILE]\n"
+         "                             [--png FILE [--png-size WxH] [--oscillators LIST]]\n"
+         "                             [--max-step H] [--max-points N] [--max-branches N]\n"
+         "                             [--one-end] [--random-starts N] [--seed S] [--quiet]\n"
+         "  --param NAME           a0, Omega, alpha, beta, gamma (uniform chains), or a link:\n"
+         "                         alpha_left.<i>, alpha_right.<i>, beta_left.<i>, ...,\n"
+         "                         gamma_right.<i> (mu, eta: orbits only, the slow flow has no\n"
+         "                         friction)\n"
+         "  --method slowflow      (default) steady states of Eqs. 18-19 by pseudo-arclength\n"
+         "                         continuation from every state at A, and from the states at B\n"
+         "                         no branch reached (--one-end: from A only); orbit: periodic\n"
+         "                         orbits of the full equations (not in this build yet)\n"
+         "  --csv FILE             one row a point: branch, parameter, a1..an, stable,\n"
+         "                         stability, newton_iterations, event\n"
+         "  --json FILE            branches with their points and events, and events [{type\n"
+         "                         (fold, hopf, branch_point), parameter, branch, index, a}]\n"
+         "  --png FILE             a_i against the parameter, stable solid, unstable dashed\n"
+         "  --max-step H           largest arclength step on small branches (default 0.05)\n"
+         "  --max-points N         points per branch (default 5000); --max-branches (8)\n",
+         continueCommand},
         {"presets", "list the presets (one per figure of the paper, and teaching demos)",
          "usage: chainlab-cli presets [--paths]\n", presetsCommand},
     };

@@ -4,6 +4,10 @@
 #include <cmath>
 #include <sstream>
 
+#include <nlohmann/json.hpp>
+
+#include "chainlab/io.hpp"
+
 namespace chainlab {
 
 using Eigen::MatrixXd;
@@ -174,6 +178,83 @@ SteadyStateContinuationResult continueSteadyStates(const Scenario& base,
     }
     result.cancelled = cancelled();
     return result;
+}
+
+std::string steadyStateContinuationCsv(const SteadyStateContinuationResult& result) {
+    std::size_t n = 0;
+    for (const SteadyStateBranch& b : result.branches) {
+        if (!b.points.empty()) n = b.points.front().a.size();
+    }
+    std::string text = "branch,parameter";
+    for (std::size_t i = 1; i <= n; ++i) text += ",a" + std::to_string(i);
+    text += ",stable,stability,newton_iterations,event\n";
+    for (std::size_t k = 0; k < result.branches.size(); ++k) {
+        for (const SteadyStateBranchPoint& point : result.branches[k].points) {
+            text += std::to_string(k + 1) + "," + formatDouble(point.parameter);
+            for (double a : point.a) text += "," + formatDouble(a);
+            text += std::string(",") + (point.stable ? "1" : "0") + "," +
+                    steadyStabilityName(point.stability) + "," +
+                    std::to_string(point.newtonIterations) + "," + point.event + "\n";
+        }
+    }
+    return text;
+}
+
+namespace {
+
+nlohmann::json eventToJson(const ContinuationEvent& event, const SteadyStateBranch& branch) {
+    nlohmann::json j{{"type", event.name}, {"parameter", event.parameter}, {"index", event.index}};
+    if (event.index < branch.points.size()) {
+        j["a"] = branch.points[event.index].a;
+        j["phi"] = branch.points[event.index].phi;
+    }
+    if (event.type == ContinuationEventType::Hopf) j["frequency"] = event.frequency;
+    return j;
+}
+
+}  // namespace
+
+nlohmann::json steadyStateContinuationToJson(const SteadyStateContinuationResult& result) {
+    nlohmann::json branches = nlohmann::json::array(), events = nlohmann::json::array();
+    for (std::size_t k = 0; k < result.branches.size(); ++k) {
+        const SteadyStateBranch& b = result.branches[k];
+        nlohmann::json points = nlohmann::json::array(), own = nlohmann::json::array();
+        for (const SteadyStateBranchPoint& point : b.points) {
+            points.push_back({{"parameter", point.parameter},
+                              {"a", point.a},
+                              {"phi", point.phi},
+                              {"stable", point.stable},
+                              {"stability", steadyStabilityName(point.stability)},
+                              {"unstable_count", point.unstableCount},
+                              {"newton_iterations", point.newtonIterations},
+                              {"event", point.event}});
+        }
+        for (const ContinuationEvent& event : b.events) {
+            own.push_back(eventToJson(event, b));
+            nlohmann::json e = eventToJson(event, b);
+            e["branch"] = k + 1;
+            events.push_back(e);
+        }
+        branches.push_back({{"start", b.start},
+                            {"status", continuationStatusName(b.status)},
+                            {"message", b.message},
+                            {"newton_iterations", b.newtonIterations},
+                            {"newton_iterations_per_point", b.newtonIterationsPerPoint},
+                            {"points", points},
+                            {"events", own}});
+    }
+    return {{"schema", 1},
+            {"kind", "chainlab-continuation"},
+            {"method", "slowflow"},
+            {"parameter", result.parameter.name},
+            {"symbol", continuationParameterSymbol(result.parameter)},
+            {"from", result.from},
+            {"to", result.to},
+            {"cancelled", result.cancelled},
+            {"points", result.points()},
+            {"newton_iterations", result.newtonIterations()},
+            {"branches", branches},
+            {"events", events}};
 }
 
 }  // namespace chainlab

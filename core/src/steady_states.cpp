@@ -6,6 +6,7 @@
 
 #include <Eigen/Eigenvalues>
 #include <Eigen/LU>
+#include <nlohmann/json.hpp>
 
 #include "chainlab/averaging.hpp"
 #include "chainlab/modes.hpp"
@@ -344,6 +345,34 @@ SteadyStatesResult findSteadyStates(const Scenario& scenario, const SteadyStateO
               [&](const SteadyState& x, const SteadyState& y) { return total(x) < total(y); });
     result.states = std::move(states);
     return result;
+}
+
+nlohmann::json steadyStateToJson(const SteadyState& state) {
+    nlohmann::json eigenvalues = nlohmann::json::array();
+    for (const cplx& l : state.eigenvalues) eigenvalues.push_back({l.real(), l.imag()});
+    return {{"a", state.a},
+            {"phi", state.phi},
+            {"stable", state.stability == SteadyStability::Stable},
+            {"stability", steadyStabilityName(state.stability)},
+            {"unstable_count", state.unstableCount},
+            {"eigenvalues", eigenvalues},
+            {"residual", state.residual},
+            {"newton_iterations", state.newtonIterations},
+            {"start", state.start}};
+}
+
+nlohmann::json steadyStatesToJson(const SteadyStatesResult& result) {
+    nlohmann::json states = nlohmann::json::array();
+    for (const SteadyState& state : result.states) states.push_back(steadyStateToJson(state));
+    return {{"schema", 1},
+            {"kind", "chainlab-steady-states"},
+            {"model",
+             "slow flow (Eqs. 18-19, SPEC 5), Cartesian amplitudes, X_i ~ a_i cos(Omega tau + "
+             "phi_i); deflated Newton from many starts"},
+            {"starts", result.starts},
+            {"newton_iterations", result.newtonIterations},
+            {"cancelled", result.cancelled},
+            {"states", states}};
 }
 
 }  // namespace chainlab

@@ -281,6 +281,7 @@ bool writeCurvesPng(const std::vector<Curve>& curves, const std::string& xLabel,
         pen.setStyle(styles[std::abs(c.style) % 3]);
         g->setPen(pen);
         g->setName(QString::fromStdString(c.label));
+        if (c.label.empty()) g->removeFromLegend();  // a further piece of a labelled curve
         g->setData(QVector<double>(c.x.begin(), c.x.end()), QVector<double>(c.y.begin(), c.y.end()),
                    true);
     }

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include <Eigen/Dense>
+#include <nlohmann/json_fwd.hpp>
 
 #include "chainlab/continuation.hpp"
 #include "chainlab/continuation_parameter.hpp"
@@ -77,5 +78,15 @@ struct SteadyStateContinuationResult {
 SteadyStateContinuationResult continueSteadyStates(
     const Scenario& base, const std::string& parameter, double from, double to,
     const SteadyStateContinuationOptions& options = {});
+
+// CSV, one row per point: branch (1-based), parameter, a1..an, stable (1/0), stability,
+// newton_iterations, event.
+std::string steadyStateContinuationCsv(const SteadyStateContinuationResult& result);
+// {"schema": 1, "kind": "chainlab-continuation", "method": "slowflow", "parameter", "symbol",
+// "from", "to", "branches": [{"start", "status", "message", "newton_iterations",
+// "newton_iterations_per_point", "points": [{"parameter", "a", "phi", "stable", "stability",
+// "unstable_count", "newton_iterations", "event"}], "events": [...]}], "events": [{"type",
+// "parameter", "branch", "index", "a", "phi", "frequency"}], "points", "newton_iterations"}.
+nlohmann::json steadyStateContinuationToJson(const SteadyStateContinuationResult& result);
 
 }  // namespace chainlab

@@ -24,6 +24,7 @@
 #include <vector>
 
 #include <Eigen/Dense>
+#include <nlohmann/json_fwd.hpp>
 
 #include "chainlab/model.hpp"
 
@@ -100,5 +101,12 @@ SteadyState describeSteadyState(const CartesianSlowFlow& flow, const Eigen::Vect
 
 SteadyStatesResult findSteadyStates(const Scenario& scenario,
                                     const SteadyStateOptions& options = {});
+
+// {"a": [...], "phi": [...], "stable", "stability", "unstable_count", "eigenvalues": [[re, im],
+// ...], "residual", "newton_iterations", "start"}.
+nlohmann::json steadyStateToJson(const SteadyState& state);
+// {"schema": 1, "kind": "chainlab-steady-states", "model", "starts", "newton_iterations",
+// "states": [...]} (the caller adds the scenario).
+nlohmann::json steadyStatesToJson(const SteadyStatesResult& result);
 
 }  // namespace chainlab

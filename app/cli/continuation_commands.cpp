@@ -1,0 +1,330 @@
+// steady and continue: the slow flow's steady states with their stability (core
+// steady_states.hpp), and branches of steady states (or, as another method, periodic orbits)
+// continued in one scenario parameter (core steady_state_continuation.hpp), as a table, CSV,
+// JSON and PNG.
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <iostream>
+
+#include <nlohmann/json.hpp>
+
+#include "chainlab/io.hpp"
+#include "chainlab/steady_state_continuation.hpp"
+#include "chainlab/steady_states.hpp"
+#include "cli_common.hpp"
+#include "commands.hpp"
+#include "figure_output.hpp"
+
+#ifdef CHAINLAB_CLI_PLOTS
+#include "figure_writers.hpp"
+#endif
+
+namespace chainlab::cli {
+
+namespace {
+
+bool checkWritable(const Options& options, std::vector<Problem>& problems) {
+    for (const char* name : {"csv", "json"}) {
+        std::string error;
+        if (options.has(name) && !outputWritable(options.get(name), error)) {
+            problems.push_back({std::string("--") + name, error});
+        }
+    }
+    return problems.empty();
+}
+
+// --random-starts N and --seed S into the search options.
+void readSearchOptions(const Options& options, SteadyStateOptions& search,
+                       std::vector<Problem>& problems) {
+    if (const auto starts = options.integer("random-starts", problems)) {
+        if (*starts < 0 || *starts > 100000) {
+            problems.push_back({"--random-starts", "must be 0..100000"});
+        } else {
+            search.randomStarts = static_cast<int>(*starts);
+        }
+    }
+    if (const auto seed = options.integer("seed", problems)) {
+        if (*seed < 0 || *seed > 4294967295L) {
+            problems.push_back({"--seed", "must be 0..4294967295"});
+        } else {
+            search.seed = static_cast<unsigned>(*seed);
+        }
+    }
+}
+
+double largestRealPart(const SteadyState& state) {
+    return state.eigenvalues.empty() ? NAN : state.eigenvalues.front().real();
+}
+
+double seconds(std::chrono::steady_clock::time_point start) {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
+}  // namespace
+
+int steadyCommand(const Arguments& args) {
+    if (helpRequested("steady", args)) return kExitOk;
+    InterruptGuard guard;
+    Options options;
+    int code = kExitOk;
+    if (!parseOrReport(options, args, withScenarioOptions({"json", "random-starts", "seed"}),
+                       {"quiet"}, code)) {
+        return code;
+    }
+    std::vector<Problem> problems;
+    const std::optional<Scenario> scenario = loadScenario(options, problems);
+    SteadyStateOptions search;
+    readSearchOptions(options, search, problems);
+    if (scenario) {
+        for (const Problem& p : slowFlowSteadyStateProblems(*scenario)) problems.push_back(p);
+    }
+    if (!scenario || !checkWritable(options, problems) || !problems.empty()) {
+        return reportProblems(problems);
+    }
+    search.cancel = &interruptFlag();
+    const auto start = std::chrono::steady_clock::now();
+    const SteadyStatesResult result = findSteadyStates(*scenario, search);
+    const double wall = seconds(start);
+    if (!result.problems.empty()) return reportProblems(result.problems);
+    if (options.has("json")) {
+        nlohmann::json j = steadyStatesToJson(result);
+        j["scenario"] = scenarioToJson(*scenario);
+        j["wall_seconds"] = wall;
+        std::string error;
+        if (!writeFileAtomically(options.get("json"), j.dump(2) + "\n", &error)) {
+            return reportProblems({{"--json", error}});
+        }
+    }
+    if (!options.has("quiet")) {
+        const std::size_t n = scenario->size();
+        std::printf(
+            "slow-flow steady states (Eqs. 18-19), n = %zu, Ω = %.6g, a0 = %.6g: %zu found from "
+            "%d starts, %ld Newton iterations, %.3f s\n",
+            n, scenario->excitation.Omega, scenario->excitation.a0, result.states.size(),
+            result.starts, result.newtonIterations, wall);
+        std::printf("%3s %-9s %13s", "#", "stability", "max Re λ");
+        for (std::size_t i = 1; i <= n; ++i)
+            std::printf(" %11s", ("a" + std::to_string(i)).c_str());
+        for (std::size_t i = 1; i <= n; ++i) {
+            std::printf(" %9s", ("phi" + std::to_string(i)).c_str());
+        }
+        std::printf("\n");
+        for (std::size_t k = 0; k < result.states.size(); ++k) {
+            const SteadyState& s = result.states[k];
+            std::printf("%3zu %-9s %13.5e", k + 1, steadyStabilityName(s.stability),
+                        largestRealPart(s));
+            for (double a : s.a) std::printf(" %11.6g", a);
+            for (double phi : s.phi) std::printf(" %9.5f", phi);
+            std::printf("\n");
+        }
+    }
+    return result.cancelled ? 130 : kExitOk;
+}
+
+namespace {
+
+enum class ContinuationMethod { SlowFlow, Orbit };
+
+struct ContinueRequest {
+    Scenario scenario;
+    std::string parameter;
+    double from = 0.0, to = 0.0;
+    std::optional<PngRequest> png;
+    std::vector<std::size_t> drawn;  // oscillators in the PNG; empty: all
+};
+
+#ifdef CHAINLAB_CLI_PLOTS
+// Each branch as pieces that are monotone in the parameter and of one stability: stable solid,
+// unstable dashed, one colour per oscillator (the plot draws each piece as a graph of p).
+bool writeContinuationFigure(const ContinueRequest& request,
+                             const SteadyStateContinuationResult& result, std::string& error) {
+    const FigureWriters* writers = figureWriters(&error);
+    if (writers == nullptr) return false;
+    const std::size_t n = request.scenario.size();
+    std::vector<std::size_t> drawn = request.drawn;
+    if (drawn.empty()) {
+        for (std::size_t i = 1; i <= n; ++i) drawn.push_back(i);
+    }
+    std::vector<ui::Curve> curves;
+    std::vector<bool> labelled(n + 1, false);
+    for (const SteadyStateBranch& branch : result.branches) {
+        for (std::size_t i : drawn) {
+            std::size_t k = 0;
+            while (k + 1 < branch.points.size()) {
+                const bool stable = branch.points[k + 1].stable;
+                const double direction =
+                    branch.points[k + 1].parameter - branch.points[k].parameter;
+                std::size_t end = k + 1;
+                while (end + 1 < branch.points.size() && branch.points[end + 1].stable == stable &&
+                       (branch.points[end + 1].parameter - branch.points[end].parameter) *
+                               direction >=
+                           0) {
+                    ++end;
+                }
+                ui::Curve curve;
+                curve.oscillator = i;
+                curve.n = n;
+                curve.style = stable ? 0 : 1;
+                if (!labelled[i]) {
+                    curve.label = "a" + std::to_string(i);
+                    labelled[i] = true;
+                }
+                for (std::size_t m = k; m <= end; ++m) {
+                    curve.x.push_back(branch.points[m].parameter);
+                    curve.y.push_back(branch.points[m].a[i - 1]);
+                }
+                if (direction < 0) {
+                    std::reverse(curve.x.begin(), curve.x.end());
+                    std::reverse(curve.y.begin(), curve.y.end());
+                }
+                curves.push_back(std::move(curve));
+                k = end;
+            }
+        }
+    }
+    ui::FigureOptions figure;
+    figure.width = request.png->width;
+    figure.height = request.png->height;
+    figure.title =
+        "Slow-flow steady states, n = " + std::to_string(n) + " (stable solid, unstable dashed)";
+    return writers->writeCurvesPng(curves, continuationParameterSymbol(result.parameter), "a_i",
+                                   figure, request.png->path, &error);
+}
+#else
+bool writeContinuationFigure(const ContinueRequest&, const SteadyStateContinuationResult&,
+                             std::string& error) {
+    error = "PNG output needs the GUI build (CHAINLAB_BUILD_GUI=ON)";
+    return false;
+}
+#endif
+
+int continueSlowFlow(const Options& options, const ContinueRequest& request) {
+    std::vector<Problem> problems;
+    SteadyStateContinuationOptions settings;
+    readSearchOptions(options, settings.search, problems);
+    if (const auto step = options.number("max-step", problems)) {
+        if (!(*step > 0)) {
+            problems.push_back({"--max-step", "must be positive"});
+        } else {
+            settings.continuation.maxStep = *step;
+            settings.continuation.initialStep = std::min(settings.continuation.initialStep, *step);
+        }
+    }
+    if (const auto points = options.integer("max-points", problems)) {
+        if (*points < 2 || *points > 10000000) {
+            problems.push_back({"--max-points", "must be 2..1e7"});
+        } else {
+            settings.continuation.maxPoints = static_cast<std::size_t>(*points);
+        }
+    }
+    if (const auto branches = options.integer("max-branches", problems)) {
+        if (*branches < 1 || *branches > 1000) {
+            problems.push_back({"--max-branches", "must be 1..1000"});
+        } else {
+            settings.maxBranches = static_cast<std::size_t>(*branches);
+        }
+    }
+    if (options.has("one-end")) settings.fromBothEnds = false;
+    if (!problems.empty()) return reportProblems(problems);
+    settings.continuation.cancel = &interruptFlag();
+    const auto start = std::chrono::steady_clock::now();
+    const SteadyStateContinuationResult result = continueSteadyStates(
+        request.scenario, request.parameter, request.from, request.to, settings);
+    const double wall = seconds(start);
+    if (!result.problems.empty()) return reportProblems(result.problems);
+    std::string error;
+    if (options.has("csv") &&
+        !writeFileAtomically(options.get("csv"), steadyStateContinuationCsv(result), &error)) {
+        return reportProblems({{"--csv", error}});
+    }
+    if (options.has("json")) {
+        nlohmann::json j = steadyStateContinuationToJson(result);
+        j["scenario"] = scenarioToJson(request.scenario);
+        j["wall_seconds"] = wall;
+        if (!writeFileAtomically(options.get("json"), j.dump(2) + "\n", &error)) {
+            return reportProblems({{"--json", error}});
+        }
+    }
+    if (request.png && !writeContinuationFigure(request, result, error)) {
+        return reportProblems({{"--png", error}});
+    }
+    if (!options.has("quiet")) {
+        std::printf(
+            "slow-flow continuation in %s from %.6g to %.6g, n = %zu: %zu branches, %zu points, "
+            "%ld Newton iterations, %.3f s\n",
+            result.parameter.name.c_str(), result.from, result.to, request.scenario.size(),
+            result.branches.size(), result.points(), result.newtonIterations(), wall);
+        for (std::size_t k = 0; k < result.branches.size(); ++k) {
+            const SteadyStateBranch& b = result.branches[k];
+            std::printf("branch %zu (%s): %zu points, %.2f Newton iterations per point, %s\n",
+                        k + 1, b.start.c_str(), b.points.size(), b.newtonIterationsPerPoint,
+                        b.message.c_str());
+            for (const ContinuationEvent& e : b.events) {
+                std::printf("  %-14s %s = %.8g", e.name.c_str(), result.parameter.name.c_str(),
+                            e.parameter);
+                if (e.type == ContinuationEventType::Hopf)
+                    std::printf("  (frequency %.6g)", e.frequency);
+                std::printf("\n");
+            }
+        }
+    }
+    return result.cancelled ? 130 : kExitOk;
+}
+
+// Periodic orbits of the full equations, continued by the same engine (orbit continuation):
+// not in this build yet.
+int continueOrbits(const Options&, const ContinueRequest&) {
+    return reportProblems({{"--method",
+                            "orbit continuation is not available yet in this build "
+                            "(use --method slowflow)"}});
+}
+
+}  // namespace
+
+int continueCommand(const Arguments& args) {
+    if (helpRequested("continue", args)) return kExitOk;
+    InterruptGuard guard;
+    Options options;
+    std::vector<std::string> valued{"param",        "from",          "to",       "method",
+                                    "csv",          "json",          "max-step", "max-points",
+                                    "max-branches", "random-starts", "seed",     "oscillators"};
+    valued.insert(valued.end(), pngOptions().begin(), pngOptions().end());
+    int code = kExitOk;
+    if (!parseOrReport(options, args, withScenarioOptions(valued), {"quiet", "one-end"}, code)) {
+        return code;
+    }
+    std::vector<Problem> problems;
+    const std::optional<Scenario> scenario = loadScenario(options, problems);
+    ContinueRequest request;
+    if (!options.has("param")) problems.push_back({"--param", "name the continued parameter"});
+    request.parameter = options.get("param");
+    const std::optional<double> from = options.number("from", problems);
+    const std::optional<double> to = options.number("to", problems);
+    if (!options.has("from")) problems.push_back({"--from", "give the start value"});
+    if (!options.has("to")) problems.push_back({"--to", "give the end value"});
+    const std::string methodName = options.get("method", "slowflow");
+    ContinuationMethod method = ContinuationMethod::SlowFlow;
+    if (methodName == "orbit") {
+        method = ContinuationMethod::Orbit;
+    } else if (methodName != "slowflow") {
+        problems.push_back({"--method", "must be slowflow or orbit (is \"" + methodName + "\")"});
+    }
+    request.png = readPngRequest(options, problems);
+    if (options.has("oscillators") && !request.png) {
+        problems.push_back({"--oscillators", "chooses what --png draws (the CSV has them all)"});
+    }
+    if (scenario && request.png)
+        request.drawn = figureOscillators(options, scenario->size(), problems);
+    if (!scenario || !checkWritable(options, problems) || !problems.empty()) {
+        return reportProblems(problems);
+    }
+    request.scenario = *scenario;
+    request.from = *from;
+    request.to = *to;
+    return method == ContinuationMethod::SlowFlow ? continueSlowFlow(options, request)
+                                                  : continueOrbits(options, request);
+}
+
+}  // namespace chainlab::cli
