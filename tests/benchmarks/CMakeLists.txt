@@ -25,3 +25,9 @@ target_compile_options(lanes-bench PRIVATE ${CHAINLAB_WARNINGS})
 add_executable(bifurcation_benchmarks bifurcation_benchmarks.cpp)
 target_link_libraries(bifurcation_benchmarks PRIVATE chainlab::core benchmark::benchmark)
 target_compile_options(bifurcation_benchmarks PRIVATE ${CHAINLAB_WARNINGS})
+
+# Slow-flow steady states and their continuation, n = 10 over Omega in [0.1, 3]
+# (continuation_benchmarks.cpp).
+add_executable(continuation_benchmarks continuation_benchmarks.cpp)
+target_link_libraries(continuation_benchmarks PRIVATE chainlab::core benchmark::benchmark)
+target_compile_options(continuation_benchmarks PRIVATE ${CHAINLAB_WARNINGS})
