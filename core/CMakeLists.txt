@@ -21,10 +21,16 @@ add_library(chainlab_core
   src/lyapunov_continuation.cpp
   src/spectrum.cpp
   src/continuation.cpp
+  src/steady_states.cpp
+  src/continuation_parameter.cpp
+  src/steady_state_continuation.cpp
   src/flow_map.cpp
   src/periodic_orbit.cpp
   src/shooting_segments.cpp
   src/orbit_continuation.cpp
+  src/attractor.cpp
+  src/basins.cpp
+  src/multistability.cpp
 )
 add_library(chainlab::core ALIAS chainlab_core)
 target_include_directories(chainlab_core PUBLIC

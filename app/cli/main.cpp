@@ -6,7 +6,7 @@
 
 #include "cli_common.hpp"
 #include "commands.hpp"
-#include "distributed_sweep.hpp"
+#include "distributed_jobs.hpp"
 #include "mpi_jobs.hpp"
 
 #ifndef CHAINLAB_VERSION
@@ -184,6 +184,81 @@ const std::vector<Command>& commands() {
          "  by decreasing modulus, moduli, stable (every |mu| < 1), iterations, residual,\n"
          "  tolerance, solver; exit code 3 when Newton does not converge\n",
          floquetCommand},
+        {"basins", "basins of attraction over two initial-state coordinates (CSV, JSON, PNG)",
+         "usage: chainlab-cli basins [SCENARIO] --x X0.1:-3:3:0.2 --y V0.1:-3:3:0.2\n"
+         "                           [--periods N] [--check-every C] [--points K]\n"
+         "                           [--max-cycle P] [--settle-tolerance E]\n"
+         "                           [--match-tolerance M] [--divergence-bound B]\n"
+         "                           [--csv FILE] [--json FILE] [--png FILE [--png-size WxH]]\n"
+         "                           [--threads N] [--quiet]\n"
+         "  --x, --y               initial-state coordinates X0.<i>, V0.<i>, X0 or V0 (all\n"
+         "                         oscillators), as NAME:FROM:TO:STEP or NAME=V1,V2,...\n"
+         "  --periods N            forcing periods a cell may run (default 300)\n"
+         "  --check-every C        the section points are classified every C periods (10)\n"
+         "  --points K             the last K points are classified (32)\n"
+         "  --max-cycle P          period-p attractors up to p = P (8)\n"
+         "  --settle-tolerance E   settled when the points return within E of their amplitude\n"
+         "                         scale after p periods (1e-4); the cell stops there\n"
+         "  --match-tolerance M    two cells reach one attractor when their cycles agree within\n"
+         "                         M of the amplitude scale, over every shift of the cycle (1e-2)\n"
+         "  --divergence-bound B   diverged when |X_i| or |V_i|/Omega exceeds B (1e4)\n"
+         "  --csv FILE             one row per cell: x, y, attractor id, label, period,\n"
+         "                         settled_at, boundary (-1 not settled, -2 diverged,\n"
+         "                         -3 cancelled)\n"
+         "  --json FILE            attractors (label, kind, period, amplitude per oscillator,\n"
+         "                         cells, fraction, section points) and the cells' ids\n"
+         "  --png FILE             the basins in categorical colours with a legend, the basin\n"
+         "                         boundary outlined\n",
+         basinsCommand},
+        {"multistability", "number of coexisting attractors over two parameters (CSV, JSON, PNG)",
+         "usage: chainlab-cli multistability [SCENARIO] --x Omega:1.9:2.3:0.02 --y a0:0.1:1:0.05\n"
+         "                                   [--starts K] [--seed S] [--box-x BX] [--box-v BV]\n"
+         "                                   [attractor options as for basins] [--csv FILE]\n"
+         "                                   [--json FILE] [--png FILE [--png-size WxH]]\n"
+         "                                   [--threads N] [--quiet]\n"
+         "  --x, --y               parameters a0, Omega, alpha, beta, gamma, mu, eta\n"
+         "  --starts K             initial states per cell (default 8), the same in every cell:\n"
+         "                         X_i0 uniform in [-BX, BX], V_i0 in [-BV, BV] (default 2, 2)\n"
+         "  --seed S               the states' seed (default 1; SplitMix64, reproducible)\n"
+         "  --csv FILE             one row per cell: x, y, attractors, not_settled, diverged,\n"
+         "                         cancelled, periods, status\n"
+         "  --json FILE            definition, starts, and per cell the attractors found\n"
+         "  --png FILE             the map coloured by the number of attractors\n",
+         multistabilityCommand},
+        {"steady", "steady states of the slow flow (Eqs. 18-19) and their stability",
+         "usage: chainlab-cli steady [SCENARIO] [--json FILE] [--random-starts N] [--seed S]\n"
+         "                           [--quiet]\n"
+         "  fixed points of the averaged equations in Cartesian amplitudes by Newton from the\n"
+         "  linear response, the initial state, rest and N seeded random starts (default 24),\n"
+         "  each repeated with the solutions found deflated; no friction term (friction off)\n"
+         "  --json FILE            states [{a, phi, stable, stability (stable, saddle: a real\n"
+         "                         unstable eigenvalue, unstable: complex pairs only),\n"
+         "                         unstable_count, eigenvalues [[re, im]], residual, start}]\n"
+         "  table on stdout: stability, max Re lambda, a_i, phi_i (X_i ~ a_i cos(Omega tau +\n"
+         "  phi_i))\n",
+         steadyCommand},
+        {"continue", "branches of steady states continued in a parameter: folds, Hopf points",
+         "usage: chainlab-cli continue [SCENARIO] --param NAME --from A --to B\n"
+         "                             [--method slowflow|orbit] [--csv FILE] [--json FILE]\n"
+         "                             [--png FILE [--png-size WxH] [--oscillators LIST]]\n"
+         "                             [--max-step H] [--max-points N] [--max-branches N]\n"
+         "                             [--one-end] [--random-starts N] [--seed S] [--quiet]\n"
+         "  --param NAME           a0, Omega, alpha, beta, gamma (uniform chains), or a link:\n"
+         "                         alpha_left.<i>, alpha_right.<i>, beta_left.<i>, ...,\n"
+         "                         gamma_right.<i> (mu, eta: orbits only, the slow flow has no\n"
+         "                         friction)\n"
+         "  --method slowflow      (default) steady states of Eqs. 18-19 by pseudo-arclength\n"
+         "                         continuation from every state at A, and from the states at B\n"
+         "                         no branch reached (--one-end: from A only); orbit: periodic\n"
+         "                         orbits of the full equations (not in this build yet)\n"
+         "  --csv FILE             one row a point: branch, parameter, a1..an, stable,\n"
+         "                         stability, newton_iterations, event\n"
+         "  --json FILE            branches with their points and events, and events [{type\n"
+         "                         (fold, hopf, branch_point), parameter, branch, index, a}]\n"
+         "  --png FILE             a_i against the parameter, stable solid, unstable dashed\n"
+         "  --max-step H           largest arclength step on small branches (default 0.05)\n"
+         "  --max-points N         points per branch (default 5000); --max-branches (8)\n",
+         continueCommand},
         {"presets", "list the presets (one per figure of the paper, and teaching demos)",
          "usage: chainlab-cli presets [--paths]\n", presetsCommand},
     };
