@@ -11,6 +11,7 @@
 #include <nlohmann/json.hpp>
 
 #include "chainlab/io.hpp"
+#include "chainlab/orbit_continuation.hpp"
 #include "chainlab/steady_state_continuation.hpp"
 #include "chainlab/steady_states.hpp"
 #include "cli_common.hpp"
@@ -273,12 +274,76 @@ int continueSlowFlow(const Options& options, const ContinueRequest& request) {
     return result.cancelled ? 130 : kExitOk;
 }
 
-// Periodic orbits of the full equations, continued by the same engine (orbit continuation):
-// not in this build yet.
-int continueOrbits(const Options&, const ContinueRequest&) {
-    return reportProblems({{"--method",
-                            "orbit continuation is not available yet in this build "
-                            "(use --method slowflow)"}});
+// Periodic orbits of the full equations, continued by the same engine (orbit_continuation.hpp)
+// from the orbit the scenario's run at A settles on.
+int continueOrbits(const Options& options, const ContinueRequest& request) {
+    std::vector<Problem> problems;
+    OrbitContinuationSettings settings;
+    settings.parameter = request.parameter;
+    settings.from = request.from;
+    settings.to = request.to;
+    if (const auto step = options.number("max-step", problems)) {
+        if (!(*step > 0)) {
+            problems.push_back({"--max-step", "must be positive"});
+        } else {
+            settings.continuation.maxStep = *step;
+            settings.continuation.initialStep = std::min(settings.continuation.initialStep, *step);
+        }
+    }
+    if (const auto points = options.integer("max-points", problems)) {
+        if (*points < 2 || *points > 10000000) {
+            problems.push_back({"--max-points", "must be 2..1e7"});
+        } else {
+            settings.continuation.maxPoints = static_cast<std::size_t>(*points);
+        }
+    }
+    for (const char* slowFlowOnly : {"max-branches", "random-starts", "seed"}) {
+        if (options.has(slowFlowOnly)) {
+            problems.push_back({std::string("--") + slowFlowOnly, "is for --method slowflow"});
+        }
+    }
+    if (request.png) problems.push_back({"--png", "is for --method slowflow (CSV and JSON here)"});
+    for (const Problem& p : validateOrbitContinuation(request.scenario, settings)) {
+        problems.push_back(
+            p.field == "parameter" || p.field == "from" || p.field == "to"
+                ? Problem{(p.field == "parameter" ? "--param" : "--" + p.field), p.message}
+                : p);
+    }
+    if (!problems.empty()) return reportProblems(problems);
+    settings.continuation.cancel = &interruptFlag();
+    const auto start = std::chrono::steady_clock::now();
+    const OrbitContinuationResult result = chainlab::continueOrbits(request.scenario, {}, settings);
+    const double wall = seconds(start);
+    if (!result.start.converged) {
+        std::cerr << "chainlab-cli: failed: " << result.message << "\n";
+        return kExitSolverFailed;
+    }
+    std::string error;
+    if (options.has("csv") &&
+        !writeFileAtomically(options.get("csv"), orbitContinuationCsv(result), &error)) {
+        return reportProblems({{"--csv", error}});
+    }
+    if (options.has("json")) {
+        nlohmann::json j = orbitContinuationToJson(request.scenario, result);
+        j["scenario"] = scenarioToJson(request.scenario);
+        j["wall_seconds"] = wall;
+        if (!writeFileAtomically(options.get("json"), j.dump(2) + "\n", &error)) {
+            return reportProblems({{"--json", error}});
+        }
+    }
+    if (!options.has("quiet")) {
+        std::printf(
+            "orbit continuation in %s from %.6g to %.6g, n = %zu: %zu points, %.2f Newton "
+            "iterations per point, %s (%.3f s)\n",
+            result.parameter.c_str(), request.from, request.to, request.scenario.size(),
+            result.points.size(), result.newtonIterationsPerPoint(), result.message.c_str(), wall);
+        for (const ContinuationEvent& e : result.branch.events) {
+            std::printf("  %-16s %s = %.8g\n", e.name.c_str(), result.parameter.c_str(),
+                        e.parameter);
+        }
+    }
+    if (result.branch.status == ContinuationStatus::Cancelled) return 130;
+    return result.ok ? kExitOk : kExitSolverFailed;
 }
 
 }  // namespace

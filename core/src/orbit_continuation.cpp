@@ -15,7 +15,9 @@ namespace chainlab {
 namespace {
 
 // Parameters that change the equations of motion (the initial state does not enter an orbit).
-bool changesTheEquations(const SweepParameter& p) {
+bool changesTheEquations(const ContinuationParameter& c) {
+    if (c.kind == ContinuationParameter::Kind::Link) return true;
+    const SweepParameter& p = c.sweep;
     using K = SweepParameter::Kind;
     return p.kind == K::A0 || p.kind == K::Omega || p.kind == K::Alpha || p.kind == K::Beta ||
            p.kind == K::Gamma || p.kind == K::Mu || p.kind == K::Eta;
@@ -23,13 +25,13 @@ bool changesTheEquations(const SweepParameter& p) {
 
 struct OrbitProblemContext {
     Scenario base;
-    SweepParameter parameter;
+    ContinuationParameter parameter;
     ShootingSettings shooting;
 
     // The scenario at p, or nothing when p cannot be applied or makes it invalid.
     std::optional<Scenario> at(double p) const {
         Scenario s = base;
-        if (applySweepParameter(s, parameter, p)) return std::nullopt;
+        if (applyContinuationParameter(s, parameter, p)) return std::nullopt;
         if (!validate(s).empty()) return std::nullopt;
         return s;
     }
@@ -86,13 +88,15 @@ std::vector<Problem> validateOrbitContinuation(const Scenario& scenario,
     std::vector<Problem> problems = validate(scenario);
     for (const Problem& p : validateShooting(settings.shooting)) problems.push_back(p);
     std::string error;
-    const std::optional<SweepParameter> parameter = parseSweepParameter(settings.parameter, &error);
+    const std::optional<ContinuationParameter> parameter =
+        parseContinuationParameter(settings.parameter, &error);
     if (!parameter) {
         problems.push_back({"parameter", error});
     } else if (!changesTheEquations(*parameter)) {
         problems.push_back({"parameter", "'" + parameter->name +
                                              "' does not enter the equations of motion: continue "
-                                             "in a0, Omega, alpha, beta, gamma, mu or eta"});
+                                             "in a0, Omega, alpha, beta, gamma, mu, eta or a "
+                                             "link coefficient"});
     }
     if (!std::isfinite(settings.from)) problems.push_back({"from", "must be finite"});
     if (!std::isfinite(settings.to)) problems.push_back({"to", "must be finite"});
@@ -102,7 +106,7 @@ std::vector<Problem> validateOrbitContinuation(const Scenario& scenario,
     if (parameter && problems.empty()) {
         for (double value : {settings.from, settings.to}) {
             Scenario s = scenario;
-            if (const auto p = applySweepParameter(s, *parameter, value)) {
+            if (const auto p = applyContinuationParameter(s, *parameter, value)) {
                 problems.push_back(*p);
                 continue;
             }
@@ -116,7 +120,7 @@ std::vector<Problem> validateOrbitContinuation(const Scenario& scenario,
 }
 
 ContinuationProblem orbitContinuationProblem(const Scenario& scenario,
-                                             const SweepParameter& parameter,
+                                             const ContinuationParameter& parameter,
                                              const ShootingSettings& shooting) {
     auto context = std::make_shared<const OrbitProblemContext>(
         OrbitProblemContext{scenario, parameter, shooting});
@@ -167,10 +171,10 @@ OrbitContinuationResult continueOrbits(const Scenario& scenario, std::vector<dou
         }
         return result;
     }
-    const SweepParameter parameter = *parseSweepParameter(settings.parameter);
+    const ContinuationParameter parameter = *parseContinuationParameter(settings.parameter);
     result.parameter = parameter.name;
     Scenario start = scenario;
-    applySweepParameter(start, parameter, settings.from);
+    applyContinuationParameter(start, parameter, settings.from);
     if (guess.empty()) {
         const OrbitGuess fromRun = guessFromRun(start, settings.shooting.flow);
         if (fromRun.state.empty()) {
@@ -234,7 +238,7 @@ OrbitContinuationResult continueOrbits(const Scenario& scenario, std::vector<dou
         o.event = c.event;
         if (settings.amplitudeSamples >= 2) {
             Scenario s = scenario;
-            applySweepParameter(s, parameter, c.p);
+            applyContinuationParameter(s, parameter, c.p);
             PeriodicOrbit orbit;
             orbit.state = o.state;
             orbit.period = settings.shooting.periods * s.excitation.period();

@@ -116,7 +116,7 @@ TEST_F(ContinueCli, BadInputIsNamedAndNothingWritten) {
         {"--param mu --from 0 --to 0.1", "no friction term"},
         {"--param n --from 1 --to 4", "not a parameter"},
         {"--param Omega --from 1 --to 2 --method shooting", "--method"},
-        {"--param Omega --from 1 --to 2 --method orbit", "not available yet"},
+        {"--param Omega --from 1 --to 2 --method orbit --seed 3", "--seed"},
         {"--param Omega --from 1 --to 2 --max-step 0", "--max-step"},
         {"--param Omega --from -1 --to 2", "excitation.Omega"},
         {"--param Omega --from 1 --to 2 --set friction.enabled=true", "friction.enabled"},

@@ -1,5 +1,8 @@
 // chainlab-cli floquet end to end: the basic set's two attractors at Ω = 2.0736 from the
 // scenario's run and from a given state, the JSON's fields, and bad input by option.
+#include <algorithm>
+#include <cmath>
+
 #include <nlohmann/json.hpp>
 
 #include "cli/cli_fixture.hpp"
@@ -65,6 +68,30 @@ TEST_F(FloquetCli, ANewtonThatDoesNotConvergeExitsWithThree) {
     const nlohmann::json j = nlohmann::json::parse(read("o.json"));
     EXPECT_FALSE(j.at("converged").get<bool>());
     EXPECT_TRUE(j.contains("message"));
+}
+
+TEST_F(FloquetCli, ContinueByOrbitsWritesTheFoldsOfTheBistableBand) {
+    const Result r =
+        run("continue --method orbit --param Omega --from 2.0 --to 2.15 --set "
+            "run.tau_end=1500 --csv " +
+            path("c.csv") + " --json " + path("c.json"));
+    ASSERT_EQ(r.code, 0) << r.err;
+    const nlohmann::json j = nlohmann::json::parse(read("c.json"));
+    EXPECT_EQ(j.at("method"), "orbit");
+    EXPECT_EQ(j.at("status"), "reached_end");
+    std::size_t folds = 0;
+    for (const auto& e : j.at("events")) {
+        if (e.at("type") == "fold") {
+            ++folds;
+            EXPECT_GT(e.at("parameter").get<double>(), 2.0);
+            EXPECT_LT(e.at("parameter").get<double>(), 2.15);
+        }
+    }
+    EXPECT_EQ(folds, 2u);
+    const std::string csv = read("c.csv");
+    EXPECT_EQ(csv.rfind("parameter,A1,A2,A3,stable,max_modulus,newton_iterations,event\n", 0), 0u);
+    EXPECT_EQ(static_cast<std::size_t>(std::count(csv.begin(), csv.end(), '\n')),
+              j["branches"][0]["points"].size() + 1);
 }
 
 }  // namespace

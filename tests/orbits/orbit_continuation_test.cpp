@@ -11,6 +11,7 @@
 #include "analysis/one_oscillator.hpp"
 #include "chainlab/bifurcation.hpp"
 #include "chainlab/orbit_continuation.hpp"
+#include "chainlab/steady_state_continuation.hpp"
 #include "orbits/harmonic_balance.hpp"
 
 namespace chainlab {
@@ -115,6 +116,40 @@ TEST(OrbitContinuation, FoldsBracketTheJumpsOfTheUpAndDownSweeps) {
     const auto [downBefore, downAfter] = jumpOf(b.downCells);
     EXPECT_GE(downBefore, folds[0]);
     EXPECT_LE(downAfter, folds[0]);
+}
+
+TEST(OrbitContinuation, BasicSetFoldsAroundTheAntiPhaseFrequencyAgreeWithTheSlowFlow) {
+    // n = 3: the bistable band that holds the two attractors at Ω = 2.0736, from the full
+    // equations and from the averaged ones (whose error is of the order of the coupling's
+    // effect on the harmonics: a few 1e-4 here).
+    OrbitContinuationSettings settings;
+    settings.from = 2.0;
+    settings.to = 2.15;
+    settings.amplitudeSamples = 16;
+    Scenario s = basicScenario(3);
+    s.run.tauEnd = 1500;
+    const OrbitContinuationResult orbits = continueOrbits(s, {}, settings);
+    ASSERT_TRUE(orbits.ok) << orbits.message;
+    const std::vector<double> folds = foldsOf(orbits);
+    ASSERT_EQ(folds.size(), 2u);
+    EXPECT_LT(folds[0], 2.0736);
+    EXPECT_GT(folds[1], 2.0736);
+    const SteadyStateContinuationResult slow =
+        continueSteadyStates(basicScenario(3), "Omega", 2.0, 2.15);
+    ASSERT_TRUE(slow.problems.empty());
+    std::vector<double> slowFolds;
+    for (const SteadyStateBranch& b : slow.branches) {
+        for (const ContinuationEvent& e : b.events) {
+            if (e.name == "fold") slowFolds.push_back(e.parameter);
+        }
+    }
+    std::sort(slowFolds.begin(), slowFolds.end());
+    slowFolds.erase(std::unique(slowFolds.begin(), slowFolds.end(),
+                                [](double a, double b) { return std::abs(a - b) < 1e-6; }),
+                    slowFolds.end());
+    ASSERT_EQ(slowFolds.size(), 2u);
+    EXPECT_NEAR(folds[0], slowFolds[0], 1e-3 * slowFolds[0]);
+    EXPECT_NEAR(folds[1], slowFolds[1], 1e-3 * slowFolds[1]);
 }
 
 TEST(OrbitContinuation, BadInputIsReportedByField) {

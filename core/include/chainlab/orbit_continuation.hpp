@@ -1,5 +1,6 @@
 // Continuation of periodic orbits of the full equations (periodic_orbit.hpp) in one scenario
-// parameter p (a0, Omega, alpha, beta, gamma, mu, eta: sweep.hpp's names) by the
+// parameter p (a0, Omega, alpha, beta, gamma, mu, eta or a link coefficient such as
+// beta_right.2: continuation_parameter.hpp's names) by the
 // pseudo-arclength engine of continuation.hpp. The problem: u = the M segments' states
 // [x_0, ..., x_{M−1}] (x_0 the orbit's state at τ = 0 mod L), F(u, p) = the matching conditions
 // Φ_j(x_j; p) − x_{j+1 mod M} (F = P(x; p) − x for single shooting), F_u = their block-cyclic
@@ -18,13 +19,13 @@
 #include <nlohmann/json_fwd.hpp>
 
 #include "chainlab/continuation.hpp"
+#include "chainlab/continuation_parameter.hpp"
 #include "chainlab/periodic_orbit.hpp"
-#include "chainlab/sweep.hpp"
 
 namespace chainlab {
 
 struct OrbitContinuationSettings {
-    std::string parameter = "Omega";  // a parseSweepParameter name that changes the equations
+    std::string parameter = "Omega";  // a parseContinuationParameter name in the equations
     double from = 0.0, to = 1.0;      // the branch starts at `from` and runs towards `to`
     ShootingSettings shooting;        // periods k, segments M, the flow; the start's Newton
     // Step control and events; parameterMin, parameterMax and direction are set from
@@ -71,7 +72,7 @@ OrbitContinuationResult continueOrbits(const Scenario& scenario, std::vector<dou
 // The ContinuationProblem itself, for callers that drive the engine themselves: dimension
 // M·2n, multipliers as the spectrum. The scenario and parameter are copied.
 ContinuationProblem orbitContinuationProblem(const Scenario& scenario,
-                                             const SweepParameter& parameter,
+                                             const ContinuationParameter& parameter,
                                              const ShootingSettings& shooting);
 
 // CSV: parameter, A1..An (amplitudes), stable, max_modulus, newton_iterations, event.
