@@ -31,3 +31,8 @@ target_compile_options(bifurcation_benchmarks PRIVATE ${CHAINLAB_WARNINGS})
 add_executable(continuation_benchmarks continuation_benchmarks.cpp)
 target_link_libraries(continuation_benchmarks PRIVATE chainlab::core benchmark::benchmark)
 target_compile_options(continuation_benchmarks PRIVATE ${CHAINLAB_WARNINGS})
+
+# Orbit continuation of n = 10 over Ω (orbit_benchmarks.cpp).
+add_executable(orbit_benchmarks orbit_benchmarks.cpp)
+target_link_libraries(orbit_benchmarks PRIVATE chainlab::core benchmark::benchmark)
+target_compile_options(orbit_benchmarks PRIVATE ${CHAINLAB_WARNINGS})
