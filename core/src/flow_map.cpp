@@ -134,6 +134,47 @@ FlowMap assembleFlowMap(std::vector<FlowTaskResult>::const_iterator first, std::
     return map;
 }
 
+std::vector<std::vector<double>> sampledFlow(const ChainDynamics& shared,
+                                             const std::vector<double>& start,
+                                             const std::vector<double>& times,
+                                             const FlowSettings& settings) {
+    const ChainDynamics dynamics(shared.chain(), shared.excitation(), shared.friction());
+    const std::size_t m = dynamics.stateSize();
+    if (start.size() != m || times.empty()) return {};
+    const detail::TangentSystem system(dynamics, 0);
+    const bool explicitPath = !dynamics.friction().enabled;
+    StateVector y(explicitPath ? m : system.size(), 0.0);
+    std::copy(start.begin(), start.end(), y.begin());
+    std::vector<std::vector<double>> samples;
+    samples.reserve(times.size());
+    const auto observe = [&](const StateVector& state, double) {
+        samples.emplace_back(state.begin(), state.begin() + static_cast<long>(m));
+    };
+    double dt = std::max(std::abs(times.back() - times.front()) / 200.0, 1e-12);
+    try {
+        if (explicitPath) {
+            auto stepper = odeint::make_controlled(settings.atol, settings.rtol,
+                                                   odeint::runge_kutta_fehlberg78<StateVector>());
+            odeint::integrate_times(stepper, system, y, times.begin(), times.end(), dt, observe);
+        } else {
+            const detail::ChainKernel kernel(dynamics);
+            const detail::TangentRosenbrock4::System implicitSystem{&dynamics, &kernel, &system, 0};
+            odeint::rosenbrock4_controller<detail::TangentRosenbrock4> stepper(settings.atol,
+                                                                               settings.rtol);
+            odeint::integrate_times(stepper, implicitSystem, y, times.begin(), times.end(), dt,
+                                    observe);
+        }
+    } catch (const std::exception&) {
+        return {};
+    }
+    for (const auto& sample : samples) {
+        if (!std::all_of(sample.begin(), sample.end(), [](double v) { return std::isfinite(v); })) {
+            return {};
+        }
+    }
+    return samples.size() == times.size() ? samples : std::vector<std::vector<double>>{};
+}
+
 FlowMap flowMap(const ChainDynamics& dynamics, const std::vector<double>& start, double from,
                 double to, bool withJacobian, const FlowSettings& settings) {
     if (!withJacobian) {

@@ -248,17 +248,17 @@ std::vector<double> orbitAmplitudes(const Scenario& scenario, const PeriodicOrbi
     FlowSettings flow;
     flow.rtol = 1e-9;
     flow.atol = 1e-11;
-    std::vector<double> lo(orbit.state.begin(), orbit.state.begin() + static_cast<long>(n));
+    std::vector<double> times(static_cast<std::size_t>(samples));
+    for (int s = 0; s < samples; ++s)
+        times[static_cast<std::size_t>(s)] = s * orbit.period / samples;
+    const std::vector<std::vector<double>> y = sampledFlow(dynamics, orbit.state, times, flow);
+    if (y.empty()) return {};
+    std::vector<double> lo(y[0].begin(), y[0].begin() + static_cast<long>(n));
     std::vector<double> hi = lo;
-    std::vector<double> y = orbit.state;
-    const double h = orbit.period / samples;
-    for (int s = 1; s < samples; ++s) {
-        const FlowMap f = flowMap(dynamics, y, (s - 1) * h, s * h, false, flow);
-        if (!f.ok) return {};
-        y = f.state;
+    for (const std::vector<double>& sample : y) {
         for (std::size_t i = 0; i < n; ++i) {
-            lo[i] = std::min(lo[i], y[i]);
-            hi[i] = std::max(hi[i], y[i]);
+            lo[i] = std::min(lo[i], sample[i]);
+            hi[i] = std::max(hi[i], sample[i]);
         }
     }
     std::vector<double> amplitude(n);

@@ -63,6 +63,13 @@ std::vector<FlowTask> flowMapTasks(const std::vector<double>& start, double from
 // Assembles the blocks' results (in flowMapTasks' order) into the map.
 FlowMap assembleFlowMap(std::vector<FlowTaskResult>::const_iterator first, std::size_t blocks);
 
+// The states y(τ_k) at the ascending times τ_0 = from, τ_1, ... of one integration (the state
+// alone, as flowMap without the Jacobian): samples along an orbit. Empty when it fails.
+std::vector<std::vector<double>> sampledFlow(const ChainDynamics& dynamics,
+                                             const std::vector<double>& start,
+                                             const std::vector<double>& times,
+                                             const FlowSettings& settings = {});
+
 // The flow map of one interval; the state alone without withJacobian.
 FlowMap flowMap(const ChainDynamics& dynamics, const std::vector<double>& start, double from,
                 double to, bool withJacobian, const FlowSettings& settings = {});
