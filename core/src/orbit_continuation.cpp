@@ -74,6 +74,9 @@ ContinuationOptions OrbitContinuationSettings::defaultContinuationOptions() {
     ContinuationOptions o;
     o.initialStep = 0.01;
     o.maxStep = 0.05;
+    // On the large branches of a resonance bent over by the cubic links (amplitudes of tens):
+    // steps of 2 % of |u|∞, as the slow flow's continuation takes.
+    o.maxStepRelative = 0.02;
     o.minStep = 1e-6;
     // Above the period map's integration error (rtol 1e-11 over a period, amplified near a
     // fold by the conditioning of M − I).

@@ -212,6 +212,28 @@ TEST(Shooting, WithFrictionTheOrbitIsAFixedPointOfTheSimulatorsPeriodMap) {
     EXPECT_LT(std::abs(segmented.multipliers.front() - orbit.multipliers.front()), 1e-6);
 }
 
+TEST(Shooting, ResultsDoNotDependOnTheThreadCount) {
+    // n = 10: the monodromy's two column blocks and three segments run in parallel.
+    Scenario s = basicScenario(10);
+    s.excitation.Omega = 2.5;
+    const std::vector<std::complex<double>> Z = linearResponse(s.buildChain(), 0.5, 2.5);
+    std::vector<double> guess(20);
+    for (std::size_t i = 0; i < 10; ++i) {
+        guess[i] = Z[i].real();
+        guess[10 + i] = -2.5 * Z[i].imag();
+    }
+    ShootingSettings one, two;
+    one.segments = two.segments = 3;
+    one.flow.threads = 1;
+    two.flow.threads = 2;
+    const PeriodicOrbit a = shootPeriodicOrbit(s, guess, one);
+    const PeriodicOrbit b = shootPeriodicOrbit(s, guess, two);
+    ASSERT_TRUE(a.converged) << a.message;
+    EXPECT_EQ(a.state, b.state);
+    EXPECT_EQ(a.multipliers, b.multipliers);
+    EXPECT_EQ(a.iterations, b.iterations);
+}
+
 TEST(Shooting, BadInputIsReportedByField) {
     const Scenario s = basicScenario(3);
     ShootingSettings settings;
