@@ -41,6 +41,9 @@
 #endif
 #ifdef CHAINLAB_HAVE_BIFURCATIONUI
 #include "BifurcationDock.hpp"
+#ifdef CHAINLAB_HAVE_CONTINUATIONUI
+#include "ContinuationDock.hpp"
+#endif
 #endif
 
 namespace chainlab::ui {
@@ -251,6 +254,24 @@ void MainWindow::buildDocks() {
     connect(bifurcation, &BifurcationDock::openScenarioRequested, this, &MainWindow::openScenario);
     bifurcationDock_ = bifurcation;
 #endif
+#ifdef CHAINLAB_HAVE_CONTINUATIONUI
+    auto* response = new ContinuationDock(this);
+    addDockWidget(Qt::BottomDockWidgetArea, response);
+    response->hide();
+    // A clicked branch point opens its state here and runs it.
+    connect(response, &ContinuationDock::openScenarioRequested, this, &MainWindow::openScenario);
+#ifdef CHAINLAB_HAVE_BIFURCATIONUI
+    // The sweeps up and down drawn over the branches, as soon as they are done.
+    connect(bifurcation, &BifurcationDock::finished, response,
+            [response, bifurcation] { response->setSweeps(&bifurcation->result()); });
+#endif
+    // The running simulation's point, from each new steady-state analysis.
+    connect(&analysis_, &LiveAnalysis::resultReady, response, [this, response] {
+        const AnalysisResultPtr& latest = analysis_.latest();
+        response->setLiveSummary(controller_.scenario(), latest ? &latest->summary : nullptr);
+    });
+    continuationDock_ = response;
+#endif
     resizeDocks({params, chain}, {380, 1000}, Qt::Horizontal);
 }
 
@@ -278,6 +299,17 @@ void MainWindow::buildActions() {
         dock->raise();
     });
     bifurcation->setShortcut(QKeySequence(QStringLiteral("Ctrl+B")));
+#endif
+#ifdef CHAINLAB_HAVE_CONTINUATIONUI
+    QAction* response = analysisMenu_->addAction(tr("&Frequency response…"), this, [this] {
+        auto* dock = static_cast<ContinuationDock*>(continuationDock_);
+        if (!dock->isRunning()) dock->setBaseScenario(panel_->scenario());
+        dock->show();
+        dock->raise();
+    });
+    response->setShortcut(QKeySequence(QStringLiteral("Ctrl+Shift+F")));
+    response->setToolTip(tr("Branches of steady states over a parameter, with their folds and "
+                            "stability (Manual §5.19)"));
 #endif
     analysisMenu_->addAction(tr("&Lyapunov exponents…"),
                              QKeySequence(QStringLiteral("Ctrl+Shift+L")), this, [this] {

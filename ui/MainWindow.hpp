@@ -165,6 +165,7 @@ class MainWindow : public QMainWindow {
     std::vector<QDockWidget*> plotDocks_;
     QDockWidget* sweepDock_ = nullptr;        // ui/sweep's SweepDock when it is built
     QDockWidget* bifurcationDock_ = nullptr;  // ui/bifurcation's BifurcationDock, likewise
+    QDockWidget* continuationDock_ = nullptr;  // ui/continuation's ContinuationDock, likewise
     QMenu* fileMenu_ = nullptr;
     QMenu* recentMenu_ = nullptr;
     QMenu* runMenu_ = nullptr;

@@ -1,0 +1,511 @@
+#include "ContinuationDock.hpp"
+
+#include <QComboBox>
+#include <QDir>
+#include <QDoubleSpinBox>
+#include <QFile>
+#include <QFileDialog>
+#include <QFormLayout>
+#include <QHBoxLayout>
+#include <QLabel>
+#include <QMenu>
+#include <QPushButton>
+#include <QSpinBox>
+#include <QSplitter>
+#include <QThread>
+#include <QVBoxLayout>
+#include <atomic>
+#include <cmath>
+#include <map>
+#include <mutex>
+#include <nlohmann/json.hpp>
+
+#include "DockForm.hpp"
+#include "SweepFigures.hpp"
+#include "chainlab/io.hpp"
+#include "chainlab/periodic_orbit.hpp"
+#include "chainlab/steady_states.hpp"
+
+namespace chainlab::ui {
+
+// The worker: continueSteadyStates on a QThread; the GUI polls its progress on a timer.
+struct ContinuationDock::Run {
+    Scenario base;
+    Request request;
+    std::atomic<bool> cancel{false};
+    std::atomic<bool> done{false};
+    std::atomic<std::size_t> points{0};
+    std::atomic<double> at{0.0};
+    SteadyStateContinuationResult result;
+    OrbitContinuationResult orbits;
+    QThread* thread = nullptr;
+};
+
+// The periodic orbit at a clicked point, shot from its slow-flow state on a thread.
+struct ContinuationDock::SpectrumJob {
+    Scenario scenario;
+    std::vector<double> guess;
+    std::vector<std::complex<double>> eigenvalues;  // the slow flow's, shown if shooting fails
+    std::atomic<bool> done{false};
+    PeriodicOrbit orbit;
+    QThread* thread = nullptr;
+    QString where;
+};
+
+namespace {
+
+// Parameters a steady state varies continuously in (continuation_parameter.hpp); the link
+// coefficients (alpha_left.<i>, ...) are typed in.
+const char* const kParameters[] = {"Omega", "a0", "alpha", "beta", "gamma"};
+
+void stopThread(QThread*& thread) {
+    if (thread == nullptr) return;
+    thread->wait();
+    delete thread;
+    thread = nullptr;
+}
+
+}  // namespace
+
+ContinuationDock::ContinuationDock(QWidget* parent)
+    : QDockWidget(tr("Frequency response"), parent) {
+    setObjectName(QStringLiteral("ContinuationDock"));
+    base_ = basicScenario(3);
+    auto* splitter = new QSplitter(Qt::Horizontal);
+    auto* panel = new QWidget;
+    buildForm(panel);
+    splitter->addWidget(panel);
+    plot_ = new FrequencyResponsePlot;
+    plot_->setDiagram(&diagram_);
+    splitter->addWidget(plot_);
+    spectrum_ = new MultiplierPlot;
+    spectrum_->setObjectName(QStringLiteral("spectrum"));
+    splitter->addWidget(spectrum_);
+    splitter->setStretchFactor(1, 3);
+    splitter->setStretchFactor(2, 1);
+    setWidget(splitter);
+    connect(plot_, &FrequencyResponsePlot::pointClicked, this, &ContinuationDock::openPoint);
+    poll_.setInterval(100);
+    connect(&poll_, &QTimer::timeout, this, [this] {
+        pollRun();
+        pollSpectrum();
+    });
+    plot_->rebuild();
+}
+
+ContinuationDock::~ContinuationDock() {
+    if (run_) {
+        run_->cancel = true;
+        stopThread(run_->thread);
+    }
+    if (spectrumJob_) stopThread(spectrumJob_->thread);
+}
+
+void ContinuationDock::buildForm(QWidget* panel) {
+    auto* form = new QFormLayout;
+    parameter_ = new QComboBox;
+    parameter_->setEditable(true);
+    for (const char* name : kParameters)
+        parameter_->addItem(QString::fromStdString(sweepAxisLabel(name)),
+                            QString::fromLatin1(name));
+    parameter_->setToolTip(
+        tr("The parameter the branches are continued in: Ω the exciter's frequency, a0 its "
+           "amplitude; α, β, γ of a uniform chain; or type one link's coefficient, e.g. "
+           "beta_right.2 (oscillator 2's link to 3). Manual §5.19"));
+    form->addRow(tr("Parameter"), parameter_);
+    from_ = numberBox(1.5);
+    from_->setToolTip(tr("Where the branches start: every steady state there is continued"));
+    to_ = numberBox(2.6);
+    to_->setToolTip(tr("Where they end (the steady states there are continued back as well)"));
+    auto* range = new QHBoxLayout;
+    range->addWidget(from_);
+    range->addWidget(new QLabel(QStringLiteral("…")));
+    range->addWidget(to_);
+    form->addRow(tr("From … to"), range);
+    method_ = new QComboBox;
+    method_->addItem(tr("slow flow (averaged equations)"), QStringLiteral("slowflow"));
+    method_->addItem(tr("periodic orbits (full equations)"), QStringLiteral("orbit"));
+    method_->setToolTip(
+        tr("Slow flow: steady states of the averaged equations (Eqs. 18–19), amplitudes a_i of "
+           "the harmonic X_i ≈ a_i cos(Ωτ + φ_i), stable where every eigenvalue has Re λ < 0; "
+           "every branch, no friction. Periodic orbits: the full equations' orbit reached by "
+           "the scenario's run at From, followed by shooting, stable where every Floquet "
+           "multiplier has |μ| < 1; one branch, friction allowed, slower"));
+    form->addRow(tr("Method"), method_);
+    oscillator_ = new QSpinBox;
+    oscillator_->setRange(1, 1);
+    oscillator_->setToolTip(tr("The oscillator i whose amplitude is plotted"));
+    form->addRow(tr("Oscillator shown"), oscillator_);
+    runButton_ = new QPushButton(tr("Run"));
+    runButton_->setToolTip(tr("Continue the branches in the background (Ctrl+Shift+F opens this)"));
+    cancelButton_ = new QPushButton(tr("Cancel"));
+    cancelButton_->setToolTip(tr("Stop at the next point; the branches so far are kept"));
+    cancelButton_->setEnabled(false);
+    auto* exportButton = new QPushButton(tr("Export…"));
+    exportButton->setToolTip(tr("The branch points as CSV, the result as JSON, the figure as PNG"));
+    auto* exportMenu = new QMenu(exportButton);
+    for (const QString& kind :
+         {QStringLiteral("CSV"), QStringLiteral("JSON"), QStringLiteral("PNG")}) {
+        exportMenu->addAction(kind, this, [this, kind] { chooseAndExport(kind); });
+    }
+    exportButton->setMenu(exportMenu);
+    auto* buttons = new QHBoxLayout;
+    buttons->addWidget(runButton_);
+    buttons->addWidget(cancelButton_);
+    buttons->addWidget(exportButton);
+    status_ = new QLabel(tr("Not run"));
+    status_->setWordWrap(true);
+    problems_ = new QLabel;
+    problems_->setWordWrap(true);
+    problems_->setStyleSheet(QStringLiteral("color: #b00020"));
+    auto* hint = new QLabel(
+        tr("Solid: stable, dashed: unstable; F folds (where sweeps jump), H Hopf points, BP "
+           "branch points. Click a point to run that state in the main window."));
+    hint->setWordWrap(true);
+    auto* layout = new QVBoxLayout(panel);
+    layout->addLayout(form);
+    layout->addLayout(buttons);
+    layout->addWidget(status_);
+    layout->addWidget(problems_);
+    layout->addWidget(hint);
+    layout->addStretch(1);
+    const std::pair<QWidget*, const char*> names[] = {{parameter_, "parameter"},
+                                                      {from_, "from"},
+                                                      {to_, "to"},
+                                                      {method_, "method"},
+                                                      {oscillator_, "oscillator"},
+                                                      {runButton_, "run"},
+                                                      {cancelButton_, "cancel"}};
+    for (const auto& [widget, name] : names) widget->setObjectName(QString::fromLatin1(name));
+    connect(runButton_, &QPushButton::clicked, this, [this] { start(); });
+    connect(cancelButton_, &QPushButton::clicked, this, &ContinuationDock::cancel);
+    connect(oscillator_, &QSpinBox::valueChanged, this, [this](int i) {
+        plot_->setOscillator(static_cast<std::size_t>(i));
+        updateCurrentPoint();
+        plot_->rebuild();
+    });
+}
+
+void ContinuationDock::setBaseScenario(const Scenario& scenario) {
+    base_ = scenario;
+    const int n = static_cast<int>(scenario.size());
+    oscillator_->setRange(1, std::max(1, n));
+    if (oscillator_->value() > n) oscillator_->setValue(n);
+}
+
+void ContinuationDock::setRequest(const std::string& parameter, double from, double to,
+                                  const std::string& method) {
+    const int m = method_->findData(QString::fromStdString(method));
+    if (m >= 0) method_->setCurrentIndex(m);
+    const int k = parameter_->findData(QString::fromStdString(parameter));
+    if (k >= 0)
+        parameter_->setCurrentIndex(k);
+    else
+        parameter_->setEditText(QString::fromStdString(parameter));
+    from_->setValue(from);
+    to_->setValue(to);
+}
+
+Parsed<ContinuationDock::Request> ContinuationDock::requestFromForm() const {
+    Parsed<Request> out;
+    Request r;
+    const int k = parameter_->currentIndex();
+    const QString typed = parameter_->currentText();
+    r.parameter = k >= 0 && parameter_->itemText(k) == typed
+                      ? parameter_->itemData(k).toString().toStdString()
+                      : typed.trimmed().toStdString();
+    std::string error;
+    if (!parseContinuationParameter(r.parameter, &error)) {
+        out.problems.push_back({"Parameter", error.empty() ? "unknown parameter" : error});
+    }
+    r.from = from_->value();
+    r.to = to_->value();
+    r.method = method_->currentData().toString().toStdString();
+    if (!(r.from != r.to)) out.problems.push_back({"To", "must differ from From"});
+    if (out.problems.empty()) out.value = r;
+    return out;
+}
+
+bool ContinuationDock::start() {
+    if (isRunning()) return false;
+    const Parsed<Request> request = requestFromForm();
+    std::vector<Problem> problems = request.problems;
+    if (request.ok() && request.value->method == "orbit") {
+        OrbitContinuationSettings settings;
+        settings.parameter = request.value->parameter;
+        settings.from = request.value->from;
+        settings.to = request.value->to;
+        for (const Problem& p : validateOrbitContinuation(base_, settings)) problems.push_back(p);
+    } else {
+        for (const Problem& p : slowFlowSteadyStateProblems(base_)) problems.push_back(p);
+    }
+    if (!problems.empty()) {
+        problems_->setText(problemLines(problems));
+        return false;
+    }
+    problems_->clear();
+    if (run_) stopThread(run_->thread);
+    run_ = std::make_unique<Run>();
+    run_->base = base_;
+    run_->request = *request.value;
+    Run* run = run_.get();
+    run->thread = QThread::create([run] {
+        const auto progress = [run](const ContinuationProgress& p) {
+            run->points.fetch_add(1);
+            run->at.store(p.parameter);
+        };
+        const Request& r = run->request;
+        if (r.method == "orbit") {
+            OrbitContinuationSettings settings;
+            settings.parameter = r.parameter;
+            settings.from = r.from;
+            settings.to = r.to;
+            settings.continuation.cancel = &run->cancel;
+            settings.continuation.progress = progress;
+            run->orbits = continueOrbits(run->base, {}, settings);
+        } else {
+            SteadyStateContinuationOptions options;
+            options.continuation.cancel = &run->cancel;
+            options.search.cancel = &run->cancel;
+            options.continuation.progress = progress;
+            run->result = continueSteadyStates(run->base, r.parameter, r.from, r.to, options);
+        }
+        run->done = true;
+    });
+    run->thread->start(QThread::LowPriority);
+    runButton_->setEnabled(false);
+    cancelButton_->setEnabled(true);
+    status_->setText(run->request.method == "orbit" ? tr("Shooting the orbit at %1 = %2…")
+                                                          .arg(parameter_->currentText())
+                                                          .arg(run->request.from)
+                                                    : tr("Finding the steady states at %1 = %2…")
+                                                          .arg(parameter_->currentText())
+                                                          .arg(run->request.from));
+    poll_.start();
+    return true;
+}
+
+void ContinuationDock::cancel() {
+    if (run_) run_->cancel = true;
+}
+
+bool ContinuationDock::isRunning() const {
+    return run_ && run_->thread != nullptr && !run_->done;
+}
+
+bool ContinuationDock::waitForRun(int msecs) {
+    if (!run_ || run_->thread == nullptr) return true;
+    if (!run_->thread->wait(QDeadlineTimer(msecs))) return false;
+    pollRun();
+    return true;
+}
+
+void ContinuationDock::pollRun() {
+    if (!run_ || run_->thread == nullptr) return;
+    if (!run_->done) {
+        status_->setText(tr("Continuing: %1 points, at %2 = %3")
+                             .arg(run_->points.load())
+                             .arg(parameter_->currentText())
+                             .arg(run_->at.load(), 0, 'g', 5));
+        return;
+    }
+    finishRun();
+}
+
+void ContinuationDock::finishRun() {
+    stopThread(run_->thread);
+    const Request request = run_->request;
+    const bool cancelled = run_->cancel || run_->result.cancelled;
+    result_ = std::move(run_->result);
+    orbitResult_ = std::move(run_->orbits);
+    runButton_->setEnabled(true);
+    cancelButton_->setEnabled(false);
+    if (request.method == "orbit") {
+        diagram_ = diagramFromOrbits(orbitResult_, request.from, request.to);
+        if (!orbitResult_.ok) problems_->setText(QString::fromStdString(orbitResult_.message));
+    } else {
+        diagram_ = diagramFromSlowFlow(result_);
+        if (!result_.problems.empty()) problems_->setText(problemLines(result_.problems));
+    }
+    std::size_t points = 0;
+    long iterations = 0;
+    for (const ResponseBranch& b : diagram_.branches) {
+        points += b.points.size();
+        for (const ResponsePoint& p : b.points) iterations += p.newtonIterations;
+    }
+    std::map<std::string, int> events;
+    for (const ResponseEventMark& e : diagram_.events) ++events[e.type];
+    QStringList counts;
+    for (const auto& [type, count] : events) {
+        counts << QStringLiteral("%1 %2").arg(count).arg(QString::fromStdString(type));
+    }
+    if (diagram_.empty()) {
+        status_->setText(cancelled ? tr("Cancelled") : tr("Not computed"));
+    } else {
+        status_->setText(
+            tr("%1%2 branches, %3 points, events: %4; %5 Newton iterations per point")
+                .arg(cancelled ? tr("Cancelled: ") : QString())
+                .arg(diagram_.branches.size())
+                .arg(points)
+                .arg(counts.isEmpty() ? tr("none") : counts.join(QStringLiteral(", ")))
+                .arg(points > 0 ? double(iterations) / double(points) : 0.0, 0, 'f', 1));
+    }
+    plot_->forgetUserView();
+    updateCurrentPoint();
+    plot_->rebuild();
+    if (!spectrumJob_ || spectrumJob_->done || spectrumJob_->thread == nullptr) poll_.stop();
+    emit finished();
+}
+
+void ContinuationDock::openPoint(int index) {
+    std::size_t branch = 0, k = 0;
+    if (!plot_->pointOf(index, branch, k)) return;
+    const std::optional<Scenario> scenario = scenarioAtPoint(base_, diagram_, branch, k);
+    if (!scenario) return;
+    emit openScenarioRequested(*scenario);
+    if (spectrumJob_) stopThread(spectrumJob_->thread);
+    const ResponsePoint& p = diagram_.branches[branch].points[k];
+    const QString where =
+        QStringLiteral("%1 = %2")
+            .arg(QString::fromStdString(continuationParameterSymbol(diagram_.parameter)))
+            .arg(p.parameter, 0, 'g', 5);
+    if (!p.multipliers.empty()) {  // an orbit's point: its multipliers are known
+        spectrumJob_.reset();
+        spectrum_->setSpectrum(MultiplierPlot::Kind::Multipliers, p.multipliers,
+                               tr("Floquet multipliers of the orbit at %1: %2")
+                                   .arg(where, p.stable ? tr("stable") : tr("unstable")));
+        return;
+    }
+    // A slow-flow point: its eigenvalues at once, its orbit's multipliers when shot.
+    spectrumJob_ = std::make_unique<SpectrumJob>();
+    SpectrumJob* job = spectrumJob_.get();
+    job->scenario = *scenario;
+    job->guess = stateFromSlowFlow(*scenario, p.a, p.phi);
+    job->where = where;
+    const SteadyState state =
+        describeSteadyState(CartesianSlowFlow(scenario->buildChain(), scenario->excitation),
+                            cartesianFromPolar(p.a, p.phi));
+    job->eigenvalues = state.eigenvalues;
+    spectrum_->setSpectrum(MultiplierPlot::Kind::Eigenvalues, job->eigenvalues,
+                           tr("Slow-flow eigenvalues at %1; shooting the orbit…").arg(job->where));
+    job->thread = QThread::create([job] {
+        ShootingSettings settings;
+        job->orbit = shootPeriodicOrbit(job->scenario, job->guess, settings);
+        job->done = true;
+    });
+    job->thread->start(QThread::LowPriority);
+    poll_.start();
+}
+
+void ContinuationDock::pollSpectrum() {
+    if (!spectrumJob_ || spectrumJob_->thread == nullptr || !spectrumJob_->done) return;
+    stopThread(spectrumJob_->thread);
+    const PeriodicOrbit& orbit = spectrumJob_->orbit;
+    if (orbit.converged) {
+        double largest = 0;
+        for (const auto& mu : orbit.multipliers) largest = std::max(largest, std::abs(mu));
+        spectrum_->setSpectrum(
+            MultiplierPlot::Kind::Multipliers, orbit.multipliers,
+            tr("Floquet multipliers of the orbit at %1: %2 (|μ|max = %3)")
+                .arg(spectrumJob_->where, orbit.stable ? tr("stable") : tr("unstable"))
+                .arg(largest, 0, 'g', 4));
+    } else {
+        spectrum_->setSpectrum(
+            MultiplierPlot::Kind::Eigenvalues, spectrumJob_->eigenvalues,
+            tr("Slow-flow eigenvalues at %1 (the orbit did not converge: %2)")
+                .arg(spectrumJob_->where, QString::fromStdString(orbit.message)));
+    }
+    if (!isRunning()) poll_.stop();
+}
+
+bool ContinuationDock::waitForSpectrum(int msecs) {
+    if (!spectrumJob_ || spectrumJob_->thread == nullptr) return true;
+    if (!spectrumJob_->thread->wait(QDeadlineTimer(msecs))) return false;
+    pollSpectrum();
+    return true;
+}
+
+void ContinuationDock::setSweeps(const BifurcationResult* sweeps) {
+    plot_->setSweeps(sweeps);
+    plot_->rebuild();
+}
+
+void ContinuationDock::setLiveSummary(const Scenario& running, const SteadyStateSummary* summary) {
+    running_ = running;
+    if (summary != nullptr)
+        liveSummary_ = *summary;
+    else
+        liveSummary_.reset();
+    updateCurrentPoint();
+    if (isVisible()) plot_->rebuild();
+}
+
+void ContinuationDock::updateCurrentPoint() {
+    std::optional<QPointF> point;
+    const auto parameter = parseContinuationParameter(diagram_.parameter.name);
+    const std::size_t i = plot_->oscillator();
+    if (running_ && liveSummary_ && parameter && !diagram_.empty() &&
+        i - 1 < liveSummary_->oscillators.size()) {
+        point = QPointF(continuationParameterValue(*running_, *parameter),
+                        liveSummary_->oscillators[i - 1].harmonicAmplitude);
+    }
+    plot_->setCurrentPoint(point);
+}
+
+QString ContinuationDock::statusText() const {
+    return status_->text();
+}
+QString ContinuationDock::problemsText() const {
+    return problems_->text();
+}
+
+bool ContinuationDock::exportCsv(const QString& path, QString* error) const {
+    std::string message;
+    const std::string text = diagram_.method == "orbit" ? orbitContinuationCsv(orbitResult_)
+                                                        : steadyStateContinuationCsv(result_);
+    if (writeFileAtomically(path.toStdString(), text, &message)) return true;
+    if (error) *error = QString::fromStdString(message);
+    return false;
+}
+
+bool ContinuationDock::exportJson(const QString& path, QString* error) const {
+    std::string message;
+    const nlohmann::json j = diagram_.method == "orbit"
+                                 ? orbitContinuationToJson(base_, orbitResult_)
+                                 : steadyStateContinuationToJson(result_);
+    if (writeFileAtomically(path.toStdString(), j.dump(1) + "\n", &message)) return true;
+    if (error) *error = QString::fromStdString(message);
+    return false;
+}
+
+bool ContinuationDock::exportPng(const QString& path, QString* error) const {
+    // Written beside the target and renamed over it: a failed export leaves no half file.
+    const QString temporary = path + QStringLiteral(".part.png");
+    if (!plot_->savePng(temporary, 1200, 800)) {
+        if (error) *error = tr("cannot write %1").arg(temporary);
+        QFile::remove(temporary);
+        return false;
+    }
+    QFile::remove(path);
+    if (!QFile::rename(temporary, path)) {
+        if (error) *error = tr("cannot write %1").arg(path);
+        QFile::remove(temporary);
+        return false;
+    }
+    return true;
+}
+
+void ContinuationDock::chooseAndExport(const QString& kind) {
+    const QString filter = kind + QStringLiteral(" (*.") + kind.toLower() + QStringLiteral(")");
+    const QString path = QFileDialog::getSaveFileName(
+        this, tr("Export the frequency response"),
+        QDir::home().filePath(QStringLiteral("frequency-response.") + kind.toLower()), filter);
+    if (path.isEmpty()) return;
+    QString error;
+    const bool ok = kind == QLatin1String("CSV")    ? exportCsv(path, &error)
+                    : kind == QLatin1String("JSON") ? exportJson(path, &error)
+                                                    : exportPng(path, &error);
+    if (!ok) problems_->setText(error);
+}
+
+}  // namespace chainlab::ui

@@ -1,0 +1,111 @@
+// The Frequency response dock (Analysis → Frequency response…): the branches of steady states
+// of the main window's scenario continued in one parameter by pseudo-arclength continuation,
+// either of the slow flow's equilibria (core continueSteadyStates: folds, Hopf and branch
+// points) or of the full equations' periodic orbits (core continueOrbits: folds, period
+// doublings, Neimark–Sacker points), drawn by FrequencyResponsePlot with the Bifurcation
+// dock's up/down sweeps and the running simulation's point over it. It runs in the background
+// with progress and Cancel. Clicking a branch point opens that state in the main window and
+// runs it, and shows the Floquet multipliers of its orbit on the unit circle (for a slow-flow
+// point, the orbit shot from its state off the GUI thread; the slow flow's eigenvalues when
+// shooting does not converge).
+#pragma once
+
+#include <QDockWidget>
+#include <QTimer>
+#include <memory>
+#include <optional>
+
+#include "FrequencyResponsePlot.hpp"
+#include "MultiplierPlot.hpp"
+#include "ResponseDiagram.hpp"
+#include "chainlab/steady_state_continuation.hpp"
+
+class QComboBox;
+class QDoubleSpinBox;
+class QLabel;
+class QPushButton;
+class QSpinBox;
+
+namespace chainlab::ui {
+
+class ContinuationDock : public QDockWidget {
+    Q_OBJECT
+  public:
+    explicit ContinuationDock(QWidget* parent = nullptr);
+    ~ContinuationDock() override;
+
+    void setBaseScenario(const Scenario& scenario);
+    const Scenario& baseScenario() const { return base_; }
+
+    // The form's parameter, interval and method; problems name the form's fields.
+    struct Request {
+        std::string parameter;
+        double from = 0.0, to = 0.0;
+        std::string method = "slowflow";  // or "orbit"
+    };
+    Parsed<Request> requestFromForm() const;
+    void setRequest(const std::string& parameter, double from, double to,
+                    const std::string& method = "slowflow");
+
+    bool start();  // false (problems shown under the form) when the form or scenario is invalid
+    void cancel();
+    bool isRunning() const;
+    bool waitForRun(int msecs);  // for tests and scripts: until the run and its display end
+
+    const SteadyStateContinuationResult& result() const { return result_; }
+    const OrbitContinuationResult& orbitResult() const { return orbitResult_; }
+    const ResponseDiagram& diagram() const { return diagram_; }
+    FrequencyResponsePlot* plot() const { return plot_; }
+    MultiplierPlot* spectrumPlot() const { return spectrum_; }
+    QString statusText() const;
+    QString problemsText() const;
+
+    // The Bifurcation dock's sweeps drawn over the branches (null: none).
+    void setSweeps(const BifurcationResult* sweeps);
+    // The running simulation's point: its scenario's parameter value and the analysed amplitude
+    // of the shown oscillator (none while nothing is analysed).
+    void setLiveSummary(const Scenario& running, const SteadyStateSummary* summary);
+
+    bool exportCsv(const QString& path, QString* error = nullptr) const;
+    bool exportJson(const QString& path, QString* error = nullptr) const;
+    bool exportPng(const QString& path, QString* error = nullptr) const;
+    // Waits for the spectrum of the last clicked point (tests).
+    bool waitForSpectrum(int msecs);
+
+  signals:
+    void openScenarioRequested(const chainlab::Scenario& scenario);
+    void finished();
+
+  public slots:
+    void openPoint(int index);
+
+  private:
+    struct Run;
+    struct SpectrumJob;
+    std::unique_ptr<Run> run_;
+    std::unique_ptr<SpectrumJob> spectrumJob_;
+    Scenario base_;
+    SteadyStateContinuationResult result_;
+    OrbitContinuationResult orbitResult_;
+    ResponseDiagram diagram_;
+    QTimer poll_;
+    QComboBox* parameter_ = nullptr;
+    QDoubleSpinBox *from_ = nullptr, *to_ = nullptr;
+    QComboBox* method_ = nullptr;
+    QSpinBox* oscillator_ = nullptr;
+    QPushButton *runButton_ = nullptr, *cancelButton_ = nullptr;
+    QLabel *status_ = nullptr, *problems_ = nullptr;
+    FrequencyResponsePlot* plot_ = nullptr;
+    MultiplierPlot* spectrum_ = nullptr;
+    std::optional<Scenario> running_;
+    std::optional<SteadyStateSummary> liveSummary_;
+
+    void buildForm(QWidget* panel);
+    void pollRun();
+    void finishRun();
+    void pollSpectrum();
+    void updateCurrentPoint();
+    void chooseAndExport(const QString& kind);
+};
+
+}  // namespace chainlab::ui
