@@ -180,6 +180,32 @@ SteadyStateContinuationResult continueSteadyStates(const Scenario& base,
     return result;
 }
 
+Parsed<Scenario> scenarioAtSteadyState(const Scenario& base, const ContinuationParameter& parameter,
+                                       double value, const VectorXd& cartesian) {
+    Parsed<Scenario> out;
+    Scenario s = base;
+    if (auto problem = applyContinuationParameter(s, parameter, value)) {
+        out.problems.push_back(*problem);
+        return out;
+    }
+    const std::size_t n = s.size();
+    if (static_cast<std::size_t>(cartesian.size()) != 2 * n) {
+        out.problems.push_back({"state", "has " + std::to_string(cartesian.size()) +
+                                             " components, the slow flow of n = " +
+                                             std::to_string(n) + " has " + std::to_string(2 * n)});
+        return out;
+    }
+    s.initialX.assign(n, 0.0);
+    s.initialV.assign(n, 0.0);
+    for (std::size_t i = 0; i < n; ++i) {
+        s.initialX[i] = cartesian[static_cast<Eigen::Index>(2 * i)];
+        s.initialV[i] = -s.excitation.Omega * cartesian[static_cast<Eigen::Index>(2 * i + 1)];
+    }
+    s.excitation.phase = 0.0;
+    out.value = s;
+    return out;
+}
+
 std::string steadyStateContinuationCsv(const SteadyStateContinuationResult& result) {
     std::size_t n = 0;
     for (const SteadyStateBranch& b : result.branches) {

@@ -8,6 +8,7 @@
 #include <cmath>
 
 #include "analysis/one_oscillator.hpp"
+#include "chainlab/averaging.hpp"
 #include "chainlab/modes.hpp"
 #include "chainlab/steady_state_continuation.hpp"
 
@@ -97,7 +98,7 @@ TEST(SteadyStateContinuation, BasicSetN3FoldsBracketTheBistableAntiPhaseFrequenc
     options.fromBothEnds = false;
     const SteadyStateContinuationResult r = continueSteadyStates(s, "Omega", 2.3, 1.9, options);
     ASSERT_TRUE(r.problems.empty());
-    ASSERT_GE(r.branches.size(), 1u);  // the lower modes' resonances bent up to Ω too
+    ASSERT_GE(r.branches.size(), 1u);            // the lower modes' resonances bent up to Ω too
     const SteadyStateBranch& b = r.branches[0];  // from the smallest state
     EXPECT_EQ(b.start.rfind("state 1 of", 0), 0u);
     ASSERT_EQ(b.status, ContinuationStatus::ReachedEnd) << b.message;
@@ -200,6 +201,30 @@ TEST(SteadyStateContinuation, LinkCoefficientIsAParameter) {
         }
     }
     EXPECT_EQ(folds, 2u);
+}
+
+// A branch point as a scenario to run: the slow-flow state at τ = 0 is the point again.
+TEST(SteadyStateContinuation, ScenarioAtABranchPointStartsOnIt) {
+    Scenario s = basicScenario(3);
+    SteadyStateContinuationOptions options;
+    options.fromBothEnds = false;
+    const SteadyStateContinuationResult r = continueSteadyStates(s, "Omega", 2.3, 1.9, options);
+    ASSERT_FALSE(r.branches.empty());
+    const SteadyStateBranchPoint& point = r.branches[0].points[r.branches[0].points.size() / 2];
+    const Parsed<Scenario> at =
+        scenarioAtSteadyState(s, r.parameter, point.parameter, point.cartesian);
+    ASSERT_TRUE(at.ok());
+    EXPECT_EQ(at.value->excitation.Omega, point.parameter);
+    const std::vector<double> slow = slowFlowInitialState(*at.value);
+    std::vector<double> a, phi;
+    polarFromCartesian(
+        cartesianFromPolar({slow.begin(), slow.begin() + 3}, {slow.begin() + 3, slow.end()}), a,
+        phi);
+    for (std::size_t i = 0; i < 3; ++i) {
+        EXPECT_NEAR(a[i], point.a[i], 1e-14);
+        EXPECT_NEAR(phi[i], point.phi[i], 1e-12);
+    }
+    EXPECT_FALSE(scenarioAtSteadyState(s, r.parameter, 2.0, Eigen::VectorXd::Zero(4)).ok());
 }
 
 TEST(SteadyStateContinuation, BadParametersAreNamed) {

@@ -144,37 +144,42 @@ TEST(SteadyStates, SingleDuffingStatesAreTheHarmonicBalanceAmplitudes) {
 
 // Fig. 6b's two attractors (SPEC §8): the full equations settle from X_i0 = 0.25 on harmonic
 // amplitudes 0.3586, 0.2738, 0.2472 and from X_i0 = 0.5 on 0.3344, 0.7392, 0.9683 (the paper
-// tests' independent integration, Ω = 2.074). Both are stable fixed points of the slow flow,
-// within its averaging error (0.3-0.7 % here). The hardening chain has more: the resonant
-// branches of the two lower modes bent up to Ω (amplitudes ~4 and ~40), with saddles between.
+// tests' independent integration, Ω = 2.074). At Ω = 2.074 and at Eq. 35's 2.0736 both are stable
+// fixed points of the slow flow, within its averaging error (0.3-0.7 % here). The hardening chain
+// has more: the resonant branches of the two lower modes bent up to Ω (amplitudes ~4 and ~40), with
+// saddles between.
 TEST(SteadyStates, BasicSetN3AtTheAntiPhaseFrequencyHasBothAttractors) {
-    Scenario s = basicScenario(3);
-    s.excitation.Omega = 2.074;
-    const SteadyStatesResult r = findSteadyStates(s);
-    ASSERT_TRUE(r.problems.empty());
-    const std::vector<std::vector<double>> attractors{{0.3586, 0.2738, 0.2472},
-                                                      {0.3344, 0.7392, 0.9683}};
-    for (const auto& full : attractors) {
-        const SteadyState* match = nullptr;
-        for (const SteadyState& state : r.states) {
-            bool close = true;
-            for (int i = 0; i < 3; ++i) close &= std::fabs(state.a[i] - full[i]) < 0.01 * full[i];
-            if (close) match = &state;
+    for (double Omega : {2.0736, 2.074}) {  // Eq. 35's value and the paper's
+        Scenario s = basicScenario(3);
+        s.excitation.Omega = Omega;
+        const SteadyStatesResult r = findSteadyStates(s);
+        ASSERT_TRUE(r.problems.empty());
+        const std::vector<std::vector<double>> attractors{{0.3586, 0.2738, 0.2472},
+                                                          {0.3344, 0.7392, 0.9683}};
+        for (const auto& full : attractors) {
+            const SteadyState* match = nullptr;
+            for (const SteadyState& state : r.states) {
+                bool close = true;
+                for (int i = 0; i < 3; ++i)
+                    close &= std::fabs(state.a[i] - full[i]) < 0.01 * full[i];
+                if (close) match = &state;
+            }
+            ASSERT_NE(match, nullptr) << "X3 " << full[2] << " at " << Omega;
+            EXPECT_EQ(match->stability, SteadyStability::Stable);
+            EXPECT_LT(match->residual, 1e-12);
+            // The weakly damped anti-phase mode: the slowest decay rate is small (γ = 0.02).
+            EXPECT_LT(match->eigenvalues[0].real(), 0.0);
+            EXPECT_GT(match->eigenvalues[0].real(), -0.02);
         }
-        ASSERT_NE(match, nullptr) << "X3 " << full[2];
-        EXPECT_EQ(match->stability, SteadyStability::Stable);
-        EXPECT_LT(match->residual, 1e-12);
-        // The weakly damped anti-phase mode: the slowest decay rate is small (γ = 0.02).
-        EXPECT_LT(match->eigenvalues[0].real(), 0.0);
-        EXPECT_GT(match->eigenvalues[0].real(), -0.02);
-    }
-    bool saddle = false;
-    for (const SteadyState& state : r.states) saddle |= state.stability == SteadyStability::Saddle;
-    EXPECT_TRUE(saddle);  // between the attractors' basins
-    // Distinct: no two states within 1e-6.
-    for (std::size_t k = 0; k < r.states.size(); ++k) {
-        for (std::size_t l = k + 1; l < r.states.size(); ++l) {
-            EXPECT_GT((r.states[k].cartesian - r.states[l].cartesian).norm(), 1e-6);
+        bool saddle = false;
+        for (const SteadyState& state : r.states)
+            saddle |= state.stability == SteadyStability::Saddle;
+        EXPECT_TRUE(saddle);  // between the attractors' basins
+        // Distinct: no two states within 1e-6.
+        for (std::size_t k = 0; k < r.states.size(); ++k) {
+            for (std::size_t l = k + 1; l < r.states.size(); ++l) {
+                EXPECT_GT((r.states[k].cartesian - r.states[l].cartesian).norm(), 1e-6);
+            }
         }
     }
 }

@@ -15,6 +15,7 @@
 
 #include "chainlab/continuation.hpp"
 #include "chainlab/continuation_parameter.hpp"
+#include "chainlab/io.hpp"
 #include "chainlab/model.hpp"
 #include "chainlab/steady_states.hpp"
 
@@ -78,6 +79,13 @@ struct SteadyStateContinuationResult {
 SteadyStateContinuationResult continueSteadyStates(
     const Scenario& base, const std::string& parameter, double from, double to,
     const SteadyStateContinuationOptions& options = {});
+
+// The scenario at a branch point, to run from it: the parameter set to `parameter` and the
+// initial state on the slow-flow state, X_i0 = a_i cos φ_i = p_i, V_i0 = −Ω a_i sin φ_i = −Ω q_i
+// (Eq. 11 at τ = 0, the inverse of slowFlowInitialState). A problem when the parameter cannot be
+// applied.
+Parsed<Scenario> scenarioAtSteadyState(const Scenario& base, const ContinuationParameter& parameter,
+                                       double value, const Eigen::VectorXd& cartesian);
 
 // CSV, one row per point: branch (1-based), parameter, a1..an, stable (1/0), stability,
 // newton_iterations, event.
