@@ -25,3 +25,8 @@ target_compile_options(lanes-bench PRIVATE ${CHAINLAB_WARNINGS})
 add_executable(bifurcation_benchmarks bifurcation_benchmarks.cpp)
 target_link_libraries(bifurcation_benchmarks PRIVATE chainlab::core benchmark::benchmark)
 target_compile_options(bifurcation_benchmarks PRIVATE ${CHAINLAB_WARNINGS})
+
+# Basin maps of n = 3 and the probe's cost (basin_benchmarks.cpp; basin_vs_gsl.sh beside GSL).
+add_executable(basin_benchmarks basin_benchmarks.cpp)
+target_link_libraries(basin_benchmarks PRIVATE chainlab::core benchmark::benchmark)
+target_compile_options(basin_benchmarks PRIVATE ${CHAINLAB_WARNINGS})
