@@ -42,6 +42,9 @@
 #ifdef CHAINLAB_HAVE_BIFURCATIONUI
 #include "BifurcationDock.hpp"
 #endif
+#ifdef CHAINLAB_HAVE_BASINSUI
+#include "BasinDock.hpp"
+#endif
 
 namespace chainlab::ui {
 
@@ -251,6 +254,16 @@ void MainWindow::buildDocks() {
     connect(bifurcation, &BifurcationDock::openScenarioRequested, this, &MainWindow::openScenario);
     bifurcationDock_ = bifurcation;
 #endif
+#ifdef CHAINLAB_HAVE_BASINSUI
+    auto* basins = new BasinDock(this);
+    addDockWidget(Qt::BottomDockWidgetArea, basins);
+    basins->hide();
+    // A clicked cell's initial state opens here and runs live.
+    connect(basins, &BasinDock::runScenarioRequested, this, [this](const Scenario& scenario) {
+        openScenario(scenario);
+        if (panel_->isValid()) controller_.run();
+    });
+#endif
     resizeDocks({params, chain}, {380, 1000}, Qt::Horizontal);
 }
 
@@ -278,6 +291,14 @@ void MainWindow::buildActions() {
         dock->raise();
     });
     bifurcation->setShortcut(QKeySequence(QStringLiteral("Ctrl+B")));
+#endif
+#ifdef CHAINLAB_HAVE_BASINSUI
+    analysisMenu_->addAction(tr("Basins of attraction…"), this, [this] {
+        auto* dock = findChild<BasinDock*>();
+        if (!dock->isRunning()) dock->setBaseScenario(panel_->scenario());
+        dock->show();
+        dock->raise();
+    });
 #endif
     analysisMenu_->addAction(tr("&Lyapunov exponents…"),
                              QKeySequence(QStringLiteral("Ctrl+Shift+L")), this, [this] {

@@ -25,3 +25,17 @@ endif()
 chainlab_needs_program(basin_cli_tests chainlab-cli)
 gtest_discover_tests(basin_cli_tests PROPERTIES LABELS "basins;cli" DISCOVERY_TIMEOUT 60
                      ENVIRONMENT QT_QPA_PLATFORM=offscreen)
+
+# The Basins dock, offscreen (as tests/ui's GUI tests).
+if(TARGET chainlab_basinsui AND CHAINLAB_BUILD_GUI)
+  set(CMAKE_AUTOMOC ON)
+  add_executable(basin_dock_test basin_dock_test.cpp)
+  target_link_libraries(basin_dock_test PRIVATE chainlab::ui Qt6::Test)
+  target_include_directories(basin_dock_test PRIVATE ${PROJECT_SOURCE_DIR}/tests)
+  target_compile_options(basin_dock_test PRIVATE ${CHAINLAB_WARNINGS})
+  chainlab_use_qt_pch(basin_dock_test)
+  add_test(NAME ui.basin_dock_test COMMAND basin_dock_test)
+  set_tests_properties(ui.basin_dock_test PROPERTIES
+    ENVIRONMENT "QT_QPA_PLATFORM=offscreen;QT_LOGGING_RULES=qt.qpa.*=false"
+    TIMEOUT 180 LABELS "gui;basins")
+endif()

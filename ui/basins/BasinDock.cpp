@@ -1,0 +1,345 @@
+#include "BasinDock.hpp"
+
+#include "BackgroundPriority.hpp"
+#include "BasinFigures.hpp"
+#include "BasinGrids.hpp"
+#include "DockForm.hpp"
+
+#include <QDoubleSpinBox>
+#include <QFileDialog>
+#include <QFormLayout>
+#include <QHBoxLayout>
+#include <QLabel>
+#include <QLineEdit>
+#include <QMenu>
+#include <QProgressBar>
+#include <QPushButton>
+#include <QSpinBox>
+#include <QSplitter>
+#include <QThread>
+#include <QVBoxLayout>
+#include <atomic>
+#include <mutex>
+#include <nlohmann/json.hpp>
+
+#include "chainlab/io.hpp"
+
+namespace chainlab::ui {
+
+// The worker: runBasinMap on a QThread; the GUI's poll timer reads the progress.
+struct BasinDock::Run {
+    BasinMapDefinition definition;
+    std::atomic<bool> cancel{false};
+    std::atomic<bool> done{false};
+    std::mutex mutex;
+    BatchProgress progress;
+    BasinMap final;
+    QThread* thread = nullptr;
+};
+
+namespace {
+
+// Evenly spaced values, the ends included.
+std::vector<double> evenValues(double from, double to, int count) {
+    std::vector<double> values;
+    for (int k = 0; k < count; ++k) {
+        values.push_back(count == 1 ? from : from + (to - from) * k / (count - 1));
+    }
+    return values;
+}
+
+// Core's field names as the form labels them.
+std::string formField(const std::string& field) {
+    static const std::pair<const char*, const char*> names[] = {
+        {"x", "x coordinate"},
+        {"y", "y coordinate"},
+        {"max_periods", "Periods at most"},
+        {"settle_tolerance", "Settle tolerance"},
+        {"match_tolerance", "Match tolerance"}};
+    for (const auto& [core, label] : names) {
+        if (field == core) return label;
+    }
+    return field;
+}
+
+QDoubleSpinBox* toleranceBox(double value) {
+    auto* box = new QDoubleSpinBox;
+    box->setDecimals(6);
+    box->setRange(1e-6, 1.0);
+    box->setSingleStep(1e-4);
+    box->setValue(value);
+    return box;
+}
+
+}  // namespace
+
+BasinDock::BasinDock(QWidget* parent) : QDockWidget(tr("Basins of attraction"), parent) {
+    setObjectName(QStringLiteral("BasinDock"));
+    base_ = basicScenario(3);
+    auto* splitter = new QSplitter(Qt::Horizontal);
+    auto* panel = new QWidget;
+    buildForm(panel);
+    splitter->addWidget(panel);
+    plot_ = new CategoricalMapPlot;
+    splitter->addWidget(plot_);
+    splitter->setStretchFactor(1, 1);
+    setWidget(splitter);
+    connect(plot_, &CategoricalMapPlot::cellClicked, this, &BasinDock::openCell);
+    poll_.setInterval(100);
+    connect(&poll_, &QTimer::timeout, this, &BasinDock::pollRun);
+}
+
+BasinDock::~BasinDock() {
+    if (run_ && run_->thread != nullptr) {
+        run_->cancel = true;
+        run_->thread->wait();
+        delete run_->thread;
+    }
+}
+
+void BasinDock::buildForm(QWidget* panel) {
+    auto* form = new QFormLayout;
+    const QString coordinateTip =
+        tr("An initial-state coordinate: X0.<i> or V0.<i> (oscillator i), X0 or V0 (all "
+           "oscillators at once)");
+    const auto axisRow = [&](const QString& label, const QString& name, double from, double to,
+                             QLineEdit*& nameField, QDoubleSpinBox*& fromBox,
+                             QDoubleSpinBox*& toBox, QSpinBox*& countBox) {
+        nameField = new QLineEdit(name);
+        nameField->setToolTip(coordinateTip);
+        fromBox = numberBox(from);
+        toBox = numberBox(to);
+        countBox = new QSpinBox;
+        countBox->setRange(1, 4096);
+        countBox->setValue(41);
+        countBox->setToolTip(tr("Evenly spaced values, the ends included"));
+        auto* row = new QHBoxLayout;
+        row->addWidget(nameField);
+        row->addWidget(fromBox);
+        row->addWidget(new QLabel(QStringLiteral("…")));
+        row->addWidget(toBox);
+        row->addWidget(countBox);
+        form->addRow(label, row);
+    };
+    axisRow(tr("x coordinate"), QStringLiteral("X0.1"), -3.0, 3.0, xName_, xFrom_, xTo_, xCount_);
+    axisRow(tr("y coordinate"), QStringLiteral("V0.1"), -3.0, 3.0, yName_, yFrom_, yTo_, yCount_);
+    periods_ = new QSpinBox;
+    periods_->setRange(4, 10000000);
+    periods_->setValue(300);
+    periods_->setToolTip(
+        tr("Forcing periods a cell may run; one that has not settled by then is "
+           "\"not settled\""));
+    form->addRow(tr("Periods at most"), periods_);
+    settle_ = toleranceBox(1e-4);
+    settle_->setToolTip(
+        tr("Settled when the last 32 section points return within this fraction of their "
+           "amplitude scale after p periods (p ≤ 8); the cell stops there"));
+    form->addRow(tr("Settle tolerance"), settle_);
+    match_ = toleranceBox(1e-2);
+    match_->setToolTip(
+        tr("Two cells reach the same attractor when their cycles agree within this "
+           "fraction of the amplitude scale"));
+    form->addRow(tr("Match tolerance"), match_);
+    runButton_ = new QPushButton(tr("Run"));
+    cancelButton_ = new QPushButton(tr("Cancel"));
+    cancelButton_->setEnabled(false);
+    auto* exportButton = new QPushButton(tr("Export"));
+    auto* exportMenu = new QMenu(exportButton);
+    for (const QString& kind :
+         {QStringLiteral("CSV"), QStringLiteral("JSON"), QStringLiteral("PNG")}) {
+        exportMenu->addAction(kind, this, [this, kind] { chooseAndExport(kind); });
+    }
+    exportButton->setMenu(exportMenu);
+    auto* buttons = new QHBoxLayout;
+    buttons->addWidget(runButton_);
+    buttons->addWidget(cancelButton_);
+    buttons->addWidget(exportButton);
+    progress_ = new QProgressBar;
+    progress_->setRange(0, 1);
+    progress_->setValue(0);
+    status_ = new QLabel;
+    status_->setWordWrap(true);
+    problems_ = new QLabel;
+    problems_->setWordWrap(true);
+    problems_->setStyleSheet(QStringLiteral("color: #b00020"));
+    auto* hint = new QLabel(tr("Click a cell to run its initial state in the main window."));
+    hint->setWordWrap(true);
+    auto* layout = new QVBoxLayout(panel);
+    layout->addLayout(form);
+    layout->addLayout(buttons);
+    layout->addWidget(progress_);
+    layout->addWidget(status_);
+    layout->addWidget(problems_);
+    layout->addWidget(hint);
+    layout->addStretch(1);
+    const std::pair<QWidget*, const char*> names[] = {
+        {xName_, "xName"},     {xFrom_, "xFrom"},   {xTo_, "xTo"},    {xCount_, "xCount"},
+        {yName_, "yName"},     {yFrom_, "yFrom"},   {yTo_, "yTo"},    {yCount_, "yCount"},
+        {periods_, "periods"}, {settle_, "settle"}, {match_, "match"}};
+    for (const auto& [widget, name] : names) widget->setObjectName(QString::fromLatin1(name));
+    connect(runButton_, &QPushButton::clicked, this, [this] { start(); });
+    connect(cancelButton_, &QPushButton::clicked, this, &BasinDock::cancel);
+}
+
+void BasinDock::setBaseScenario(const Scenario& scenario) {
+    base_ = scenario;
+}
+
+Parsed<BasinMapDefinition> BasinDock::definitionFromForm() const {
+    Parsed<BasinMapDefinition> out;
+    BasinMapDefinition d;
+    d.base = base_;
+    if (xTo_->value() < xFrom_->value()) out.problems.push_back({"x coordinate", "to < from"});
+    if (yTo_->value() < yFrom_->value()) out.problems.push_back({"y coordinate", "to < from"});
+    d.x = {xName_->text().trimmed().toStdString(),
+           evenValues(xFrom_->value(), xTo_->value(), xCount_->value())};
+    d.y = {yName_->text().trimmed().toStdString(),
+           evenValues(yFrom_->value(), yTo_->value(), yCount_->value())};
+    d.settings.maxPeriods = periods_->value();
+    d.settings.points = std::min(d.settings.points, d.settings.maxPeriods);
+    d.settings.maxCycle = std::min(d.settings.maxCycle, d.settings.points / 2);
+    d.settings.settleTolerance = settle_->value();
+    d.settings.matchTolerance = match_->value();
+    if (out.problems.empty()) {
+        for (const Problem& p : validateBasinMap(d)) {
+            out.problems.push_back({formField(p.field), p.message});
+        }
+    }
+    if (out.problems.empty()) out.value = d;
+    return out;
+}
+
+bool BasinDock::start() {
+    if (isRunning()) return false;
+    const Parsed<BasinMapDefinition> d = definitionFromForm();
+    problems_->clear();
+    if (!d.ok()) {
+        problems_->setText(problemLines(d.problems));
+        return false;
+    }
+    if (run_ && run_->thread != nullptr) {
+        run_->thread->wait();
+        delete run_->thread;
+    }
+    run_ = std::make_unique<Run>();
+    run_->definition = *d.value;
+    Run* run = run_.get();
+    run->thread = QThread::create([run] {
+        lowerThreadPriority(BackgroundWork::Simulation);
+        BasinOptions options;
+        options.cancel = &run->cancel;
+        options.onCell = [run](std::size_t, const BatchProgress& p) {
+            std::lock_guard<std::mutex> lock(run->mutex);
+            run->progress = p;
+        };
+        BasinMap map = runBasinMap(run->definition, options);
+        std::lock_guard<std::mutex> lock(run->mutex);
+        run->final = std::move(map);
+        run->done = true;
+    });
+    progress_->setRange(0, static_cast<int>(d.value->cellCount()));
+    progress_->setValue(0);
+    status_->setText(tr("Running %1 cells…").arg(d.value->cellCount()));
+    runButton_->setEnabled(false);
+    cancelButton_->setEnabled(true);
+    run->thread->start();
+    poll_.start();
+    return true;
+}
+
+void BasinDock::cancel() {
+    if (run_) run_->cancel = true;
+}
+
+bool BasinDock::isRunning() const {
+    return run_ && run_->thread != nullptr && !run_->done;
+}
+
+void BasinDock::pollRun() {
+    if (!run_) return;
+    BatchProgress p;
+    {
+        std::lock_guard<std::mutex> lock(run_->mutex);
+        p = run_->progress;
+    }
+    if (run_->done) {
+        finishRun();
+        return;
+    }
+    progress_->setValue(static_cast<int>(p.done));
+    status_->setText(tr("%1 / %2 cells, %3 elapsed, about %4 left")
+                         .arg(p.done)
+                         .arg(p.total)
+                         .arg(durationText(p.elapsedSeconds))
+                         .arg(durationText(p.remainingSeconds)));
+}
+
+void BasinDock::finishRun() {
+    run_->thread->wait();
+    result_ = std::move(run_->final);
+    poll_.stop();
+    runButton_->setEnabled(true);
+    cancelButton_->setEnabled(false);
+    std::size_t periodic = 0;
+    for (const Attractor& a : result_.attractors) periodic += a.kind == AttractorKind::Periodic;
+    status_->setText(tr("%1 attractors, %2 cells (%3 cancelled) in %4")
+                         .arg(periodic)
+                         .arg(result_.cells.size())
+                         .arg(result_.cancelledCells())
+                         .arg(durationText(result_.wallSeconds)));
+    progress_->setValue(progress_->maximum());
+    plot_->setGrid(basinGrid(result_));
+    emit finished();
+}
+
+void BasinDock::openCell(int index) {
+    if (index < 0 || static_cast<std::size_t>(index) >= result_.cells.size()) return;
+    const BasinMapDefinition& d = result_.definition;
+    Scenario s = d.base;  // its own run settings, the cell's initial state
+    const Scenario cell = basinCellScenario(d, static_cast<std::size_t>(index));
+    s.initialX = cell.initialX;
+    s.initialV = cell.initialV;
+    s.title = cell.title;
+    emit runScenarioRequested(s);
+}
+
+bool BasinDock::exportCsv(const QString& path, QString* error) const {
+    std::string message;
+    const bool ok = writeFileAtomically(path.toStdString(), basinCsv(result_), &message);
+    if (!ok && error != nullptr) *error = QString::fromStdString(message);
+    return ok;
+}
+
+bool BasinDock::exportJson(const QString& path, QString* error) const {
+    std::string message;
+    const bool ok =
+        writeFileAtomically(path.toStdString(), basinMapToJson(result_).dump(1) + "\n", &message);
+    if (!ok && error != nullptr) *error = QString::fromStdString(message);
+    return ok;
+}
+
+bool BasinDock::exportPng(const QString& path) const {
+    return writeBasinPng(result_, FigureOptions{}, path.toStdString(), nullptr);
+}
+
+void BasinDock::chooseAndExport(const QString& kind) {
+    const QString path = QFileDialog::getSaveFileName(
+        this, tr("Export basins as %1").arg(kind), QStringLiteral("basins.") + kind.toLower(),
+        kind + QStringLiteral(" (*.") + kind.toLower() + QStringLiteral(")"));
+    if (path.isEmpty()) return;
+    QString error;
+    const bool ok = kind == QStringLiteral("CSV")    ? exportCsv(path, &error)
+                    : kind == QStringLiteral("JSON") ? exportJson(path, &error)
+                                                     : exportPng(path);
+    if (!ok) problems_->setText(error.isEmpty() ? tr("Could not write %1").arg(path) : error);
+}
+
+QString BasinDock::statusText() const {
+    return status_->text();
+}
+
+QString BasinDock::problemsText() const {
+    return problems_->text();
+}
+
+}  // namespace chainlab::ui

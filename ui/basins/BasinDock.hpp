@@ -1,0 +1,89 @@
+// The Basins dock (Analysis → Basins of attraction…): a grid over two initial-state coordinates
+// of the main window's scenario (X0.<i>, V0.<i>, X0, V0), each cell run until its attractor is
+// identified (core runBasinMap), in the background with a progress bar and Cancel; the map in
+// categorical colours with its legend (attractor, period, amplitudes, fraction) and the basin
+// boundary. A click on a cell asks the main window to run that initial state live. Exports the
+// map as CSV / JSON (as chainlab-cli basins writes them) and PNG.
+#pragma once
+
+#include <QDockWidget>
+#include <QTimer>
+#include <memory>
+
+#include "CategoricalMapPlot.hpp"
+#include "chainlab/basins.hpp"
+
+class QDoubleSpinBox;
+class QLabel;
+class QLineEdit;
+class QProgressBar;
+class QPushButton;
+class QSpinBox;
+
+namespace chainlab::ui {
+
+class BasinDock : public QDockWidget {
+    Q_OBJECT
+  public:
+    explicit BasinDock(QWidget* parent = nullptr);
+    ~BasinDock() override;
+
+    void setBaseScenario(const Scenario& scenario);
+    const Scenario& baseScenario() const { return base_; }
+
+    // The definition the form describes, or the problems with it, each naming its form field.
+    Parsed<BasinMapDefinition> definitionFromForm() const;
+
+    bool start();  // false (problems shown under the form) when the form is invalid
+    void cancel();
+    bool isRunning() const;
+    const BasinMap& result() const { return result_; }
+
+    bool exportCsv(const QString& path, QString* error = nullptr) const;
+    bool exportJson(const QString& path, QString* error = nullptr) const;
+    bool exportPng(const QString& path) const;
+
+    CategoricalMapPlot* plot() const { return plot_; }
+    QString statusText() const;
+    QString problemsText() const;
+
+  signals:
+    // The cell's initial state in the base scenario (its own run settings), to run live.
+    void runScenarioRequested(const chainlab::Scenario& scenario);
+    void finished();  // a run ended (done or cancelled)
+
+  public slots:
+    void openCell(int index);
+
+  private:
+    struct Run;
+    std::unique_ptr<Run> run_;
+    Scenario base_;
+    BasinMap result_;
+    QTimer poll_;
+
+    QLineEdit* xName_ = nullptr;
+    QDoubleSpinBox* xFrom_ = nullptr;
+    QDoubleSpinBox* xTo_ = nullptr;
+    QSpinBox* xCount_ = nullptr;
+    QLineEdit* yName_ = nullptr;
+    QDoubleSpinBox* yFrom_ = nullptr;
+    QDoubleSpinBox* yTo_ = nullptr;
+    QSpinBox* yCount_ = nullptr;
+    QSpinBox* periods_ = nullptr;
+    QDoubleSpinBox* settle_ = nullptr;
+    QDoubleSpinBox* match_ = nullptr;
+    QPushButton* runButton_ = nullptr;
+    QPushButton* cancelButton_ = nullptr;
+    QProgressBar* progress_ = nullptr;
+    QLabel* status_ = nullptr;
+    QLabel* problems_ = nullptr;
+    CategoricalMapPlot* plot_ = nullptr;
+
+    void buildForm(QWidget* panel);
+    void pollRun();
+    void finishRun();
+    void chooseAndExport(const QString& kind);
+};
+
+}  // namespace chainlab::ui
