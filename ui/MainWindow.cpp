@@ -45,6 +45,9 @@
 #include "ContinuationDock.hpp"
 #endif
 #endif
+#ifdef CHAINLAB_HAVE_BASINSUI
+#include "BasinDock.hpp"
+#endif
 
 namespace chainlab::ui {
 
@@ -272,6 +275,16 @@ void MainWindow::buildDocks() {
     });
     continuationDock_ = response;
 #endif
+#ifdef CHAINLAB_HAVE_BASINSUI
+    auto* basins = new BasinDock(this);
+    addDockWidget(Qt::BottomDockWidgetArea, basins);
+    basins->hide();
+    // A clicked cell's initial state opens here and runs live.
+    connect(basins, &BasinDock::runScenarioRequested, this, [this](const Scenario& scenario) {
+        openScenario(scenario);
+        if (panel_->isValid()) controller_.run();
+    });
+#endif
     resizeDocks({params, chain}, {380, 1000}, Qt::Horizontal);
 }
 
@@ -310,6 +323,14 @@ void MainWindow::buildActions() {
     response->setShortcut(QKeySequence(QStringLiteral("Ctrl+Shift+F")));
     response->setToolTip(tr("Branches of steady states over a parameter, with their folds and "
                             "stability (Manual §5.19)"));
+#endif
+#ifdef CHAINLAB_HAVE_BASINSUI
+    analysisMenu_->addAction(tr("Basins of attraction…"), this, [this] {
+        auto* dock = findChild<BasinDock*>();
+        if (!dock->isRunning()) dock->setBaseScenario(panel_->scenario());
+        dock->show();
+        dock->raise();
+    });
 #endif
     analysisMenu_->addAction(tr("&Lyapunov exponents…"),
                              QKeySequence(QStringLiteral("Ctrl+Shift+L")), this, [this] {
