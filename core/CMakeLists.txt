@@ -30,6 +30,7 @@ add_library(chainlab_core
   src/orbit_continuation.cpp
   src/attractor.cpp
   src/basins.cpp
+  src/basin_cells.cpp
   src/multistability.cpp
 )
 add_library(chainlab::core ALIAS chainlab_core)

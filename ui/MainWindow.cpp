@@ -41,9 +41,9 @@
 #endif
 #ifdef CHAINLAB_HAVE_BIFURCATIONUI
 #include "BifurcationDock.hpp"
+#endif
 #ifdef CHAINLAB_HAVE_CONTINUATIONUI
 #include "ContinuationDock.hpp"
-#endif
 #endif
 #ifdef CHAINLAB_HAVE_BASINSUI
 #include "BasinDock.hpp"

@@ -15,7 +15,9 @@
 #include "chainlab/multistability.hpp"
 #include "cli_common.hpp"
 #include "commands.hpp"
+#include "distributed_jobs.hpp"
 #include "figure_output.hpp"
+#include "mpi_jobs.hpp"
 #ifdef CHAINLAB_CLI_PLOTS
 #include "figure_writers.hpp"
 #endif
@@ -211,7 +213,11 @@ int basinsCommand(const Arguments& args) {
     BasinMap map;
     {
         const InterruptGuard guard;
-        map = runBasinMap(definition, run);
+        const MpiJobs* mpi = mpiJobs();
+        std::string lost;
+        map = mpi != nullptr && mpi->size > 1 ? runBasinMapOverRanks(*mpi, definition, run, lost)
+                                              : runBasinMap(definition, run);
+        if (!lost.empty()) std::fprintf(stderr, "basins: %s\n", lost.c_str());
     }
     progress.end();
     if (!quiet) {

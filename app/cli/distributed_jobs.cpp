@@ -6,6 +6,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "chainlab/basin_cells.hpp"
 #include "cli_common.hpp"
 
 namespace chainlab::cli {
@@ -20,6 +21,8 @@ struct ParsedJob {
     SweepDefinition definition;
     BifurcationDefinition bifurcation;
     bool isBifurcation = false;
+    BasinMapDefinition basins;
+    bool isBasins = false;
     int threads = 0;
     bool ok = false;
 };
@@ -46,6 +49,12 @@ std::vector<std::string> runJobCells(const std::string& job,
                 sweepDefinitionFromJson(j.value("definition", json()));
             if (d.ok()) parsed.definition = *d.value;
             parsed.ok = d.ok();
+        } else if (kind == "basins") {
+            const Parsed<BasinMapDefinition> d =
+                basinDefinitionFromJson(j.value("definition", json()));
+            if (d.ok()) parsed.basins = *d.value;
+            parsed.ok = d.ok();
+            parsed.isBasins = true;
         } else if (kind == "bifurcation") {
             const Parsed<BifurcationResult> r =
                 bifurcationResultFromJson(j.value("result", json()));
@@ -57,6 +66,20 @@ std::vector<std::string> runJobCells(const std::string& job,
     std::vector<std::string> payloads;
     if (!parsed.ok) {
         payloads.assign(cells.size(), std::string());  // rank 0 marks these cells failed
+        return payloads;
+    }
+    if (parsed.isBasins) {
+        BasinOptions options;
+        options.threads = parsed.threads;
+        options.cancel = &interruptFlag();
+        const BasinCellVerdicts run = runBasinCells(parsed.basins, cells, options);
+        for (std::size_t k = 0; k < cells.size(); ++k) {
+            if (run.cancelled[k]) {
+                payloads.emplace_back();  // not run: rank 0 keeps the cell cancelled
+            } else {
+                payloads.push_back(runAttractorToJson(run.verdicts[k]).dump());
+            }
+        }
         return payloads;
     }
     if (parsed.isBifurcation) {
@@ -130,6 +153,40 @@ SweepResult runSweepOverRanks(const MpiJobs& mpi, const SweepDefinition& d,
 }  // namespace chainlab::cli
 
 namespace chainlab::cli {
+
+BasinMap runBasinMapOverRanks(const MpiJobs& mpi, const BasinMapDefinition& d,
+                              const BasinOptions& options, std::string& error) {
+    using Clock = std::chrono::steady_clock;
+    const auto start = Clock::now();
+    const int threads = threadsPerRank(options.threads, mpi);
+    const std::size_t total = d.cellCount();
+    std::vector<RunAttractor> verdicts(total);
+    std::vector<char> cancelled(total, 1);
+    const json job = {
+        {"kind", "basins"}, {"definition", basinDefinitionToJson(d)}, {"threads", threads}};
+    const std::size_t ranks = static_cast<std::size_t>(std::max(1, mpi.size));
+    const std::size_t chunk = std::clamp<std::size_t>(total / (ranks * 16), 1, 1024);
+    BatchProgress progress;
+    progress.total = total;
+    auto sink = [&](std::size_t index, const std::string& payload) {
+        if (index >= total || payload.empty()) return;
+        const json j = json::parse(payload, nullptr, false);
+        if (!runAttractorFromJson(j, verdicts[index])) return;
+        cancelled[index] = 0;
+        ++progress.done;
+        progress.elapsedSeconds = std::chrono::duration<double>(Clock::now() - start).count();
+        progress.remainingSeconds = progress.elapsedSeconds *
+                                    static_cast<double>(total - progress.done) /
+                                    static_cast<double>(progress.done);
+        if (options.onCell) options.onCell(index, progress);
+    };
+    static const std::atomic<bool> never{false};
+    mpi.distribute(job.dump(), total, chunk, runJobCells, sink,
+                   options.cancel != nullptr ? *options.cancel : never, error);
+    BasinMap map = basinMapFromVerdicts(d, verdicts, cancelled, threads);
+    map.wallSeconds = std::chrono::duration<double>(Clock::now() - start).count();
+    return map;
+}
 
 BifurcationResult runBifurcationOverRanks(const MpiJobs& mpi, const BifurcationDefinition& d,
                                           const BifurcationOptions& options, std::string& error) {

@@ -1,11 +1,12 @@
-// The jobs that the ranks of an MPI run share (mpi_jobs.hpp): sweeps and maps by cells,
-// bifurcation diagrams by direction. The job text every rank runs cells of, and rank 0's
+// The jobs that the ranks of an MPI run share (mpi_jobs.hpp): sweeps, maps and basin maps by
+// cells, bifurcation diagrams by direction. The job text every rank runs cells of, and rank 0's
 // assembly of the result that a single process would have computed.
 #pragma once
 
 #include <string>
 #include <vector>
 
+#include "chainlab/basins.hpp"
 #include "chainlab/bifurcation.hpp"
 #include "chainlab/sweep.hpp"
 #include "mpi_jobs.hpp"
@@ -22,6 +23,11 @@ std::vector<std::string> runJobCells(const std::string& job, const std::vector<s
 // Cancelled. options.onCell is called on this thread.
 SweepResult runSweepOverRanks(const MpiJobs& mpi, const SweepDefinition& definition,
                               const SweepOptions& options, std::string& error);
+
+// The basin map's cells run over every rank, each to its verdict; rank 0 catalogues the
+// attractors in cell order, as runBasinMap does. options.onCell is called on this thread.
+BasinMap runBasinMapOverRanks(const MpiJobs& mpi, const BasinMapDefinition& definition,
+                              const BasinOptions& options, std::string& error);
 
 // Both directions of the diagram at once on two ranks (each a chain of cells continued from the
 // one before, so a direction is the unit). options.onCell is called once per direction's cells

@@ -1,5 +1,7 @@
 #include "chainlab/basins.hpp"
 
+#include "chainlab/basin_cells.hpp"
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -115,47 +117,18 @@ const Attractor* BasinMap::attractor(int id) const {
 
 BasinMap runBasinMap(const BasinMapDefinition& definition, const BasinOptions& options) {
     const auto start = std::chrono::steady_clock::now();
-    BasinMap map;
-    map.definition = definition;
-    map.threads = options.threads > 0 ? options.threads : omp_get_max_threads();
+    const int threads = options.threads > 0 ? options.threads : omp_get_max_threads();
     const std::size_t count = definition.cellCount();
-    std::vector<RunAttractor> verdicts(count);
-    std::vector<char> cancelled(count, 1);
-    const Scenario& base = definition.base;
+    BasinCellVerdicts run;
     if (validateBasinMap(definition).empty()) {
-        std::vector<Scenario> scenarios;
-        scenarios.reserve(count);
-        for (std::size_t c = 0; c < count; ++c)
-            scenarios.push_back(basinCellScenario(definition, c));
-        std::vector<AttractorTracker> trackers(
-            count, AttractorTracker(base.size(), base.excitation.Omega, base.excitation.a0,
-                                    definition.settings));
-        BatchOptions batch;
-        batch.threads = options.threads;
-        batch.cancel = options.cancel;
-        batch.probe = [&trackers](std::size_t index, std::int64_t k, const double* state) {
-            return trackers[index].add(k, state);
-        };
-        if (options.onCell) {
-            batch.onResult = [&](std::size_t index, const BatchResult&, const BatchProgress& p) {
-                options.onCell(index, p);
-            };
-        }
-        const std::vector<BatchResult> results = runBatch(scenarios, batch);
-        for (std::size_t c = 0; c < count; ++c) {
-            if (results[c].outcome.status == RunStatus::Cancelled) continue;
-            cancelled[c] = 0;
-            verdicts[c] = trackers[c].finish(results[c]);
-        }
+        std::vector<std::size_t> cells(count);
+        for (std::size_t c = 0; c < count; ++c) cells[c] = c;
+        run = runBasinCells(definition, cells, options);
+    } else {
+        run.verdicts.resize(count);
+        run.cancelled.assign(count, 1);
     }
-    AttractorCatalogue catalogue =
-        catalogueAttractors(verdicts, cancelled, base.size(), base.excitation.Omega,
-                            definition.settings.matchTolerance);
-    measureAttractorAmplitudes(catalogue.attractors, base, options.threads);
-    map.cells = std::move(catalogue.runIds);
-    map.attractors = std::move(catalogue.attractors);
-    map.settledAt.resize(count);
-    for (std::size_t c = 0; c < count; ++c) map.settledAt[c] = verdicts[c].settledAt;
+    BasinMap map = basinMapFromVerdicts(definition, run.verdicts, run.cancelled, threads);
     map.wallSeconds =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     return map;
@@ -215,10 +188,7 @@ json basinMapToJson(const BasinMap& map) {
     json j;
     j["schema"] = 1;
     j["kind"] = "chainlab-basins";
-    j["definition"] = {{"scenario", scenarioToJson(d.base)},
-                       {"x", {{"parameter", d.x.parameter}, {"values", d.x.values}}},
-                       {"y", {{"parameter", d.y.parameter}, {"values", d.y.values}}},
-                       {"settings", attractorSettingsToJson(d.settings)}};
+    j["definition"] = basinDefinitionToJson(d);
     j["attractors"] = attractors;
     j["cells"] = {{"columns", d.columns()}, {"rows", d.rows()}, {"id", map.cells}};
     j["cancelled"] = map.cancelledCells();

@@ -8,6 +8,4 @@ target_compile_options(mpi_cli_tests PRIVATE ${CHAINLAB_WARNINGS})
 target_compile_definitions(mpi_cli_tests PRIVATE CHAINLAB_CLI="$<TARGET_FILE:chainlab-cli>"
   CHAINLAB_MPIEXEC="${MPIEXEC_EXECUTABLE}")
 chainlab_needs_program(mpi_cli_tests chainlab-cli)
-# Open MPI refuses to start as root (CI's containers) unless told it may.
-gtest_discover_tests(mpi_cli_tests PROPERTIES LABELS "cli;mpi" DISCOVERY_TIMEOUT 60
-  ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1;OMPI_MCA_rmaps_base_oversubscribe=1")
+gtest_discover_tests(mpi_cli_tests PROPERTIES LABELS "cli;mpi" DISCOVERY_TIMEOUT 60)

@@ -7,6 +7,7 @@
 #include <chrono>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <thread>
 
 #include <nlohmann/json.hpp>
@@ -18,7 +19,9 @@ namespace {
 
 using nlohmann::json;
 
-const std::string kMpirun = std::string(CHAINLAB_MPIEXEC) + " -np 2 --oversubscribe ";
+// --allow-run-as-root: CI runs as root in a container, where Open MPI refuses to start without it.
+const std::string kMpirun =
+    std::string(CHAINLAB_MPIEXEC) + " --allow-run-as-root -np 2 --oversubscribe ";
 // Cells that differ in cost (Ω from 0.3 to 2.5) and one failing column (α < 0).
 const std::string kMap =
     " map --x alpha=-0.5,0.5,1,1.5 --y Omega:0.3:2.5:0.2 --oscillators 1,last"
@@ -31,16 +34,20 @@ json withoutRunFacts(const std::string& text) {
     return j;
 }
 
-// The pid of the chainlab-cli process that mpirun started as `rank`, or 0.
-pid_t rankProcess(int rank) {
+// The pid of the chainlab-cli process that mpirun started as `rank` with `marker` among its
+// arguments (the test's own output file: other tests' MPI runs may run at the same time), or 0.
+pid_t rankProcess(int rank, const std::string& marker) {
     const std::string wanted = "OMPI_COMM_WORLD_RANK=" + std::to_string(rank);
     for (const auto& entry : std::filesystem::directory_iterator("/proc")) {
         const std::string name = entry.path().filename();
         if (name.find_first_not_of("0123456789") != std::string::npos) continue;
         std::ifstream exe(entry.path() / "cmdline");
-        std::string command;
-        std::getline(exe, command, '\0');
-        if (command.find("chainlab-cli") == std::string::npos) continue;
+        const std::string command((std::istreambuf_iterator<char>(exe)),
+                                  std::istreambuf_iterator<char>());
+        if (command.find("chainlab-cli") == std::string::npos ||
+            command.find(marker) == std::string::npos) {
+            continue;
+        }
         std::ifstream environ(entry.path() / "environ");
         std::string variable;
         while (std::getline(environ, variable, '\0')) {
@@ -52,19 +59,22 @@ pid_t rankProcess(int rank) {
 
 class MpiCli : public CliTest {
   protected:
-    // A map long enough to be interrupted (about 20 s of cells on 2 cores), started in the
-    // background; `stop` ends it once both ranks are running.
+    // A map of 368 long cells (tens of seconds on 2 cores), started in the background; `stop`
+    // ends it once rank 0 reports its first finished cell. Few cells, so that rank 0 writes
+    // its files well within the second mpirun grants between SIGTERM and SIGKILL.
     Result interruptedMap(const std::function<void()>& stop) const {
         const std::string command = kMpirun + CHAINLAB_CLI +
-                                    " map --x alpha:0.5:2:0.02 --y Omega:0.3:2.5:0.02 --set"
-                                    " run.tau_end=3000 --json " +
+                                    " map --x alpha:0.5:2:0.1 --y Omega:0.3:2.5:0.1 --set"
+                                    " run.tau_end=30000 --json " +
                                     path("cut.json") + " --csv " + path("cut.csv");
         Result r;
         std::thread runner([&] { r = runCommand(command); });
-        for (int k = 0; k < 100 && rankProcess(1) == 0; ++k) {
+        // The progress line names the first finished cell ("map: 1/368 cells").
+        for (int k = 0; k < 1200 && read("stderr.txt").find("/368 cells") == std::string::npos;
+             ++k) {
             std::this_thread::sleep_for(std::chrono::milliseconds(50));
         }
-        std::this_thread::sleep_for(std::chrono::milliseconds(1500));  // some cells are done
+        std::this_thread::sleep_for(std::chrono::milliseconds(300));
         stop();
         runner.join();
         return r;
@@ -129,6 +139,24 @@ TEST_F(MpiCli, ABifurcationDiagramsDirectionsOnTwoRanksEqualOneProcess) {
     EXPECT_EQ(withoutRunFacts(read("two.json")), withoutRunFacts(read("one.json")));
 }
 
+TEST_F(MpiCli, ABasinMapOverTwoRanksEqualsOneProcess) {
+    // The basic set's bistability at Ω = 2.074 (Fig. 6b) over X_10 and V_10.
+    const std::string basins =
+        " basins --x X0.1:-1:1:0.25 --y V0.1:-1:1:0.5 --periods 200 --quiet --json ";
+    ASSERT_EQ(run(basins + path("one.json") + " --csv " + path("one.csv")).code, 0);
+    const Result two = runCommand(kMpirun + CHAINLAB_CLI + basins + path("two.json") + " --csv " +
+                                  path("two.csv"));
+    ASSERT_EQ(two.code, 0) << two.err;
+    EXPECT_EQ(read("two.csv"), read("one.csv"));
+    json a = json::parse(read("one.json")), b = json::parse(read("two.json"));
+    for (json* j : {&a, &b}) {
+        j->erase("wall_time_s");
+        j->erase("threads");
+    }
+    EXPECT_EQ(b, a);
+    EXPECT_GE(a["attractors"].size(), 2u);
+}
+
 TEST_F(MpiCli, ReproduceSharesItsMapsCells) {
     const std::string fig = " reproduce fig13 --coarse --no-png --out ";
     std::filesystem::create_directories(path("one"));
@@ -191,8 +219,8 @@ TEST_F(MpiCli, MergeNamesTheMissingOrDoubledShard) {
 }
 
 TEST_F(MpiCli, ALostRankEndsTheJobWithTheCellsDoneWritten) {
-    const Result r = interruptedMap([] {
-        const pid_t worker = rankProcess(1);
+    const Result r = interruptedMap([this] {
+        const pid_t worker = rankProcess(1, path("cut.json"));
         ASSERT_NE(worker, 0);
         kill(worker, SIGKILL);
     });
@@ -202,12 +230,12 @@ TEST_F(MpiCli, ALostRankEndsTheJobWithTheCellsDoneWritten) {
 }
 
 TEST_F(MpiCli, CtrlCEndsTheJobWithTheCellsDoneWritten) {
-    const Result r = interruptedMap([] {
-        const pid_t root = rankProcess(0);
+    const Result r = interruptedMap([this] {
+        const pid_t root = rankProcess(0, path("cut.json"));
         ASSERT_NE(root, 0);
         // What a terminal's Ctrl+C does to the foreground job: every process gets SIGINT.
         kill(root, SIGINT);
-        if (const pid_t worker = rankProcess(1); worker > 0) kill(worker, SIGINT);
+        if (const pid_t worker = rankProcess(1, path("cut.json")); worker > 0) kill(worker, SIGINT);
     });
     EXPECT_EQ(r.code, 130) << r.err;
     ASSERT_TRUE(std::filesystem::exists(path("cut.json"))) << r.err;

@@ -1,0 +1,38 @@
+// A basin map run in parts (the chunks of MPI ranks): each part runs some cells to their
+// verdicts (what each run settled on, attractor.hpp), and one place catalogues the verdicts of
+// every cell in cell order into the map, so that the map does not depend on how the cells were
+// shared. The verdicts and the definition travel as JSON, doubles exactly.
+#pragma once
+
+#include <cstddef>
+#include <vector>
+
+#include <nlohmann/json_fwd.hpp>
+
+#include "chainlab/basins.hpp"
+
+namespace chainlab {
+
+struct BasinCellVerdicts {
+    std::vector<RunAttractor> verdicts;  // one per cell asked for, in that order
+    std::vector<char> cancelled;         // 1 where the cell's run was cancelled
+};
+
+// The cells' runs (the definition must be valid), on the batch engine as runBasinMap runs them.
+BasinCellVerdicts runBasinCells(const BasinMapDefinition& definition,
+                                const std::vector<std::size_t>& cells,
+                                const BasinOptions& options = {});
+
+// The map from every cell's verdict, in cell order (cancelled: 1 for a cell not run).
+BasinMap basinMapFromVerdicts(const BasinMapDefinition& definition,
+                              const std::vector<RunAttractor>& verdicts,
+                              const std::vector<char>& cancelled, int threads);
+
+nlohmann::json runAttractorToJson(const RunAttractor& verdict);
+bool runAttractorFromJson(const nlohmann::json& json, RunAttractor& verdict);
+
+// The definition as basinMapToJson writes it ("scenario", "x", "y", "settings"), and back.
+nlohmann::json basinDefinitionToJson(const BasinMapDefinition& definition);
+Parsed<BasinMapDefinition> basinDefinitionFromJson(const nlohmann::json& json);
+
+}  // namespace chainlab

@@ -1,0 +1,139 @@
+#include "chainlab/basin_cells.hpp"
+
+#include <nlohmann/json.hpp>
+
+namespace chainlab {
+
+using nlohmann::json;
+
+BasinCellVerdicts runBasinCells(const BasinMapDefinition& definition,
+                                const std::vector<std::size_t>& cells,
+                                const BasinOptions& options) {
+    BasinCellVerdicts out;
+    out.verdicts.resize(cells.size());
+    out.cancelled.assign(cells.size(), 1);
+    const Scenario& base = definition.base;
+    std::vector<Scenario> scenarios;
+    scenarios.reserve(cells.size());
+    for (std::size_t c : cells) scenarios.push_back(basinCellScenario(definition, c));
+    std::vector<AttractorTracker> trackers(
+        cells.size(), AttractorTracker(base.size(), base.excitation.Omega, base.excitation.a0,
+                                       definition.settings));
+    BatchOptions batch;
+    batch.threads = options.threads;
+    batch.cancel = options.cancel;
+    batch.probe = [&trackers](std::size_t index, std::int64_t k, const double* state) {
+        return trackers[index].add(k, state);
+    };
+    if (options.onCell) {
+        batch.onResult = [&](std::size_t index, const BatchResult&, const BatchProgress& p) {
+            options.onCell(cells[index], p);
+        };
+    }
+    const std::vector<BatchResult> results = runBatch(scenarios, batch);
+    for (std::size_t k = 0; k < cells.size(); ++k) {
+        if (results[k].outcome.status == RunStatus::Cancelled) continue;
+        out.cancelled[k] = 0;
+        out.verdicts[k] = trackers[k].finish(results[k]);
+    }
+    return out;
+}
+
+BasinMap basinMapFromVerdicts(const BasinMapDefinition& definition,
+                              const std::vector<RunAttractor>& verdicts,
+                              const std::vector<char>& cancelled, int threads) {
+    BasinMap map;
+    map.definition = definition;
+    map.threads = threads;
+    const Scenario& base = definition.base;
+    AttractorCatalogue catalogue =
+        catalogueAttractors(verdicts, cancelled, base.size(), base.excitation.Omega,
+                            definition.settings.matchTolerance);
+    measureAttractorAmplitudes(catalogue.attractors, base, threads);
+    map.cells = std::move(catalogue.runIds);
+    map.attractors = std::move(catalogue.attractors);
+    map.settledAt.resize(verdicts.size());
+    for (std::size_t c = 0; c < verdicts.size(); ++c) map.settledAt[c] = verdicts[c].settledAt;
+    return map;
+}
+
+json runAttractorToJson(const RunAttractor& v) {
+    return {{"kind", attractorKindName(v.kind)},
+            {"period", v.period},
+            {"cycle", v.cycle},
+            {"scale", v.scale},
+            {"settled_at", v.settledAt},
+            {"detail", v.detail}};
+}
+
+bool runAttractorFromJson(const json& j, RunAttractor& v) {
+    if (!j.is_object()) return false;
+    const std::string kind = j.value("kind", std::string());
+    bool known = false;
+    for (AttractorKind k :
+         {AttractorKind::Periodic, AttractorKind::NotSettled, AttractorKind::Diverged}) {
+        if (kind == attractorKindName(k)) {
+            v.kind = k;
+            known = true;
+        }
+    }
+    if (!known || !j.contains("cycle") || !j["cycle"].is_array()) return false;
+    v.period = j.value("period", 0);
+    v.cycle = j["cycle"].get<std::vector<double>>();
+    v.scale = j.value("scale", 0.0);
+    v.settledAt = j.value("settled_at", std::int64_t{0});
+    v.detail = j.value("detail", std::string());
+    return true;
+}
+
+json basinDefinitionToJson(const BasinMapDefinition& d) {
+    return {{"scenario", scenarioToJson(d.base)},
+            {"x", {{"parameter", d.x.parameter}, {"values", d.x.values}}},
+            {"y", {{"parameter", d.y.parameter}, {"values", d.y.values}}},
+            {"settings", attractorSettingsToJson(d.settings)}};
+}
+
+Parsed<BasinMapDefinition> basinDefinitionFromJson(const json& j) {
+    Parsed<BasinMapDefinition> out;
+    if (!j.is_object()) {
+        out.problems.push_back({"definition", "must be an object"});
+        return out;
+    }
+    BasinMapDefinition d;
+    const Parsed<Scenario> scenario = scenarioFromJson(j.value("scenario", json::object()));
+    for (const Problem& p : scenario.problems) {
+        out.problems.push_back({"definition.scenario." + p.field, p.message});
+    }
+    if (scenario.value) d.base = *scenario.value;
+    for (const auto& [field, axis] : {std::pair<const char*, SweepAxis*>{"x", &d.x}, {"y", &d.y}}) {
+        const json a = j.value(field, json::object());
+        if (!a.is_object() || !a.value("parameter", json()).is_string() ||
+            !a.value("values", json()).is_array()) {
+            out.problems.push_back(
+                {std::string("definition.") + field, "needs \"parameter\" and \"values\""});
+            continue;
+        }
+        axis->parameter = a["parameter"].get<std::string>();
+        for (const json& v : a["values"]) {
+            if (v.is_number()) axis->values.push_back(v.get<double>());
+        }
+    }
+    const json s = j.value("settings", json::object());
+    AttractorSettings& t = d.settings;
+    t.maxPeriods = s.value("max_periods", t.maxPeriods);
+    t.checkEvery = s.value("check_every", t.checkEvery);
+    t.points = s.value("points", t.points);
+    t.maxCycle = s.value("max_cycle", t.maxCycle);
+    t.settleTolerance = s.value("settle_tolerance", t.settleTolerance);
+    t.matchTolerance = s.value("match_tolerance", t.matchTolerance);
+    t.divergenceBound = s.value("divergence_bound", t.divergenceBound);
+    if (out.problems.empty()) {
+        for (const Problem& p : validateBasinMap(d)) {
+            out.problems.push_back({"definition." + p.field, p.message});
+        }
+    }
+    if (out.problems.empty()) out.value = std::move(d);
+    return out;
+}
+
+}  // namespace chainlab
