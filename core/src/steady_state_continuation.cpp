@@ -28,7 +28,7 @@ ContinuationOptions slowFlowContinuationDefaults() {
     ContinuationOptions options;
     options.initialStep = 0.01;
     options.maxStep = 0.05;
-    options.maxStepRelative = 0.02;
+    options.maxStepRelative = 0.04;
     return options;
 }
 

@@ -42,7 +42,7 @@ struct SteadyStateBranch {
     double newtonIterationsPerPoint = 0.0;
 };
 
-// The engine's settings for slow-flow branches: steps up to 0.05 in (u, p), or 2 % of the
+// The engine's settings for slow-flow branches: steps up to 0.05 in (u, p), or 4 % of the
 // state's size on large branches (a chain's resonances bend over to amplitudes of tens).
 ContinuationOptions slowFlowContinuationDefaults();
 
