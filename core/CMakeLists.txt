@@ -26,6 +26,11 @@ add_library(chainlab_core
   src/steady_state_continuation.cpp
   src/flow_map.cpp
   src/periodic_orbit.cpp
+  src/shooting_segments.cpp
+  src/orbit_continuation.cpp
+  src/attractor.cpp
+  src/basins.cpp
+  src/multistability.cpp
 )
 add_library(chainlab::core ALIAS chainlab_core)
 target_include_directories(chainlab_core PUBLIC
