@@ -7,10 +7,12 @@
 #include <cmath>
 #include <cstdio>
 #include <iostream>
+#include <sstream>
 
 #include <nlohmann/json.hpp>
 
 #include "chainlab/io.hpp"
+#include "chainlab/orbit_continuation.hpp"
 #include "chainlab/steady_state_continuation.hpp"
 #include "chainlab/steady_states.hpp"
 #include "cli_common.hpp"
@@ -135,11 +137,21 @@ struct ContinueRequest {
     std::vector<std::size_t> drawn;  // oscillators in the PNG; empty: all
 };
 
+// What the figure draws of a branch: per point the parameter, the amplitude of each
+// oscillator and the stability.
+struct FigureBranch {
+    std::vector<double> parameter;
+    std::vector<std::vector<double>> amplitude;
+    std::vector<bool> stable;
+};
+
 #ifdef CHAINLAB_CLI_PLOTS
 // Each branch as pieces that are monotone in the parameter and of one stability: stable solid,
 // unstable dashed, one colour per oscillator (the plot draws each piece as a graph of p).
 bool writeContinuationFigure(const ContinueRequest& request,
-                             const SteadyStateContinuationResult& result, std::string& error) {
+                             const std::vector<FigureBranch>& branches, const std::string& xLabel,
+                             const std::string& amplitude, const std::string& title,
+                             std::string& error) {
     const FigureWriters* writers = figureWriters(&error);
     if (writers == nullptr) return false;
     const std::size_t n = request.scenario.size();
@@ -149,18 +161,16 @@ bool writeContinuationFigure(const ContinueRequest& request,
     }
     std::vector<ui::Curve> curves;
     std::vector<bool> labelled(n + 1, false);
-    for (const SteadyStateBranch& branch : result.branches) {
+    for (const FigureBranch& branch : branches) {
+        const std::size_t count = branch.parameter.size();
         for (std::size_t i : drawn) {
             std::size_t k = 0;
-            while (k + 1 < branch.points.size()) {
-                const bool stable = branch.points[k + 1].stable;
-                const double direction =
-                    branch.points[k + 1].parameter - branch.points[k].parameter;
+            while (k + 1 < count) {
+                const bool stable = branch.stable[k + 1];
+                const double direction = branch.parameter[k + 1] - branch.parameter[k];
                 std::size_t end = k + 1;
-                while (end + 1 < branch.points.size() && branch.points[end + 1].stable == stable &&
-                       (branch.points[end + 1].parameter - branch.points[end].parameter) *
-                               direction >=
-                           0) {
+                while (end + 1 < count && branch.stable[end + 1] == stable &&
+                       (branch.parameter[end + 1] - branch.parameter[end]) * direction >= 0) {
                     ++end;
                 }
                 ui::Curve curve;
@@ -168,12 +178,12 @@ bool writeContinuationFigure(const ContinueRequest& request,
                 curve.n = n;
                 curve.style = stable ? 0 : 1;
                 if (!labelled[i]) {
-                    curve.label = "a" + std::to_string(i);
+                    curve.label = amplitude + std::to_string(i);
                     labelled[i] = true;
                 }
                 for (std::size_t m = k; m <= end; ++m) {
-                    curve.x.push_back(branch.points[m].parameter);
-                    curve.y.push_back(branch.points[m].a[i - 1]);
+                    curve.x.push_back(branch.parameter[m]);
+                    curve.y.push_back(branch.amplitude[m][i - 1]);
                 }
                 if (direction < 0) {
                     std::reverse(curve.x.begin(), curve.x.end());
@@ -187,13 +197,13 @@ bool writeContinuationFigure(const ContinueRequest& request,
     ui::FigureOptions figure;
     figure.width = request.png->width;
     figure.height = request.png->height;
-    figure.title =
-        "Slow-flow steady states, n = " + std::to_string(n) + " (stable solid, unstable dashed)";
-    return writers->writeCurvesPng(curves, continuationParameterSymbol(result.parameter), "a_i",
-                                   figure, request.png->path, &error);
+    figure.title = title;
+    return writers->writeCurvesPng(curves, xLabel, amplitude + "_i", figure, request.png->path,
+                                   &error);
 }
 #else
-bool writeContinuationFigure(const ContinueRequest&, const SteadyStateContinuationResult&,
+bool writeContinuationFigure(const ContinueRequest&, const std::vector<FigureBranch>&,
+                             const std::string&, const std::string&, const std::string&,
                              std::string& error) {
     error = "PNG output needs the GUI build (CHAINLAB_BUILD_GUI=ON)";
     return false;
@@ -227,6 +237,12 @@ int continueSlowFlow(const Options& options, const ContinueRequest& request) {
         }
     }
     if (options.has("one-end")) settings.fromBothEnds = false;
+    for (const char* orbitOnly :
+         {"periods", "segments", "tolerance", "rtol", "atol", "threads", "state"}) {
+        if (options.has(orbitOnly)) {
+            problems.push_back({std::string("--") + orbitOnly, "belongs to --method orbit"});
+        }
+    }
     if (!problems.empty()) return reportProblems(problems);
     settings.continuation.cancel = &interruptFlag();
     const auto start = std::chrono::steady_clock::now();
@@ -247,8 +263,25 @@ int continueSlowFlow(const Options& options, const ContinueRequest& request) {
             return reportProblems({{"--json", error}});
         }
     }
-    if (request.png && !writeContinuationFigure(request, result, error)) {
-        return reportProblems({{"--png", error}});
+    if (request.png) {
+        std::vector<FigureBranch> branches;
+        for (const SteadyStateBranch& b : result.branches) {
+            FigureBranch f;
+            for (const SteadyStateBranchPoint& point : b.points) {
+                f.parameter.push_back(point.parameter);
+                f.amplitude.push_back(point.a);
+                f.stable.push_back(point.stable);
+            }
+            branches.push_back(std::move(f));
+        }
+        const std::string title =
+            "Slow-flow steady states, n = " + std::to_string(request.scenario.size()) +
+            " (stable solid, unstable dashed)";
+        if (!writeContinuationFigure(request, branches,
+                                     continuationParameterSymbol(result.parameter), "a", title,
+                                     error)) {
+            return reportProblems({{"--png", error}});
+        }
     }
     if (!options.has("quiet")) {
         std::printf(
@@ -273,12 +306,145 @@ int continueSlowFlow(const Options& options, const ContinueRequest& request) {
     return result.cancelled ? 130 : kExitOk;
 }
 
-// Periodic orbits of the full equations, continued by the same engine (orbit continuation):
-// not in this build yet.
-int continueOrbits(const Options&, const ContinueRequest&) {
-    return reportProblems({{"--method",
-                            "orbit continuation is not available yet in this build "
-                            "(use --method slowflow)"}});
+// The option's whole number in [lo, hi], or fallback when absent.
+int boundedOption(const Options& options, const std::string& name, long lo, long hi, int fallback,
+                  std::vector<Problem>& problems) {
+    const std::size_t before = problems.size();
+    const std::optional<long> v = options.integer(name, problems);
+    if (!v) return fallback;
+    if (*v < lo || *v > hi) {
+        problems.push_back({"--" + name, "must be between " + std::to_string(lo) + " and " +
+                                             std::to_string(hi) + " (is " + std::to_string(*v) +
+                                             ")"});
+    }
+    return problems.size() == before ? static_cast<int>(*v) : fallback;
+}
+
+// Periodic orbits of the full equations (core orbit_continuation.hpp), continued by the same
+// engine from the orbit shot at A: from --state, or from the scenario's run at A carried to a
+// period start.
+int continueOrbitBranch(const Options& options, const ContinueRequest& request) {
+    std::vector<Problem> problems;
+    OrbitContinuationSettings settings;
+    settings.parameter = request.parameter;
+    settings.from = request.from;
+    settings.to = request.to;
+    ShootingSettings& shooting = settings.shooting;
+    shooting.periods = boundedOption(options, "periods", 1, 1000, shooting.periods, problems);
+    shooting.segments = boundedOption(options, "segments", 1, 1000, shooting.segments, problems);
+    shooting.flow.threads = boundedOption(options, "threads", 0, 1024, 0, problems);
+    for (const auto& [name, target] :
+         {std::pair<const char*, double*>{"tolerance", &shooting.tolerance},
+          {"rtol", &shooting.flow.rtol},
+          {"atol", &shooting.flow.atol}}) {
+        if (const auto v = options.number(name, problems)) {
+            if (*v > 0.0 && *v < 1.0) {
+                *target = *v;
+            } else {
+                problems.push_back({std::string("--") + name, "must be between 0 and 1"});
+            }
+        }
+    }
+    if (const auto step = options.number("max-step", problems)) {
+        if (!(*step > 0)) {
+            problems.push_back({"--max-step", "must be positive"});
+        } else {
+            settings.continuation.maxStep = *step;
+            settings.continuation.initialStep = std::min(settings.continuation.initialStep, *step);
+        }
+    }
+    if (const auto points = options.integer("max-points", problems)) {
+        if (*points < 2 || *points > 10000000) {
+            problems.push_back({"--max-points", "must be 2..1e7"});
+        } else {
+            settings.continuation.maxPoints = static_cast<std::size_t>(*points);
+        }
+    }
+    for (const char* slowFlowOnly : {"max-branches", "random-starts", "seed", "one-end"}) {
+        if (options.has(slowFlowOnly)) {
+            problems.push_back({std::string("--") + slowFlowOnly,
+                                "belongs to --method slowflow (an orbit branch starts from one "
+                                "orbit)"});
+        }
+    }
+    std::vector<double> guess;
+    const std::size_t n = request.scenario.size();
+    if (options.has("state")) {
+        std::stringstream text(options.get("state"));
+        for (std::string item; std::getline(text, item, ',');) {
+            char* end = nullptr;
+            const double v = std::strtod(item.c_str(), &end);
+            if (item.empty() || end == item.c_str() || *end != '\0' || !std::isfinite(v)) {
+                problems.push_back({"--state", "'" + item + "' is not a number"});
+                break;
+            }
+            guess.push_back(v);
+        }
+        if (problems.empty() && guess.size() != 2 * n) {
+            problems.push_back({"--state", "needs 2n = " + std::to_string(2 * n) +
+                                               " values X1..Xn,V1..Vn (has " +
+                                               std::to_string(guess.size()) + ")"});
+        }
+    }
+    for (const Problem& p : validateOrbitContinuation(request.scenario, settings)) {
+        const std::string field = p.field == "parameter" ? "--param"
+                                  : p.field == "from"    ? "--from"
+                                  : p.field == "to"      ? "--to"
+                                                         : p.field;
+        problems.push_back({field, p.message});
+    }
+    if (!problems.empty()) return reportProblems(problems);
+    settings.continuation.cancel = &interruptFlag();
+    const auto start = std::chrono::steady_clock::now();
+    const OrbitContinuationResult result = continueOrbits(request.scenario, guess, settings);
+    const double wall = seconds(start);
+    std::string error;
+    if (options.has("csv") &&
+        !writeFileAtomically(options.get("csv"), orbitContinuationCsv(result), &error)) {
+        return reportProblems({{"--csv", error}});
+    }
+    if (options.has("json")) {
+        nlohmann::json j = orbitContinuationToJson(request.scenario, result);
+        if (!j.contains("scenario")) j["scenario"] = scenarioToJson(request.scenario);
+        j["wall_seconds"] = wall;
+        if (!writeFileAtomically(options.get("json"), j.dump(2) + "\n", &error)) {
+            return reportProblems({{"--json", error}});
+        }
+    }
+    if (request.png && !result.points.empty()) {
+        FigureBranch f;
+        for (const OrbitBranchPoint& point : result.points) {
+            f.parameter.push_back(point.parameter);
+            f.amplitude.push_back(point.amplitude);
+            f.stable.push_back(point.stable);
+        }
+        const std::string title = "Periodic orbits, n = " + std::to_string(n) + ", period " +
+                                  std::to_string(shooting.periods) +
+                                  " T (stable solid, unstable dashed)";
+        std::string symbol = result.parameter;
+        if (const auto p = parseSweepParameter(result.parameter)) symbol = sweepParameterSymbol(*p);
+        if (!writeContinuationFigure(request, {f}, symbol, "A", title, error)) {
+            return reportProblems({{"--png", error}});
+        }
+    }
+    if (!options.has("quiet")) {
+        std::printf(
+            "orbit continuation in %s from %.6g to %.6g, n = %zu, period %d T, %d segment%s: "
+            "%zu points, %.2f Newton iterations per point, %.3f s: %s\n",
+            result.parameter.c_str(), request.from, request.to, n, shooting.periods,
+            shooting.segments, shooting.segments == 1 ? "" : "s", result.points.size(),
+            result.newtonIterationsPerPoint(), wall, result.message.c_str());
+        for (const ContinuationEvent& e : result.branch.events) {
+            std::printf("  %-16s %s = %.8g\n", e.name.c_str(), result.parameter.c_str(),
+                        e.parameter);
+        }
+    }
+    if (result.branch.status == ContinuationStatus::Cancelled) return 130;
+    if (!result.ok && result.points.empty()) {
+        std::cerr << "chainlab-cli: failed: " << result.message << "\n";
+        return kExitSolverFailed;
+    }
+    return kExitOk;
 }
 
 }  // namespace
@@ -290,6 +456,10 @@ int continueCommand(const Arguments& args) {
     std::vector<std::string> valued{"param",        "from",          "to",       "method",
                                     "csv",          "json",          "max-step", "max-points",
                                     "max-branches", "random-starts", "seed",     "oscillators"};
+    // --method orbit's shooting and start
+    for (const char* o : {"periods", "segments", "tolerance", "rtol", "atol", "threads", "state"}) {
+        valued.push_back(o);
+    }
     valued.insert(valued.end(), pngOptions().begin(), pngOptions().end());
     int code = kExitOk;
     if (!parseOrReport(options, args, withScenarioOptions(valued), {"quiet", "one-end"}, code)) {
@@ -324,7 +494,7 @@ int continueCommand(const Arguments& args) {
     request.from = *from;
     request.to = *to;
     return method == ContinuationMethod::SlowFlow ? continueSlowFlow(options, request)
-                                                  : continueOrbits(options, request);
+                                                  : continueOrbitBranch(options, request);
 }
 
 }  // namespace chainlab::cli

@@ -116,7 +116,11 @@ TEST_F(ContinueCli, BadInputIsNamedAndNothingWritten) {
         {"--param mu --from 0 --to 0.1", "no friction term"},
         {"--param n --from 1 --to 4", "not a parameter"},
         {"--param Omega --from 1 --to 2 --method shooting", "--method"},
-        {"--param Omega --from 1 --to 2 --method orbit", "not available yet"},
+        {"--param beta_left.1 --from 0.1 --to 0.2 --method orbit", "--param"},
+        {"--param Omega --from 1 --to 2 --method orbit --one-end", "belongs to --method slowflow"},
+        {"--param Omega --from 1 --to 2 --method orbit --segments 0", "--segments"},
+        {"--param Omega --from 1 --to 2 --method orbit --state 1,2", "needs 2n = 6"},
+        {"--param Omega --from 1 --to 2 --periods 2", "belongs to --method orbit"},
         {"--param Omega --from 1 --to 2 --max-step 0", "--max-step"},
         {"--param Omega --from -1 --to 2", "excitation.Omega"},
         {"--param Omega --from 1 --to 2 --set friction.enabled=true", "friction.enabled"},
@@ -130,10 +134,35 @@ TEST_F(ContinueCli, BadInputIsNamedAndNothingWritten) {
     EXPECT_EQ(files(), 0u);
 }
 
+// --method orbit: the Duffing oscillator's periodic orbits shot and continued over its
+// bistable band; the folds within 2 % of the harmonic-balance ones (the slow flow's, to 1e-7),
+// the CSV one row a point of the JSON.
+TEST_F(ContinueCli, OrbitMethodFindsTheDuffingFoldsNearTheHarmonicBalance) {
+    chainlab::Scenario duffing = chainlab::oneOscillatorScenario(1.0, 1.0, 0.05, 0.03, 1.0);
+    duffing.initialX = {0.0};
+    duffing.run.tauEnd = 600;  // the run at Ω = 1 only guesses the first orbit
+    ASSERT_TRUE(chainlab::writeFileAtomically(path("duffing.in"),
+                                              chainlab::scenarioToJson(duffing).dump()));
+    const Result r = run("continue --scenario " + path("duffing.in") +
+                         " --method orbit --param Omega --from 1.0 --to 1.25 --csv " +
+                         path("o.csv") + " --json " + path("o.json"));
+    ASSERT_EQ(r.code, 0) << r.err;
+    const json j = json::parse(read("o.json"));
+    EXPECT_EQ(j["method"], "orbit");
+    ASSERT_EQ(j["events"].size(), 2u);
+    EXPECT_EQ(j["events"][0]["type"], "fold");
+    EXPECT_NEAR(j["events"][0]["parameter"].get<double>(), 1.1718, 0.02 * 1.1718);
+    EXPECT_NEAR(j["events"][1]["parameter"].get<double>(), 1.0823, 0.02 * 1.0823);
+    ASSERT_EQ(j["branches"].size(), 1u);
+    EXPECT_EQ(lines(read("o.csv")).size(), j["branches"][0]["points"].size() + 1);
+    EXPECT_EQ(j["scenario"]["run"]["tau_end"].get<double>(), 600.0);
+}
+
 TEST_F(ContinueCli, HelpNamesTheMethodsAndOutputs) {
     const Result r = run("continue --help");
     EXPECT_EQ(r.code, 0);
     EXPECT_NE(r.out.find("--method slowflow"), std::string::npos);
+    EXPECT_NE(r.out.find("--method orbit"), std::string::npos);
     EXPECT_NE(r.out.find("--png"), std::string::npos);
     EXPECT_NE(run("steady --help").out.find("eigenvalues"), std::string::npos);
 }
