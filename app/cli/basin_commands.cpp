@@ -25,8 +25,17 @@ namespace chainlab::cli {
 namespace {
 
 std::vector<std::string> attractorOptions() {
-    return {"periods",         "check-every",      "points", "max-cycle", "settle-tolerance",
-            "match-tolerance", "divergence-bound", "csv",    "json",      "threads"};
+    return {"periods",
+            "check-every",
+            "points",
+            "max-cycle",
+            "settle-tolerance",
+            "match-tolerance",
+            "divergence-bound",
+            "extrapolation-tolerance",
+            "csv",
+            "json",
+            "threads"};
 }
 
 // --periods, --check-every, --points, --max-cycle and the tolerances into the settings; their
@@ -48,6 +57,7 @@ void readAttractorOptions(const Options& options, AttractorSettings& s,
     number("settle-tolerance", s.settleTolerance);
     number("match-tolerance", s.matchTolerance);
     number("divergence-bound", s.divergenceBound);
+    number("extrapolation-tolerance", s.extrapolationTolerance);
 }
 
 // The core's field names as the options that set them.
@@ -62,6 +72,7 @@ Problem asOption(const Problem& p) {
         {"settle_tolerance", "--settle-tolerance"},
         {"match_tolerance", "--match-tolerance"},
         {"divergence_bound", "--divergence-bound"},
+        {"extrapolation_tolerance", "--extrapolation-tolerance"},
         {"starts", "--starts"},
         {"box_x", "--box-x"},
         {"box_v", "--box-v"}};

@@ -4,6 +4,8 @@
 #include <cmath>
 #include <limits>
 
+#include <Eigen/Dense>
+
 namespace chainlab {
 
 std::vector<Problem> validateAttractorSettings(const AttractorSettings& s) {
@@ -30,6 +32,9 @@ std::vector<Problem> validateAttractorSettings(const AttractorSettings& s) {
     if (!(s.divergenceBound > 0.0) || !std::isfinite(s.divergenceBound)) {
         problems.push_back({"divergence_bound", "must be a positive number"});
     }
+    if (!(s.extrapolationTolerance >= 0.0 && s.extrapolationTolerance < 1.0)) {
+        problems.push_back({"extrapolation_tolerance", "must be in [0, 1) (0: off)"});
+    }
     return problems;
 }
 
@@ -53,6 +58,9 @@ bool AttractorTracker::add(std::int64_t k, const double* state) {
     if (k <= last_) {  // the run started over
         decided_ = false;
         verdict_ = RunAttractor();
+        extrapolated_.clear();
+        extrapolatedAt_ = 0;
+        agreements_ = 0;
     }
     last_ = k;
     if (decided_) return true;
@@ -103,13 +111,101 @@ bool AttractorTracker::classifyLast() {
     if (c.kind != ResponseKind::Periodic) {
         verdict_.kind = AttractorKind::NotSettled;
         verdict_.detail = responseKindName(c.kind);
-        return false;
+        return settings_.extrapolationTolerance > 0.0 && extrapolate(ordered, c.scale);
     }
     verdict_.kind = AttractorKind::Periodic;
     verdict_.period = c.period;
     verdict_.detail.clear();
     const auto p = static_cast<std::size_t>(c.period);
     verdict_.cycle.assign(ordered.end() - static_cast<std::ptrdiff_t>(p * width), ordered.end());
+    return true;
+}
+
+namespace {
+
+// Minimal polynomial extrapolation (Cabay & Jackson; Sidi): for points z_k of a linear
+// contraction z_{k+1} − z* = J (z_k − z*), the differences u_k = z_{k+1} − z_k obey
+// Σ_j c_j u_{k+j} = 0 with the coefficients of J's minimal polynomial (c_m = 1), and
+// z* = Σ_j c_j z_{k+j} / Σ_j c_j. The c_j by least squares over `rows` shifts; m ≤ 2n modes.
+bool minimalPolynomialExtrapolation(const std::vector<double>& points, std::size_t width,
+                                    std::vector<double>& limit) {
+    const std::size_t count = points.size() / width;
+    const std::size_t m = std::min<std::size_t>(width, 6);
+    const std::size_t rows = std::max<std::size_t>(m, 4);
+    if (count < m + rows + 1) return false;
+    const std::size_t first = count - (m + rows + 1);  // the oldest point used
+    const auto z = [&](std::size_t k, std::size_t i) { return points[(first + k) * width + i]; };
+    Eigen::MatrixXd A(static_cast<Eigen::Index>(rows * width), static_cast<Eigen::Index>(m));
+    Eigen::VectorXd b(static_cast<Eigen::Index>(rows * width));
+    for (std::size_t r = 0; r < rows; ++r) {
+        for (std::size_t i = 0; i < width; ++i) {
+            const auto row = static_cast<Eigen::Index>(r * width + i);
+            for (std::size_t j = 0; j < m; ++j) {
+                A(row, static_cast<Eigen::Index>(j)) = z(r + j + 1, i) - z(r + j, i);
+            }
+            b(row) = -(z(r + m + 1, i) - z(r + m, i));
+        }
+    }
+    const Eigen::VectorXd c = A.colPivHouseholderQr().solve(b);
+    double sum = 1.0;
+    for (Eigen::Index j = 0; j < c.size(); ++j) sum += c(j);
+    if (!std::isfinite(sum) || std::fabs(sum) < 1e-12) return false;
+    // The last m + 1 points, weighted.
+    limit.assign(width, 0.0);
+    for (std::size_t j = 0; j <= m; ++j) {
+        const double w = (j < m ? c(static_cast<Eigen::Index>(j)) : 1.0) / sum;
+        for (std::size_t i = 0; i < width; ++i) limit[i] += w * z(rows + j, i);
+    }
+    for (double v : limit) {
+        if (!std::isfinite(v)) return false;
+    }
+    return true;
+}
+
+}  // namespace
+
+// Over the classified points, the last third's distance from the extrapolated fixed point is
+// at most this fraction of the first third's.
+constexpr double kClosingFactor = 0.9;
+
+// The extrapolated fixed point agreeing with the last two checks' within the tolerance:
+// settled on it (period 1).
+bool AttractorTracker::extrapolate(const std::vector<double>& ordered, double scale) {
+    if (last_ == extrapolatedAt_) return false;  // this check was counted
+    std::vector<double> limit;
+    if (!minimalPolynomialExtrapolation(ordered, 2 * n_, limit)) {
+        agreements_ = 0;
+        extrapolated_.clear();
+        return false;
+    }
+    double moved = extrapolated_.empty() ? INFINITY : 0.0;
+    for (std::size_t i = 0; i < n_ && !extrapolated_.empty(); ++i) {
+        moved = std::max(moved, std::fabs(limit[i] - extrapolated_[i]));
+        moved = std::max(moved, std::fabs(limit[n_ + i] - extrapolated_[n_ + i]) / Omega_);
+    }
+    // The points must close in on it: around a torus (quasi-periodic) or a centre the
+    // extrapolation also finds a fixed point, but the points keep their distance.
+    const std::size_t count = ordered.size() / (2 * n_), third = count / 3;
+    double early = 0.0, late = 0.0;
+    for (std::size_t j = 0; j < count; ++j) {
+        double d = 0.0;
+        for (std::size_t i = 0; i < n_; ++i) {
+            d = std::max(d, std::fabs(ordered[j * 2 * n_ + i] - limit[i]));
+            d = std::max(d, std::fabs(ordered[j * 2 * n_ + n_ + i] - limit[n_ + i]) / Omega_);
+        }
+        if (j < third) early += d;
+        if (j >= count - third) late += d;
+    }
+    const bool closing = late <= kClosingFactor * early;
+    agreements_ =
+        closing && moved <= settings_.extrapolationTolerance * scale ? agreements_ + 1 : 0;
+    extrapolated_ = limit;
+    extrapolatedAt_ = last_;
+    if (agreements_ < 2) return false;
+    verdict_.kind = AttractorKind::Periodic;
+    verdict_.period = 1;
+    verdict_.cycle = limit;
+    verdict_.detail = "extrapolated";
     return true;
 }
 

@@ -184,7 +184,8 @@ json attractorSettingsToJson(const AttractorSettings& s) {
             {"max_cycle", s.maxCycle},
             {"settle_tolerance", s.settleTolerance},
             {"match_tolerance", s.matchTolerance},
-            {"divergence_bound", s.divergenceBound}};
+            {"divergence_bound", s.divergenceBound},
+            {"extrapolation_tolerance", s.extrapolationTolerance}};
 }
 
 json attractorToJson(const Attractor& a, std::size_t n) {

@@ -109,7 +109,9 @@ TEST(LinearChainBasins, OneAttractorEverywhereTheComplexSteadyState) {
 TEST(BasicSetBasins, Fig6bInitialStatesLandInDifferentBasins) {
     BasinMapDefinition d;
     d.base = basicScenario(3);
-    d.settings.maxPeriods = 2000;  // γ = 0.02: the slowest free mode decays over ~1000 periods
+    // γ = 0.02: the slowest free mode decays over ~1000 periods; settled by the points alone.
+    d.settings.maxPeriods = 2000;
+    d.settings.extrapolationTolerance = 0.0;
     d.x = {"X0", {0.25, 0.5}};
     d.y = {"V0", {0.0}};
     const BasinMap map = runBasinMap(d);
@@ -120,6 +122,38 @@ TEST(BasicSetBasins, Fig6bInitialStatesLandInDifferentBasins) {
     EXPECT_TRUE(map.onBoundary(0));
     EXPECT_NEAR(map.attractor(map.cells[0])->harmonicAmplitude.at(2), 0.247, 0.003);
     EXPECT_NEAR(map.attractor(map.cells[1])->harmonicAmplitude.at(2), 0.968, 0.003);
+}
+
+// Within the 300 periods of the default the points have not settled, but their extrapolated
+// fixed points have: the same two attractors, to the extrapolation's accuracy.
+TEST(BasicSetBasins, Fig6bStatesIdentifiedByExtrapolationWithin300Periods) {
+    BasinMapDefinition d;
+    d.base = basicScenario(3);
+    d.x = {"X0", {0.25, 0.5}};
+    d.y = {"V0", {0.0}};
+    const BasinMap map = runBasinMap(d);
+    ASSERT_GE(map.cells[0], 0);
+    ASSERT_GE(map.cells[1], 0);
+    EXPECT_NE(map.cells[0], map.cells[1]);
+    EXPECT_LE(map.settledAt[0], 300);
+    EXPECT_LE(map.settledAt[1], 300);
+    // The strict values above: X3 at 0.2487 and 0.9677.
+    EXPECT_NEAR(map.attractor(map.cells[0])->harmonicAmplitude.at(2), 0.2487, 2e-3);
+    EXPECT_NEAR(map.attractor(map.cells[1])->harmonicAmplitude.at(2), 0.9677, 2e-3);
+}
+
+// An undamped linear oscillator forced off resonance never settles: its section points circle
+// the forced response's point for ever (a torus). Extrapolation finds that centre, but the
+// points do not close in on it, so the run stays not settled.
+TEST(BasinMapRun, AnUndampedTorusIsNotExtrapolatedToAFixedPoint) {
+    BasinMapDefinition d;
+    d.base = oneOscillatorScenario(1.0, 0.0, 0.0, 0.03, 1.3);
+    d.settings.maxPeriods = 200;
+    d.x = {"X0.1", {0.5}};
+    d.y = {"V0.1", {0.0}};
+    const BasinMap map = runBasinMap(d);
+    EXPECT_EQ(map.cells[0], kNotSettledId);
+    EXPECT_EQ(map.settledAt[0], 200);
 }
 
 TEST(BasinMapRun, TheMapDoesNotDependOnTheThreadCount) {

@@ -37,10 +37,20 @@ struct AttractorSettings {
     // |X_i| or |V_i|/Ω above this: diverged (a blow-up is cut short rather than integrated
     // into the solver's failure).
     double divergenceBound = 1e4;
+    // > 0: a run still converging onto a fixed point of the section (period 1) is settled once
+    // the fixed point extrapolated from its last points (minimal polynomial extrapolation, exact
+    // for a linear contraction) moves by less than this × A between three checks in a row while
+    // the points close in on it (the last third of them at most 0.9 times as far as the first);
+    // the extrapolated point is its attractor. Lightly damped chains then stop long before their
+    // slowest free mode has decayed (the basic set from X_i0 = 0.5: 160 periods instead of
+    // 1150); the point is only as good as the extrapolation (a few times this tolerance), so
+    // keep it well below matchTolerance. 0: off.
+    double extrapolationTolerance = 1e-3;
 };
 
 // Every problem of the settings by option name ("max_periods", "check_every", "points",
-// "max_cycle", "settle_tolerance", "match_tolerance", "divergence_bound").
+// "max_cycle", "settle_tolerance", "match_tolerance", "divergence_bound",
+// "extrapolation_tolerance").
 std::vector<Problem> validateAttractorSettings(const AttractorSettings& settings);
 
 enum class AttractorKind { Periodic, NotSettled, Diverged };
@@ -71,6 +81,7 @@ class AttractorTracker {
 
   private:
     bool classifyLast();
+    bool extrapolate(const std::vector<double>& ordered, double scale);
     std::size_t n_ = 0;
     double Omega_ = 1.0, a0_ = 0.0;
     AttractorSettings settings_;
@@ -78,6 +89,9 @@ class AttractorTracker {
     std::int64_t last_ = 0;     // the last k added
     RunAttractor verdict_;
     bool decided_ = false;
+    std::vector<double> extrapolated_;  // the fixed point extrapolated at the last check
+    std::int64_t extrapolatedAt_ = 0;
+    int agreements_ = 0;  // checks in a row whose extrapolations agreed
 };
 
 // The scenario of an attractor run: τ_end = maxPeriods T, the analysis window one period (the
