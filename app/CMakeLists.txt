@@ -6,6 +6,7 @@ add_executable(chainlab-cli
   cli/reproduce_commands.cpp
   cli/section_commands.cpp
   cli/analysis_commands.cpp
+  cli/spacetime_commands.cpp
   cli/figure_output.cpp
 )
 target_link_libraries(chainlab-cli PRIVATE chainlab::core)
@@ -16,7 +17,8 @@ target_compile_definitions(chainlab-cli PRIVATE CHAINLAB_VERSION="${PROJECT_VERS
 # the CLI itself links no Qt.
 if(TARGET chainlab_sweepui)
   add_library(chainlab_figures MODULE cli/figure_plugin.cpp)
-  target_link_libraries(chainlab_figures PRIVATE chainlab_sweepui chainlab_bifurcationui)
+  target_link_libraries(chainlab_figures PRIVATE chainlab_sweepui chainlab_bifurcationui
+                                                 chainlab_spacetimeui)
   target_compile_options(chainlab_figures PRIVATE ${CHAINLAB_WARNINGS})
   set_target_properties(chainlab_figures PROPERTIES
     PREFIX "" OUTPUT_NAME chainlab-figures CXX_VISIBILITY_PRESET hidden
@@ -26,7 +28,8 @@ if(TARGET chainlab_sweepui)
        ${CMAKE_INSTALL_FULL_LIBDIR}/chainlab/${figures_file})
   target_sources(chainlab-cli PRIVATE cli/figure_writers.cpp)
   target_include_directories(chainlab-cli PRIVATE ${PROJECT_SOURCE_DIR}/ui/sweep
-                                                 ${PROJECT_SOURCE_DIR}/ui/bifurcation)
+                                                 ${PROJECT_SOURCE_DIR}/ui/bifurcation
+                                                 ${PROJECT_SOURCE_DIR}/ui/spacetime)
   target_compile_definitions(chainlab-cli PRIVATE CHAINLAB_CLI_PLOTS=1
     CHAINLAB_FIGURES_PLUGIN_NAME="${figures_file}"
     CHAINLAB_FIGURES_PLUGIN_INSTALLED="${figures_installed}")

@@ -19,6 +19,9 @@ add_library(chainlab_core
   src/lyapunov.cpp
   src/lyapunov_continuation.cpp
   src/spectrum.cpp
+  src/transmission.cpp
+  src/hdf5_output.cpp
+  src/spacetime.cpp
 )
 add_library(chainlab::core ALIAS chainlab_core)
 target_include_directories(chainlab_core PUBLIC
@@ -34,4 +37,19 @@ target_compile_definitions(chainlab_core PRIVATE
 set_target_properties(chainlab_core PROPERTIES POSITION_INDEPENDENT_CODE ON)
 if(NOT CHAINLAB_LANE_CLONES)
   target_compile_definitions(chainlab_core PRIVATE CHAINLAB_NO_LANE_CLONES)
+endif()
+
+# HDF5 output (hdf5_output.hpp): Debian's serial libhdf5 (hdf5.pc may point at the MPI build),
+# on when found; without it the writers report kNoHdf5Message.
+pkg_check_modules(CHAINLAB_HDF5_LIB QUIET IMPORTED_TARGET GLOBAL hdf5-serial)
+if(NOT CHAINLAB_HDF5_LIB_FOUND)
+  pkg_check_modules(CHAINLAB_HDF5_LIB QUIET IMPORTED_TARGET GLOBAL hdf5)
+endif()
+option(CHAINLAB_HDF5 "HDF5 output of traces and sweeps (--h5, libhdf5)" ${CHAINLAB_HDF5_LIB_FOUND})
+if(CHAINLAB_HDF5)
+  if(NOT CHAINLAB_HDF5_LIB_FOUND)
+    message(FATAL_ERROR "CHAINLAB_HDF5=ON needs libhdf5-dev (packaging/setup-debian.sh installs it)")
+  endif()
+  target_link_libraries(chainlab_core PRIVATE PkgConfig::CHAINLAB_HDF5_LIB)
+  target_compile_definitions(chainlab_core PRIVATE CHAINLAB_HAVE_HDF5=1)
 endif()

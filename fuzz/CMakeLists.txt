@@ -19,7 +19,7 @@ endif()
 set(core_src ${PROJECT_SOURCE_DIR}/core/src)
 add_executable(scenario_fuzzer scenario_fuzzer.cpp parser_link_stubs.cpp ${core_src}/io.cpp
                                ${core_src}/model.cpp ${core_src}/predictions.cpp
-                               ${core_src}/response.cpp)
+                               ${core_src}/response.cpp ${core_src}/transmission.cpp)
 target_include_directories(scenario_fuzzer PRIVATE ${PROJECT_SOURCE_DIR}/core/include)
 target_link_libraries(scenario_fuzzer PRIVATE Eigen3::Eigen Boost::headers
                                               nlohmann_json::nlohmann_json)

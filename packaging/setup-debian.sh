@@ -7,12 +7,12 @@ packages=(
   # toolchain
   build-essential cmake ninja-build pkg-config git clang clang-tidy clang-format libclang-rt-14-dev
   # core
-  libeigen3-dev libboost-dev nlohmann-json3-dev libomp-dev libfftw3-dev
+  libeigen3-dev libboost-dev nlohmann-json3-dev libomp-dev libfftw3-dev libhdf5-dev
   # GUI and rendering
   qt6-base-dev qt6-base-dev-tools libqt6opengl6-dev qt6-svg-dev libqcustomplot-dev libqcustomplot2.1-qt6
   libgl-dev libegl-dev libegl-mesa0 libosmesa6-dev libglx-mesa0 libgl1-mesa-dri fonts-dejavu-core
   # Python module and its tests
-  pybind11-dev python3-dev python3-numpy python3-pytest
+  pybind11-dev python3-dev python3-numpy python3-pytest python3-h5py
   # tests and benchmarks
   libgtest-dev libgmock-dev libbenchmark-dev libgsl-dev libsundials-dev xvfb xauth desktop-file-utils appstream help2man
   file dpkg-dev

@@ -22,7 +22,7 @@ target_link_libraries(chainlab_palette PUBLIC Qt6::Gui)
 target_compile_options(chainlab_palette PRIVATE ${CHAINLAB_WARNINGS})
 set_target_properties(chainlab_palette PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
-foreach(sub chainview sweep bifurcation lyapunov)
+foreach(sub chainview sweep bifurcation lyapunov spacetime)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${sub}/CMakeLists.txt)
     add_subdirectory(${sub})
   endif()
@@ -41,6 +41,7 @@ add_library(chainlab_ui STATIC
   CorrelationPlot.cpp CorrelationPlot.hpp
   SectionPlot.cpp SectionPlot.hpp OscillatorBox.hpp
   SpectrumPlot.cpp SpectrumPlot.hpp
+  SpaceTimePlot.cpp SpaceTimePlot.hpp
   ResponseStatus.cpp ResponseStatus.hpp
   SlowFlowPlot.cpp SlowFlowPlot.hpp
   ModesPlot.cpp ModesPlot.hpp
@@ -69,7 +70,8 @@ qt_add_resources(chainlab_ui chainlab_docs PREFIX /docs BASE ${PROJECT_SOURCE_DI
 target_include_directories(chainlab_ui PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>)
 target_link_libraries(chainlab_ui PUBLIC chainlab::core chainlab_palette Qt6::Widgets
                                          Qt6::PrintSupport Qt6::Svg QCustomPlotQt6::QCustomPlotQt6)
-foreach(lib chainlab_chainview chainlab_sweepui chainlab_bifurcationui chainlab_lyapunovui)
+foreach(lib chainlab_chainview chainlab_sweepui chainlab_bifurcationui chainlab_lyapunovui
+            chainlab_spacetimeui)
   if(TARGET ${lib})
     target_link_libraries(chainlab_ui PUBLIC ${lib})
   endif()

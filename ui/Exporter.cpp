@@ -35,7 +35,7 @@ bool exportFigures(const QString& directory, const std::vector<PlotBase*>& plots
         return false;
     }
     for (PlotBase* plot : plots) {
-        const QString base = plot->title().toLower().replace(' ', '-');
+        const QString base = plot->title().toLower().replace(' ', '-').replace(QChar(0x2013), '-');
         for (const char* suffix : {"png", "pdf", "svg"}) {
             const QString path = dir.filePath(base + '.' + QLatin1String(suffix));
             if (!plot->exportTo(path, error)) return false;

@@ -30,6 +30,7 @@
 #include "ResponseStatus.hpp"
 #include "SectionPlot.hpp"
 #include "SlowFlowPlot.hpp"
+#include "SpaceTimePlot.hpp"
 #include "SpectrumPlot.hpp"
 #include "TimeSeriesPlot.hpp"
 #include "WindowSize.hpp"
@@ -190,13 +191,16 @@ void MainWindow::buildDocks() {
     auto* section = new SectionPlot;
     section->follow(controller_);
     auto* spectrum = new SpectrumPlot;
-    plots_ = {timeSeries_, phase_, correlation_, slowFlow_, modes_, section, spectrum};
+    auto* spaceTime = new SpaceTimePlot;
+    spaceTime->follow(controller_);
+    plots_ = {timeSeries_, phase_, correlation_, slowFlow_, modes_, section, spectrum, spaceTime};
     const QStringList names = {QStringLiteral("TimeSeriesDock"),  QStringLiteral("PhaseDock"),
                                QStringLiteral("CorrelationDock"), QStringLiteral("SlowFlowDock"),
                                QStringLiteral("ModesDock"),       QStringLiteral("SectionDock"),
-                               QStringLiteral("SpectrumDock")};
-    // Tab order: the section after the phase portrait, the spectrum after the correlation.
-    const std::vector<std::size_t> tabOrder = {0, 1, 5, 2, 6, 3, 4};
+                               QStringLiteral("SpectrumDock"),    QStringLiteral("SpaceTimeDock")};
+    // Tab order: the section after the phase portrait, the spectrum after the correlation, the
+    // space–time view last.
+    const std::vector<std::size_t> tabOrder = {0, 1, 5, 2, 6, 3, 4, 7};
     plotDocks_.assign(plots_.size(), nullptr);
     for (std::size_t k : tabOrder) {
         PlotBase* plot = plots_[k];
@@ -208,6 +212,7 @@ void MainWindow::buildDocks() {
         if (plot == phase_) row->addWidget(phase_->controls());
         if (plot == section) row->addWidget(section->controls());
         if (plot == spectrum) row->addWidget(spectrum->controls());
+        if (plot == spaceTime) row->addWidget(spaceTime->controls());
         row->addStretch();
         auto* reset = new QPushButton(tr("Reset view"));
         reset->setToolTip(tr("Back to automatic ranges (or double-click the plot)"));

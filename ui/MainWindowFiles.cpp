@@ -353,10 +353,10 @@ void MainWindow::exportPlotDialog() {
     for (PlotBase* p : plots_)
         if (p->isVisible()) current = p;
     if (!current) return;
-    const QString path =
-        QFileDialog::getSaveFileName(this, tr("Export %1").arg(current->title()),
-                                     current->title().toLower().replace(' ', '-') + ".png",
-                                     tr("PNG (*.png);;PDF (*.pdf);;SVG (*.svg)"));
+    const QString path = QFileDialog::getSaveFileName(
+        this, tr("Export %1").arg(current->title()),
+        current->title().toLower().replace(' ', '-').replace(QChar(0x2013), '-') + ".png",
+        tr("PNG (*.png);;PDF (*.pdf);;SVG (*.svg)"));
     if (path.isEmpty()) return;
     QString error;
     if (!current->exportTo(path, &error)) QMessageBox::warning(this, tr("Export"), error);

@@ -14,6 +14,7 @@ namespace chainlab::ui {
 namespace {
 constexpr int kResponsePoints = 600;
 constexpr std::size_t kMaxShown = 12;
+constexpr std::size_t kMaxModeLines = 200;
 
 bool sameChain(const Chain& a, const Chain& b) {
     return a.alphaLeft == b.alphaLeft && a.alphaRight == b.alphaRight && a.betaLeft == b.betaLeft &&
@@ -47,25 +48,44 @@ void ModesPlot::refresh(const PlotContext& context) {
     lastContext_.analysis.reset();
     const Chain chain = context.scenario->buildChain();
     const double a0 = context.excitation.a0;
-    if (!busy_ && (!sameChain(chain, requestedChain_) || a0 != requestedA0)) {
+    std::vector<std::size_t> oscillators = context.chosen;
+    if (oscillators.size() > kMaxShown) oscillators.resize(kMaxShown);
+    if (!busy_ && (!sameChain(chain, requestedChain_) || a0 != requestedA0 ||
+                   oscillators != requestedOscillators_)) {
         requestedChain_ = chain;
         requestedA0 = a0;
+        requestedOscillators_ = oscillators;
         busy_ = true;
         ModesPlot* self = this;  // the destructor waits for the pool
-        pool_.start([self, chain, a0] {
+        pool_.start([self, chain, a0, oscillators] {
             lowerThreadPriority(BackgroundWork::Auxiliary);
             auto c = std::make_shared<Computed>();
             c->chain = chain;
             c->a0 = a0;
-            c->modes = naturalModes(chain);
-            const double top = c->modes.frequencies.empty() ? 2.0 : c->modes.frequencies.back();
+            c->oscillators = oscillators;
+            // Frequencies alone (no n × n shapes); a long chain's lines fill the band, so only
+            // every few modes and both edges, by Sturm bisection (O(n) each, not the O(n²) of
+            // all of them).
+            const std::size_t n = chain.size();
+            if (n <= kMaxModeLines) {
+                c->frequencies = naturalFrequencies(chain);
+            } else {
+                const std::size_t every = (n + kMaxModeLines - 1) / kMaxModeLines;
+                for (std::size_t k = 1; k <= n; k += every)
+                    c->frequencies.push_back(naturalFrequency(chain, k));
+                c->frequencies.push_back(naturalFrequency(chain, n));
+                // A chain whose links the bisection cannot take: all of them.
+                if (!std::isfinite(c->frequencies.front()))
+                    c->frequencies = naturalFrequencies(chain);
+            }
+            const double top = c->frequencies.empty() ? 2.0 : c->frequencies.back();
             const std::vector<double> predictions = antiPhasePredictions(chain, a0);
             const double prediction =
                 predictions.empty() ? top
                                     : *std::max_element(predictions.begin(), predictions.end());
             const double to = 1.25 * std::max(top, prediction);
             c->response = linearResponseCurve(chain, std::max(a0, 1e-12), to / kResponsePoints, to,
-                                              kResponsePoints);
+                                              kResponsePoints, oscillators);
             QMetaObject::invokeMethod(
                 self, [self, c] { self->computed(c); }, Qt::QueuedConnection);
         });
@@ -76,7 +96,9 @@ void ModesPlot::refresh(const PlotContext& context) {
 void ModesPlot::computed(std::shared_ptr<const Computed> result) {
     busy_ = false;
     current_ = std::move(result);
-    redraw(lastContext_);
+    // The oscillators chosen meanwhile are asked for now.
+    const PlotContext context = lastContext_;
+    refresh(context);
 }
 
 void ModesPlot::redraw(const PlotContext& context) {
@@ -99,11 +121,13 @@ void ModesPlot::redraw(const PlotContext& context) {
     const ResponseCurve& rc = current_->response;
     hasData_ = false;
     for (std::size_t i : chosen) {
-        if (i < 1 || i > rc.amplitude.size()) continue;
+        const auto at = std::find(current_->oscillators.begin(), current_->oscillators.end(), i);
+        if (i < 1 || i > n || at == current_->oscillators.end()) continue;
+        const auto row = static_cast<std::size_t>(at - current_->oscillators.begin());
         QCPGraph* g = addGraph();
         g->setName(QStringLiteral("|Z") + oscillatorLabel(i).mid(1) + QStringLiteral("|"));
         g->setPen(curvePen(oscillatorColour(i, n), 1.5));
-        QVector<double> y(rc.amplitude[i - 1].begin(), rc.amplitude[i - 1].end());
+        QVector<double> y(rc.amplitude[row].begin(), rc.amplitude[row].end());
         for (double& v : y) v = std::max(v, 1e-12);
         g->setData(QVector<double>(rc.Omega.begin(), rc.Omega.end()), y, true);
         hasData_ = true;
@@ -125,8 +149,8 @@ void ModesPlot::redraw(const PlotContext& context) {
         text->setBrush(QColor(255, 255, 255, 200));
         items_.push_back(text);
     };
-    const auto& f = current_->modes.frequencies;
-    const bool labelModes = f.size() <= 12;
+    const auto& f = current_->frequencies;
+    const bool labelModes = n <= 12;
     for (std::size_t k = 0; k < f.size(); ++k)
         vline(f[k], curvePen(QColor(120, 120, 120), 0.8, Qt::DotLine),
               labelModes ? QStringLiteral("Ω") + oscillatorLabel(k + 1).mid(1) : QString(), 0.02);

@@ -25,7 +25,9 @@ class ModesPlot : public PlotBase {
     struct Computed {
         Chain chain;
         double a0 = 0.0;
-        NaturalModes modes;
+        // Ω_k of the modes k drawn (all of a short chain, every few of a long one), ascending.
+        std::vector<double> frequencies;
+        std::vector<std::size_t> oscillators;  // those of response's curves (1-based)
         ResponseCurve response;
     };
     void computed(std::shared_ptr<const Computed> result);
@@ -35,6 +37,7 @@ class ModesPlot : public PlotBase {
     bool busy_ = false;
     Chain requestedChain_;
     double requestedA0 = -1.0;
+    std::vector<std::size_t> requestedOscillators_;
     std::shared_ptr<const Computed> current_;
     std::vector<std::size_t> drawnChosen_;
     double drawnOmega_ = -1.0, drawnPrediction_ = -1.0;

@@ -195,9 +195,9 @@ QWidget* ParameterPanel::buildExcitationGroup() {
     connect(toInPhase_, &QPushButton::clicked, this, [this] {
         const Scenario s = scenario();
         if (!validate(s).empty() && !s.buildChain().size()) return;
-        const NaturalModes modes = naturalModes(s.buildChain());
-        if (modes.frequencies.empty()) return;
-        Omega_->field()->setValue(0.75 * modes.frequencies.front());
+        const double lowest = lowestNaturalFrequency(s.buildChain());
+        if (!std::isfinite(lowest)) return;
+        Omega_->field()->setValue(0.75 * lowest);
     });
     connect(toAntiPhase_, &QPushButton::clicked, this,
             [this] { Omega_->field()->setValue(antiPhasePrediction(scenario())); });
@@ -427,13 +427,12 @@ void ParameterPanel::updatePredictions() {
         predictions_->setText(QString());
         return;
     }
-    const NaturalModes modes = naturalModes(s.buildChain());
+    const double lowest = lowestNaturalFrequency(s.buildChain());
     predictions_->setText(
         tr("Ω⁽²⁾ = %1 (anti-phase, Eq. %2)   Ω₁ = %3 (lowest mode)")
             .arg(fourDigits(antiPhasePrediction(s)))
             .arg(s.chain.kind == ChainKind::Uniform ? QStringLiteral("35") : QStringLiteral("29"))
-            .arg(modes.frequencies.empty() ? QStringLiteral("–")
-                                           : fourDigits(modes.frequencies.front())));
+            .arg(std::isfinite(lowest) ? fourDigits(lowest) : QStringLiteral("–")));
 }
 
 QString ParameterPanel::problemAt(const std::string& field) const {

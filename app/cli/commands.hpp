@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "chainlab/hdf5_output.hpp"
 #include "chainlab/sweep.hpp"
 
 namespace chainlab::cli {
@@ -23,6 +24,10 @@ int sectionCommand(const Arguments& args);      // section_commands.cpp
 int bifurcationCommand(const Arguments& args);  // section_commands.cpp
 int lyapunovCommand(const Arguments& args);     // analysis_commands.cpp
 int spectrumCommand(const Arguments& args);     // analysis_commands.cpp
+int spaceTimeCommand(const Arguments& args);    // spacetime_commands.cpp
+
+// The root attributes of an HDF5 trace (spacetime_commands.cpp): scenario, chainlab_version.
+H5Attributes traceAttributes(const Scenario& scenario);
 
 // Shared by sweep, map and reproduce (sweep_commands.cpp): runs with a progress line on stderr
 // and Ctrl+C as cancel; writes a PNG through the GUI's plot classes when built with them.

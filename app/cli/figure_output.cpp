@@ -110,7 +110,33 @@ bool writeSpectrumFigure(const PngRequest& png, const Scenario& scenario,
                                      png.path, &error);
 }
 
+bool writeSpaceTimeFigure(const PngRequest& png, const Scenario& scenario,
+                          const SpaceTimeAccumulator& grid, std::string& error) {
+    const FigureWriters* writers = figureWriters(&error);
+    return writers != nullptr &&
+           writers->writeSpaceTimePng(scenario, grid, figureOptions(png), png.path, &error);
+}
+
+bool writeTransmissionFigure(const PngRequest& png, const Scenario& scenario,
+                             const Transmission& transmission, std::string& error) {
+    const FigureWriters* writers = figureWriters(&error);
+    return writers != nullptr && writers->writeTransmissionPng(
+                                     scenario, transmission, figureOptions(png), png.path, &error);
+}
+
 #else
+
+bool writeSpaceTimeFigure(const PngRequest&, const Scenario&, const SpaceTimeAccumulator&,
+                          std::string& error) {
+    error = kNoFigures;
+    return false;
+}
+
+bool writeTransmissionFigure(const PngRequest&, const Scenario&, const Transmission&,
+                             std::string& error) {
+    error = kNoFigures;
+    return false;
+}
 
 bool writeSectionFigure(const PngRequest&, const Scenario&, const StroboscopicSection&,
                         const ResponseClassification&, const std::vector<std::size_t>&,

@@ -10,7 +10,9 @@
 
 #include "chainlab/bifurcation.hpp"
 #include "chainlab/section.hpp"
+#include "chainlab/spacetime.hpp"
 #include "chainlab/spectrum.hpp"
+#include "chainlab/transmission.hpp"
 #include "cli_common.hpp"
 
 namespace chainlab::cli {
@@ -41,5 +43,10 @@ bool writeSpectrumFigure(const PngRequest& png, const Scenario& scenario,
                          const AmplitudeSpectrum& spectrum,
                          const std::vector<std::size_t>& oscillators, int harmonics,
                          std::string& error);
+
+bool writeSpaceTimeFigure(const PngRequest& png, const Scenario& scenario,
+                          const SpaceTimeAccumulator& grid, std::string& error);
+bool writeTransmissionFigure(const PngRequest& png, const Scenario& scenario,
+                             const Transmission& transmission, std::string& error);
 
 }  // namespace chainlab::cli

@@ -11,7 +11,8 @@ const chainlab::cli::FigureWriters kWriters{
     &chainlab::ui::writeSweepPng,       &chainlab::ui::writeMapPng,
     &chainlab::ui::writeCurvesPng,      &quantityFromName,
     &chainlab::ui::sweepFigureTitle,    &chainlab::ui::writeSectionPng,
-    &chainlab::ui::writeBifurcationPng, &chainlab::ui::writeSpectrumPng};
+    &chainlab::ui::writeBifurcationPng, &chainlab::ui::writeSpectrumPng,
+    &chainlab::ui::writeSpaceTimePng,   &chainlab::ui::writeTransmissionPng};
 
 }  // namespace
 

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "DynamicsFigures.hpp"  // Qt-free, as SweepFigures.hpp
+#include "LongChainFigures.hpp"  // Qt-free
 #include "SweepFigures.hpp"     // Qt-free: the figure types
 #include "chainlab/sweep.hpp"
 
@@ -34,6 +35,12 @@ struct FigureWriters {
                              const std::vector<std::size_t>& oscillators, int harmonics,
                              const ui::FigureOptions& options, const std::string& path,
                              std::string* error);
+    bool (*writeSpaceTimePng)(const Scenario& scenario, const SpaceTimeAccumulator& grid,
+                              const ui::FigureOptions& options, const std::string& path,
+                              std::string* error);
+    bool (*writeTransmissionPng)(const Scenario& scenario, const Transmission& transmission,
+                                 const ui::FigureOptions& options, const std::string& path,
+                                 std::string* error);
 };
 
 // The entry point the plugin exports (extern "C", no arguments, returns FigureWriters*).

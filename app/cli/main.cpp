@@ -32,10 +32,16 @@ std::string usageOf(const Command& c) {
 const std::vector<Command>& commands() {
     static const std::vector<Command> table{
         {"simulate", "integrate the full equations of motion (Eq. 7) and analyse the steady state",
-         "usage: chainlab-cli simulate [SCENARIO] [--csv FILE] [--json FILE] [--quiet]\n"
+         "usage: chainlab-cli simulate [SCENARIO] [--csv FILE] [--json FILE] [--h5 FILE]\n"
+         "                             [--png FILE [--png-size WxH]] [--quiet]\n"
          "  --csv FILE             trace, columns tau,X0,X1..Xn,V1..Vn (streamed)\n"
+         "  --h5 FILE              the same trace as HDF5: datasets tau, X0, X, V (chunked,\n"
+         "                         compressed), attributes scenario, chainlab_version\n"
          "  --json FILE            summary: per oscillator amplitude, harmonic_amplitude,\n"
-         "                         dtau_max, r_max (vs X0 and neighbour), regime; solver stats\n"
+         "                         dtau_max, r_max (vs X0 and neighbour), regime; solver stats;\n"
+         "                         transmission: penetration_depth (e-folding length in\n"
+         "                         oscillators of the amplitude along the chain)\n"
+         "  --png FILE             transmission: amplitude of X_i against i (log), the fit\n"
          "  --quiet                no summary table on stdout\n",
          simulateCommand},
         {"slowflow", "integrate the averaged slow-flow equations (Eqs. 18-19)",
@@ -45,7 +51,8 @@ const std::vector<Command>& commands() {
          "21)\n",
          slowFlowCommand},
         {"modes", "natural frequencies, mode shapes and synchronisation predictions (JSON)",
-         "usage: chainlab-cli modes [SCENARIO] [--json FILE]   (stdout without --json)\n",
+         "usage: chainlab-cli modes [SCENARIO] [--json FILE] [--shapes]   (stdout without --json)\n"
+         "  --shapes               mode shapes also for n > 2000 (n x n numbers)\n",
          modesCommand},
         {"response", "linear damped steady-state amplitudes versus Omega (CSV, Fig. 5)",
          "usage: chainlab-cli response [SCENARIO] [--from W] [--to W] [--points N] [--csv FILE]\n"
@@ -73,7 +80,9 @@ const std::vector<Command>& commands() {
          "  --lyapunov-periods N   cells that are not periodic: chaotic, quasi-periodic or not\n"
          "                         settled by the largest Lyapunov exponent over N periods\n"
          "                         continuing the cell's run (default 0: off)\n"
-         "  --load FILE            re-plot a saved --json result (with --csv/--png), no run\n",
+         "  --load FILE            re-plot a saved --json result (with --csv/--png), no run\n"
+         "  --h5 FILE              the cells as HDF5 datasets (axis values, Omega, status,\n"
+         "                         period; cells x oscillators: dtau_max, r_max, amplitude, ...)\n",
          sweepCommand},
         {"map", "run a scenario over a grid of two parameters (Fig. 13)",
          "usage: chainlab-cli map [SCENARIO] --x NAME:FROM:TO:STEP --y NAME:FROM:TO:STEP\n"
@@ -155,6 +164,21 @@ const std::vector<Command>& commands() {
          "                         harmonics k Omega dotted; --oscillators LIST drawn (default\n"
          "                         all), --png-size WxH (default 900x600)\n",
          spectrumCommand},
+        {"spacetime", "X_i(tau) of a long chain over a tau window as a heat map (PNG, CSV, HDF5)",
+         "usage: chainlab-cli spacetime [SCENARIO] [--from TAU] [--to TAU] [--png FILE\n"
+         "                              [--png-size WxH]] [--csv FILE] [--h5 FILE]\n"
+         "                              [--columns C] [--rows R] [--quiet]\n"
+         "  --from, --to TAU       the window (default: the last analysis.window_periods\n"
+         "                         periods up to run.tau_end); the run ends at --to\n"
+         "  --png FILE             i against tau coloured by X_i, with a colour bar\n"
+         "  --columns C, --rows R  the decimated grid: C tau columns, R oscillator bins\n"
+         "                         (default the --png size, else 800 x 600); each cell keeps\n"
+         "                         the sample of largest |X_i| in it\n"
+         "  --csv FILE             the decimated grid: tau_from,tau_to, then one column per\n"
+         "                         oscillator bin (X<first>-<last>)\n"
+         "  --h5 FILE              the full window, every sample and oscillator: datasets\n"
+         "                         tau, X0, X, V (chunked, compressed), scenario attribute\n",
+         spaceTimeCommand},
         {"presets", "list the presets (one per figure of the paper, and teaching demos)",
          "usage: chainlab-cli presets [--paths]\n", presetsCommand},
     };

@@ -12,6 +12,7 @@
 #include "chainlab/analysis.hpp"
 #include "chainlab/averaging.hpp"
 #include "chainlab/batch.hpp"
+#include "chainlab/hdf5_output.hpp"
 #include "chainlab/io.hpp"
 #include "chainlab/modes.hpp"
 #include "chainlab/predictions.hpp"
@@ -19,6 +20,7 @@
 #include "chainlab/simulate.hpp"
 #include "cli_common.hpp"
 #include "commands.hpp"
+#include "figure_output.hpp"
 
 namespace chainlab::cli {
 
@@ -59,26 +61,41 @@ int simulateCommand(const Arguments& args) {
     InterruptGuard guard;
     Options options;
     int code = kExitOk;
-    if (!parseOrReport(options, args, withScenarioOptions({"csv", "json"}), {"quiet"}, code)) {
+    std::vector<std::string> valued{"csv", "json", "h5"};
+    valued.insert(valued.end(), pngOptions().begin(), pngOptions().end());
+    if (!parseOrReport(options, args, withScenarioOptions(valued), {"quiet"}, code)) {
         return code;
     }
     std::vector<Problem> problems;
     const std::optional<Scenario> scenario = loadScenario(options, problems);
-    if (!scenario || !checkOutputs(options, {"csv", "json"}, problems)) {
+    const std::optional<PngRequest> png = readPngRequest(options, problems);
+    if (options.has("h5") && !hdf5Available()) problems.push_back({"--h5", kNoHdf5Message});
+    if (!scenario || !checkOutputs(options, {"csv", "json", "h5"}, problems)) {
         return reportProblems(problems);
     }
     const Scenario& s = *scenario;
     std::string error;
     const auto start = std::chrono::steady_clock::now();
-    // A summary needs only the analysis window; every sample is computed only for --csv.
+    // A summary needs only the analysis window; every sample is computed only for --csv/--h5.
     BatchResult run;
-    if (options.has("csv")) {
-        TraceCsvWriter csv(options.get("csv"), s.size());
-        if (!csv.open(&error)) return reportProblems({{"--csv", error}});
-        run =
-            runAnalysedTrace(s, &interruptFlag(), [&](TraceChunkPtr chunk) { csv.write(*chunk); });
+    if (options.has("csv") || options.has("h5")) {
+        std::optional<TraceCsvWriter> csv;
+        std::optional<TraceH5Writer> h5;
+        if (options.has("csv")) {
+            csv.emplace(options.get("csv"), s.size());
+            if (!csv->open(&error)) return reportProblems({{"--csv", error}});
+        }
+        if (options.has("h5")) {
+            h5.emplace(options.get("h5"), s.size(), traceAttributes(s));
+            if (!h5->open(&error)) return reportProblems({{"--h5", error}});
+        }
+        run = runAnalysedTrace(s, &interruptFlag(), [&](TraceChunkPtr chunk) {
+            if (csv) csv->write(*chunk);
+            if (h5) h5->write(*chunk);
+        });
         // Whatever happened, what was computed is kept.
-        if (!csv.commit(&error)) return reportProblems({{"--csv", error}});
+        if (csv && !csv->commit(&error)) return reportProblems({{"--csv", error}});
+        if (h5 && !h5->commit(&error)) return reportProblems({{"--h5", error}});
     } else {
         run = runAnalysedAlone(s, &interruptFlag());
     }
@@ -92,6 +109,12 @@ int simulateCommand(const Arguments& args) {
             runSummaryToJson(summary, outcome, s.run.tauEnd, run.endState, finalTau, seconds);
         if (!writeFileAtomically(options.get("json"), j.dump(2) + "\n", &error)) {
             return reportProblems({{"--json", error}});
+        }
+    }
+    if (png) {
+        if (!summary.valid) return reportProblems({{"--png", "no steady-state window to draw"}});
+        if (!writeTransmissionFigure(*png, s, transmissionAlongChain(summary), error)) {
+            return reportProblems({{"--png", error}});
         }
     }
     if (!options.has("quiet")) printSummary(s, summary, outcome, finalTau, seconds);
@@ -193,15 +216,23 @@ int modesCommand(const Arguments& args) {
     if (helpRequested("modes", args)) return kExitOk;
     Options options;
     int code = kExitOk;
-    if (!parseOrReport(options, args, withScenarioOptions({"json"}), {}, code)) return code;
+    if (!parseOrReport(options, args, withScenarioOptions({"json"}), {"shapes"}, code)) {
+        return code;
+    }
     std::vector<Problem> problems;
     const std::optional<Scenario> scenario = loadScenario(options, problems);
     if (!scenario || !checkOutputs(options, {"json"}, problems)) return reportProblems(problems);
     const Chain chain = scenario->buildChain();
-    const NaturalModes modes = naturalModes(chain);
     nlohmann::json j;
-    j["frequencies"] = modes.frequencies;
-    j["shapes"] = modes.shapes;
+    // The shapes are n × n numbers: a long chain gets its frequencies alone unless asked.
+    if (chain.size() <= kDenseModeShapesLimit || options.has("shapes")) {
+        const NaturalModes modes = naturalModes(chain);
+        j["frequencies"] = modes.frequencies;
+        j["shapes"] = modes.shapes;
+    } else {
+        j["frequencies"] = naturalFrequencies(chain);
+        j["shapes_omitted"] = "n > " + std::to_string(kDenseModeShapesLimit) + ": give --shapes";
+    }
     j["predictions"] = {{"in_phase", kInPhasePrediction},
                         {"anti_phase", antiPhasePrediction(*scenario)},
                         {"per_oscillator", antiPhasePredictions(chain, scenario->excitation.a0)}};

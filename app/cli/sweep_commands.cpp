@@ -10,12 +10,17 @@
 #include <cstdio>
 #include <iostream>
 
+#include "chainlab/hdf5_output.hpp"
 #include "chainlab/io.hpp"
 #include "chainlab/sweep.hpp"
 #include "cli_common.hpp"
 #include "commands.hpp"
 #ifdef CHAINLAB_CLI_PLOTS
 #include "figure_writers.hpp"
+#endif
+
+#ifndef CHAINLAB_VERSION
+#define CHAINLAB_VERSION "0.0.0"
 #endif
 
 namespace chainlab::cli {
@@ -110,6 +115,10 @@ bool writePng(const SweepResult& result, const std::string& path, const std::str
 
 namespace {
 
+bool writeSweepH5File(const std::string& path, const SweepResult& result, std::string& error) {
+    return writeSweepH5(path, result, {{"chainlab_version", CHAINLAB_VERSION}}, &error);
+}
+
 // --load FILE: a saved result (JSON) written again as CSV / PNG, nothing recomputed.
 int writeSaved(const Options& options) {
     const Parsed<SweepResult> loaded = loadSweepResultFile(options.get("load"));
@@ -122,6 +131,9 @@ int writeSaved(const Options& options) {
     if (options.has("png") &&
         !writePng(*loaded.value, options.get("png"), options.get("plot", "dtau_max"), "", error)) {
         return reportProblems({{"--png", error}});
+    }
+    if (options.has("h5") && !writeSweepH5File(options.get("h5"), *loaded.value, error)) {
+        return reportProblems({{"--h5", error}});
     }
     return kExitOk;
 }
@@ -142,9 +154,10 @@ int runAndWrite(const Options& options, SweepDefinition definition,
     if (const auto periods = options.integer("lyapunov-periods", problems)) {
         definition.lyapunovPeriods = static_cast<int>(std::clamp<long>(*periods, -1, 1L << 30));
     }
-    if (!options.has("csv") && !options.has("json") && !options.has("png")) {
-        problems.push_back({"--csv", "give at least one of --csv, --json, --png"});
+    if (!options.has("csv") && !options.has("json") && !options.has("png") && !options.has("h5")) {
+        problems.push_back({"--csv", "give at least one of --csv, --json, --png, --h5"});
     }
+    if (options.has("h5") && !hdf5Available()) problems.push_back({"--h5", kNoHdf5Message});
 #ifndef CHAINLAB_CLI_PLOTS
     if (options.has("png")) problems.push_back({"--png", "needs the GUI build of ChainLab"});
 #endif
@@ -157,7 +170,7 @@ int runAndWrite(const Options& options, SweepDefinition definition,
                                 p.message});
         }
     }
-    for (const char* name : {"csv", "json", "png"}) {
+    for (const char* name : {"csv", "json", "png", "h5"}) {
         std::string error;
         if (options.has(name) && !outputWritable(options.get(name), error)) {
             problems.push_back({std::string("--") + name, error});
@@ -179,6 +192,9 @@ int runAndWrite(const Options& options, SweepDefinition definition,
         !writePng(result, options.get("png"), options.get("plot", "dtau_max"), "", error)) {
         return reportProblems({{"--png", error}});
     }
+    if (options.has("h5") && !writeSweepH5File(options.get("h5"), result, error)) {
+        return reportProblems({{"--h5", error}});
+    }
     if (!report.firstFailure.empty()) {
         std::cerr << "chainlab-cli: first failed cell: " << report.firstFailure << "\n";
     }
@@ -192,7 +208,7 @@ int sweepCommand(const Arguments& args) {
     if (helpRequested("sweep", args)) return kExitOk;
     Options options;
     std::vector<std::string> valued = commonValued();
-    for (const char* o : {"param", "from", "to", "step", "values"}) valued.push_back(o);
+    for (const char* o : {"param", "from", "to", "step", "values", "h5"}) valued.push_back(o);
     valued.insert(valued.end(), scenarioOptions().begin(), scenarioOptions().end());
     int code = kExitOk;
     if (!parseOrReport(options, args, valued, {}, code)) return code;
@@ -218,6 +234,7 @@ int mapCommand(const Arguments& args) {
     std::vector<std::string> valued = commonValued();
     valued.push_back("x");
     valued.push_back("y");
+    valued.push_back("h5");
     valued.insert(valued.end(), scenarioOptions().begin(), scenarioOptions().end());
     int code = kExitOk;
     if (!parseOrReport(options, args, valued, {}, code)) return code;

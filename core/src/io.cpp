@@ -693,6 +693,17 @@ bool TraceCsvWriter::commit(std::string* error) {
     return file_.commit(error);
 }
 
+json transmissionToJson(const Transmission& t) {
+    json j;
+    j["penetration_depth"] = t.penetrationDepth ? json(*t.penetrationDepth) : json(nullptr);
+    j["decay_per_oscillator"] = t.decayPerOscillator;
+    j["fit_oscillators"] = {t.fitFirst, t.fitLast};
+    j["definition"] =
+        "e-folding length in oscillators: -1/slope of the least-squares line of "
+        "ln(harmonic_amplitude_i) against i over fit_oscillators; null when it does not decay";
+    return j;
+}
+
 json runSummaryToJson(const SteadyStateSummary& summary, const RunOutcome& outcome, double tauEnd,
                       const std::vector<double>& finalState, double finalTau,
                       double wallTimeSeconds) {
@@ -717,6 +728,7 @@ json runSummaryToJson(const SteadyStateSummary& summary, const RunOutcome& outco
     j["regime"] = regimeName(summary.chainRegime);
     j["analysis_valid"] = summary.valid;
     if (summary.valid) j["response"] = classificationToJson(summary.response);
+    if (summary.valid) j["transmission"] = transmissionToJson(transmissionAlongChain(summary));
     j["window_samples"] = summary.windowSamples;
     j["status"] = runStatusName(outcome.status);
     j["tau_end"] = tauEnd;

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numeric>
 
 #include <Eigen/Eigenvalues>
@@ -60,7 +61,95 @@ NaturalModes fromEigen(const Eigen::VectorXd& eigenvalues, const Eigen::MatrixXd
     return modes;
 }
 
+// The eigenvalues of K are those of the symmetric tridiagonal matrix with K's diagonal and
+// off-diagonal −sqrt(α_{i,i+1} α_{i+1,i}) whenever every product is ≥ 0 (a zero product splits
+// the chain into blocks, which the zero off-diagonal does too).
+bool eigenvaluesSymmetrisable(const Chain& c) {
+    for (std::size_t i = 0; i + 1 < c.size(); ++i) {
+        if (!(c.alphaRight[i] * c.alphaLeft[i + 1] >= 0.0)) return false;
+    }
+    return true;
+}
+
+// How many eigenvalues of that symmetric tridiagonal matrix are below x (Sturm sequence of the
+// LDLᵀ pivots).
+std::size_t eigenvaluesBelow(const Chain& c, double x) {
+    std::size_t count = 0;
+    double pivot = 1.0;
+    for (std::size_t i = 0; i < c.size(); ++i) {
+        const double coupling = i > 0 ? c.alphaRight[i - 1] * c.alphaLeft[i] : 0.0;
+        pivot = c.omegaSquared(i) - x - (coupling == 0.0 ? 0.0 : coupling / pivot);
+        // An exact zero pivot: perturb it as LAPACK's dstebz does, to the next representable.
+        if (pivot == 0.0) pivot = -std::numeric_limits<double>::min();
+        if (pivot < 0.0) ++count;
+    }
+    return count;
+}
+
 }  // namespace
+
+std::vector<double> naturalFrequencies(const Chain& c) {
+    const std::size_t n = c.size();
+    if (n == 0) return {};
+    Eigen::VectorXd eigenvalues;
+    if (eigenvaluesSymmetrisable(c)) {
+        Eigen::VectorXd diagonal(static_cast<Eigen::Index>(n));
+        Eigen::VectorXd offDiagonal(static_cast<Eigen::Index>(n - 1));
+        for (std::size_t i = 0; i < n; ++i) {
+            diagonal(static_cast<Eigen::Index>(i)) = c.omegaSquared(i);
+            if (i + 1 < n) {
+                offDiagonal(static_cast<Eigen::Index>(i)) =
+                    -std::sqrt(c.alphaRight[i] * c.alphaLeft[i + 1]);
+            }
+        }
+        Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> solver;
+        solver.computeFromTridiagonal(diagonal, offDiagonal, Eigen::EigenvaluesOnly);
+        eigenvalues = solver.eigenvalues();
+    } else {
+        Eigen::EigenSolver<Eigen::MatrixXd> solver(stiffnessMatrix(c), false);
+        eigenvalues = solver.eigenvalues().real();
+    }
+    std::vector<double> frequencies(static_cast<std::size_t>(eigenvalues.size()));
+    for (Eigen::Index k = 0; k < eigenvalues.size(); ++k) {
+        frequencies[static_cast<std::size_t>(k)] = std::sqrt(std::max(0.0, eigenvalues(k)));
+    }
+    std::sort(frequencies.begin(), frequencies.end());
+    return frequencies;
+}
+
+double naturalFrequency(const Chain& c, std::size_t k) {
+    const std::size_t n = c.size();
+    if (k < 1 || k > n || !eigenvaluesSymmetrisable(c)) return std::nan("");
+    // Gershgorin bounds of the symmetric form.
+    double low = std::numeric_limits<double>::infinity();
+    double high = -low;
+    for (std::size_t i = 0; i < n; ++i) {
+        double radius = 0.0;
+        if (i > 0) radius += std::sqrt(c.alphaRight[i - 1] * c.alphaLeft[i]);
+        if (i + 1 < n) radius += std::sqrt(c.alphaRight[i] * c.alphaLeft[i + 1]);
+        low = std::min(low, c.omegaSquared(i) - radius);
+        high = std::max(high, c.omegaSquared(i) + radius);
+    }
+    // Invariant: fewer than k eigenvalues below low, at least k below high.
+    high += std::max(1.0, std::fabs(high)) * 1e-12;
+    low -= std::max(1.0, std::fabs(low)) * 1e-12;
+    for (int iteration = 0; iteration < 200; ++iteration) {
+        const double middle = 0.5 * (low + high);
+        if (middle <= low || middle >= high) break;
+        if (eigenvaluesBelow(c, middle) >= k) {
+            high = middle;
+        } else {
+            low = middle;
+        }
+    }
+    return std::sqrt(std::max(0.0, 0.5 * (low + high)));
+}
+
+double lowestNaturalFrequency(const Chain& c) {
+    if (c.size() == 0) return std::nan("");
+    if (eigenvaluesSymmetrisable(c)) return naturalFrequency(c, 1);
+    return naturalFrequencies(c).front();
+}
 
 NaturalModes naturalModes(const Chain& c) {
     const std::size_t n = c.size();
@@ -131,6 +220,25 @@ ResponseCurve linearResponseCurve(const Chain& c, double a0, double from, double
         for (std::size_t i = 0; i < n; ++i) {
             curve.amplitude[i].push_back(std::abs(Z[i]));
             curve.phase[i].push_back(std::arg(Z[i]));
+        }
+    }
+    return curve;
+}
+
+ResponseCurve linearResponseCurve(const Chain& c, double a0, double from, double to, int points,
+                                  const std::vector<std::size_t>& oscillators) {
+    ResponseCurve curve;
+    curve.amplitude.assign(oscillators.size(), {});
+    curve.phase.assign(oscillators.size(), {});
+    for (int k = 0; k < points; ++k) {
+        const double W = points > 1 ? from + (to - from) * k / (points - 1) : from;
+        curve.Omega.push_back(W);
+        const auto Z = linearResponse(c, a0, W);
+        for (std::size_t j = 0; j < oscillators.size(); ++j) {
+            const std::size_t i = oscillators[j];
+            const std::complex<double> z = i >= 1 && i <= Z.size() ? Z[i - 1] : 0.0;
+            curve.amplitude[j].push_back(std::abs(z));
+            curve.phase[j].push_back(std::arg(z));
         }
     }
     return curve;

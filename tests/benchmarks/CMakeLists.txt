@@ -25,3 +25,8 @@ target_compile_options(lanes-bench PRIVATE ${CHAINLAB_WARNINGS})
 add_executable(bifurcation_benchmarks bifurcation_benchmarks.cpp)
 target_link_libraries(bifurcation_benchmarks PRIVATE chainlab::core benchmark::benchmark)
 target_compile_options(bifurcation_benchmarks PRIVATE ${CHAINLAB_WARNINGS})
+
+# Long chains (n = 1e5 against W4, friction at n = 1e3 and 1e4): long_chain_bench.cpp.
+add_executable(long-chain-bench long_chain_bench.cpp)
+target_link_libraries(long-chain-bench PRIVATE chainlab::core)
+target_compile_options(long-chain-bench PRIVATE ${CHAINLAB_WARNINGS})

@@ -1,4 +1,5 @@
-add_executable(cli_tests cli_test.cpp section_cli_test.cpp analysis_cli_test.cpp)
+add_executable(cli_tests cli_test.cpp section_cli_test.cpp analysis_cli_test.cpp
+                         longchain_cli_test.cpp)
 target_link_libraries(cli_tests PRIVATE chainlab::core GTest::gtest_main nlohmann_json::nlohmann_json)
 target_compile_options(cli_tests PRIVATE ${CHAINLAB_WARNINGS})
 target_compile_definitions(cli_tests PRIVATE CHAINLAB_CLI="$<TARGET_FILE:chainlab-cli>"

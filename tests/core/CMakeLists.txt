@@ -12,6 +12,8 @@ set(CHAINLAB_CORE_TESTS
   fast_math_test.cpp
   batch_test.cpp
   chunk_pool_test.cpp
+  transmission_test.cpp
+  spacetime_test.cpp
 )
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/fast_paths_test.cpp)
   list(APPEND CHAINLAB_CORE_TESTS fast_paths_test.cpp)
@@ -23,3 +25,12 @@ target_compile_options(core_tests PRIVATE ${CHAINLAB_WARNINGS})
 target_compile_definitions(core_tests PRIVATE
   CHAINLAB_PRESET_SOURCE_DIR="${PROJECT_SOURCE_DIR}/resources/presets")
 gtest_discover_tests(core_tests PROPERTIES LABELS core DISCOVERY_TIMEOUT 60)
+if(CHAINLAB_HDF5)
+  target_sources(core_tests PRIVATE hdf5_output_test.cpp)
+  target_link_libraries(core_tests PRIVATE PkgConfig::CHAINLAB_HDF5_LIB)
+endif()
+# Its own executable: it replaces operator new to count the bytes live (long_chain_test.cpp).
+add_executable(long_chain_tests long_chain_test.cpp)
+target_link_libraries(long_chain_tests PRIVATE chainlab::core GTest::gtest_main)
+target_compile_options(long_chain_tests PRIVATE ${CHAINLAB_WARNINGS})
+gtest_discover_tests(long_chain_tests PROPERTIES LABELS core DISCOVERY_TIMEOUT 60)

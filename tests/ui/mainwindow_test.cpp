@@ -47,13 +47,14 @@ class MainWindowTest : public QObject {
         MainWindow w(options());
         w.show();
         QVERIFY(QTest::qWaitForWindowExposed(&w));
-        QCOMPARE(w.plots().size(), std::size_t(7));
+        QCOMPARE(w.plots().size(), std::size_t(8));
         QStringList docks;
         for (QDockWidget* d : w.findChildren<QDockWidget*>()) docks << d->windowTitle();
         for (const char* title :
              {"Parameters", "Chain view", "Time series", "Phase portrait", "Correlation",
               "Slow flow", "Modes", "Preset notes", "Section", "Spectrum"})
             QVERIFY2(docks.contains(QLatin1String(title)), title);
+        QVERIFY(docks.contains(QStringLiteral("Space–time")));
         QVERIFY(w.analysisMenu() != nullptr);
         QVERIFY(w.runAction()->isEnabled());
         // The plot tabs prepared at the first show leave the time series in front, alone.
@@ -113,7 +114,7 @@ class MainWindowTest : public QObject {
         // are appended by a drain timer; a stop drains them first).
         QVERIFY(lastTauWhenFinished > 300.0 - w.controller().store().gridStep());
         // Each plot tab, raised in turn, draws on the refresh timer.
-        for (int k = 0; k < 7; ++k) {
+        for (int k = 0; k < 8; ++k) {
             w.raisePlot(k);
             QTRY_VERIFY2_WITH_TIMEOUT(w.plots()[static_cast<std::size_t>(k)]->hasData(),
                                       qPrintable(w.plots()[static_cast<std::size_t>(k)]->title()),
@@ -246,7 +247,8 @@ class MainWindowTest : public QObject {
         QStringList written;
         QString error;
         QVERIFY2(w.exportAllFigures(dir.path(), &written, &error), qPrintable(error));
-        QCOMPARE(written.size(), 7 * 3 + 1);
+        QCOMPARE(written.size(), 8 * 3 + 1);
+        QVERIFY(QFileInfo::exists(dir.filePath(QStringLiteral("space-time.png"))));
         for (const QString& path : written)
             QVERIFY2(QFileInfo(path).size() > 500, qPrintable(path));
         const QImage png(dir.filePath(QStringLiteral("time-series.png")));

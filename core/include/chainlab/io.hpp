@@ -14,6 +14,7 @@
 #include "chainlab/model.hpp"
 #include "chainlab/simulate.hpp"
 #include "chainlab/trace.hpp"
+#include "chainlab/transmission.hpp"
 
 namespace chainlab {
 
@@ -75,6 +76,10 @@ class TraceCsvWriter {
     std::size_t n_;
     bool slowFlowHeader_ = false, headerWritten_ = false;
 };
+
+// penetration_depth (null when none), decay_per_oscillator, fit_oscillators [first, last] and
+// the definition in words: the "transmission" of a run summary.
+nlohmann::json transmissionToJson(const Transmission& transmission);
 
 // JSON summary of a run, as documented in the README (`simulate --json`): tauEnd is the
 // scenario's τ_end, finalTau the time of finalState (τ_end for a finished run).

@@ -26,6 +26,24 @@ struct NaturalModes {
 // eigen-solver as the fallback.
 NaturalModes naturalModes(const Chain& chain);
 
+// The frequencies alone, for long chains: the symmetric tridiagonal form's QR iteration without
+// eigenvectors, O(n) memory (O(n²) time); ascending. The dense fallback (a link with
+// α_{i,i+1} α_{i+1,i} < 0) is O(n²) in memory.
+std::vector<double> naturalFrequencies(const Chain& chain);
+
+// Ω_k, k = 1 the lowest .. n, by Sturm bisection on the symmetric tridiagonal form: O(n) memory
+// and O(n) per bisection step, to the last bits. Needs α_{i,i+1} α_{i+1,i} ≥ 0 for every link
+// (NaN otherwise, or for k outside 1..n).
+double naturalFrequency(const Chain& chain, std::size_t k);
+
+// Ω_1 by Sturm bisection, else (a link with a negative product) the lowest of
+// naturalFrequencies; NaN for an empty chain.
+double lowestNaturalFrequency(const Chain& chain);
+
+// Up to this many oscillators the mode shapes (n × n numbers) are computed by default: the
+// modes command and the Modes tab give frequencies alone beyond it unless asked.
+constexpr std::size_t kDenseModeShapesLimit = 2000;
+
 // Complex amplitudes Z_i (i = 1..n) of the linear damped steady state at excitation Ω.
 std::vector<std::complex<double>> linearResponse(const Chain& chain, double a0, double Omega);
 
@@ -36,5 +54,9 @@ struct ResponseCurve {
 };
 ResponseCurve linearResponseCurve(const Chain& chain, double a0, double OmegaFrom,
                                   double OmegaTo, int points);
+// The same for some oscillators only (1-based; amplitude[k] and phase[k] of oscillators[k]):
+// O(points × oscillators) memory, for the curves a long chain's plot shows.
+ResponseCurve linearResponseCurve(const Chain& chain, double a0, double OmegaFrom, double OmegaTo,
+                                  int points, const std::vector<std::size_t>& oscillators);
 
 }  // namespace chainlab

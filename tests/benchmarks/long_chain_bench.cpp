@@ -1,0 +1,102 @@
+// Long chains: the cost per oscillator per unit τ of a run of n = 1e5 (τ = 50, no friction)
+// against W4's (n = 1000, τ = 500), and the cost per step with dry friction (η = 1e5, the
+// tridiagonal Rosenbrock solver) at n = 1e3 and 1e4; each case in its own process so that its
+// peak RSS is its own.
+//   long-chain-bench CASE [--reps R] [--spp S] [--window K] [--tau T]
+//   CASE: W4 | L100k (window-only run, as simulate without --csv) | L100k-trace (every sample
+//         delivered, as simulate --csv / the GUI) | F1k | F10k (friction)
+#include <sys/resource.h>
+
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <string>
+
+#include "chainlab/batch.hpp"
+#include "chainlab/simulate.hpp"
+#include "workloads.hpp"
+
+using namespace chainlab;
+
+namespace {
+
+Scenario frictionChain(std::size_t n) {
+    Scenario s = bench::makeWorkload("W3").cells.front();  // W3's friction, a0 = 2.5, Ω = 0.1
+    s.chain.n = n;
+    s.run.tauEnd = 20;
+    s.run.samplesPerPeriod = 200;
+    s.analysis.windowPeriods = 1;
+    return s;
+}
+
+bool makeCase(const std::string& name, Scenario& s, bool& trace) {
+    trace = false;
+    if (name == "W4" || name == "W4-trace") {
+        s = bench::makeWorkload("W4").cells.front();
+        trace = name == "W4-trace";
+    } else if (name == "L100k" || name == "L100k-trace") {
+        // W4's chain and settings at n = 1e5 and τ = 50; a window of 2 periods (20 would hold
+        // more than the run, 21 × 200 × 1e5 doubles).
+        s = bench::peerScenario(100000, 1.0, 1.0, 50.0);
+        s.analysis.windowPeriods = 2;
+        trace = name == "L100k-trace";
+    } else if (name == "F1k") {
+        s = frictionChain(1000);
+    } else if (name == "F10k") {
+        s = frictionChain(10000);
+    } else {
+        return false;
+    }
+    return true;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+    if (argc < 2) {
+        std::fprintf(stderr, "usage: long-chain-bench W4|L100k|L100k-trace|F1k|F10k [--reps R]\n");
+        return 2;
+    }
+    Scenario s;
+    bool trace = false;
+    if (!makeCase(argv[1], s, trace)) {
+        std::fprintf(stderr, "unknown case %s\n", argv[1]);
+        return 2;
+    }
+    int reps = 1;
+    for (int i = 2; i + 1 < argc; i += 2) {
+        if (std::strcmp(argv[i], "--reps") == 0) reps = std::max(1, std::atoi(argv[i + 1]));
+        if (std::strcmp(argv[i], "--spp") == 0) s.run.samplesPerPeriod = std::atoi(argv[i + 1]);
+        if (std::strcmp(argv[i], "--window") == 0)
+            s.analysis.windowPeriods = std::atoi(argv[i + 1]);
+        if (std::strcmp(argv[i], "--tau") == 0) s.run.tauEnd = std::atof(argv[i + 1]);
+    }
+    double best = 1e300;
+    SolverStats stats;
+    for (int r = 0; r < reps; ++r) {
+        const double cpu0 = bench::cpuSeconds();
+        if (trace) {
+            std::size_t samples = 0;
+            const RunOutcome o = simulate(s, [&](TraceChunkPtr c) { samples += c->samples(); });
+            stats = o.stats;
+            if (o.status != RunStatus::Finished) return 3;
+        } else {
+            // As simulate does it: the window's pages prepared beside the transient.
+            const BatchResult b = runAnalysedAlone(s);
+            stats = b.outcome.stats;
+            if (b.outcome.status != RunStatus::Finished) return 3;
+        }
+        best = std::min(best, bench::cpuSeconds() - cpu0);
+    }
+    rusage usage{};
+    getrusage(RUSAGE_SELF, &usage);
+    const double n = double(s.size()), tau = s.run.tauEnd;
+    std::printf(
+        "%-12s n = %6.0f  tau = %5.0f  %-11s  cpu %8.3f s  steps %7llu  per step %9.3f ms  "
+        "per step per oscillator %7.1f ns  per oscillator per tau %7.1f ns  peak RSS %7.1f MB\n",
+        argv[1], n, tau, methodName(stats.method), best,
+        static_cast<unsigned long long>(stats.steps), 1e3 * best / double(stats.steps),
+        1e9 * best / double(stats.steps) / n, 1e9 * best / n / tau, usage.ru_maxrss / 1024.0);
+    return 0;
+}

@@ -1,0 +1,183 @@
+// Long chains: the tridiagonal eigen-solvers against the dense one, and the memory of the paths
+// a long run takes (validation, the window-only run and its summary, the traced run, the
+// transmission, the predictions, the space–time grid) bounded structurally: this executable
+// counts the bytes live through operator new, so an n × n table of any kind shows.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <atomic>
+#include <cmath>
+#include <cstdlib>
+#include <new>
+#include <random>
+
+#include <Eigen/Eigenvalues>
+
+#include "chainlab/batch.hpp"
+#include "chainlab/modes.hpp"
+#include "chainlab/predictions.hpp"
+#include "chainlab/spacetime.hpp"
+#include "chainlab/transmission.hpp"
+
+namespace {
+
+std::atomic<std::size_t> liveBytes{0}, peakBytes{0};
+
+void* counted(std::size_t size) {
+    // A header in front of each block keeps its size for operator delete.
+    void* block = std::malloc(size + 16);
+    if (block == nullptr) throw std::bad_alloc();
+    *static_cast<std::size_t*>(block) = size;
+    const std::size_t now = liveBytes.fetch_add(size) + size;
+    std::size_t peak = peakBytes.load();
+    while (now > peak && !peakBytes.compare_exchange_weak(peak, now)) {
+    }
+    return static_cast<char*>(block) + 16;
+}
+
+void uncounted(void* p) {
+    if (p == nullptr) return;
+    void* block = static_cast<char*>(p) - 16;
+    liveBytes.fetch_sub(*static_cast<std::size_t*>(block));
+    std::free(block);
+}
+
+}  // namespace
+
+void* operator new(std::size_t size) {
+    return counted(size);
+}
+void* operator new[](std::size_t size) {
+    return counted(size);
+}
+void operator delete(void* p) noexcept {
+    uncounted(p);
+}
+void operator delete[](void* p) noexcept {
+    uncounted(p);
+}
+void operator delete(void* p, std::size_t) noexcept {
+    uncounted(p);
+}
+void operator delete[](void* p, std::size_t) noexcept {
+    uncounted(p);
+}
+
+namespace chainlab {
+namespace {
+
+Chain randomPhysicalChain(std::size_t n, std::mt19937& rng) {
+    std::uniform_real_distribution<double> u(0.5, 2.0);
+    DimensionalChain d;
+    for (std::size_t i = 0; i < n; ++i) {
+        d.m.push_back(u(rng));
+        d.k.push_back(10 * u(rng));
+        d.kp.push_back(u(rng));
+        d.c.push_back(0.1 * u(rng));
+    }
+    return chainFromDimensional(d);
+}
+
+// Ω_k from the dense, general (non-symmetric) eigen-solver of K itself.
+std::vector<double> denseFrequencies(const Chain& chain) {
+    Eigen::EigenSolver<Eigen::MatrixXd> solver(stiffnessMatrix(chain), false);
+    std::vector<double> f;
+    for (Eigen::Index k = 0; k < solver.eigenvalues().size(); ++k) {
+        EXPECT_NEAR(solver.eigenvalues()(k).imag(), 0.0, 1e-9);
+        f.push_back(std::sqrt(std::max(0.0, solver.eigenvalues()(k).real())));
+    }
+    std::sort(f.begin(), f.end());
+    return f;
+}
+
+TEST(LongChainModes, TridiagonalFrequenciesEqualTheDenseSolver) {
+    std::mt19937 rng(19);
+    for (const std::size_t n : {1u, 2u, 3u, 10u, 40u}) {
+        for (const Chain& chain : {uniformChain(n, 1.0, 0.1, 0.02), randomPhysicalChain(n, rng)}) {
+            const std::vector<double> dense = denseFrequencies(chain);
+            const std::vector<double> values = naturalFrequencies(chain);
+            const NaturalModes modes = naturalModes(chain);
+            ASSERT_EQ(values.size(), n);
+            for (std::size_t k = 0; k < n; ++k) {
+                const double scale = std::max(1.0, dense.back());
+                EXPECT_NEAR(values[k], dense[k], 1e-10 * scale) << "n " << n << " k " << k;
+                EXPECT_NEAR(modes.frequencies[k], dense[k], 1e-10 * scale);
+                EXPECT_NEAR(naturalFrequency(chain, k + 1), dense[k], 1e-10 * scale)
+                    << "Sturm, n " << n << " k " << k;
+            }
+            EXPECT_NEAR(lowestNaturalFrequency(chain), dense.front(), 1e-10);
+        }
+    }
+}
+
+TEST(LongChainModes, TridiagonalShapesAreEigenvectorsOfTheDenseMatrix) {
+    // K v_k = Ω_k² v_k to 1e-10 of |K| for every mode of the tridiagonal path.
+    std::mt19937 rng(7);
+    const Chain chain = randomPhysicalChain(30, rng);
+    const Eigen::MatrixXd K = stiffnessMatrix(chain);
+    const NaturalModes modes = naturalModes(chain);
+    for (std::size_t k = 0; k < 30; ++k) {
+        Eigen::VectorXd v(30);
+        for (std::size_t i = 0; i < 30; ++i) v(Eigen::Index(i)) = modes.shapes[k][i];
+        const double w2 = modes.frequencies[k] * modes.frequencies[k];
+        EXPECT_LT((K * v - w2 * v).norm(), 1e-10 * K.norm() * v.norm()) << k;
+    }
+}
+
+TEST(LongChainModes, UniformChainBandEdgesAtLargeN) {
+    // The uniform chain's modes fill (0, 2√α); Ω_1 of n = 5e4 from O(n) memory.
+    const std::size_t n = 50000;
+    const Chain chain = uniformChain(n, 1.0, 0.0, 0.0);
+    peakBytes = liveBytes.load();
+    const std::size_t before = liveBytes.load();
+    const double lowest = naturalFrequency(chain, 1);
+    const double highest = naturalFrequency(chain, n);
+    EXPECT_LT(peakBytes.load() - before, 1024u);  // the Sturm count allocates nothing
+    EXPECT_GT(lowest, 0.0);
+    EXPECT_LT(lowest, 1e-3);
+    EXPECT_NEAR(highest, 2.0, 1e-8);
+}
+
+// The bytes a run of n oscillators holds at its peak (operator new), through every path a long
+// run takes; the results' sizes checked on the way.
+std::size_t peakOfALongRun(std::size_t n) {
+    Scenario s = basicScenario(n);
+    s.run.samplesPerPeriod = 16;
+    s.analysis.windowPeriods = 1;
+    s.run.tauEnd = 3 * s.excitation.period();
+    peakBytes = liveBytes.load();
+    const std::size_t before = liveBytes.load();
+    EXPECT_TRUE(validate(s).empty());
+    const BatchResult alone = runAnalysed(s);
+    EXPECT_EQ(alone.outcome.status, RunStatus::Finished) << alone.outcome.message;
+    EXPECT_TRUE(alone.summary.valid);
+    EXPECT_EQ(alone.summary.oscillators.size(), n);
+    EXPECT_EQ(alone.endState.size(), 2 * n);
+    std::size_t chunkValues = 0;
+    SpaceTimeAccumulator grid(n, 300, samplesPerColumnFor(3 * 16 + 1, 400));
+    const BatchResult traced = runAnalysedTrace(s, nullptr, [&](TraceChunkPtr c) {
+        chunkValues = std::max(chunkValues, c->X.size());
+        grid.add(*c);
+    });
+    EXPECT_EQ(traced.outcome.status, RunStatus::Finished);
+    EXPECT_EQ(traced.summary.oscillators.size(), n);
+    // Chunks of about 4 MiB at most (one sample when a sample is larger).
+    EXPECT_LE(chunkValues * sizeof(double), std::max<std::size_t>(n * sizeof(double), 4u << 20));
+    EXPECT_EQ(transmissionAlongChain(traced.summary).amplitude.size(), n);
+    EXPECT_EQ(antiPhasePredictions(s.buildChain(), s.excitation.a0).size(), n);
+    EXPECT_GT(lowestNaturalFrequency(s.buildChain()), 0.0);
+    EXPECT_EQ(grid.oscillatorBins(), 300u);
+    return peakBytes.load() - before;
+}
+
+TEST(LongChainMemory, PeakGrowsLinearlyWithTheChain) {
+    // Four times the oscillators: four times the bytes (plus what does not scale), not the
+    // sixteen of an n × n table; and far below one such table of doubles (3.2 GB at 2e4).
+    const std::size_t small = peakOfALongRun(5000);
+    const std::size_t large = peakOfALongRun(20000);
+    EXPECT_LT(large, 4.4 * double(small)) << small << " -> " << large << " bytes";
+    EXPECT_LT(large, std::size_t(20000) * 20000 * sizeof(double) / 50);
+}
+
+}  // namespace
+}  // namespace chainlab

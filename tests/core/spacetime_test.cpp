@@ -1,0 +1,104 @@
+// The space–time grid (spacetime.hpp): columns of consecutive samples, bins of consecutive
+// oscillators, each cell the signed sample of largest |X|; repeated samples taken once; a
+// rolling window keeps the newest columns.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "chainlab/simulate.hpp"
+#include "chainlab/spacetime.hpp"
+
+namespace chainlab {
+namespace {
+
+// Samples s = first..first+count−1 at τ = s h, X_i = f(s, i).
+template <class F>
+TraceChunk makeChunk(std::size_t n, std::size_t first, std::size_t count, double h, F f) {
+    TraceChunk c;
+    c.n = n;
+    for (std::size_t s = first; s < first + count; ++s) {
+        c.tau.push_back(double(s) * h);
+        c.x0.push_back(0.0);
+        for (std::size_t i = 0; i < n; ++i) {
+            c.X.push_back(f(s, i));
+            c.V.push_back(0.0);
+        }
+    }
+    return c;
+}
+
+TEST(SpaceTime, CellsKeepTheSignedExtremeOfTheirSamplesAndOscillators) {
+    const std::size_t n = 10;
+    // 3 oscillator bins of 10: [0,3) [3,6) [6,10); 4 samples per column.
+    SpaceTimeAccumulator grid(n, 3, 4);
+    const auto f = [](std::size_t s, std::size_t i) {
+        return (s % 2 ? -1.0 : 1.0) * double(s + 1) * double(i + 1) * 1e-3;
+    };
+    grid.add(makeChunk(n, 0, 6, 0.5, f));
+    grid.add(makeChunk(n, 6, 6, 0.5, f));
+    grid.finish();
+    ASSERT_EQ(grid.oscillatorBins(), 3u);
+    ASSERT_EQ(grid.columns().size(), 3u);
+    const std::size_t binEnd[] = {3, 6, 10};
+    for (std::size_t k = 0; k < 3; ++k) {
+        const SpaceTimeColumn& c = grid.columns()[k];
+        EXPECT_DOUBLE_EQ(c.tauFrom, 0.5 * double(4 * k));
+        EXPECT_DOUBLE_EQ(c.tauTo, 0.5 * double(4 * k + 3));
+        for (std::size_t b = 0; b < 3; ++b) {
+            // Largest |X| of the cell: its last (odd, negative) sample, last oscillator.
+            const std::size_t s = 4 * k + 3;
+            EXPECT_DOUBLE_EQ(c.X[b], f(s, binEnd[b] - 1)) << k << " " << b;
+        }
+    }
+}
+
+TEST(SpaceTime, WindowStartRepeatsAndRollingColumns) {
+    const std::size_t n = 4;
+    SpaceTimeAccumulator grid(n, 100, 2, 1.0, 3);  // from τ = 1, at most 3 columns
+    EXPECT_EQ(grid.oscillatorBins(), 4u);          // never more bins than oscillators
+    const auto f = [](std::size_t s, std::size_t i) { return double(s) + 0.1 * double(i); };
+    grid.add(makeChunk(n, 0, 8, 0.25, f));  // τ = 0 .. 1.75: samples 4..7 in the window
+    grid.add(makeChunk(n, 6, 8, 0.25, f));  // 6, 7 again, then 8..13
+    grid.finish();
+    EXPECT_EQ(grid.completedColumns(), 5u);  // samples 4..13, two per column
+    ASSERT_EQ(grid.columns().size(), 3u);
+    EXPECT_DOUBLE_EQ(grid.columns().front().tauFrom, 8 * 0.25);
+    EXPECT_DOUBLE_EQ(grid.columns().back().X[2], 13.2);
+}
+
+TEST(SpaceTime, DecimationFitsTheWindowIntoTheColumns) {
+    EXPECT_EQ(samplesPerColumnFor(1000, 800), 2u);
+    EXPECT_EQ(samplesPerColumnFor(800, 800), 1u);
+    EXPECT_EQ(samplesPerColumnFor(10, 800), 1u);
+    EXPECT_EQ(samplesPerColumnFor(100001, 1000), 101u);
+}
+
+TEST(SpaceTime, GridOfARunHasTheRequestedSizeAndTheRunsExtremes) {
+    Scenario s = basicScenario(50);
+    s.run.tauEnd = 4 * s.excitation.period();
+    s.run.samplesPerPeriod = 32;
+    const std::size_t samples = 4 * 32 + 1;
+    SpaceTimeAccumulator grid(50, 7, samplesPerColumnFor(samples, 20));
+    double largest = 0.0;
+    std::size_t seen = 0;
+    const RunOutcome outcome = simulate(s, [&](TraceChunkPtr c) {
+        grid.add(*c);
+        seen += c->samples();
+        for (double x : c->X) largest = std::max(largest, std::fabs(x));
+    });
+    grid.finish();
+    ASSERT_EQ(outcome.status, RunStatus::Finished);
+    ASSERT_EQ(seen, samples);
+    EXPECT_LE(grid.columns().size(), 20u);
+    EXPECT_EQ(grid.columns().size(),
+              (samples + grid.samplesPerColumn() - 1) / grid.samplesPerColumn());
+    double gridLargest = 0.0;
+    for (const SpaceTimeColumn& c : grid.columns()) {
+        ASSERT_EQ(c.X.size(), 7u);
+        for (double x : c.X) gridLargest = std::max(gridLargest, std::fabs(x));
+    }
+    EXPECT_EQ(gridLargest, largest);  // no extreme lost to the decimation
+}
+
+}  // namespace
+}  // namespace chainlab

@@ -1,0 +1,120 @@
+#include "SpaceTimePlot.hpp"
+
+#include <QHBoxLayout>
+#include <QLabel>
+#include <algorithm>
+#include <limits>
+
+#include "SimulationController.hpp"
+#include "SpaceTimeLayer.hpp"
+
+namespace chainlab::ui {
+
+SpaceTimePlot::SpaceTimePlot(QWidget* parent) : PlotBase(tr("Space–time"), parent) {
+    styleAxes(axisRect(), QStringLiteral("τ"), tr("oscillator i"));
+    layer_ = std::make_unique<SpaceTimeLayer>(*this, axisRect(), 0, 0);
+    periods_ = new QSpinBox;
+    periods_->setRange(1, 100000);
+    periods_->setValue(20);
+    periods_->setSuffix(tr(" periods"));
+    periods_->setToolTip(tr("The τ window shown: the latest periods T = 2π/Ω of the run"));
+    connect(periods_, &QSpinBox::valueChanged, this, [this] {
+        if (store_) takeGrid(*store_, S_);
+        resetView();
+        draw();
+    });
+    setToolTip(
+        tr("Xᵢ(τ) along the chain: red above rest, blue below. For long chains each cell is "
+           "the largest |Xᵢ| of the oscillators and samples it covers"));
+    applyFonts();
+}
+
+SpaceTimePlot::~SpaceTimePlot() = default;
+
+QWidget* SpaceTimePlot::controls() {
+    if (controls_) return controls_;
+    controls_ = new QWidget;
+    auto* row = new QHBoxLayout(controls_);
+    row->setContentsMargins(0, 0, 0, 0);
+    row->addWidget(new QLabel(tr("Window:")));
+    row->addWidget(periods_);
+    row->addStretch();
+    return controls_;
+}
+
+void SpaceTimePlot::follow(const SimulationController& controller) {
+    const SimulationController* c = &controller;
+    connect(c, &SimulationController::chunkAppended, this, [this, c](const TraceChunkPtr& chunk) {
+        takeGrid(c->store(), c->scenario().run.samplesPerPeriod);
+        if (chunk && grid_) grid_->add(*chunk);
+    });
+}
+
+void SpaceTimePlot::clearRun() {
+    grid_.reset();
+    n_ = 0;
+    layer_->clear();
+    hasData_ = false;
+    drawnColumns_ = ~std::size_t(0);
+    replot();
+}
+
+void SpaceTimePlot::takeGrid(const TraceStore& store, int samplesPerPeriod) {
+    store_ = &store;
+    const int S = std::max(1, samplesPerPeriod);
+    if (grid_ && store.n() == n_ && store.gridStep() == h_ && S == S_ &&
+        periods_->value() == gridPeriods_) {
+        return;
+    }
+    n_ = store.n();
+    h_ = store.gridStep();
+    S_ = S;
+    gridPeriods_ = periods_->value();
+    if (n_ == 0) {
+        grid_.reset();
+        return;
+    }
+    const std::size_t window = std::size_t(gridPeriods_) * std::size_t(S_);
+    const std::size_t perColumn = samplesPerColumnFor(window, kColumns);
+    grid_ = std::make_unique<SpaceTimeAccumulator>(n_, kBins, perColumn, 0.0,
+                                                   (window + perColumn - 1) / perColumn);
+    for (const TraceChunkPtr& c : store.recentChunks(-std::numeric_limits<double>::infinity()))
+        grid_->add(*c);
+    drawnColumns_ = ~std::size_t(0);
+}
+
+void SpaceTimePlot::refresh(const PlotContext& context) {
+    if (context.store && context.scenario && !context.store->empty()) {
+        // Catches up with whatever the store holds that no chunk signal brought (the
+        // accumulator skips the samples it has).
+        takeGrid(*context.store, context.scenario->run.samplesPerPeriod);
+        if (grid_) {
+            const double from = context.store->lastTau() - double(S_) * h_;
+            for (const TraceChunkPtr& c : context.store->recentChunks(from)) grid_->add(*c);
+        }
+    }
+    if (grid_ && grid_->completedColumns() == drawnColumns_) return;
+    draw();
+}
+
+void SpaceTimePlot::draw() {
+    ++draws_;
+    if (!grid_ || grid_->columns().empty()) {
+        layer_->clear();
+        hasData_ = false;
+        drawnColumns_ = grid_ ? grid_->completedColumns() : ~std::size_t(0);
+        requestReplot();
+        return;
+    }
+    drawnColumns_ = grid_->completedColumns();
+    layer_->show(grid_->columns(), grid_->n());
+    hasData_ = true;
+    if (!userView()) {
+        const auto& columns = grid_->columns();
+        xAxis->setRange(columns.front().tauFrom, columns.back().tauTo);
+        yAxis->setRange(0.5, double(grid_->n()) + 0.5);
+    }
+    requestReplot();
+}
+
+}  // namespace chainlab::ui
