@@ -8,6 +8,7 @@ add_executable(chainlab-cli
   cli/analysis_commands.cpp
   cli/floquet_commands.cpp
   cli/continuation_commands.cpp
+  cli/spacetime_commands.cpp
   cli/figure_output.cpp
   cli/plugin_loader.cpp
   cli/mpi_jobs.cpp
@@ -24,7 +25,7 @@ target_compile_definitions(chainlab-cli PRIVATE CHAINLAB_VERSION="${PROJECT_VERS
 if(TARGET chainlab_sweepui)
   add_library(chainlab_figures MODULE cli/figure_plugin.cpp)
   target_link_libraries(chainlab_figures PRIVATE chainlab_sweepui chainlab_bifurcationui
-                                                  chainlab_basinsui)
+                                                  chainlab_basinsui chainlab_spacetimeui)
   target_compile_options(chainlab_figures PRIVATE ${CHAINLAB_WARNINGS})
   set_target_properties(chainlab_figures PROPERTIES
     PREFIX "" OUTPUT_NAME chainlab-figures CXX_VISIBILITY_PRESET hidden
@@ -35,7 +36,8 @@ if(TARGET chainlab_sweepui)
   target_sources(chainlab-cli PRIVATE cli/figure_writers.cpp)
   target_include_directories(chainlab-cli PRIVATE ${PROJECT_SOURCE_DIR}/ui/sweep
                                                  ${PROJECT_SOURCE_DIR}/ui/bifurcation
-                                                 ${PROJECT_SOURCE_DIR}/ui/basins)
+                                                 ${PROJECT_SOURCE_DIR}/ui/basins
+                                                 ${PROJECT_SOURCE_DIR}/ui/spacetime)
   target_compile_definitions(chainlab-cli PRIVATE CHAINLAB_CLI_PLOTS=1
     CHAINLAB_FIGURES_PLUGIN_NAME="${figures_file}"
     CHAINLAB_FIGURES_PLUGIN_INSTALLED="${figures_installed}")

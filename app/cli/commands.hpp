@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "chainlab/hdf5_output.hpp"
 #include "chainlab/sweep.hpp"
 
 namespace chainlab::cli {
@@ -29,6 +30,10 @@ int basinsCommand(const Arguments& args);          // basin_commands.cpp
 int multistabilityCommand(const Arguments& args);  // basin_commands.cpp
 int steadyCommand(const Arguments& args);       // continuation_commands.cpp
 int continueCommand(const Arguments& args);     // continuation_commands.cpp
+int spaceTimeCommand(const Arguments& args);    // spacetime_commands.cpp
+
+// The root attributes of an HDF5 trace (spacetime_commands.cpp): scenario, chainlab_version.
+H5Attributes traceAttributes(const Scenario& scenario);
 
 // Shared by sweep, map and reproduce (sweep_commands.cpp): runs with a progress line on stderr
 // and Ctrl+C as cancel, over every rank when started by mpirun (distributed_jobs.hpp), or only

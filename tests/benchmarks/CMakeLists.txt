@@ -40,3 +40,7 @@ target_compile_options(basin_benchmarks PRIVATE ${CHAINLAB_WARNINGS})
 add_executable(orbit_benchmarks orbit_benchmarks.cpp)
 target_link_libraries(orbit_benchmarks PRIVATE chainlab::core benchmark::benchmark)
 target_compile_options(orbit_benchmarks PRIVATE ${CHAINLAB_WARNINGS})
+# Long chains (n = 1e5 against W4, friction at n = 1e3 and 1e4): long_chain_bench.cpp.
+add_executable(long-chain-bench long_chain_bench.cpp)
+target_link_libraries(long-chain-bench PRIVATE chainlab::core)
+target_compile_options(long-chain-bench PRIVATE ${CHAINLAB_WARNINGS})
