@@ -15,7 +15,9 @@
 #include "chainlab/multistability.hpp"
 #include "cli_common.hpp"
 #include "commands.hpp"
+#include "distributed_jobs.hpp"
 #include "figure_output.hpp"
+#include "mpi_jobs.hpp"
 #ifdef CHAINLAB_CLI_PLOTS
 #include "figure_writers.hpp"
 #endif
@@ -25,8 +27,17 @@ namespace chainlab::cli {
 namespace {
 
 std::vector<std::string> attractorOptions() {
-    return {"periods",         "check-every",      "points", "max-cycle", "settle-tolerance",
-            "match-tolerance", "divergence-bound", "csv",    "json",      "threads"};
+    return {"periods",
+            "check-every",
+            "points",
+            "max-cycle",
+            "settle-tolerance",
+            "match-tolerance",
+            "divergence-bound",
+            "extrapolation-tolerance",
+            "csv",
+            "json",
+            "threads"};
 }
 
 // --periods, --check-every, --points, --max-cycle and the tolerances into the settings; their
@@ -48,6 +59,7 @@ void readAttractorOptions(const Options& options, AttractorSettings& s,
     number("settle-tolerance", s.settleTolerance);
     number("match-tolerance", s.matchTolerance);
     number("divergence-bound", s.divergenceBound);
+    number("extrapolation-tolerance", s.extrapolationTolerance);
 }
 
 // The core's field names as the options that set them.
@@ -62,6 +74,7 @@ Problem asOption(const Problem& p) {
         {"settle_tolerance", "--settle-tolerance"},
         {"match_tolerance", "--match-tolerance"},
         {"divergence_bound", "--divergence-bound"},
+        {"extrapolation_tolerance", "--extrapolation-tolerance"},
         {"starts", "--starts"},
         {"box_x", "--box-x"},
         {"box_v", "--box-v"}};
@@ -211,7 +224,11 @@ int basinsCommand(const Arguments& args) {
     BasinMap map;
     {
         const InterruptGuard guard;
-        map = runBasinMap(definition, run);
+        const MpiJobs* mpi = mpiJobs();
+        std::string lost;
+        map = mpi != nullptr && mpi->size > 1 ? runBasinMapOverRanks(*mpi, definition, run, lost)
+                                              : runBasinMap(definition, run);
+        if (!lost.empty()) std::fprintf(stderr, "basins: %s\n", lost.c_str());
     }
     progress.end();
     if (!quiet) {

@@ -34,10 +34,16 @@ std::string usageOf(const Command& c) {
 const std::vector<Command>& commands() {
     static const std::vector<Command> table{
         {"simulate", "integrate the full equations of motion (Eq. 7) and analyse the steady state",
-         "usage: chainlab-cli simulate [SCENARIO] [--csv FILE] [--json FILE] [--quiet]\n"
+         "usage: chainlab-cli simulate [SCENARIO] [--csv FILE] [--json FILE] [--h5 FILE]\n"
+         "                             [--png FILE [--png-size WxH]] [--quiet]\n"
          "  --csv FILE             trace, columns tau,X0,X1..Xn,V1..Vn (streamed)\n"
+         "  --h5 FILE              the same trace as HDF5: datasets tau, X0, X, V (chunked,\n"
+         "                         compressed), attributes scenario, chainlab_version\n"
          "  --json FILE            summary: per oscillator amplitude, harmonic_amplitude,\n"
-         "                         dtau_max, r_max (vs X0 and neighbour), regime; solver stats\n"
+         "                         dtau_max, r_max (vs X0 and neighbour), regime; solver stats;\n"
+         "                         transmission: penetration_depth (e-folding length in\n"
+         "                         oscillators of the amplitude along the chain)\n"
+         "  --png FILE             transmission: amplitude of X_i against i (log), the fit\n"
          "  --quiet                no summary table on stdout\n",
          simulateCommand},
         {"slowflow", "integrate the averaged slow-flow equations (Eqs. 18-19)",
@@ -47,7 +53,8 @@ const std::vector<Command>& commands() {
          "21)\n",
          slowFlowCommand},
         {"modes", "natural frequencies, mode shapes and synchronisation predictions (JSON)",
-         "usage: chainlab-cli modes [SCENARIO] [--json FILE]   (stdout without --json)\n",
+         "usage: chainlab-cli modes [SCENARIO] [--json FILE] [--shapes]   (stdout without --json)\n"
+         "  --shapes               mode shapes also for n > 2000 (n x n numbers)\n",
          modesCommand},
         {"response", "linear damped steady-state amplitudes versus Omega (CSV, Fig. 5)",
          "usage: chainlab-cli response [SCENARIO] [--from W] [--to W] [--points N] [--csv FILE]\n"
@@ -78,6 +85,8 @@ const std::vector<Command>& commands() {
          "  --shard K/N            run only shard K of N (cells K-1, K-1+N, ...; needs --json;\n"
          "                         join the shards' files with `chainlab-cli merge`)\n"
          "  --load FILE            re-plot a saved --json result (with --csv/--png), no run\n"
+         "  --h5 FILE              the cells as HDF5 datasets (axis values, Omega, status,\n"
+         "                         period; cells x oscillators: dtau_max, r_max, amplitude, ...)\n"
          "  under mpirun -np N the cells are shared among the N ranks; rank 0 writes\n",
          sweepCommand},
         {"map", "run a scenario over a grid of two parameters (Fig. 13)",
@@ -188,7 +197,7 @@ const std::vector<Command>& commands() {
          "usage: chainlab-cli basins [SCENARIO] --x X0.1:-3:3:0.2 --y V0.1:-3:3:0.2\n"
          "                           [--periods N] [--check-every C] [--points K]\n"
          "                           [--max-cycle P] [--settle-tolerance E]\n"
-         "                           [--match-tolerance M] [--divergence-bound B]\n"
+         "                           [--match-tolerance M] [--divergence-bound B]\n"         "                           [--extrapolation-tolerance X]\n"
          "                           [--csv FILE] [--json FILE] [--png FILE [--png-size WxH]]\n"
          "                           [--threads N] [--quiet]\n"
          "  --x, --y               initial-state coordinates X0.<i>, V0.<i>, X0 or V0 (all\n"
@@ -202,6 +211,9 @@ const std::vector<Command>& commands() {
          "  --match-tolerance M    two cells reach one attractor when their cycles agree within\n"
          "                         M of the amplitude scale, over every shift of the cycle (1e-2)\n"
          "  --divergence-bound B   diverged when |X_i| or |V_i|/Omega exceeds B (1e4)\n"
+         "  --extrapolation-tolerance X  settled on a fixed point extrapolated from the last\n"
+         "                         points once it moves by < X of the scale over 3 checks and\n"
+         "                         the points close in on it (1e-3; 0: the points alone)\n"
          "  --csv FILE             one row per cell: x, y, attractor id, label, period,\n"
          "                         settled_at, boundary (-1 not settled, -2 diverged,\n"
          "                         -3 cancelled)\n"
@@ -237,30 +249,52 @@ const std::vector<Command>& commands() {
          "  table on stdout: stability, max Re lambda, a_i, phi_i (X_i ~ a_i cos(Omega tau +\n"
          "  phi_i))\n",
          steadyCommand},
-        {"continue", "branches of steady states continued in a parameter: folds, Hopf points",
+        {"continue", "steady states or periodic orbits continued in a parameter, with folds",
          "usage: chainlab-cli continue [SCENARIO] --param NAME --from A --to B\n"
          "                             [--method slowflow|orbit] [--csv FILE] [--json FILE]\n"
          "                             [--png FILE [--png-size WxH] [--oscillators LIST]]\n"
          "                             [--max-step H] [--max-points N] [--max-branches N]\n"
          "                             [--one-end] [--random-starts N] [--seed S] [--quiet]\n"
+         "                             [--periods K] [--segments M] [--tolerance E] [--rtol R]\n"
+         "                             [--atol A] [--threads N] [--state X1,..,Xn,V1,..,Vn]\n"
          "  --param NAME           a0, Omega, alpha, beta, gamma (uniform chains), or a link:\n"
          "                         alpha_left.<i>, alpha_right.<i>, beta_left.<i>, ...,\n"
-         "                         gamma_right.<i> (mu, eta: orbits only, the slow flow has no\n"
-         "                         friction)\n"
+         "                         gamma_right.<i> (slow flow only); mu, eta (orbits only: the\n"
+         "                         slow flow has no friction)\n"
          "  --method slowflow      (default) steady states of Eqs. 18-19 by pseudo-arclength\n"
          "                         continuation from every state at A, and from the states at B\n"
-         "                         no branch reached (--one-end: from A only); orbit: periodic\n"
-         "                         orbits of the full equations by shooting, from the run's\n"
-         "                         orbit at A (floquet's); events fold, period_doubling,\n"
-         "                         neimark_sacker, branch_point from the multipliers\n"
+         "                         no branch reached (--one-end: from A only)\n"
+         "  --method orbit         periodic orbits of the full equations by shooting (period\n"
+         "                         --periods K times T, --segments M, --tolerance, --rtol,\n"
+         "                         --atol, --threads as for floquet), one branch from the orbit\n"
+         "                         at A shot from --state or from the scenario's run at A;\n"
+         "                         events fold, period_doubling, neimark_sacker from the\n"
+         "                         Floquet multipliers; CSV parameter, A1..An, stable,\n"
+         "                         max_modulus, newton_iterations, event\n"
          "  --csv FILE             one row a point: branch, parameter, a1..an, stable,\n"
          "                         stability, newton_iterations, event\n"
          "  --json FILE            branches with their points and events, and events [{type\n"
-         "                         (fold, hopf, branch_point), parameter, branch, index, a}]\n"
+         "                         (fold, hopf, branch_point, period_doubling, neimark_sacker),\n"
+         "                         parameter, index, ...}]\n"
          "  --png FILE             a_i against the parameter, stable solid, unstable dashed\n"
          "  --max-step H           largest arclength step on small branches (default 0.05)\n"
          "  --max-points N         points per branch (default 5000); --max-branches (8)\n",
          continueCommand},
+        {"spacetime", "X_i(tau) of a long chain over a tau window as a heat map (PNG, CSV, HDF5)",
+         "usage: chainlab-cli spacetime [SCENARIO] [--from TAU] [--to TAU] [--png FILE\n"
+         "                              [--png-size WxH]] [--csv FILE] [--h5 FILE]\n"
+         "                              [--columns C] [--rows R] [--quiet]\n"
+         "  --from, --to TAU       the window (default: the last analysis.window_periods\n"
+         "                         periods up to run.tau_end); the run ends at --to\n"
+         "  --png FILE             i against tau coloured by X_i, with a colour bar\n"
+         "  --columns C, --rows R  the decimated grid: C tau columns, R oscillator bins\n"
+         "                         (default the --png size, else 800 x 600); each cell keeps\n"
+         "                         the sample of largest |X_i| in it\n"
+         "  --csv FILE             the decimated grid: tau_from,tau_to, then one column per\n"
+         "                         oscillator bin (X<first>-<last>)\n"
+         "  --h5 FILE              the full window, every sample and oscillator: datasets\n"
+         "                         tau, X0, X, V (chunked, compressed), scenario attribute\n",
+         spaceTimeCommand},
         {"presets", "list the presets (one per figure of the paper, and teaching demos)",
          "usage: chainlab-cli presets [--paths]\n", presetsCommand},
     };
