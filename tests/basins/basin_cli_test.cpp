@@ -3,6 +3,8 @@
 // the multistability map of the single Duffing oscillator, the PNGs written.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cstdlib>
 #include <fstream>
 #include <sstream>
 
@@ -110,6 +112,24 @@ TEST_F(BasinCli, MultistabilityFindsTheBistableBand) {
     EXPECT_EQ(j["starts"].size(), 8u);
     EXPECT_EQ(j["definition"]["seed"], 3);
     EXPECT_NE(read("m.csv").find("1.12,0.03,2,0,0,0,1 1,ok"), std::string::npos) << read("m.csv");
+}
+
+// Ctrl+C: the cells done are written, the others say "cancelled", exit 130.
+TEST_F(BasinCli, AnInterruptWritesTheCellsDone) {
+    const std::string command = std::string(CHAINLAB_CLI) +
+                                " basins --x X0.1:-3:3:0.02 --y V0.1:-3:3:0.1 --quiet --csv " +
+                                path("b.csv") +
+                                " 2>/dev/null & pid=$!; sleep 0.3; kill -INT $pid; "
+                                "wait $pid; echo $?";
+    FILE* pipe = popen(command.c_str(), "r");
+    char buffer[64] = {};
+    const std::size_t got = std::fread(buffer, 1, sizeof buffer - 1, pipe);
+    pclose(pipe);
+    ASSERT_GT(got, 0u);
+    EXPECT_EQ(std::atoi(buffer), 130);
+    const std::string csv = read("b.csv");
+    EXPECT_NE(csv.find(",-3,cancelled,"), std::string::npos);
+    EXPECT_EQ(static_cast<std::size_t>(std::count(csv.begin(), csv.end(), '\n')), 1u + 301u * 61u);
 }
 
 #ifdef CHAINLAB_TEST_FIGURES
