@@ -30,6 +30,7 @@
 #include "ResponseStatus.hpp"
 #include "SectionPlot.hpp"
 #include "SlowFlowPlot.hpp"
+#include "SpaceTimePlot.hpp"
 #include "SpectrumPlot.hpp"
 #include "TimeSeriesPlot.hpp"
 #include "WindowSize.hpp"
@@ -41,6 +42,9 @@
 #endif
 #ifdef CHAINLAB_HAVE_BIFURCATIONUI
 #include "BifurcationDock.hpp"
+#endif
+#ifdef CHAINLAB_HAVE_CONTINUATIONUI
+#include "ContinuationDock.hpp"
 #endif
 #ifdef CHAINLAB_HAVE_BASINSUI
 #include "BasinDock.hpp"
@@ -193,13 +197,16 @@ void MainWindow::buildDocks() {
     auto* section = new SectionPlot;
     section->follow(controller_);
     auto* spectrum = new SpectrumPlot;
-    plots_ = {timeSeries_, phase_, correlation_, slowFlow_, modes_, section, spectrum};
+    auto* spaceTime = new SpaceTimePlot;
+    spaceTime->follow(controller_);
+    plots_ = {timeSeries_, phase_, correlation_, slowFlow_, modes_, section, spectrum, spaceTime};
     const QStringList names = {QStringLiteral("TimeSeriesDock"),  QStringLiteral("PhaseDock"),
                                QStringLiteral("CorrelationDock"), QStringLiteral("SlowFlowDock"),
                                QStringLiteral("ModesDock"),       QStringLiteral("SectionDock"),
-                               QStringLiteral("SpectrumDock")};
-    // Tab order: the section after the phase portrait, the spectrum after the correlation.
-    const std::vector<std::size_t> tabOrder = {0, 1, 5, 2, 6, 3, 4};
+                               QStringLiteral("SpectrumDock"),    QStringLiteral("SpaceTimeDock")};
+    // Tab order: the section after the phase portrait, the spectrum after the correlation, the
+    // space–time view last.
+    const std::vector<std::size_t> tabOrder = {0, 1, 5, 2, 6, 3, 4, 7};
     plotDocks_.assign(plots_.size(), nullptr);
     for (std::size_t k : tabOrder) {
         PlotBase* plot = plots_[k];
@@ -211,6 +218,7 @@ void MainWindow::buildDocks() {
         if (plot == phase_) row->addWidget(phase_->controls());
         if (plot == section) row->addWidget(section->controls());
         if (plot == spectrum) row->addWidget(spectrum->controls());
+        if (plot == spaceTime) row->addWidget(spaceTime->controls());
         row->addStretch();
         auto* reset = new QPushButton(tr("Reset view"));
         reset->setToolTip(tr("Back to automatic ranges (or double-click the plot)"));
@@ -254,6 +262,24 @@ void MainWindow::buildDocks() {
     connect(bifurcation, &BifurcationDock::openScenarioRequested, this, &MainWindow::openScenario);
     bifurcationDock_ = bifurcation;
 #endif
+#ifdef CHAINLAB_HAVE_CONTINUATIONUI
+    auto* response = new ContinuationDock(this);
+    addDockWidget(Qt::BottomDockWidgetArea, response);
+    response->hide();
+    // A clicked branch point opens its state here and runs it.
+    connect(response, &ContinuationDock::openScenarioRequested, this, &MainWindow::openScenario);
+#ifdef CHAINLAB_HAVE_BIFURCATIONUI
+    // The sweeps up and down drawn over the branches, as soon as they are done.
+    connect(bifurcation, &BifurcationDock::finished, response,
+            [response, bifurcation] { response->setSweeps(&bifurcation->result()); });
+#endif
+    // The running simulation's point, from each new steady-state analysis.
+    connect(&analysis_, &LiveAnalysis::resultReady, response, [this, response] {
+        const AnalysisResultPtr& latest = analysis_.latest();
+        response->setLiveSummary(controller_.scenario(), latest ? &latest->summary : nullptr);
+    });
+    continuationDock_ = response;
+#endif
 #ifdef CHAINLAB_HAVE_BASINSUI
     auto* basins = new BasinDock(this);
     addDockWidget(Qt::BottomDockWidgetArea, basins);
@@ -291,6 +317,17 @@ void MainWindow::buildActions() {
         dock->raise();
     });
     bifurcation->setShortcut(QKeySequence(QStringLiteral("Ctrl+B")));
+#endif
+#ifdef CHAINLAB_HAVE_CONTINUATIONUI
+    QAction* response = analysisMenu_->addAction(tr("&Frequency response…"), this, [this] {
+        auto* dock = static_cast<ContinuationDock*>(continuationDock_);
+        if (!dock->isRunning()) dock->setBaseScenario(panel_->scenario());
+        dock->show();
+        dock->raise();
+    });
+    response->setShortcut(QKeySequence(QStringLiteral("Ctrl+Shift+F")));
+    response->setToolTip(tr("Branches of steady states over a parameter, with their folds and "
+                            "stability (Manual §5.19)"));
 #endif
 #ifdef CHAINLAB_HAVE_BASINSUI
     analysisMenu_->addAction(tr("Basins of attraction…"), this, [this] {

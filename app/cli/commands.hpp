@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "chainlab/hdf5_output.hpp"
 #include "chainlab/sweep.hpp"
 
 namespace chainlab::cli {
@@ -23,18 +24,28 @@ int sectionCommand(const Arguments& args);      // section_commands.cpp
 int bifurcationCommand(const Arguments& args);  // section_commands.cpp
 int lyapunovCommand(const Arguments& args);     // analysis_commands.cpp
 int spectrumCommand(const Arguments& args);     // analysis_commands.cpp
+int mergeCommand(const Arguments& args);        // merge_command.cpp
+int floquetCommand(const Arguments& args);      // floquet_commands.cpp
 int basinsCommand(const Arguments& args);          // basin_commands.cpp
 int multistabilityCommand(const Arguments& args);  // basin_commands.cpp
+int steadyCommand(const Arguments& args);       // continuation_commands.cpp
+int continueCommand(const Arguments& args);     // continuation_commands.cpp
+int spaceTimeCommand(const Arguments& args);    // spacetime_commands.cpp
+
+// The root attributes of an HDF5 trace (spacetime_commands.cpp): scenario, chainlab_version.
+H5Attributes traceAttributes(const Scenario& scenario);
 
 // Shared by sweep, map and reproduce (sweep_commands.cpp): runs with a progress line on stderr
-// and Ctrl+C as cancel; writes a PNG through the GUI's plot classes when built with them.
+// and Ctrl+C as cancel, over every rank when started by mpirun (distributed_jobs.hpp), or only
+// `cells` (a shard) when given; writes a PNG through the GUI's plot classes when built with them.
 struct SweepRunReport {
     SweepResult result;
     bool interrupted = false;
     std::string firstFailure;
 };
 SweepRunReport runSweepWithProgress(const SweepDefinition& definition, int threads, bool quiet,
-                                    const std::string& label);
+                                    const std::string& label,
+                                    const std::vector<std::size_t>& cells = {});
 // An empty title: the figure is titled by the sweep (what was swept, Ω's rule, n).
 bool writePng(const SweepResult& result, const std::string& path, const std::string& quantity,
               const std::string& title, std::string& error);

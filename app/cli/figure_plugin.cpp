@@ -12,7 +12,8 @@ const chainlab::cli::FigureWriters kWriters{
     &chainlab::ui::writeCurvesPng,      &quantityFromName,
     &chainlab::ui::sweepFigureTitle,    &chainlab::ui::writeSectionPng,
     &chainlab::ui::writeBifurcationPng, &chainlab::ui::writeSpectrumPng,
-    &chainlab::ui::writeBasinPng,       &chainlab::ui::writeMultistabilityPng};
+    &chainlab::ui::writeBasinPng,       &chainlab::ui::writeMultistabilityPng,
+    &chainlab::ui::writeSpaceTimePng,   &chainlab::ui::writeTransmissionPng};
 
 }  // namespace
 

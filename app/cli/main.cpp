@@ -6,6 +6,8 @@
 
 #include "cli_common.hpp"
 #include "commands.hpp"
+#include "distributed_jobs.hpp"
+#include "mpi_jobs.hpp"
 
 #ifndef CHAINLAB_VERSION
 #define CHAINLAB_VERSION "0.0.0"
@@ -32,10 +34,16 @@ std::string usageOf(const Command& c) {
 const std::vector<Command>& commands() {
     static const std::vector<Command> table{
         {"simulate", "integrate the full equations of motion (Eq. 7) and analyse the steady state",
-         "usage: chainlab-cli simulate [SCENARIO] [--csv FILE] [--json FILE] [--quiet]\n"
+         "usage: chainlab-cli simulate [SCENARIO] [--csv FILE] [--json FILE] [--h5 FILE]\n"
+         "                             [--png FILE [--png-size WxH]] [--quiet]\n"
          "  --csv FILE             trace, columns tau,X0,X1..Xn,V1..Vn (streamed)\n"
+         "  --h5 FILE              the same trace as HDF5: datasets tau, X0, X, V (chunked,\n"
+         "                         compressed), attributes scenario, chainlab_version\n"
          "  --json FILE            summary: per oscillator amplitude, harmonic_amplitude,\n"
-         "                         dtau_max, r_max (vs X0 and neighbour), regime; solver stats\n"
+         "                         dtau_max, r_max (vs X0 and neighbour), regime; solver stats;\n"
+         "                         transmission: penetration_depth (e-folding length in\n"
+         "                         oscillators of the amplitude along the chain)\n"
+         "  --png FILE             transmission: amplitude of X_i against i (log), the fit\n"
          "  --quiet                no summary table on stdout\n",
          simulateCommand},
         {"slowflow", "integrate the averaged slow-flow equations (Eqs. 18-19)",
@@ -45,7 +53,8 @@ const std::vector<Command>& commands() {
          "21)\n",
          slowFlowCommand},
         {"modes", "natural frequencies, mode shapes and synchronisation predictions (JSON)",
-         "usage: chainlab-cli modes [SCENARIO] [--json FILE]   (stdout without --json)\n",
+         "usage: chainlab-cli modes [SCENARIO] [--json FILE] [--shapes]   (stdout without --json)\n"
+         "  --shapes               mode shapes also for n > 2000 (n x n numbers)\n",
          modesCommand},
         {"response", "linear damped steady-state amplitudes versus Omega (CSV, Fig. 5)",
          "usage: chainlab-cli response [SCENARIO] [--from W] [--to W] [--points N] [--csv FILE]\n"
@@ -73,15 +82,21 @@ const std::vector<Command>& commands() {
          "  --lyapunov-periods N   cells that are not periodic: chaotic, quasi-periodic or not\n"
          "                         settled by the largest Lyapunov exponent over N periods\n"
          "                         continuing the cell's run (default 0: off)\n"
-         "  --load FILE            re-plot a saved --json result (with --csv/--png), no run\n",
+         "  --shard K/N            run only shard K of N (cells K-1, K-1+N, ...; needs --json;\n"
+         "                         join the shards' files with `chainlab-cli merge`)\n"
+         "  --load FILE            re-plot a saved --json result (with --csv/--png), no run\n"
+         "  --h5 FILE              the cells as HDF5 datasets (axis values, Omega, status,\n"
+         "                         period; cells x oscillators: dtau_max, r_max, amplitude, ...)\n"
+         "  under mpirun -np N the cells are shared among the N ranks; rank 0 writes\n",
          sweepCommand},
         {"map", "run a scenario over a grid of two parameters (Fig. 13)",
          "usage: chainlab-cli map [SCENARIO] --x NAME:FROM:TO:STEP --y NAME:FROM:TO:STEP\n"
          "                        [--omega-from ...] [--oscillators ...] [--csv FILE]\n"
          "                        [--json FILE] [--png FILE [--plot QUANTITY]] [--threads N]\n"
-         "                        [--lyapunov-periods N]\n"
-         "  axes also as NAME=V1,V2,...; names and outputs as for sweep; the PNG maps the first\n"
-         "  oscillator, with the Eq. 35 curve when one axis is Omega\n",
+         "                        [--lyapunov-periods N] [--shard K/N]\n"
+         "  axes also as NAME=V1,V2,...; names and outputs as for sweep (--shard and mpirun\n"
+         "  too); the PNG maps the first oscillator, with the Eq. 35 curve when one axis is "
+         "Omega\n",
          mapCommand},
         {"section", "stroboscopic (Poincare) section at tau_s + kT and the response class",
          "usage: chainlab-cli section [SCENARIO] [--transient-periods P] [--periods K]\n"
@@ -124,7 +139,8 @@ const std::vector<Command>& commands() {
          "usage: chainlab-cli reproduce FIG --out DIR [--coarse] [--threads N] [--no-png]\n"
          "  FIG: fig5, fig9, fig10, fig11, fig13, fig14, fig16, fig18 (sweeps and maps at the\n"
          "       paper's ranges), or a single-run preset (fig2, fig6a, fig6b, fig7a, ...)\n"
-         "  --coarse               fewer values per sweep, for a quick look\n",
+         "  --coarse               fewer values per sweep, for a quick look\n"
+         "  under mpirun -np N the cells of its sweeps and maps are shared among the ranks\n",
          reproduceCommand},
         {"lyapunov", "Lyapunov exponents of the equations of motion (Benettin's method, JSON)",
          "usage: chainlab-cli lyapunov [SCENARIO] [--exponents M] [--transient-periods K]\n"
@@ -155,6 +171,28 @@ const std::vector<Command>& commands() {
          "                         harmonics k Omega dotted; --oscillators LIST drawn (default\n"
          "                         all), --png-size WxH (default 900x600)\n",
          spectrumCommand},
+        {"merge", "join the --json files of a sweep's or map's shards (--shard K/N)",
+         "usage: chainlab-cli merge PART.json [PART.json ...] [--csv FILE] [--json FILE]\n"
+         "                          [--png FILE [--plot QUANTITY]]\n"
+         "  writes what one run of the whole sweep or map writes; every cell must be in\n"
+         "  exactly one part\n",
+         mergeCommand},
+        {"floquet", "a periodic orbit by shooting, its Floquet multipliers and stability",
+         "usage: chainlab-cli floquet [SCENARIO] [--state X1,..,Xn,V1,..,Vn | --slow-flow\n"
+         "                            a1,..,an,phi1,..,phin] [--periods K] [--segments M]\n"
+         "                            [--tolerance E] [--max-iterations I] [--rtol R]\n"
+         "                            [--atol A] [--threads N] [--json FILE] [--quiet]\n"
+         "  guess: by default the scenario's run to tau_end, carried on to tau = 0 mod T;\n"
+         "         --state the state at tau = 0 mod T; --slow-flow X_i = a_i cos phi_i,\n"
+         "         V_i = -Omega a_i sin phi_i\n"
+         "  --periods K            the orbit's period K T (default 1; 2 for a 1/2 subharmonic)\n"
+         "  --segments M           multiple shooting with M segments (default 1: single)\n"
+         "  --tolerance E          Newton stops at matching error <= E max(1, |x|) (1e-10)\n"
+         "  --rtol R --atol A      the period map's integration (default 1e-11, 1e-12)\n"
+         "  JSON: converged, state {X, V} at tau = 0 mod K T, multipliers [[re, im], ...]\n"
+         "  by decreasing modulus, moduli, stable (every |mu| < 1), iterations, residual,\n"
+         "  tolerance, solver; exit code 3 when Newton does not converge\n",
+         floquetCommand},
         {"basins", "basins of attraction over two initial-state coordinates (CSV, JSON, PNG)",
          "usage: chainlab-cli basins [SCENARIO] --x X0.1:-3:3:0.2 --y V0.1:-3:3:0.2\n"
          "                           [--periods N] [--check-every C] [--points K]\n"
@@ -199,6 +237,64 @@ const std::vector<Command>& commands() {
          "  --json FILE            definition, starts, and per cell the attractors found\n"
          "  --png FILE             the map coloured by the number of attractors\n",
          multistabilityCommand},
+        {"steady", "steady states of the slow flow (Eqs. 18-19) and their stability",
+         "usage: chainlab-cli steady [SCENARIO] [--json FILE] [--random-starts N] [--seed S]\n"
+         "                           [--quiet]\n"
+         "  fixed points of the averaged equations in Cartesian amplitudes by Newton from the\n"
+         "  linear response, the initial state, rest and N seeded random starts (default 24),\n"
+         "  each repeated with the solutions found deflated; no friction term (friction off)\n"
+         "  --json FILE            states [{a, phi, stable, stability (stable, saddle: a real\n"
+         "                         unstable eigenvalue, unstable: complex pairs only),\n"
+         "                         unstable_count, eigenvalues [[re, im]], residual, start}]\n"
+         "  table on stdout: stability, max Re lambda, a_i, phi_i (X_i ~ a_i cos(Omega tau +\n"
+         "  phi_i))\n",
+         steadyCommand},
+        {"continue", "steady states or periodic orbits continued in a parameter, with folds",
+         "usage: chainlab-cli continue [SCENARIO] --param NAME --from A --to B\n"
+         "                             [--method slowflow|orbit] [--csv FILE] [--json FILE]\n"
+         "                             [--png FILE [--png-size WxH] [--oscillators LIST]]\n"
+         "                             [--max-step H] [--max-points N] [--max-branches N]\n"
+         "                             [--one-end] [--random-starts N] [--seed S] [--quiet]\n"
+         "                             [--periods K] [--segments M] [--tolerance E] [--rtol R]\n"
+         "                             [--atol A] [--threads N] [--state X1,..,Xn,V1,..,Vn]\n"
+         "  --param NAME           a0, Omega, alpha, beta, gamma (uniform chains), or a link:\n"
+         "                         alpha_left.<i>, alpha_right.<i>, beta_left.<i>, ...,\n"
+         "                         gamma_right.<i> (slow flow only); mu, eta (orbits only: the\n"
+         "                         slow flow has no friction)\n"
+         "  --method slowflow      (default) steady states of Eqs. 18-19 by pseudo-arclength\n"
+         "                         continuation from every state at A, and from the states at B\n"
+         "                         no branch reached (--one-end: from A only)\n"
+         "  --method orbit         periodic orbits of the full equations by shooting (period\n"
+         "                         --periods K times T, --segments M, --tolerance, --rtol,\n"
+         "                         --atol, --threads as for floquet), one branch from the orbit\n"
+         "                         at A shot from --state or from the scenario's run at A;\n"
+         "                         events fold, period_doubling, neimark_sacker from the\n"
+         "                         Floquet multipliers; CSV parameter, A1..An, stable,\n"
+         "                         max_modulus, newton_iterations, event\n"
+         "  --csv FILE             one row a point: branch, parameter, a1..an, stable,\n"
+         "                         stability, newton_iterations, event\n"
+         "  --json FILE            branches with their points and events, and events [{type\n"
+         "                         (fold, hopf, branch_point, period_doubling, neimark_sacker),\n"
+         "                         parameter, index, ...}]\n"
+         "  --png FILE             a_i against the parameter, stable solid, unstable dashed\n"
+         "  --max-step H           largest arclength step on small branches (default 0.05)\n"
+         "  --max-points N         points per branch (default 5000); --max-branches (8)\n",
+         continueCommand},
+        {"spacetime", "X_i(tau) of a long chain over a tau window as a heat map (PNG, CSV, HDF5)",
+         "usage: chainlab-cli spacetime [SCENARIO] [--from TAU] [--to TAU] [--png FILE\n"
+         "                              [--png-size WxH]] [--csv FILE] [--h5 FILE]\n"
+         "                              [--columns C] [--rows R] [--quiet]\n"
+         "  --from, --to TAU       the window (default: the last analysis.window_periods\n"
+         "                         periods up to run.tau_end); the run ends at --to\n"
+         "  --png FILE             i against tau coloured by X_i, with a colour bar\n"
+         "  --columns C, --rows R  the decimated grid: C tau columns, R oscillator bins\n"
+         "                         (default the --png size, else 800 x 600); each cell keeps\n"
+         "                         the sample of largest |X_i| in it\n"
+         "  --csv FILE             the decimated grid: tau_from,tau_to, then one column per\n"
+         "                         oscillator bin (X<first>-<last>)\n"
+         "  --h5 FILE              the full window, every sample and oscillator: datasets\n"
+         "                         tau, X0, X, V (chunked, compressed), scenario attribute\n",
+         spaceTimeCommand},
         {"presets", "list the presets (one per figure of the paper, and teaching demos)",
          "usage: chainlab-cli presets [--paths]\n", presetsCommand},
     };
@@ -234,7 +330,9 @@ void printHelp(std::FILE* out = stdout) {
 
 }  // namespace chainlab::cli
 
-int main(int argc, char** argv) {
+namespace {
+
+int runCommand(int argc, char** argv) {
     using namespace chainlab::cli;
     if (argc < 2) {
         printHelp(stderr);  // a usage error: the help goes to stderr, stdout stays clean
@@ -260,4 +358,29 @@ int main(int argc, char** argv) {
     }
     std::cerr << "chainlab-cli: unknown command \"" << name << "\" (see chainlab-cli --help)\n";
     return kExitBadInput;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+    using namespace chainlab::cli;
+    if (!startedByMpiLauncher()) return runCommand(argc, argv);
+    // Under mpirun every rank starts here: rank 0 runs the command, the others serve its cells.
+    std::string error;
+    const MpiJobs* mpi = mpiJobs(&error);
+    if (mpi == nullptr) {
+        std::cerr << "chainlab-cli: started by an MPI launcher, but " << error << "\n";
+        return kExitBadInput;
+    }
+    if (mpi->rank != 0) {
+        {
+            const InterruptGuard guard;
+            mpi->serve(runJobCells);
+        }
+        mpi->finish(kExitOk);
+        return kExitOk;
+    }
+    const int code = runCommand(argc, argv);
+    mpi->finish(code);
+    return code;
 }

@@ -10,12 +10,20 @@
 #include <cstdio>
 #include <iostream>
 
+#include "chainlab/hdf5_output.hpp"
 #include "chainlab/io.hpp"
 #include "chainlab/sweep.hpp"
+#include "chainlab/sweep_shards.hpp"
 #include "cli_common.hpp"
 #include "commands.hpp"
+#include "distributed_jobs.hpp"
+#include "mpi_jobs.hpp"
 #ifdef CHAINLAB_CLI_PLOTS
 #include "figure_writers.hpp"
+#endif
+
+#ifndef CHAINLAB_VERSION
+#define CHAINLAB_VERSION "0.0.0"
 #endif
 
 namespace chainlab::cli {
@@ -34,18 +42,20 @@ std::string duration(double seconds) {
 }
 
 const std::vector<std::string>& commonValued() {
-    static const std::vector<std::string> v{"omega-from", "oscillators", "csv",
-                                            "json",       "png",         "plot",
-                                            "threads",    "load",        "lyapunov-periods"};
+    static const std::vector<std::string> v{
+        "omega-from", "oscillators",      "csv",  "json", "png", "plot", "threads",
+        "load",       "lyapunov-periods", "shard"};
     return v;
 }
 
 }  // namespace
 
 SweepRunReport runSweepWithProgress(const SweepDefinition& definition, int threads, bool quiet,
-                                    const std::string& label) {
+                                    const std::string& label,
+                                    const std::vector<std::size_t>& cells) {
     SweepOptions options;
     options.threads = threads;
+    options.cells = cells;
     options.cancel = &interruptFlag();
     const bool tty = isatty(2) != 0;
     auto lastPrint = std::chrono::steady_clock::now() - std::chrono::seconds(10);
@@ -66,16 +76,27 @@ SweepRunReport runSweepWithProgress(const SweepDefinition& definition, int threa
     SweepRunReport report;
     {
         const InterruptGuard guard;
-        report.result = runSweep(definition, options);
+        const MpiJobs* mpi = mpiJobs();
+        if (mpi != nullptr && mpi->size > 1 && cells.empty()) {
+            std::string lost;
+            report.result = runSweepOverRanks(*mpi, definition, options, lost);
+            if (!lost.empty()) std::fprintf(stderr, "%s: %s\n", label.c_str(), lost.c_str());
+        } else {
+            report.result = runSweep(definition, options);
+        }
     }
     report.interrupted = interrupted();
     if (!quiet) {
         if (tty) std::fprintf(stderr, "\n");
-        std::fprintf(stderr, "%s: %zu ok, %zu failed, %zu cancelled in %s with %d threads\n",
-                     label.c_str(), report.result.count(CellStatus::Ok),
-                     report.result.count(CellStatus::Failed),
-                     report.result.count(CellStatus::Cancelled),
-                     duration(report.result.wallSeconds).c_str(), report.result.threads);
+        const MpiJobs* mpi = mpiJobs();
+        const std::string ranks = mpi != nullptr && mpi->size > 1 && cells.empty()
+                                      ? " on each of " + std::to_string(mpi->size) + " ranks"
+                                      : "";
+        std::fprintf(
+            stderr, "%s: %zu ok, %zu failed, %zu cancelled in %s with %d threads%s\n",
+            label.c_str(), report.result.count(CellStatus::Ok),
+            report.result.count(CellStatus::Failed), report.result.count(CellStatus::Cancelled),
+            duration(report.result.wallSeconds).c_str(), report.result.threads, ranks.c_str());
     }
     for (const SweepCell& c : report.result.cells) {
         if (c.status == CellStatus::Failed) {
@@ -110,6 +131,10 @@ bool writePng(const SweepResult& result, const std::string& path, const std::str
 
 namespace {
 
+bool writeSweepH5File(const std::string& path, const SweepResult& result, std::string& error) {
+    return writeSweepH5(path, result, {{"chainlab_version", CHAINLAB_VERSION}}, &error);
+}
+
 // --load FILE: a saved result (JSON) written again as CSV / PNG, nothing recomputed.
 int writeSaved(const Options& options) {
     const Parsed<SweepResult> loaded = loadSweepResultFile(options.get("load"));
@@ -122,6 +147,9 @@ int writeSaved(const Options& options) {
     if (options.has("png") &&
         !writePng(*loaded.value, options.get("png"), options.get("plot", "dtau_max"), "", error)) {
         return reportProblems({{"--png", error}});
+    }
+    if (options.has("h5") && !writeSweepH5File(options.get("h5"), *loaded.value, error)) {
+        return reportProblems({{"--h5", error}});
     }
     return kExitOk;
 }
@@ -142,9 +170,27 @@ int runAndWrite(const Options& options, SweepDefinition definition,
     if (const auto periods = options.integer("lyapunov-periods", problems)) {
         definition.lyapunovPeriods = static_cast<int>(std::clamp<long>(*periods, -1, 1L << 30));
     }
-    if (!options.has("csv") && !options.has("json") && !options.has("png")) {
-        problems.push_back({"--csv", "give at least one of --csv, --json, --png"});
+    if (!options.has("csv") && !options.has("json") && !options.has("png") && !options.has("h5")) {
+        problems.push_back({"--csv", "give at least one of --csv, --json, --png, --h5"});
     }
+    std::vector<std::size_t> cells;  // empty: all
+    if (options.has("shard")) {
+        const Parsed<Shard> shard = parseShard(options.get("shard"));
+        for (const Problem& p : shard.problems) problems.push_back({"--shard", p.message});
+        if (shard.ok()) {
+            cells = shardCells(definition.cellCount(), *shard.value);
+            if (cells.empty()) problems.push_back({"--shard", "this shard has no cells"});
+            if (!options.has("json")) {
+                problems.push_back(
+                    {"--json", "a shard needs --json (chainlab-cli merge reads it)"});
+            }
+            const MpiJobs* mpi = mpiJobs();
+            if (mpi != nullptr && mpi->size > 1) {
+                problems.push_back({"--shard", "is for separate jobs; under mpirun give no shard"});
+            }
+        }
+    }
+    if (options.has("h5") && !hdf5Available()) problems.push_back({"--h5", kNoHdf5Message});
 #ifndef CHAINLAB_CLI_PLOTS
     if (options.has("png")) problems.push_back({"--png", "needs the GUI build of ChainLab"});
 #endif
@@ -157,15 +203,18 @@ int runAndWrite(const Options& options, SweepDefinition definition,
                                 p.message});
         }
     }
-    for (const char* name : {"csv", "json", "png"}) {
+    for (const char* name : {"csv", "json", "png", "h5"}) {
         std::string error;
         if (options.has(name) && !outputWritable(options.get(name), error)) {
             problems.push_back({std::string("--") + name, error});
         }
     }
     if (!problems.empty()) return reportProblems(problems);
-    const SweepRunReport report = runSweepWithProgress(definition, static_cast<int>(threads), false,
-                                                       definition.isMap() ? "map" : "sweep");
+    const SweepRunReport report =
+        runSweepWithProgress(definition, static_cast<int>(threads), false,
+                             std::string(definition.isMap() ? "map" : "sweep") +
+                                 (options.has("shard") ? " shard " + options.get("shard") : ""),
+                             cells);
     const SweepResult& result = report.result;
     std::string error;
     // What was computed is written, also after Ctrl+C (those cells say "cancelled").
@@ -178,6 +227,9 @@ int runAndWrite(const Options& options, SweepDefinition definition,
     if (options.has("png") &&
         !writePng(result, options.get("png"), options.get("plot", "dtau_max"), "", error)) {
         return reportProblems({{"--png", error}});
+    }
+    if (options.has("h5") && !writeSweepH5File(options.get("h5"), result, error)) {
+        return reportProblems({{"--h5", error}});
     }
     if (!report.firstFailure.empty()) {
         std::cerr << "chainlab-cli: first failed cell: " << report.firstFailure << "\n";
@@ -192,7 +244,7 @@ int sweepCommand(const Arguments& args) {
     if (helpRequested("sweep", args)) return kExitOk;
     Options options;
     std::vector<std::string> valued = commonValued();
-    for (const char* o : {"param", "from", "to", "step", "values"}) valued.push_back(o);
+    for (const char* o : {"param", "from", "to", "step", "values", "h5"}) valued.push_back(o);
     valued.insert(valued.end(), scenarioOptions().begin(), scenarioOptions().end());
     int code = kExitOk;
     if (!parseOrReport(options, args, valued, {}, code)) return code;
@@ -218,6 +270,7 @@ int mapCommand(const Arguments& args) {
     std::vector<std::string> valued = commonValued();
     valued.push_back("x");
     valued.push_back("y");
+    valued.push_back("h5");
     valued.insert(valued.end(), scenarioOptions().begin(), scenarioOptions().end());
     int code = kExitOk;
     if (!parseOrReport(options, args, valued, {}, code)) return code;

@@ -26,7 +26,21 @@ add_executable(bifurcation_benchmarks bifurcation_benchmarks.cpp)
 target_link_libraries(bifurcation_benchmarks PRIVATE chainlab::core benchmark::benchmark)
 target_compile_options(bifurcation_benchmarks PRIVATE ${CHAINLAB_WARNINGS})
 
+# Slow-flow steady states and their continuation, n = 10 over Omega in [0.1, 3]
+# (continuation_benchmarks.cpp).
+add_executable(continuation_benchmarks continuation_benchmarks.cpp)
+target_link_libraries(continuation_benchmarks PRIVATE chainlab::core benchmark::benchmark)
+target_compile_options(continuation_benchmarks PRIVATE ${CHAINLAB_WARNINGS})
 # Basin maps of n = 3 and the probe's cost (basin_benchmarks.cpp; basin_vs_gsl.sh beside GSL).
 add_executable(basin_benchmarks basin_benchmarks.cpp)
 target_link_libraries(basin_benchmarks PRIVATE chainlab::core benchmark::benchmark)
 target_compile_options(basin_benchmarks PRIVATE ${CHAINLAB_WARNINGS})
+
+# Orbit continuation of n = 10 over Ω (orbit_benchmarks.cpp).
+add_executable(orbit_benchmarks orbit_benchmarks.cpp)
+target_link_libraries(orbit_benchmarks PRIVATE chainlab::core benchmark::benchmark)
+target_compile_options(orbit_benchmarks PRIVATE ${CHAINLAB_WARNINGS})
+# Long chains (n = 1e5 against W4, friction at n = 1e3 and 1e4): long_chain_bench.cpp.
+add_executable(long-chain-bench long_chain_bench.cpp)
+target_link_libraries(long-chain-bench PRIVATE chainlab::core)
+target_compile_options(long-chain-bench PRIVATE ${CHAINLAB_WARNINGS})
