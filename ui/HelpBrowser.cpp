@@ -56,6 +56,7 @@ constexpr ViewSection kViewSections[] = {
     {"LyapunovDock", "5.18"},
     {"SectionDock", "section-tab"},
     {"SpectrumDock", "spectrum-tab"},
+    {"SpaceTimeDock", "spacetime-tab"},
 };
 
 }  // namespace
