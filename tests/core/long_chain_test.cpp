@@ -10,6 +10,7 @@
 #include <cstdlib>
 #include <new>
 #include <random>
+#include <string>
 
 #include <Eigen/Eigenvalues>
 
@@ -175,6 +176,8 @@ TEST(LongChainMemory, PeakGrowsLinearlyWithTheChain) {
     // sixteen of an n × n table; and far below one such table of doubles (3.2 GB at 2e4).
     const std::size_t small = peakOfALongRun(5000);
     const std::size_t large = peakOfALongRun(20000);
+    RecordProperty("peak_bytes_n5000", std::to_string(small));
+    RecordProperty("peak_bytes_n20000", std::to_string(large));
     EXPECT_LT(large, 4.4 * double(small)) << small << " -> " << large << " bytes";
     EXPECT_LT(large, std::size_t(20000) * 20000 * sizeof(double) / 50);
 }
