@@ -700,7 +700,8 @@ json transmissionToJson(const Transmission& t) {
     j["fit_oscillators"] = {t.fitFirst, t.fitLast};
     j["definition"] =
         "e-folding length in oscillators: -1/slope of the least-squares line of "
-        "ln(harmonic_amplitude_i) against i over fit_oscillators; null when it does not decay";
+        "ln(harmonic_amplitude_i) against i over fit_oscillators (from i = 1 while it falls, "
+        "within the first half of the chain); null when it does not decay";
     return j;
 }
 

@@ -14,7 +14,12 @@ Transmission transmissionAlongChain(const std::vector<double>& amplitude) {
     if (!(largest > 0.0) || !std::isfinite(largest)) return t;
     const std::size_t half = (n + 1) / 2;
     std::size_t count = 0;
-    while (count < half && amplitude[count] >= kTransmissionFloor * largest) ++count;
+    // The decay next to the drive: up to where the profile stops falling (beyond it a standing
+    // wave, the free end's reflection or what is left of a transient sets the amplitude).
+    while (count < half && amplitude[count] >= kTransmissionFloor * largest &&
+           (count == 0 || amplitude[count] < amplitude[count - 1])) {
+        ++count;
+    }
     if (count < 3) return t;
     // Least squares of y = ln A_i against x = i, centred for accuracy.
     const double meanX = 0.5 * static_cast<double>(count + 1);

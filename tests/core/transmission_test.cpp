@@ -3,6 +3,7 @@
 // penetration depth of a simulated run against the closed form.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <complex>
 
@@ -57,10 +58,23 @@ TEST(Transmission, FitStopsAtTheFloorAndNeedsThreePoints) {
     ASSERT_TRUE(t.penetrationDepth);
     EXPECT_NEAR(*t.penetrationDepth, 1.0, 1e-12);
     EXPECT_FALSE(transmissionAlongChain(std::vector<double>{1.0, 0.5}).penetrationDepth);
-    // Growing along the chain: no penetration depth, the (negative) decay still given.
+    // Growing along the chain: no decay to fit.
     const Transmission growing = transmissionAlongChain(std::vector<double>{1, 2, 4, 8, 16, 32});
     EXPECT_FALSE(growing.penetrationDepth);
-    EXPECT_NEAR(growing.decayPerOscillator, -std::log(2.0), 1e-12);
+    EXPECT_EQ(growing.fitLast, 0u);
+}
+
+TEST(Transmission, FitEndsWhereTheProfileStopsFalling) {
+    // An evanescent decay e^{−i/1.5} up to i = 8, then a standing wave rising from its node
+    // (or a transient's remains): the fit takes the decay only.
+    std::vector<double> amplitude;
+    for (int i = 1; i <= 60; ++i) {
+        amplitude.push_back(i <= 8 ? std::exp(-i / 1.5) : 1e-2 * (1.2 + std::sin(0.3 * i)));
+    }
+    const Transmission t = transmissionAlongChain(amplitude);
+    ASSERT_TRUE(t.penetrationDepth);
+    EXPECT_EQ(t.fitLast, 8u);
+    EXPECT_NEAR(*t.penetrationDepth, 1.5, 1e-12);
 }
 
 // A linear uniform chain started on its steady state (no transient to wait for), above the

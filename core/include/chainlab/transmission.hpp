@@ -30,9 +30,10 @@ struct Transmission {
     std::size_t fitFirst = 0, fitLast = 0;  // the oscillators fitted (1-based; 0 when no fit)
 };
 
-// The fit's range: i = 1 up to the first half of the chain (the free end's reflection bends the
-// profile near i = n), stopping before the first amplitude under kTransmissionFloor times the
-// largest (below it the amplitudes are the integration's noise). At least three oscillators.
+// The fit's range: from i = 1 while the amplitude falls, within the first half of the chain (the
+// free end's reflection bends the profile near i = n), stopping before the first amplitude under
+// kTransmissionFloor times the largest (below it the amplitudes are the integration's noise). At
+// least three oscillators.
 constexpr double kTransmissionFloor = 1e-6;
 
 Transmission transmissionAlongChain(const std::vector<double>& amplitude);
