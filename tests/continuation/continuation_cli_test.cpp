@@ -116,7 +116,7 @@ TEST_F(ContinueCli, BadInputIsNamedAndNothingWritten) {
         {"--param mu --from 0 --to 0.1", "no friction term"},
         {"--param n --from 1 --to 4", "not a parameter"},
         {"--param Omega --from 1 --to 2 --method shooting", "--method"},
-        {"--param beta_left.1 --from 0.1 --to 0.2 --method orbit", "--param"},
+        {"--param n --from 1 --to 4 --method orbit", "--param"},
         {"--param Omega --from 1 --to 2 --method orbit --one-end", "belongs to --method slowflow"},
         {"--param Omega --from 1 --to 2 --method orbit --segments 0", "--segments"},
         {"--param Omega --from 1 --to 2 --method orbit --state 1,2", "needs 2n = 6"},
