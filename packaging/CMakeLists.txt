@@ -9,7 +9,8 @@
 #   share/icons/hicolor/scalable/apps/chainlab.svg
 #   share/man/man1/chainlab-cli.1.gz
 #   share/doc/chainlab/copyright                   machine-readable (DEP-5): GPL-3.0-or-later
-#   share/doc/chainlab/manual.md, teaching.md      the user manual and the teaching guide
+#   share/doc/chainlab/manual.md, teaching.md,     the user manual, the teaching guide and
+#                      mpi-scaling.md              the MPI scaling note
 include(GNUInstallDirs)
 
 set(CHAINLAB_APP_ID io.github.chainlab.ChainLab)
@@ -20,6 +21,7 @@ install(DIRECTORY ${PROJECT_SOURCE_DIR}/resources/presets/
         FILES_MATCHING PATTERN "*.json")
 install(FILES copyright DESTINATION ${CMAKE_INSTALL_DATADIR}/doc/chainlab)
 install(FILES ${PROJECT_SOURCE_DIR}/docs/manual.md ${PROJECT_SOURCE_DIR}/docs/teaching.md
+              ${PROJECT_SOURCE_DIR}/docs/mpi-scaling.md
         DESTINATION ${CMAKE_INSTALL_DATADIR}/doc/chainlab)
 
 # The desktop entry, metainfo and icon describe the GUI: without it they would point at nothing.

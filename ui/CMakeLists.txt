@@ -66,7 +66,8 @@ qt_add_resources(chainlab_ui chainlab_icons PREFIX /icons BASE ${PROJECT_SOURCE_
 add_library(chainlab::ui ALIAS chainlab_ui)
 # The manual and the teaching guide, compiled in for the help window (:/docs/manual.md, …).
 qt_add_resources(chainlab_ui chainlab_docs PREFIX /docs BASE ${PROJECT_SOURCE_DIR}/docs
-  FILES ${PROJECT_SOURCE_DIR}/docs/manual.md ${PROJECT_SOURCE_DIR}/docs/teaching.md)
+  FILES ${PROJECT_SOURCE_DIR}/docs/manual.md ${PROJECT_SOURCE_DIR}/docs/teaching.md
+        ${PROJECT_SOURCE_DIR}/docs/mpi-scaling.md)
 target_include_directories(chainlab_ui PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>)
 target_link_libraries(chainlab_ui PUBLIC chainlab::core chainlab_palette Qt6::Widgets
                                          Qt6::PrintSupport Qt6::Svg QCustomPlotQt6::QCustomPlotQt6)

@@ -53,6 +53,8 @@ constexpr ViewSection kViewSections[] = {
     {"SweepDock", "5.10"},
     {"RunToolBar", "5.11"},
     {"BifurcationDock", "bifurcation-diagram"},
+    {"BasinDock", "basins-of-attraction"},
+    {"ContinuationDock", "5.19"},
     {"LyapunovDock", "5.18"},
     {"SectionDock", "section-tab"},
     {"SpectrumDock", "spectrum-tab"},

@@ -10,6 +10,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "chainlab/basin_cells.hpp"
 #include "chainlab/basins.hpp"
 #include "chainlab/io.hpp"
 #include "chainlab/multistability.hpp"
@@ -187,13 +188,38 @@ void printAttractors(const BasinMap& map) {
     }
 }
 
+// --shard K/N: this shard's cells to their verdicts, written for `merge`.
+int runBasinShard(const BasinMapDefinition& definition, const Shard& shard, int threads, bool quiet,
+                  const Options& options) {
+    const std::vector<std::size_t> cells = shardCells(definition.cellCount(), shard);
+    const std::string label = "basins shard " + options.get("shard");
+    ProgressLine progress(label.c_str(), quiet);
+    BasinOptions run;
+    run.threads = threads;
+    run.cancel = &interruptFlag();
+    run.onCell = [&](std::size_t, const BatchProgress& p) { progress(p, "cells"); };
+    BasinCellVerdicts verdicts;
+    {
+        const InterruptGuard guard;
+        verdicts = runBasinCells(definition, cells, run);
+    }
+    progress.end();
+    std::string error;
+    if (!writeFileAtomically(options.get("json"),
+                             basinShardToJson(definition, shard, cells, verdicts).dump(1) + "\n",
+                             &error)) {
+        return reportProblems({{"--json", error}});
+    }
+    return interrupted() ? 130 : kExitOk;
+}
+
 }  // namespace
 
 int basinsCommand(const Arguments& args) {
     if (helpRequested("basins", args)) return kExitOk;
     Options options;
     std::vector<std::string> valued = withScenarioOptions(attractorOptions());
-    for (const char* o : {"x", "y"}) valued.push_back(o);
+    for (const char* o : {"x", "y", "shard"}) valued.push_back(o);
     valued.insert(valued.end(), pngOptions().begin(), pngOptions().end());
     int code = kExitOk;
     if (!parseOrReport(options, args, valued, {"quiet"}, code)) return code;
@@ -213,9 +239,26 @@ int basinsCommand(const Arguments& args) {
     if (axesOk) {
         for (const Problem& p : validateBasinMap(definition)) problems.push_back(asOption(p));
     }
+    std::optional<Shard> shard;
+    if (options.has("shard")) {
+        const Parsed<Shard> parsed = parseShard(options.get("shard"));
+        for (const Problem& p : parsed.problems) problems.push_back({"--shard", p.message});
+        if (parsed.ok()) shard = *parsed.value;
+        if (!options.has("json")) {
+            problems.push_back({"--json", "a shard needs --json (chainlab-cli merge reads it)"});
+        }
+        if (options.has("csv") || png) {
+            problems.push_back({"--shard", "writes only --json; merge writes the CSV and PNG"});
+        }
+        const MpiJobs* mpi = mpiJobs();
+        if (mpi != nullptr && mpi->size > 1) {
+            problems.push_back({"--shard", "is for separate jobs; under mpirun give no shard"});
+        }
+    }
     if (!checkWritable(options, problems)) return reportProblems(problems);
 
     const bool quiet = options.has("quiet");
+    if (shard) return runBasinShard(definition, *shard, static_cast<int>(threads), quiet, options);
     ProgressLine progress("basins", quiet);
     BasinOptions run;
     run.threads = static_cast<int>(threads);

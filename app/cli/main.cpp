@@ -171,11 +171,11 @@ const std::vector<Command>& commands() {
          "                         harmonics k Omega dotted; --oscillators LIST drawn (default\n"
          "                         all), --png-size WxH (default 900x600)\n",
          spectrumCommand},
-        {"merge", "join the --json files of a sweep's or map's shards (--shard K/N)",
+        {"merge", "join the shards' --json files of a sweep, map or basin map into the whole",
          "usage: chainlab-cli merge PART.json [PART.json ...] [--csv FILE] [--json FILE]\n"
          "                          [--png FILE [--plot QUANTITY]]\n"
-         "  writes what one run of the whole sweep or map writes; every cell must be in\n"
-         "  exactly one part\n",
+         "  writes what one run of the whole sweep, map or basin map writes; every cell must\n"
+         "  be in exactly one part\n",
          mergeCommand},
         {"floquet", "a periodic orbit by shooting, its Floquet multipliers and stability",
          "usage: chainlab-cli floquet [SCENARIO] [--state X1,..,Xn,V1,..,Vn | --slow-flow\n"
@@ -199,7 +199,7 @@ const std::vector<Command>& commands() {
          "                           [--max-cycle P] [--settle-tolerance E]\n"
          "                           [--match-tolerance M] [--divergence-bound B]\n"         "                           [--extrapolation-tolerance X]\n"
          "                           [--csv FILE] [--json FILE] [--png FILE [--png-size WxH]]\n"
-         "                           [--threads N] [--quiet]\n"
+         "                           [--threads N] [--quiet] [--shard K/N]\n"
          "  --x, --y               initial-state coordinates X0.<i>, V0.<i>, X0 or V0 (all\n"
          "                         oscillators), as NAME:FROM:TO:STEP or NAME=V1,V2,...\n"
          "  --periods N            forcing periods a cell may run (default 300)\n"
@@ -220,7 +220,10 @@ const std::vector<Command>& commands() {
          "  --json FILE            attractors (label, kind, period, amplitude per oscillator,\n"
          "                         cells, fraction, section points) and the cells' ids\n"
          "  --png FILE             the basins in categorical colours with a legend, the basin\n"
-         "                         boundary outlined\n",
+         "                         boundary outlined\n"
+         "  --shard K/N            only shard K of N, its cells' verdicts to --json; `merge`\n"
+         "                         joins the shards into the map (under mpirun: no shard, the\n"
+         "                         cells are shared among the ranks)\n",
          basinsCommand},
         {"multistability", "number of coexisting attractors over two parameters (CSV, JSON, PNG)",
          "usage: chainlab-cli multistability [SCENARIO] --x Omega:1.9:2.3:0.02 --y a0:0.1:1:0.05\n"

@@ -1,13 +1,86 @@
-// merge: the results of a sweep or map's shards (--shard k/N, one job each) joined into the
-// CSV, JSON and PNG that one run of the whole would have written.
+// merge: the results of a sweep's, map's or basin map's shards (--shard k/N, one job each)
+// joined into the CSV, JSON and PNG that one run of the whole would have written.
 #include <iostream>
 
+#include <nlohmann/json.hpp>
+
+#include "chainlab/basin_cells.hpp"
 #include "chainlab/io.hpp"
 #include "chainlab/sweep_shards.hpp"
 #include "cli_common.hpp"
 #include "commands.hpp"
+#ifdef CHAINLAB_CLI_PLOTS
+#include "figure_writers.hpp"
+#endif
 
 namespace chainlab::cli {
+
+namespace {
+
+// "part 2" in a core problem's field as the file it came from.
+std::vector<Problem> namedByFile(const std::vector<Problem>& problems,
+                                 const std::vector<std::string>& files) {
+    std::vector<Problem> named;
+    for (const Problem& p : problems) {
+        const std::string prefix = "part ";
+        std::string field = p.field;
+        if (field.rfind(prefix, 0) == 0) {
+            const std::size_t end = field.find(':');
+            const std::size_t k = std::stoul(field.substr(prefix.size())) - 1;
+            if (k < files.size()) {
+                field = files[k] + (end == std::string::npos ? "" : field.substr(end));
+            }
+        }
+        named.push_back({field, p.message});
+    }
+    return named;
+}
+
+int mergeBasinShards(const std::vector<std::string>& files, const Options& options) {
+    std::vector<nlohmann::json> parts;
+    for (const std::string& file : files) {
+        std::string error;
+        const std::optional<std::string> text = readTextFile(file, &error);
+        nlohmann::json j = text ? nlohmann::json::parse(*text, nullptr, false) : nlohmann::json();
+        if (!text || j.is_discarded()) {
+            return reportProblems({{file, text ? "not valid JSON" : error}});
+        }
+        parts.push_back(std::move(j));
+    }
+    const Parsed<BasinMap> merged = chainlab::mergeBasinShards(parts, 0);
+    if (!merged.ok()) return reportProblems(namedByFile(merged.problems, files));
+    const BasinMap& map = *merged.value;
+    std::string error;
+    if (options.has("csv") && !writeFileAtomically(options.get("csv"), basinCsv(map), &error)) {
+        return reportProblems({{"--csv", error}});
+    }
+    if (options.has("json") &&
+        !writeFileAtomically(options.get("json"), basinMapToJson(map).dump(1) + "\n", &error)) {
+        return reportProblems({{"--json", error}});
+    }
+    if (options.has("png")) {
+#ifdef CHAINLAB_CLI_PLOTS
+        const FigureWriters* writers = figureWriters(&error);
+        if (writers == nullptr ||
+            !writers->writeBasinPng(map, ui::FigureOptions{}, options.get("png"), &error)) {
+            return reportProblems({{"--png", error}});
+        }
+#else
+        return reportProblems({{"--png", "PNG output needs the GUI build of ChainLab"}});
+#endif
+    }
+    return kExitOk;
+}
+
+// The kind of the first part's document ("chainlab-sweep", "chainlab-basin-shard"), or "".
+std::string documentKind(const std::string& file) {
+    const std::optional<std::string> text = readTextFile(file);
+    if (!text) return "";
+    const nlohmann::json j = nlohmann::json::parse(*text, nullptr, false);
+    return j.is_object() ? j.value("kind", std::string()) : std::string();
+}
+
+}  // namespace
 
 int mergeCommand(const Arguments& args) {
     if (helpRequested("merge", args)) return kExitOk;
@@ -29,6 +102,9 @@ int mergeCommand(const Arguments& args) {
         problems.push_back({"--csv", "give at least one of --csv, --json, --png"});
     }
     checkOutputs(options, {"csv", "json", "png"}, problems);
+    if (problems.empty() && documentKind(partFiles.front()) == "chainlab-basin-shard") {
+        return mergeBasinShards(partFiles, options);
+    }
     std::vector<SweepResult> parts;
     for (const std::string& file : partFiles) {
         Parsed<SweepResult> part = loadSweepResultFile(file);
@@ -37,19 +113,7 @@ int mergeCommand(const Arguments& args) {
     }
     if (!problems.empty()) return reportProblems(problems);
     const Parsed<SweepResult> merged = mergeSweepResults(parts);
-    if (!merged.ok()) {
-        std::vector<Problem> named;
-        for (const Problem& p : merged.problems) {
-            const std::string prefix = "part ";
-            std::string field = p.field;
-            if (field.rfind(prefix, 0) == 0) {
-                const std::size_t k = std::stoul(field.substr(prefix.size())) - 1;
-                if (k < partFiles.size()) field = partFiles[k];
-            }
-            named.push_back({field, p.message});
-        }
-        return reportProblems(named);
-    }
+    if (!merged.ok()) return reportProblems(namedByFile(merged.problems, partFiles));
     const SweepResult& result = *merged.value;
     std::string error;
     if (options.has("csv") && !writeFileAtomically(options.get("csv"), sweepCsv(result), &error)) {

@@ -1,5 +1,8 @@
 #include "chainlab/basin_cells.hpp"
 
+#include <algorithm>
+#include <optional>
+
 #include <nlohmann/json.hpp>
 
 namespace chainlab {
@@ -133,6 +136,96 @@ Parsed<BasinMapDefinition> basinDefinitionFromJson(const json& j) {
         }
     }
     if (out.problems.empty()) out.value = std::move(d);
+    return out;
+}
+
+json basinShardToJson(const BasinMapDefinition& definition, const Shard& shard,
+                      const std::vector<std::size_t>& cells, const BasinCellVerdicts& run) {
+    json list = json::array();
+    for (std::size_t k = 0; k < cells.size(); ++k) {
+        if (run.cancelled[k])
+            list.push_back({{"index", cells[k]}, {"cancelled", true}});
+        else
+            list.push_back({{"index", cells[k]}, {"verdict", runAttractorToJson(run.verdicts[k])}});
+    }
+    return {{"schema", 1},
+            {"kind", "chainlab-basin-shard"},
+            {"shard", std::to_string(shard.index) + "/" + std::to_string(shard.count)},
+            {"definition", basinDefinitionToJson(definition)},
+            {"cells", list}};
+}
+
+Parsed<BasinMap> mergeBasinShards(const std::vector<json>& parts, int threads) {
+    Parsed<BasinMap> out;
+    if (parts.empty()) {
+        out.problems.push_back({"parts", "give at least one shard"});
+        return out;
+    }
+    std::optional<BasinMapDefinition> definition;
+    json definitionJson;
+    std::vector<RunAttractor> verdicts;
+    std::vector<char> cancelled;
+    std::vector<std::size_t> owner;
+    for (std::size_t p = 0; p < parts.size(); ++p) {
+        const json& part = parts[p];
+        const std::string name = "part " + std::to_string(p + 1);
+        if (!part.is_object() || part.value("kind", std::string()) != "chainlab-basin-shard") {
+            out.problems.push_back(
+                {name, "is not a basin map shard (\"kind\": \"chainlab-basin-shard\")"});
+            return out;
+        }
+        if (!definition) {
+            const Parsed<BasinMapDefinition> d =
+                basinDefinitionFromJson(part.value("definition", json()));
+            if (!d.ok()) {
+                for (const Problem& q : d.problems)
+                    out.problems.push_back({name + ": " + q.field, q.message});
+                return out;
+            }
+            definition = *d.value;
+            definitionJson = basinDefinitionToJson(*definition);
+            const std::size_t total = definition->cellCount();
+            verdicts.resize(total);
+            cancelled.assign(total, 1);
+            owner.assign(total, parts.size());
+        } else {
+            const Parsed<BasinMapDefinition> d =
+                basinDefinitionFromJson(part.value("definition", json()));
+            if (!d.ok() || basinDefinitionToJson(*d.value) != definitionJson) {
+                out.problems.push_back({name, "is a different basin map from part 1"});
+                return out;
+            }
+        }
+        for (const json& cell : part.value("cells", json::array())) {
+            const std::size_t index = cell.value("index", owner.size());
+            if (index >= owner.size()) {
+                out.problems.push_back({name, "has a cell beyond the map"});
+                return out;
+            }
+            if (owner[index] != parts.size()) {
+                out.problems.push_back({name, "holds cell " + std::to_string(index) +
+                                                  ", which part " +
+                                                  std::to_string(owner[index] + 1) + " holds too"});
+                return out;
+            }
+            owner[index] = p;
+            if (cell.value("cancelled", false)) continue;
+            if (!runAttractorFromJson(cell.value("verdict", json()), verdicts[index])) {
+                out.problems.push_back({name, "cell " + std::to_string(index) + " has no verdict"});
+                return out;
+            }
+            cancelled[index] = 0;
+        }
+    }
+    const auto missing =
+        static_cast<std::size_t>(std::count(owner.begin(), owner.end(), parts.size()));
+    if (missing > 0) {
+        out.problems.push_back({"parts", std::to_string(missing) + " of " +
+                                             std::to_string(owner.size()) +
+                                             " cells are in no part; is a shard missing?"});
+        return out;
+    }
+    out.value = basinMapFromVerdicts(*definition, verdicts, cancelled, threads);
     return out;
 }
 

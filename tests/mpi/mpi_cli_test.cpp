@@ -193,6 +193,38 @@ TEST_F(MpiCli, ShardsMergedAreTheWholeMap) {
     EXPECT_EQ(withoutRunFacts(read("all.json")), withoutRunFacts(read("one.json")));
 }
 
+TEST_F(MpiCli, BasinShardsMergedAreTheWholeBasinMap) {
+    const std::string basins =
+        " basins --x X0.1:-1:1:0.25 --y V0.1:-1:1:0.5 --periods 200 --quiet ";
+    ASSERT_EQ(run(basins + "--csv " + path("one.csv") + " --json " + path("one.json")).code, 0);
+    for (int k = 1; k <= 2; ++k) {
+        const Result r = run(basins + "--shard " + std::to_string(k) + "/2 --json " +
+                             path("part" + std::to_string(k) + ".json"));
+        ASSERT_EQ(r.code, 0) << r.err;
+    }
+    const Result merged = run("merge " + path("part1.json") + " " + path("part2.json") + " --csv " +
+                              path("all.csv") + " --json " + path("all.json"));
+    ASSERT_EQ(merged.code, 0) << merged.err;
+    EXPECT_EQ(read("all.csv"), read("one.csv"));
+    json a = json::parse(read("one.json")), b = json::parse(read("all.json"));
+    for (json* j : {&a, &b}) {
+        j->erase("wall_time_s");
+        j->erase("threads");
+    }
+    EXPECT_EQ(b, a);
+    const Result missing = run("merge " + path("part2.json") + " --csv " + path("x.csv"));
+    EXPECT_EQ(missing.code, 2);
+    EXPECT_NE(missing.err.find("cells are in no part"), std::string::npos) << missing.err;
+    const Result twice =
+        run("merge " + path("part1.json") + " " + path("part1.json") + " --csv " + path("x.csv"));
+    EXPECT_EQ(twice.code, 2);
+    EXPECT_NE(twice.err.find(path("part1.json") + ": holds cell"), std::string::npos) << twice.err;
+    const Result withCsv =
+        run(basins + "--shard 1/2 --json " + path("p.json") + " --csv " + path("p.csv"));
+    EXPECT_EQ(withCsv.code, 2);
+    EXPECT_NE(withCsv.err.find("--shard: writes only --json"), std::string::npos) << withCsv.err;
+}
+
 TEST_F(MpiCli, MergeNamesTheMissingOrDoubledShard) {
     for (int k = 1; k <= 2; ++k) {
         ASSERT_EQ(run(kMap + "--shard " + std::to_string(k) + "/3 --json " +

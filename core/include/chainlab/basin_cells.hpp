@@ -1,4 +1,5 @@
-// A basin map run in parts (the chunks of MPI ranks): each part runs some cells to their
+// A basin map run in parts (the chunks of MPI ranks, the shards of a job array): each part runs
+// some cells to their
 // verdicts (what each run settled on, attractor.hpp), and one place catalogues the verdicts of
 // every cell in cell order into the map, so that the map does not depend on how the cells were
 // shared. The verdicts and the definition travel as JSON, doubles exactly.
@@ -10,6 +11,7 @@
 #include <nlohmann/json_fwd.hpp>
 
 #include "chainlab/basins.hpp"
+#include "chainlab/sweep_shards.hpp"
 
 namespace chainlab {
 
@@ -34,5 +36,14 @@ bool runAttractorFromJson(const nlohmann::json& json, RunAttractor& verdict);
 // The definition as basinMapToJson writes it ("scenario", "x", "y", "settings"), and back.
 nlohmann::json basinDefinitionToJson(const BasinMapDefinition& definition);
 Parsed<BasinMapDefinition> basinDefinitionFromJson(const nlohmann::json& json);
+
+// A shard's file: {"schema": 1, "kind": "chainlab-basin-shard", "shard": "K/N", "definition",
+// "cells": [{"index", "verdict"} or {"index", "cancelled": true}]}.
+nlohmann::json basinShardToJson(const BasinMapDefinition& definition, const Shard& shard,
+                                const std::vector<std::size_t>& cells,
+                                const BasinCellVerdicts& run);
+// The map of every cell from the shards' files: the same definition in each, every cell in
+// exactly one; problems name the part ("part 2") or the missing cells otherwise.
+Parsed<BasinMap> mergeBasinShards(const std::vector<nlohmann::json>& parts, int threads);
 
 }  // namespace chainlab
