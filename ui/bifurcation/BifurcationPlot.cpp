@@ -1,6 +1,5 @@
 #include "BifurcationPlot.hpp"
 
-#include <QToolTip>
 #include <cmath>
 #include <sstream>
 
@@ -40,15 +39,8 @@ std::string bifurcationFigureTitle(const BifurcationDefinition& d) {
     return title;
 }
 
-BifurcationPlot::BifurcationPlot(QWidget* parent) : QCustomPlot(parent) {
-    connect(&clicks_, &ClickToCell::cellClicked, this, &BifurcationPlot::cellClicked);
-    plotLayout()->insertRow(0);
-    title_ = new QCPTextElement(this, QString(), QFont(font().family(), 11, QFont::Bold));
-    plotLayout()->addElement(0, 0, title_);
-    legend->setVisible(true);
-    setInteractions(QCP::iRangeDrag | QCP::iRangeZoom);
-    setMouseTracking(true);
-    setMinimumSize(320, 240);
+BifurcationPlot::BifurcationPlot(QWidget* parent) : ClickablePlot(parent) {
+    connect(this, &ClickablePlot::itemClicked, this, &BifurcationPlot::cellClicked);
 }
 
 void BifurcationPlot::setResult(const BifurcationResult* result) {
@@ -58,12 +50,12 @@ void BifurcationPlot::setResult(const BifurcationResult* result) {
 void BifurcationPlot::rebuild() {
     clearGraphs();
     if (result_ == nullptr) {
-        title_->setText(QString());
+        title()->setText(QString());
         replot();
         return;
     }
     const BifurcationDefinition& d = result_->definition;
-    title_->setText(QString::fromStdString(bifurcationFigureTitle(d)));
+    title()->setText(QString::fromStdString(bifurcationFigureTitle(d)));
     xAxis->setLabel(QString::fromStdString(sweepAxisLabel(d.parameter)));
     yAxis->setLabel(tr("Xᵢ at τ = τₛ + kT (stroboscopic section)"));
     const QCPScatterStyle::ScatterShape shapes[] = {
@@ -100,7 +92,7 @@ void BifurcationPlot::rebuild() {
             graph->setData(x, y);
         }
     }
-    if (!userView_) resetView();
+    if (!userView()) resetView();
     replot();
 }
 
@@ -176,46 +168,6 @@ QString BifurcationPlot::cellDescription(int index) const {
             break;
     }
     return where + tr(": pending");
-}
-
-void BifurcationPlot::mousePressEvent(QMouseEvent* event) {
-    if (event->button() == Qt::LeftButton) {
-        clicks_.press(event->pos());
-        pressAt_ = event->pos();
-    }
-    QCustomPlot::mousePressEvent(event);
-}
-
-void BifurcationPlot::mouseReleaseEvent(QMouseEvent* event) {
-    QCustomPlot::mouseReleaseEvent(event);
-    if (event->button() != Qt::LeftButton) return;
-    // A drag pans: the view stays where the user put it while cells stream in.
-    if ((event->pos() - pressAt_).manhattanLength() > 4) userView_ = true;
-    if (!axisRect()->rect().contains(event->pos())) return;
-    clicks_.release(event->pos(), [this](const QPoint& at) { return cellAt(QPointF(at)); });
-}
-
-void BifurcationPlot::mouseMoveEvent(QMouseEvent* event) {
-    QCustomPlot::mouseMoveEvent(event);
-    if (event->buttons() != Qt::NoButton) return;
-    const int index = cellAt(event->position());
-    if (index >= 0)
-        QToolTip::showText(event->globalPosition().toPoint(), cellDescription(index), this);
-    else
-        QToolTip::hideText();
-}
-
-void BifurcationPlot::wheelEvent(QWheelEvent* event) {
-    userView_ = true;
-    QCustomPlot::wheelEvent(event);
-}
-
-void BifurcationPlot::mouseDoubleClickEvent(QMouseEvent* event) {
-    QCustomPlot::mouseDoubleClickEvent(event);
-    clicks_.doubleClicked();
-    userView_ = false;
-    resetView();
-    replot();
 }
 
 }  // namespace chainlab::ui

@@ -9,7 +9,7 @@
 
 #include <qcustomplot.h>
 
-#include "SweepPlot.hpp"
+#include "ClickablePlot.hpp"
 #include "chainlab/bifurcation.hpp"
 
 namespace chainlab::ui {
@@ -18,7 +18,7 @@ QColor directionColour(SweepDirection direction);
 // "Bifurcation diagram over Ω, n = 3", with a0 (and Ω unless swept) of the base scenario.
 std::string bifurcationFigureTitle(const BifurcationDefinition& definition);
 
-class BifurcationPlot : public QCustomPlot {
+class BifurcationPlot : public ClickablePlot {
     Q_OBJECT
   public:
     explicit BifurcationPlot(QWidget* parent = nullptr);
@@ -27,9 +27,6 @@ class BifurcationPlot : public QCustomPlot {
     void setResult(const BifurcationResult* result);
     // Re-reads every cell and redraws; the view is reset unless the user has zoomed or panned.
     void rebuild();
-    QString titleText() const { return title_->text(); }
-    // The next rebuild fits the view to the data again (a new run, a loaded result).
-    void forgetUserView() { userView_ = false; }
 
     // Cells are numbered up first, then down: index c of upCells, or up.size() + c of downCells.
     const BifurcationCell* cell(int index) const;
@@ -44,19 +41,12 @@ class BifurcationPlot : public QCustomPlot {
     void cellClicked(int index);
 
   protected:
-    void mousePressEvent(QMouseEvent* event) override;
-    void mouseReleaseEvent(QMouseEvent* event) override;
-    void mouseMoveEvent(QMouseEvent* event) override;
-    void mouseDoubleClickEvent(QMouseEvent* event) override;
-    void wheelEvent(QWheelEvent* event) override;
+    int itemAt(const QPointF& pixel) const override { return cellAt(pixel); }
+    QString itemDescription(int index) const override { return cellDescription(index); }
+    void resetView() override;
 
   private:
     const BifurcationResult* result_ = nullptr;
-    QCPTextElement* title_ = nullptr;
-    ClickToCell clicks_;
-    bool userView_ = false;
-    QPoint pressAt_;
-    void resetView();
 };
 
 }  // namespace chainlab::ui

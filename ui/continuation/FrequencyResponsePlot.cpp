@@ -1,6 +1,5 @@
 #include "FrequencyResponsePlot.hpp"
 
-#include <QToolTip>
 #include <algorithm>
 #include <cmath>
 
@@ -9,15 +8,8 @@
 
 namespace chainlab::ui {
 
-FrequencyResponsePlot::FrequencyResponsePlot(QWidget* parent) : QCustomPlot(parent) {
-    connect(&clicks_, &ClickToCell::cellClicked, this, &FrequencyResponsePlot::pointClicked);
-    plotLayout()->insertRow(0);
-    title_ = new QCPTextElement(this, QString(), QFont(font().family(), 11, QFont::Bold));
-    plotLayout()->addElement(0, 0, title_);
-    legend->setVisible(true);
-    setInteractions(QCP::iRangeDrag | QCP::iRangeZoom);
-    setMouseTracking(true);
-    setMinimumSize(320, 240);
+FrequencyResponsePlot::FrequencyResponsePlot(QWidget* parent) : ClickablePlot(parent) {
+    connect(this, &ClickablePlot::itemClicked, this, &FrequencyResponsePlot::pointClicked);
 }
 
 void FrequencyResponsePlot::setDiagram(const ResponseDiagram* diagram) {
@@ -48,7 +40,7 @@ void FrequencyResponsePlot::rebuild() {
     const QString who = QString::fromStdString(typesetSymbols("X_" + std::to_string(oscillator_)));
     xAxis->setLabel(symbol);
     yAxis->setLabel(tr("amplitude of %1").arg(who));
-    title_->setText(
+    title()->setText(
         diagram_ == nullptr || diagram_->empty()
             ? tr("Frequency response (no branches yet)")
             : tr("Frequency response of %1 over %2 (%3)")
@@ -162,7 +154,7 @@ void FrequencyResponsePlot::rebuild() {
         graph->setName(tr("running simulation"));
         graph->setData({current_->x()}, {current_->y()});
     }
-    if (!userView_) resetView();
+    if (!userView()) resetView();
     replot();
 }
 
@@ -239,45 +231,6 @@ std::vector<double> FrequencyResponsePlot::eventParameters(const std::string& ty
         if (e.type == type) out.push_back(e.parameter);
     }
     return out;
-}
-
-void FrequencyResponsePlot::mousePressEvent(QMouseEvent* event) {
-    if (event->button() == Qt::LeftButton) {
-        clicks_.press(event->pos());
-        pressAt_ = event->pos();
-    }
-    QCustomPlot::mousePressEvent(event);
-}
-
-void FrequencyResponsePlot::mouseReleaseEvent(QMouseEvent* event) {
-    QCustomPlot::mouseReleaseEvent(event);
-    if (event->button() != Qt::LeftButton) return;
-    if ((event->pos() - pressAt_).manhattanLength() > 4) userView_ = true;
-    if (!axisRect()->rect().contains(event->pos())) return;
-    clicks_.release(event->pos(), [this](const QPoint& at) { return pointAt(QPointF(at)); });
-}
-
-void FrequencyResponsePlot::mouseMoveEvent(QMouseEvent* event) {
-    QCustomPlot::mouseMoveEvent(event);
-    if (event->buttons() != Qt::NoButton) return;
-    const int index = pointAt(event->position());
-    if (index >= 0)
-        QToolTip::showText(event->globalPosition().toPoint(), pointDescription(index), this);
-    else
-        QToolTip::hideText();
-}
-
-void FrequencyResponsePlot::wheelEvent(QWheelEvent* event) {
-    userView_ = true;
-    QCustomPlot::wheelEvent(event);
-}
-
-void FrequencyResponsePlot::mouseDoubleClickEvent(QMouseEvent* event) {
-    QCustomPlot::mouseDoubleClickEvent(event);
-    clicks_.doubleClicked();
-    userView_ = false;
-    resetView();
-    replot();
 }
 
 }  // namespace chainlab::ui

@@ -10,13 +10,13 @@
 
 #include <optional>
 
+#include "ClickablePlot.hpp"
 #include "ResponseDiagram.hpp"
-#include "SweepPlot.hpp"
 #include "chainlab/bifurcation.hpp"
 
 namespace chainlab::ui {
 
-class FrequencyResponsePlot : public QCustomPlot {
+class FrequencyResponsePlot : public ClickablePlot {
     Q_OBJECT
   public:
     explicit FrequencyResponsePlot(QWidget* parent = nullptr);
@@ -29,8 +29,6 @@ class FrequencyResponsePlot : public QCustomPlot {
     // The live run's point (parameter value, amplitude of the shown oscillator), or none.
     void setCurrentPoint(std::optional<QPointF> point);
     void rebuild();
-    void forgetUserView() { userView_ = false; }
-    QString titleText() const { return title_->text(); }
 
     // Points are numbered over all branches: the index of point k of branch b is the sum of the
     // earlier branches' sizes plus k.
@@ -48,23 +46,16 @@ class FrequencyResponsePlot : public QCustomPlot {
     void pointClicked(int index);
 
   protected:
-    void mousePressEvent(QMouseEvent* event) override;
-    void mouseReleaseEvent(QMouseEvent* event) override;
-    void mouseMoveEvent(QMouseEvent* event) override;
-    void mouseDoubleClickEvent(QMouseEvent* event) override;
-    void wheelEvent(QWheelEvent* event) override;
+    int itemAt(const QPointF& pixel) const override { return pointAt(pixel); }
+    QString itemDescription(int index) const override { return pointDescription(index); }
+    void resetView() override;
 
   private:
     const ResponseDiagram* diagram_ = nullptr;
     const BifurcationResult* sweeps_ = nullptr;
     std::size_t oscillator_ = 1;
     std::optional<QPointF> current_;
-    QCPTextElement* title_ = nullptr;
-    ClickToCell clicks_;
-    bool userView_ = false;
-    QPoint pressAt_;
     int stableGraphs_ = 0, unstableGraphs_ = 0;
-    void resetView();
     double amplitudeOf(const ResponsePoint& p) const;
 };
 
