@@ -227,9 +227,11 @@ bool distribute(const std::string& job, std::size_t cellCount, std::size_t chunk
         if (cancelledAt && localOver &&
             std::chrono::steady_clock::now() - *cancelledAt > kCancelGrace) {
             // A rank that died keeps its chunk for ever: its cells stay unreported.
+            // Such a rank is given up for the rest of the run: no later job waits for it.
             for (int r = 1; r < jobs().size; ++r) {
                 if (w.outstanding[static_cast<std::size_t>(r)]) {
                     error = "rank " + std::to_string(r) + " did not return its cells";
+                    w.outstanding[static_cast<std::size_t>(r)] = false;
                     w.unanswered = true;
                 }
             }
