@@ -143,7 +143,8 @@ std::vector<std::vector<double>> sampledFlow(const ChainDynamics& shared,
     if (start.size() != m || times.empty()) return {};
     const detail::TangentSystem system(dynamics, 0);
     const bool explicitPath = !dynamics.friction().enabled;
-    StateVector y(explicitPath ? m : system.size(), 0.0);
+    // The tangent system writes its trace integral after the state: room for it on both paths.
+    StateVector y(system.size(), 0.0);
     std::copy(start.begin(), start.end(), y.begin());
     std::vector<std::vector<double>> samples;
     samples.reserve(times.size());
