@@ -199,6 +199,19 @@ std::string axisSpec(const Options& options, std::vector<Problem>& problems) {
     return spec;
 }
 
+int boundedOption(const Options& options, const std::string& name, long lo, long hi, int fallback,
+                  std::vector<Problem>& problems) {
+    const std::size_t before = problems.size();
+    const std::optional<long> v = options.integer(name, problems);
+    if (!v) return fallback;
+    if (*v < lo || *v > hi) {
+        problems.push_back({"--" + name, "must be between " + std::to_string(lo) + " and " +
+                                             std::to_string(hi) + " (is " + std::to_string(*v) +
+                                             ")"});
+    }
+    return problems.size() == before ? static_cast<int>(*v) : fallback;
+}
+
 std::vector<std::string> withScenarioOptions(std::vector<std::string> valued) {
     valued.insert(valued.end(), scenarioOptions().begin(), scenarioOptions().end());
     return valued;

@@ -61,6 +61,10 @@ bool checkOutputs(const Options& options, const std::vector<std::string>& names,
 // A one-parameter axis from --param NAME with --values LIST or --from A --to B --step H, as
 // parseAxisSpec reads it ("NAME=LIST" or "NAME:A:B:H"); a problem per missing option.
 std::string axisSpec(const Options& options, std::vector<Problem>& problems);
+// The option's whole number in [lo, hi], or fallback when absent; a problem naming the option
+// when it is not a whole number or out of range (then fallback too).
+int boundedOption(const Options& options, const std::string& name, long lo, long hi, int fallback,
+                  std::vector<Problem>& problems);
 // The command's own valued options followed by the scenario options.
 std::vector<std::string> withScenarioOptions(std::vector<std::string> valued);
 

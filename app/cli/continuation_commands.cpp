@@ -306,20 +306,6 @@ int continueSlowFlow(const Options& options, const ContinueRequest& request) {
     return result.cancelled ? 130 : kExitOk;
 }
 
-// The option's whole number in [lo, hi], or fallback when absent.
-int boundedOption(const Options& options, const std::string& name, long lo, long hi, int fallback,
-                  std::vector<Problem>& problems) {
-    const std::size_t before = problems.size();
-    const std::optional<long> v = options.integer(name, problems);
-    if (!v) return fallback;
-    if (*v < lo || *v > hi) {
-        problems.push_back({"--" + name, "must be between " + std::to_string(lo) + " and " +
-                                             std::to_string(hi) + " (is " + std::to_string(*v) +
-                                             ")"});
-    }
-    return problems.size() == before ? static_cast<int>(*v) : fallback;
-}
-
 // Periodic orbits of the full equations (core orbit_continuation.hpp), continued by the same
 // engine from the orbit shot at A: from --state, or from the scenario's run at A carried to a
 // period start.

@@ -36,20 +36,6 @@ std::vector<double> numberList(const Options& options, const std::string& name,
     return values;
 }
 
-// The option's whole number in [lo, hi], or fallback when absent.
-int boundedOption(const Options& options, const std::string& name, long lo, long hi, int fallback,
-                  std::vector<Problem>& problems) {
-    const std::size_t before = problems.size();
-    const std::optional<long> v = options.integer(name, problems);
-    if (!v) return fallback;
-    if (*v < lo || *v > hi) {
-        problems.push_back({"--" + name, "must be between " + std::to_string(lo) + " and " +
-                                             std::to_string(hi) + " (is " + std::to_string(*v) +
-                                             ")"});
-    }
-    return problems.size() == before ? static_cast<int>(*v) : fallback;
-}
-
 void printTable(const Scenario& scenario, const PeriodicOrbit& orbit) {
     const std::size_t n = scenario.size();
     std::printf(
