@@ -1,6 +1,8 @@
 add_executable(chainlab-cli
   cli/main.cpp
   cli/cli_common.cpp
+  cli/provenance.cpp
+  cli/completion_command.cpp
   cli/run_commands.cpp
   cli/sweep_commands.cpp
   cli/reproduce_commands.cpp

@@ -10,6 +10,8 @@ add_library(chainlab_core
   src/correlation.cpp
   src/analysis.cpp
   src/io.cpp
+  src/scenario_overrides.cpp
+  src/command_lines.cpp
   src/presets.cpp
   src/sweep.cpp
   src/sweep_shards.cpp

@@ -67,6 +67,21 @@ else()
   message(STATUS "help2man or gzip not found: no chainlab-cli(1) man page")
 endif()
 
+# Bash completion, made by the program from its command table, so that it cannot go stale.
+if(NOT CMAKE_CROSSCOMPILING)
+  set(completion ${CMAKE_CURRENT_BINARY_DIR}/chainlab-cli.bash-completion)
+  add_custom_command(
+    OUTPUT ${completion}
+    COMMAND ${CMAKE_COMMAND} -E env ASAN_OPTIONS=detect_leaks=0
+            sh -c "\"$1\" completion bash > \"$2\"" sh $<TARGET_FILE:chainlab-cli> ${completion}
+    DEPENDS chainlab-cli
+    COMMENT "Generating the chainlab-cli bash completion"
+    VERBATIM)
+  add_custom_target(chainlab-completion ALL DEPENDS ${completion})
+  install(FILES ${completion} DESTINATION ${CMAKE_INSTALL_DATADIR}/bash-completion/completions
+          RENAME chainlab-cli)
+endif()
+
 # Debian package: `cpack -G DEB` in the build directory (configure with a RelWithDebInfo or
 # Release build; the binaries are stripped in the package).
 set(CPACK_PACKAGE_NAME chainlab)

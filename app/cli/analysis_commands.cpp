@@ -14,6 +14,7 @@
 #include "cli_common.hpp"
 #include "commands.hpp"
 #include "figure_output.hpp"
+#include "provenance.hpp"
 
 namespace chainlab::cli {
 
@@ -99,7 +100,8 @@ int lyapunovCommand(const Arguments& args) {
     }
     nlohmann::json j = lyapunovSummaryToJson(*scenario, settings, r);
     j["wall_time_s"] = seconds;
-    if (const int written = writeOrPrint(options, "json", j.dump(2) + "\n"); written != kExitOk) {
+    if (const int written = writeOrPrint(options, "json", withProvenance(j, *scenario));
+        written != kExitOk) {
         return written;
     }
     if (r.finished) return kExitOk;
@@ -206,7 +208,7 @@ int spectrumCommand(const Arguments& args) {
         }
         j["wall_time_s"] = seconds;
         std::string error;
-        if (!writeFileAtomically(options.get("json"), j.dump(2) + "\n", &error)) {
+        if (!writeJsonWithProvenance(options.get("json"), j, *scenario, &error)) {
             return reportProblems({{"--json", error}});
         }
     }

@@ -19,6 +19,7 @@
 #include "distributed_jobs.hpp"
 #include "figure_output.hpp"
 #include "mpi_jobs.hpp"
+#include "provenance.hpp"
 #ifdef CHAINLAB_CLI_PLOTS
 #include "figure_writers.hpp"
 #endif
@@ -205,9 +206,9 @@ int runBasinShard(const BasinMapDefinition& definition, const Shard& shard, int 
     }
     progress.end();
     std::string error;
-    if (!writeFileAtomically(options.get("json"),
-                             basinShardToJson(definition, shard, cells, verdicts).dump(1) + "\n",
-                             &error)) {
+    if (!writeJsonWithProvenance(options.get("json"),
+                                 basinShardToJson(definition, shard, cells, verdicts),
+                                 definition.base, &error, 1)) {
         return reportProblems({{"--json", error}});
     }
     return interrupted() ? 130 : kExitOk;
@@ -284,8 +285,8 @@ int basinsCommand(const Arguments& args) {
     if (options.has("csv") && !writeFileAtomically(options.get("csv"), basinCsv(map), &error)) {
         return reportProblems({{"--csv", error}});
     }
-    if (options.has("json") &&
-        !writeFileAtomically(options.get("json"), basinMapToJson(map).dump(1) + "\n", &error)) {
+    if (options.has("json") && !writeJsonWithProvenance(options.get("json"), basinMapToJson(map),
+                                                        map.definition.base, &error, 1)) {
         return reportProblems({{"--json", error}});
     }
     if (png && !writeBasinFigure(*png, map, error)) return reportProblems({{"--png", error}});
@@ -367,8 +368,8 @@ int multistabilityCommand(const Arguments& args) {
         return reportProblems({{"--csv", error}});
     }
     if (options.has("json") &&
-        !writeFileAtomically(options.get("json"), multistabilityToJson(map).dump(1) + "\n",
-                             &error)) {
+        !writeJsonWithProvenance(options.get("json"), multistabilityToJson(map),
+                                 map.definition.base, &error, 1)) {
         return reportProblems({{"--json", error}});
     }
     if (png && !writeMultistabilityFigure(*png, map, error)) {

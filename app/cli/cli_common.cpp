@@ -50,7 +50,24 @@ bool Options::parse(const std::vector<std::string>& args, const std::vector<std:
             return false;
         }
     }
+    // Data on standard output must not be interleaved with the human-readable table.
+    std::string toStdout;
+    for (const auto& [name, value] : values_) {
+        if (!isStandardStream(value) || !isOutputOption(name)) continue;
+        if (!toStdout.empty()) {
+            error = "--" + toStdout + " and --" + name +
+                    " both write to standard output (-): give one of them a file";
+            return false;
+        }
+        toStdout = name;
+    }
+    if (!toStdout.empty() && known(flags, "quiet")) values_.emplace("quiet", "");
     return true;
+}
+
+bool isOutputOption(const std::string& name) {
+    static const std::vector<std::string> outputs{"csv", "json", "png", "h5", "error-csv"};
+    return std::find(outputs.begin(), outputs.end(), name) != outputs.end();
 }
 
 std::string Options::get(const std::string& name, const std::string& fallback) const {
@@ -108,6 +125,26 @@ const std::vector<std::string>& scenarioOptions() {
     return options;
 }
 
+namespace {
+
+// A GUI session (.chainlab: {"schema", "scenario", "view", ...}) and a result file of this
+// CLI ({"provenance": {"scenario"}}) hold a whole scenario: it is taken from them, so either
+// can be given where a scenario is.
+nlohmann::json embeddedScenario(nlohmann::json document) {
+    if (!document.is_object()) return document;
+    if (document.contains("scenario") && document["scenario"].is_object() &&
+        !document.contains("chain")) {
+        return document["scenario"];
+    }
+    if (document.contains("provenance") && document["provenance"].is_object() &&
+        document["provenance"].contains("scenario")) {
+        return document["provenance"]["scenario"];
+    }
+    return document;
+}
+
+}  // namespace
+
 std::optional<Scenario> loadScenario(const Options& options, std::vector<Problem>& problems) {
     if (options.has("preset") && options.has("scenario")) {
         problems.push_back({"--preset", "give either --preset or --scenario, not both"});
@@ -144,6 +181,7 @@ std::optional<Scenario> loadScenario(const Options& options, std::vector<Problem
             problems.insert(problems.end(), parsed.problems.begin(), parsed.problems.end());
             return std::nullopt;
         }
+        document = embeddedScenario(std::move(document));
     } else {
         document = scenarioToJson(basicScenario(3));
     }
@@ -180,6 +218,10 @@ bool checkOutputs(const Options& options, const std::vector<std::string>& names,
                   std::vector<Problem>& problems) {
     for (const std::string& name : names) {
         if (!options.has(name)) continue;
+        if (name == "h5" && isStandardStream(options.get(name))) {
+            problems.push_back({"--h5", "cannot be standard output (-): HDF5 needs a file"});
+            continue;
+        }
         std::string error;
         if (!outputWritable(options.get(name), error)) problems.push_back({"--" + name, error});
     }

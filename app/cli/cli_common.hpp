@@ -19,7 +19,12 @@ enum ExitCode : int {
     kExitSolverFailed = 3  // the integrator failed (data so far is written)
 };
 
-// Options of one command: --name value, --name=value, or bare --flag.
+// The options that name a file the command writes: "-" there is standard output.
+bool isOutputOption(const std::string& name);
+
+// Options of one command: --name value, --name=value, or bare --flag. At most one output
+// option may be "-"; when one is, a command that takes --quiet is quiet (its table would mix
+// with the data).
 class Options {
   public:
     // flags: options that take no value.

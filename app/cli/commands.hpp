@@ -17,20 +17,21 @@ int slowFlowCommand(const Arguments& args);
 int modesCommand(const Arguments& args);
 int responseCommand(const Arguments& args);
 int presetsCommand(const Arguments& args);
-int sweepCommand(const Arguments& args);        // sweep_commands.cpp
-int mapCommand(const Arguments& args);          // sweep_commands.cpp
-int reproduceCommand(const Arguments& args);    // reproduce_commands.cpp
-int sectionCommand(const Arguments& args);      // section_commands.cpp
-int bifurcationCommand(const Arguments& args);  // section_commands.cpp
-int lyapunovCommand(const Arguments& args);     // analysis_commands.cpp
-int spectrumCommand(const Arguments& args);     // analysis_commands.cpp
-int mergeCommand(const Arguments& args);        // merge_command.cpp
-int floquetCommand(const Arguments& args);      // floquet_commands.cpp
+int sweepCommand(const Arguments& args);           // sweep_commands.cpp
+int mapCommand(const Arguments& args);             // sweep_commands.cpp
+int reproduceCommand(const Arguments& args);       // reproduce_commands.cpp
+int sectionCommand(const Arguments& args);         // section_commands.cpp
+int bifurcationCommand(const Arguments& args);     // section_commands.cpp
+int lyapunovCommand(const Arguments& args);        // analysis_commands.cpp
+int spectrumCommand(const Arguments& args);        // analysis_commands.cpp
+int mergeCommand(const Arguments& args);           // merge_command.cpp
+int floquetCommand(const Arguments& args);         // floquet_commands.cpp
 int basinsCommand(const Arguments& args);          // basin_commands.cpp
 int multistabilityCommand(const Arguments& args);  // basin_commands.cpp
-int steadyCommand(const Arguments& args);       // continuation_commands.cpp
-int continueCommand(const Arguments& args);     // continuation_commands.cpp
-int spaceTimeCommand(const Arguments& args);    // spacetime_commands.cpp
+int steadyCommand(const Arguments& args);          // continuation_commands.cpp
+int continueCommand(const Arguments& args);        // continuation_commands.cpp
+int spaceTimeCommand(const Arguments& args);       // spacetime_commands.cpp
+int completionCommand(const Arguments& args);      // completion_command.cpp
 
 // The root attributes of an HDF5 trace (spacetime_commands.cpp): scenario, chainlab_version.
 H5Attributes traceAttributes(const Scenario& scenario);
@@ -58,6 +59,8 @@ struct Command {
 };
 
 const std::vector<Command>& commands();
+// The usage text --help prints: the command's own, with the scenario options when it reads one.
+std::string commandUsage(const Command& command);
 
 // True (and prints the command's usage) when args ask for help.
 bool helpRequested(const char* commandName, const Arguments& args);

@@ -18,6 +18,7 @@
 #include "cli_common.hpp"
 #include "commands.hpp"
 #include "figure_output.hpp"
+#include "provenance.hpp"
 
 #ifdef CHAINLAB_CLI_PLOTS
 #include "figure_writers.hpp"
@@ -95,7 +96,7 @@ int steadyCommand(const Arguments& args) {
         j["scenario"] = scenarioToJson(*scenario);
         j["wall_seconds"] = wall;
         std::string error;
-        if (!writeFileAtomically(options.get("json"), j.dump(2) + "\n", &error)) {
+        if (!writeJsonWithProvenance(options.get("json"), j, *scenario, &error)) {
             return reportProblems({{"--json", error}});
         }
     }
@@ -259,7 +260,7 @@ int continueSlowFlow(const Options& options, const ContinueRequest& request) {
         nlohmann::json j = steadyStateContinuationToJson(result);
         j["scenario"] = scenarioToJson(request.scenario);
         j["wall_seconds"] = wall;
-        if (!writeFileAtomically(options.get("json"), j.dump(2) + "\n", &error)) {
+        if (!writeJsonWithProvenance(options.get("json"), j, request.scenario, &error)) {
             return reportProblems({{"--json", error}});
         }
     }
@@ -393,7 +394,7 @@ int continueOrbitBranch(const Options& options, const ContinueRequest& request) 
         nlohmann::json j = orbitContinuationToJson(request.scenario, result);
         if (!j.contains("scenario")) j["scenario"] = scenarioToJson(request.scenario);
         j["wall_seconds"] = wall;
-        if (!writeFileAtomically(options.get("json"), j.dump(2) + "\n", &error)) {
+        if (!writeJsonWithProvenance(options.get("json"), j, request.scenario, &error)) {
             return reportProblems({{"--json", error}});
         }
     }

@@ -7,10 +7,10 @@
 #include <string>
 #include <vector>
 
-#include "BasinFigures.hpp"     // Qt-free, as SweepFigures.hpp
-#include "DynamicsFigures.hpp"  // Qt-free, as SweepFigures.hpp
+#include "BasinFigures.hpp"      // Qt-free, as SweepFigures.hpp
+#include "DynamicsFigures.hpp"   // Qt-free, as SweepFigures.hpp
 #include "LongChainFigures.hpp"  // Qt-free
-#include "SweepFigures.hpp"     // Qt-free: the figure types
+#include "SweepFigures.hpp"      // Qt-free: the figure types
 #include "chainlab/sweep.hpp"
 
 namespace chainlab::cli {

@@ -13,6 +13,7 @@
 #include "chainlab/periodic_orbit.hpp"
 #include "cli_common.hpp"
 #include "commands.hpp"
+#include "provenance.hpp"
 
 namespace chainlab::cli {
 
@@ -136,7 +137,7 @@ int floquetCommand(const Arguments& args) {
         nlohmann::json j = periodicOrbitToJson(*scenario, settings, orbit);
         j["guess"] = {{"origin", origin}, {"state", guess}};
         std::string error;
-        if (!writeFileAtomically(options.get("json"), j.dump(2) + "\n", &error)) {
+        if (!writeJsonWithProvenance(options.get("json"), j, *scenario, &error)) {
             return reportProblems({{"--json", error}});
         }
     }

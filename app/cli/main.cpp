@@ -8,6 +8,7 @@
 #include "commands.hpp"
 #include "distributed_jobs.hpp"
 #include "mpi_jobs.hpp"
+#include "provenance.hpp"
 
 #ifndef CHAINLAB_VERSION
 #define CHAINLAB_VERSION "0.0.0"
@@ -19,17 +20,18 @@ namespace {
 
 constexpr const char* kScenarioUsage =
     "  --preset NAME          start from a preset (see `chainlab-cli presets`)\n"
-    "  --scenario FILE        start from a scenario JSON file (schema 1)\n"
+    "  --scenario FILE        start from a scenario JSON file (schema 1), a GUI session\n"
+    "                         (.chainlab) or a JSON result of chainlab-cli (its provenance)\n"
     "  --set KEY.PATH=VALUE   override any scenario field, e.g. --set excitation.Omega=0.4\n"
     "                         (repeatable; without --preset/--scenario: the basic data set)\n";
 
+}  // namespace
+
 // Only the commands that read a scenario list the scenario options.
-std::string usageOf(const Command& c) {
+std::string commandUsage(const Command& c) {
     const bool takesScenario = std::strstr(c.usage, "[SCENARIO]") != nullptr;
     return std::string(c.usage) + (takesScenario ? kScenarioUsage : "");
 }
-
-}  // namespace
 
 const std::vector<Command>& commands() {
     static const std::vector<Command> table{
@@ -197,7 +199,8 @@ const std::vector<Command>& commands() {
          "usage: chainlab-cli basins [SCENARIO] --x X0.1:-3:3:0.2 --y V0.1:-3:3:0.2\n"
          "                           [--periods N] [--check-every C] [--points K]\n"
          "                           [--max-cycle P] [--settle-tolerance E]\n"
-         "                           [--match-tolerance M] [--divergence-bound B]\n"         "                           [--extrapolation-tolerance X]\n"
+         "                           [--match-tolerance M] [--divergence-bound B]\n"
+         "                           [--extrapolation-tolerance X]\n"
          "                           [--csv FILE] [--json FILE] [--png FILE [--png-size WxH]]\n"
          "                           [--threads N] [--quiet] [--shard K/N]\n"
          "  --x, --y               initial-state coordinates X0.<i>, V0.<i>, X0 or V0 (all\n"
@@ -300,6 +303,11 @@ const std::vector<Command>& commands() {
          spaceTimeCommand},
         {"presets", "list the presets (one per figure of the paper, and teaching demos)",
          "usage: chainlab-cli presets [--paths]\n", presetsCommand},
+        {"completion", "a shell completion script (bash) for the commands and their options",
+         "usage: chainlab-cli completion bash\n"
+         "  e.g. source <(chainlab-cli completion bash); installed as\n"
+         "  share/bash-completion/completions/chainlab-cli\n",
+         completionCommand},
     };
     return table;
 }
@@ -309,7 +317,7 @@ bool helpRequested(const char* commandName, const Arguments& args) {
         if (a == "--help" || a == "-h") {
             for (const Command& c : commands()) {
                 if (std::strcmp(c.name, commandName) == 0) {
-                    std::printf("%s\n%s", c.summary, usageOf(c).c_str());
+                    std::printf("%s\n%s", c.summary, commandUsage(c).c_str());
                 }
             }
             return true;
@@ -327,6 +335,10 @@ void printHelp(std::FILE* out = stdout) {
     std::fprintf(
         out,
         "\n`chainlab-cli COMMAND --help` shows a command's options.\n"
+        "files: - is standard output for --csv, --json, --png (one of them; the table is then\n"
+        "       left out) and standard input for --scenario and --load; --png FILE writes PDF\n"
+        "       or SVG when FILE ends in .pdf or .svg; every JSON written carries provenance:\n"
+        "       chainlab_version, command_line and the whole scenario\n"
         "exit codes: 0 ok, 2 bad input (one line per problem, naming the field),\n"
         "            3 solver failure (data computed so far is written), 130 interrupted\n");
 }
@@ -367,6 +379,7 @@ int runCommand(int argc, char** argv) {
 
 int main(int argc, char** argv) {
     using namespace chainlab::cli;
+    recordCommandLine(argc, argv);
     if (!startedByMpiLauncher()) return runCommand(argc, argv);
     // Under mpirun every rank starts here: rank 0 runs the command, the others serve its cells.
     std::string error;

@@ -9,6 +9,7 @@
 #include "chainlab/sweep_shards.hpp"
 #include "cli_common.hpp"
 #include "commands.hpp"
+#include "provenance.hpp"
 #ifdef CHAINLAB_CLI_PLOTS
 #include "figure_writers.hpp"
 #endif
@@ -54,8 +55,8 @@ int mergeBasinShards(const std::vector<std::string>& files, const Options& optio
     if (options.has("csv") && !writeFileAtomically(options.get("csv"), basinCsv(map), &error)) {
         return reportProblems({{"--csv", error}});
     }
-    if (options.has("json") &&
-        !writeFileAtomically(options.get("json"), basinMapToJson(map).dump(1) + "\n", &error)) {
+    if (options.has("json") && !writeJsonWithProvenance(options.get("json"), basinMapToJson(map),
+                                                        map.definition.base, &error, 1)) {
         return reportProblems({{"--json", error}});
     }
     if (options.has("png")) {
@@ -119,7 +120,9 @@ int mergeCommand(const Arguments& args) {
     if (options.has("csv") && !writeFileAtomically(options.get("csv"), sweepCsv(result), &error)) {
         return reportProblems({{"--csv", error}});
     }
-    if (options.has("json") && !saveSweepResultFile(options.get("json"), result, &error)) {
+    if (options.has("json") &&
+        !writeJsonWithProvenance(options.get("json"), sweepResultToJson(result),
+                                 result.definition.base, &error, 1)) {
         return reportProblems({{"--json", error}});
     }
     if (options.has("png") &&

@@ -16,6 +16,7 @@
 #include "chainlab/sweep.hpp"
 #include "cli_common.hpp"
 #include "commands.hpp"
+#include "provenance.hpp"
 #ifdef CHAINLAB_CLI_PLOTS
 #include "figure_writers.hpp"
 #endif
@@ -55,7 +56,8 @@ int runExperiments(const std::vector<Experiment>& experiments, Context& c) {
         std::string error;
         const std::string base = (c.out / e.stem).string();
         if (!writeFileAtomically(base + ".csv", sweepCsv(r), &error) ||
-            !saveSweepResultFile(base + ".json", r, &error)) {
+            !writeJsonWithProvenance(base + ".json", sweepResultToJson(r), r.definition.base,
+                                     &error, 1)) {
             return reportProblems({{base, error}});
         }
         if (c.png) {

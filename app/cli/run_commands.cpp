@@ -21,6 +21,7 @@
 #include "cli_common.hpp"
 #include "commands.hpp"
 #include "figure_output.hpp"
+#include "provenance.hpp"
 
 namespace chainlab::cli {
 
@@ -107,7 +108,7 @@ int simulateCommand(const Arguments& args) {
     if (options.has("json")) {
         const nlohmann::json j =
             runSummaryToJson(summary, outcome, s.run.tauEnd, run.endState, finalTau, seconds);
-        if (!writeFileAtomically(options.get("json"), j.dump(2) + "\n", &error)) {
+        if (!writeJsonWithProvenance(options.get("json"), j, s, &error)) {
             return reportProblems({{"--json", error}});
         }
     }
@@ -237,7 +238,7 @@ int modesCommand(const Arguments& args) {
                         {"anti_phase", antiPhasePrediction(*scenario)},
                         {"per_oscillator", antiPhasePredictions(chain, scenario->excitation.a0)}};
     j["excitation"] = {{"a0", scenario->excitation.a0}, {"Omega", scenario->excitation.Omega}};
-    const std::string text = j.dump(2) + "\n";
+    const std::string text = withProvenance(j, *scenario);
     if (options.has("json")) {
         std::string error;
         if (!writeFileAtomically(options.get("json"), text, &error)) {

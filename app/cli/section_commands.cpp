@@ -22,6 +22,7 @@
 #include "distributed_jobs.hpp"
 #include "figure_output.hpp"
 #include "mpi_jobs.hpp"
+#include "provenance.hpp"
 
 namespace chainlab::cli {
 
@@ -128,7 +129,7 @@ int sectionCommand(const Arguments& args) {
         nlohmann::json j = sectionSummaryToJson(section, settings, response);
         j["scenario"] = scenarioToJson(*scenario);
         j["wall_seconds"] = seconds;
-        if (!writeFileAtomically(options.get("json"), j.dump(2) + "\n", &error)) {
+        if (!writeJsonWithProvenance(options.get("json"), j, *scenario, &error)) {
             return reportProblems({{"--json", error}});
         }
     }
@@ -253,8 +254,8 @@ int bifurcationCommand(const Arguments& args) {
         return reportProblems({{"--csv", error}});
     }
     if (options.has("json") &&
-        !writeFileAtomically(options.get("json"), bifurcationResultToJson(result).dump(1) + "\n",
-                             &error)) {
+        !writeJsonWithProvenance(options.get("json"), bifurcationResultToJson(result),
+                                 definition.base, &error, 1)) {
         return reportProblems({{"--json", error}});
     }
     if (png && !writeBifurcationFigure(*png, result, error)) {

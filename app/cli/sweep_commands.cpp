@@ -18,6 +18,7 @@
 #include "commands.hpp"
 #include "distributed_jobs.hpp"
 #include "mpi_jobs.hpp"
+#include "provenance.hpp"
 #ifdef CHAINLAB_CLI_PLOTS
 #include "figure_writers.hpp"
 #endif
@@ -203,12 +204,7 @@ int runAndWrite(const Options& options, SweepDefinition definition,
                                 p.message});
         }
     }
-    for (const char* name : {"csv", "json", "png", "h5"}) {
-        std::string error;
-        if (options.has(name) && !outputWritable(options.get(name), error)) {
-            problems.push_back({std::string("--") + name, error});
-        }
-    }
+    checkOutputs(options, {"csv", "json", "png", "h5"}, problems);
     if (!problems.empty()) return reportProblems(problems);
     const SweepRunReport report =
         runSweepWithProgress(definition, static_cast<int>(threads), false,
@@ -221,7 +217,9 @@ int runAndWrite(const Options& options, SweepDefinition definition,
     if (options.has("csv") && !writeFileAtomically(options.get("csv"), sweepCsv(result), &error)) {
         return reportProblems({{"--csv", error}});
     }
-    if (options.has("json") && !saveSweepResultFile(options.get("json"), result, &error)) {
+    if (options.has("json") &&
+        !writeJsonWithProvenance(options.get("json"), sweepResultToJson(result),
+                                 result.definition.base, &error, 1)) {
         return reportProblems({{"--json", error}});
     }
     if (options.has("png") &&

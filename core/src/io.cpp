@@ -10,6 +10,7 @@
 #include <cmath>
 #include <cstring>
 #include <fstream>
+#include <iostream>
 #include <set>
 #include <sstream>
 
@@ -529,6 +530,15 @@ std::optional<Problem> applyOverride(json& document, const std::string& assignme
 }
 
 std::optional<std::string> readTextFile(const std::string& path, std::string* error) {
+    if (isStandardStream(path)) {
+        std::ostringstream buffer;
+        buffer << std::cin.rdbuf();
+        if (std::cin.bad()) {
+            if (error) *error = "read error on standard input";
+            return std::nullopt;
+        }
+        return buffer.str();
+    }
     std::ifstream in(path, std::ios::binary);
     if (!in) {
         if (error) *error = std::string("cannot open: ") + std::strerror(errno);
@@ -557,6 +567,10 @@ AtomicFile::~AtomicFile() {
 
 bool AtomicFile::open(std::string* error) {
     discard();
+    if (isStandardStream(path_)) {
+        stream_ = stdout;
+        return true;
+    }
     std::string pattern = path_ + ".tmp-XXXXXX";
     std::vector<char> name(pattern.begin(), pattern.end());
     name.push_back('\0');
@@ -586,6 +600,12 @@ bool AtomicFile::commit(std::string* error) {
         if (error) *error = "cannot write " + path_ + ": not open";
         return false;
     }
+    if (isStandardStream(path_)) {
+        stream_ = nullptr;
+        if (std::fflush(stdout) == 0) return true;
+        if (error) *error = std::string("cannot write standard output: ") + std::strerror(errno);
+        return false;
+    }
     bool ok = std::fflush(stream_) == 0 && ::fsync(::fileno(stream_)) == 0;
     ok = (std::fclose(stream_) == 0) && ok;
     stream_ = nullptr;
@@ -599,6 +619,10 @@ bool AtomicFile::commit(std::string* error) {
 }
 
 void AtomicFile::discard() {
+    if (isStandardStream(path_)) {
+        stream_ = nullptr;  // what went out stays out; standard output stays open
+        return;
+    }
     if (stream_ != nullptr) {
         std::fclose(stream_);
         stream_ = nullptr;

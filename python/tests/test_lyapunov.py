@@ -51,7 +51,7 @@ def test_lyapunov_equals_the_clis(cli, tmp_path):
     np.testing.assert_array_equal(r.exponents, j["lyapunov_exponents"])
     np.testing.assert_array_equal(r.convergence, j["convergence"])
     d = r.to_dict()
-    assert set(j) - set(d) == {"wall_time_s"}
+    assert set(j) - set(d) == {"wall_time_s", "provenance"}
     assert d["verdict"] == j["verdict"] and d["trace_jacobian"] == j["trace_jacobian"]
 
 

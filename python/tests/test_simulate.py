@@ -25,7 +25,8 @@ def test_fig6b_summary_equals_the_clis_json(cli, tmp_path, fig6b):
             "--csv", str(tmp_path / "fig6b.csv"))
     expected = json.loads(out.read_text())
     got = fig6b.summary
-    assert set(got) == set(expected)
+    # The file also says what produced it; the module's result is the run itself.
+    assert set(got) == set(expected) - {"provenance"}
     for key in ("regime", "analysis_valid", "window_samples", "status", "solver", "final"):
         assert got[key] == expected[key], key
     assert got["oscillators"] == expected["oscillators"]

@@ -133,7 +133,11 @@ TEST_F(Cli, ModesJsonHasFrequenciesShapesAndPredictions) {
     const Result printed = run("modes --set chain.n=10");
     ASSERT_EQ(printed.code, 0) << printed.err;
     const json j = readJson(path("m.json"));
-    EXPECT_EQ(json::parse(printed.out), j);
+    json same = json::parse(printed.out);
+    same["provenance"].erase("command_line");  // the one without --json
+    json withoutLine = j;
+    withoutLine["provenance"].erase("command_line");
+    EXPECT_EQ(same, withoutLine);
     const int n = 10;
     ASSERT_EQ(j["frequencies"].size(), 10u);
     ASSERT_EQ(j["shapes"].size(), 10u);

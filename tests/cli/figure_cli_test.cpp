@@ -3,7 +3,10 @@
 // branches of a Duffing oscillator's hysteresis loop are both drawn, and bad figure options are
 // refused before the run, naming the option, with nothing written.
 #include <QColor>
+#include <QGuiApplication>
 #include <QImage>
+#include <QPainter>
+#include <QSvgRenderer>
 #include <algorithm>
 #include <cstdlib>
 #include <filesystem>
@@ -83,6 +86,44 @@ TEST_F(FigureCli, SectionPngHasTheSizeAndTheChosenOscillatorsPoints) {
     EXPECT_EQ(countNear(two, kFirst), 0);  // not drawn, not in the legend
     EXPECT_EQ(countNear(two, kThird), 0);
     EXPECT_EQ(files(), 2u);  // the PNGs and nothing beside them (no .part files)
+}
+
+TEST_F(FigureCli, SvgPdfAndStandardOutputByTheFileName) {
+    const std::string spread =
+        "section --transient-periods 0 --periods 120 --quiet --oscillators 2 --png-size 640x480 "
+        "--png ";
+    Result r = run(spread + path("two.svg"));
+    ASSERT_EQ(r.code, 0) << r.err;
+    // Drawing the SVG's text needs the fonts of a GUI application (offscreen).
+    static int argc = 1;
+    static char name[] = "cli_figure_tests";
+    static char* argv[] = {name, nullptr};
+    static QGuiApplication application(argc, argv);
+    QSvgRenderer svg(QString::fromStdString(path("two.svg")));
+    ASSERT_TRUE(svg.isValid());
+    EXPECT_EQ(svg.viewBox(), QRect(0, 0, 640, 480));
+    QImage drawn(640, 480, QImage::Format_RGB32);
+    drawn.fill(Qt::white);
+    QPainter painter(&drawn);
+    svg.render(&painter);
+    painter.end();
+    EXPECT_GT(countNear(drawn, kSecond), 500);  // the same points as the PNG's, as vectors
+    EXPECT_EQ(countNear(drawn, kFirst), 0);
+
+    r = run(spread + path("two.pdf"));
+    ASSERT_EQ(r.code, 0) << r.err;
+    const std::string pdf = read("two.pdf");
+    EXPECT_EQ(pdf.rfind("%PDF-", 0), 0u);
+    EXPECT_NE(pdf.find("%%EOF", pdf.size() - 16), std::string::npos);
+
+    r = run(spread + "-");
+    ASSERT_EQ(r.code, 0) << r.err;
+    QImage piped;
+    ASSERT_TRUE(piped.loadFromData(reinterpret_cast<const uchar*>(r.out.data()),
+                                   static_cast<int>(r.out.size()), "PNG"));
+    EXPECT_EQ(piped.size(), QSize(640, 480));
+    EXPECT_GT(countNear(piped.convertToFormat(QImage::Format_RGB32), kSecond), 500);
+    EXPECT_EQ(files(), 2u);  // the SVG and the PDF, no .part files, no file named "-"
 }
 
 TEST_F(FigureCli, BifurcationPngDrawsBothBranchesOfTheHysteresisLoop) {

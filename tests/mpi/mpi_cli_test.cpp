@@ -31,6 +31,7 @@ json withoutRunFacts(const std::string& text) {
     json j = json::parse(text);
     j.erase("wall_seconds");
     j.erase("threads");
+    j["provenance"].erase("command_line");  // names the run's own output files
     return j;
 }
 
@@ -152,6 +153,7 @@ TEST_F(MpiCli, ABasinMapOverTwoRanksEqualsOneProcess) {
     for (json* j : {&a, &b}) {
         j->erase("wall_time_s");
         j->erase("threads");
+        (*j)["provenance"].erase("command_line");  // names the run's own output files
     }
     EXPECT_EQ(b, a);
     EXPECT_GE(a["attractors"].size(), 2u);
@@ -210,6 +212,7 @@ TEST_F(MpiCli, BasinShardsMergedAreTheWholeBasinMap) {
     for (json* j : {&a, &b}) {
         j->erase("wall_time_s");
         j->erase("threads");
+        (*j)["provenance"].erase("command_line");  // names the run's own output files
     }
     EXPECT_EQ(b, a);
     const Result missing = run("merge " + path("part2.json") + " --csv " + path("x.csv"));

@@ -12,7 +12,7 @@ bool writeGrid(const CategoricalGrid& grid, const FigureOptions& options, const 
     CategoricalMapPlot plot;
     plot.resize(options.width, options.height);
     plot.setGrid(grid);
-    return savePlotPng(plot, options, path, error);
+    return saveFigure(plot, options, path, error);
 }
 
 }  // namespace

@@ -106,7 +106,7 @@ bool writeSectionPng(const Scenario& scenario, const StroboscopicSection& sectio
     padRange(plot.xAxis);
     padRange(plot.yAxis);
     plot.replot();
-    return savePlotPng(plot, options, path, error);
+    return saveFigure(plot, options, path, error);
 }
 
 bool writeBifurcationPng(const BifurcationResult& result, const FigureOptions& options,
@@ -116,7 +116,7 @@ bool writeBifurcationPng(const BifurcationResult& result, const FigureOptions& o
     plot.resize(options.width, options.height);
     plot.setResult(&result);
     plot.rebuild();
-    return savePlotPng(plot, options, path, error);
+    return saveFigure(plot, options, path, error);
 }
 
 bool writeSpectrumPng(const Scenario& scenario, const AmplitudeSpectrum& spectrum,
@@ -177,7 +177,7 @@ bool writeSpectrumPng(const Scenario& scenario, const AmplitudeSpectrum& spectru
     plot.legend->setVisible(true);
     plot.axisRect()->insetLayout()->setInsetAlignment(0, Qt::AlignBottom | Qt::AlignLeft);
     plot.replot();
-    return savePlotPng(plot, options, path, error);
+    return saveFigure(plot, options, path, error);
 }
 
 }  // namespace chainlab::ui

@@ -73,7 +73,7 @@ bool writeSpaceTimePng(const Scenario& scenario, const SpaceTimeAccumulator& gri
     layer.show(grid.columns(), grid.n());
     layer.map()->rescaleAxes();
     addTitle(plot, options.title.empty() ? spaceTimeFigureTitle(scenario, grid) : options.title);
-    return savePlotPng(plot, options, path, error);
+    return saveFigure(plot, options, path, error);
 }
 
 bool writeTransmissionPng(const Scenario& scenario, const Transmission& t,
@@ -133,7 +133,7 @@ bool writeTransmissionPng(const Scenario& scenario, const Transmission& t,
     plot.yAxis->setLabel(QStringLiteral("amplitude of Xᵢ at Ω (first harmonic)"));
     plot.legend->setVisible(true);
     plot.axisRect()->insetLayout()->setInsetAlignment(0, Qt::AlignTop | Qt::AlignRight);
-    return savePlotPng(plot, options, path, error);
+    return saveFigure(plot, options, path, error);
 }
 
 }  // namespace chainlab::ui

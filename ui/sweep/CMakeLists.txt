@@ -2,6 +2,7 @@
 set(CMAKE_AUTOMOC ON)
 add_library(chainlab_sweepui STATIC
   SweepFigures.cpp SweepFigures.hpp
+  FigureFile.cpp FigureFile.hpp
   SweepPlot.cpp SweepPlot.hpp
   ClickablePlot.cpp ClickablePlot.hpp
   MapPlot.cpp MapPlot.hpp
@@ -10,7 +11,7 @@ add_library(chainlab_sweepui STATIC
 )
 target_include_directories(chainlab_sweepui PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>)
 target_link_libraries(chainlab_sweepui PUBLIC chainlab::core Qt6::Widgets Qt6::PrintSupport
-                                              QCustomPlotQt6::QCustomPlotQt6)
+                                              Qt6::Svg QCustomPlotQt6::QCustomPlotQt6)
 if(TARGET chainlab_palette)
   target_link_libraries(chainlab_sweepui PUBLIC chainlab_palette)
 else()

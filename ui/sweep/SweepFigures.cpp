@@ -1,11 +1,11 @@
 #include "SweepFigures.hpp"
 
 #include <QApplication>
-#include <QFile>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
 
+#include "FigureFile.hpp"
 #include "MapPlot.hpp"
 #include "Palette.hpp"
 #include "SweepPlot.hpp"
@@ -218,23 +218,9 @@ bool ensureGuiApplication(std::string* error) {
     return true;
 }
 
-// Through a temporary file renamed over the target (atomic on POSIX): a failed save leaves no
-// half-written PNG and keeps the old one.
-bool savePlotPng(QCustomPlot& plot, const FigureOptions& options, const std::string& path,
-                 std::string* error) {
-    const QString target = QString::fromStdString(path);
-    const QString temporary = target + QStringLiteral(".part.png");
-    if (!plot.savePng(temporary, options.width, options.height)) {
-        QFile::remove(temporary);
-        if (error) *error = "cannot write " + path;
-        return false;
-    }
-    if (std::rename(temporary.toLocal8Bit().constData(), path.c_str()) != 0) {
-        QFile::remove(temporary);
-        if (error) *error = "cannot rename to " + path;
-        return false;
-    }
-    return true;
+bool saveFigure(QCustomPlot& plot, const FigureOptions& options, const std::string& path,
+                std::string* error) {
+    return savePlotFigure(plot, options.width, options.height, path, error);
 }
 
 bool writeSweepPng(const SweepResult& result, const FigureOptions& options, const std::string& path,
@@ -245,7 +231,7 @@ bool writeSweepPng(const SweepResult& result, const FigureOptions& options, cons
     plot.setResult(&result);
     plot.setOptions(options);
     plot.rebuild();
-    return savePlotPng(plot, options, path, error);
+    return saveFigure(plot, options, path, error);
 }
 
 bool writeMapPng(const SweepResult& result, const FigureOptions& options, const std::string& path,
@@ -260,7 +246,7 @@ bool writeMapPng(const SweepResult& result, const FigureOptions& options, const 
     plot.setResult(&result);
     plot.setOptions(options);
     plot.rebuild();
-    return savePlotPng(plot, options, path, error);
+    return saveFigure(plot, options, path, error);
 }
 
 bool writeCurvesPng(const std::vector<Curve>& curves, const std::string& xLabel,
@@ -291,7 +277,7 @@ bool writeCurvesPng(const std::vector<Curve>& curves, const std::string& xLabel,
     plot.rescaleAxes();
     if (options.yMax > options.yMin) plot.yAxis->setRange(options.yMin, options.yMax);
     plot.replot();
-    return savePlotPng(plot, options, path, error);
+    return saveFigure(plot, options, path, error);
 }
 
 }  // namespace chainlab::ui

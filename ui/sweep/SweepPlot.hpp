@@ -69,8 +69,9 @@ QString oscillatorName(std::size_t oscillator);
 // The slots a figure shows: options.shown or all of the definition's oscillators.
 std::vector<std::size_t> shownSlots(const SweepDefinition& definition,
                                     const FigureOptions& options);
-// Saves a figure as a PNG of options.width × options.height, atomically (no partial file).
-bool savePlotPng(QCustomPlot& plot, const FigureOptions& options, const std::string& path,
+// Saves a figure of options.width × options.height (savePlotFigure: PNG, PDF or SVG by the
+// file's extension), atomically (no partial file).
+bool saveFigure(QCustomPlot& plot, const FigureOptions& options, const std::string& path,
                  std::string* error);
 
 }  // namespace chainlab::ui

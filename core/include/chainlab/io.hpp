@@ -37,7 +37,14 @@ nlohmann::json scenarioToJson(const Scenario& scenario);
 // (numbers, true/false, arrays), else taken as a string. Returns a problem on a bad form.
 std::optional<Problem> applyOverride(nlohmann::json& document, const std::string& assignment);
 
-// Reads a whole file; nullopt and a message when it cannot.
+// The path that names standard input (readTextFile) or standard output (AtomicFile), as the
+// command-line convention has it.
+constexpr const char* kStandardStream = "-";
+inline bool isStandardStream(const std::string& path) {
+    return path == kStandardStream;
+}
+
+// Reads a whole file, or standard input for "-"; nullopt and a message when it cannot.
 std::optional<std::string> readTextFile(const std::string& path, std::string* error = nullptr);
 
 // Writes content to path atomically. Returns false and a message on failure (nothing left).
@@ -45,6 +52,7 @@ bool writeFileAtomically(const std::string& path, const std::string& content,
                          std::string* error = nullptr);
 
 // A file being written that appears at its path only on commit(); removed if never committed.
+// "-" writes to standard output as it goes: nothing there can be taken back.
 class AtomicFile {
   public:
     explicit AtomicFile(std::string path);
