@@ -2,6 +2,7 @@
 
 #include <QAction>
 #include <QApplication>
+#include <QClipboard>
 #include <QCursor>
 #include <QDockWidget>
 #include <QFileInfo>
@@ -326,8 +327,9 @@ void MainWindow::buildActions() {
         dock->raise();
     });
     response->setShortcut(QKeySequence(QStringLiteral("Ctrl+Shift+F")));
-    response->setToolTip(tr("Branches of steady states over a parameter, with their folds and "
-                            "stability (Manual §5.19)"));
+    response->setToolTip(
+        tr("Branches of steady states over a parameter, with their folds and "
+           "stability (Manual §5.19)"));
 #endif
 #ifdef CHAINLAB_HAVE_BASINSUI
     analysisMenu_->addAction(tr("Basins of attraction…"), this, [this] {
@@ -358,9 +360,23 @@ void MainWindow::buildActions() {
                          &MainWindow::exportPlotDialog);
     fileMenu_->addAction(tr("Export &all figures…"), this, &MainWindow::exportAllDialog);
     fileMenu_->addAction(tr("Export trace as &CSV…"), this, &MainWindow::exportCsvDialog);
+    fileMenu_->addAction(tr("Export &scenario (JSON)…"), this, &MainWindow::exportScenarioDialog);
     fileMenu_->addSeparator();
     fileMenu_->addAction(tr("&Quit"), QKeySequence::Quit, this, &QWidget::close);
 
+    QAction* copyLine = edit->addAction(
+        tr("Copy as &command line"), QKeySequence(QStringLiteral("Ctrl+Shift+C")), this, [this] {
+            QGuiApplication::clipboard()->setText(scenarioCommandLine());
+            statusBar()->showMessage(tr("chainlab-cli command line copied"), 3000);
+        });
+    copyLine->setToolTip(tr("The chainlab-cli simulate command that runs this scenario"));
+    QAction* copyPython = edit->addAction(
+        tr("Copy as &Python"), QKeySequence(QStringLiteral("Ctrl+Shift+P")), this, [this] {
+            QGuiApplication::clipboard()->setText(scenarioPython());
+            statusBar()->showMessage(tr("Python script copied"), 3000);
+        });
+    copyPython->setToolTip(tr("A script that runs this scenario with the chainlab module"));
+    edit->addSeparator();
     edit->addAction(tr("Ω → &in-phase prediction"), panel_->inPhaseButton(), &QPushButton::click);
     edit->addAction(tr("Ω → &anti-phase prediction"), panel_->antiPhaseButton(),
                     &QPushButton::click);

@@ -68,6 +68,12 @@ class MainWindow : public QMainWindow {
     bool openFile(const QString& path, QString* error = nullptr);
     static bool isOpenableFile(const QString& path);
     bool saveSessionFile(const QString& path, QString* error = nullptr);
+    // The panel's scenario as a scenario file (core's format), atomically.
+    bool exportScenarioFile(const QString& path, QString* error = nullptr) const;
+    // The panel's scenario as a chainlab-cli command line or a Python script, as "Copy as
+    // command line" and "Copy as Python" put it on the clipboard.
+    QString scenarioCommandLine() const;
+    QString scenarioPython() const;
     Session currentSession() const;
     bool exportTraceCsv(const QString& path, QString* error = nullptr);
     bool exportAllFigures(const QString& directory, QStringList* written = nullptr,
@@ -137,6 +143,8 @@ class MainWindow : public QMainWindow {
     // Files (MainWindowFiles.cpp).
     void openSessionDialog();
     bool saveSessionDialog(bool saveAs);
+    bool openResultFile(const std::string& file, QString* error);
+    void exportScenarioDialog();
     void exportCsvDialog();
     void exportPlotDialog();
     void exportAllDialog();
@@ -163,8 +171,8 @@ class MainWindow : public QMainWindow {
     ModesPlot* modes_ = nullptr;
     std::vector<PlotBase*> plots_;
     std::vector<QDockWidget*> plotDocks_;
-    QDockWidget* sweepDock_ = nullptr;        // ui/sweep's SweepDock when it is built
-    QDockWidget* bifurcationDock_ = nullptr;  // ui/bifurcation's BifurcationDock, likewise
+    QDockWidget* sweepDock_ = nullptr;         // ui/sweep's SweepDock when it is built
+    QDockWidget* bifurcationDock_ = nullptr;   // ui/bifurcation's BifurcationDock, likewise
     QDockWidget* continuationDock_ = nullptr;  // ui/continuation's ContinuationDock, likewise
     QMenu* fileMenu_ = nullptr;
     QMenu* recentMenu_ = nullptr;

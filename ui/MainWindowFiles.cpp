@@ -16,12 +16,15 @@
 #include <QTextBrowser>
 #include <QToolBar>
 
+#include <nlohmann/json.hpp>
 #include "Exporter.hpp"
 #include "MainWindow.hpp"
 #include "OscillatorChooser.hpp"
 #include "ParameterPanel.hpp"
 #include "PhasePlot.hpp"
 #include "TimeSeriesPlot.hpp"
+
+#include "chainlab/command_lines.hpp"
 #include "chainlab/presets.hpp"
 #ifdef CHAINLAB_HAVE_SWEEPUI
 #include "SweepDock.hpp"
@@ -198,9 +201,75 @@ bool MainWindow::openSessionFile(const QString& path, QString* error) {
     return true;
 }
 
+bool MainWindow::exportScenarioFile(const QString& path, QString* error) const {
+    std::string message;
+    if (writeFileAtomically(QFile::encodeName(path).toStdString(),
+                            scenarioToJson(panel_->scenario()).dump(2) + "\n", &message)) {
+        return true;
+    }
+    if (error) *error = QString::fromStdString(message);
+    return false;
+}
+
+QString MainWindow::scenarioCommandLine() const {
+    return QString::fromStdString(simulateCommandLine(panel_->scenario()));
+}
+
+QString MainWindow::scenarioPython() const {
+    return QString::fromStdString(simulatePython(panel_->scenario()));
+}
+
+// A JSON result of chainlab-cli: a sweep or map opens in its dock, any other its scenario (the
+// provenance every result carries). False when the file is not one.
+bool MainWindow::openResultFile(const std::string& file, QString* error) {
+    const std::optional<std::string> text = readTextFile(file);
+    const nlohmann::json j = text ? nlohmann::json::parse(*text, nullptr, false) : nlohmann::json();
+    if (!j.is_object()) return false;
+#ifdef CHAINLAB_HAVE_SWEEPUI
+    if (j.value("kind", std::string()) == "chainlab-sweep" && sweepDock_ != nullptr) {
+        const Parsed<SweepResult> result = sweepResultFromJson(j);
+        if (!result.ok()) {
+            if (error) *error = problemsText(result.problems);
+            return true;
+        }
+        openScenario(result.value->definition.base);
+        auto* sweep = static_cast<SweepDock*>(sweepDock_);
+        sweep->setResult(*result.value);
+        sweep->show();
+        sweep->raise();
+        return true;
+    }
+#endif
+    if (!j.contains("provenance") || !j["provenance"].is_object() ||
+        !j["provenance"].contains("scenario")) {
+        return false;
+    }
+    const Parsed<Scenario> scenario = scenarioFromJson(j["provenance"]["scenario"]);
+    if (!scenario.ok()) {
+        if (error) *error = problemsText(scenario.problems);
+        return true;
+    }
+    openScenario(*scenario.value);
+    return true;
+}
+
 bool MainWindow::openScenarioFile(const QString& path, QString* error) {
-    const Parsed<Scenario> parsed = loadScenarioFile(QFile::encodeName(path).toStdString());
+    const std::string file = QFile::encodeName(path).toStdString();
+    const Parsed<Scenario> parsed = loadScenarioFile(file);
     if (!parsed.ok()) {
+        QString resultError;
+        if (openResultFile(file, &resultError)) {
+            if (!resultError.isEmpty()) {
+                if (error) *error = resultError;
+                return false;
+            }
+            sessionPath_.clear();
+            addRecentFile(path);
+            setDirty(false);
+            updateTitle();
+            statusBar()->showMessage(tr("Result %1 opened").arg(QFileInfo(path).fileName()), 4000);
+            return true;
+        }
         if (error) *error = problemsText(parsed.problems);
         return false;
     }
@@ -266,6 +335,20 @@ void MainWindow::dropEvent(QDropEvent* event) {
     event->acceptProposedAction();
     QString error;
     if (!openFile(path, &error)) reportOpenError(path, error);
+}
+
+void MainWindow::exportScenarioDialog() {
+    QString path =
+        QFileDialog::getSaveFileName(this, tr("Export scenario"), QStringLiteral("scenario.json"),
+                                     tr("ChainLab scenarios (*.json)"));
+    if (path.isEmpty()) return;
+    if (QFileInfo(path).suffix().isEmpty()) path += QStringLiteral(".json");
+    QString error;
+    if (!exportScenarioFile(path, &error)) {
+        QMessageBox::warning(this, tr("Export scenario"), error);
+        return;
+    }
+    statusBar()->showMessage(tr("Scenario written to %1").arg(path), 4000);
 }
 
 bool MainWindow::saveSessionDialog(bool saveAs) {

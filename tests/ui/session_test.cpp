@@ -2,6 +2,7 @@
 // the panel) and the view settings; an unclean exit (the marker left behind) leads to the
 // recovery offer at the next start, and restoring it brings back the autosaved scenario; a
 // clean exit offers nothing.
+#include <QClipboard>
 #include <QDir>
 #include <QDockWidget>
 #include <QFile>
@@ -14,6 +15,7 @@
 #include "ParameterPanel.hpp"
 #include "SessionIO.hpp"
 #include "TimeSeriesPlot.hpp"
+#include "chainlab/command_lines.hpp"
 #include "ui_test_support.hpp"
 
 using namespace chainlab;
@@ -93,6 +95,50 @@ class SessionTest : public QObject {
         QVERIFY(json.contains("view"));
         // No sweep was run: nothing to keep (a dock with results adds a "sweep" section).
         QVERIFY(!json.contains("sweep"));
+    }
+
+    // The scenario leaves the GUI as a scenario file, a command line and a Python script, and
+    // comes back in from a result file of the CLI (its provenance).
+    void scenarioLeavesAsFileCommandLineAndPythonAndComesBackFromAResult() {
+        QTemporaryDir dir;
+        const Scenario original = awkwardScenario();
+        MainWindow w(quiet(false));
+        w.openScenario(original);
+        const std::string exported = dir.filePath(QStringLiteral("s.json")).toStdString();
+        QString error;
+        QVERIFY2(w.exportScenarioFile(QString::fromStdString(exported), &error), qPrintable(error));
+        const Parsed<Scenario> back = loadScenarioFile(exported);
+        QVERIFY(back.ok());
+        QCOMPARE(scenarioToJson(*back.value), scenarioToJson(original));
+
+        QAction* copyLine = nullptr;
+        QAction* copyPython = nullptr;
+        for (QAction* a : w.findChildren<QAction*>()) {
+            if (a->text() == QStringLiteral("Copy as &command line")) copyLine = a;
+            if (a->text() == QStringLiteral("Copy as &Python")) copyPython = a;
+        }
+        QVERIFY(copyLine != nullptr && copyPython != nullptr);
+        QCOMPARE(copyLine->shortcut(), QKeySequence(QStringLiteral("Ctrl+Shift+C")));
+        copyLine->trigger();
+        const QString line = QGuiApplication::clipboard()->text();
+        QCOMPARE(line, QString::fromStdString(simulateCommandLine(original)));
+        QVERIFY2(line.contains(QStringLiteral("excitation.Omega=2.0736123456789")),
+                 qPrintable(line));  // every digit, not the spin box's
+        copyPython->trigger();
+        const QString script = QGuiApplication::clipboard()->text();
+        QCOMPARE(script, QString::fromStdString(simulatePython(original)));
+        QVERIFY2(script.contains(QStringLiteral("chainlab.simulate(")) &&
+                     script.contains(QStringLiteral("\"excitation.Omega\": 2.0736123456789")),
+                 qPrintable(script));
+
+        const QString result = dir.filePath(QStringLiteral("modes.json"));
+        const nlohmann::json document{
+            {"frequencies", {1.0}},
+            {"provenance", {{"chainlab_version", "0"}, {"scenario", scenarioToJson(original)}}}};
+        QVERIFY(writeFileAtomically(result.toStdString(), document.dump()));
+        MainWindow other(quiet(false));
+        QVERIFY2(other.openFile(result, &error), qPrintable(error));
+        QCOMPARE(scenarioToJson(other.panel()->scenario()), scenarioToJson(original));
     }
 
     void sweepSectionIsKeptAndChecked() {

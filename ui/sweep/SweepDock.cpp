@@ -3,10 +3,12 @@
 #include "BackgroundPriority.hpp"
 #include "DockForm.hpp"
 
+#include <QClipboard>
 #include <QComboBox>
 #include <QDoubleSpinBox>
 #include <QFileDialog>
 #include <QFormLayout>
+#include <QGuiApplication>
 #include <QHBoxLayout>
 #include <QLabel>
 #include <QLineEdit>
@@ -21,6 +23,9 @@
 #include <QVBoxLayout>
 #include <atomic>
 #include <mutex>
+
+#include "FigureFile.hpp"
+#include "chainlab/command_lines.hpp"
 
 namespace chainlab::ui {
 
@@ -132,10 +137,19 @@ void SweepDock::buildForm(QWidget* panel) {
     cancelButton_->setEnabled(false);
     auto* exportButton = new QPushButton(tr("Export…"));
     auto* exportMenu = new QMenu(exportButton);
-    for (const QString& kind : {QStringLiteral("CSV"), QStringLiteral("JSON"),
-                                QStringLiteral("PNG"), QStringLiteral("PDF")}) {
+    for (const QString& kind :
+         {QStringLiteral("CSV"), QStringLiteral("JSON"), QStringLiteral("PNG"),
+          QStringLiteral("PDF"), QStringLiteral("SVG")}) {
         exportMenu->addAction(kind, this, [this, kind] { chooseAndExport(kind); });
     }
+    exportMenu->addSeparator();
+    QAction* copyLine =
+        exportMenu->addAction(tr("Copy as command line"), this, [this] { copyDefinition(false); });
+    copyLine->setToolTip(tr("The chainlab-cli sweep/map command that runs this definition"));
+    QAction* copyPython =
+        exportMenu->addAction(tr("Copy as Python"), this, [this] { copyDefinition(true); });
+    copyPython->setToolTip(tr("A script that runs this definition with the chainlab module"));
+    exportMenu->setToolTipsVisible(true);
     exportMenu->addAction(tr("Load results (JSON)…"), this, [this] {
         const QString path = QFileDialog::getOpenFileName(this, tr("Load sweep results"), QString(),
                                                           tr("JSON (*.json)"));
@@ -432,12 +446,25 @@ QCustomPlot* SweepDock::currentPlot() const {
     return result_.definition.isMap() ? static_cast<QCustomPlot*>(mapPlot_) : sweepPlot_;
 }
 
-bool SweepDock::exportPng(const QString& path) const {
-    return currentPlot()->savePng(path, 1200, 800);
+bool SweepDock::exportFigure(const QString& path, QString* error) const {
+    std::string message;
+    if (savePlotFigure(*currentPlot(), 1200, 800, path.toStdString(), &message)) return true;
+    if (error) *error = QString::fromStdString(message);
+    return false;
 }
 
-bool SweepDock::exportPdf(const QString& path) const {
-    return currentPlot()->savePdf(path, 1200, 800);
+void SweepDock::copyDefinition(bool python) {
+    const Parsed<SweepDefinition> d = definitionFromForm();
+    if (!d.ok()) {
+        problems_->setText(QString::fromStdString(toString(d.problems.front())));
+        return;
+    }
+    const std::string text =
+        python ? sweepPython(*d.value)
+               : sweepCommandLine(*d.value, d.value->isMap() ? "map.json" : "sweep.json");
+    QGuiApplication::clipboard()->setText(QString::fromStdString(text));
+    problems_->clear();
+    status_->setText(python ? tr("Python script copied") : tr("Command line copied"));
 }
 
 void SweepDock::chooseAndExport(const QString& kind) {
@@ -452,10 +479,8 @@ void SweepDock::chooseAndExport(const QString& kind) {
         ok = exportCsv(path, &error);
     else if (kind == QLatin1String("JSON"))
         ok = exportJson(path, &error);
-    else if (kind == QLatin1String("PNG"))
-        ok = exportPng(path);
     else
-        ok = exportPdf(path);
+        ok = exportFigure(path, &error);  // PNG, PDF or SVG by the file's extension
     problems_->setText(ok ? QString()
                           : tr("Export failed: %1").arg(error.isEmpty() ? path : error));
 }

@@ -53,8 +53,11 @@ class SweepDock : public QDockWidget {
 
     bool exportCsv(const QString& path, QString* error = nullptr) const;
     bool exportJson(const QString& path, QString* error = nullptr) const;
-    bool exportPng(const QString& path) const;
-    bool exportPdf(const QString& path) const;
+    // The plot as PNG, PDF or SVG by the file's extension (savePlotFigure), atomically.
+    bool exportFigure(const QString& path, QString* error = nullptr) const;
+    // The form's definition to the clipboard as a chainlab-cli command line or a Python
+    // script; the form's problems shown instead when it has any.
+    void copyDefinition(bool python);
 
     SweepPlot* sweepPlot() const { return sweepPlot_; }
     MapPlot* mapPlot() const { return mapPlot_; }
