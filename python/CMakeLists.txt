@@ -20,6 +20,7 @@ pybind11_add_module(chainlab_python MODULE NO_EXTRAS
 )
 set_target_properties(chainlab_python PROPERTIES OUTPUT_NAME chainlab)
 target_link_libraries(chainlab_python PRIVATE chainlab::core nlohmann_json::nlohmann_json)
+chainlab_unity_build(chainlab_python)
 target_compile_options(chainlab_python PRIVATE ${CHAINLAB_WARNINGS})
 target_compile_definitions(chainlab_python PRIVATE CHAINLAB_VERSION="${PROJECT_VERSION}")
 

@@ -8,6 +8,7 @@ add_executable(basin_tests
 )
 target_link_libraries(basin_tests PRIVATE chainlab::core GTest::gtest_main
                                           nlohmann_json::nlohmann_json)
+chainlab_unity_build(basin_tests)
 target_include_directories(basin_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests)
 target_compile_options(basin_tests PRIVATE ${CHAINLAB_WARNINGS})
 gtest_discover_tests(basin_tests PROPERTIES LABELS basins DISCOVERY_TIMEOUT 60)

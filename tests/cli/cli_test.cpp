@@ -16,6 +16,7 @@
 #include "chainlab/batch.hpp"
 #include "chainlab/io.hpp"
 #include "cli_fixture.hpp"
+#include "source_presets.hpp"
 #include "readback.hpp"
 
 namespace {
@@ -25,15 +26,9 @@ namespace readback = chainlab::readback;
 using nlohmann::json;
 
 using Cli = chainlab::clitest::CliTest;
+using chainlab::clitest::presetScenario;
 using chainlab::clitest::Result;
 
-// The preset as the core reads it from the source tree (the CLI finds the same file).
-chainlab::Scenario presetScenario(const std::string& name) {
-    const auto parsed =
-        chainlab::loadScenarioFile(std::string(CHAINLAB_PRESET_SOURCE_DIR) + "/" + name + ".json");
-    EXPECT_TRUE(parsed.ok()) << name;
-    return parsed.value.value_or(chainlab::Scenario{});
-}
 
 json readJson(const std::string& file) {
     return json::parse(chainlab::readTextFile(file).value_or("null"));

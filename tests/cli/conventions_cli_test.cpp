@@ -13,19 +13,15 @@
 #include "chainlab/command_lines.hpp"
 #include "chainlab/io.hpp"
 #include "cli_fixture.hpp"
+#include "source_presets.hpp"
 
 namespace {
 
 using nlohmann::json;
 using Conventions = chainlab::clitest::CliTest;
+using chainlab::clitest::presetScenario;
 using chainlab::clitest::Result;
 
-chainlab::Scenario presetScenario(const std::string& name) {
-    const auto parsed =
-        chainlab::loadScenarioFile(std::string(CHAINLAB_PRESET_SOURCE_DIR) + "/" + name + ".json");
-    EXPECT_TRUE(parsed.ok()) << name;
-    return parsed.value.value_or(chainlab::Scenario{});
-}
 
 // The arguments after the program, as the shell splits them (no quoting used here).
 std::vector<std::string> words(const std::string& line) {

@@ -7,6 +7,7 @@ add_executable(continuation_tests
 )
 target_link_libraries(continuation_tests PRIVATE chainlab::core GTest::gtest_main
                                                  nlohmann_json::nlohmann_json)
+chainlab_unity_build(continuation_tests)
 target_include_directories(continuation_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests)
 target_compile_options(continuation_tests PRIVATE ${CHAINLAB_WARNINGS})
 gtest_discover_tests(continuation_tests PROPERTIES LABELS continuation DISCOVERY_TIMEOUT 60)

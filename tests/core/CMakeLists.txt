@@ -21,6 +21,7 @@ if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/fast_paths_test.cpp)
 endif()
 add_executable(core_tests ${CHAINLAB_CORE_TESTS})
 target_link_libraries(core_tests PRIVATE chainlab::core GTest::gtest_main nlohmann_json::nlohmann_json)
+chainlab_unity_build(core_tests)
 target_include_directories(core_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests)
 target_compile_options(core_tests PRIVATE ${CHAINLAB_WARNINGS})
 target_compile_definitions(core_tests PRIVATE

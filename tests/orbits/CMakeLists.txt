@@ -7,6 +7,7 @@ add_executable(orbit_tests
 )
 target_link_libraries(orbit_tests PRIVATE chainlab::core GTest::gtest_main
                                           nlohmann_json::nlohmann_json)
+chainlab_unity_build(orbit_tests)
 target_include_directories(orbit_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests)
 target_compile_options(orbit_tests PRIVATE ${CHAINLAB_WARNINGS})
 gtest_discover_tests(orbit_tests PROPERTIES LABELS orbits DISCOVERY_TIMEOUT 60)

@@ -1,6 +1,7 @@
 # Sweeps and maps: core (always), the CLI commands, and the GUI dock/plots when they are built.
 add_executable(sweep_tests sweep_test.cpp shards_test.cpp)
 target_link_libraries(sweep_tests PRIVATE chainlab::core GTest::gtest_main)
+chainlab_unity_build(sweep_tests)
 target_compile_options(sweep_tests PRIVATE ${CHAINLAB_WARNINGS})
 gtest_discover_tests(sweep_tests PROPERTIES LABELS sweep DISCOVERY_TIMEOUT 60)
 
