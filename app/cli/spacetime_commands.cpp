@@ -2,7 +2,6 @@
 // decimated to the figure's pixels as CSV and PNG, the full-resolution window as HDF5.
 #include <algorithm>
 #include <chrono>
-#include <cmath>
 #include <cstdio>
 #include <iostream>
 
@@ -11,7 +10,7 @@
 #include "chainlab/hdf5_output.hpp"
 #include "chainlab/io.hpp"
 #include "chainlab/simulate.hpp"
-#include "chainlab/spacetime.hpp"
+#include "chainlab/spacetime_run.hpp"
 #include "cli_common.hpp"
 #include "commands.hpp"
 #include "figure_output.hpp"
@@ -21,32 +20,6 @@
 #endif
 
 namespace chainlab::cli {
-
-namespace {
-
-constexpr long kMaxGridSide = 8192;
-
-// One row per τ column: its first and last sample time, then one value per oscillator bin,
-// headed X<first>-<last> (1-based; X<i> for a bin of one oscillator).
-std::string spaceTimeCsv(const SpaceTimeAccumulator& grid) {
-    const std::size_t n = grid.n(), bins = grid.oscillatorBins();
-    std::string text = "tau_from,tau_to";
-    for (std::size_t b = 0; b < bins; ++b) {
-        const std::size_t first = oscillatorBinFirst(n, bins, b) + 1;
-        const std::size_t last = oscillatorBinFirst(n, bins, b + 1);
-        text += ",X" + std::to_string(first);
-        if (last > first) text += "-" + std::to_string(last);
-    }
-    text += "\n";
-    for (const SpaceTimeColumn& column : grid.columns()) {
-        text += formatDouble(column.tauFrom) + "," + formatDouble(column.tauTo);
-        for (double x : column.X) text += "," + formatDouble(x);
-        text += "\n";
-    }
-    return text;
-}
-
-}  // namespace
 
 H5Attributes traceAttributes(const Scenario& scenario) {
     return {{"scenario", scenarioToJson(scenario).dump()},
@@ -72,57 +45,45 @@ int spaceTimeCommand(const Arguments& args) {
     }
     if (!scenario) return reportProblems(problems);
     Scenario& s = *scenario;
-    const double period = s.excitation.period();
-    const double to = options.number("to", problems).value_or(s.run.tauEnd);
-    const double from = options.number("from", problems)
-                            .value_or(std::max(0.0, to - s.analysis.windowPeriods * period));
-    if (!(to > 0) || !std::isfinite(to)) problems.push_back({"--to", "must be a positive time"});
-    if (!(from >= 0 && from < to)) {
-        problems.push_back({"--from", "must be in [0, --to) (is " + std::to_string(from) + ")"});
+    SpaceTimeWindow window;
+    window.to = options.number("to", problems);
+    window.from = options.number("from", problems);
+    // The grid: the figure's pixels when there is one, else the window's default.
+    const auto side = [&](const char* name, long fallback, std::size_t& into) {
+        const long v = options.integer(name, problems).value_or(fallback);
+        if (v < 1 || v > static_cast<long>(kMaxSpaceTimeSide)) {
+            problems.push_back(
+                {std::string("--") + name, "must be 1.." + std::to_string(kMaxSpaceTimeSide)});
+        } else {
+            into = static_cast<std::size_t>(v);
+        }
+    };
+    side("columns", png ? png->width : static_cast<long>(window.columns), window.columns);
+    side("rows", png ? png->height : static_cast<long>(window.rows), window.rows);
+    if (problems.empty()) {
+        for (const Problem& p : validateSpaceTime(s, window)) {
+            problems.push_back({"--" + p.field, p.message});
+        }
     }
-    // The grid: the figure's pixels when there is one, else 800 × 600.
-    const long columns = options.integer("columns", problems).value_or(png ? png->width : 800);
-    const long rows = options.integer("rows", problems).value_or(png ? png->height : 600);
-    if (columns < 1 || columns > kMaxGridSide) problems.push_back({"--columns", "must be 1..8192"});
-    if (rows < 1 || rows > kMaxGridSide) problems.push_back({"--rows", "must be 1..8192"});
     if (!problems.empty() || !checkOutputs(options, {"csv", "h5"}, problems)) {
         return reportProblems(problems);
     }
-    s.run.tauEnd = to;
+    s.run.tauEnd = spaceTimeTo(s, window);
     const std::size_t n = s.size();
+    const double from = spaceTimeFrom(s, window), to = s.run.tauEnd;
     const auto start = std::chrono::steady_clock::now();
-    Simulator simulator(s);
-    const double h = simulator.gridStep();
-    const auto windowSamples = static_cast<std::size_t>(std::floor((to - from) / h + 1e-9)) + 1;
-    SpaceTimeAccumulator grid(n, static_cast<std::size_t>(rows),
-                              samplesPerColumnFor(windowSamples, static_cast<std::size_t>(columns)),
-                              from - 1e-9 * h);
     std::string error;
     std::optional<TraceH5Writer> h5;
     if (options.has("h5")) {
         h5.emplace(options.get("h5"), n, traceAttributes(s));
         if (!h5->open(&error)) return reportProblems({{"--h5", error}});
     }
-    // The transient unsampled up to the grid sample before the window.
-    RunOutcome outcome;
-    const double before = std::floor(from / h - 1e-9) * h;
-    if (before > 0) {
-        std::vector<double> y;
-        outcome = simulator.skipTo(before, y, &interruptFlag());
-    }
-    if (outcome.status == RunStatus::Finished) {
-        outcome = simulator.advanceTo(
-            to,
-            [&](TraceChunkPtr chunk) {
-                grid.add(*chunk);
-                if (!h5) return;
-                std::size_t first = 0;
-                while (first < chunk->samples() && chunk->tau[first] < from - 1e-9 * h) ++first;
-                h5->write(*chunk, first);
-            },
-            &interruptFlag());
-    }
-    grid.finish();
+    const SpaceTimeRun run =
+        runSpaceTime(s, window, &interruptFlag(), [&](const TraceChunk& chunk, std::size_t first) {
+            if (h5) h5->write(chunk, first);
+        });
+    const SpaceTimeAccumulator& grid = run.grid;
+    const RunOutcome& outcome = run.outcome;
     const double seconds =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     // What was computed is written whatever happened.
@@ -140,7 +101,7 @@ int spaceTimeCommand(const Arguments& args) {
             "oscillator bins of ~%zu, %llu steps, %.3f s\n",
             n, from, std::min(to, outcome.tau), grid.columns().size(), grid.samplesPerColumn(),
             grid.oscillatorBins(), (n + grid.oscillatorBins() - 1) / grid.oscillatorBins(),
-            static_cast<unsigned long long>(simulator.stats().steps), seconds);
+            static_cast<unsigned long long>(run.steps), seconds);
     }
     if (outcome.status == RunStatus::Failed) {
         std::cerr << "chainlab-cli: solver failed: " << outcome.message
