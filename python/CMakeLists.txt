@@ -17,6 +17,11 @@ pybind11_add_module(chainlab_python MODULE NO_EXTRAS
   src/lyapunov_bindings.cpp
   src/spectrum_bindings.cpp
   src/bifurcation_bindings.cpp
+  src/steady_state_bindings.cpp
+  src/continuation_bindings.cpp
+  src/floquet_bindings.cpp
+  src/basin_bindings.cpp
+  src/spacetime_bindings.cpp
 )
 set_target_properties(chainlab_python PROPERTIES OUTPUT_NAME chainlab)
 target_link_libraries(chainlab_python PRIVATE chainlab::core nlohmann_json::nlohmann_json)

@@ -1,6 +1,7 @@
 // What the bindings of the analyses share: a count argument checked against its range by name
-// (Python ints are wider than the core's), the oscillators argument of sweeps and bifurcation
-// diagrams, and a response class as a dict.
+// (Python ints are wider than the core's), the axis argument of maps, the oscillators argument
+// of sweeps and bifurcation diagrams, a list of numbers, a steady-state search's starts and
+// seed, and a response class as a dict.
 #pragma once
 
 #include <optional>
@@ -8,8 +9,11 @@
 #include <vector>
 
 #include <pybind11/pybind11.h>
+#include <nlohmann/json.hpp>
 
+#include "chainlab/io.hpp"
 #include "chainlab/response.hpp"
+#include "chainlab/steady_states.hpp"
 #include "chainlab/sweep.hpp"
 #include "json_bridge.hpp"
 
@@ -25,6 +29,63 @@ inline int countArgument(long long value, const char* field, long long min, long
         return static_cast<int>(min);
     }
     return static_cast<int>(value);
+}
+
+// An axis given as "name:from:to:step", "name=v1,v2" or (name, values): parsed by the core's
+// parseAxisSpec in every form, so that the checks and messages are those of the CLI.
+inline std::optional<SweepAxis> axisArgument(pybind11::handle given, const std::string& field,
+                                             std::vector<Problem>& problems) {
+    namespace py = pybind11;
+    std::string spec;
+    if (py::isinstance<py::str>(given)) {
+        spec = given.cast<std::string>();
+    } else if (py::isinstance<py::tuple>(given) && py::len(given) == 2 &&
+               py::isinstance<py::str>(given[py::int_(0)])) {
+        spec = given[py::int_(0)].cast<std::string>() + "=";
+        nlohmann::json values;
+        if (auto problem = fromPython(given[py::int_(1)], field, values)) {
+            problems.push_back(*problem);
+            return std::nullopt;
+        }
+        if (!values.is_array()) values = nlohmann::json::array({values});
+        for (std::size_t k = 0; k < values.size(); ++k) {
+            if (!values[k].is_number()) {
+                problems.push_back({field, "values must be numbers"});
+                return std::nullopt;
+            }
+            spec += (k ? "," : "") + formatDouble(values[k].get<double>());
+        }
+    } else {
+        problems.push_back({field,
+                            "must be \"NAME:FROM:TO:STEP\", \"NAME=V1,V2\" or "
+                            "(NAME, values)"});
+        return std::nullopt;
+    }
+    const Parsed<SweepAxis> axis = parseAxisSpec(spec);
+    for (const Problem& p : axis.problems) problems.push_back({field, p.message});
+    if (!axis.ok()) return std::nullopt;
+    return *axis.value;
+}
+
+// A sequence of numbers (a list, tuple or NumPy array; a number alone is one); problems name
+// `field`.
+inline std::vector<double> numbersArgument(pybind11::handle given, const std::string& field,
+                                           std::vector<Problem>& problems) {
+    std::vector<double> values;
+    nlohmann::json json;
+    if (auto problem = fromPython(given, field, json)) {
+        problems.push_back(*problem);
+        return values;
+    }
+    if (!json.is_array()) json = nlohmann::json::array({json});
+    for (const nlohmann::json& v : json) {
+        if (!v.is_number()) {
+            problems.push_back({field, "must be numbers"});
+            return {};
+        }
+        values.push_back(v.get<double>());
+    }
+    return values;
 }
 
 // "1,2,last", 3 or [1, 2, "last"] as the core's oscillator list; problems name "oscillators".
@@ -50,6 +111,17 @@ inline pybind11::dict classificationToPython(const ResponseClassification& c) {
     d["label"] = responseLabel(c);
     d["kind"] = responseKindName(c.kind);
     return d;
+}
+
+// random_starts and seed of a steady-state search, by the CLI's bounds.
+inline void steadySearchArguments(long long randomStarts, long long seed,
+                                  SteadyStateOptions& search, std::vector<Problem>& problems) {
+    search.randomStarts = countArgument(randomStarts, "random_starts", 0, 100000, problems);
+    if (seed < 0 || seed > 4294967295LL) {
+        problems.push_back({"seed", "must be 0..4294967295"});
+    } else {
+        search.seed = static_cast<unsigned>(seed);
+    }
 }
 
 // The periods arguments' upper bound (the core's and the CLI's).

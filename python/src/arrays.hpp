@@ -2,10 +2,13 @@
 // array owns, so the samples are never copied (C order, as the core's row-major chunks).
 #pragma once
 
+#include <complex>
 #include <utility>
 #include <vector>
 
+#include <pybind11/complex.h>
 #include <pybind11/numpy.h>
+#include <Eigen/Core>
 
 namespace chainlab::python {
 
@@ -30,6 +33,26 @@ inline pybind11::array_t<double> matrixFromRows(const std::vector<std::vector<do
     for (const std::vector<double>& row : rows) data.insert(data.end(), row.begin(), row.end());
     return adoptVector(std::move(data), {static_cast<pybind11::ssize_t>(rows.size()),
                                          static_cast<pybind11::ssize_t>(columns)});
+}
+
+// Complex values (eigenvalues, Floquet multipliers) as a complex128 array (a copy).
+inline pybind11::array_t<std::complex<double>> complexArray(
+    const std::vector<std::complex<double>>& values) {
+    pybind11::array_t<std::complex<double>> array(static_cast<pybind11::ssize_t>(values.size()));
+    std::complex<double>* out = array.mutable_data();
+    for (std::size_t k = 0; k < values.size(); ++k) out[k] = values[k];
+    return array;
+}
+
+// An Eigen matrix (column major) as a C-order 2-D array (a copy).
+inline pybind11::array_t<double> matrixFromEigen(const Eigen::MatrixXd& m) {
+    std::vector<double> data;
+    data.reserve(static_cast<std::size_t>(m.size()));
+    for (Eigen::Index r = 0; r < m.rows(); ++r) {
+        for (Eigen::Index c = 0; c < m.cols(); ++c) data.push_back(m(r, c));
+    }
+    return adoptVector(std::move(data), {static_cast<pybind11::ssize_t>(m.rows()),
+                                         static_cast<pybind11::ssize_t>(m.cols())});
 }
 
 }  // namespace chainlab::python

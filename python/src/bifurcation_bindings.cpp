@@ -49,24 +49,6 @@ py::dict cellToPython(const BifurcationCell& c) {
     return d;
 }
 
-std::vector<double> valuesArgument(py::handle given, std::vector<Problem>& problems) {
-    std::vector<double> values;
-    nlohmann::json json;
-    if (auto problem = fromPython(given, "values", json)) {
-        problems.push_back(*problem);
-        return values;
-    }
-    if (!json.is_array()) json = nlohmann::json::array({json});
-    for (const nlohmann::json& v : json) {
-        if (!v.is_number()) {
-            problems.push_back({"values", "must be numbers"});
-            return {};
-        }
-        values.push_back(v.get<double>());
-    }
-    return values;
-}
-
 const char* const kBifurcationDoc = R"doc(
 A bifurcation diagram, as ``chainlab-cli bifurcation``: for each of ``values`` of
 ``parameter`` (a0, Omega, alpha, beta, gamma, mu, eta, X0, X0.<i>) the stroboscopic section of
@@ -187,7 +169,7 @@ void bindBifurcation(py::module_& m) {
             if (values.is_none()) {
                 problems.push_back({"values", "give the parameter's values (a sequence)"});
             } else {
-                d.values = valuesArgument(values, problems);
+                d.values = numbersArgument(values, "values", problems);
             }
             if (!directionsFromName(direction, d.directions)) {
                 problems.push_back({"direction", "must be \"up\", \"down\" or \"both\""});

@@ -1,6 +1,7 @@
 // The Python module `chainlab`: scenarios, runs, linear analysis, sweeps and maps, sections,
-// Lyapunov exponents, spectra and bifurcation diagrams on the core library that chainlab-cli
-// and the GUI use, with the same validation and the same numbers.
+// Lyapunov exponents, spectra, bifurcation diagrams, steady states, Floquet multipliers,
+// continuation, basins, multistability and space-time pictures on the core library that
+// chainlab-cli and the GUI use, with the same validation and the same numbers.
 #include <pybind11/pybind11.h>
 
 #include "bindings.hpp"
@@ -22,7 +23,9 @@ J. Zhejiang Univ. Sci. A 18, 2017), scripted from Python on the core of chainlab
 Scenarios: :func:`scenario`, :class:`Scenario`, :func:`presets`. Runs: :func:`simulate`,
 :func:`slowflow`. Linear chain: :func:`modes`, :func:`response`. Many runs: :func:`sweep`,
 :func:`map`. Nonlinear dynamics: :func:`section`, :func:`lyapunov`, :func:`spectrum`,
-:func:`bifurcation`. Bad input raises :class:`ScenarioError` (a ValueError) naming each field;
+:func:`bifurcation`. Steady states and their branches: :func:`steady_states`,
+:func:`floquet`, :func:`continuation`. Attractors: :func:`basins`, :func:`multistability`.
+Long chains: :func:`spacetime`. Bad input raises :class:`ScenarioError` (a ValueError) naming each field;
 a solver failure :class:`SolverError`; Ctrl+C stops a computation with KeyboardInterrupt.)doc";
     m.attr("__version__") = CHAINLAB_VERSION;
     chainlab::python::registerScenarioError(m);
@@ -34,4 +37,9 @@ a solver failure :class:`SolverError`; Ctrl+C stops a computation with KeyboardI
     chainlab::python::bindLyapunov(m);
     chainlab::python::bindSpectrum(m);
     chainlab::python::bindBifurcation(m);
+    chainlab::python::bindSteadyStates(m);
+    chainlab::python::bindContinuation(m);
+    chainlab::python::bindFloquet(m);
+    chainlab::python::bindBasins(m);
+    chainlab::python::bindSpaceTime(m);
 }

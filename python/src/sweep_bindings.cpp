@@ -26,38 +26,9 @@ namespace chainlab::python {
 
 namespace {
 
-// An axis given as "name:from:to:step", "name=v1,v2" or (name, values): parsed by the core's
-// parseAxisSpec in every form, so that the checks and messages are those of the CLI.
 void addAxis(py::handle given, const std::string& field, SweepDefinition& definition,
              std::vector<Problem>& problems) {
-    std::string spec;
-    if (py::isinstance<py::str>(given)) {
-        spec = given.cast<std::string>();
-    } else if (py::isinstance<py::tuple>(given) && py::len(given) == 2 &&
-               py::isinstance<py::str>(given[py::int_(0)])) {
-        spec = given[py::int_(0)].cast<std::string>() + "=";
-        nlohmann::json values;
-        if (auto problem = fromPython(given[py::int_(1)], field, values)) {
-            problems.push_back(*problem);
-            return;
-        }
-        if (!values.is_array()) values = nlohmann::json::array({values});
-        for (std::size_t k = 0; k < values.size(); ++k) {
-            if (!values[k].is_number()) {
-                problems.push_back({field, "values must be numbers"});
-                return;
-            }
-            spec += (k ? "," : "") + formatDouble(values[k].get<double>());
-        }
-    } else {
-        problems.push_back({field,
-                            "must be \"NAME:FROM:TO:STEP\", \"NAME=V1,V2\" or "
-                            "(NAME, values)"});
-        return;
-    }
-    const Parsed<SweepAxis> axis = parseAxisSpec(spec);
-    if (axis.ok()) definition.axes.push_back(*axis.value);
-    for (const Problem& p : axis.problems) problems.push_back({field, p.message});
+    if (auto axis = axisArgument(given, field, problems)) definition.axes.push_back(*axis);
 }
 
 struct SweepArguments {

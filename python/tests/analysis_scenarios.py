@@ -55,3 +55,55 @@ def linear_exponents(n, alpha, gamma):
     K, C = uniform_matrices(n, alpha, gamma)
     J = np.block([[np.zeros((n, n)), np.eye(n)], [-K, -C]])
     return np.sort(np.linalg.eigvals(J).real)[::-1]
+
+
+# The single Duffing oscillator of the steady-state, continuation and basin tests:
+# u'' + 0.05 u' + u + u^3 = 0.03 Omega^2 cos(Omega tau), bistable between its folds.
+DUFFING = {"alpha": 1.0, "beta": 1.0, "gamma": 0.05, "a0": 0.03}
+
+
+def duffing(Omega, **run):
+    s = single_oscillator(DUFFING["alpha"], DUFFING["beta"], DUFFING["gamma"], DUFFING["a0"],
+                          Omega).to_dict()
+    s["run"].update(run)
+    return chainlab.scenario(s)
+
+
+def harmonic_balance_cubic(Omega, s):
+    """[(alpha - Omega^2 + 3/4 beta s)^2 + (gamma Omega)^2] s - (a0 Omega^2)^2, s = A^2 of
+    u ~ A cos(Omega tau - theta): zero on the harmonic-balance frequency response."""
+    d = DUFFING["alpha"] - Omega**2 + 0.75 * DUFFING["beta"] * s
+    return (d**2 + (DUFFING["gamma"] * Omega) ** 2) * s - (DUFFING["a0"] * Omega**2) ** 2
+
+
+def harmonic_balance_amplitudes(Omega):
+    """The amplitudes A of the harmonic balance, ascending (three inside the bistable band)."""
+    b, d = 0.75 * DUFFING["beta"], DUFFING["alpha"] - Omega**2
+    coefficients = [b * b, 2 * d * b, d * d + (DUFFING["gamma"] * Omega) ** 2,
+                    -(DUFFING["a0"] * Omega**2) ** 2]
+    roots = np.roots(coefficients)
+    s = np.sort(roots[(np.abs(roots.imag) < 1e-12) & (roots.real > 0)].real)
+    return np.sqrt(s)
+
+
+def harmonic_balance_folds():
+    """The folds: where the cubic's discriminant changes sign (bisected)."""
+    def discriminant(Omega):
+        b, d = 0.75 * DUFFING["beta"], DUFFING["alpha"] - Omega**2
+        c3, c2, c1 = b * b, 2 * d * b, d * d + (DUFFING["gamma"] * Omega) ** 2
+        c0 = -(DUFFING["a0"] * Omega**2) ** 2
+        return (18 * c3 * c2 * c1 * c0 - 4 * c2**3 * c0 + c2**2 * c1**2 - 4 * c3 * c1**3
+                - 27 * c3**2 * c0**2)
+    grid = np.arange(1.0, 1.5, 1e-3)
+    folds = []
+    for lo, hi in zip(grid[:-1], grid[1:]):
+        if (discriminant(lo) > 0) == (discriminant(hi) > 0):
+            continue
+        for _ in range(60):
+            mid = 0.5 * (lo + hi)
+            if (discriminant(mid) > 0) == (discriminant(lo) > 0):
+                lo = mid
+            else:
+                hi = mid
+        folds.append(0.5 * (lo + hi))
+    return folds
