@@ -17,6 +17,10 @@ EXPECTED = {
     "fig16_friction.py": ["fig16_a0.csv"],
     "duffing_hysteresis_and_chaos.py": ["duffing_bifurcation.csv", "duffing_amplitudes.csv",
                                         "ueda_section.csv"],
+    "steady_states_and_continuation.py": ["duffing_steady_states.csv",
+                                          "duffing_frequency_response.csv"],
+    "duffing_basins.py": ["duffing_basins.csv", "duffing_multistability.csv"],
+    "long_chain_spacetime.py": ["spacetime.csv", "spacetime_peaks.csv"],
 }
 
 
@@ -92,3 +96,23 @@ def test_example_runs_coarse(examples_dir, tmp_path, name):
         assert "Ueda: section of 300 points: chaotic" in stdout
         exponent = float(stdout.split("Ueda: lambda_1 = ")[1].split()[0])
         assert 0.06 < exponent < 0.14  # Ueda's attractor: about 0.1
+    if name == "steady_states_and_continuation.py":
+        states = rows(tmp_path / "duffing_steady_states.csv")
+        assert sorted(s["stability"] for s in states) == ["saddle", "stable", "stable"]
+        # The harmonic balance's folds, 1.0823 and 1.1718.
+        line = next(l for l in stdout.splitlines() if l.startswith("slow-flow folds"))
+        folds = [float(v) for v in line.split("=")[1].split()]
+        assert folds == pytest.approx([1.0823, 1.1718], abs=1e-4)
+        assert "(stable)" in stdout
+    if name == "duffing_basins.py":
+        cells = rows(tmp_path / "duffing_basins.csv")
+        assert len(cells) == 17 * 17 and {"A1", "A2"} <= {c["label"] for c in cells}
+        counts = {round(float(r["Omega"]), 2): int(r["attractors"])
+                  for r in rows(tmp_path / "duffing_multistability.csv")}
+        assert counts[1.0] == 1 and counts[1.12] == 2 and counts[1.24] == 1
+    if name == "long_chain_spacetime.py":
+        grid = rows(tmp_path / "spacetime.csv")
+        assert 0 < len(grid) <= 400 and len(grid[0]) == 2 + 100
+        # The front travels at about the group velocity: 0.866 * 40 = 35 oscillators.
+        front = int(stdout.split("front at oscillator ")[1].split()[0])
+        assert 28 <= front <= 42
