@@ -73,8 +73,8 @@ def test_bad_axes_and_settings_are_named():
 
 
 def test_keyboard_interrupt_cancels_a_large_basin_map():
-    # 29 000 cells take tens of seconds; the interrupt comes after 0.3 s. (The cells' runs are
-    # set up before the first starts, about 8 us a cell: a far larger map takes longer to stop.)
+    # 29 000 cells take tens of seconds; the interrupt comes after 0.3 s. (Every cell's run is
+    # set up before the first starts, so a far larger map takes longer to stop.)
     timer = threading.Timer(0.3, _thread.interrupt_main)
     start = time.monotonic()
     timer.start()
