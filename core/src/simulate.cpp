@@ -62,6 +62,9 @@ using detail::KernelSystem;
 // remainders of 8-wide loops cost more than they gain). At -O3 also in the default -O2 build
 // (the rounding is the same: no -ffast-math).
 constexpr std::size_t kWideFrom = 64;
+// The stages in a wavefront over blocks of oscillators (Dop853Dense::setBlock) for chains whose
+// 12 stage vectors (192 bytes per oscillator) outgrow a core's L2 cache: a block's stay in it.
+constexpr std::size_t kBlockFrom = 4096, kBlockOscillators = 2048;
 CHAINLAB_CLONES("avx2", "default")
 std::pair<double, double> stepLong(detail::Dop853Dense<0>& stepper, KernelSystem<0>& system) {
     return stepper.do_step(system);
@@ -114,6 +117,7 @@ class Dop853Engine final : public detail::DenseEngine {
           tauEnd_(run.tauEnd),
           wide_(dynamics.size() >= kWideFrom) {
         stepper_.bind(&system_);
+        if (dynamics.size() >= kBlockFrom) stepper_.setBlock(kBlockOscillators);
     }
     void initialize(const double* y, double tau, double dt) override {
         VectorState y0(y, y + out_.size());

@@ -4,7 +4,8 @@
 // peak RSS is its own.
 //   long-chain-bench CASE [--reps R] [--spp S] [--window K] [--tau T]
 //   CASE: W4 | L100k (window-only run, as simulate without --csv) | L100k-trace (every sample
-//         delivered, as simulate --csv / the GUI) | F1k | F10k (friction)
+//         delivered, as simulate --csv / the GUI) | L10k (as L100k at n = 1e4) | F1k | F10k
+//         (friction)
 #include <sys/resource.h>
 
 #include <chrono>
@@ -35,11 +36,12 @@ bool makeCase(const std::string& name, Scenario& s, bool& trace) {
     if (name == "W4" || name == "W4-trace") {
         s = bench::makeWorkload("W4").cells.front();
         trace = name == "W4-trace";
-    } else if (name == "L100k" || name == "L100k-trace") {
-        // W4's chain and settings at n = 1e5 and τ = 50; a window of 2 periods (20 would hold
-        // more than the run, 21 × 200 × 1e5 doubles).
-        s = bench::peerScenario(100000, 1.0, 1.0, 50.0);
-        s.analysis.windowPeriods = 2;
+    } else if (name == "L100k" || name == "L100k-trace" || name == "L10k") {
+        // W4's chain and settings at n = 1e5 (or 1e4) and τ = 50, with the window W4 has in
+        // proportion: W4 analyses 20 + 1 of its 80 periods (26 %), these 1 + 1 of 8 (25 %). 20
+        // periods would be longer than the run (and 6.7 GB, window_memory.hpp).
+        s = bench::peerScenario(name == "L10k" ? 10000 : 100000, 1.0, 1.0, 50.0);
+        s.analysis.windowPeriods = 1;
         trace = name == "L100k-trace";
     } else if (name == "F1k") {
         s = frictionChain(1000);
@@ -55,7 +57,8 @@ bool makeCase(const std::string& name, Scenario& s, bool& trace) {
 
 int main(int argc, char** argv) {
     if (argc < 2) {
-        std::fprintf(stderr, "usage: long-chain-bench W4|L100k|L100k-trace|F1k|F10k [--reps R]\n");
+        std::fprintf(stderr,
+                     "usage: long-chain-bench W4|L100k|L100k-trace|L10k|F1k|F10k [--reps R]\n");
         return 2;
     }
     Scenario s;

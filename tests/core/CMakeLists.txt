@@ -14,6 +14,7 @@ set(CHAINLAB_CORE_TESTS
   chunk_pool_test.cpp
   transmission_test.cpp
   spacetime_test.cpp
+  blocked_stages_test.cpp
 )
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/fast_paths_test.cpp)
   list(APPEND CHAINLAB_CORE_TESTS fast_paths_test.cpp)

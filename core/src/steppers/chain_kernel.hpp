@@ -238,6 +238,56 @@ struct ChainKernel {
         }
     }
 
+    // accelerations for the oscillators lo ≤ i < hi only: X[j], V[j], A[j] are those of
+    // oscillator lo + j, X[−1], V[−1] are read if lo > 0 and X[hi − lo], V[hi − lo] if hi < n.
+    // Each A_i by the same operations as rhsParts, so blocks of any size give its values.
+    inline __attribute__((always_inline)) void accelerationsRange(const double* __restrict X,
+                                                                  const double* __restrict V,
+                                                                  double* __restrict A,
+                                                                  std::size_t lo, std::size_t hi,
+                                                                  double xe, double ve) const {
+        if (n == 1) {
+            const double dl = X[0] - xe;
+            A[0] = -aL[0] * dl - bL[0] * dl * dl * dl - gL[0] * (V[0] - ve);
+        } else {
+            std::size_t i = lo;
+            if (i == 0) {
+                const double dl = X[0] - xe, dr = X[1] - X[0];
+                A[0] = -aL[0] * dl + aR[0] * dr - bL[0] * dl * dl * dl + bR[0] * dr * dr * dr -
+                       gL[0] * (V[0] - ve) + gR[0] * (V[1] - V[0]);
+                ++i;
+            }
+            // j: the offset from lo (signed: X[−1] is oscillator lo − 1).
+            const auto first = static_cast<std::ptrdiff_t>(i - lo);
+            const auto end = static_cast<std::ptrdiff_t>((hi < n ? hi : n - 1) - lo);
+            if (uniformInterior) {
+                const double al = alpha, be = beta, ga = gamma;
+                for (std::ptrdiff_t j = first; j < end; ++j) {
+                    const double dl = X[j] - X[j - 1], dr = X[j + 1] - X[j];
+                    A[j] = -al * dl + al * dr - be * dl * dl * dl + be * dr * dr * dr -
+                           ga * (V[j] - V[j - 1]) + ga * (V[j + 1] - V[j]);
+                }
+            } else {
+                const double *cL = aL + lo, *cR = aR + lo, *dL = bL + lo, *dR = bR + lo,
+                             *eL = gL + lo, *eR = gR + lo;
+                for (std::ptrdiff_t j = first; j < end; ++j) {
+                    const double dl = X[j] - X[j - 1], dr = X[j + 1] - X[j];
+                    A[j] = -cL[j] * dl + cR[j] * dr - dL[j] * dl * dl * dl + dR[j] * dr * dr * dr -
+                           eL[j] * (V[j] - V[j - 1]) + eR[j] * (V[j + 1] - V[j]);
+                }
+            }
+            if (hi == n) {
+                const auto j = static_cast<std::ptrdiff_t>(n - 1 - lo);  // no right link
+                const double dl = X[j] - X[j - 1];
+                const std::size_t k = n - 1;
+                A[j] = -aL[k] * dl - bL[k] * dl * dl * dl - gL[k] * (V[j] - V[j - 1]);
+            }
+        }
+        if (friction) {
+            for (std::size_t j = 0; j < hi - lo; ++j) A[j] -= frictionScale * std::atan(eta * V[j]);
+        }
+    }
+
     // The lower blocks of J = [[0, I], [A, B]]: A (∂V'/∂X) and B (∂V'/∂V) are tridiagonal,
     // stored as sub/diag/super diagonals of length n (sub[0], super[n-1] unused = 0), and the
     // only explicit time dependence ∂V_1'/∂τ through X_0, X_0'.

@@ -172,6 +172,17 @@ template <class S>
 struct HasSecondOrderStage<S, std::void_t<decltype(std::declval<S&>().stageSecondOrder(
                                   std::declval<const double*>(), std::declval<const double*>(),
                                   std::declval<double*>(), 0))>> : std::true_type {};
+// stageSecondOrderRange(X, V, A, lo, hi, s): A = V' of the oscillators lo ≤ i < hi only, with
+// X[j], V[j], A[j] those of oscillator lo + j (X[−1], V[−1] read if lo > 0, X[hi − lo],
+// V[hi − lo] if hi < n: nearest neighbours only). Then a long chain's stages can run in blocks
+// of oscillators (Dop853Dense::setBlock).
+template <class S, class = void>
+struct HasStageRange : std::false_type {};
+template <class S>
+struct HasStageRange<S, std::void_t<decltype(std::declval<S&>().stageSecondOrderRange(
+                            std::declval<const double*>(), std::declval<const double*>(),
+                            std::declval<double*>(), std::size_t{}, std::size_t{}, 0))>>
+    : std::true_type {};
 template <class S, class = void>
 struct HasRawStageHooks : std::false_type {};
 template <class S>
@@ -205,15 +216,15 @@ inline double stageValue(const double* __restrict k0, const double* __restrict k
 // Part: all components [0, m), the first half [0, half) or the second [half, m) (y[i] for those
 // i only; m is also the stride of K).
 enum class Part { All, First, Second };
-template <int Row, Part P, int... J>
-inline void combineRow(double* __restrict y, const double* __restrict base,
-                       const double* __restrict k0, const double* __restrict k12,
-                       const double* __restrict K, std::size_t m, double h, std::size_t half,
-                       std::integer_sequence<int, J...>) {
+// Components [from, to) into out[i − from].
+template <int Row, int... J>
+inline void combineRange(double* __restrict out, std::size_t from, std::size_t to,
+                         const double* __restrict base, const double* __restrict k0,
+                         const double* __restrict k12, const double* __restrict K, std::size_t m,
+                         double h, std::integer_sequence<int, J...>) {
     static_cast<void>(k12);  // row 1 reads neither
     static_cast<void>(K);
-    static_cast<void>(half);
-    const std::size_t from = P == Part::Second ? half : 0, to = P == Part::First ? half : m;
+    static_cast<void>(m);
     CHAINLAB_SIMD
     for (std::size_t i = from; i < to; ++i) {
         double sum = T::a[Row][0] * k0[i];
@@ -222,26 +233,40 @@ inline void combineRow(double* __restrict y, const double* __restrict base,
               ? void(sum += T::a[Row][J + 1] * stageValue<J + 1>(k0, k12, K, m, i))
               : void()),
          ...);
-        y[i] = base[i] + h * sum;
+        out[i - from] = base[i] + h * sum;
     }
 }
+template <int Row>
+inline void combineRange(double* __restrict out, std::size_t from, std::size_t to,
+                         const double* __restrict base, const double* __restrict k0,
+                         const double* __restrict k12, const double* __restrict K, std::size_t m,
+                         double h) {
+    combineRange<Row>(out, from, to, base, k0, k12, K, m, h,
+                      std::make_integer_sequence<int, Row - 1>{});
+}
+// y[i] for the components of P (for Part::Second, y[half] is the first one written).
 template <int Row, std::size_t M, Part P = Part::All>
 inline void combine(double* __restrict y, const double* __restrict base,
                     const double* __restrict k0, const double* __restrict k12,
                     const double* __restrict K, std::size_t m, double h, std::size_t half = 0) {
-    combineRow<Row, P>(y, base, k0, k12, K, M > 0 ? M : m, h, half,
-                       std::make_integer_sequence<int, Row - 1>{});
+    const std::size_t mm = M > 0 ? M : m;
+    const std::size_t from = P == Part::Second ? half : 0, to = P == Part::First ? half : mm;
+    combineRange<Row>(y + from, from, to, base, k0, k12, K, mm, h);
 }
 
-// 8th-order solution and the two error estimates of one try (row 12 of a, e5, bhh).
+// 8th-order solution and the two error estimates of one try (row 12 of a, e5, bhh) for the
+// components [from, to): err5, err3 become the max of themselves and the components' squared
+// scaled errors. A max is exact in any order (a NaN term is skipped in every order), so the
+// components may come in any grouping (blocks of oscillators) with the same result.
 template <std::size_t M, int... J>
-inline void solution(double* __restrict xn, const double* __restrict x, const double* __restrict k0,
-                     const double* __restrict K, std::size_t m, double h, double atol, double rtol,
-                     double& err5, double& err3, std::integer_sequence<int, J...>) {
+inline void solutionRange(double* __restrict xn, const double* __restrict x,
+                          const double* __restrict k0, const double* __restrict K, std::size_t m,
+                          double h, double atol, double rtol, std::size_t from, std::size_t to,
+                          double& err5, double& err3, std::integer_sequence<int, J...>) {
     const std::size_t mm = M > 0 ? M : m;
     double e5max = 0.0, e3max = 0.0;
     CHAINLAB_SIMD_ERRORS
-    for (std::size_t i = 0; i < mm; ++i) {
+    for (std::size_t i = from; i < to; ++i) {
         const auto k = [&](int j) {
             return j == 0 ? k0[i] : K[static_cast<std::size_t>(j) * mm + i];
         };
@@ -256,23 +281,32 @@ inline void solution(double* __restrict xn, const double* __restrict x, const do
         e5max = std::max(e5max, (e / sk) * (e / sk));
         e3max = std::max(e3max, (e3 / sk) * (e3 / sk));
     }
-    err5 = e5max;
-    err3 = e3max;
+    err5 = std::max(err5, e5max);
+    err3 = std::max(err3, e3max);
+}
+// All components.
+template <std::size_t M, int... J>
+inline void solution(double* __restrict xn, const double* __restrict x, const double* __restrict k0,
+                     const double* __restrict K, std::size_t m, double h, double atol, double rtol,
+                     double& err5, double& err3, std::integer_sequence<int, J...> rows) {
+    err5 = 0.0;
+    err3 = 0.0;
+    solutionRange<M>(xn, x, k0, K, m, h, atol, rtol, 0, M > 0 ? M : m, err5, err3, rows);
 }
 
 // The 7 coefficients of the continuous extension from the 16 stages (K_0 = f(t_old),
-// K_12 = f(t_new)) for the components i < count; cont holds coefficient r at cont + r m.
+// K_12 = f(t_new)) for the components from ≤ i < count; cont holds coefficient r at cont + r m.
 template <std::size_t M, int... J>
 inline void denseCoefficients(double* __restrict cont, const double* __restrict xOld,
                               const double* __restrict x, const double* __restrict k0,
                               const double* __restrict k12, const double* __restrict K,
-                              std::size_t m, std::size_t count, double h,
+                              std::size_t m, std::size_t from, std::size_t count, double h,
                               std::integer_sequence<int, J...>) {
     const std::size_t mm = M > 0 ? M : m;
     // h d_{r,j} first, as the plain loops did; d_{r,0} is non-zero in every row.
     constexpr auto D = [](int r, int j) { return T::d[r][j]; };
     CHAINLAB_SIMD
-    for (std::size_t i = 0; i < count; ++i) {
+    for (std::size_t i = from; i < count; ++i) {
         const auto k = [&](int j) {
             return j == 0 ? k0[i] : j == 12 ? k12[i] : K[static_cast<std::size_t>(j) * mm + i];
         };
@@ -340,6 +374,15 @@ class Dop853Dense {
 
     order_type order() const { return order_value; }
 
+    // Long chains (M = 0, a system with stageSecondOrderRange): the stages of a try and of the
+    // dense output in a wavefront over blocks of `oscillators` (0: stage after stage over the
+    // whole chain). Stage s at oscillator i needs stage s − 1 at i − 1..i + 1 only, so stage s
+    // runs one oscillator behind stage s − 1 and a block's stages stay in the cache instead of
+    // streaming 12 vectors of 2n doubles from memory per stage. Every value is computed by the
+    // same operations as stage after stage: the results are the same, bit for bit.
+    void setBlock(std::size_t oscillators) { block_ = oscillators; }
+    std::size_t block() const { return block_; }
+
     template <class State>
     void initialize(const State& x0, double t0, double dt0) {
         m_ = M > 0 ? M : static_cast<std::size_t>(x0.size());
@@ -378,10 +421,14 @@ class Dop853Dense {
         for (;;) {
             if (maxStep_ > 0.0 && h_ > maxStep_) h_ = maxStep_;
             const double h = h_;
-            stages(system, x_.data(), k0, K, t_, h);
             double err5 = 0.0, err3 = 0.0;
-            dop853::solution<M>(tmp_.data(), x_.data(), k0, K, m, h, atol_, rtol_, err5, err3,
-                                std::make_integer_sequence<int, 11>{});
+            if (blocked(system)) {
+                blockedTry(system, x_.data(), k0, K, t_, h, err5, err3);
+            } else {
+                stages(system, x_.data(), k0, K, t_, h);
+                dop853::solution<M>(tmp_.data(), x_.data(), k0, K, m, h, atol_, rtol_, err5, err3,
+                                    std::make_integer_sequence<int, 11>{});
+            }
             double deno = err5 + 0.01 * err3;
             if (deno <= 0.0) deno = 1.0;
             const double err = std::fabs(h) * err5 / std::sqrt(deno);
@@ -646,6 +693,112 @@ class Dop853Dense {
         stage<11>(system, base, k0, nullptr, K, h);
     }
 
+    template <class System>
+    bool blocked(const System&) const {
+        if constexpr (M == 0 && HasStageRange<System>::value &&
+                      HasSecondOrderStage<System>::value) {
+            return block_ > 0 && m_ >= kSecondOrderFrom;
+        } else {
+            return false;
+        }
+    }
+
+    // Stage Row on oscillators [lo, hi) of the wavefront (see setBlock): its argument's
+    // positions on [lo − 1, hi + 1) into xs (the neighbours the accelerations read; the ends
+    // recomputed by the next block, the same values), its velocities straight into K_Row^X on
+    // [lo, hi + 1), then the accelerations K_Row^V on [lo, hi).
+    template <int Row, class System>
+    void blockStage(System& system, const double* base, const double* k0, const double* k12,
+                    double* K, double h, std::size_t lo, std::size_t hi, double* xs) {
+        const std::size_t m = m_, n = m / 2;
+        double* f = K + static_cast<std::size_t>(Row) * m;
+        const std::size_t from = lo > 0 ? lo - 1 : 0, to = std::min(hi + 1, n);
+        dop853::combineRange<Row>(xs, from, to, base, k0, k12, K, m, h);
+        dop853::combineRange<Row>(f + lo, n + lo, n + to, base, k0, k12, K, m, h);
+        system.stageSecondOrderRange(xs + (lo - from), f + lo, f + n + lo, lo, hi, Row);
+    }
+
+    // The wavefront of rows First..Last (each a row of the tableau, stored at K + row m): at
+    // front w, row First + r covers the oscillators [w B − r, (w + 1) B − r) within the chain;
+    // finish(lo, hi) then takes the oscillators the last row has completed.
+    template <int First, int... R, class System, class Finish>
+    void wavefront(System& system, const double* base, const double* k0, const double* k12,
+                   double* K, double h, Finish&& finish, std::integer_sequence<int, R...>) {
+        constexpr int kRows = sizeof...(R);
+        const auto n = static_cast<std::ptrdiff_t>(m_ / 2);
+        const auto B = static_cast<std::ptrdiff_t>(block_);
+        const std::size_t stride = block_ + 2;
+        xs_.resize(kRows * stride);
+        const auto clampToChain = [n](std::ptrdiff_t i) {
+            return static_cast<std::size_t>(std::clamp<std::ptrdiff_t>(i, 0, n));
+        };
+        for (std::ptrdiff_t front = 0; front * B - (kRows - 1) < n; ++front) {
+            (
+                [&] {
+                    const std::size_t lo = clampToChain(front * B - R);
+                    const std::size_t hi = clampToChain((front + 1) * B - R);
+                    if (lo < hi) {
+                        blockStage<First + R>(system, base, k0, k12, K, h, lo, hi,
+                                              xs_.data() + static_cast<std::size_t>(R) * stride);
+                    }
+                }(),
+                ...);
+            const std::size_t lo = clampToChain(front * B - (kRows - 1));
+            const std::size_t hi = clampToChain((front + 1) * B - (kRows - 1));
+            if (lo < hi) finish(lo, hi);
+        }
+    }
+
+    // A try's stages 2..12 and its solution and error estimates in one wavefront; tmp_ takes
+    // the solution (x and K_0 are not written: a rejected try leaves the state as it was).
+    template <class System>
+    __attribute__((flatten, optimize("no-tree-loop-distribute-patterns"))) void blockedTry(
+        System& system, const double* x, const double* k0, double* K, double t, double h,
+        double& err5, double& err3) {
+        if constexpr (M == 0 && HasStageRange<System>::value) {
+            const std::size_t m = m_, n = m / 2;
+            begin(system, t, h);
+            double* xn = tmp_.data();
+            const auto finish = [&](std::size_t lo, std::size_t hi) {
+                dop853::solutionRange<M>(xn, x, k0, K, m, h, atol_, rtol_, lo, hi, err5, err3,
+                                         std::make_integer_sequence<int, 11>{});
+                dop853::solutionRange<M>(xn, x, k0, K, m, h, atol_, rtol_, n + lo, n + hi, err5,
+                                         err3, std::make_integer_sequence<int, 11>{});
+            };
+            wavefront<1>(system, x, k0, nullptr, K, h, finish,
+                         std::make_integer_sequence<int, 11>{});
+        } else {
+            static_cast<void>(system), static_cast<void>(x), static_cast<void>(k0);
+            static_cast<void>(K), static_cast<void>(t), static_cast<void>(h);
+            static_cast<void>(err5), static_cast<void>(err3);
+        }
+    }
+
+    // The dense output's stages 13..15 and the coefficients of the components i < count in one
+    // wavefront.
+    template <class System>
+    __attribute__((flatten, optimize("no-tree-loop-distribute-patterns"))) void blockedDense(
+        System& system, const double* k0, const double* k12, double* K, double h,
+        std::size_t count) {
+        if constexpr (M == 0 && HasStageRange<System>::value) {
+            const std::size_t m = m_, n = m / 2;
+            const double* xOld = xOld_.data();
+            const auto finish = [&](std::size_t lo, std::size_t hi) {
+                dop853::denseCoefficients<M>(cont_.data(), xOld, x_.data(), k0, k12, K, m, lo,
+                                             std::min(hi, count), h,
+                                             std::make_integer_sequence<int, 15>{});
+                dop853::denseCoefficients<M>(cont_.data(), xOld, x_.data(), k0, k12, K, m, n + lo,
+                                             std::min(n + hi, count), h,
+                                             std::make_integer_sequence<int, 15>{});
+            };
+            wavefront<13>(system, xOld, k0, k12, K, h, finish,
+                          std::make_integer_sequence<int, 3>{});
+        } else {
+            static_cast<void>(system), static_cast<void>(k0), static_cast<void>(k12);
+            static_cast<void>(K), static_cast<void>(h), static_cast<void>(count);
+        }
+    }
+
     void prepareDense() {
         if (denseCall_ == nullptr) throw std::logic_error("Dop853Dense: no system bound");
         denseCall_(denseSystem_, *this);
@@ -670,11 +823,15 @@ class Dop853Dense {
         } else {
             begin(system, tOld_, h);
         }
-        stage<13>(system, xOld_.data(), k0, k12, K, h);
-        stage<14>(system, xOld_.data(), k0, k12, K, h);
-        stage<15>(system, xOld_.data(), k0, k12, K, h);
-        dop853::denseCoefficients<M>(cont_.data(), xOld_.data(), x_.data(), k0, k12, K, m, count, h,
-                                     std::make_integer_sequence<int, 15>{});
+        if (blocked(system)) {
+            blockedDense(system, k0, k12, K, h, count);
+        } else {
+            stage<13>(system, xOld_.data(), k0, k12, K, h);
+            stage<14>(system, xOld_.data(), k0, k12, K, h);
+            stage<15>(system, xOld_.data(), k0, k12, K, h);
+            dop853::denseCoefficients<M>(cont_.data(), xOld_.data(), x_.data(), k0, k12, K, m, 0,
+                                         count, h, std::make_integer_sequence<int, 15>{});
+        }
         denseCount_ = count;
     }
 
@@ -699,6 +856,8 @@ class Dop853Dense {
     std::vector<double> cont_;     // dense-output coefficient r at cont_ + r m
     std::vector<double> Kx_;       // stages of exactStateAt's step
     std::vector<double> yv_, fv_;  // vector scratch for generic systems
+    std::vector<double> xs_;       // the wavefront's stage positions, block_ + 2 per row
+    std::size_t block_ = 0;        // oscillators per block of the wavefront (0: none)
     double t_ = 0.0, tOld_ = 0.0, h_ = 0.0, lastStep_ = 0.0;
     double piLogDivisor_ = 0.0;           // log2 (err_old^β safe) of the PI control
     double tStage_ = 0.0, hStage_ = 0.0;  // the try whose stages are being computed

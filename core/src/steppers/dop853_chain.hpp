@@ -50,6 +50,12 @@ struct KernelSystem {
         kernel.accelerations<N>(X, V, A, xe[s], ve[s]);
         ++*count;
     }
+    // Counted once per stage: at the block that ends the chain.
+    void stageSecondOrderRange(const double* X, const double* V, double* A, std::size_t lo,
+                               std::size_t hi, int s) const {
+        kernel.accelerationsRange(X, V, A, lo, hi, xe[s], ve[s]);
+        if (hi == kernel.n) ++*count;
+    }
     void stageRaw(const double* y, double* dydt, int s) const {
         kernel.rhsWithExciter<N>(y, dydt, xe[s], ve[s]);
         ++*count;
