@@ -35,6 +35,7 @@ add_library(chainlab_core
   src/transmission.cpp
   src/hdf5_output.cpp
   src/spacetime.cpp
+  src/window_memory.cpp
 )
 add_library(chainlab::core ALIAS chainlab_core)
 target_include_directories(chainlab_core PUBLIC

@@ -36,6 +36,7 @@
 #include "WindowSize.hpp"
 #include "chainlab/correlation.hpp"
 #include "chainlab/io.hpp"
+#include "chainlab/window_memory.hpp"
 #include "chainview/ChainView.hpp"
 #ifdef CHAINLAB_HAVE_SWEEPUI
 #include "SweepDock.hpp"
@@ -326,8 +327,9 @@ void MainWindow::buildActions() {
         dock->raise();
     });
     response->setShortcut(QKeySequence(QStringLiteral("Ctrl+Shift+F")));
-    response->setToolTip(tr("Branches of steady states over a parameter, with their folds and "
-                            "stability (Manual §5.19)"));
+    response->setToolTip(
+        tr("Branches of steady states over a parameter, with their folds and "
+           "stability (Manual §5.19)"));
 #endif
 #ifdef CHAINLAB_HAVE_BASINSUI
     analysisMenu_->addAction(tr("Basins of attraction…"), this, [this] {
@@ -695,11 +697,27 @@ void MainWindow::analysisTick() {
     if (store.empty()) return;
     const AnalysisResultPtr& latest = analysis_.latest();
     if (!controller_.isRunning() && latest && latest->tauTo >= store.lastTau()) return;
+    const int windowPeriods = std::max(1, controller_.scenario().analysis.windowPeriods);
+    const Excitation excitation = controller_.liveExcitation();
+    // The live analysis copies its window (positions and velocities): not started when that
+    // cannot fit; the run and the plots go on.
+    const long lags =
+        store.gridStep() > 0.0 ? std::lround(excitation.period() / store.gridStep()) : 0;
+    const std::size_t samples =
+        static_cast<std::size_t>(windowPeriods + 1) * static_cast<std::size_t>(std::max(0L, lags)) +
+        2;
+    const std::string tooLarge =
+        windowTooLarge(store.n(), static_cast<int>(lags), windowPeriods, samples,
+                       WindowContents::PositionsAndVelocities, windowMemoryLimit());
+    if (!tooLarge.empty()) {
+        const QString text =
+            tr("No steady-state analysis: %1").arg(QString::fromStdString(tooLarge));
+        if (statusBar()->currentMessage() != text) statusBar()->showMessage(text);
+        return;
+    }
     std::vector<std::size_t> oscillators = chooser_->chosen();
     if (oscillators.empty()) oscillators.push_back(store.n());
-    analysis_.request(store, controller_.liveExcitation(),
-                      std::max(1, controller_.scenario().analysis.windowPeriods), oscillators,
-                      controller_.generation());
+    analysis_.request(store, excitation, windowPeriods, oscillators, controller_.generation());
 }
 
 QString MainWindow::regimeText() const {

@@ -18,6 +18,7 @@
 #include "chainlab/predictions.hpp"
 #include "chainlab/presets.hpp"
 #include "chainlab/simulate.hpp"
+#include "chainlab/window_memory.hpp"
 #include "cli_common.hpp"
 #include "commands.hpp"
 #include "figure_output.hpp"
@@ -74,11 +75,17 @@ int simulateCommand(const Arguments& args) {
         return reportProblems(problems);
     }
     const Scenario& s = *scenario;
+    // The window is held whole until the run ends: refused before the run when it cannot fit.
+    const bool traced = options.has("csv") || options.has("h5");
+    const std::string tooLarge = windowTooLarge(
+        s, traced ? WindowContents::PositionsAndVelocities : WindowContents::Positions,
+        windowMemoryLimit());
+    if (!tooLarge.empty()) return reportProblems({{"analysis.window_periods", tooLarge}});
     std::string error;
     const auto start = std::chrono::steady_clock::now();
     // A summary needs only the analysis window; every sample is computed only for --csv/--h5.
     BatchResult run;
-    if (options.has("csv") || options.has("h5")) {
+    if (traced) {
         std::optional<TraceCsvWriter> csv;
         std::optional<TraceH5Writer> h5;
         if (options.has("csv")) {

@@ -38,6 +38,31 @@ std::pair<int, int> pngSize(const std::string& bytes) {
     return {be(16), be(20)};
 }
 
+// A window that cannot fit under the limit (forced small here): simulate refuses before the
+// run, names the fields to change and writes nothing; the window it advises then runs.
+TEST_F(LongChainCli, SimulateRefusesAWindowAboveTheMemoryLimit) {
+    // n = 1000, S = 200, K = 20: 4203 samples × 1002 doubles = 34 MB of positions.
+    const std::string limit = "CHAINLAB_WINDOW_MEMORY_LIMIT=10000000 ";
+    const std::string scenario = " simulate --set chain.n=1000 --set run.tau_end=70 ";
+    Result r = runCommand(limit + CHAINLAB_CLI + scenario + "--json " + path("s.json"));
+    EXPECT_EQ(r.code, 2);
+    EXPECT_NE(r.err.find("analysis.window_periods"), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find("34 MB"), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find("10 MB"), std::string::npos) << r.err;
+    // (10e6 / 8016 − 2) / 200 − 1 = 5 periods of positions fit.
+    EXPECT_NE(r.err.find("at most 5 "), std::string::npos) << r.err;
+    EXPECT_EQ(files(), 0u);
+    // With a trace the window keeps the velocities too: half the periods.
+    r = runCommand(limit + CHAINLAB_CLI + scenario + "--csv " + path("t.csv"));
+    EXPECT_EQ(r.code, 2);
+    EXPECT_NE(r.err.find("at most 2 "), std::string::npos) << r.err;
+    EXPECT_EQ(files(), 0u);
+    r = runCommand(limit + CHAINLAB_CLI + scenario + "--set analysis.window_periods=5 --json " +
+                   path("s.json"));
+    EXPECT_EQ(r.code, 0) << r.err;
+    EXPECT_EQ(files(), 1u);
+}
+
 TEST_F(LongChainCli, SpaceTimeCsvIsTheDecimatedGrid) {
     const Result r =
         run("spacetime --set chain.n=500 --set run.tau_end=30 --set run.samples_per_period=32 "
@@ -122,7 +147,7 @@ TEST_F(LongChainCli, H5WrittenOrRefusedByName) {
         ASSERT_EQ(r.code, 0) << r.err;
         EXPECT_EQ(read("t.h5").compare(1, 3, "HDF"), 0);
         const Result map =
-            run("map --set chain.n=2 --set run.tau_end=40 --x a0:0.1:0.2:0.1 --y Omega:1:1.5:0.5 "
+            run("map --set chain.n=2 --set run.tau_end=70 --x a0:0.1:0.2:0.1 --y Omega:1:1.5:0.5 "
                 "--h5 " +
                 path("m.h5"));
         ASSERT_EQ(map.code, 0) << map.err;

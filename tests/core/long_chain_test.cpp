@@ -8,6 +8,7 @@
 #include <atomic>
 #include <cmath>
 #include <cstdlib>
+#include <cstring>
 #include <new>
 #include <random>
 #include <string>
@@ -19,6 +20,7 @@
 #include "chainlab/predictions.hpp"
 #include "chainlab/spacetime.hpp"
 #include "chainlab/transmission.hpp"
+#include "chainlab/window_memory.hpp"
 
 namespace {
 
@@ -180,6 +182,54 @@ TEST(LongChainMemory, PeakGrowsLinearlyWithTheChain) {
     RecordProperty("peak_bytes_n20000", std::to_string(large));
     EXPECT_LT(large, 4.4 * double(small)) << small << " -> " << large << " bytes";
     EXPECT_LT(large, std::size_t(20000) * 20000 * sizeof(double) / 50);
+}
+
+// The window's estimate: the closed form (K + 1) S samples (+ the half sample of
+// analysisWindowStart and 2 of margin) × (τ + X_0..X_n [+ V_0..V_n]) doubles, and what a collector
+// then holds.
+TEST(LongChainMemory, WindowEstimateIsWhatTheCollectorHolds) {
+    Scenario big = basicScenario(100000);  // the defaults: K = 20, S = 200
+    big.run.tauEnd = 100 * big.excitation.period();
+    ASSERT_EQ(windowSamplesExpected(big), 21u * 200u + 3u);
+    EXPECT_DOUBLE_EQ(windowBytes(big, WindowContents::PositionsAndVelocities),
+                     4203.0 * (1 + 2 * 100001) * 8);  // 6.7 GB
+    EXPECT_DOUBLE_EQ(windowBytes(big, WindowContents::Positions), 4203.0 * (1 + 100001) * 8);
+
+    Scenario s = basicScenario(2000);
+    s.run.samplesPerPeriod = 16;
+    s.analysis.windowPeriods = 7;
+    s.run.tauEnd = 20 * s.excitation.period();
+    const std::size_t before = liveBytes.load();
+    {
+        WindowCollector collector(s.size(), analysisWindowStart(s), s.excitation.period() / 16);
+        collector.reserve(windowSamplesExpected(s));
+        const double held = double(liveBytes.load() - before);
+        const double estimate = windowBytes(s, WindowContents::PositionsAndVelocities);
+        EXPECT_NEAR(held, estimate, 0.05 * estimate);
+    }
+
+    // Over the limit: refused, naming the fields and the largest window that fits.
+    const double estimate = windowBytes(s, WindowContents::Positions);
+    EXPECT_EQ(windowTooLarge(s, WindowContents::Positions, estimate), "");
+    const std::string message = windowTooLarge(s, WindowContents::Positions, 0.5 * estimate);
+    ASSERT_NE(message.find("run.samples_per_period"), std::string::npos) << message;
+    const std::size_t at = message.find("analysis.window_periods to at most ");
+    ASSERT_NE(at, std::string::npos) << message;
+    const int most =
+        std::atoi(message.c_str() + at + std::strlen("analysis.window_periods to at most "));
+    ASSERT_GE(most, 1) << message;
+    s.analysis.windowPeriods = most;
+    EXPECT_EQ(windowTooLarge(s, WindowContents::Positions, 0.5 * estimate), "");
+    s.analysis.windowPeriods = most + 1;
+    EXPECT_NE(windowTooLarge(s, WindowContents::Positions, 0.5 * estimate), "");
+
+    // The limit: half the physical memory, or the environment's.
+    const double physical = windowMemoryLimit();
+    EXPECT_GT(physical, 1e8);
+    ::setenv("CHAINLAB_WINDOW_MEMORY_LIMIT", "12345678", 1);
+    EXPECT_EQ(windowMemoryLimit(), 12345678.0);
+    ::unsetenv("CHAINLAB_WINDOW_MEMORY_LIMIT");
+    EXPECT_EQ(windowMemoryLimit(), physical);
 }
 
 }  // namespace
