@@ -282,6 +282,21 @@ TEST(FastPaths, WindowOnlyRunEqualsTheFullTraceRun) {
             }
         }
     }
+    // A long chain, whose window takes a step's samples at once too.
+    Scenario s = basicScenario(5000);
+    s.run.tauEnd = 12.0;
+    s.analysis.windowPeriods = 1;
+    const BatchResult fast = runAnalysed(s), full = runAnalysedTrace(s);
+    ASSERT_EQ(fast.outcome.status, RunStatus::Finished);
+    EXPECT_EQ(fast.endState, full.endState);
+    ASSERT_TRUE(fast.summary.valid);
+    std::size_t differ = 0;
+    for (std::size_t i = 0; i < s.size(); ++i) {
+        const OscillatorSummary &a = fast.summary.oscillators[i], &b = full.summary.oscillators[i];
+        differ += a.amplitude != b.amplitude || a.harmonicAmplitude != b.harmonicAmplitude ||
+                  a.minX != b.minX || a.maxX != b.maxX;
+    }
+    EXPECT_EQ(differ, 0u);
     Scenario bad = basicScenario(3);
     bad.run.tauEnd = -1.0;
     EXPECT_EQ(runAnalysed(bad).outcome.status, RunStatus::Failed);
