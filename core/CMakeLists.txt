@@ -38,6 +38,7 @@ add_library(chainlab_core
   src/hdf5_output.cpp
   src/spacetime.cpp
   src/spacetime_run.cpp
+  src/window_memory.cpp
 )
 add_library(chainlab::core ALIAS chainlab_core)
 target_include_directories(chainlab_core PUBLIC
