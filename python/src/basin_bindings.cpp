@@ -82,7 +82,7 @@ bool axesArguments(py::handle x, py::handle y, SweepAxis& xAxis, SweepAxis& yAxi
 }
 
 // The core's field names as this function's arguments (max_periods is `periods`).
-Problem asArgument(Problem p) {
+Problem asBasinArgument(Problem p) {
     if (p.field == "max_periods") p.field = "periods";
     return p;
 }
@@ -273,7 +273,7 @@ void bindBasins(py::module_& m) {
             const bool axesOk = axesArguments(x, y, d.x, d.y, problems);
             d.base = resolveScenario(scenario, preset, set, overrides);
             if (axesOk) {
-                for (const Problem& p : validateBasinMap(d)) problems.push_back(asArgument(p));
+                for (const Problem& p : validateBasinMap(d)) problems.push_back(asBasinArgument(p));
             }
             if (!problems.empty()) raiseProblems(problems);
             ProgressRelay relay;
@@ -322,7 +322,7 @@ void bindBasins(py::module_& m) {
             d.base = resolveScenario(scenario, preset, set, overrides);
             if (axesOk) {
                 for (const Problem& p : validateMultistability(d)) {
-                    problems.push_back(asArgument(p));
+                    problems.push_back(asBasinArgument(p));
                 }
             }
             if (!problems.empty()) raiseProblems(problems);

@@ -44,7 +44,7 @@ void branchArrays(const std::vector<double>& parameter,
 }
 
 // The core's field names as this function's arguments.
-Problem asArgument(Problem p) {
+Problem asContinuationArgument(Problem p) {
     if (p.field == "--param" || p.field == "parameter") p.field = "param";
     if (p.field == "--from" || p.field == "from") p.field = "start";
     if (p.field == "--to" || p.field == "to") p.field = "end";
@@ -94,7 +94,7 @@ py::dict slowFlowContinuation(const Scenario& s, const std::string& param, doubl
             return continueSteadyStates(s, param, start, end, withCancel);
         });
     if (!result.problems.empty()) {
-        for (const Problem& p : result.problems) problems.push_back(asArgument(p));
+        for (const Problem& p : result.problems) problems.push_back(asContinuationArgument(p));
         raiseProblems(problems);
     }
     nlohmann::json j = steadyStateContinuationToJson(result);
@@ -147,7 +147,7 @@ py::dict orbitContinuation(const Scenario& s, const std::string& param, double s
     }
     if (problems.empty()) {
         for (const Problem& p : validateOrbitContinuation(s, settings)) {
-            problems.push_back(asArgument(p));
+            problems.push_back(asContinuationArgument(p));
         }
     }
     if (!problems.empty()) raiseProblems(problems);
