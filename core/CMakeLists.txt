@@ -29,6 +29,7 @@ add_library(chainlab_core
   src/shooting_segments.cpp
   src/orbit_continuation.cpp
   src/attractor.cpp
+  src/attractor_orbits.cpp
   src/basins.cpp
   src/basin_cells.cpp
   src/multistability.cpp

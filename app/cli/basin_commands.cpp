@@ -5,6 +5,7 @@
 #include <unistd.h>
 
 #include <chrono>
+#include <complex>
 #include <cstdio>
 #include <iostream>
 
@@ -76,6 +77,10 @@ Problem asOption(const Problem& p) {
         {"match_tolerance", "--match-tolerance"},
         {"divergence_bound", "--divergence-bound"},
         {"extrapolation_tolerance", "--extrapolation-tolerance"},
+        {"recurrence_radius", "--recurrence-radius"},
+        {"recurrence_periods", "--recurrence-periods"},
+        {"linearity_tolerance", "--linearity-tolerance"},
+        {"scout_stride", "--scout-stride"},
         {"starts", "--starts"},
         {"box_x", "--box-x"},
         {"box_v", "--box-v"}};
@@ -177,12 +182,25 @@ bool writeMultistabilityFigure(const PngRequest& png, const MultistabilityMap& m
 #endif
 }
 
+// The shot orbit of a periodic attractor: "stable 0.9919" (its largest |μ|), "unstable ...",
+// "no match" (converged elsewhere), "failed" or "-" (not shot).
+std::string orbitColumn(const Attractor& a) {
+    const AttractorOrbit& o = a.orbit;
+    if (a.kind != AttractorKind::Periodic || (!o.converged && o.message.empty())) return "-";
+    if (!o.converged) return "failed";
+    if (!o.matched) return "no match";
+    char text[48];
+    std::snprintf(text, sizeof text, "%s %.4f", o.stable ? "stable" : "unstable",
+                  o.multipliers.empty() ? 0.0 : std::abs(o.multipliers.front()));
+    return text;
+}
+
 void printAttractors(const BasinMap& map) {
-    std::printf("%-12s %-12s %6s %8s %9s  %s\n", "attractor", "kind", "period", "cells", "fraction",
-                "amplitude X_1..X_n");
+    std::printf("%-12s %-12s %6s %8s %9s %-16s %s\n", "attractor", "kind", "period", "cells",
+                "fraction", "orbit |mu|max", "amplitude X_1..X_n");
     for (const Attractor& a : map.attractors) {
-        std::printf("%-12s %-12s %6d %8zu %9.4f ", a.label.c_str(), attractorKindName(a.kind),
-                    a.period, a.cells, a.fraction);
+        std::printf("%-12s %-12s %6d %8zu %9.4f %-16s", a.label.c_str(), attractorKindName(a.kind),
+                    a.period, a.cells, a.fraction, orbitColumn(a).c_str());
         for (double v : a.amplitude) std::printf(" %.6g", v);
         std::printf("\n");
     }
@@ -219,16 +237,32 @@ int basinsCommand(const Arguments& args) {
     if (helpRequested("basins", args)) return kExitOk;
     Options options;
     std::vector<std::string> valued = withScenarioOptions(attractorOptions());
-    for (const char* o : {"x", "y", "shard"}) valued.push_back(o);
+    for (const char* o : {"x", "y", "shard", "recurrence-radius", "recurrence-periods",
+                          "linearity-tolerance", "scout-stride"}) {
+        valued.push_back(o);
+    }
     valued.insert(valued.end(), pngOptions().begin(), pngOptions().end());
     int code = kExitOk;
-    if (!parseOrReport(options, args, valued, {"quiet"}, code)) return code;
+    if (!parseOrReport(options, args, valued, {"quiet", "no-orbits"}, code)) return code;
     std::vector<Problem> problems;
     const std::optional<Scenario> scenario = loadScenario(options, problems);
     BasinMapDefinition definition;
     if (scenario) definition.base = *scenario;
     const bool axesOk = readAxes(options, definition.x, definition.y, problems);
     readAttractorOptions(options, definition.settings, problems);
+    definition.settings.shootOrbits = !options.has("no-orbits");
+    AttractorSettings& settings = definition.settings;
+    if (const auto v = options.number("recurrence-radius", problems))
+        settings.recurrenceRadius = *v;
+    if (const auto v = options.integer("recurrence-periods", problems)) {
+        settings.recurrencePeriods = static_cast<int>(std::clamp<long>(*v, -1, 1L << 30));
+    }
+    if (const auto v = options.number("linearity-tolerance", problems)) {
+        settings.linearityTolerance = *v;
+    }
+    if (const auto v = options.integer("scout-stride", problems)) {
+        settings.scoutStride = static_cast<int>(std::clamp<long>(*v, -1, 1L << 30));
+    }
     const long threads = options.integer("threads", problems).value_or(0);
     if (threads < 0 || threads > 1024) problems.push_back({"--threads", "must be 0..1024"});
     const std::optional<PngRequest> png = readPngRequest(options, problems);

@@ -35,6 +35,18 @@ std::vector<Problem> validateAttractorSettings(const AttractorSettings& s) {
     if (!(s.extrapolationTolerance >= 0.0 && s.extrapolationTolerance < 1.0)) {
         problems.push_back({"extrapolation_tolerance", "must be in [0, 1) (0: off)"});
     }
+    if (!(s.recurrenceRadius >= 0.0 && s.recurrenceRadius <= 10.0)) {
+        problems.push_back({"recurrence_radius", "must be in [0, 10] (0: off)"});
+    }
+    if (s.recurrencePeriods < 1 || s.recurrencePeriods > 100000) {
+        problems.push_back({"recurrence_periods", "must be between 1 and 1e5"});
+    }
+    if (!(s.linearityTolerance > 0.0 && s.linearityTolerance < 1.0)) {
+        problems.push_back({"linearity_tolerance", "must be in (0, 1)"});
+    }
+    if (s.scoutStride < 0 || s.scoutStride > 1000000) {
+        problems.push_back({"scout_stride", "must be between 0 and 1e6 (< 2: no recurrence)"});
+    }
     return problems;
 }
 
@@ -51,8 +63,14 @@ const char* attractorKindName(AttractorKind kind) {
 }
 
 AttractorTracker::AttractorTracker(std::size_t n, double Omega, double a0,
-                                   const AttractorSettings& settings)
-    : n_(n), Omega_(Omega), a0_(a0), settings_(settings) {}
+                                   const AttractorSettings& settings,
+                                   const std::vector<KnownAttractor>* known)
+    : n_(n),
+      Omega_(Omega),
+      a0_(a0),
+      settings_(settings),
+      known_(known != nullptr && !known->empty() && settings.recurrenceRadius > 0.0 ? known
+                                                                                    : nullptr) {}
 
 bool AttractorTracker::add(std::int64_t k, const double* state) {
     if (k <= last_) {  // the run started over
@@ -61,7 +79,9 @@ bool AttractorTracker::add(std::int64_t k, const double* state) {
         extrapolated_.clear();
         extrapolatedAt_ = 0;
         agreements_ = 0;
+        recurrences_.clear();
     }
+    const std::int64_t previous = last_;
     last_ = k;
     if (decided_) return true;
     const auto points = static_cast<std::int64_t>(settings_.points);
@@ -78,6 +98,8 @@ bool AttractorTracker::add(std::int64_t k, const double* state) {
         verdict_.kind = AttractorKind::Diverged;
         verdict_.settledAt = k;
         verdict_.detail = "left the divergence bound";
+        decided_ = true;
+    } else if (known_ != nullptr && k >= 2 && previous == k - 1 && recur(k, state)) {
         decided_ = true;
     } else if (k >= points && k % settings_.checkEvery == 0) {
         decided_ = classifyLast();
@@ -164,6 +186,9 @@ bool minimalPolynomialExtrapolation(const std::vector<double>& points, std::size
 
 }  // namespace
 
+// Chains up to this many oscillators keep the recurrence's deviations on the stack.
+constexpr std::size_t kMaxRecurrenceWidth = 8;
+
 // Over the classified points, the last third's distance from the extrapolated fixed point is
 // at most this fraction of the first third's.
 constexpr double kClosingFactor = 0.9;
@@ -207,6 +232,64 @@ bool AttractorTracker::extrapolate(const std::vector<double>& ordered, double sc
     verdict_.cycle = limit;
     verdict_.detail = "extrapolated";
     return true;
+}
+
+// The point k against each known orbit: near it and on its linearisation for
+// recurrencePeriods periods in a row settles the run on it (AttractorSettings).
+bool AttractorTracker::recur(std::int64_t k, const double* state) {
+    const std::size_t width = 2 * n_;
+    const auto points = static_cast<std::int64_t>(settings_.points);
+    const double* before = ring_.data() + static_cast<std::size_t>((k - 1) % points) * width;
+    const auto norm = [&](const double* v) {
+        double d = 0.0;
+        for (std::size_t i = 0; i < n_; ++i) {
+            d = std::max(d, std::fabs(v[i]));
+            d = std::max(d, std::fabs(v[n_ + i]) / Omega_);
+        }
+        return d;
+    };
+    recurrences_.resize(known_->size(), 0);
+    double e[2 * kMaxRecurrenceWidth], e0[2 * kMaxRecurrenceWidth];
+    std::vector<double> heapE, heapE0;
+    double* now = e;
+    double* then = e0;
+    if (width > 2 * kMaxRecurrenceWidth) {
+        heapE.resize(width);
+        heapE0.resize(width);
+        now = heapE.data();
+        then = heapE0.data();
+    }
+    for (std::size_t a = 0; a < known_->size(); ++a) {
+        const KnownAttractor& orbit = (*known_)[a];
+        int& run = recurrences_[a];
+        for (std::size_t i = 0; i < width; ++i) {
+            now[i] = state[i] - orbit.state[i];
+            then[i] = before[i] - orbit.state[i];
+        }
+        const double distance = norm(now), distanceBefore = norm(then);
+        bool linear = distance <= settings_.recurrenceRadius * orbit.scale;
+        if (linear) {
+            // now − J then, in place of now.
+            for (std::size_t i = 0; i < width; ++i) {
+                const double* row = orbit.monodromy.data() + i * width;
+                double predicted = 0.0;
+                for (std::size_t j = 0; j < width; ++j) predicted += row[j] * then[j];
+                now[i] -= predicted;
+            }
+            linear = norm(now) <= settings_.linearityTolerance * distanceBefore;
+        }
+        run = linear ? run + 1 : 0;
+        if (run >= settings_.recurrencePeriods) {
+            verdict_.kind = AttractorKind::Periodic;
+            verdict_.period = 1;
+            verdict_.cycle = orbit.cycle;
+            verdict_.scale = orbit.scale;
+            verdict_.settledAt = k;
+            verdict_.detail = "recurrence";
+            return true;
+        }
+    }
+    return false;
 }
 
 RunAttractor AttractorTracker::finish(const BatchResult& result) {
@@ -334,8 +417,11 @@ void measureAttractorAmplitudes(std::vector<Attractor>& attractors, const Scenar
         const Attractor& attractor = attractors[a];
         if (attractor.kind != AttractorKind::Periodic || attractor.cycle.size() < 2 * n) continue;
         Scenario s = scenario;
-        s.initialX.assign(attractor.cycle.begin(), attractor.cycle.begin() + n);
-        s.initialV.assign(attractor.cycle.begin() + n, attractor.cycle.begin() + 2 * n);
+        const bool onOrbit = attractor.orbit.matched && attractor.orbit.state.size() == 2 * n;
+        const std::vector<double>& start = onOrbit ? attractor.orbit.state : attractor.cycle;
+        s.initialX.assign(start.begin(), start.begin() + static_cast<std::ptrdiff_t>(n));
+        s.initialV.assign(start.begin() + static_cast<std::ptrdiff_t>(n),
+                          start.begin() + static_cast<std::ptrdiff_t>(2 * n));
         // Whole cycles, at least 8 periods, in the window.
         const int cycles = std::max(1, (8 + attractor.period - 1) / attractor.period);
         s.analysis.windowPeriods = cycles * attractor.period;

@@ -1,6 +1,9 @@
 #include "chainlab/basin_cells.hpp"
 
+#include "chainlab/attractor_orbits.hpp"
+
 #include <algorithm>
+#include <chrono>
 #include <optional>
 
 #include <nlohmann/json.hpp>
@@ -9,35 +12,137 @@ namespace chainlab {
 
 using nlohmann::json;
 
-BasinCellVerdicts runBasinCells(const BasinMapDefinition& definition,
-                                const std::vector<std::size_t>& cells,
-                                const BasinOptions& options) {
-    BasinCellVerdicts out;
-    out.verdicts.resize(cells.size());
-    out.cancelled.assign(cells.size(), 1);
+namespace {
+
+// The cells' runs in one batch, each tracked (and, with known attractors, recognised by
+// recurrence); progress offset by the runs of an earlier batch.
+struct CellBatch {
+    const BasinMapDefinition* definition = nullptr;
+    const BasinOptions* options = nullptr;
+    const std::vector<KnownAttractor>* known = nullptr;
+    std::size_t before = 0, total = 0;  // runs done before this batch, runs of both
+    double elapsedBefore = 0.0;
+    std::vector<char> report;  // 1: the cell's end goes to onCell
+};
+
+void runCellBatch(const CellBatch& b, const std::vector<std::size_t>& cells,
+                  std::vector<RunAttractor>& verdicts, std::vector<char>& cancelled) {
+    const BasinMapDefinition& definition = *b.definition;
     const Scenario& base = definition.base;
     std::vector<Scenario> scenarios;
     scenarios.reserve(cells.size());
     for (std::size_t c : cells) scenarios.push_back(basinCellScenario(definition, c));
     std::vector<AttractorTracker> trackers(
         cells.size(), AttractorTracker(base.size(), base.excitation.Omega, base.excitation.a0,
-                                       definition.settings));
+                                       definition.settings, b.known));
     BatchOptions batch;
-    batch.threads = options.threads;
-    batch.cancel = options.cancel;
+    batch.threads = b.options->threads;
+    batch.cancel = b.options->cancel;
     batch.probe = [&trackers](std::size_t index, std::int64_t k, const double* state) {
         return trackers[index].add(k, state);
     };
-    if (options.onCell) {
+    if (b.options->onCell) {
         batch.onResult = [&](std::size_t index, const BatchResult&, const BatchProgress& p) {
-            options.onCell(cells[index], p);
+            if (!b.report[index]) return;
+            BatchProgress whole = p;
+            whole.done += b.before;
+            whole.total = b.total;
+            whole.elapsedSeconds += b.elapsedBefore;
+            whole.remainingSeconds = whole.elapsedSeconds *
+                                     static_cast<double>(whole.total - whole.done) /
+                                     static_cast<double>(std::max<std::size_t>(1, whole.done));
+            b.options->onCell(cells[index], whole);
         };
     }
     const std::vector<BatchResult> results = runBatch(scenarios, batch);
+    verdicts.assign(cells.size(), RunAttractor());
+    cancelled.assign(cells.size(), 1);
     for (std::size_t k = 0; k < cells.size(); ++k) {
         if (results[k].outcome.status == RunStatus::Cancelled) continue;
-        out.cancelled[k] = 0;
-        out.verdicts[k] = trackers[k].finish(results[k]);
+        cancelled[k] = 0;
+        verdicts[k] = trackers[k].finish(results[k]);
+    }
+}
+
+bool isScout(const BasinMapDefinition& d, std::size_t cell) {
+    const auto stride = static_cast<std::size_t>(d.settings.scoutStride);
+    const std::size_t nx = std::max<std::size_t>(1, d.columns());
+    return (cell % nx) % stride == 0 && (cell / nx) % stride == 0;
+}
+
+// The stable period-1 orbits through the scouts' attractors, to be recognised by recurrence.
+std::vector<KnownAttractor> knownAttractors(const BasinMapDefinition& d,
+                                            const std::vector<RunAttractor>& verdicts,
+                                            const std::vector<char>& cancelled, int threads) {
+    const Scenario& base = d.base;
+    AttractorCatalogue catalogue = catalogueAttractors(
+        verdicts, cancelled, base.size(), base.excitation.Omega, d.settings.matchTolerance);
+    shootAttractorOrbits(catalogue.attractors, base, d.settings.matchTolerance, threads);
+    std::vector<KnownAttractor> known;
+    const std::size_t width = 2 * base.size();
+    for (const Attractor& a : catalogue.attractors) {
+        const AttractorOrbit& o = a.orbit;
+        if (a.kind != AttractorKind::Periodic || a.period != 1 || !o.matched || !o.stable ||
+            o.state.size() != width || o.monodromy.size() != width * width) {
+            continue;
+        }
+        known.push_back({o.state, o.monodromy, a.scale, a.cycle});
+    }
+    return known;
+}
+
+}  // namespace
+
+BasinCellVerdicts runBasinCells(const BasinMapDefinition& definition,
+                                const std::vector<std::size_t>& cells,
+                                const BasinOptions& options) {
+    const auto start = std::chrono::steady_clock::now();
+    BasinCellVerdicts out;
+    const AttractorSettings& s = definition.settings;
+    CellBatch batch;
+    batch.definition = &definition;
+    batch.options = &options;
+    if (s.recurrenceRadius <= 0.0 || s.scoutStride < 2) {
+        batch.total = cells.size();
+        batch.report.assign(cells.size(), 1);
+        runCellBatch(batch, cells, out.verdicts, out.cancelled);
+        return out;
+    }
+    // The scouts of the whole map, whichever cells were asked for, so that every cell's verdict
+    // is the same however the cells are shared out.
+    std::vector<std::size_t> scouts, others;
+    std::vector<char> asked(definition.cellCount(), 0);
+    for (std::size_t c : cells) asked[c] = 1;
+    for (std::size_t c = 0; c < definition.cellCount(); ++c) {
+        if (isScout(definition, c)) scouts.push_back(c);
+    }
+    for (std::size_t c : cells) {
+        if (!isScout(definition, c)) others.push_back(c);
+    }
+    batch.total = scouts.size() + others.size();
+    for (std::size_t c : scouts) batch.report.push_back(asked[c]);
+    std::vector<RunAttractor> scoutVerdicts, otherVerdicts;
+    std::vector<char> scoutCancelled, otherCancelled;
+    runCellBatch(batch, scouts, scoutVerdicts, scoutCancelled);
+    const std::vector<KnownAttractor> known =
+        knownAttractors(definition, scoutVerdicts, scoutCancelled, options.threads);
+    batch.known = &known;
+    batch.before = scouts.size();
+    batch.elapsedBefore =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    batch.report.assign(others.size(), 1);
+    runCellBatch(batch, others, otherVerdicts, otherCancelled);
+    // Back into the order asked for.
+    std::vector<std::size_t> where(definition.cellCount(), 0);
+    for (std::size_t k = 0; k < scouts.size(); ++k) where[scouts[k]] = k;
+    for (std::size_t k = 0; k < others.size(); ++k) where[others[k]] = k;
+    out.verdicts.resize(cells.size());
+    out.cancelled.resize(cells.size());
+    for (std::size_t k = 0; k < cells.size(); ++k) {
+        const std::size_t c = cells[k];
+        const bool scout = isScout(definition, c);
+        out.verdicts[k] = (scout ? scoutVerdicts : otherVerdicts)[where[c]];
+        out.cancelled[k] = (scout ? scoutCancelled : otherCancelled)[where[c]];
     }
     return out;
 }
@@ -52,6 +157,10 @@ BasinMap basinMapFromVerdicts(const BasinMapDefinition& definition,
     AttractorCatalogue catalogue =
         catalogueAttractors(verdicts, cancelled, base.size(), base.excitation.Omega,
                             definition.settings.matchTolerance);
+    if (definition.settings.shootOrbits) {
+        shootAttractorOrbits(catalogue.attractors, base, definition.settings.matchTolerance,
+                             threads);
+    }
     measureAttractorAmplitudes(catalogue.attractors, base, threads);
     map.cells = std::move(catalogue.runIds);
     map.attractors = std::move(catalogue.attractors);
@@ -130,6 +239,12 @@ Parsed<BasinMapDefinition> basinDefinitionFromJson(const json& j) {
     t.settleTolerance = s.value("settle_tolerance", t.settleTolerance);
     t.matchTolerance = s.value("match_tolerance", t.matchTolerance);
     t.divergenceBound = s.value("divergence_bound", t.divergenceBound);
+    t.extrapolationTolerance = s.value("extrapolation_tolerance", t.extrapolationTolerance);
+    t.shootOrbits = s.value("shoot_orbits", t.shootOrbits);
+    t.recurrenceRadius = s.value("recurrence_radius", t.recurrenceRadius);
+    t.recurrencePeriods = s.value("recurrence_periods", t.recurrencePeriods);
+    t.linearityTolerance = s.value("linearity_tolerance", t.linearityTolerance);
+    t.scoutStride = s.value("scout_stride", t.scoutStride);
     if (out.problems.empty()) {
         for (const Problem& p : validateBasinMap(d)) {
             out.problems.push_back({"definition." + p.field, p.message});

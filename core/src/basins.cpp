@@ -1,5 +1,6 @@
 #include "chainlab/basins.hpp"
 
+#include "chainlab/attractor_orbits.hpp"
 #include "chainlab/basin_cells.hpp"
 
 #include <algorithm>
@@ -158,7 +159,12 @@ json attractorSettingsToJson(const AttractorSettings& s) {
             {"settle_tolerance", s.settleTolerance},
             {"match_tolerance", s.matchTolerance},
             {"divergence_bound", s.divergenceBound},
-            {"extrapolation_tolerance", s.extrapolationTolerance}};
+            {"extrapolation_tolerance", s.extrapolationTolerance},
+            {"shoot_orbits", s.shootOrbits},
+            {"recurrence_radius", s.recurrenceRadius},
+            {"recurrence_periods", s.recurrencePeriods},
+            {"linearity_tolerance", s.linearityTolerance},
+            {"scout_stride", s.scoutStride}};
 }
 
 json attractorToJson(const Attractor& a, std::size_t n) {
@@ -169,16 +175,20 @@ json attractorToJson(const Attractor& a, std::size_t n) {
                            {"V", std::vector<double>(from + static_cast<std::ptrdiff_t>(n),
                                                      from + static_cast<std::ptrdiff_t>(2 * n))}});
     }
-    return {{"id", a.id},
-            {"label", a.label},
-            {"kind", attractorKindName(a.kind)},
-            {"period", a.period},
-            {"amplitude", a.amplitude},
-            {"harmonic_amplitude", a.harmonicAmplitude},
-            {"amplitude_scale", a.scale},
-            {"cells", a.cells},
-            {"fraction", a.fraction},
-            {"section", section}};
+    return {
+        {"id", a.id},
+        {"label", a.label},
+        {"kind", attractorKindName(a.kind)},
+        {"period", a.period},
+        {"amplitude", a.amplitude},
+        {"harmonic_amplitude", a.harmonicAmplitude},
+        {"amplitude_scale", a.scale},
+        {"cells", a.cells},
+        {"fraction", a.fraction},
+        {"section", section},
+        {"orbit", a.kind == AttractorKind::Periodic && (a.orbit.converged || !a.orbit.state.empty())
+                      ? attractorOrbitToJson(a.orbit, n)
+                      : json()}};
 }
 
 json basinMapToJson(const BasinMap& map) {
@@ -191,11 +201,142 @@ json basinMapToJson(const BasinMap& map) {
     j["kind"] = "chainlab-basins";
     j["definition"] = basinDefinitionToJson(d);
     j["attractors"] = attractors;
-    j["cells"] = {{"columns", d.columns()}, {"rows", d.rows()}, {"id", map.cells}};
+    j["cells"] = {{"columns", d.columns()},
+                  {"rows", d.rows()},
+                  {"id", map.cells},
+                  {"settled_at", map.settledAt}};
     j["cancelled"] = map.cancelledCells();
     j["wall_time_s"] = map.wallSeconds;
     j["threads"] = map.threads;
     return j;
+}
+
+namespace {
+
+bool attractorOrbitFromJson(const json& j, std::size_t n, AttractorOrbit& o) {
+    if (!j.is_object()) return false;
+    o.converged = j.value("converged", false);
+    o.message = j.value("message", std::string());
+    o.matched = j.value("matched", false);
+    o.distance = j.value("distance", 0.0);
+    o.stable = j.value("stable", false);
+    o.residual = j.value("residual", 0.0);
+    o.iterations = j.value("iterations", 0);
+    o.state.clear();
+    if (j.contains("state")) {
+        const json& state = j["state"];
+        if (!state.is_object() || !state.value("X", json()).is_array() ||
+            !state.value("V", json()).is_array()) {
+            return false;
+        }
+        o.state = state["X"].get<std::vector<double>>();
+        const std::vector<double> V = state["V"].get<std::vector<double>>();
+        o.state.insert(o.state.end(), V.begin(), V.end());
+        if (o.state.size() != 2 * n) return false;
+    }
+    o.multipliers.clear();
+    for (const json& mu : j.value("multipliers", json::array())) {
+        if (!mu.is_array() || mu.size() != 2 || !mu[0].is_number() || !mu[1].is_number()) {
+            return false;
+        }
+        o.multipliers.emplace_back(mu[0].get<double>(), mu[1].get<double>());
+    }
+    return true;
+}
+
+bool attractorFromJson(const json& j, std::size_t n, Attractor& a) {
+    if (!j.is_object() || !j.value("id", json()).is_number_integer() ||
+        !j.value("label", json()).is_string()) {
+        return false;
+    }
+    a.id = j["id"].get<int>();
+    a.label = j["label"].get<std::string>();
+    const std::string kind = j.value("kind", std::string());
+    bool known = false;
+    for (AttractorKind k :
+         {AttractorKind::Periodic, AttractorKind::NotSettled, AttractorKind::Diverged}) {
+        if (kind == attractorKindName(k)) {
+            a.kind = k;
+            known = true;
+        }
+    }
+    if (!known) return false;
+    a.period = j.value("period", 0);
+    a.amplitude = j.value("amplitude", std::vector<double>());
+    a.harmonicAmplitude = j.value("harmonic_amplitude", std::vector<double>());
+    a.scale = j.value("amplitude_scale", 0.0);
+    a.cells = j.value("cells", std::size_t{0});
+    a.fraction = j.value("fraction", 0.0);
+    a.cycle.clear();
+    for (const json& point : j.value("section", json::array())) {
+        const std::vector<double> X = point.value("X", std::vector<double>());
+        const std::vector<double> V = point.value("V", std::vector<double>());
+        if (X.size() != n || V.size() != n) return false;
+        a.cycle.insert(a.cycle.end(), X.begin(), X.end());
+        a.cycle.insert(a.cycle.end(), V.begin(), V.end());
+    }
+    if (j.contains("orbit") && !j["orbit"].is_null() &&
+        !attractorOrbitFromJson(j["orbit"], n, a.orbit)) {
+        return false;
+    }
+    return true;
+}
+
+}  // namespace
+
+Parsed<BasinMap> basinMapFromJson(const json& j) {
+    Parsed<BasinMap> out;
+    if (!j.is_object() || j.value("kind", std::string()) != "chainlab-basins") {
+        out.problems.push_back({"kind", "is not a basin map (\"kind\": \"chainlab-basins\")"});
+        return out;
+    }
+    const Parsed<BasinMapDefinition> d = basinDefinitionFromJson(j.value("definition", json()));
+    if (!d.ok()) {
+        out.problems = d.problems;
+        return out;
+    }
+    BasinMap map;
+    map.definition = *d.value;
+    const std::size_t n = map.definition.base.size();
+    const json attractors = j.value("attractors", json());
+    if (!attractors.is_array()) {
+        out.problems.push_back({"attractors", "must be an array"});
+        return out;
+    }
+    for (std::size_t k = 0; k < attractors.size(); ++k) {
+        Attractor a;
+        if (!attractorFromJson(attractors[k], n, a)) {
+            out.problems.push_back(
+                {"attractors[" + std::to_string(k) + "]", "is not an attractor of this map"});
+            return out;
+        }
+        map.attractors.push_back(std::move(a));
+    }
+    const json cells = j.value("cells", json());
+    const std::size_t count = map.definition.cellCount();
+    if (!cells.is_object() || !cells.value("id", json()).is_array() ||
+        cells["id"].size() != count) {
+        out.problems.push_back(
+            {"cells.id", "needs one attractor id per cell (" + std::to_string(count) + ")"});
+        return out;
+    }
+    for (const json& id : cells["id"]) {
+        const int value = id.is_number_integer() ? id.get<int>() : kCancelledId - 1;
+        if (value != kCancelledId && map.attractor(value) == nullptr) {
+            out.problems.push_back({"cells.id", "names an attractor not in the table"});
+            return out;
+        }
+        map.cells.push_back(value);
+    }
+    map.settledAt = cells.value("settled_at", std::vector<std::int64_t>(count, 0));
+    if (map.settledAt.size() != count) {
+        out.problems.push_back({"cells.settled_at", "needs one period per cell"});
+        return out;
+    }
+    map.wallSeconds = j.value("wall_time_s", 0.0);
+    map.threads = j.value("threads", 1);
+    out.value = std::move(map);
+    return out;
 }
 
 }  // namespace chainlab

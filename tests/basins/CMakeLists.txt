@@ -5,6 +5,7 @@ add_executable(basin_tests
   probe_test.cpp
   basin_test.cpp
   multistability_test.cpp
+  attractor_orbit_test.cpp
 )
 target_link_libraries(basin_tests PRIVATE chainlab::core GTest::gtest_main
                                           nlohmann_json::nlohmann_json)

@@ -239,5 +239,21 @@ TEST(BasinMapRun, CancelledCellsAreInNoClassAndTheJsonListsEveryClass) {
     EXPECT_EQ(j["cells"]["id"].size(), map.cells.size());
 }
 
+// The JSON (a session's, a CLI file) reads back as the same map, orbits included.
+TEST(BasinMapRun, TheJsonReadsBackAsTheSameMap) {
+    const BasinMap map = runBasinMap(duffingBasins(1.12, 0.5));
+    const nlohmann::json j = basinMapToJson(map);
+    const Parsed<BasinMap> back = basinMapFromJson(j);
+    ASSERT_TRUE(back.ok()) << (back.problems.empty() ? "" : back.problems[0].message);
+    EXPECT_EQ(basinMapToJson(*back.value), j);
+    EXPECT_EQ(basinCsv(*back.value), basinCsv(map));
+    EXPECT_EQ(back.value->attractors[0].orbit.multipliers, map.attractors[0].orbit.multipliers);
+    nlohmann::json bad = j;
+    bad["cells"]["id"][0] = 7;
+    const Parsed<BasinMap> wrong = basinMapFromJson(bad);
+    ASSERT_FALSE(wrong.ok());
+    EXPECT_EQ(wrong.problems[0].field, "cells.id");
+}
+
 }  // namespace
 }  // namespace chainlab

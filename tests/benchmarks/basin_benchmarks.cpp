@@ -1,6 +1,8 @@
 // Basin maps of n = 3 on the batch engine (basins.hpp): a grid of X_10 × V_10 over [-3, 3]² of
 // the basic data set (γ = 0.02, whose cells hardly settle within 300 periods) and with γ = 0.1
-// (most stop early), 2 threads; and the cost of the stroboscopic probe on a plain batch.
+// (most stop early), 2 threads, with the recognition by recurrence (the default) and without;
+// the 256² map of the basic set; and the cost of the stroboscopic probe on a plain
+// batch. Counters: settled cells, mean periods run per cell.
 #include <benchmark/benchmark.h>
 
 #include "chainlab/basins.hpp"
@@ -19,23 +21,37 @@ BasinMapDefinition basicBasins(std::size_t side, double gamma) {
 }
 
 void BM_BasinMapN3(benchmark::State& state) {
-    const BasinMapDefinition d =
+    BasinMapDefinition d =
         basicBasins(static_cast<std::size_t>(state.range(0)), state.range(1) / 1000.0);
+    if (state.range(2) == 0) d.settings.recurrenceRadius = 0.0;
     BasinOptions options;
     options.threads = 2;
     std::size_t settled = 0;
+    double periods = 0.0;
     for (auto _ : state) {
         const BasinMap map = runBasinMap(d, options);
         settled = map.cells.size() - map.attractor(kNotSettledId)->cells;
+        periods = 0.0;
+        for (std::int64_t k : map.settledAt) periods += static_cast<double>(k);
+        periods /= static_cast<double>(map.cells.size());
         benchmark::DoNotOptimize(settled);
     }
     state.counters["settled"] = static_cast<double>(settled);
+    state.counters["periods"] = periods;
     state.SetItemsProcessed(state.iterations() * state.range(0) * state.range(0));
 }
-// side, γ × 1000
+// side, γ × 1000, recurrence (1) or not (0)
 BENCHMARK(BM_BasinMapN3)
-    ->Args({64, 20})
-    ->Args({64, 100})
+    ->Args({64, 20, 1})
+    ->Args({64, 20, 0})
+    ->Args({64, 100, 1})
+    ->Args({64, 100, 0})
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
+// The map: 256², the basic set, ≤ 10 s on 2 cores.
+BENCHMARK(BM_BasinMapN3)
+    ->Args({256, 20, 1})
+    ->Iterations(1)
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime();
 

@@ -11,6 +11,7 @@
 // fails (blow-up) is "diverged". Both are classes of their own, never dropped.
 #pragma once
 
+#include <complex>
 #include <cstddef>
 #include <cstdint>
 #include <string>
@@ -46,11 +47,29 @@ struct AttractorSettings {
     // 1150); the point is only as good as the extrapolation (a few times this tolerance), so
     // keep it well below matchTolerance. 0: off.
     double extrapolationTolerance = 1e-3;
+    // Each periodic attractor of a map refined to the periodic orbit through it by shooting,
+    // with its Floquet multipliers (attractor_orbits.hpp).
+    bool shootOrbits = true;
+    // Recurrence to a known attractor (as Attractors.jl labels a run once it stays near an
+    // attractor found before): a map first runs its scout cells (every scoutStride-th cell along
+    // each axis) as above, shoots the period-1 orbits they reached, and every other cell is
+    // settled on such a stable orbit z* (monodromy J) once, for recurrencePeriods periods in a
+    // row, its point z_k is within recurrenceRadius × A of z* and the step obeys the orbit's
+    // linearisation, |(z_k − z*) − J (z_{k−1} − z*)| ≤ linearityTolerance |z_{k−1} − z*|: the run
+    // is then inside the region where the period map is the contraction J about z*, which
+    // converges to z*. Near another attractor, or still far off, the linear step fails. The
+    // scouts are fixed by the grid, so the map does not depend on the threads or on how its
+    // cells are shared. recurrenceRadius 0 or scoutStride < 2: off.
+    double recurrenceRadius = 0.5;
+    int recurrencePeriods = 5;
+    double linearityTolerance = 0.05;
+    int scoutStride = 4;
 };
 
 // Every problem of the settings by option name ("max_periods", "check_every", "points",
 // "max_cycle", "settle_tolerance", "match_tolerance", "divergence_bound",
-// "extrapolation_tolerance").
+// "extrapolation_tolerance", "recurrence_radius", "recurrence_periods", "linearity_tolerance",
+// "scout_stride").
 std::vector<Problem> validateAttractorSettings(const AttractorSettings& settings);
 
 enum class AttractorKind { Periodic, NotSettled, Diverged };
@@ -66,13 +85,24 @@ struct RunAttractor {
     std::string detail;          // for the other kinds: the classification or the failure
 };
 
+// A stable period-1 orbit a run may be recognised on by recurrence (AttractorSettings).
+struct KnownAttractor {
+    std::vector<double> state;      // z*, 2n values at τ = 0 mod T
+    std::vector<double> monodromy;  // J, 2n × 2n row by row
+    double scale = 0.0;             // its amplitude scale A
+    std::vector<double> cycle;      // the verdict's cycle: the attractor's as catalogued
+};
+
 // The stroboscopic points of one run as the batch's probe delivers them (batch.hpp), and the
 // verdict: add() says when the run can stop. Reusable: a run that starts over (k = 1 again)
 // resets it.
 class AttractorTracker {
   public:
     AttractorTracker() = default;
-    AttractorTracker(std::size_t n, double Omega, double a0, const AttractorSettings& settings);
+    // known: the attractors recognised by recurrence (none: nullptr); it must outlive the
+    // tracker.
+    AttractorTracker(std::size_t n, double Omega, double a0, const AttractorSettings& settings,
+                     const std::vector<KnownAttractor>* known = nullptr);
     // The point at period k; true when the run has settled or diverged (it can stop).
     bool add(std::int64_t k, const double* state);
     // The verdict of a run that ended: stopped by add(), or run to its end (the end state at
@@ -82,6 +112,7 @@ class AttractorTracker {
   private:
     bool classifyLast();
     bool extrapolate(const std::vector<double>& ordered, double scale);
+    bool recur(std::int64_t k, const double* state);
     std::size_t n_ = 0;
     double Omega_ = 1.0, a0_ = 0.0;
     AttractorSettings settings_;
@@ -92,6 +123,8 @@ class AttractorTracker {
     std::vector<double> extrapolated_;  // the fixed point extrapolated at the last check
     std::int64_t extrapolatedAt_ = 0;
     int agreements_ = 0;  // checks in a row whose extrapolations agreed
+    const std::vector<KnownAttractor>* known_ = nullptr;
+    std::vector<int> recurrences_;  // per known attractor: periods in a row near it
 };
 
 // The scenario of an attractor run: τ_end = maxPeriods T, the analysis window one period (the
@@ -101,6 +134,23 @@ Scenario attractorRunScenario(const Scenario& scenario, const AttractorSettings&
 // The distance between two p-cycles of the same n and Ω (max over the points, the smallest over
 // the cyclic shifts), relative to the larger of the two scales; +inf for different periods.
 double cycleDistance(const RunAttractor& a, const RunAttractor& b, std::size_t n, double Omega);
+
+// The periodic orbit of the full equations through an attractor's section point, by shooting
+// (attractor_orbits.hpp): the exact orbit the runs approached, and its stability.
+struct AttractorOrbit {
+    bool converged = false;
+    std::string message;                            // why shooting did not converge
+    std::vector<double> state;                      // [X_1..X_n, V_1..V_n] at τ = 0 mod pT
+    std::vector<std::complex<double>> multipliers;  // Floquet, by decreasing modulus
+    bool stable = false;                            // every |μ| < 1
+    // max(|ΔX_i|, |ΔV_i|/Ω) from the attractor's first section point, over its scale; matched
+    // when within the match tolerance.
+    double distance = 0.0;
+    bool matched = false;
+    double residual = 0.0;  // the shooting's largest matching error
+    int iterations = 0;
+    std::vector<double> monodromy;  // ∂P/∂x at `state`, 2n × 2n row by row (not in the JSON)
+};
 
 // An attractor of a map: a distinct p-cycle, or the not-settled or diverged class.
 struct Attractor {
@@ -112,7 +162,9 @@ struct Attractor {
     double scale = 0.0;
     // Per oscillator, over a run started on the cycle: half peak-to-peak of X_i and the first
     // harmonic at Ω (analysis.hpp). Empty for the other classes.
+    // From the matched orbit's state when there is one, else from the cycle's first point.
     std::vector<double> amplitude, harmonicAmplitude;
+    AttractorOrbit orbit;   // periodic attractors with AttractorSettings::shootOrbits
     std::size_t cells = 0;  // runs that reached it
     double fraction = 0.0;  // of the runs that ended (cancelled ones not counted)
     std::size_t firstRun = 0;
@@ -132,9 +184,9 @@ AttractorCatalogue catalogueAttractors(const std::vector<RunAttractor>& runs,
                                        const std::vector<char>& cancelled, std::size_t n,
                                        double Omega, double matchTolerance);
 
-// The amplitudes of each periodic attractor of the catalogue from a run of `periods` periods
-// started on its first cycle point (a whole number of periods from τ = 0: the exciter's phase
-// is the same). One batch; a failed run leaves them empty.
+// The amplitudes of each periodic attractor of the catalogue from a run started on its matched
+// orbit's state, or else on its first cycle point (a whole number of periods from τ = 0: the
+// exciter's phase is the same). One batch; a failed run leaves them empty.
 void measureAttractorAmplitudes(std::vector<Attractor>& attractors, const Scenario& scenario,
                                 int threads = 0);
 

@@ -76,8 +76,11 @@ std::string basinCsv(const BasinMap& map);
 // {"schema": 1, "kind": "chainlab-basins", "definition": {"scenario", "x", "y", "settings"},
 // "attractors": [{"id", "label", "kind", "period", "amplitude", "harmonic_amplitude", "cells",
 // "fraction", "section", "amplitude_scale"}], "cells": {"columns", "rows", "id"}, "cancelled",
-// "wall_time_s", "threads"}.
+// "wall_time_s", "threads"}; "cells" also has "settled_at" per cell.
 nlohmann::json basinMapToJson(const BasinMap& map);
+// The map back from basinMapToJson's document (a saved session, a CLI --json file); problems
+// name the part ("definition.x", "attractors[2]", "cells.id").
+Parsed<BasinMap> basinMapFromJson(const nlohmann::json& json);
 nlohmann::json attractorSettingsToJson(const AttractorSettings& settings);
 nlohmann::json attractorToJson(const Attractor& attractor, std::size_t n);
 
