@@ -142,6 +142,38 @@ TEST(BasicSetBasins, Fig6bStatesIdentifiedByExtrapolationWithin300Periods) {
     EXPECT_NEAR(map.attractor(map.cells[1])->harmonicAmplitude.at(2), 0.9677, 2e-3);
 }
 
+// Recurrence to the scouts' orbits settles the cells of the basic set's map far earlier, on the
+// attractor each reaches when identified by its own points: the same in every cell that both
+// identify, and no more cells left not settled.
+TEST(BasicSetBasins, RecurrenceSettlesCellsEarlierOnTheSameAttractors) {
+    BasinMapDefinition d;
+    d.base = basicScenario(3);
+    d.x = {"X0.1", rangeValues(-3.0, 3.0, 0.4)};
+    d.y = {"V0.1", rangeValues(-3.0, 3.0, 0.4)};
+    const BasinMap fast = runBasinMap(d);
+    d.settings.recurrenceRadius = 0.0;
+    const BasinMap own = runBasinMap(d);
+    ASSERT_EQ(fast.cells.size(), own.cells.size());
+    const auto x3 = [](const BasinMap& map, std::size_t c) {
+        return map.attractor(map.cells[c])->harmonicAmplitude.at(2);
+    };
+    double periodsFast = 0.0, periodsOwn = 0.0;
+    std::size_t both = 0;
+    for (std::size_t c = 0; c < fast.cells.size(); ++c) {
+        periodsFast += static_cast<double>(fast.settledAt[c]);
+        periodsOwn += static_cast<double>(own.settledAt[c]);
+        EXPECT_LE(fast.settledAt[c], own.settledAt[c]) << "cell " << c;
+        if (own.cells[c] < 0) continue;
+        ASSERT_GE(fast.cells[c], 0) << "cell " << c;
+        ++both;
+        // X3 at 0.2487 on one attractor, 0.9677 on the other.
+        EXPECT_NEAR(x3(fast, c), x3(own, c), 0.01) << "cell " << c;
+    }
+    EXPECT_GT(both, fast.cells.size() * 9 / 10);
+    EXPECT_LE(fast.attractor(kNotSettledId)->cells, own.attractor(kNotSettledId)->cells);
+    EXPECT_LT(periodsFast, 0.6 * periodsOwn);
+}
+
 // An undamped linear oscillator forced off resonance never settles: its section points circle
 // the forced response's point for ever (a torus). Extrapolation finds that centre, but the
 // points do not close in on it, so the run stays not settled.
