@@ -54,6 +54,7 @@ constexpr ViewSection kViewSections[] = {
     {"RunToolBar", "5.11"},
     {"BifurcationDock", "bifurcation-diagram"},
     {"BasinDock", "basins-of-attraction"},
+    {"MultistabilityDock", "multistability-map"},
     {"ContinuationDock", "5.19"},
     {"LyapunovDock", "5.18"},
     {"SectionDock", "section-tab"},

@@ -48,6 +48,7 @@
 #endif
 #ifdef CHAINLAB_HAVE_BASINSUI
 #include "BasinDock.hpp"
+#include "MultistabilityDock.hpp"
 #endif
 
 namespace chainlab::ui {
@@ -289,6 +290,9 @@ void MainWindow::buildDocks() {
         openScenario(scenario);
         if (panel_->isValid()) controller_.run();
     });
+    auto* multistability = new MultistabilityDock(this);
+    addDockWidget(Qt::BottomDockWidgetArea, multistability);
+    multistability->hide();
 #endif
     resizeDocks({params, chain}, {380, 1000}, Qt::Horizontal);
 }
@@ -326,12 +330,19 @@ void MainWindow::buildActions() {
         dock->raise();
     });
     response->setShortcut(QKeySequence(QStringLiteral("Ctrl+Shift+F")));
-    response->setToolTip(tr("Branches of steady states over a parameter, with their folds and "
-                            "stability (Manual §5.19)"));
+    response->setToolTip(
+        tr("Branches of steady states over a parameter, with their folds and "
+           "stability (Manual §5.19)"));
 #endif
 #ifdef CHAINLAB_HAVE_BASINSUI
     analysisMenu_->addAction(tr("Basins of attraction…"), this, [this] {
         auto* dock = findChild<BasinDock*>();
+        if (!dock->isRunning()) dock->setBaseScenario(panel_->scenario());
+        dock->show();
+        dock->raise();
+    });
+    analysisMenu_->addAction(tr("Multistability map…"), this, [this] {
+        auto* dock = findChild<MultistabilityDock*>();
         if (!dock->isRunning()) dock->setBaseScenario(panel_->scenario());
         dock->show();
         dock->raise();

@@ -29,6 +29,9 @@
 #ifdef CHAINLAB_HAVE_BIFURCATIONUI
 #include "BifurcationDock.hpp"
 #endif
+#ifdef CHAINLAB_HAVE_BASINSUI
+#include "BasinDock.hpp"
+#endif
 #include "chainview/ChainView.hpp"
 
 namespace chainlab::ui {
@@ -151,6 +154,10 @@ Session MainWindow::currentSession() const {
     if (bifurcation != nullptr && bifurcation->result().count(CellStatus::Ok) > 0)
         s.bifurcation = bifurcation->toJson();
 #endif
+#ifdef CHAINLAB_HAVE_BASINSUI
+    const auto* basins = findChild<BasinDock*>();
+    if (basins != nullptr && !basins->result().cells.empty()) s.basins = basins->toJson();
+#endif
     return s;
 }
 
@@ -185,6 +192,15 @@ bool MainWindow::openSessionFile(const QString& path, QString* error) {
         auto* dock = static_cast<BifurcationDock*>(bifurcationDock_);
         if (!dock->fromJson(parsed.value->bifurcation, &message)) {
             if (error) *error = tr("bifurcation: %1").arg(message);
+            return false;
+        }
+    }
+#endif
+#ifdef CHAINLAB_HAVE_BASINSUI
+    if (auto* dock = findChild<BasinDock*>(); dock != nullptr && !parsed.value->basins.is_null()) {
+        QString message;
+        if (!dock->fromJson(parsed.value->basins, &message)) {
+            if (error) *error = tr("basins: %1").arg(message);
             return false;
         }
     }

@@ -18,6 +18,7 @@ nlohmann::json sessionToJson(const Session& session) {
         {"schema", kSessionSchema}, {"scenario", scenarioToJson(session.scenario)}, {"view", view}};
     if (!session.sweep.is_null()) j["sweep"] = session.sweep;
     if (!session.bifurcation.is_null()) j["bifurcation"] = session.bifurcation;
+    if (!session.basins.is_null()) j["basins"] = session.basins;
     return j;
 }
 
@@ -47,7 +48,7 @@ Parsed<Session> sessionFromJson(const nlohmann::json& json) {
     for (const auto& [key, value] : json.items()) {
         (void)value;
         if (key != "schema" && key != "scenario" && key != "view" && key != "sweep" &&
-            key != "bifurcation")
+            key != "bifurcation" && key != "basins")
             problem(key, "unknown key");
     }
     if (!json.contains("scenario")) {
@@ -106,6 +107,12 @@ Parsed<Session> sessionFromJson(const nlohmann::json& json) {
             session.bifurcation = json["bifurcation"];
         else
             problem("bifurcation", "must be an object");
+    }
+    if (json.contains("basins")) {
+        if (json["basins"].is_object())
+            session.basins = json["basins"];
+        else
+            problem("basins", "must be an object");
     }
     if (result.problems.empty()) result.value = session;
     return result;

@@ -1,6 +1,6 @@
 // Session files (.chainlab): JSON {"schema": 1, "scenario": <core scenario document>,
-// "view": {...}, "sweep": {...}, "bifurcation": {...}}; "sweep" and "bifurcation" (optional)
-// are the sweep/map and bifurcation docks' own documents, checked by the dock when loaded. The
+// "view": {...}, "sweep": {...}, "bifurcation": {...}, "basins": {...}}; "sweep", "bifurcation"
+// and "basins" (optional) are the sweep/map, bifurcation and basins docks' own documents, checked by the dock when loaded. The
 // scenario goes through core io (scenarioToJson / scenarioFromJson, strict), the view settings are
 // checked here; files are written atomically.
 #pragma once
@@ -34,6 +34,7 @@ struct Session {
     ViewSettings view;
     nlohmann::json sweep;        // null when there is none
     nlohmann::json bifurcation;  // the bifurcation dock's document, likewise
+    nlohmann::json basins;       // the basins dock's, likewise
 };
 
 nlohmann::json sessionToJson(const Session& session);

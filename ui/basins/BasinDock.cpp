@@ -280,6 +280,12 @@ void BasinDock::finishRun() {
     poll_.stop();
     runButton_->setEnabled(true);
     cancelButton_->setEnabled(false);
+    showResult();
+    progress_->setValue(progress_->maximum());
+    emit finished();
+}
+
+void BasinDock::showResult() {
     std::size_t periodic = 0;
     for (const Attractor& a : result_.attractors) periodic += a.kind == AttractorKind::Periodic;
     status_->setText(tr("%1 attractors, %2 cells (%3 cancelled) in %4")
@@ -287,9 +293,91 @@ void BasinDock::finishRun() {
                          .arg(result_.cells.size())
                          .arg(result_.cancelledCells())
                          .arg(durationText(result_.wallSeconds)));
-    progress_->setValue(progress_->maximum());
     plot_->setGrid(basinGrid(result_));
-    emit finished();
+}
+
+void BasinDock::setResult(const BasinMap& map) {
+    result_ = map;
+    showResult();
+}
+
+nlohmann::json BasinDock::formToJson() const {
+    return {{"x", xName_->text().toStdString()},
+            {"x_from", xFrom_->value()},
+            {"x_to", xTo_->value()},
+            {"x_count", xCount_->value()},
+            {"y", yName_->text().toStdString()},
+            {"y_from", yFrom_->value()},
+            {"y_to", yTo_->value()},
+            {"y_count", yCount_->value()},
+            {"periods", periods_->value()},
+            {"settle_tolerance", settle_->value()},
+            {"match_tolerance", match_->value()}};
+}
+
+void BasinDock::formFromJson(const nlohmann::json& form) {
+    if (!form.is_object()) return;
+    const auto number = [&](const char* key, QDoubleSpinBox* box) {
+        if (form.contains(key) && form[key].is_number()) box->setValue(form[key].get<double>());
+    };
+    const auto whole = [&](const char* key, QSpinBox* box) {
+        if (form.contains(key) && form[key].is_number_integer())
+            box->setValue(form[key].get<int>());
+    };
+    const auto text = [&](const char* key, QLineEdit* field) {
+        if (form.contains(key) && form[key].is_string())
+            field->setText(QString::fromStdString(form[key].get<std::string>()));
+    };
+    text("x", xName_);
+    number("x_from", xFrom_);
+    number("x_to", xTo_);
+    whole("x_count", xCount_);
+    text("y", yName_);
+    number("y_from", yFrom_);
+    number("y_to", yTo_);
+    whole("y_count", yCount_);
+    whole("periods", periods_);
+    number("settle_tolerance", settle_);
+    number("match_tolerance", match_);
+}
+
+nlohmann::json BasinDock::toJson() const {
+    nlohmann::json j = {{"form", formToJson()}, {"base", scenarioToJson(base_)}};
+    j["result"] = result_.cells.empty() ? nlohmann::json() : basinMapToJson(result_);
+    return j;
+}
+
+bool BasinDock::fromJson(const nlohmann::json& j, QString* error) {
+    if (!j.is_object()) {
+        if (error) *error = tr("basins state must be an object");
+        return false;
+    }
+    std::optional<Scenario> base;
+    if (j.contains("base")) {
+        const Parsed<Scenario> b = scenarioFromJson(j["base"]);
+        if (!b.ok()) {
+            if (error) *error = tr("base: %1").arg(problemLines(b.problems));
+            return false;
+        }
+        base = *b.value;
+    }
+    std::optional<BasinMap> result;
+    if (j.contains("result") && !j["result"].is_null()) {
+        const Parsed<BasinMap> r = basinMapFromJson(j["result"]);
+        if (!r.ok()) {
+            if (error) *error = tr("result: %1").arg(problemLines(r.problems));
+            return false;
+        }
+        result = *r.value;
+    }
+    if (isRunning()) {
+        if (error) *error = tr("a basin map is being computed");
+        return false;
+    }
+    if (base) base_ = *base;
+    formFromJson(j.value("form", nlohmann::json()));
+    if (result) setResult(*result);
+    return true;
 }
 
 void BasinDock::openCell(int index) {

@@ -3,12 +3,15 @@
 // identified (core runBasinMap), in the background with a progress bar and Cancel; the map in
 // categorical colours with its legend (attractor, period, amplitudes, fraction) and the basin
 // boundary. A click on a cell asks the main window to run that initial state live. Exports the
-// map as CSV / JSON (as chainlab-cli basins writes them) and PNG.
+// map as CSV / JSON (as chainlab-cli basins writes them) and PNG. The form, the base scenario
+// and the map are saved with the session (toJson / fromJson).
 #pragma once
 
 #include <QDockWidget>
 #include <QTimer>
 #include <memory>
+
+#include <nlohmann/json.hpp>
 
 #include "CategoricalMapPlot.hpp"
 #include "chainlab/basins.hpp"
@@ -38,6 +41,12 @@ class BasinDock : public QDockWidget {
     void cancel();
     bool isRunning() const;
     const BasinMap& result() const { return result_; }
+
+    // {"form": {...}, "base": scenario, "result": basinMapToJson or null}. fromJson reads every
+    // part before it replaces anything: a bad part leaves the dock as it was.
+    nlohmann::json toJson() const;
+    bool fromJson(const nlohmann::json& json, QString* error = nullptr);
+    void setResult(const BasinMap& map);
 
     bool exportCsv(const QString& path, QString* error = nullptr) const;
     bool exportJson(const QString& path, QString* error = nullptr) const;
@@ -83,6 +92,9 @@ class BasinDock : public QDockWidget {
     void buildForm(QWidget* panel);
     void pollRun();
     void finishRun();
+    void showResult();
+    nlohmann::json formToJson() const;
+    void formFromJson(const nlohmann::json& form);
     void chooseAndExport(const QString& kind);
 };
 
