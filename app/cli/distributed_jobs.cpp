@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <optional>
 #include <thread>
 
 #include <nlohmann/json.hpp>
@@ -23,6 +24,8 @@ struct ParsedJob {
     bool isBifurcation = false;
     BasinMapDefinition basins;
     bool isBasins = false;
+    // The map's scouts, run once by this process for all its chunks of the map.
+    std::optional<BasinScouts> scouts;
     int threads = 0;
     bool ok = false;
 };
@@ -72,7 +75,8 @@ std::vector<std::string> runJobCells(const std::string& job,
         BasinOptions options;
         options.threads = parsed.threads;
         options.cancel = &interruptFlag();
-        const BasinCellVerdicts run = runBasinCells(parsed.basins, cells, options);
+        if (!parsed.scouts) parsed.scouts = runBasinScouts(parsed.basins, options);
+        const BasinCellVerdicts run = runBasinCells(parsed.basins, cells, options, &*parsed.scouts);
         for (std::size_t k = 0; k < cells.size(); ++k) {
             if (run.cancelled[k]) {
                 payloads.emplace_back();  // not run: rank 0 keeps the cell cancelled

@@ -70,13 +70,25 @@ bool isScout(const BasinMapDefinition& d, std::size_t cell) {
     return (cell % nx) % stride == 0 && (cell / nx) % stride == 0;
 }
 
+// The position of a scout cell among the scouts (row by row).
+std::size_t scoutIndex(const BasinMapDefinition& d, std::size_t cell) {
+    const auto stride = static_cast<std::size_t>(d.settings.scoutStride);
+    const std::size_t nx = std::max<std::size_t>(1, d.columns());
+    const std::size_t perRow = (nx + stride - 1) / stride;
+    return (cell / nx / stride) * perRow + (cell % nx) / stride;
+}
+
+bool recurrenceUsed(const AttractorSettings& s) {
+    return s.recurrenceRadius > 0.0 && s.scoutStride >= 2;
+}
+
 // The stable period-1 orbits through the scouts' attractors, to be recognised by recurrence.
 std::vector<KnownAttractor> knownAttractors(const BasinMapDefinition& d,
-                                            const std::vector<RunAttractor>& verdicts,
-                                            const std::vector<char>& cancelled, int threads) {
+                                            const BasinCellVerdicts& scouts, int threads) {
     const Scenario& base = d.base;
-    AttractorCatalogue catalogue = catalogueAttractors(
-        verdicts, cancelled, base.size(), base.excitation.Omega, d.settings.matchTolerance);
+    AttractorCatalogue catalogue =
+        catalogueAttractors(scouts.verdicts, scouts.cancelled, base.size(), base.excitation.Omega,
+                            d.settings.matchTolerance);
     shootAttractorOrbits(catalogue.attractors, base, d.settings.matchTolerance, threads);
     std::vector<KnownAttractor> known;
     const std::size_t width = 2 * base.size();
@@ -91,58 +103,89 @@ std::vector<KnownAttractor> knownAttractors(const BasinMapDefinition& d,
     return known;
 }
 
+BasinScouts scoutsOf(const BasinMapDefinition& definition, const BasinOptions& options,
+                     CellBatch batch) {
+    BasinScouts scouts;
+    scouts.used = recurrenceUsed(definition.settings);
+    if (!scouts.used) return scouts;
+    for (std::size_t c = 0; c < definition.cellCount(); ++c) {
+        if (isScout(definition, c)) scouts.cells.push_back(c);
+    }
+    if (batch.report.size() != scouts.cells.size()) batch.report.assign(scouts.cells.size(), 0);
+    runCellBatch(batch, scouts.cells, scouts.run.verdicts, scouts.run.cancelled);
+    scouts.known = knownAttractors(definition, scouts.run, options.threads);
+    return scouts;
+}
+
 }  // namespace
 
-BasinCellVerdicts runBasinCells(const BasinMapDefinition& definition,
-                                const std::vector<std::size_t>& cells,
-                                const BasinOptions& options) {
-    const auto start = std::chrono::steady_clock::now();
-    BasinCellVerdicts out;
-    const AttractorSettings& s = definition.settings;
+BasinScouts runBasinScouts(const BasinMapDefinition& definition, const BasinOptions& options) {
     CellBatch batch;
     batch.definition = &definition;
     batch.options = &options;
-    if (s.recurrenceRadius <= 0.0 || s.scoutStride < 2) {
+    return scoutsOf(definition, options, batch);
+}
+
+BasinCellVerdicts runBasinCells(const BasinMapDefinition& definition,
+                                const std::vector<std::size_t>& cells, const BasinOptions& options,
+                                const BasinScouts* given) {
+    const auto start = std::chrono::steady_clock::now();
+    BasinCellVerdicts out;
+    CellBatch batch;
+    batch.definition = &definition;
+    batch.options = &options;
+    if (!recurrenceUsed(definition.settings)) {
         batch.total = cells.size();
         batch.report.assign(cells.size(), 1);
         runCellBatch(batch, cells, out.verdicts, out.cancelled);
         return out;
     }
-    // The scouts of the whole map, whichever cells were asked for, so that every cell's verdict
-    // is the same however the cells are shared out.
-    std::vector<std::size_t> scouts, others;
-    std::vector<char> asked(definition.cellCount(), 0);
-    for (std::size_t c : cells) asked[c] = 1;
-    for (std::size_t c = 0; c < definition.cellCount(); ++c) {
-        if (isScout(definition, c)) scouts.push_back(c);
-    }
+    std::vector<std::size_t> others;
+    std::vector<char> askedScout;
+    std::size_t scoutCount = 0;
+    for (std::size_t c = 0; c < definition.cellCount(); ++c) scoutCount += isScout(definition, c);
+    askedScout.assign(scoutCount, 0);
     for (std::size_t c : cells) {
-        if (!isScout(definition, c)) others.push_back(c);
+        if (isScout(definition, c)) {
+            askedScout[scoutIndex(definition, c)] = 1;
+        } else {
+            others.push_back(c);
+        }
     }
-    batch.total = scouts.size() + others.size();
-    for (std::size_t c : scouts) batch.report.push_back(asked[c]);
-    std::vector<RunAttractor> scoutVerdicts, otherVerdicts;
-    std::vector<char> scoutCancelled, otherCancelled;
-    runCellBatch(batch, scouts, scoutVerdicts, scoutCancelled);
-    const std::vector<KnownAttractor> known =
-        knownAttractors(definition, scoutVerdicts, scoutCancelled, options.threads);
-    batch.known = &known;
-    batch.before = scouts.size();
+    BasinScouts own;
+    const BasinScouts* scouts = given;
+    if (scouts == nullptr || !scouts->used || scouts->cells.size() != scoutCount) {
+        // The asked scouts' ends are this run's progress too.
+        batch.total = scoutCount + others.size();
+        batch.report = askedScout;
+        own = scoutsOf(definition, options, batch);
+        scouts = &own;
+        batch.before = scoutCount;
+    } else {
+        batch.total = others.size();
+    }
+    batch.known = &scouts->known;
     batch.elapsedBefore =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     batch.report.assign(others.size(), 1);
+    std::vector<RunAttractor> otherVerdicts;
+    std::vector<char> otherCancelled;
     runCellBatch(batch, others, otherVerdicts, otherCancelled);
     // Back into the order asked for.
-    std::vector<std::size_t> where(definition.cellCount(), 0);
-    for (std::size_t k = 0; k < scouts.size(); ++k) where[scouts[k]] = k;
-    for (std::size_t k = 0; k < others.size(); ++k) where[others[k]] = k;
     out.verdicts.resize(cells.size());
     out.cancelled.resize(cells.size());
+    std::size_t next = 0;
     for (std::size_t k = 0; k < cells.size(); ++k) {
         const std::size_t c = cells[k];
-        const bool scout = isScout(definition, c);
-        out.verdicts[k] = (scout ? scoutVerdicts : otherVerdicts)[where[c]];
-        out.cancelled[k] = (scout ? scoutCancelled : otherCancelled)[where[c]];
+        if (isScout(definition, c)) {
+            const std::size_t s = scoutIndex(definition, c);
+            out.verdicts[k] = scouts->run.verdicts[s];
+            out.cancelled[k] = scouts->run.cancelled[s];
+        } else {
+            out.verdicts[k] = otherVerdicts[next];
+            out.cancelled[k] = otherCancelled[next];
+            ++next;
+        }
     }
     return out;
 }

@@ -116,7 +116,7 @@ class SessionTest : public QObject {
             writeFileAtomically(p.toStdString(), text);
             return p;
         };
-        Session good{awkwardScenario(), {}, {}, {}};
+        Session good{awkwardScenario(), {}, {}, {}, {}};
         nlohmann::json future = sessionToJson(good);
         future["schema"] = 99;
         nlohmann::json unknown = sessionToJson(good);
@@ -179,7 +179,7 @@ class SessionTest : public QObject {
     void discardedRecoveryIsGone() {
         QTemporaryDir dir;
         Autosave first(dir.path());
-        first.begin([] { return sessionToText(Session{awkwardScenario(), {}, {}, {}}); }, 3600000);
+        first.begin([] { return sessionToText(Session{awkwardScenario(), {}, {}, {}, {}}); }, 3600000);
         QVERIFY(first.saveNow());
         // No endCleanly(): the process "died".
         Autosave second(dir.path());

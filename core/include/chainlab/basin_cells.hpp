@@ -20,10 +20,24 @@ struct BasinCellVerdicts {
     std::vector<char> cancelled;         // 1 where the cell's run was cancelled
 };
 
-// The cells' runs (the definition must be valid), on the batch engine as runBasinMap runs them.
+// The scout cells of a map and what they reached: the references of the recognition by
+// recurrence (AttractorSettings). The same for the whole map however its cells are shared, so
+// a process that runs several parts of one map computes them once.
+struct BasinScouts {
+    bool used = false;               // recurrence on (radius > 0, stride ≥ 2)
+    std::vector<std::size_t> cells;  // ascending
+    BasinCellVerdicts run;           // one per scout
+    std::vector<KnownAttractor> known;
+};
+BasinScouts runBasinScouts(const BasinMapDefinition& definition, const BasinOptions& options = {});
+
+// The cells' runs (the definition must be valid), on the batch engine as runBasinMap runs them:
+// the map's scouts first (unless given: runBasinScouts of the same definition), then the other
+// cells asked for, recognised by recurrence on the scouts' orbits.
 BasinCellVerdicts runBasinCells(const BasinMapDefinition& definition,
                                 const std::vector<std::size_t>& cells,
-                                const BasinOptions& options = {});
+                                const BasinOptions& options = {},
+                                const BasinScouts* scouts = nullptr);
 
 // The map from every cell's verdict, in cell order (cancelled: 1 for a cell not run).
 BasinMap basinMapFromVerdicts(const BasinMapDefinition& definition,
