@@ -247,6 +247,12 @@ json multistabilityToJson(const MultistabilityMap& map) {
     json j;
     j["schema"] = 1;
     j["kind"] = "chainlab-multistability";
+    // The basin map's own settings (its scouts, recurrence and orbits) do not apply here.
+    json settings = attractorSettingsToJson(d.settings);
+    for (const char* key : {"shoot_orbits", "recurrence_radius", "recurrence_periods",
+                            "linearity_tolerance", "scout_stride"}) {
+        settings.erase(key);
+    }
     j["definition"] = {{"scenario", scenarioToJson(d.base)},
                        {"x", {{"parameter", d.x.parameter}, {"values", d.x.values}}},
                        {"y", {{"parameter", d.y.parameter}, {"values", d.y.values}}},
@@ -254,7 +260,7 @@ json multistabilityToJson(const MultistabilityMap& map) {
                        {"seed", d.seed},
                        {"box_x", d.boxX},
                        {"box_v", d.boxV},
-                       {"settings", attractorSettingsToJson(d.settings)}};
+                       {"settings", settings}};
     j["starts"] = starts;
     j["cells"] = cells;
     j["max_attractors"] = map.maxAttractors();

@@ -5,9 +5,11 @@
 // amplitudes per oscillator, period, cell count, fraction; the not-settled and diverged classes
 // included) and the basin boundary (the cells with a 4-neighbour of another id).
 //
-// The cells are one batch (batch.hpp: both cores, SIMD lanes for short chains without
-// friction), each stopping as soon as its attractor is identified; the attractors are matched in
-// cell order afterwards, so the map does not depend on the thread count. A failing cell is
+// The cells run on the batch engine (batch.hpp: both cores, SIMD lanes for short chains without
+// friction), each stopping as soon as its attractor is identified: first the scout cells, then
+// the others, which may also be recognised by recurrence on the scouts' orbits (attractor.hpp,
+// basin_cells.hpp); the attractors are matched in cell order afterwards, so the map does not
+// depend on the thread count. A failing cell is
 // diverged, never a stop of the rest; cancel leaves the cells not run as kCancelledId.
 #pragma once
 
