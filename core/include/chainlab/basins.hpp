@@ -5,9 +5,11 @@
 // amplitudes per oscillator, period, cell count, fraction; the not-settled and diverged classes
 // included) and the basin boundary (the cells with a 4-neighbour of another id).
 //
-// The cells are one batch (batch.hpp: both cores, SIMD lanes for short chains without
-// friction), each stopping as soon as its attractor is identified; the attractors are matched in
-// cell order afterwards, so the map does not depend on the thread count. A failing cell is
+// The cells run on the batch engine (batch.hpp: both cores, SIMD lanes for short chains without
+// friction), each stopping as soon as its attractor is identified: first the scout cells, then
+// the others, which may also be recognised by recurrence on the scouts' orbits (attractor.hpp,
+// basin_cells.hpp); the attractors are matched in cell order afterwards, so the map does not
+// depend on the thread count. A failing cell is
 // diverged, never a stop of the rest; cancel leaves the cells not run as kCancelledId.
 #pragma once
 
@@ -76,8 +78,11 @@ std::string basinCsv(const BasinMap& map);
 // {"schema": 1, "kind": "chainlab-basins", "definition": {"scenario", "x", "y", "settings"},
 // "attractors": [{"id", "label", "kind", "period", "amplitude", "harmonic_amplitude", "cells",
 // "fraction", "section", "amplitude_scale"}], "cells": {"columns", "rows", "id"}, "cancelled",
-// "wall_time_s", "threads"}.
+// "wall_time_s", "threads"}; "cells" also has "settled_at" per cell.
 nlohmann::json basinMapToJson(const BasinMap& map);
+// The map back from basinMapToJson's document (a saved session, a CLI --json file); problems
+// name the part ("definition.x", "attractors[2]", "cells.id").
+Parsed<BasinMap> basinMapFromJson(const nlohmann::json& json);
 nlohmann::json attractorSettingsToJson(const AttractorSettings& settings);
 nlohmann::json attractorToJson(const Attractor& attractor, std::size_t n);
 
