@@ -4,6 +4,7 @@
 // where trace J = −Σ_i (γ_{i,i-1} + γ_{i,i+1} + (2μη/π)/(1 + (ηV_i)²)) varies along the orbit.
 #pragma once
 
+#include <algorithm>
 #include <cmath>
 #include <cstddef>
 #include <vector>
@@ -20,15 +21,19 @@ class TangentSystem {
 
     std::size_t size() const { return dynamics_->stateSize() * (1 + vectors_) + 1; }
 
-    // Any contiguous state (std::vector, ublas::vector).
+    // Any contiguous state (std::vector, ublas::vector). The tangent vectors share J(y, τ):
+    // its state-dependent entries (the links' stiffnesses, the friction slopes) are formed once
+    // per evaluation, then applied to each vector (the arithmetic of tangentProduct's, in the
+    // same order, so the two agree to the last bit).
     template <class State>
     void operator()(const State& y, State& dydt, double tau) const {
         const double* in = &y[0];
         double* out = &dydt[0];
         const std::size_t m = dynamics_->stateSize();
         dynamics_->rhs(in, out, tau);
-        for (std::size_t k = 1; k <= vectors_; ++k) {
-            tangentProduct(*dynamics_, in, tau, in + k * m, out + k * m);
+        if (vectors_ > 0) {
+            linearise(in, tau);
+            for (std::size_t k = 1; k <= vectors_; ++k) applyJacobian(in + k * m, out + k * m);
         }
         out[m * (1 + vectors_)] = trace(in + m / 2);
     }
@@ -100,6 +105,54 @@ class TangentSystem {
     }
 
   private:
+    // J's acceleration rows at (y, τ): −kl (δX_i − δX_{i−1}) + kr (δX_{i+1} − δX_i) and the
+    // links' damping, less the friction slope times δV_i.
+    void linearise(const double* y, double tau) const {
+        const Chain& c = dynamics_->chain();
+        const Friction& friction = dynamics_->friction();
+        const std::size_t n = c.size();
+        const double* X = y;
+        const double* V = y + n;
+        kl_.resize(n);
+        kr_.resize(n);
+        slope_.assign(n, 0.0);
+        double xPrev = dynamics_->exciterPosition(tau);
+        for (std::size_t i = 0; i < n; ++i) {
+            const bool last = i + 1 == n;
+            const double dl = X[i] - xPrev;
+            const double dr = last ? 0.0 : X[i + 1] - X[i];
+            kl_[i] = c.alphaLeft[i] + 3.0 * c.betaLeft[i] * dl * dl;
+            kr_[i] = c.alphaRight[i] + 3.0 * c.betaRight[i] * dr * dr;
+            if (friction.enabled) {
+                const double ev = friction.eta * V[i];
+                slope_[i] = (2.0 * friction.mu / M_PI) * friction.eta / (1.0 + ev * ev);
+            }
+            xPrev = X[i];
+        }
+    }
+
+    // out = J δ with the coefficients of the last linearise: [δV; acceleration rows].
+    void applyJacobian(const double* dy, double* out) const {
+        const Chain& c = dynamics_->chain();
+        const bool friction = dynamics_->friction().enabled;
+        const std::size_t n = c.size();
+        const double* dX = dy;
+        const double* dV = dy + n;
+        std::copy(dV, dV + n, out);
+        double* dA = out + n;
+        double dxPrev = 0.0, dvPrev = 0.0;  // the exciter is prescribed
+        for (std::size_t i = 0; i < n; ++i) {
+            const bool last = i + 1 == n;
+            const double dxNext = last ? dX[i] : dX[i + 1];
+            const double dvNext = last ? dV[i] : dV[i + 1];
+            dA[i] = -kl_[i] * (dX[i] - dxPrev) + kr_[i] * (dxNext - dX[i]) -
+                    c.gammaLeft[i] * (dV[i] - dvPrev) + c.gammaRight[i] * (dvNext - dV[i]);
+            if (friction) dA[i] -= slope_[i] * dV[i];
+            dxPrev = dX[i];
+            dvPrev = dV[i];
+        }
+    }
+
     // ∂/∂V of (2μ/π) arctan(ηV), and its derivative.
     static double frictionSlope(const Friction& f, double v) {
         const double ev = f.eta * v;
@@ -114,6 +167,7 @@ class TangentSystem {
     const ChainDynamics* dynamics_;
     std::size_t vectors_;
     mutable std::vector<double> dense_, dfdt_;
+    mutable std::vector<double> kl_, kr_, slope_;  // linearise's, per evaluation
 };
 
 }  // namespace chainlab::detail

@@ -336,6 +336,31 @@ TEST(TangentSystem, JacobianEqualsFiniteDifferencesOfTheRightHandSide) {
     }
 }
 
+TEST(TangentSystem, TangentVectorsAreTangentProductsToTheLastBit) {
+    // The system forms J's coefficients once per evaluation for all its vectors; each vector's
+    // derivative is still tangentProduct's, bit for bit, with and without friction.
+    std::mt19937 rng(17);
+    std::uniform_real_distribution<double> u(-1.0, 1.0);
+    Chain c = uniformChain(5, 1.1, 0.6, 0.04);
+    c.betaLeft[2] = 0.3;
+    c.gammaRight[3] = 0.07;
+    for (const bool friction : {false, true}) {
+        const ChainDynamics d(c, Excitation{0.7, 1.3, 0.2}, Friction{friction, 0.05, 3.0});
+        const std::size_t m = d.stateSize(), vectors = 4;
+        const detail::TangentSystem system(d, vectors);
+        std::vector<double> y(system.size()), dydt(system.size()), single(m);
+        for (double& v : y) v = u(rng);
+        const double tau = 2.3;
+        system(y, dydt, tau);
+        for (std::size_t k = 1; k <= vectors; ++k) {
+            tangentProduct(d, y.data(), tau, y.data() + k * m, single.data());
+            for (std::size_t r = 0; r < m; ++r) {
+                EXPECT_EQ(dydt[k * m + r], single[r]) << "vector " << k << " row " << r;
+            }
+        }
+    }
+}
+
 TEST(TangentRosenbrock4, IsFourthOrderOnTheWholeSystem) {
     // One step's error against a tight dopri5 reference, at h and h/2: O(h⁵) (ratio 32; 41
     // here) with the exact Jacobian. An end-to-end run cannot see a wrong block (the step
