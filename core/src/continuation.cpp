@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <memory>
 #include <optional>
 #include <utility>
 
@@ -79,43 +80,55 @@ bool isReal(const std::complex<double>& z) {
     return z.imag() == 0.0;
 }
 
-// Signs of the spectral test functions, from the spectrum (real eigenvalues of a real matrix
-// come out with an imaginary part of exactly zero; complex ones in conjugate pairs, each pair
-// counted once by its member with Im > 0). Conjugate factors multiply to positive numbers.
-int hopfSign(const VectorXcd& lambda) {
+// A test function's sign and, for locating its zero, the factor of the product nearest zero:
+// sign · smallest is continuous where that factor changes sign.
+struct Signed {
     int sign = 1;
+    double smallest = std::numeric_limits<double>::infinity();
+    void times(double factor) {
+        sign *= signOf(factor);
+        smallest = std::min(smallest, std::fabs(factor));
+    }
+    double value() const { return sign * smallest; }
+};
+
+// The spectral test functions, from the spectrum (real eigenvalues of a real matrix come out
+// with an imaginary part of exactly zero; complex ones in conjugate pairs, each pair counted
+// once by its member with Im > 0). Conjugate factors multiply to positive numbers.
+Signed hopfSign(const VectorXcd& lambda) {
+    Signed s;
     for (Eigen::Index i = 0; i < lambda.size(); ++i) {
         if (isReal(lambda[i])) {
             for (Eigen::Index j = i + 1; j < lambda.size(); ++j) {
-                if (isReal(lambda[j])) sign *= signOf(lambda[i].real() + lambda[j].real());
+                if (isReal(lambda[j])) s.times(lambda[i].real() + lambda[j].real());
             }
         } else if (lambda[i].imag() > 0.0) {
-            sign *= signOf(lambda[i].real());
+            s.times(lambda[i].real());
         }
     }
-    return sign;
+    return s;
 }
 
-int periodDoublingSign(const VectorXcd& mu) {
-    int sign = 1;
+Signed periodDoublingSign(const VectorXcd& mu) {
+    Signed s;
     for (Eigen::Index i = 0; i < mu.size(); ++i) {
-        if (isReal(mu[i])) sign *= signOf(mu[i].real() + 1.0);
+        if (isReal(mu[i])) s.times(mu[i].real() + 1.0);
     }
-    return sign;
+    return s;
 }
 
-int neimarkSackerSign(const VectorXcd& mu) {
-    int sign = 1;
+Signed neimarkSackerSign(const VectorXcd& mu) {
+    Signed s;
     for (Eigen::Index i = 0; i < mu.size(); ++i) {
         if (isReal(mu[i])) {
             for (Eigen::Index j = i + 1; j < mu.size(); ++j) {
-                if (isReal(mu[j])) sign *= signOf(mu[i].real() * mu[j].real() - 1.0);
+                if (isReal(mu[j])) s.times(mu[i].real() * mu[j].real() - 1.0);
             }
         } else if (mu[i].imag() > 0.0) {
-            sign *= signOf(std::norm(mu[i]) - 1.0);
+            s.times(std::norm(mu[i]) - 1.0);
         }
     }
-    return sign;
+    return s;
 }
 
 // Whether the zero of a located spectral test function is a complex pair on the critical set
@@ -146,9 +159,9 @@ bool criticalPairIsComplex(const VectorXcd& s, SpectrumKind kind, double& freque
 
 // What changes sign between neighbouring points.
 struct Signature {
-    int tangentP = 1;  // sign of the tangent's p-component
-    int bordered = 1;  // sign of det [F_u F_p; t^T]
-    int hopf = 1, periodDoubling = 1, neimarkSacker = 1;
+    double tangentP = 1.0;  // the tangent's p-component
+    int bordered = 1;       // sign of det [F_u F_p; t^T]
+    Signed hopf, periodDoubling, neimarkSacker;
     std::vector<double> tests;
 };
 
@@ -156,6 +169,10 @@ struct Node {
     VectorXd x;  // [u; p]
     ContinuationPoint point;
     Signature signature;
+    MatrixXd Fu;  // at x, for chord steps from the node
+    VectorXd Fp;
+    // [F_u F_p; t^T] factorised, made by the first chord step from the node.
+    mutable std::shared_ptr<const Eigen::PartialPivLU<MatrixXd>> chord;
 };
 
 int determinantSign(const Eigen::PartialPivLU<MatrixXd>& lu) {
@@ -211,6 +228,7 @@ class Engine {
         VectorXd rhs(n_ + 1);
         for (iterations = 1; iterations <= options_.maxNewtonIterations; ++iterations) {
             ++branch_.newtonIterations;
+            ++branch_.jacobianEvaluations;
             if (!evaluate(x, F, Fu, Fp)) return false;
             A.topLeftCorner(n_, n_) = Fu;
             A.topRightCorner(n_, 1) = Fp;
@@ -223,6 +241,66 @@ class Engine {
             if (scaledNorm(dx) <= options_.newtonTolerance * std::max(1.0, scaledNorm(x))) {
                 return true;
             }
+        }
+        return false;
+    }
+
+    const Eigen::PartialPivLU<MatrixXd>& chordOf(const Node& node) const {
+        if (!node.chord) {
+            MatrixXd A(n_ + 1, n_ + 1);
+            A.topLeftCorner(n_, n_) = node.Fu;
+            A.topRightCorner(n_, 1) = node.Fp;
+            A.bottomRows(1) = node.point.tangent.transpose();
+            node.chord = std::make_shared<const Eigen::PartialPivLU<MatrixXd>>(A);
+        }
+        return *node.chord;
+    }
+
+    // Newton–chord on the bordered system from `from`'s x + s t with its matrix: F alone per
+    // iteration. Where it stalls, the matrix is evaluated once more at the iterate (the step
+    // went where F_u differs too much from `from`'s). False when it fails, stalls again or does
+    // not converge within maxChordIterations.
+    bool correctChord(const Node& from, double s, VectorXd& x, int& iterations) {
+        const VectorXd& xRef = from.x;
+        const VectorXd& tRef = from.point.tangent;
+        const Eigen::PartialPivLU<MatrixXd>* lu = &chordOf(from);
+        Eigen::PartialPivLU<MatrixXd> refreshed;
+        bool refresh = true, haveF = false;
+        x = xRef + s * tRef;
+        VectorXd u(n_), F(n_), rhs(n_ + 1);
+        double last = std::numeric_limits<double>::infinity();
+        for (iterations = 1; iterations <= options_.maxChordIterations; ++iterations) {
+            ++branch_.newtonIterations;
+            u = x.head(n_);
+            if (!haveF && (!problem_.evaluate(u, x[n_], F, nullptr, nullptr) || !allFinite(F))) {
+                return false;
+            }
+            haveF = false;
+            rhs.head(n_) = -F;
+            rhs[n_] = -(tRef.dot(x - xRef) - s);
+            const VectorXd dx = lu->solve(rhs);
+            if (!allFinite(dx)) return false;
+            x += dx;
+            const double size = scaledNorm(dx);
+            if (size <= options_.newtonTolerance * std::max(1.0, scaledNorm(x))) return true;
+            if (size > options_.chordContraction * last) {
+                if (!refresh) return false;
+                refresh = false;
+                VectorXd Fp;
+                MatrixXd Fu;
+                ++branch_.jacobianEvaluations;
+                if (!evaluate(x, F, Fu, Fp)) return false;
+                haveF = true;
+                MatrixXd A(n_ + 1, n_ + 1);
+                A.topLeftCorner(n_, n_) = Fu;
+                A.topRightCorner(n_, 1) = Fp;
+                A.bottomRows(1) = tRef.transpose();
+                refreshed.compute(A);
+                lu = &refreshed;
+                last = std::numeric_limits<double>::infinity();
+                continue;
+            }
+            last = size;
         }
         return false;
     }
@@ -250,6 +328,9 @@ class Engine {
     bool makeNode(const VectorXd& x, const MatrixXd& Fu, const VectorXd& Fp, const VectorXd& tRef,
                   int iterations, Node& node) const {
         node.x = x;
+        node.Fu = Fu;
+        node.Fp = Fp;
+        node.chord.reset();
         ContinuationPoint& point = node.point;
         point.u = x.head(n_);
         point.p = x[n_];
@@ -257,8 +338,9 @@ class Engine {
         int detSign = 1;
         if (!tangent(Fu, Fp, tRef, point.tangent, detSign)) return false;
         Signature& sig = node.signature;
-        sig.tangentP = signOf(point.tangent[n_]);
+        sig.tangentP = point.tangent[n_];
         sig.bordered = detSign;
+        sig.hopf = sig.periodDoubling = sig.neimarkSacker = Signed{};
         point.spectrum.resize(0);
         point.stable = false;
         point.unstableCount = 0;
@@ -296,10 +378,21 @@ class Engine {
 
     // The corrected node at arclength s along the step from `from`.
     bool nodeAt(const Node& from, double s, Node& node) {
-        VectorXd x, Fp;
+        VectorXd x, F, Fp;
         MatrixXd Fu;
         int iterations = 0;
-        if (!correct(from.x, from.point.tangent, s, x, Fu, Fp, iterations)) return false;
+        if (options_.chordCorrector && from.Fu.size() > 0) {
+            if (correctChord(from, s, x, iterations)) {
+                ++branch_.jacobianEvaluations;
+                return evaluate(x, F, Fu, Fp) &&
+                       makeNode(x, Fu, Fp, from.point.tangent, iterations, node);
+            }
+            const int chordIterations = iterations;
+            if (!correct(from.x, from.point.tangent, s, x, Fu, Fp, iterations)) return false;
+            iterations += chordIterations;
+        } else if (!correct(from.x, from.point.tangent, s, x, Fu, Fp, iterations)) {
+            return false;
+        }
         return makeNode(x, Fu, Fp, from.point.tangent, iterations, node);
     }
 
@@ -311,19 +404,39 @@ class Engine {
     static int component(const Signature& sig, const Change& change) {
         switch (change.type) {
             case ContinuationEventType::Fold:
-                return sig.tangentP;
+                return signOf(sig.tangentP);
             case ContinuationEventType::BranchPoint:
                 return sig.bordered;
             case ContinuationEventType::Hopf:
-                return sig.hopf;
+                return sig.hopf.sign;
             case ContinuationEventType::PeriodDoubling:
-                return sig.periodDoubling;
+                return sig.periodDoubling.sign;
             case ContinuationEventType::NeimarkSacker:
-                return sig.neimarkSacker;
+                return sig.neimarkSacker.sign;
             case ContinuationEventType::TestFunction:
                 return change.test < sig.tests.size() ? signOf(sig.tests[change.test]) : 1;
         }
         return 1;
+    }
+
+    // A continuous value with the component's sign, for regula falsi; not finite where there
+    // is none (the bordered determinant, which is bisected).
+    static double componentValue(const Signature& sig, const Change& change) {
+        switch (change.type) {
+            case ContinuationEventType::Fold:
+                return sig.tangentP;
+            case ContinuationEventType::BranchPoint:
+                return std::numeric_limits<double>::infinity();
+            case ContinuationEventType::Hopf:
+                return sig.hopf.value();
+            case ContinuationEventType::PeriodDoubling:
+                return sig.periodDoubling.value();
+            case ContinuationEventType::NeimarkSacker:
+                return sig.neimarkSacker.value();
+            case ContinuationEventType::TestFunction:
+                return change.test < sig.tests.size() ? sig.tests[change.test] : 1.0;
+        }
+        return 1.0;
     }
 
     std::vector<Change> changes(const Signature& a, const Signature& b) const {
@@ -345,18 +458,43 @@ class Engine {
         return out;
     }
 
-    // Bisection in arclength on [0, sEnd] for the sign change of one component.
-    std::optional<std::pair<double, Node>> locate(const Node& from, double sEnd,
+    // The sign change of one component on [0, sEnd] in arclength, to locateTolerance: the
+    // Illinois variant of regula falsi on the component's value (bisection where it has none
+    // or the secant leaves the bracket), each trial point corrected onto the branch. A trial
+    // within half the tolerance of an end moves to half the tolerance, so that the bracket
+    // closes once the root is found.
+    std::optional<std::pair<double, Node>> locate(const Node& from, const Node& to, double sEnd,
                                                   const Change& change) {
         const int left = component(from.signature, change);
+        const double tolerance = options_.locateTolerance;
         double lo = 0.0, hi = sEnd;
+        double fLo = componentValue(from.signature, change);
+        double fHi = componentValue(to.signature, change);
+        int lastSide = 0;
         std::optional<Node> best;
         double bestS = 0.0;
-        for (int k = 0; k < 60 && hi - lo > options_.locateTolerance; ++k) {
-            const double mid = 0.5 * (lo + hi);
+        for (int trial = 0; trial < 60 && hi - lo > tolerance; ++trial) {
+            double mid = 0.5 * (lo + hi);
+            if (std::isfinite(fLo) && std::isfinite(fHi) && fLo != fHi) {
+                const double secant = lo + fLo * (hi - lo) / (fLo - fHi);
+                if (secant > lo && secant < hi) {
+                    mid = std::clamp(secant, lo + 0.5 * tolerance, hi - 0.5 * tolerance);
+                }
+            }
             Node node;
             if (!nodeAt(from, mid, node)) break;
-            (component(node.signature, change) == left ? lo : hi) = mid;
+            const double f = componentValue(node.signature, change);
+            if (component(node.signature, change) == left) {
+                lo = mid;
+                fLo = f;
+                if (lastSide < 0) fHi *= 0.5;
+                lastSide = -1;
+            } else {
+                hi = mid;
+                fHi = f;
+                if (lastSide > 0) fLo *= 0.5;
+                lastSide = +1;
+            }
             best = std::move(node);
             bestS = mid;
         }
@@ -383,7 +521,7 @@ class Engine {
         std::vector<Located> located;
         for (const Change& change : changes(from.signature, to.signature)) {
             locatedFrequency_ = 0.0;
-            auto found = locate(from, sTo, change);
+            auto found = locate(from, to, sTo, change);
             if (!found) continue;
             ContinuationEvent event;
             event.type = change.type;
@@ -416,6 +554,7 @@ class Engine {
         const int iterations = correctAtFixedParameter(problem_, u, bound, fixed);
         if (iterations < 0) return false;
         branch_.newtonIterations += iterations;
+        branch_.jacobianEvaluations += iterations + 1;
         VectorXd x(n_ + 1), F, Fp;
         x.head(n_) = u;
         x[n_] = bound;
@@ -434,6 +573,7 @@ class Engine {
             return;
         }
         branch_.newtonIterations += startIterations;
+        branch_.jacobianEvaluations += startIterations + 1;
         VectorXd x(n_ + 1), F, Fp;
         x.head(n_) = u;
         x[n_] = p0;
@@ -503,15 +643,33 @@ class Engine {
                 branch_.message = "reached the end of the parameter interval";
                 return;
             }
-            if (next.point.newtonIterations <= o.fastIterations) {
-                const double scale = next.x.lpNorm<Eigen::Infinity>();
-                h = std::min(h * o.stepGrowth, std::max(o.maxStep, o.maxStepRelative * scale));
+            const int fast = o.chordCorrector ? o.fastChordIterations : o.fastIterations;
+            const double largest =
+                std::max(o.maxStep, o.maxStepRelative * next.x.lpNorm<Eigen::Infinity>());
+            if (next.point.newtonIterations <= fast) h = std::min(h * o.stepGrowth, largest);
+            if (o.spectralStepControl > 0.0) {
+                h = std::min(h, spectralStep(current.signature, next.signature, sNext,
+                                             o.spectralStepFloor * largest));
             }
             current = std::move(next);
         }
     }
 
   private:
+    // The step spectralStepControl allows after a step of length s from a to b.
+    double spectralStep(const Signature& a, const Signature& b, double s, double floor) const {
+        double step = std::numeric_limits<double>::infinity();
+        if (!(s > 0.0)) return step;
+        for (const auto member : {&Signature::hopf, &Signature::periodDoubling,
+                                  &Signature::neimarkSacker}) {
+            const double before = (a.*member).value(), after = (b.*member).value();
+            if (!std::isfinite(before) || !std::isfinite(after) || before == after) continue;
+            const double rate = std::fabs(after - before) / s;
+            step = std::min(step, options_.spectralStepControl * std::fabs(after) / rate);
+        }
+        return std::max(step, std::max(floor, options_.minStep));
+    }
+
     const ContinuationProblem& problem_;
     const ContinuationOptions& options_;
     ContinuationBranch& branch_;

@@ -83,6 +83,8 @@ ContinuationOptions OrbitContinuationSettings::defaultContinuationOptions() {
     o.newtonTolerance = 1e-8;
     o.locateTolerance = 1e-6;
     o.stabilityTolerance = 1e-7;
+    // F alone is the state's flow; F_u needs the 2n variational columns besides.
+    o.chordCorrector = true;
     return o;
 }
 

@@ -44,6 +44,9 @@ void BM_OrbitContinuationN10(benchmark::State& state) {
     state.counters["points"] = static_cast<double>(r.points.size());
     state.counters["newton_per_point"] = r.newtonIterationsPerPoint();
     state.counters["newton_total"] = static_cast<double>(r.branch.newtonIterations);
+    // Variational solves (F_u with the monodromy), all of them: the dominant cost.
+    state.counters["jacobians_total"] = static_cast<double>(r.branch.jacobianEvaluations);
+    state.counters["rejected"] = static_cast<double>(r.branch.rejectedSteps);
     state.counters["last_Omega"] = r.points.empty() ? NAN : r.points.back().parameter;
     state.counters["reached_end"] = r.branch.status == ContinuationStatus::ReachedEnd ? 1 : 0;
     state.counters["events"] = static_cast<double>(r.branch.events.size());

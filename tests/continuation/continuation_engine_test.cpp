@@ -43,8 +43,11 @@ ContinuationProblem cubicProblem(bool analyticFp) {
 }
 
 TEST(ContinuationEngine, CubicFoldsAtPlusMinusTwoOverThreeRootThree) {
-    for (bool analyticFp : {true, false}) {
+    // With full Newton and with the chord corrector, with F_p analytic and by differences.
+    for (int variant = 0; variant < 4; ++variant) {
+        const bool analyticFp = variant % 2 == 0;
         ContinuationOptions options;
+        options.chordCorrector = variant >= 2;
         options.parameterMin = -1.0;
         options.parameterMax = 1.0;
         options.initialStep = 0.05;
@@ -74,7 +77,11 @@ TEST(ContinuationEngine, CubicFoldsAtPlusMinusTwoOverThreeRootThree) {
         }
         EXPECT_EQ(branch.points[folds[0]->index].event, "fold");
         EXPECT_GT(branch.newtonIterationsPerPoint(), 0.9);
-        EXPECT_LT(branch.newtonIterationsPerPoint(), 5.0);
+        // The chord converges linearly: more iterations, each F alone, one F_u per point.
+        EXPECT_LT(branch.newtonIterationsPerPoint(), options.chordCorrector ? 10.0 : 5.0);
+        if (options.chordCorrector) {
+            EXPECT_LT(branch.jacobianEvaluations, 2 * static_cast<long>(branch.points.size()));
+        }
     }
 }
 

@@ -17,9 +17,9 @@
 namespace chainlab {
 namespace {
 
-OrbitContinuationResult duffingBranch(const HarmonicBalanceDuffing& hb) {
+OrbitContinuationResult duffingBranch(const HarmonicBalanceDuffing& hb,
+                                      OrbitContinuationSettings settings = {}) {
     const Scenario s = oneOscillatorScenario(hb.alpha, hb.beta, hb.gamma, hb.a0, 1.0);
-    OrbitContinuationSettings settings;
     settings.parameter = "Omega";
     settings.from = 1.0;
     settings.to = 1.25;
@@ -62,7 +62,10 @@ TEST(OrbitContinuation, DuffingFoldsAreTheHarmonicBalanceFolds) {
         }
     }
     EXPECT_EQ(events, 2u);
-    EXPECT_LT(r.newtonIterationsPerPoint(), 4.0);
+    // The chord corrector: a few evaluations of the period map per point, and the variational
+    // equations about once per point (location and the end included).
+    EXPECT_LT(r.newtonIterationsPerPoint(), 8.0);
+    EXPECT_LT(r.branch.jacobianEvaluations, 3 * static_cast<long>(r.points.size()) / 2);
     // The JSON lists both folds with their parameter.
     const nlohmann::json j =
         orbitContinuationToJson(oneOscillatorScenario(hb.alpha, hb.beta, hb.gamma, hb.a0, 1.0), r);
@@ -70,6 +73,27 @@ TEST(OrbitContinuation, DuffingFoldsAreTheHarmonicBalanceFolds) {
     EXPECT_EQ(j["events"][0]["type"], "fold");
     EXPECT_EQ(j["events"][0]["parameter"].get<double>(), r.branch.events[0].parameter);
     EXPECT_EQ(j["branches"][0]["points"].size(), r.points.size());
+}
+
+TEST(OrbitContinuation, ChordCorrectorFindsTheFoldsOfFullNewton) {
+    // The default corrector keeps the last point's Jacobian (F alone per iteration); the
+    // reference evaluates the monodromy at every iterate. Both converge to the same branch
+    // (to the corrector's 1e-8) and locate its folds to 1e-6 in arclength, where p is
+    // stationary: the folds' parameters agree far below the 2 % of harmonic balance.
+    const HarmonicBalanceDuffing hb;
+    const OrbitContinuationResult chord = duffingBranch(hb);
+    OrbitContinuationSettings newton;
+    newton.continuation.chordCorrector = false;
+    const OrbitContinuationResult reference = duffingBranch(hb, newton);
+    ASSERT_TRUE(chord.ok) << chord.message;
+    ASSERT_TRUE(reference.ok) << reference.message;
+    const std::vector<double> a = foldsOf(chord), b = foldsOf(reference);
+    ASSERT_EQ(a.size(), 2u);
+    ASSERT_EQ(b.size(), 2u);
+    EXPECT_NEAR(a[0], b[0], 1e-7);
+    EXPECT_NEAR(a[1], b[1], 1e-7);
+    // One variational solve per point besides the few of the start, the end and the location.
+    EXPECT_LT(chord.branch.jacobianEvaluations, reference.branch.jacobianEvaluations);
 }
 
 double cellAmplitude(const BifurcationCell& cell) {

@@ -110,6 +110,7 @@ struct ContinuationBranch {
     ContinuationStatus status = ContinuationStatus::ReachedEnd;
     std::string message;
     long newtonIterations = 0;      // every corrector iteration, rejected steps and location too
+    long jacobianEvaluations = 0;   // evaluations of F_u (with F_p), all of them too
     std::size_t regularPoints = 0;  // points that are neither located events nor the end point
     std::size_t rejectedSteps = 0;
 
@@ -133,7 +134,27 @@ struct ContinuationOptions {
     double stepGrowth = 1.5;  // after a corrector that took ≤ fastIterations
     int fastIterations = 3;
     int maxNewtonIterations = 8;
+    // Newton–chord corrector: the iterations keep the bordered matrix [F_u F_p; t^T] of the
+    // point the step starts from (factorised once for all the steps from it) and evaluate F
+    // alone; F_u and F_p are evaluated once, at the converged point, for its tangent and
+    // spectrum. For problems whose F_u costs many evaluations of F (periodic orbits: the
+    // variational equations). A chord that stalls (a step not below chordContraction times the
+    // last) is retried with full Newton before the step is shortened.
+    bool chordCorrector = false;
+    int maxChordIterations = 12;
+    double chordContraction = 0.5;
+    // Step growth after a chord corrector that took ≤ fastChordIterations (linear convergence
+    // takes more iterations than Newton for the same predictor error).
+    int fastChordIterations = 5;
     double newtonTolerance = 1e-10;  // on |Δx|_∞ relative to max(1, |x|_∞), and on |F|_∞
+    // > 0: steps shrink towards a spectral event: the next step is at most this fraction of
+    // the arclength in which the hopf, period_doubling or neimark_sacker factor nearest zero
+    // would reach zero at its rate over the last step, but not below spectralStepFloor times
+    // the largest step. A zero is then approached in shortening steps, so that two close
+    // together (a complex pair out through the unit circle and back) are not stepped over, and
+    // the steps far from any can be long (maxStepRelative).
+    double spectralStepControl = 0.0;
+    double spectralStepFloor = 1.0 / 16.0;
     // A step whose tangent turns by more than this (radians) is retried shorter: it may have
     // jumped to another branch.
     double maxTangentAngle = 0.5;

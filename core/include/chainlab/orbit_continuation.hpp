@@ -5,7 +5,9 @@
 // [x_0, ..., x_{M−1}] (x_0 the orbit's state at τ = 0 mod L), F(u, p) = the matching conditions
 // Φ_j(x_j; p) − x_{j+1 mod M} (F = P(x; p) − x for single shooting), F_u = their block-cyclic
 // Jacobian from the variational equations (M_P − I for M = 1), F_p by central differences of
-// F (the period L = kT = 2πk/Ω follows Ω). The spectrum of a point is its Floquet multipliers,
+// F (the period L = kT = 2πk/Ω follows Ω). The corrector is Newton–chord (continuation.hpp):
+// its iterations integrate the state alone, the variational equations run once per point. The
+// spectrum of a point is its Floquet multipliers,
 // the eigenvalues of G_{M−1}···G_0: stable when every |μ| < 1; the engine reports fold (a real
 // μ through +1, where the branch turns back in p), period_doubling (a real μ through −1) and
 // neimark_sacker (a complex pair through |μ| = 1) with the located parameter.
