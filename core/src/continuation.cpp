@@ -256,10 +256,10 @@ class Engine {
         return *node.chord;
     }
 
-    // Newton–chord on the bordered system from `from`'s x + s t with its matrix: F alone per
-    // iteration. Where it stalls, the matrix is evaluated once more at the iterate (the step
-    // went where F_u differs too much from `from`'s). False when it fails, stalls again or does
-    // not converge within maxChordIterations.
+    // Newton–chord on the bordered system from `from`'s x + s t with its matrix, with Broyden's
+    // updates when asked: F alone per iteration. Where it stalls, the matrix is evaluated once more
+    // at the iterate (the step went where F_u differs too much from `from`'s). False when it fails,
+    // stalls again or does not converge within maxChordIterations.
     bool correctChord(const Node& from, double s, VectorXd& x, int& iterations) {
         const VectorXd& xRef = from.x;
         const VectorXd& tRef = from.point.tangent;
@@ -268,6 +268,7 @@ class Engine {
         bool refresh = true, haveF = false;
         x = xRef + s * tRef;
         VectorXd u(n_), F(n_), rhs(n_ + 1);
+        std::vector<VectorXd> steps;  // since B_0 was factorised
         double last = std::numeric_limits<double>::infinity();
         for (iterations = 1; iterations <= options_.maxChordIterations; ++iterations) {
             ++branch_.newtonIterations;
@@ -278,14 +279,25 @@ class Engine {
             haveF = false;
             rhs.head(n_) = -F;
             rhs[n_] = -(tRef.dot(x - xRef) - s);
-            const VectorXd dx = lu->solve(rhs);
+            VectorXd dx = lu->solve(rhs);
+            if (options_.broydenUpdates && !steps.empty()) {
+                // Broyden's update B_{k+1} = B_k + G_{k+1} s_k^T / |s_k|² applied through the
+                // earlier steps (Kelley's form, Sherman–Morrison): only B_0 is factorised.
+                for (std::size_t j = 0; j + 1 < steps.size(); ++j) {
+                    dx += steps[j + 1] * (steps[j].dot(dx) / steps[j].squaredNorm());
+                }
+                const VectorXd& sn = steps.back();
+                dx /= 1.0 - sn.dot(dx) / sn.squaredNorm();
+            }
             if (!allFinite(dx)) return false;
+            steps.push_back(dx);
             x += dx;
             const double size = scaledNorm(dx);
             if (size <= options_.newtonTolerance * std::max(1.0, scaledNorm(x))) return true;
             if (size > options_.chordContraction * last) {
                 if (!refresh) return false;
                 refresh = false;
+                steps.clear();
                 VectorXd Fp;
                 MatrixXd Fu;
                 ++branch_.jacobianEvaluations;
@@ -648,26 +660,40 @@ class Engine {
                 std::max(o.maxStep, o.maxStepRelative * next.x.lpNorm<Eigen::Infinity>());
             if (next.point.newtonIterations <= fast) h = std::min(h * o.stepGrowth, largest);
             if (o.spectralStepControl > 0.0) {
-                h = std::min(h, spectralStep(current.signature, next.signature, sNext,
-                                             o.spectralStepFloor * largest));
+                h = std::min(h, spectralStep(current, next, sNext, o.spectralStepFloor * largest));
             }
             current = std::move(next);
         }
     }
 
   private:
-    // The step spectralStepControl allows after a step of length s from a to b.
-    double spectralStep(const Signature& a, const Signature& b, double s, double floor) const {
+    // The step spectralStepControl allows after a step of length s from a to b. The spectrum's
+    // distances to the critical set (|μ| − 1 or Re λ), sorted, are continuous along the branch
+    // (order statistics of continuous functions), so each is compared with itself one point
+    // back, without matching eigenvalues between points.
+    double spectralStep(const Node& a, const Node& b, double s, double floor) const {
         double step = std::numeric_limits<double>::infinity();
-        if (!(s > 0.0)) return step;
-        for (const auto member : {&Signature::hopf, &Signature::periodDoubling,
-                                  &Signature::neimarkSacker}) {
-            const double before = (a.*member).value(), after = (b.*member).value();
-            if (!std::isfinite(before) || !std::isfinite(after) || before == after) continue;
-            const double rate = std::fabs(after - before) / s;
-            step = std::min(step, options_.spectralStepControl * std::fabs(after) / rate);
+        const std::vector<double> before = criticalDistances(a.point.spectrum);
+        const std::vector<double> after = criticalDistances(b.point.spectrum);
+        if (!(s > 0.0) || before.size() != after.size()) return step;
+        for (std::size_t k = 0; k < after.size(); ++k) {
+            const double rate = std::fabs(after[k] - before[k]) / s;
+            if (rate > 0.0) {
+                step = std::min(step, options_.spectralStepControl * std::fabs(after[k]) / rate);
+            }
         }
         return std::max(step, std::max(floor, options_.minStep));
+    }
+
+    std::vector<double> criticalDistances(const VectorXcd& spectrum) const {
+        std::vector<double> d(static_cast<std::size_t>(spectrum.size()));
+        for (Eigen::Index k = 0; k < spectrum.size(); ++k) {
+            d[static_cast<std::size_t>(k)] = problem_.spectrumKind == SpectrumKind::Multipliers
+                                                 ? std::abs(spectrum[k]) - 1.0
+                                                 : spectrum[k].real();
+        }
+        std::sort(d.begin(), d.end());
+        return d;
     }
 
     const ContinuationProblem& problem_;

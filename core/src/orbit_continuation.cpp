@@ -75,8 +75,11 @@ ContinuationOptions OrbitContinuationSettings::defaultContinuationOptions() {
     o.initialStep = 0.01;
     o.maxStep = 0.05;
     // On the large branches of a resonance bent over by the cubic links (amplitudes of tens):
-    // steps of 2 % of |u|∞, as the slow flow's continuation takes.
-    o.maxStepRelative = 0.02;
+    // steps up to 20 % of |u|∞ where no multiplier nears the unit circle, down to 2 % (the
+    // slow flow's) where one does, so that close pairs of Neimark–Sacker points are resolved.
+    o.maxStepRelative = 0.2;
+    o.spectralStepControl = 0.5;
+    o.spectralStepFloor = 0.1;
     o.minStep = 1e-6;
     // Above the period map's integration error (rtol 1e-11 over a period, amplified near a
     // fold by the conditioning of M − I).
@@ -85,6 +88,7 @@ ContinuationOptions OrbitContinuationSettings::defaultContinuationOptions() {
     o.stabilityTolerance = 1e-7;
     // F alone is the state's flow; F_u needs the 2n variational columns besides.
     o.chordCorrector = true;
+    o.broydenUpdates = true;
     return o;
 }
 

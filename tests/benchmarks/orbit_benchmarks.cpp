@@ -1,7 +1,8 @@
 // Google Benchmark of orbit continuation (core orbit_continuation.hpp): the basic data set with
 // n = 10 continued in Ω by shooting, from the linear steady state at the low end (nearly exact
 // there: the response is small and Newton needs one or two steps). The tangent columns run in
-// two blocks, one per core. Counters: points, Newton iterations per point, the last Ω reached
+// two blocks, one per core. Counters: points, Newton iterations per point (the chord's, each a
+// period map of the state alone), the variational solves, the last Ω reached
 // and whether the branch reached the end of the interval (the first resonance's hardening
 // branch bends to Ω ≈ 0.29 at amplitude ~50 before it returns, with Neimark–Sacker points,
 // and the next modes' resonances do the same: most of the points are there).
@@ -51,7 +52,7 @@ void BM_OrbitContinuationN10(benchmark::State& state) {
     state.counters["reached_end"] = r.branch.status == ContinuationStatus::ReachedEnd ? 1 : 0;
     state.counters["events"] = static_cast<double>(r.branch.events.size());
 }
-// Ω ∈ [1.5, 3]: above the first resonances; then the whole range [0.1, 3] (~3800 points).
+// Ω ∈ [1.5, 3]: above the first resonances; then the whole range [0.1, 3] (~1200 points).
 // On a machine shared with other jobs run it with OMP_WAIT_POLICY=passive: threads that spin
 // at the blocks' barrier then do not take the cores from the thread with the work.
 BENCHMARK(BM_OrbitContinuationN10)

@@ -63,9 +63,9 @@ TEST(OrbitContinuation, DuffingFoldsAreTheHarmonicBalanceFolds) {
     }
     EXPECT_EQ(events, 2u);
     // The chord corrector: a few evaluations of the period map per point, and the variational
-    // equations about once per point (location and the end included).
+    // equations once per point besides the start, the end and the folds' location.
     EXPECT_LT(r.newtonIterationsPerPoint(), 8.0);
-    EXPECT_LT(r.branch.jacobianEvaluations, 3 * static_cast<long>(r.points.size()) / 2);
+    EXPECT_LT(r.branch.jacobianEvaluations, 2 * static_cast<long>(r.points.size()));
     // The JSON lists both folds with their parameter.
     const nlohmann::json j =
         orbitContinuationToJson(oneOscillatorScenario(hb.alpha, hb.beta, hb.gamma, hb.a0, 1.0), r);
@@ -75,25 +75,29 @@ TEST(OrbitContinuation, DuffingFoldsAreTheHarmonicBalanceFolds) {
     EXPECT_EQ(j["branches"][0]["points"].size(), r.points.size());
 }
 
-TEST(OrbitContinuation, ChordCorrectorFindsTheFoldsOfFullNewton) {
-    // The default corrector keeps the last point's Jacobian (F alone per iteration); the
-    // reference evaluates the monodromy at every iterate. Both converge to the same branch
-    // (to the corrector's 1e-8) and locate its folds to 1e-6 in arclength, where p is
+TEST(OrbitContinuation, FastSettingsFindTheFoldsOfFullNewtonWithShortSteps) {
+    // The defaults keep the last point's Jacobian with Broyden's updates (F alone per
+    // iteration) and take long steps away from the unit circle; the reference evaluates the
+    // monodromy at every iterate with steps of at most 2 % of |u|∞. Both converge to the same
+    // branch (to the corrector's 1e-8) and locate its folds to 1e-6 in arclength, where p is
     // stationary: the folds' parameters agree far below the 2 % of harmonic balance.
     const HarmonicBalanceDuffing hb;
-    const OrbitContinuationResult chord = duffingBranch(hb);
-    OrbitContinuationSettings newton;
-    newton.continuation.chordCorrector = false;
-    const OrbitContinuationResult reference = duffingBranch(hb, newton);
-    ASSERT_TRUE(chord.ok) << chord.message;
-    ASSERT_TRUE(reference.ok) << reference.message;
-    const std::vector<double> a = foldsOf(chord), b = foldsOf(reference);
+    const OrbitContinuationResult fast = duffingBranch(hb);
+    OrbitContinuationSettings reference;
+    reference.continuation.chordCorrector = false;
+    reference.continuation.broydenUpdates = false;
+    reference.continuation.maxStepRelative = 0.02;
+    reference.continuation.spectralStepControl = 0.0;
+    const OrbitContinuationResult newton = duffingBranch(hb, reference);
+    ASSERT_TRUE(fast.ok) << fast.message;
+    ASSERT_TRUE(newton.ok) << newton.message;
+    const std::vector<double> a = foldsOf(fast), b = foldsOf(newton);
     ASSERT_EQ(a.size(), 2u);
     ASSERT_EQ(b.size(), 2u);
     EXPECT_NEAR(a[0], b[0], 1e-7);
     EXPECT_NEAR(a[1], b[1], 1e-7);
-    // One variational solve per point besides the few of the start, the end and the location.
-    EXPECT_LT(chord.branch.jacobianEvaluations, reference.branch.jacobianEvaluations);
+    EXPECT_EQ(fast.branch.events.size(), newton.branch.events.size());
+    EXPECT_LT(fast.branch.jacobianEvaluations, newton.branch.jacobianEvaluations);
 }
 
 double cellAmplitude(const BifurcationCell& cell) {

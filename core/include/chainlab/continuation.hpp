@@ -141,18 +141,21 @@ struct ContinuationOptions {
     // variational equations). A chord that stalls (a step not below chordContraction times the
     // last) is retried with full Newton before the step is shortened.
     bool chordCorrector = false;
+    // The chord's matrix improved by Broyden's rank-one secant updates within a corrector (one
+    // solve with the factorised matrix per iteration still): superlinear instead of linear.
+    bool broydenUpdates = false;
     int maxChordIterations = 12;
     double chordContraction = 0.5;
     // Step growth after a chord corrector that took ≤ fastChordIterations (linear convergence
     // takes more iterations than Newton for the same predictor error).
     int fastChordIterations = 5;
     double newtonTolerance = 1e-10;  // on |Δx|_∞ relative to max(1, |x|_∞), and on |F|_∞
-    // > 0: steps shrink towards a spectral event: the next step is at most this fraction of
-    // the arclength in which the hopf, period_doubling or neimark_sacker factor nearest zero
-    // would reach zero at its rate over the last step, but not below spectralStepFloor times
-    // the largest step. A zero is then approached in shortening steps, so that two close
-    // together (a complex pair out through the unit circle and back) are not stepped over, and
-    // the steps far from any can be long (maxStepRelative).
+    // > 0: steps shrink near the critical set: the next step is at most this fraction of the
+    // arclength in which any eigenvalue's Re λ (multiplier's |μ| − 1) would reach zero at its
+    // rate over the last step, but not below spectralStepFloor times the largest step. A
+    // crossing is then approached (and left) in short steps, so that two close together (a
+    // complex pair out through the unit circle and back) are not stepped over, and the steps
+    // far from any can be long (maxStepRelative).
     double spectralStepControl = 0.0;
     double spectralStepFloor = 1.0 / 16.0;
     // A step whose tangent turns by more than this (radians) is retried shorter: it may have
