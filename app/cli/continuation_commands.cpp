@@ -138,20 +138,41 @@ struct ContinueRequest {
 };
 
 // What the figure draws of a branch: per point the parameter, the amplitude of each
-// oscillator and the stability.
+// oscillator and the stability; the located events by point index.
 struct FigureBranch {
     std::vector<double> parameter;
     std::vector<std::vector<double>> amplitude;
     std::vector<bool> stable;
+    std::vector<ContinuationEvent> events;
 };
+
+// The letters AUTO and MatCont mark events with (NS for Neimark–Sacker, AUTO's TR).
+std::string eventLetters(const ContinuationEvent& e) {
+    switch (e.type) {
+        case ContinuationEventType::Fold:
+            return "LP";
+        case ContinuationEventType::Hopf:
+            return "H";
+        case ContinuationEventType::PeriodDoubling:
+            return "PD";
+        case ContinuationEventType::NeimarkSacker:
+            return "NS";
+        case ContinuationEventType::BranchPoint:
+            return "BP";
+        case ContinuationEventType::TestFunction:
+            break;
+    }
+    return e.name;
+}
 
 #ifdef CHAINLAB_CLI_PLOTS
 // Each branch as pieces that are monotone in the parameter and of one stability: stable solid,
-// unstable dashed, one colour per oscillator (the plot draws each piece as a graph of p).
+// unstable dashed, one colour per oscillator (the plot draws each piece as a graph of p); each
+// event a lettered mark on every drawn oscillator's curve. The marks drawn are counted.
 bool writeContinuationFigure(const ContinueRequest& request,
                              const std::vector<FigureBranch>& branches, const std::string& xLabel,
                              const std::string& amplitude, const std::string& title,
-                             std::string& error) {
+                             std::size_t& marks, std::string& error) {
     const FigureWriters* writers = figureWriters(&error);
     if (writers == nullptr) return false;
     const std::size_t n = request.scenario.size();
@@ -194,6 +215,22 @@ bool writeContinuationFigure(const ContinueRequest& request,
             }
         }
     }
+    marks = 0;
+    for (const FigureBranch& branch : branches) {
+        for (const ContinuationEvent& e : branch.events) {
+            if (e.index >= branch.parameter.size()) continue;
+            for (std::size_t i : drawn) {
+                if (i - 1 >= branch.amplitude[e.index].size()) continue;
+                ui::Curve mark;
+                mark.style = ui::Curve::kMarks;
+                mark.label = eventLetters(e);
+                mark.x = {branch.parameter[e.index]};
+                mark.y = {branch.amplitude[e.index][i - 1]};
+                curves.push_back(std::move(mark));
+                ++marks;
+            }
+        }
+    }
     ui::FigureOptions figure;
     figure.width = request.png->width;
     figure.height = request.png->height;
@@ -204,7 +241,7 @@ bool writeContinuationFigure(const ContinueRequest& request,
 #else
 bool writeContinuationFigure(const ContinueRequest&, const std::vector<FigureBranch>&,
                              const std::string&, const std::string&, const std::string&,
-                             std::string& error) {
+                             std::size_t&, std::string& error) {
     error = "PNG output needs the GUI build (CHAINLAB_BUILD_GUI=ON)";
     return false;
 }
@@ -272,15 +309,20 @@ int continueSlowFlow(const Options& options, const ContinueRequest& request) {
                 f.amplitude.push_back(point.a);
                 f.stable.push_back(point.stable);
             }
+            f.events = b.events;
             branches.push_back(std::move(f));
         }
         const std::string title =
             "Slow-flow steady states, n = " + std::to_string(request.scenario.size()) +
             " (stable solid, unstable dashed)";
+        std::size_t marks = 0;
         if (!writeContinuationFigure(request, branches,
                                      continuationParameterSymbol(result.parameter), "a", title,
-                                     error)) {
+                                     marks, error)) {
             return reportProblems({{"--png", error}});
+        }
+        if (!options.has("quiet")) {
+            std::printf("figure %s: %zu event marks\n", request.png->path.c_str(), marks);
         }
     }
     if (!options.has("quiet")) {
@@ -404,13 +446,18 @@ int continueOrbitBranch(const Options& options, const ContinueRequest& request) 
             f.amplitude.push_back(point.amplitude);
             f.stable.push_back(point.stable);
         }
+        f.events = result.branch.events;
         const std::string title = "Periodic orbits, n = " + std::to_string(n) + ", period " +
                                   std::to_string(shooting.periods) +
                                   " T (stable solid, unstable dashed)";
         std::string symbol = result.parameter;
         if (const auto p = parseSweepParameter(result.parameter)) symbol = sweepParameterSymbol(*p);
-        if (!writeContinuationFigure(request, {f}, symbol, "A", title, error)) {
+        std::size_t marks = 0;
+        if (!writeContinuationFigure(request, {f}, symbol, "A", title, marks, error)) {
             return reportProblems({{"--png", error}});
+        }
+        if (!options.has("quiet")) {
+            std::printf("figure %s: %zu event marks\n", request.png->path.c_str(), marks);
         }
     }
     if (!options.has("quiet")) {

@@ -64,6 +64,29 @@ const char* kSingleDuffing = R"({"schema": 1, "title": "single Duffing oscillato
             "beta_right": [0], "gamma_left": [0.05], "gamma_right": [0]}},
   "excitation": {"a0": 0.03, "Omega": 1.0}, "initial": {"X0": 0}})";
 
+// The colour of event marks on continuation figures (ui/sweep/SweepFigures.cpp).
+const QColor kMark(200, 0, 60);
+
+TEST_F(FigureCli, ContinuePngMarksTheLocatedFolds) {
+    // The slow flow's branch through the hysteresis band turns at two folds: two lettered
+    // marks on the one oscillator's curve, drawn in the marks' colour (discs of 7 px and the
+    // letters LP), none without the events.
+    ASSERT_TRUE(chainlab::writeFileAtomically(path("duffing.in"), kSingleDuffing));
+    const std::string base = "continue --scenario " + path("duffing.in") + " --param Omega ";
+    Result r = run(base + "--from 0.5 --to 1.5 --png " + path("folds.png"));
+    ASSERT_EQ(r.code, 0) << r.err;
+    EXPECT_NE(r.out.find("2 event marks"), std::string::npos) << r.out;
+    const QImage folds = load(path("folds.png"));
+    ASSERT_EQ(folds.size(), QSize(900, 600));
+    EXPECT_GT(countNear(folds, kFirst), 200);  // the branch
+    EXPECT_GT(countNear(folds, kMark, 30), 2 * 30);
+    // Below the band the branch has no event: no mark.
+    r = run(base + "--from 0.5 --to 0.9 --png " + path("none.png"));
+    ASSERT_EQ(r.code, 0) << r.err;
+    EXPECT_NE(r.out.find("0 event marks"), std::string::npos) << r.out;
+    EXPECT_EQ(countNear(load(path("none.png")), kMark, 30), 0);
+}
+
 TEST_F(FigureCli, SectionPngHasTheSizeAndTheChosenOscillatorsPoints) {
     // No transient: the points spread along the approach to the orbit, not one dot per class.
     const std::string spread = "section --transient-periods 0 --periods 120 --quiet --png ";

@@ -274,7 +274,27 @@ bool writeCurvesPng(const std::vector<Curve>& curves, const std::string& xLabel,
                                   new QCPTextElement(&plot, QString::fromStdString(options.title),
                                                      QFont(plot.font().family(), 11, QFont::Bold)));
     const Qt::PenStyle styles[] = {Qt::SolidLine, Qt::DashLine, Qt::DotLine};
+    // Crimson: apart from the oscillators' Okabe–Ito colours and the black of the axes.
+    const QColor markColour(200, 0, 60);
     for (const Curve& c : curves) {
+        if (c.style == Curve::kMarks) {
+            QCPGraph* g = plot.addGraph();
+            g->setLineStyle(QCPGraph::lsNone);
+            g->setScatterStyle(QCPScatterStyle(QCPScatterStyle::ssDisc, markColour, markColour, 7));
+            g->removeFromLegend();
+            g->setData(QVector<double>(c.x.begin(), c.x.end()),
+                       QVector<double>(c.y.begin(), c.y.end()), true);
+            for (std::size_t k = 0; k < c.x.size() && k < c.y.size(); ++k) {
+                auto* text = new QCPItemText(&plot);
+                text->position->setCoords(c.x[k], c.y[k]);
+                text->setPositionAlignment(Qt::AlignLeft | Qt::AlignBottom);
+                text->setPadding(QMargins(5, 0, 0, 3));
+                text->setText(QString::fromStdString(c.label));
+                text->setColor(markColour);
+                text->setFont(QFont(plot.font().family(), 8, QFont::Bold));
+            }
+            continue;
+        }
         QCPGraph* g = plot.addGraph();
         QPen pen(c.oscillator == 0 ? exciterColour() : oscillatorColour(c.oscillator, c.n));
         pen.setWidthF(1.6);

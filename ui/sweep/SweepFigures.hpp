@@ -65,8 +65,11 @@ bool writeSweepPng(const SweepResult& result, const FigureOptions& options, cons
 bool writeMapPng(const SweepResult& result, const FigureOptions& options, const std::string& path,
                  std::string* error = nullptr);
 
-// Plain curves y(x) (the linear response of Fig. 5): style 0 solid, 1 dashed, 2 dotted.
+// Plain curves y(x) (the linear response of Fig. 5): style 0 solid, 1 dashed, 2 dotted;
+// kMarks: a disc at each point with the label beside it (events on a branch: LP, H, PD, NS, BP),
+// not in the legend.
 struct Curve {
+    static constexpr int kMarks = 3;
     std::string label;
     std::vector<double> x, y;
     std::size_t oscillator = 1, n = 1;  // colour of oscillator i of n
