@@ -659,6 +659,14 @@ class Engine {
             const double largest =
                 std::max(o.maxStep, o.maxStepRelative * next.x.lpNorm<Eigen::Infinity>());
             if (next.point.newtonIterations <= fast) h = std::min(h * o.stepGrowth, largest);
+            if (o.targetTangentAngle > 0.0) {
+                const double cosine =
+                    std::clamp(next.point.tangent.dot(current.point.tangent), -1.0, 1.0);
+                const double angle = std::acos(cosine);
+                if (angle > 0.0) {
+                    h = std::min(h, std::max(o.minStep, sNext * o.targetTangentAngle / angle));
+                }
+            }
             if (o.spectralStepControl > 0.0) {
                 h = std::min(h, spectralStep(current, next, sNext, o.spectralStepFloor * largest));
             }

@@ -80,6 +80,8 @@ ContinuationOptions OrbitContinuationSettings::defaultContinuationOptions() {
     o.maxStepRelative = 0.2;
     o.spectralStepControl = 0.5;
     o.spectralStepFloor = 0.1;
+    // Long steps would draw the loops as polygons: turns of about 6° per step.
+    o.targetTangentAngle = 0.1;
     o.minStep = 1e-6;
     // Above the period map's integration error (rtol 1e-11 over a period, amplified near a
     // fold by the conditioning of M − I).

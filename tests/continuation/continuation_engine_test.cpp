@@ -4,6 +4,7 @@
 // multipliers through −1 and through the unit circle.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <atomic>
 #include <cmath>
 #include <complex>
@@ -212,6 +213,78 @@ TEST(ContinuationEngine, PeriodDoublingAndNeimarkSackerFromTheMultipliers) {
         if (!point.event.empty()) continue;
         EXPECT_EQ(point.unstableCount, (point.p > 0.5 ? 1 : 0) + (point.p > 0.8 ? 2 : 0));
     }
+}
+
+TEST(ContinuationEngine, TargetTangentAngleBoundsTheTurnPerStepOnACircle) {
+    // On the unit circle the tangent turns by the step's length: with steps of up to 0.5 the
+    // target of 0.1 rad keeps every turn after the first step at 0.1 (to the rounding of the
+    // pseudo-arclength step), with the folds still at p = ±1.
+    ContinuationProblem problem;
+    problem.dimension = 1;
+    problem.analyticParameterDerivative = true;
+    problem.evaluate = [](const VectorXd& u, double p, VectorXd& F, MatrixXd* Fu, VectorXd* Fp) {
+        F[0] = u[0] * u[0] + p * p - 1.0;
+        if (Fu != nullptr) (*Fu)(0, 0) = 2.0 * u[0];
+        if (Fp != nullptr) (*Fp)[0] = 2.0 * p;
+        return true;
+    };
+    ContinuationOptions options;
+    options.parameterMin = -2.0;
+    options.parameterMax = 2.0;
+    options.maxPoints = 80;
+    options.maxStep = 0.5;
+    options.initialStep = 0.05;
+    options.targetTangentAngle = 0.1;
+    const ContinuationBranch branch =
+        continueBranch(problem, VectorXd::Constant(1, -1.0), 0.0, options);
+    const auto folds = eventsOf(branch, "fold");
+    ASSERT_GE(folds.size(), 2u);
+    EXPECT_NEAR(folds[0]->parameter, 1.0, 1e-12);
+    EXPECT_NEAR(folds[1]->parameter, -1.0, 1e-12);
+    double largest = 0.0;
+    for (std::size_t k = 2; k < branch.points.size(); ++k) {
+        const double turn = std::acos(
+            std::clamp(branch.points[k].tangent.dot(branch.points[k - 1].tangent), -1.0, 1.0));
+        largest = std::max(largest, turn);
+    }
+    EXPECT_LT(largest, 0.1 * 1.01);
+    EXPECT_GT(largest, 0.09);  // the steps do grow to the target
+}
+
+TEST(ContinuationEngine, SpectralStepControlResolvesACloseNeimarkSackerPair) {
+    // A complex pair of modulus 1.001 − (p − 0.5)² leaves the unit circle at 0.5 − √0.001 and
+    // returns at 0.5 + √0.001, 0.063 apart, while steps may be 0.5 long: the control shortens
+    // them as |μ| nears 1, and both crossings are located.
+    ContinuationProblem problem;
+    problem.dimension = 1;
+    problem.analyticParameterDerivative = true;
+    problem.evaluate = [](const VectorXd& u, double, VectorXd& F, MatrixXd* Fu, VectorXd* Fp) {
+        F = u;
+        if (Fu != nullptr) Fu->setIdentity();
+        if (Fp != nullptr) Fp->setZero();
+        return true;
+    };
+    problem.spectrumKind = SpectrumKind::Multipliers;
+    problem.spectrum = [](const VectorXd&, double p, const MatrixXd&, VectorXcd& mu) {
+        mu.resize(3);
+        mu[0] = std::polar(1.001 - (p - 0.5) * (p - 0.5), 0.7);
+        mu[1] = std::conj(mu[0]);
+        mu[2] = 0.3;
+        return true;
+    };
+    ContinuationOptions options;
+    options.parameterMin = 0.0;
+    options.parameterMax = 1.0;
+    options.initialStep = 0.2;
+    options.maxStep = 0.5;
+    options.spectralStepControl = 0.5;
+    const ContinuationBranch branch = continueBranch(problem, VectorXd::Zero(1), 0.0, options);
+    ASSERT_EQ(branch.status, ContinuationStatus::ReachedEnd) << branch.message;
+    const auto ns = eventsOf(branch, "neimark_sacker");
+    ASSERT_EQ(ns.size(), 2u);
+    EXPECT_NEAR(ns[0]->parameter, 0.5 - std::sqrt(0.001), 1e-8);
+    EXPECT_NEAR(ns[1]->parameter, 0.5 + std::sqrt(0.001), 1e-8);
+    EXPECT_NEAR(ns[0]->frequency, 0.7, 1e-12);
 }
 
 TEST(ContinuationEngine, CancelStopsAfterTheFirstPoint) {

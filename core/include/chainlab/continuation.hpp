@@ -161,6 +161,9 @@ struct ContinuationOptions {
     // A step whose tangent turns by more than this (radians) is retried shorter: it may have
     // jumped to another branch.
     double maxTangentAngle = 0.5;
+    // > 0: the next step is at most the last one scaled by this angle over the last turn of
+    // the tangent (radians): curved stretches of the branch are drawn in turns of about it.
+    double targetTangentAngle = 0.0;
     std::size_t maxPoints = 5000;
     double locateTolerance = 1e-9;  // arclength bracket of a located event
     // Re λ > tolerance (or |μ| > 1 + tolerance) counts as unstable.
