@@ -52,7 +52,7 @@ void BM_OrbitContinuationN10(benchmark::State& state) {
     state.counters["reached_end"] = r.branch.status == ContinuationStatus::ReachedEnd ? 1 : 0;
     state.counters["events"] = static_cast<double>(r.branch.events.size());
 }
-// Ω ∈ [1.5, 3]: above the first resonances; then the whole range [0.1, 3] (~1200 points).
+// Ω ∈ [1.5, 3]: above the first resonances; then the whole range [0.1, 3] (~1400 points).
 // On a machine shared with other jobs run it with OMP_WAIT_POLICY=passive: threads that spin
 // at the blocks' barrier then do not take the cores from the thread with the work.
 BENCHMARK(BM_OrbitContinuationN10)
