@@ -110,6 +110,7 @@ struct ContinuationBranch {
     ContinuationStatus status = ContinuationStatus::ReachedEnd;
     std::string message;
     long newtonIterations = 0;      // every corrector iteration, rejected steps and location too
+    long jacobianEvaluations = 0;   // evaluations of F_u (with F_p), all of them too
     std::size_t regularPoints = 0;  // points that are neither located events nor the end point
     std::size_t rejectedSteps = 0;
 
@@ -133,10 +134,36 @@ struct ContinuationOptions {
     double stepGrowth = 1.5;  // after a corrector that took ≤ fastIterations
     int fastIterations = 3;
     int maxNewtonIterations = 8;
+    // Newton–chord corrector: the iterations keep the bordered matrix [F_u F_p; t^T] of the
+    // point the step starts from (factorised once for all the steps from it) and evaluate F
+    // alone; F_u and F_p are evaluated once, at the converged point, for its tangent and
+    // spectrum. For problems whose F_u costs many evaluations of F (periodic orbits: the
+    // variational equations). A chord that stalls (a step not below chordContraction times the
+    // last) is retried with full Newton before the step is shortened.
+    bool chordCorrector = false;
+    // The chord's matrix improved by Broyden's rank-one secant updates within a corrector (one
+    // solve with the factorised matrix per iteration still): superlinear instead of linear.
+    bool broydenUpdates = false;
+    int maxChordIterations = 12;
+    double chordContraction = 0.5;
+    // Step growth after a chord corrector that took ≤ fastChordIterations (linear convergence
+    // takes more iterations than Newton for the same predictor error).
+    int fastChordIterations = 5;
     double newtonTolerance = 1e-10;  // on |Δx|_∞ relative to max(1, |x|_∞), and on |F|_∞
+    // > 0: steps shrink near the critical set: the next step is at most this fraction of the
+    // arclength in which any eigenvalue's Re λ (multiplier's |μ| − 1) would reach zero at its
+    // rate over the last step, but not below spectralStepFloor times the largest step. A
+    // crossing is then approached (and left) in short steps, so that two close together (a
+    // complex pair out through the unit circle and back) are not stepped over, and the steps
+    // far from any can be long (maxStepRelative).
+    double spectralStepControl = 0.0;
+    double spectralStepFloor = 1.0 / 16.0;
     // A step whose tangent turns by more than this (radians) is retried shorter: it may have
     // jumped to another branch.
     double maxTangentAngle = 0.5;
+    // > 0: the next step is at most the last one scaled by this angle over the last turn of
+    // the tangent (radians): curved stretches of the branch are drawn in turns of about it.
+    double targetTangentAngle = 0.0;
     std::size_t maxPoints = 5000;
     double locateTolerance = 1e-9;  // arclength bracket of a located event
     // Re λ > tolerance (or |μ| > 1 + tolerance) counts as unstable.
