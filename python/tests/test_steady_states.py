@@ -16,7 +16,7 @@ def test_steady_states_equal_the_clis_json(cli, tmp_path):
     run_cli(cli, "steady", "--set", "excitation.Omega=2.074", "--json", str(out), "--quiet")
     expected = json.loads(out.read_text())
     r = chainlab.steady_states(**{"excitation.Omega": 2.074})
-    assert set(r) == set(expected) - {"wall_seconds"}
+    assert set(r) == set(expected) - {"wall_seconds", "provenance"}
     assert r["kind"] == "chainlab-steady-states" and r["scenario"] == expected["scenario"]
     assert r["starts"] == expected["starts"]
     assert len(r["states"]) == len(expected["states"]) >= 3
