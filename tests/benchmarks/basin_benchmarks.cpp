@@ -1,8 +1,8 @@
 // Basin maps of n = 3 on the batch engine (basins.hpp): a grid of X_10 × V_10 over [-3, 3]² of
 // the basic data set (γ = 0.02, whose cells hardly settle within 300 periods) and with γ = 0.1
 // (most stop early), 2 threads, with the recognition by recurrence (the default) and without;
-// the 256² map of the basic set; and the cost of the stroboscopic probe on a plain
-// batch. Counters: settled cells, mean periods run per cell.
+// the 256² map of the basic set that the basins target is set on; and the cost of the stroboscopic
+// probe on a plain batch. Counters: settled cells, mean periods run per cell.
 #include <benchmark/benchmark.h>
 
 #include "chainlab/basins.hpp"
@@ -48,7 +48,7 @@ BENCHMARK(BM_BasinMapN3)
     ->Args({64, 100, 0})
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime();
-// The map: 256², the basic set, ≤ 10 s on 2 cores.
+// The target map: 256², the basic set, ≤ 10 s on 2 cores.
 BENCHMARK(BM_BasinMapN3)
     ->Args({256, 20, 1})
     ->Iterations(1)
