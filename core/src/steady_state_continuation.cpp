@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <initializer_list>
 #include <sstream>
 
 #include <nlohmann/json.hpp>
@@ -281,6 +282,157 @@ nlohmann::json steadyStateContinuationToJson(const SteadyStateContinuationResult
             {"newton_iterations", result.newtonIterations()},
             {"branches", branches},
             {"events", events}};
+}
+
+namespace {
+
+using nlohmann::json;
+
+bool isNumberArray(const json& j, std::size_t size) {
+    if (!j.is_array() || j.size() != size) return false;
+    return std::all_of(j.begin(), j.end(), [](const json& x) { return x.is_number(); });
+}
+
+// The enumerations by the names their writers give them.
+template <class E, class Name>
+bool enumFromName(const json& j, std::initializer_list<E> values, Name name, E& out) {
+    if (!j.is_string()) return false;
+    for (E value : values) {
+        if (j.get<std::string>() == name(value)) {
+            out = value;
+            return true;
+        }
+    }
+    return false;
+}
+
+bool pointFromJson(const json& j, std::size_t n, SteadyStateBranchPoint& p) {
+    if (!j.is_object() || !j.value("parameter", json()).is_number() ||
+        !isNumberArray(j.value("a", json()), n) || !isNumberArray(j.value("phi", json()), n) ||
+        !j.value("stable", json()).is_boolean() ||
+        !j.value("unstable_count", json()).is_number_integer() ||
+        !j.value("newton_iterations", json()).is_number_integer() ||
+        !j.value("event", json()).is_string())
+        return false;
+    if (!enumFromName(j["stability"],
+                      {SteadyStability::Stable, SteadyStability::Saddle, SteadyStability::Unstable},
+                      steadyStabilityName, p.stability))
+        return false;
+    p.parameter = j["parameter"].get<double>();
+    p.a = j["a"].get<std::vector<double>>();
+    p.phi = j["phi"].get<std::vector<double>>();
+    p.cartesian = cartesianFromPolar(p.a, p.phi);
+    p.stable = j["stable"].get<bool>();
+    p.unstableCount = j["unstable_count"].get<int>();
+    p.newtonIterations = j["newton_iterations"].get<int>();
+    p.event = j["event"].get<std::string>();
+    return true;
+}
+
+bool eventFromJson(const json& j, const SteadyStateBranch& branch, ContinuationEvent& e) {
+    if (!j.is_object() || !j.value("type", json()).is_string() ||
+        !j.value("parameter", json()).is_number() || !j.value("index", json()).is_number_unsigned())
+        return false;
+    e.name = j["type"].get<std::string>();
+    if (!enumFromName(j["type"],
+                      {ContinuationEventType::Fold, ContinuationEventType::Hopf,
+                       ContinuationEventType::PeriodDoubling, ContinuationEventType::NeimarkSacker,
+                       ContinuationEventType::BranchPoint},
+                      continuationEventTypeName, e.type))
+        e.type = ContinuationEventType::TestFunction;  // a test function's own name
+    e.parameter = j["parameter"].get<double>();
+    e.index = j["index"].get<std::size_t>();
+    if (e.index >= branch.points.size()) return false;
+    e.u = branch.points[e.index].cartesian;
+    if (j.contains("frequency")) {
+        if (!j["frequency"].is_number()) return false;
+        e.frequency = j["frequency"].get<double>();
+    }
+    return true;
+}
+
+}  // namespace
+
+Parsed<SteadyStateContinuationResult> steadyStateContinuationFromJson(const json& j) {
+    Parsed<SteadyStateContinuationResult> out;
+    if (!j.is_object() || j.value("kind", std::string()) != "chainlab-continuation" ||
+        j.value("method", std::string()) != "slowflow") {
+        out.problems.push_back(
+            {"kind", "is not a slow-flow continuation (\"kind\": \"chainlab-continuation\")"});
+        return out;
+    }
+    if (j.value("schema", 0) != 1) {
+        out.problems.push_back({"schema", "must be 1"});
+        return out;
+    }
+    SteadyStateContinuationResult r;
+    std::string error;
+    const auto parameter = parseContinuationParameter(j.value("parameter", std::string()), &error);
+    if (!parameter) {
+        out.problems.push_back({"parameter", error.empty() ? "unknown parameter" : error});
+        return out;
+    }
+    r.parameter = *parameter;
+    if (!j.value("from", json()).is_number() || !j.value("to", json()).is_number() ||
+        !j.value("cancelled", json()).is_boolean()) {
+        out.problems.push_back({"from", "from, to (numbers) and cancelled (boolean) are needed"});
+        return out;
+    }
+    r.from = j["from"].get<double>();
+    r.to = j["to"].get<double>();
+    r.cancelled = j["cancelled"].get<bool>();
+    const json branches = j.value("branches", json());
+    if (!branches.is_array()) {
+        out.problems.push_back({"branches", "must be an array"});
+        return out;
+    }
+    for (std::size_t k = 0; k < branches.size(); ++k) {
+        const json& b = branches[k];
+        const std::string where = "branches[" + std::to_string(k) + "]";
+        SteadyStateBranch branch;
+        const json points = b.is_object() ? b.value("points", json()) : json();
+        const json events = b.is_object() ? b.value("events", json()) : json();
+        if (!points.is_array() || !events.is_array() || !b.value("start", json()).is_string() ||
+            !b.value("message", json()).is_string() ||
+            !b.value("newton_iterations", json()).is_number_integer() ||
+            !b.value("newton_iterations_per_point", json()).is_number() ||
+            !enumFromName(b.value("status", json()),
+                          {ContinuationStatus::ReachedEnd, ContinuationStatus::MaxPoints,
+                           ContinuationStatus::StepTooSmall, ContinuationStatus::InitialPointFailed,
+                           ContinuationStatus::Cancelled},
+                          continuationStatusName, branch.status)) {
+            out.problems.push_back({where, "is not a branch"});
+            return out;
+        }
+        branch.start = b["start"].get<std::string>();
+        branch.message = b["message"].get<std::string>();
+        branch.newtonIterations = b["newton_iterations"].get<long>();
+        branch.newtonIterationsPerPoint = b["newton_iterations_per_point"].get<double>();
+        const std::size_t n = points.empty() || !points[0].is_object()
+                                  ? 0
+                                  : points[0].value("a", json::array()).size();
+        for (std::size_t i = 0; i < points.size(); ++i) {
+            SteadyStateBranchPoint p;
+            if (!pointFromJson(points[i], n, p)) {
+                out.problems.push_back(
+                    {where + ".points[" + std::to_string(i) + "]", "is not a branch point"});
+                return out;
+            }
+            branch.points.push_back(std::move(p));
+        }
+        for (std::size_t i = 0; i < events.size(); ++i) {
+            ContinuationEvent e;
+            if (!eventFromJson(events[i], branch, e)) {
+                out.problems.push_back(
+                    {where + ".events[" + std::to_string(i) + "]", "is not an event of it"});
+                return out;
+            }
+            branch.events.push_back(std::move(e));
+        }
+        r.branches.push_back(std::move(branch));
+    }
+    out.value = std::move(r);
+    return out;
 }
 
 }  // namespace chainlab

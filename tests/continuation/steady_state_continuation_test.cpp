@@ -2,10 +2,13 @@
 // its harmonic-balance curve with the folds of the closed form (Ω = 1.0823, 1.1718) and the
 // middle branch a saddle between them; the n = 3 basic set's folds bracket its bistability at
 // the anti-phase frequency; a linear chain's branch is the linear response, with no event;
-// Hopf points have a complex pair on the imaginary axis; bad parameters are named.
+// Hopf points have a complex pair on the imaginary axis; bad parameters are named; the JSON
+// writer's reader gives back the same branches, and refuses broken ones.
 #include <gtest/gtest.h>
 
 #include <cmath>
+
+#include <nlohmann/json.hpp>
 
 #include "analysis/one_oscillator.hpp"
 #include "chainlab/averaging.hpp"
@@ -244,6 +247,69 @@ TEST(SteadyStateContinuation, BadParametersAreNamed) {
     Scenario friction = s;
     friction.friction.enabled = true;
     EXPECT_EQ(firstProblem(friction, "Omega", 1, 2).field, "friction.enabled");
+}
+
+TEST(SteadyStateContinuation, JsonReaderInvertsTheWriter) {
+    const Scenario s = oneOscillatorScenario(kAlpha, kBeta, kGamma, kA0, 0.9);
+    const SteadyStateContinuationResult r = continueSteadyStates(s, "Omega", 0.9, 1.4);
+    ASSERT_FALSE(r.branches.empty());
+    const nlohmann::json written = steadyStateContinuationToJson(r);
+    // Through text, as a session file holds it: doubles come back bit for bit.
+    const Parsed<SteadyStateContinuationResult> read =
+        steadyStateContinuationFromJson(nlohmann::json::parse(written.dump()));
+    ASSERT_TRUE(read.ok()) << (read.problems.empty() ? "" : toString(read.problems.front()));
+    const SteadyStateContinuationResult& q = *read.value;
+    EXPECT_EQ(q.parameter.name, "Omega");
+    EXPECT_EQ(q.from, 0.9);
+    EXPECT_EQ(q.to, 1.4);
+    ASSERT_EQ(q.branches.size(), r.branches.size());
+    std::size_t folds = 0;
+    for (std::size_t b = 0; b < r.branches.size(); ++b) {
+        const SteadyStateBranch &x = r.branches[b], &y = q.branches[b];
+        EXPECT_EQ(y.status, x.status);
+        EXPECT_EQ(y.start, x.start);
+        ASSERT_EQ(y.points.size(), x.points.size());
+        for (std::size_t k = 0; k < x.points.size(); ++k) {
+            EXPECT_EQ(y.points[k].parameter, x.points[k].parameter);
+            EXPECT_EQ(y.points[k].a, x.points[k].a);
+            EXPECT_EQ(y.points[k].phi, x.points[k].phi);
+            EXPECT_EQ(y.points[k].stable, x.points[k].stable);
+            EXPECT_EQ(y.points[k].stability, x.points[k].stability);
+            EXPECT_EQ(y.points[k].event, x.points[k].event);
+            EXPECT_LT((y.points[k].cartesian - x.points[k].cartesian).norm(), 1e-12);
+        }
+        ASSERT_EQ(y.events.size(), x.events.size());
+        for (std::size_t k = 0; k < x.events.size(); ++k) {
+            EXPECT_EQ(y.events[k].type, x.events[k].type);
+            EXPECT_EQ(y.events[k].name, x.events[k].name);
+            EXPECT_EQ(y.events[k].parameter, x.events[k].parameter);
+            EXPECT_EQ(y.events[k].index, x.events[k].index);
+            if (x.events[k].type == ContinuationEventType::Fold) ++folds;
+        }
+    }
+    EXPECT_EQ(folds, 2u);
+    EXPECT_EQ(steadyStateContinuationToJson(q), written);
+
+    auto refused = [](nlohmann::json j) { return !steadyStateContinuationFromJson(j).ok(); };
+    EXPECT_TRUE(refused(nlohmann::json::object()));
+    nlohmann::json bad = written;
+    bad["kind"] = "chainlab-basins";
+    EXPECT_TRUE(refused(bad));
+    bad = written;
+    bad["parameter"] = "Omegaa";
+    EXPECT_TRUE(refused(bad));
+    bad = written;
+    bad["branches"][0]["points"][0]["a"] = "x";
+    EXPECT_TRUE(refused(bad));
+    bad = written;
+    bad["branches"][0]["points"][1].erase("stable");
+    EXPECT_TRUE(refused(bad));
+    bad = written;
+    bad["branches"][0]["status"] = "finished";
+    EXPECT_TRUE(refused(bad));
+    bad = written;
+    bad["branches"][0]["events"] = {{{"type", "fold"}, {"parameter", 1.1}, {"index", 100000}}};
+    EXPECT_TRUE(refused(bad));
 }
 
 }  // namespace

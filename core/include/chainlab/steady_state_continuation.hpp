@@ -96,5 +96,9 @@ std::string steadyStateContinuationCsv(const SteadyStateContinuationResult& resu
 // "unstable_count", "newton_iterations", "event"}], "events": [...]}], "events": [{"type",
 // "parameter", "branch", "index", "a", "phi", "frequency"}], "points", "newton_iterations"}.
 nlohmann::json steadyStateContinuationToJson(const SteadyStateContinuationResult& result);
+// Its strict inverse (for saved sessions): every field the writer writes, checked; the Cartesian
+// states are rebuilt from a and φ. The derived totals ("points", "symbol", the flat "events")
+// are not read.
+Parsed<SteadyStateContinuationResult> steadyStateContinuationFromJson(const nlohmann::json& json);
 
 }  // namespace chainlab
