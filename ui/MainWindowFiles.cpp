@@ -35,6 +35,9 @@
 #ifdef CHAINLAB_HAVE_BASINSUI
 #include "BasinDock.hpp"
 #endif
+#ifdef CHAINLAB_HAVE_CONTINUATIONUI
+#include "ContinuationDock.hpp"
+#endif
 #include "chainview/ChainView.hpp"
 
 namespace chainlab::ui {
@@ -161,6 +164,10 @@ Session MainWindow::currentSession() const {
     const auto* basins = findChild<BasinDock*>();
     if (basins != nullptr && !basins->result().cells.empty()) s.basins = basins->toJson();
 #endif
+#ifdef CHAINLAB_HAVE_CONTINUATIONUI
+    const auto* response = static_cast<const ContinuationDock*>(continuationDock_);
+    if (response != nullptr && !response->diagram().empty()) s.continuation = response->toJson();
+#endif
     return s;
 }
 
@@ -204,6 +211,16 @@ bool MainWindow::openSessionFile(const QString& path, QString* error) {
         QString message;
         if (!dock->fromJson(parsed.value->basins, &message)) {
             if (error) *error = tr("basins: %1").arg(message);
+            return false;
+        }
+    }
+#endif
+#ifdef CHAINLAB_HAVE_CONTINUATIONUI
+    if (auto* dock = static_cast<ContinuationDock*>(continuationDock_);
+        dock != nullptr && !parsed.value->continuation.is_null()) {
+        QString message;
+        if (!dock->fromJson(parsed.value->continuation, &message)) {
+            if (error) *error = tr("continuation: %1").arg(message);
             return false;
         }
     }

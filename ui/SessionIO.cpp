@@ -19,6 +19,7 @@ nlohmann::json sessionToJson(const Session& session) {
     if (!session.sweep.is_null()) j["sweep"] = session.sweep;
     if (!session.bifurcation.is_null()) j["bifurcation"] = session.bifurcation;
     if (!session.basins.is_null()) j["basins"] = session.basins;
+    if (!session.continuation.is_null()) j["continuation"] = session.continuation;
     return j;
 }
 
@@ -48,7 +49,7 @@ Parsed<Session> sessionFromJson(const nlohmann::json& json) {
     for (const auto& [key, value] : json.items()) {
         (void)value;
         if (key != "schema" && key != "scenario" && key != "view" && key != "sweep" &&
-            key != "bifurcation" && key != "basins")
+            key != "bifurcation" && key != "basins" && key != "continuation")
             problem(key, "unknown key");
     }
     if (!json.contains("scenario")) {
@@ -113,6 +114,12 @@ Parsed<Session> sessionFromJson(const nlohmann::json& json) {
             session.basins = json["basins"];
         else
             problem("basins", "must be an object");
+    }
+    if (json.contains("continuation")) {
+        if (json["continuation"].is_object())
+            session.continuation = json["continuation"];
+        else
+            problem("continuation", "must be an object");
     }
     if (result.problems.empty()) result.value = session;
     return result;

@@ -1,8 +1,9 @@
 // Session files (.chainlab): JSON {"schema": 1, "scenario": <core scenario document>,
-// "view": {...}, "sweep": {...}, "bifurcation": {...}, "basins": {...}}; "sweep", "bifurcation"
-// and "basins" (optional) are the sweep/map, bifurcation and basins docks' own documents, checked by the dock when loaded. The
-// scenario goes through core io (scenarioToJson / scenarioFromJson, strict), the view settings are
-// checked here; files are written atomically.
+// "view": {...}, "sweep": {...}, "bifurcation": {...}, "basins": {...}, "continuation": {...}};
+// "sweep", "bifurcation", "basins" and "continuation" (optional) are the sweep/map,
+// bifurcation, basins and frequency-response docks' own documents, checked by the dock when
+// loaded. The scenario goes through core io (scenarioToJson / scenarioFromJson, strict), the
+// view settings are checked here; files are written atomically.
 #pragma once
 
 #include <QString>
@@ -32,9 +33,10 @@ struct ViewSettings {
 struct Session {
     Scenario scenario;
     ViewSettings view;
-    nlohmann::json sweep;        // null when there is none
-    nlohmann::json bifurcation;  // the bifurcation dock's document, likewise
-    nlohmann::json basins;       // the basins dock's, likewise
+    nlohmann::json sweep;         // null when there is none
+    nlohmann::json bifurcation;   // the bifurcation dock's document, likewise
+    nlohmann::json basins;        // the basins dock's, likewise
+    nlohmann::json continuation;  // the frequency-response dock's, likewise
 };
 
 nlohmann::json sessionToJson(const Session& session);

@@ -1,13 +1,17 @@
 // The Frequency response dock (Qt Test, offscreen): a single Duffing oscillator's branches over
 // Ω drawn stable solid and unstable dashed with the two folds of its hysteresis loop, the
 // Bifurcation dock's sweeps over them, a click on a branch point opening that state and showing
-// its orbit's Floquet multipliers, bad input refused at the form, and the main window's entry.
+// its orbit's Floquet multipliers, bad input refused at the form, the main window's entry, and
+// the dock saved with the session and restored in another window without computing.
 #include <QAction>
 #include <QMenu>
 #include <QSignalSpy>
+#include <QSpinBox>
 #include <QTemporaryDir>
 #include <QtTest>
+#include <algorithm>
 #include <cmath>
+#include <nlohmann/json.hpp>
 
 #include "BifurcationDock.hpp"
 #include "ContinuationDock.hpp"
@@ -225,6 +229,79 @@ class ContinuationDockTest : public QObject {
         QVERIFY(!dock->isHidden());  // shown in the (unshown) window
         QCOMPARE(dock->baseScenario().size(),
                  window.findChild<ParameterPanel*>()->scenario().size());
+    }
+
+    // Saved with the session and opened in another window whose dock holds another form: the
+    // form, the base scenario and the branches come back as they were, drawn, without a run.
+    void theSessionKeepsTheFormAndTheBranches() {
+        MainWindow::Options o;
+        o.autosave = false;
+        o.restoreLayout = false;
+        o.confirmations = false;
+        QTemporaryDir dir;
+        const QString path = dir.filePath(QStringLiteral("response.chainlab"));
+        nlohmann::json saved;
+        std::vector<double> folds;
+        std::vector<std::size_t> points;
+        {
+            MainWindow w(o);
+            w.openScenario(singleDuffing());
+            auto* dock = w.findChild<ContinuationDock*>();
+            dock->setBaseScenario(singleDuffing());
+            dock->setRequest("Omega", 0.9, 1.4);
+            QVERIFY(runToEnd(*dock));
+            saved = steadyStateContinuationToJson(dock->result());
+            for (const SteadyStateBranch& b : dock->result().branches) {
+                points.push_back(b.points.size());
+                for (const ContinuationEvent& e : b.events) {
+                    if (e.type == ContinuationEventType::Fold) folds.push_back(e.parameter);
+                }
+            }
+            QCOMPARE(folds.size(), std::size_t{2});
+            QString error;
+            QVERIFY2(w.saveSessionFile(path, &error), qPrintable(error));
+        }
+        MainWindow w(o);
+        auto* dock = w.findChild<ContinuationDock*>();
+        dock->setRequest("a0", 0.1, 0.2, "orbit");
+        QString error;
+        QVERIFY2(w.openSessionFile(path, &error), qPrintable(error));
+        QVERIFY(!dock->isRunning());
+        const Parsed<ContinuationDock::Request> form = dock->requestFromForm();
+        QVERIFY(form.ok());
+        QCOMPARE(form.value->parameter, std::string("Omega"));
+        QCOMPARE(form.value->from, 0.9);
+        QCOMPARE(form.value->to, 1.4);
+        QCOMPARE(form.value->method, std::string("slowflow"));
+        QCOMPARE(dock->findChild<QSpinBox*>(QStringLiteral("oscillator"))->value(), 1);
+        QCOMPARE(dock->baseScenario().size(), std::size_t{1});
+        QCOMPARE(dock->baseScenario().excitation.a0, 0.03);
+        QCOMPARE(dock->baseScenario().chain.links.gammaLeft, std::vector<double>{0.05});
+        QCOMPARE(dock->diagram().branches.size(), points.size());
+        for (std::size_t b = 0; b < points.size(); ++b)
+            QCOMPARE(dock->diagram().branches[b].points.size(), points[b]);
+        QCOMPARE(steadyStateContinuationToJson(dock->result()), saved);
+        std::vector<double> drawn = dock->plot()->eventParameters("fold");
+        std::sort(drawn.begin(), drawn.end());
+        std::sort(folds.begin(), folds.end());
+        QCOMPARE(drawn, folds);  // exactly: the saved numbers, not recomputed ones
+        QVERIFY(dock->plot()->stableGraphs() >= 2);
+        QVERIFY(dock->plot()->unstableGraphs() >= 1);
+        QVERIFY2(dock->statusText().contains(QStringLiteral("%1 branches").arg(points.size())),
+                 qPrintable(dock->statusText()));
+
+        // A session whose continuation part is broken is refused, naming it; the dock is kept.
+        auto j = nlohmann::json::parse(*readTextFile(path.toStdString()));
+        j["continuation"]["result"]["branches"][0]["points"][0]["a"] = "x";
+        QVERIFY(writeFileAtomically(path.toStdString(), j.dump()));
+        QVERIFY(!w.openSessionFile(path, &error));
+        QVERIFY2(error.startsWith(QStringLiteral("continuation:")), qPrintable(error));
+        QCOMPARE(dock->diagram().branches.size(), points.size());
+        j = nlohmann::json::parse(*readTextFile(path.toStdString()));
+        j["continuation"] = 3;
+        QVERIFY(writeFileAtomically(path.toStdString(), j.dump()));
+        QVERIFY(!w.openSessionFile(path, &error));
+        QVERIFY2(error.contains(QStringLiteral("continuation")), qPrintable(error));
     }
 };
 

@@ -206,14 +206,19 @@ void ContinuationDock::setRequest(const std::string& parameter, double from, dou
     to_->setValue(to);
 }
 
+// The chosen entry's name, or the typed one.
+std::string ContinuationDock::formParameter() const {
+    const int k = parameter_->currentIndex();
+    const QString typed = parameter_->currentText();
+    return k >= 0 && parameter_->itemText(k) == typed
+               ? parameter_->itemData(k).toString().toStdString()
+               : typed.trimmed().toStdString();
+}
+
 Parsed<ContinuationDock::Request> ContinuationDock::requestFromForm() const {
     Parsed<Request> out;
     Request r;
-    const int k = parameter_->currentIndex();
-    const QString typed = parameter_->currentText();
-    r.parameter = k >= 0 && parameter_->itemText(k) == typed
-                      ? parameter_->itemData(k).toString().toStdString()
-                      : typed.trimmed().toStdString();
+    r.parameter = formParameter();
     std::string error;
     if (!parseContinuationParameter(r.parameter, &error)) {
         out.problems.push_back({"Parameter", error.empty() ? "unknown parameter" : error});
@@ -320,8 +325,16 @@ void ContinuationDock::finishRun() {
     orbitResult_ = std::move(run_->orbits);
     runButton_->setEnabled(true);
     cancelButton_->setEnabled(false);
-    if (request.method == "orbit") {
-        diagram_ = diagramFromOrbits(orbitResult_, request.from, request.to);
+    showResult(request.method, request.from, request.to, cancelled);
+    if (!spectrumJob_ || spectrumJob_->done || spectrumJob_->thread == nullptr) poll_.stop();
+    emit finished();
+}
+
+// The diagram of result_ or orbitResult_ drawn, with its summary under the form.
+void ContinuationDock::showResult(const std::string& method, double from, double to,
+                                  bool cancelled) {
+    if (method == "orbit") {
+        diagram_ = diagramFromOrbits(orbitResult_, from, to);
         if (!orbitResult_.ok) problems_->setText(QString::fromStdString(orbitResult_.message));
     } else {
         diagram_ = diagramFromSlowFlow(result_);
@@ -353,8 +366,74 @@ void ContinuationDock::finishRun() {
     plot_->forgetUserView();
     updateCurrentPoint();
     plot_->rebuild();
-    if (!spectrumJob_ || spectrumJob_->done || spectrumJob_->thread == nullptr) poll_.stop();
-    emit finished();
+}
+
+nlohmann::json ContinuationDock::toJson() const {
+    const nlohmann::json form = {{"parameter", formParameter()},
+                                 {"from", from_->value()},
+                                 {"to", to_->value()},
+                                 {"method", method_->currentData().toString().toStdString()},
+                                 {"oscillator", oscillator_->value()}};
+    nlohmann::json j = {{"form", form}, {"base", scenarioToJson(base_)}};
+    j["result"] = diagram_.method == "slowflow" && !result_.branches.empty()
+                      ? steadyStateContinuationToJson(result_)
+                      : nlohmann::json();
+    return j;
+}
+
+bool ContinuationDock::fromJson(const nlohmann::json& j, QString* error) {
+    const auto fail = [error](const QString& message) {
+        if (error) *error = message;
+        return false;
+    };
+    if (!j.is_object()) return fail(tr("the frequency-response state must be an object"));
+    const nlohmann::json form = j.value("form", nlohmann::json());
+    if (!form.is_object() || !form.value("parameter", nlohmann::json()).is_string() ||
+        !form.value("from", nlohmann::json()).is_number() ||
+        !form.value("to", nlohmann::json()).is_number() ||
+        !form.value("oscillator", nlohmann::json()).is_number_integer())
+        return fail(tr("form: needs parameter, from, to and oscillator"));
+    const std::string method = form.value("method", std::string());
+    if (method != "slowflow" && method != "orbit")
+        return fail(tr("form: method must be \"slowflow\" or \"orbit\""));
+    const Parsed<Scenario> base = scenarioFromJson(j.value("base", nlohmann::json()));
+    if (!base.ok()) return fail(tr("base: %1").arg(problemLines(base.problems)));
+    std::string message;
+    if (!parseContinuationParameter(form["parameter"].get<std::string>(), &message))
+        return fail(tr("form: parameter: %1").arg(QString::fromStdString(message)));
+    const int oscillator = form["oscillator"].get<int>();
+    if (oscillator < 1 || static_cast<std::size_t>(oscillator) > base.value->size())
+        return fail(tr("form: oscillator must be 1 … %1").arg(base.value->size()));
+    std::optional<SteadyStateContinuationResult> result;
+    if (j.contains("result") && !j["result"].is_null()) {
+        Parsed<SteadyStateContinuationResult> r = steadyStateContinuationFromJson(j["result"]);
+        if (!r.ok()) return fail(tr("result: %1").arg(problemLines(r.problems)));
+        for (const SteadyStateBranch& b : r.value->branches) {
+            for (const SteadyStateBranchPoint& p : b.points) {
+                if (p.a.size() != base.value->size())
+                    return fail(tr("result: its branches are not of the base scenario"));
+            }
+        }
+        result = std::move(*r.value);
+    }
+    if (isRunning()) return fail(tr("a continuation is running"));
+    setBaseScenario(*base.value);
+    setRequest(form["parameter"].get<std::string>(), form["from"].get<double>(),
+               form["to"].get<double>(), method);
+    oscillator_->setValue(oscillator);
+    problems_->clear();
+    orbitResult_ = {};
+    result_ = result ? std::move(*result) : SteadyStateContinuationResult{};
+    if (result) {
+        showResult("slowflow", result_.from, result_.to, result_.cancelled);
+    } else {
+        diagram_ = {};
+        status_->setText(tr("Not run"));
+        plot_->forgetUserView();
+        updateCurrentPoint();
+        plot_->rebuild();
+    }
+    return true;
 }
 
 void ContinuationDock::openPoint(int index) {

@@ -7,12 +7,14 @@
 // with progress and Cancel. Clicking a branch point opens that state in the main window and
 // runs it, and shows the Floquet multipliers of its orbit on the unit circle (for a slow-flow
 // point, the orbit shot from its state off the GUI thread; the slow flow's eigenvalues when
-// shooting does not converge).
+// shooting does not converge). The form, the base scenario and the slow-flow branches are saved
+// with the session (toJson / fromJson).
 #pragma once
 
 #include <QDockWidget>
 #include <QTimer>
 #include <memory>
+#include <nlohmann/json.hpp>
 #include <optional>
 
 #include "FrequencyResponsePlot.hpp"
@@ -66,6 +68,13 @@ class ContinuationDock : public QDockWidget {
     // of the shown oscillator (none while nothing is analysed).
     void setLiveSummary(const Scenario& running, const SteadyStateSummary* summary);
 
+    // {"form": {"parameter", "from", "to", "method", "oscillator"}, "base": scenario, "result":
+    // steadyStateContinuationToJson or null (periodic-orbit branches are not kept: the core has
+    // no reader for them)}. fromJson checks every part before it replaces anything, and
+    // redraws the saved branches without computing.
+    nlohmann::json toJson() const;
+    bool fromJson(const nlohmann::json& json, QString* error = nullptr);
+
     bool exportCsv(const QString& path, QString* error = nullptr) const;
     bool exportJson(const QString& path, QString* error = nullptr) const;
     bool exportPng(const QString& path, QString* error = nullptr) const;
@@ -101,8 +110,10 @@ class ContinuationDock : public QDockWidget {
     std::optional<SteadyStateSummary> liveSummary_;
 
     void buildForm(QWidget* panel);
+    std::string formParameter() const;
     void pollRun();
     void finishRun();
+    void showResult(const std::string& method, double from, double to, bool cancelled);
     void pollSpectrum();
     void updateCurrentPoint();
     void chooseAndExport(const QString& kind);
