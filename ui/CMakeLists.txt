@@ -13,6 +13,8 @@ option(CHAINLAB_PCH "Precompile the Qt and QCustomPlot headers of the GUI target
 function(chainlab_use_qt_pch target)
   if(CHAINLAB_PCH)
     target_precompile_headers(${target} REUSE_FROM chainlab_sweepui)
+    # chainlab_sweepui writes SVG figures: its header is precompiled with QT_SVG_LIB.
+    target_link_libraries(${target} PRIVATE Qt6::Svg)
   endif()
 endfunction()
 

@@ -3,7 +3,6 @@
 // ones the command takes).
 #include <cstdio>
 #include <map>
-#include <regex>
 #include <set>
 #include <string>
 
@@ -20,17 +19,34 @@ struct CommandOptions {
     std::set<std::string> files;  // options whose value is a file or folder
 };
 
+bool isValueStart(char c) {
+    return c >= 'A' && c <= 'Z';
+}
+
+// Every "--name" of a usage text, and whether the word after it (FILE, DIR, PART.json) names a
+// file; option names are lower-case letters, digits and dashes.
 CommandOptions optionsInUsage(const std::string& usage) {
     CommandOptions out;
-    static const std::regex option(R"(--([a-z0-9][a-z0-9-]*)( ([A-Z][A-Za-z0-9.]*))?)");
-    for (auto it = std::sregex_iterator(usage.begin(), usage.end(), option);
-         it != std::sregex_iterator(); ++it) {
-        const std::string name = "--" + (*it)[1].str();
-        out.all.insert(name);
-        const std::string value = (*it)[3].str();
-        if (value.rfind("FILE", 0) == 0 || value == "DIR" || value.rfind("PART", 0) == 0) {
-            out.files.insert(name);
+    auto nameChar = [](char c) {
+        return (c >= 'a' && c <= 'z') || (c >= '0' && c <= '9') || c == '-';
+    };
+    for (std::size_t at = usage.find("--"); at != std::string::npos; at = usage.find("--", at)) {
+        std::size_t end = at + 2;
+        while (end < usage.size() && nameChar(usage[end])) ++end;
+        if (end == at + 2 || usage[at + 2] == '-') {
+            at = end;
+            continue;
         }
+        const std::string name = usage.substr(at, end - at);
+        out.all.insert(name);
+        if (end + 1 < usage.size() && usage[end] == ' ' && isValueStart(usage[end + 1])) {
+            const std::string value =
+                usage.substr(end + 1, usage.find_first_of(" ]\n", end + 1) - end - 1);
+            if (value.rfind("FILE", 0) == 0 || value == "DIR" || value.rfind("PART", 0) == 0) {
+                out.files.insert(name);
+            }
+        }
+        at = end;
     }
     out.all.insert("--help");
     return out;

@@ -147,6 +147,7 @@ struct FigureBranch {
     std::vector<ContinuationEvent> events;
 };
 
+#ifdef CHAINLAB_CLI_PLOTS
 // The letters AUTO and MatCont mark events with (NS for Neimark–Sacker, AUTO's TR).
 std::string eventLetters(const ContinuationEvent& e) {
     switch (e.type) {
@@ -166,7 +167,6 @@ std::string eventLetters(const ContinuationEvent& e) {
     return e.name;
 }
 
-#ifdef CHAINLAB_CLI_PLOTS
 // Each branch as pieces that are monotone in the parameter and of one stability: stable solid,
 // unstable dashed, one colour per oscillator (the plot draws each piece as a graph of p); each
 // event a lettered mark on every drawn oscillator's curve. The marks drawn are counted.
