@@ -162,7 +162,8 @@ class SessionTest : public QObject {
             writeFileAtomically(p.toStdString(), text);
             return p;
         };
-        Session good{awkwardScenario(), {}, {}, {}, {}};
+        Session good;
+        good.scenario = awkwardScenario();
         nlohmann::json future = sessionToJson(good);
         future["schema"] = 99;
         nlohmann::json unknown = sessionToJson(good);
@@ -225,7 +226,13 @@ class SessionTest : public QObject {
     void discardedRecoveryIsGone() {
         QTemporaryDir dir;
         Autosave first(dir.path());
-        first.begin([] { return sessionToText(Session{awkwardScenario(), {}, {}, {}, {}}); }, 3600000);
+        first.begin(
+            [] {
+                Session s;
+                s.scenario = awkwardScenario();
+                return sessionToText(s);
+            },
+            3600000);
         QVERIFY(first.saveNow());
         // No endCleanly(): the process "died".
         Autosave second(dir.path());
