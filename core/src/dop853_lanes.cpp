@@ -11,6 +11,7 @@
 #include <atomic>
 #include <cmath>
 #include <memory>
+#include <mutex>
 
 #include "chainlab/analysis.hpp"
 
@@ -107,7 +108,11 @@ bool cancelled(const LaneBatchOptions& o) {
 
 void report(const LaneBatchOptions& o, std::size_t index, const BatchResult& result) {
     if (!o.onResult) return;
-#pragma omp critical(chainlab_lanes_report)
+    // A mutex, not an OpenMP critical section: lanes also run on threads that OpenMP did not
+    // start (a GUI dock's worker), and LLVM's libomp faults in a critical section taken on such
+    // a thread once an earlier one has ended.
+    static std::mutex reporting;
+    const std::lock_guard<std::mutex> lock(reporting);
     o.onResult(index, result);
 }
 

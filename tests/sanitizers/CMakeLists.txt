@@ -63,8 +63,9 @@ if(CHAINLAB_BUILD_GUI)
   set(gui_env "QT_QPA_PLATFORM=offscreen;QT_LOGGING_RULES=qt.qpa.*=false"
               "LD_PRELOAD=$<TARGET_FILE:chainlab_qt_tsan_sync>")
   foreach(t mainwindow_test session_test sweep_ui_tests bifurcation_dock_test lyapunov_panel_test
-            section_spectrum_test continuation_dock_test)
-    if(TARGET ${t} AND (omp_env OR NOT t MATCHES "^(sweep_ui_tests|bifurcation_dock_test)$"))
+            section_spectrum_test basin_dock_test continuation_dock_test)
+    if(TARGET ${t} AND (omp_env OR NOT t MATCHES
+                                   "^(sweep_ui_tests|bifurcation_dock_test|basin_dock_test)$"))
       add_test(NAME tsan.${t} COMMAND ${t})
       set_tests_properties(tsan.${t} PROPERTIES LABELS tsan TIMEOUT 900
                            ENVIRONMENT "${tsan_env};${omp_env};${gui_env}")
