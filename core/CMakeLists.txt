@@ -1,49 +1,56 @@
 add_library(chainlab_core
-  src/model.cpp
-  src/dynamics.cpp
-  src/simulate.cpp
-  src/analysed_run.cpp
-  src/batch.cpp
-  src/averaging.cpp
-  src/modes.cpp
-  src/predictions.cpp
-  src/correlation.cpp
-  src/analysis.cpp
-  src/io.cpp
-  src/scenario_overrides.cpp
-  src/command_lines.cpp
-  src/presets.cpp
-  src/sweep.cpp
-  src/sweep_shards.cpp
-  src/dop853_lanes.cpp
-  src/response.cpp
-  src/section.cpp
-  src/bifurcation.cpp
-  src/lyapunov.cpp
-  src/lyapunov_continuation.cpp
-  src/spectrum.cpp
-  src/continuation.cpp
-  src/steady_states.cpp
-  src/continuation_parameter.cpp
-  src/steady_state_continuation.cpp
-  src/flow_map.cpp
-  src/periodic_orbit.cpp
-  src/shooting_segments.cpp
-  src/orbit_continuation.cpp
-  src/attractor.cpp
-  src/attractor_orbits.cpp
-  src/basins.cpp
-  src/basin_cells.cpp
-  src/multistability.cpp
-  src/transmission.cpp
-  src/hdf5_output.cpp
-  src/spacetime.cpp
-  src/spacetime_run.cpp
-  src/window_memory.cpp
+  src/model/model.cpp
+  src/model/dynamics.cpp
+  src/integrate/simulate.cpp
+  src/batch/analysed_run.cpp
+  src/batch/batch.cpp
+  src/model/averaging.cpp
+  src/model/modes.cpp
+  src/model/predictions.cpp
+  src/analyse/correlation.cpp
+  src/analyse/analysis.cpp
+  src/files/scenario_json.cpp
+  src/files/atomic_file.cpp
+  src/files/trace_csv.cpp
+  src/files/run_summary_json.cpp
+  src/model/scenario_overrides.cpp
+  src/files/command_lines.cpp
+  src/model/presets.cpp
+  src/batch/sweep_definition.cpp
+  src/batch/sweep.cpp
+  src/files/sweep_files.cpp
+  src/batch/sweep_shards.cpp
+  src/integrate/dop853_lanes.cpp
+  src/analyse/response.cpp
+  src/analyse/section.cpp
+  src/batch/bifurcation.cpp
+  src/analyse/lyapunov.cpp
+  src/analyse/lyapunov_continuation.cpp
+  src/analyse/spectrum.cpp
+  src/nonlinear/continuation.cpp
+  src/nonlinear/steady_states.cpp
+  src/nonlinear/continuation_parameter.cpp
+  src/nonlinear/steady_state_continuation.cpp
+  src/integrate/flow_map.cpp
+  src/nonlinear/periodic_orbit.cpp
+  src/nonlinear/shooting_segments.cpp
+  src/nonlinear/orbit_continuation.cpp
+  src/analyse/attractor.cpp
+  src/nonlinear/attractor_orbits.cpp
+  src/batch/basins.cpp
+  src/batch/basin_cells.cpp
+  src/batch/multistability.cpp
+  src/analyse/transmission.cpp
+  src/files/hdf5_output.cpp
+  src/analyse/spacetime.cpp
+  src/analyse/spacetime_run.cpp
+  src/integrate/window_memory.cpp
 )
 add_library(chainlab::core ALIAS chainlab_core)
 target_include_directories(chainlab_core PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
+# The private headers (engine, steppers, planners) are included from the src/ root by group.
+target_include_directories(chainlab_core PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(FFTW3 REQUIRED IMPORTED_TARGET fftw3)  # the correlation's transforms
 target_link_libraries(chainlab_core PUBLIC Eigen3::Eigen Boost::headers nlohmann_json::nlohmann_json

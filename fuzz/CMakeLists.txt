@@ -7,19 +7,19 @@
 # Inputs that crash land in build/fuzz/fuzz/artifacts/ and belong in tests/hardening/crashes/
 # once fixed (the corpus replay test re-checks them in every build).
 #
-# The fuzzer compiles only the core sources the parser runs (io, model, predictions, and the
-# response class io.cpp's run summary writes; see
-# parser_link_stubs.cpp for the two functions of io.cpp's other half), each instrumented, instead of linking an instrumented chainlab_core: the odeint-heavy sources
-# (simulate, modes, sweep, averaging) are never built, so the target builds in well under a
-# minute and can run in CI. chainlab_core itself is left uninstrumented.
+# The fuzzer compiles only the core sources the parser runs (the scenario reader, the files it
+# reads through, the model's validation and the predictions it checks), each instrumented,
+# instead of linking an instrumented chainlab_core: the odeint-heavy sources are never built, so
+# the target builds in well under a minute and can run in CI. chainlab_core itself is left
+# uninstrumented.
 if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
   message(FATAL_ERROR "CHAINLAB_FUZZ needs clang (libFuzzer): -DCMAKE_CXX_COMPILER=clang++")
 endif()
 
 set(core_src ${PROJECT_SOURCE_DIR}/core/src)
-add_executable(scenario_fuzzer scenario_fuzzer.cpp parser_link_stubs.cpp ${core_src}/io.cpp
-                               ${core_src}/model.cpp ${core_src}/predictions.cpp
-                               ${core_src}/response.cpp ${core_src}/transmission.cpp)
+add_executable(scenario_fuzzer scenario_fuzzer.cpp ${core_src}/files/scenario_json.cpp
+                               ${core_src}/files/atomic_file.cpp ${core_src}/model/model.cpp
+                               ${core_src}/model/predictions.cpp)
 target_include_directories(scenario_fuzzer PRIVATE ${PROJECT_SOURCE_DIR}/core/include)
 target_link_libraries(scenario_fuzzer PRIVATE Eigen3::Eigen Boost::headers
                                               nlohmann_json::nlohmann_json)

@@ -2,7 +2,7 @@
 # top-level CMakeLists, when every target exists.
 #
 #   bin/chainlab, bin/chainlab-cli
-#   share/chainlab/presets/*.json                 found by core/src/presets.cpp next to the exe
+#   share/chainlab/presets/*.json                 found by core/src/model/presets.cpp next to the exe
 #   share/applications/io.github.chainlab.ChainLab.desktop
 #   share/metainfo/io.github.chainlab.ChainLab.metainfo.xml
 #   share/mime/packages/io.github.chainlab.ChainLab.xml   the .chainlab session type

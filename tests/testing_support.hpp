@@ -4,9 +4,9 @@
 #include <random>
 #include <vector>
 
-#include "chainlab/analysis.hpp"
-#include "chainlab/model.hpp"
-#include "chainlab/simulate.hpp"
+#include "chainlab/analyse/analysis.hpp"
+#include "chainlab/integrate/simulate.hpp"
+#include "chainlab/model/model.hpp"
 
 namespace chainlab::testing {
 

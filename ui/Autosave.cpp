@@ -6,7 +6,7 @@
 #include <QFileInfo>
 #include <QStandardPaths>
 
-#include "chainlab/io.hpp"
+#include "chainlab/files/atomic_file.hpp"
 
 namespace chainlab::ui {
 

@@ -6,7 +6,7 @@
 #include <QTableWidget>
 #include <vector>
 
-#include "chainlab/model.hpp"
+#include "chainlab/model/model.hpp"
 
 namespace chainlab::ui {
 

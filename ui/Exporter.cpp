@@ -5,7 +5,7 @@
 #include <QFile>
 
 #include "PlotBase.hpp"
-#include "chainlab/io.hpp"
+#include "chainlab/files/atomic_file.hpp"
 #include "chainview/ChainView.hpp"
 
 namespace chainlab::ui {

@@ -11,10 +11,10 @@
 #include <vector>
 
 #include "TraceStore.hpp"
-#include "chainlab/analysis.hpp"
-#include "chainlab/correlation.hpp"
-#include "chainlab/model.hpp"
-#include "chainlab/spectrum.hpp"
+#include "chainlab/analyse/analysis.hpp"
+#include "chainlab/analyse/correlation.hpp"
+#include "chainlab/analyse/spectrum.hpp"
+#include "chainlab/model/model.hpp"
 
 namespace chainlab::ui {
 

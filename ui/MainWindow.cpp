@@ -35,9 +35,9 @@
 #include "SpectrumPlot.hpp"
 #include "TimeSeriesPlot.hpp"
 #include "WindowSize.hpp"
-#include "chainlab/correlation.hpp"
-#include "chainlab/io.hpp"
-#include "chainlab/window_memory.hpp"
+#include "chainlab/analyse/correlation.hpp"
+#include "chainlab/files/scenario_json.hpp"
+#include "chainlab/integrate/window_memory.hpp"
 #include "chainview/ChainView.hpp"
 #ifdef CHAINLAB_HAVE_SWEEPUI
 #include "SweepDock.hpp"

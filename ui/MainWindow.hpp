@@ -22,7 +22,7 @@
 #include "PlotContext.hpp"
 #include "SessionIO.hpp"
 #include "SimulationController.hpp"
-#include "chainlab/model.hpp"
+#include "chainlab/model/model.hpp"
 
 class QTextBrowser;
 class QToolBar;

@@ -24,8 +24,11 @@
 #include "PhasePlot.hpp"
 #include "TimeSeriesPlot.hpp"
 
-#include "chainlab/command_lines.hpp"
-#include "chainlab/presets.hpp"
+#include "chainlab/files/atomic_file.hpp"
+#include "chainlab/files/command_lines.hpp"
+#include "chainlab/files/scenario_json.hpp"
+#include "chainlab/files/sweep_files.hpp"
+#include "chainlab/model/presets.hpp"
 #ifdef CHAINLAB_HAVE_SWEEPUI
 #include "SweepDock.hpp"
 #endif

@@ -7,7 +7,7 @@
 #include <cmath>
 
 #include "Palette.hpp"
-#include "chainlab/predictions.hpp"
+#include "chainlab/model/predictions.hpp"
 
 namespace chainlab::ui {
 

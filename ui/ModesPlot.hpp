@@ -7,7 +7,7 @@
 #include <QThreadPool>
 
 #include "PlotBase.hpp"
-#include "chainlab/modes.hpp"
+#include "chainlab/model/modes.hpp"
 
 namespace chainlab::ui {
 

@@ -11,8 +11,8 @@
 #include "ChainTables.hpp"
 #include "FrictionLawPlot.hpp"
 #include "NumberField.hpp"
-#include "chainlab/modes.hpp"
-#include "chainlab/predictions.hpp"
+#include "chainlab/model/modes.hpp"
+#include "chainlab/model/predictions.hpp"
 
 namespace chainlab::ui {
 

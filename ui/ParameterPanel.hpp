@@ -15,7 +15,7 @@
 #include <map>
 #include <string>
 
-#include "chainlab/model.hpp"
+#include "chainlab/model/model.hpp"
 
 class QFormLayout;
 

@@ -8,7 +8,7 @@
 #include <cmath>
 #include <cstdio>
 
-#include "chainlab/io.hpp"
+#include "chainlab/files/atomic_file.hpp"
 
 namespace chainlab::ui {
 

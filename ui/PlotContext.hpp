@@ -7,7 +7,7 @@
 
 #include "LiveAnalysis.hpp"
 #include "TraceStore.hpp"
-#include "chainlab/model.hpp"
+#include "chainlab/model/model.hpp"
 
 namespace chainlab::ui {
 

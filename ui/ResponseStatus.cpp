@@ -1,6 +1,6 @@
 #include "ResponseStatus.hpp"
 
-#include "chainlab/response.hpp"
+#include "chainlab/analyse/response.hpp"
 
 namespace chainlab::ui {
 

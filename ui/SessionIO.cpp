@@ -1,6 +1,8 @@
 #include "SessionIO.hpp"
 
 #include <QFile>
+#include "chainlab/files/atomic_file.hpp"
+#include "chainlab/files/scenario_json.hpp"
 
 namespace chainlab::ui {
 

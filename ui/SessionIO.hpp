@@ -12,8 +12,8 @@
 
 #include <nlohmann/json.hpp>
 
-#include "chainlab/io.hpp"
-#include "chainlab/model.hpp"
+#include "chainlab/files/scenario_json.hpp"
+#include "chainlab/model/model.hpp"
 
 namespace chainlab::ui {
 

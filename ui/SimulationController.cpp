@@ -6,7 +6,7 @@
 #include <cmath>
 #include <limits>
 
-#include "chainlab/simulate.hpp"
+#include "chainlab/integrate/simulate.hpp"
 
 namespace chainlab::ui {
 

@@ -13,7 +13,7 @@
 
 #include "SimulationWorker.hpp"
 #include "TraceStore.hpp"
-#include "chainlab/model.hpp"
+#include "chainlab/model/model.hpp"
 
 namespace chainlab::ui {
 

@@ -8,7 +8,7 @@
 #include <cmath>
 #include <limits>
 
-#include "chainlab/averaging.hpp"
+#include "chainlab/model/averaging.hpp"
 
 namespace chainlab::ui {
 

@@ -14,9 +14,9 @@
 #include <optional>
 
 #include "TraceStore.hpp"
-#include "chainlab/model.hpp"
-#include "chainlab/simulate.hpp"
-#include "chainlab/trace.hpp"
+#include "chainlab/integrate/simulate.hpp"
+#include "chainlab/integrate/trace.hpp"
+#include "chainlab/model/model.hpp"
 
 namespace chainlab::ui {
 

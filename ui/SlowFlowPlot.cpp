@@ -5,7 +5,7 @@
 #include <limits>
 
 #include "Palette.hpp"
-#include "chainlab/averaging.hpp"
+#include "chainlab/model/averaging.hpp"
 
 namespace chainlab::ui {
 

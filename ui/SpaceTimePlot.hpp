@@ -10,7 +10,7 @@
 #include <memory>
 
 #include "PlotBase.hpp"
-#include "chainlab/spacetime.hpp"
+#include "chainlab/analyse/spacetime.hpp"
 
 namespace chainlab::ui {
 

@@ -6,7 +6,7 @@
 
 #include "OscillatorBox.hpp"
 #include "PlotBase.hpp"
-#include "chainlab/spectrum.hpp"
+#include "chainlab/analyse/spectrum.hpp"
 
 namespace chainlab::ui {
 

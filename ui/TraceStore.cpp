@@ -5,7 +5,7 @@
 #include <limits>
 #include <thread>
 
-#include "chainlab/io.hpp"
+#include "chainlab/files/trace_csv.hpp"
 
 namespace chainlab::ui {
 

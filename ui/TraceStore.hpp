@@ -21,7 +21,7 @@
 #include <string>
 #include <vector>
 
-#include "chainlab/trace.hpp"
+#include "chainlab/integrate/trace.hpp"
 
 namespace chainlab::ui {
 

@@ -8,9 +8,10 @@
 
 #include <nlohmann/json.hpp>
 
-#include "chainlab/io.hpp"
-#include "chainlab/lyapunov.hpp"
-#include "chainlab/spectrum.hpp"
+#include "chainlab/analyse/lyapunov.hpp"
+#include "chainlab/analyse/spectrum.hpp"
+#include "chainlab/files/atomic_file.hpp"
+#include "chainlab/files/trace_csv.hpp"
 #include "cli_common.hpp"
 #include "commands.hpp"
 #include "figure_output.hpp"

@@ -11,10 +11,11 @@
 
 #include <nlohmann/json.hpp>
 
-#include "chainlab/basin_cells.hpp"
-#include "chainlab/basins.hpp"
-#include "chainlab/io.hpp"
-#include "chainlab/multistability.hpp"
+#include "chainlab/batch/basin_cells.hpp"
+#include "chainlab/batch/basins.hpp"
+#include "chainlab/batch/multistability.hpp"
+#include "chainlab/files/atomic_file.hpp"
+#include "chainlab/model/parsed.hpp"
 #include "cli_common.hpp"
 #include "commands.hpp"
 #include "distributed_jobs.hpp"

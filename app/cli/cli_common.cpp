@@ -7,8 +7,9 @@
 
 #include <nlohmann/json.hpp>
 
-#include "chainlab/io.hpp"
-#include "chainlab/presets.hpp"
+#include "chainlab/files/atomic_file.hpp"
+#include "chainlab/files/scenario_json.hpp"
+#include "chainlab/model/presets.hpp"
 
 namespace chainlab::cli {
 

@@ -9,7 +9,7 @@
 #include <string>
 #include <vector>
 
-#include "chainlab/model.hpp"
+#include "chainlab/model/model.hpp"
 
 namespace chainlab::cli {
 

@@ -5,8 +5,8 @@
 #include <string>
 #include <vector>
 
-#include "chainlab/hdf5_output.hpp"
-#include "chainlab/sweep.hpp"
+#include "chainlab/batch/sweep.hpp"
+#include "chainlab/files/hdf5_output.hpp"
 
 namespace chainlab::cli {
 

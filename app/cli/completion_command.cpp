@@ -6,7 +6,7 @@
 #include <set>
 #include <string>
 
-#include "chainlab/presets.hpp"
+#include "chainlab/model/presets.hpp"
 #include "cli_common.hpp"
 #include "commands.hpp"
 

@@ -11,10 +11,11 @@
 
 #include <nlohmann/json.hpp>
 
-#include "chainlab/io.hpp"
-#include "chainlab/orbit_continuation.hpp"
-#include "chainlab/steady_state_continuation.hpp"
-#include "chainlab/steady_states.hpp"
+#include "chainlab/files/atomic_file.hpp"
+#include "chainlab/files/scenario_json.hpp"
+#include "chainlab/nonlinear/orbit_continuation.hpp"
+#include "chainlab/nonlinear/steady_state_continuation.hpp"
+#include "chainlab/nonlinear/steady_states.hpp"
 #include "cli_common.hpp"
 #include "commands.hpp"
 #include "figure_output.hpp"

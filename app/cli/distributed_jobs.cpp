@@ -7,7 +7,8 @@
 
 #include <nlohmann/json.hpp>
 
-#include "chainlab/basin_cells.hpp"
+#include "chainlab/batch/basin_cells.hpp"
+#include "chainlab/files/sweep_files.hpp"
 #include "cli_common.hpp"
 
 namespace chainlab::cli {

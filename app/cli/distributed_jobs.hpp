@@ -6,9 +6,9 @@
 #include <string>
 #include <vector>
 
-#include "chainlab/basins.hpp"
-#include "chainlab/bifurcation.hpp"
-#include "chainlab/sweep.hpp"
+#include "chainlab/batch/basins.hpp"
+#include "chainlab/batch/bifurcation.hpp"
+#include "chainlab/batch/sweep.hpp"
 #include "mpi_jobs.hpp"
 
 namespace chainlab::cli {

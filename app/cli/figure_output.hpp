@@ -8,11 +8,11 @@
 #include <string>
 #include <vector>
 
-#include "chainlab/bifurcation.hpp"
-#include "chainlab/section.hpp"
-#include "chainlab/spacetime.hpp"
-#include "chainlab/spectrum.hpp"
-#include "chainlab/transmission.hpp"
+#include "chainlab/analyse/section.hpp"
+#include "chainlab/analyse/spacetime.hpp"
+#include "chainlab/analyse/spectrum.hpp"
+#include "chainlab/analyse/transmission.hpp"
+#include "chainlab/batch/bifurcation.hpp"
 #include "cli_common.hpp"
 
 namespace chainlab::cli {

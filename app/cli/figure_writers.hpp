@@ -11,7 +11,7 @@
 #include "DynamicsFigures.hpp"   // Qt-free, as SweepFigures.hpp
 #include "LongChainFigures.hpp"  // Qt-free
 #include "SweepFigures.hpp"      // Qt-free: the figure types
-#include "chainlab/sweep.hpp"
+#include "chainlab/batch/sweep.hpp"
 
 namespace chainlab::cli {
 

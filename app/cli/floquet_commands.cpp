@@ -9,8 +9,8 @@
 
 #include <nlohmann/json.hpp>
 
-#include "chainlab/io.hpp"
-#include "chainlab/periodic_orbit.hpp"
+#include "chainlab/files/trace_csv.hpp"
+#include "chainlab/nonlinear/periodic_orbit.hpp"
 #include "cli_common.hpp"
 #include "commands.hpp"
 #include "provenance.hpp"

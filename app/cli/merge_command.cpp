@@ -4,9 +4,11 @@
 
 #include <nlohmann/json.hpp>
 
-#include "chainlab/basin_cells.hpp"
-#include "chainlab/io.hpp"
-#include "chainlab/sweep_shards.hpp"
+#include "chainlab/batch/basin_cells.hpp"
+#include "chainlab/batch/sweep_shards.hpp"
+#include "chainlab/files/atomic_file.hpp"
+#include "chainlab/files/sweep_files.hpp"
+#include "chainlab/model/parsed.hpp"
 #include "cli_common.hpp"
 #include "commands.hpp"
 #include "provenance.hpp"

@@ -1,6 +1,7 @@
 #include "provenance.hpp"
 
-#include "chainlab/io.hpp"
+#include "chainlab/files/atomic_file.hpp"
+#include "chainlab/files/scenario_json.hpp"
 
 #ifndef CHAINLAB_VERSION
 #define CHAINLAB_VERSION "0.0.0"

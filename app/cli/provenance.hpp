@@ -8,7 +8,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "chainlab/model.hpp"
+#include "chainlab/model/model.hpp"
 
 namespace chainlab::cli {
 

@@ -7,13 +7,16 @@
 #include <iostream>
 #include <map>
 
-#include "chainlab/analysis.hpp"
-#include "chainlab/io.hpp"
-#include "chainlab/modes.hpp"
-#include "chainlab/predictions.hpp"
-#include "chainlab/presets.hpp"
-#include "chainlab/simulate.hpp"
-#include "chainlab/sweep.hpp"
+#include "chainlab/analyse/analysis.hpp"
+#include "chainlab/batch/sweep.hpp"
+#include "chainlab/files/atomic_file.hpp"
+#include "chainlab/files/sweep_files.hpp"
+#include "chainlab/files/trace_csv.hpp"
+#include "chainlab/integrate/simulate.hpp"
+#include "chainlab/model/modes.hpp"
+#include "chainlab/model/parsed.hpp"
+#include "chainlab/model/predictions.hpp"
+#include "chainlab/model/presets.hpp"
 #include "cli_common.hpp"
 #include "commands.hpp"
 #include "provenance.hpp"

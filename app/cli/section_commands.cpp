@@ -13,10 +13,12 @@
 
 #include <nlohmann/json.hpp>
 
-#include "chainlab/bifurcation.hpp"
-#include "chainlab/io.hpp"
-#include "chainlab/lyapunov.hpp"
-#include "chainlab/section.hpp"
+#include "chainlab/analyse/lyapunov.hpp"
+#include "chainlab/analyse/section.hpp"
+#include "chainlab/batch/bifurcation.hpp"
+#include "chainlab/files/atomic_file.hpp"
+#include "chainlab/files/scenario_json.hpp"
+#include "chainlab/files/trace_csv.hpp"
 #include "cli_common.hpp"
 #include "commands.hpp"
 #include "distributed_jobs.hpp"

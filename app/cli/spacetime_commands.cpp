@@ -7,10 +7,11 @@
 
 #include <nlohmann/json.hpp>
 
-#include "chainlab/hdf5_output.hpp"
-#include "chainlab/io.hpp"
-#include "chainlab/simulate.hpp"
-#include "chainlab/spacetime_run.hpp"
+#include "chainlab/analyse/spacetime_run.hpp"
+#include "chainlab/files/atomic_file.hpp"
+#include "chainlab/files/hdf5_output.hpp"
+#include "chainlab/files/scenario_json.hpp"
+#include "chainlab/integrate/simulate.hpp"
 #include "cli_common.hpp"
 #include "commands.hpp"
 #include "figure_output.hpp"

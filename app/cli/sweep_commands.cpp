@@ -10,10 +10,12 @@
 #include <cstdio>
 #include <iostream>
 
-#include "chainlab/hdf5_output.hpp"
-#include "chainlab/io.hpp"
-#include "chainlab/sweep.hpp"
-#include "chainlab/sweep_shards.hpp"
+#include "chainlab/batch/sweep.hpp"
+#include "chainlab/batch/sweep_shards.hpp"
+#include "chainlab/files/atomic_file.hpp"
+#include "chainlab/files/hdf5_output.hpp"
+#include "chainlab/files/sweep_files.hpp"
+#include "chainlab/model/parsed.hpp"
 #include "cli_common.hpp"
 #include "commands.hpp"
 #include "distributed_jobs.hpp"

@@ -11,10 +11,11 @@
 #include <pybind11/pybind11.h>
 #include <nlohmann/json.hpp>
 
-#include "chainlab/io.hpp"
-#include "chainlab/response.hpp"
-#include "chainlab/steady_states.hpp"
-#include "chainlab/sweep.hpp"
+#include "chainlab/analyse/response.hpp"
+#include "chainlab/batch/sweep.hpp"
+#include "chainlab/files/trace_csv.hpp"
+#include "chainlab/model/parsed.hpp"
+#include "chainlab/nonlinear/steady_states.hpp"
 #include "json_bridge.hpp"
 
 namespace chainlab::python {

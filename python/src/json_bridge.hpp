@@ -8,7 +8,7 @@
 #include <pybind11/pybind11.h>
 #include <nlohmann/json.hpp>
 
-#include "chainlab/model.hpp"
+#include "chainlab/model/model.hpp"
 
 namespace chainlab::python {
 

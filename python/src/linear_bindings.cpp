@@ -10,8 +10,8 @@
 
 #include "arrays.hpp"
 #include "bindings.hpp"
-#include "chainlab/modes.hpp"
-#include "chainlab/predictions.hpp"
+#include "chainlab/model/modes.hpp"
+#include "chainlab/model/predictions.hpp"
 #include "scenario_source.hpp"
 
 namespace py = pybind11;

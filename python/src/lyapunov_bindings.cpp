@@ -11,7 +11,7 @@
 #include "analysis_arguments.hpp"
 #include "arrays.hpp"
 #include "bindings.hpp"
-#include "chainlab/lyapunov.hpp"
+#include "chainlab/analyse/lyapunov.hpp"
 #include "interruptible.hpp"
 #include "json_bridge.hpp"
 #include "scenario_source.hpp"

@@ -9,7 +9,7 @@
 
 #include <pybind11/pybind11.h>
 
-#include "chainlab/sweep.hpp"
+#include "chainlab/batch/sweep.hpp"
 
 namespace chainlab::python {
 

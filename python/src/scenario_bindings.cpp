@@ -1,14 +1,14 @@
 // chainlab.Scenario: a validated scenario (model.hpp), made from a preset, a scenario document
-// or overrides, and written back in the scenario-file format (io.hpp).
+// or overrides, and written back in the scenario-file format (files/scenario_json.hpp).
 #include <string>
 
 #include <pybind11/stl.h>
 #include <nlohmann/json.hpp>
 
 #include "bindings.hpp"
-#include "chainlab/io.hpp"
-#include "chainlab/predictions.hpp"
-#include "chainlab/presets.hpp"
+#include "chainlab/files/scenario_json.hpp"
+#include "chainlab/model/predictions.hpp"
+#include "chainlab/model/presets.hpp"
 #include "json_bridge.hpp"
 #include "scenario_source.hpp"
 

@@ -10,7 +10,7 @@
 
 #include <pybind11/pybind11.h>
 
-#include "chainlab/model.hpp"
+#include "chainlab/model/model.hpp"
 
 namespace chainlab::python {
 

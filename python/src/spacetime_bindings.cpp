@@ -10,8 +10,8 @@
 #include "analysis_arguments.hpp"
 #include "arrays.hpp"
 #include "bindings.hpp"
-#include "chainlab/io.hpp"
-#include "chainlab/spacetime_run.hpp"
+#include "chainlab/analyse/spacetime_run.hpp"
+#include "chainlab/files/trace_csv.hpp"
 #include "interruptible.hpp"
 #include "scenario_source.hpp"
 

@@ -9,7 +9,7 @@
 #include "analysis_arguments.hpp"
 #include "arrays.hpp"
 #include "bindings.hpp"
-#include "chainlab/spectrum.hpp"
+#include "chainlab/analyse/spectrum.hpp"
 #include "interruptible.hpp"
 #include "scenario_source.hpp"
 

@@ -7,7 +7,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "chainlab/bifurcation.hpp"
+#include "chainlab/batch/bifurcation.hpp"
 
 namespace chainlab {
 namespace {

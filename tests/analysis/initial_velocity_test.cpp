@@ -7,11 +7,11 @@
 
 #include <nlohmann/json.hpp>
 
-#include "chainlab/averaging.hpp"
-#include "chainlab/batch.hpp"
-#include "chainlab/io.hpp"
-#include "chainlab/simulate.hpp"
-#include "chainlab/sweep.hpp"
+#include "chainlab/batch/batch.hpp"
+#include "chainlab/batch/sweep.hpp"
+#include "chainlab/files/scenario_json.hpp"
+#include "chainlab/integrate/simulate.hpp"
+#include "chainlab/model/averaging.hpp"
 
 namespace chainlab {
 namespace {

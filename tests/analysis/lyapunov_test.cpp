@@ -15,10 +15,10 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
-#include "../../core/src/steppers/tangent_rosenbrock.hpp"
-#include "../../core/src/tangent_system.hpp"
-#include "chainlab/dynamics.hpp"
-#include "chainlab/lyapunov.hpp"
+#include "chainlab/analyse/lyapunov.hpp"
+#include "chainlab/model/dynamics.hpp"
+#include "integrate/steppers/tangent_rosenbrock.hpp"
+#include "nonlinear/tangent_system.hpp"
 #include "one_oscillator.hpp"
 
 namespace chainlab {

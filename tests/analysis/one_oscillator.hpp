@@ -3,7 +3,7 @@
 // literature results (Ueda's chart, harmonic balance) the analysis tests check against.
 #pragma once
 
-#include "chainlab/model.hpp"
+#include "chainlab/model/model.hpp"
 
 namespace chainlab {
 

@@ -6,9 +6,9 @@
 #include <cmath>
 #include <complex>
 
-#include "chainlab/modes.hpp"
-#include "chainlab/section.hpp"
-#include "chainlab/simulate.hpp"
+#include "chainlab/analyse/section.hpp"
+#include "chainlab/integrate/simulate.hpp"
+#include "chainlab/model/modes.hpp"
 
 namespace chainlab {
 namespace {

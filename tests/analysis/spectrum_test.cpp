@@ -9,9 +9,9 @@
 
 #include <Eigen/Dense>
 
-#include "chainlab/dynamics.hpp"
-#include "chainlab/modes.hpp"
-#include "chainlab/spectrum.hpp"
+#include "chainlab/analyse/spectrum.hpp"
+#include "chainlab/model/dynamics.hpp"
+#include "chainlab/model/modes.hpp"
 #include "one_oscillator.hpp"
 
 namespace chainlab {

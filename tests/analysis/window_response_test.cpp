@@ -10,11 +10,12 @@
 
 #include <nlohmann/json.hpp>
 
-#include "chainlab/batch.hpp"
-#include "chainlab/lyapunov.hpp"
-#include "chainlab/modes.hpp"
-#include "chainlab/section.hpp"
-#include "chainlab/sweep.hpp"
+#include "chainlab/analyse/lyapunov.hpp"
+#include "chainlab/analyse/section.hpp"
+#include "chainlab/batch/batch.hpp"
+#include "chainlab/batch/sweep.hpp"
+#include "chainlab/files/sweep_files.hpp"
+#include "chainlab/model/modes.hpp"
 #include "one_oscillator.hpp"
 
 namespace chainlab {

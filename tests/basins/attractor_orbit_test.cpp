@@ -9,9 +9,9 @@
 #include <nlohmann/json.hpp>
 
 #include "basins/duffing_harmonic_balance.hpp"
-#include "chainlab/basins.hpp"
-#include "chainlab/flow_map.hpp"
-#include "chainlab/periodic_orbit.hpp"
+#include "chainlab/batch/basins.hpp"
+#include "chainlab/integrate/flow_map.hpp"
+#include "chainlab/nonlinear/periodic_orbit.hpp"
 
 namespace chainlab {
 namespace {

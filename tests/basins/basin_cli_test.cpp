@@ -10,7 +10,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "chainlab/basins.hpp"
+#include "chainlab/batch/basins.hpp"
 #include "cli/cli_fixture.hpp"
 
 namespace chainlab::clitest {

@@ -18,7 +18,7 @@
 #include "MultistabilityDock.hpp"
 #include "ParameterPanel.hpp"
 #include "analysis/one_oscillator.hpp"
-#include "chainlab/io.hpp"
+#include "chainlab/files/atomic_file.hpp"
 #include "ui/ui_test_support.hpp"
 
 Q_DECLARE_METATYPE(chainlab::Scenario)

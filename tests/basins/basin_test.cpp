@@ -11,8 +11,8 @@
 #include <nlohmann/json.hpp>
 
 #include "basins/duffing_harmonic_balance.hpp"
-#include "chainlab/basins.hpp"
-#include "chainlab/modes.hpp"
+#include "chainlab/batch/basins.hpp"
+#include "chainlab/model/modes.hpp"
 
 namespace chainlab {
 namespace {

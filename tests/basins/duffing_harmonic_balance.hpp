@@ -10,7 +10,7 @@
 #include <vector>
 
 #include "analysis/one_oscillator.hpp"
-#include "chainlab/attractor.hpp"
+#include "chainlab/analyse/attractor.hpp"
 
 namespace chainlab::testing {
 

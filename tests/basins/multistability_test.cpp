@@ -6,7 +6,7 @@
 #include <nlohmann/json.hpp>
 
 #include "basins/duffing_harmonic_balance.hpp"
-#include "chainlab/multistability.hpp"
+#include "chainlab/batch/multistability.hpp"
 
 namespace chainlab {
 namespace {

@@ -7,8 +7,8 @@
 #include <map>
 #include <mutex>
 
-#include "chainlab/batch.hpp"
-#include "chainlab/section.hpp"
+#include "chainlab/analyse/section.hpp"
+#include "chainlab/batch/batch.hpp"
 
 namespace chainlab {
 namespace {

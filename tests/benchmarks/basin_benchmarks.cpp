@@ -5,7 +5,7 @@
 // probe on a plain batch. Counters: settled cells, mean periods run per cell.
 #include <benchmark/benchmark.h>
 
-#include "chainlab/basins.hpp"
+#include "chainlab/batch/basins.hpp"
 
 namespace chainlab {
 namespace {

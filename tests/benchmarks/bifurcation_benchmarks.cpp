@@ -3,7 +3,7 @@
 // directions side by side, one per core.
 #include <benchmark/benchmark.h>
 
-#include "chainlab/bifurcation.hpp"
+#include "chainlab/batch/bifurcation.hpp"
 
 using namespace chainlab;
 

@@ -20,7 +20,7 @@
 #include <string>
 #include <vector>
 
-#include "chainlab/batch.hpp"
+#include "chainlab/batch/batch.hpp"
 #include "workloads.hpp"
 
 using namespace chainlab;

@@ -4,8 +4,8 @@
 // Newton iterations per point, branches, events.
 #include <benchmark/benchmark.h>
 
-#include "chainlab/steady_state_continuation.hpp"
-#include "chainlab/steady_states.hpp"
+#include "chainlab/nonlinear/steady_state_continuation.hpp"
+#include "chainlab/nonlinear/steady_states.hpp"
 
 namespace {
 

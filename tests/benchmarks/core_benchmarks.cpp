@@ -7,12 +7,12 @@
 #include <cmath>
 #include <vector>
 
-#include "chainlab/batch.hpp"
-#include "chainlab/correlation.hpp"
-#include "chainlab/dynamics.hpp"
-#include "correlation_engine.hpp"
-#include "steppers/chain_kernel.hpp"
-#include "steppers/dop853.hpp"
+#include "analyse/correlation_engine.hpp"
+#include "chainlab/analyse/correlation.hpp"
+#include "chainlab/batch/batch.hpp"
+#include "chainlab/model/dynamics.hpp"
+#include "integrate/steppers/chain_kernel.hpp"
+#include "integrate/steppers/dop853.hpp"
 #include "workloads.hpp"
 
 using namespace chainlab;

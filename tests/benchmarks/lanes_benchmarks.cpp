@@ -16,8 +16,8 @@
 #include <string>
 #include <vector>
 
-#include "chainlab/batch.hpp"
-#include "steppers/dop853_lanes.hpp"
+#include "chainlab/batch/batch.hpp"
+#include "integrate/steppers/dop853_lanes.hpp"
 #include "workloads.hpp"
 
 using namespace chainlab;

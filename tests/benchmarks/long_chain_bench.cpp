@@ -14,8 +14,8 @@
 #include <cstring>
 #include <string>
 
-#include "chainlab/batch.hpp"
-#include "chainlab/simulate.hpp"
+#include "chainlab/batch/batch.hpp"
+#include "chainlab/integrate/simulate.hpp"
 #include "workloads.hpp"
 
 using namespace chainlab;

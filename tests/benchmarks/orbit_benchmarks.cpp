@@ -10,8 +10,8 @@
 
 #include <cmath>
 
-#include "chainlab/modes.hpp"
-#include "chainlab/orbit_continuation.hpp"
+#include "chainlab/model/modes.hpp"
+#include "chainlab/nonlinear/orbit_continuation.hpp"
 
 using namespace chainlab;
 

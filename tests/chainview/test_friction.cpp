@@ -12,7 +12,7 @@
 
 #include "ChainView.hpp"
 #include "GoldenStates.hpp"
-#include "chainlab/simulate.hpp"
+#include "chainlab/integrate/simulate.hpp"
 
 using namespace chainlab;
 using namespace chainlab::ui;

@@ -11,8 +11,8 @@
 
 #include <nlohmann/json.hpp>
 
-#include "chainlab/io.hpp"
-#include "chainlab/modes.hpp"
+#include "chainlab/files/atomic_file.hpp"
+#include "chainlab/model/modes.hpp"
 #include "cli_fixture.hpp"
 
 namespace {

@@ -9,7 +9,7 @@
 #include <filesystem>
 #include <string>
 
-#include "chainlab/io.hpp"
+#include "chainlab/files/atomic_file.hpp"
 
 namespace chainlab::clitest {
 

@@ -12,12 +12,13 @@
 
 #include <nlohmann/json.hpp>
 
-#include "chainlab/averaging.hpp"
-#include "chainlab/batch.hpp"
-#include "chainlab/io.hpp"
+#include "chainlab/batch/batch.hpp"
+#include "chainlab/files/atomic_file.hpp"
+#include "chainlab/files/scenario_json.hpp"
+#include "chainlab/model/averaging.hpp"
 #include "cli_fixture.hpp"
-#include "source_presets.hpp"
 #include "readback.hpp"
+#include "source_presets.hpp"
 
 namespace {
 
@@ -28,7 +29,6 @@ using nlohmann::json;
 using Cli = chainlab::clitest::CliTest;
 using chainlab::clitest::presetScenario;
 using chainlab::clitest::Result;
-
 
 json readJson(const std::string& file) {
     return json::parse(chainlab::readTextFile(file).value_or("null"));

@@ -10,8 +10,10 @@
 
 #include <nlohmann/json.hpp>
 
-#include "chainlab/command_lines.hpp"
-#include "chainlab/io.hpp"
+#include "chainlab/files/atomic_file.hpp"
+#include "chainlab/files/command_lines.hpp"
+#include "chainlab/files/scenario_json.hpp"
+#include "chainlab/files/sweep_files.hpp"
 #include "cli_fixture.hpp"
 #include "source_presets.hpp"
 
@@ -21,7 +23,6 @@ using nlohmann::json;
 using Conventions = chainlab::clitest::CliTest;
 using chainlab::clitest::presetScenario;
 using chainlab::clitest::Result;
-
 
 // The arguments after the program, as the shell splits them (no quoting used here).
 std::vector<std::string> words(const std::string& line) {

@@ -12,7 +12,7 @@
 #include <filesystem>
 #include <set>
 
-#include "chainlab/io.hpp"
+#include "chainlab/files/atomic_file.hpp"
 #include "cli_fixture.hpp"
 
 namespace {

@@ -9,9 +9,9 @@
 
 #include <nlohmann/json.hpp>
 
-#include "chainlab/hdf5_output.hpp"
-#include "chainlab/io.hpp"
-#include "chainlab/transmission.hpp"
+#include "chainlab/analyse/transmission.hpp"
+#include "chainlab/files/hdf5_output.hpp"
+#include "chainlab/files/trace_csv.hpp"
 #include "cli_fixture.hpp"
 
 namespace {

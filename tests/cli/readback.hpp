@@ -14,10 +14,9 @@
 
 #include <nlohmann/json.hpp>
 
-#include "chainlab/analysis.hpp"
-#include "chainlab/batch.hpp"
-#include "chainlab/io.hpp"
-#include "chainlab/simulate.hpp"
+#include "chainlab/analyse/analysis.hpp"
+#include "chainlab/batch/batch.hpp"
+#include "chainlab/integrate/simulate.hpp"
 
 namespace chainlab::readback {
 

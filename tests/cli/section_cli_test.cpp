@@ -7,9 +7,9 @@
 
 #include <nlohmann/json.hpp>
 
-#include "chainlab/bifurcation.hpp"
-#include "chainlab/io.hpp"
-#include "chainlab/section.hpp"
+#include "chainlab/analyse/section.hpp"
+#include "chainlab/batch/bifurcation.hpp"
+#include "chainlab/files/trace_csv.hpp"
 #include "cli_fixture.hpp"
 
 namespace {

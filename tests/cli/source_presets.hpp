@@ -6,7 +6,7 @@
 
 #include <string>
 
-#include "chainlab/io.hpp"
+#include "chainlab/files/scenario_json.hpp"
 
 namespace chainlab::clitest {
 

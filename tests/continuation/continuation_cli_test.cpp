@@ -8,8 +8,11 @@
 #include <nlohmann/json.hpp>
 
 #include "analysis/one_oscillator.hpp"
-#include "chainlab/steady_state_continuation.hpp"
-#include "chainlab/steady_states.hpp"
+#include "chainlab/files/atomic_file.hpp"
+#include "chainlab/files/scenario_json.hpp"
+#include "chainlab/files/trace_csv.hpp"
+#include "chainlab/nonlinear/steady_state_continuation.hpp"
+#include "chainlab/nonlinear/steady_states.hpp"
 #include "cli_fixture.hpp"
 
 namespace {

@@ -9,7 +9,7 @@
 #include <cmath>
 #include <complex>
 
-#include "chainlab/continuation.hpp"
+#include "chainlab/nonlinear/continuation.hpp"
 
 namespace chainlab {
 namespace {

@@ -11,9 +11,9 @@
 #include <nlohmann/json.hpp>
 
 #include "analysis/one_oscillator.hpp"
-#include "chainlab/averaging.hpp"
-#include "chainlab/modes.hpp"
-#include "chainlab/steady_state_continuation.hpp"
+#include "chainlab/model/averaging.hpp"
+#include "chainlab/model/modes.hpp"
+#include "chainlab/nonlinear/steady_state_continuation.hpp"
 
 namespace chainlab {
 namespace {

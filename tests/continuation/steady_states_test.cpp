@@ -9,9 +9,9 @@
 #include <random>
 
 #include "analysis/one_oscillator.hpp"
-#include "chainlab/averaging.hpp"
-#include "chainlab/modes.hpp"
-#include "chainlab/steady_states.hpp"
+#include "chainlab/model/averaging.hpp"
+#include "chainlab/model/modes.hpp"
+#include "chainlab/nonlinear/steady_states.hpp"
 
 namespace chainlab {
 namespace {

@@ -23,7 +23,8 @@ endif()
 add_executable(core_tests ${CHAINLAB_CORE_TESTS})
 target_link_libraries(core_tests PRIVATE chainlab::core GTest::gtest_main nlohmann_json::nlohmann_json)
 chainlab_unity_build(core_tests)
-target_include_directories(core_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests)
+# The tests of the engine and steppers include core/src's private headers.
+target_include_directories(core_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests ${PROJECT_SOURCE_DIR}/core/src)
 target_compile_options(core_tests PRIVATE ${CHAINLAB_WARNINGS})
 target_compile_definitions(core_tests PRIVATE
   CHAINLAB_PRESET_SOURCE_DIR="${PROJECT_SOURCE_DIR}/resources/presets")

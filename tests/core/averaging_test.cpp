@@ -8,8 +8,8 @@
 
 #include <random>
 
-#include "chainlab/averaging.hpp"
-#include "chainlab/dynamics.hpp"
+#include "chainlab/model/averaging.hpp"
+#include "chainlab/model/dynamics.hpp"
 #include "testing_support.hpp"
 
 namespace chainlab {

@@ -7,8 +7,8 @@
 #include <set>
 #include <vector>
 
-#include "chainlab/batch.hpp"
-#include "chainlab/model.hpp"
+#include "chainlab/batch/batch.hpp"
+#include "chainlab/model/model.hpp"
 
 namespace {
 

@@ -9,9 +9,9 @@
 #include <random>
 #include <vector>
 
-#include "../../core/src/steppers/dop853.hpp"
-#include "../../core/src/steppers/dop853_chain.hpp"
-#include "chainlab/dynamics.hpp"
+#include "chainlab/model/dynamics.hpp"
+#include "integrate/steppers/dop853.hpp"
+#include "integrate/steppers/dop853_chain.hpp"
 
 namespace chainlab {
 namespace {

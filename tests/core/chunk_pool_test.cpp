@@ -1,10 +1,10 @@
-// ChunkPool (core/src/chunk_pool.hpp): a released chunk is filled again, its memory kept; a
-// chunk held past the pool is freed by its last holder.
+// ChunkPool (core/src/integrate/chunk_pool.hpp): a released chunk is filled again, its memory kept;
+// a chunk held past the pool is freed by its last holder.
 #include <gtest/gtest.h>
 
 #include <memory>
 
-#include "../../core/src/chunk_pool.hpp"
+#include "integrate/chunk_pool.hpp"
 
 namespace {
 

@@ -5,7 +5,7 @@
 #include <cmath>
 #include <vector>
 
-#include "chainlab/correlation.hpp"
+#include "chainlab/analyse/correlation.hpp"
 
 namespace chainlab {
 namespace {

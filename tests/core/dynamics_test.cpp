@@ -4,7 +4,7 @@
 
 #include <random>
 
-#include "chainlab/dynamics.hpp"
+#include "chainlab/model/dynamics.hpp"
 #include "testing_support.hpp"
 
 namespace chainlab {

@@ -1,7 +1,7 @@
 // The inline elementary functions shared by the scalar DOP853 and its SIMD lanes
-// (core/src/steppers/fast_math.hpp) against libm in long double, and the exciter X_0, X_0' at the
-// stage times (ChainKernel::exciterAt: one sincos per step, Taylor offsets of degree by Ω h),
-// which feeds the physics: within a few ulp over a wide range of τ, Ω and step sizes.
+// (core/src/integrate/steppers/fast_math.hpp) against libm in long double, and the exciter X_0,
+// X_0' at the stage times (ChainKernel::exciterAt: one sincos per step, Taylor offsets of degree by
+// Ω h), which feeds the physics: within a few ulp over a wide range of τ, Ω and step sizes.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -9,9 +9,9 @@
 #include <random>
 #include <vector>
 
-#include "../../core/src/steppers/chain_kernel.hpp"
-#include "../../core/src/steppers/dop853.hpp"
-#include "../../core/src/steppers/fast_math.hpp"
+#include "integrate/steppers/chain_kernel.hpp"
+#include "integrate/steppers/dop853.hpp"
+#include "integrate/steppers/fast_math.hpp"
 
 namespace chainlab {
 namespace {

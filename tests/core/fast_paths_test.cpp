@@ -15,13 +15,13 @@
 #include <boost/numeric/odeint.hpp>
 #include <unsupported/Eigen/FFT>
 
-#include "../../core/src/correlation_engine.hpp"
-#include "../../core/src/rosenbrock_coefficients.hpp"
-#include "../../core/src/steppers/chain_kernel.hpp"
-#include "../../core/src/steppers/dop853.hpp"
-#include "chainlab/batch.hpp"
-#include "chainlab/dynamics.hpp"
-#include "chainlab/simulate.hpp"
+#include "analyse/correlation_engine.hpp"
+#include "chainlab/batch/batch.hpp"
+#include "chainlab/integrate/simulate.hpp"
+#include "chainlab/model/dynamics.hpp"
+#include "integrate/rosenbrock_coefficients.hpp"
+#include "integrate/steppers/chain_kernel.hpp"
+#include "integrate/steppers/dop853.hpp"
 #include "testing_support.hpp"
 
 namespace chainlab {

@@ -10,9 +10,10 @@
 
 #include <nlohmann/json.hpp>
 
-#include "chainlab/hdf5_output.hpp"
-#include "chainlab/io.hpp"
-#include "chainlab/simulate.hpp"
+#include "chainlab/files/hdf5_output.hpp"
+#include "chainlab/files/scenario_json.hpp"
+#include "chainlab/files/sweep_files.hpp"
+#include "chainlab/integrate/simulate.hpp"
 
 namespace chainlab {
 namespace {

@@ -6,8 +6,10 @@
 
 #include <nlohmann/json.hpp>
 
-#include "chainlab/io.hpp"
-#include "chainlab/presets.hpp"
+#include "chainlab/files/atomic_file.hpp"
+#include "chainlab/files/scenario_json.hpp"
+#include "chainlab/files/trace_csv.hpp"
+#include "chainlab/model/presets.hpp"
 
 namespace chainlab {
 namespace {

@@ -1,6 +1,6 @@
-// DOP853 in SIMD lanes (core/src/steppers/dop853_lanes.hpp) against the scalar path: every
-// cell of a lane batch gives runAnalysed's steps, end state and steady-state summary; lanes are
-// refilled when cells finish or fail, a failing cell does not disturb the others, ineligible
+// DOP853 in SIMD lanes (core/src/integrate/steppers/dop853_lanes.hpp) against the scalar path:
+// every cell of a lane batch gives runAnalysed's steps, end state and steady-state summary; lanes
+// are refilled when cells finish or fail, a failing cell does not disturb the others, ineligible
 // cells go through runAnalysed, and runBatch takes the lanes for short chains.
 #include <gtest/gtest.h>
 
@@ -9,10 +9,10 @@
 #include <cmath>
 #include <vector>
 
-#include "../../core/src/steppers/dop853_chain.hpp"
-#include "../../core/src/steppers/dop853_lanes.hpp"
-#include "chainlab/batch.hpp"
-#include "chainlab/dynamics.hpp"
+#include "chainlab/batch/batch.hpp"
+#include "chainlab/model/dynamics.hpp"
+#include "integrate/steppers/dop853_chain.hpp"
+#include "integrate/steppers/dop853_lanes.hpp"
 
 namespace chainlab {
 namespace {

@@ -2,8 +2,8 @@
 // the complex steady-state solve, and the energy balance E(τ2) − E(τ1) = ∫ (P_exciter − D) dτ.
 #include <gtest/gtest.h>
 
-#include "chainlab/modes.hpp"
-#include "chainlab/simulate.hpp"
+#include "chainlab/integrate/simulate.hpp"
+#include "chainlab/model/modes.hpp"
 #include "testing_support.hpp"
 
 namespace chainlab {

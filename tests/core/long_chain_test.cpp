@@ -15,12 +15,12 @@
 
 #include <Eigen/Eigenvalues>
 
-#include "chainlab/batch.hpp"
-#include "chainlab/modes.hpp"
-#include "chainlab/predictions.hpp"
-#include "chainlab/spacetime.hpp"
-#include "chainlab/transmission.hpp"
-#include "chainlab/window_memory.hpp"
+#include "chainlab/analyse/spacetime.hpp"
+#include "chainlab/analyse/transmission.hpp"
+#include "chainlab/batch/batch.hpp"
+#include "chainlab/integrate/window_memory.hpp"
+#include "chainlab/model/modes.hpp"
+#include "chainlab/model/predictions.hpp"
 
 namespace {
 

@@ -4,8 +4,8 @@
 #include <algorithm>
 #include <cmath>
 
-#include "chainlab/model.hpp"
-#include "chainlab/predictions.hpp"
+#include "chainlab/model/model.hpp"
+#include "chainlab/model/predictions.hpp"
 
 namespace chainlab {
 namespace {

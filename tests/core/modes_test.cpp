@@ -6,7 +6,7 @@
 
 #include <Eigen/Core>
 
-#include "chainlab/modes.hpp"
+#include "chainlab/model/modes.hpp"
 
 namespace chainlab {
 namespace {

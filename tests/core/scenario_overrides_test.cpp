@@ -9,9 +9,9 @@
 
 #include <nlohmann/json.hpp>
 
-#include "chainlab/io.hpp"
-#include "chainlab/presets.hpp"
-#include "chainlab/command_lines.hpp"
+#include "chainlab/files/command_lines.hpp"
+#include "chainlab/files/scenario_json.hpp"
+#include "chainlab/model/presets.hpp"
 
 namespace {
 

@@ -5,7 +5,7 @@
 #include <atomic>
 #include <cmath>
 
-#include "chainlab/simulate.hpp"
+#include "chainlab/integrate/simulate.hpp"
 
 namespace chainlab {
 namespace {

@@ -5,8 +5,8 @@
 
 #include <cmath>
 
-#include "chainlab/simulate.hpp"
-#include "chainlab/spacetime.hpp"
+#include "chainlab/analyse/spacetime.hpp"
+#include "chainlab/integrate/simulate.hpp"
 
 namespace chainlab {
 namespace {

@@ -7,9 +7,9 @@
 #include <cmath>
 #include <complex>
 
-#include "chainlab/batch.hpp"
-#include "chainlab/modes.hpp"
-#include "chainlab/transmission.hpp"
+#include "chainlab/analyse/transmission.hpp"
+#include "chainlab/batch/batch.hpp"
+#include "chainlab/model/modes.hpp"
 
 namespace chainlab {
 namespace {

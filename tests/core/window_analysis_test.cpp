@@ -10,11 +10,11 @@
 #include <thread>
 #include <vector>
 
-#include "../../core/src/steppers/dop853_chain.hpp"
-#include "chainlab/analysis.hpp"
-#include "chainlab/batch.hpp"
-#include "chainlab/correlation.hpp"
-#include "chainlab/dynamics.hpp"
+#include "chainlab/analyse/analysis.hpp"
+#include "chainlab/analyse/correlation.hpp"
+#include "chainlab/batch/batch.hpp"
+#include "chainlab/model/dynamics.hpp"
+#include "integrate/steppers/dop853_chain.hpp"
 
 namespace chainlab {
 namespace {

@@ -7,6 +7,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "chainlab/files/scenario_json.hpp"
 #include "scenario_input_check.hpp"
 
 namespace chainlab::hardening {

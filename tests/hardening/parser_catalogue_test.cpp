@@ -9,7 +9,7 @@
 #include <nlohmann/json.hpp>
 
 #include "catalogue.hpp"
-#include "chainlab/io.hpp"
+#include "chainlab/files/scenario_json.hpp"
 
 namespace chainlab::hardening {
 namespace {

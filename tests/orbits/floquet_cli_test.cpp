@@ -5,6 +5,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "chainlab/files/trace_csv.hpp"
 #include "cli/cli_fixture.hpp"
 
 namespace chainlab::clitest {

@@ -9,8 +9,8 @@
 #include <cmath>
 #include <vector>
 
-#include "chainlab/flow_map.hpp"
-#include "chainlab/periodic_orbit.hpp"
+#include "chainlab/integrate/flow_map.hpp"
+#include "chainlab/nonlinear/periodic_orbit.hpp"
 
 namespace chainlab {
 

@@ -9,9 +9,9 @@
 #include <nlohmann/json.hpp>
 
 #include "analysis/one_oscillator.hpp"
-#include "chainlab/bifurcation.hpp"
-#include "chainlab/orbit_continuation.hpp"
-#include "chainlab/steady_state_continuation.hpp"
+#include "chainlab/batch/bifurcation.hpp"
+#include "chainlab/nonlinear/orbit_continuation.hpp"
+#include "chainlab/nonlinear/steady_state_continuation.hpp"
 #include "orbits/harmonic_balance.hpp"
 
 namespace chainlab {

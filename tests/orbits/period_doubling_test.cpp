@@ -9,9 +9,9 @@
 #include <Eigen/Dense>
 
 #include "analysis/one_oscillator.hpp"
-#include "chainlab/batch.hpp"
-#include "chainlab/periodic_orbit.hpp"
-#include "chainlab/response.hpp"
+#include "chainlab/analyse/response.hpp"
+#include "chainlab/batch/batch.hpp"
+#include "chainlab/nonlinear/periodic_orbit.hpp"
 
 namespace chainlab {
 namespace {

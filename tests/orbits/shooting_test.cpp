@@ -12,9 +12,9 @@
 #include <Eigen/Dense>
 
 #include "analysis/one_oscillator.hpp"
-#include "chainlab/batch.hpp"
-#include "chainlab/modes.hpp"
-#include "chainlab/periodic_orbit.hpp"
+#include "chainlab/batch/batch.hpp"
+#include "chainlab/model/modes.hpp"
+#include "chainlab/nonlinear/periodic_orbit.hpp"
 #include "orbits/harmonic_balance.hpp"
 
 namespace chainlab {

@@ -13,8 +13,8 @@
 
 #include <cmath>
 
-#include "chainlab/model.hpp"
-#include "chainlab/predictions.hpp"
+#include "chainlab/model/model.hpp"
+#include "chainlab/model/predictions.hpp"
 #include "independent_reference.hpp"
 #include "testing_support.hpp"
 

@@ -4,9 +4,10 @@
 
 #include <nlohmann/json.hpp>
 
-#include "chainlab/presets.hpp"
-#include "chainlab/sweep.hpp"
-#include "chainlab/sweep_shards.hpp"
+#include "chainlab/batch/sweep.hpp"
+#include "chainlab/batch/sweep_shards.hpp"
+#include "chainlab/files/sweep_files.hpp"
+#include "chainlab/model/presets.hpp"
 
 namespace chainlab {
 namespace {

@@ -9,9 +9,10 @@
 
 #include <nlohmann/json.hpp>
 
-#include "chainlab/predictions.hpp"
-#include "chainlab/presets.hpp"
-#include "chainlab/sweep.hpp"
+#include "chainlab/batch/sweep.hpp"
+#include "chainlab/files/sweep_files.hpp"
+#include "chainlab/model/predictions.hpp"
+#include "chainlab/model/presets.hpp"
 
 namespace chainlab {
 namespace {

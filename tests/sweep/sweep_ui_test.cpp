@@ -9,7 +9,8 @@
 #include "MapPlot.hpp"
 #include "SweepDock.hpp"
 #include "SweepPlot.hpp"
-#include "chainlab/predictions.hpp"
+#include "chainlab/files/sweep_files.hpp"
+#include "chainlab/model/predictions.hpp"
 
 Q_DECLARE_METATYPE(chainlab::Scenario)
 

@@ -306,4 +306,5 @@ class ContinuationDockTest : public QObject {
 };
 
 QTEST_MAIN(ContinuationDockTest)
+#include "chainlab/files/atomic_file.hpp"
 #include "continuation_dock_test.moc"

@@ -28,7 +28,7 @@
 #include "MainWindow.hpp"
 #include "PlotBase.hpp"
 #include "TraceStore.hpp"
-#include "chainlab/model.hpp"
+#include "chainlab/model/model.hpp"
 #include "chainview/ChainView.hpp"
 
 using namespace chainlab;

@@ -15,7 +15,7 @@
 #include "NumberField.hpp"
 #include "ParameterPanel.hpp"
 #include "PlotBase.hpp"
-#include "chainlab/presets.hpp"
+#include "chainlab/model/presets.hpp"
 #include "chainview/ChainView.hpp"
 #include "ui_test_support.hpp"
 

@@ -209,4 +209,6 @@ class ScreenshotTest : public QObject {
 };
 
 QTEST_MAIN(ScreenshotTest)
+#include "chainlab/files/atomic_file.hpp"
+#include "chainlab/files/scenario_json.hpp"
 #include "screenshot_test.moc"

@@ -16,9 +16,9 @@
 #include "MainWindow.hpp"
 #include "SectionPlot.hpp"
 #include "SpectrumPlot.hpp"
-#include "chainlab/model.hpp"
-#include "chainlab/modes.hpp"
-#include "chainlab/spectrum.hpp"
+#include "chainlab/analyse/spectrum.hpp"
+#include "chainlab/model/model.hpp"
+#include "chainlab/model/modes.hpp"
 #include "ui_test_support.hpp"
 
 using namespace chainlab;

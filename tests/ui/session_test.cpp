@@ -15,7 +15,9 @@
 #include "ParameterPanel.hpp"
 #include "SessionIO.hpp"
 #include "TimeSeriesPlot.hpp"
-#include "chainlab/command_lines.hpp"
+#include "chainlab/files/atomic_file.hpp"
+#include "chainlab/files/command_lines.hpp"
+#include "chainlab/files/scenario_json.hpp"
 #include "ui_test_support.hpp"
 
 using namespace chainlab;

@@ -11,7 +11,7 @@
 #include "MainWindow.hpp"
 #include "SpaceTimeLayer.hpp"
 #include "SpaceTimePlot.hpp"
-#include "chainlab/transmission.hpp"
+#include "chainlab/analyse/transmission.hpp"
 #include "ui_test_support.hpp"
 
 using namespace chainlab;

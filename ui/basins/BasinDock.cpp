@@ -22,7 +22,8 @@
 #include <mutex>
 #include <nlohmann/json.hpp>
 
-#include "chainlab/io.hpp"
+#include "chainlab/files/atomic_file.hpp"
+#include "chainlab/files/scenario_json.hpp"
 
 namespace chainlab::ui {
 

@@ -14,7 +14,7 @@
 #include <nlohmann/json.hpp>
 
 #include "CategoricalMapPlot.hpp"
-#include "chainlab/basins.hpp"
+#include "chainlab/batch/basins.hpp"
 
 class QDoubleSpinBox;
 class QLabel;

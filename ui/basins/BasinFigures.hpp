@@ -6,8 +6,8 @@
 #include <string>
 
 #include "SweepFigures.hpp"
-#include "chainlab/basins.hpp"
-#include "chainlab/multistability.hpp"
+#include "chainlab/batch/basins.hpp"
+#include "chainlab/batch/multistability.hpp"
 
 namespace chainlab::ui {
 

@@ -4,8 +4,8 @@
 #pragma once
 
 #include "CategoricalMapPlot.hpp"
-#include "chainlab/basins.hpp"
-#include "chainlab/multistability.hpp"
+#include "chainlab/batch/basins.hpp"
+#include "chainlab/batch/multistability.hpp"
 
 namespace chainlab::ui {
 

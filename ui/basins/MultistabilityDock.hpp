@@ -11,7 +11,7 @@
 #include <memory>
 
 #include "CategoricalMapPlot.hpp"
-#include "chainlab/multistability.hpp"
+#include "chainlab/batch/multistability.hpp"
 
 class QDoubleSpinBox;
 class QLabel;

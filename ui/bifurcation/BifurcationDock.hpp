@@ -14,7 +14,7 @@
 #include <nlohmann/json.hpp>
 
 #include "BifurcationPlot.hpp"
-#include "chainlab/bifurcation.hpp"
+#include "chainlab/batch/bifurcation.hpp"
 
 class QComboBox;
 class QDoubleSpinBox;

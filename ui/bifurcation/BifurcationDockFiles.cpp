@@ -12,6 +12,8 @@
 #include <cstdio>
 
 #include "DockForm.hpp"
+#include "chainlab/files/atomic_file.hpp"
+#include "chainlab/files/scenario_json.hpp"
 
 namespace chainlab::ui {
 

@@ -10,7 +10,7 @@
 #include <qcustomplot.h>
 
 #include "ClickablePlot.hpp"
-#include "chainlab/bifurcation.hpp"
+#include "chainlab/batch/bifurcation.hpp"
 
 namespace chainlab::ui {
 

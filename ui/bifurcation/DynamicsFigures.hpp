@@ -9,9 +9,9 @@
 #include <vector>
 
 #include "SweepFigures.hpp"  // FigureOptions, ensureGuiApplication
-#include "chainlab/bifurcation.hpp"
-#include "chainlab/section.hpp"
-#include "chainlab/spectrum.hpp"
+#include "chainlab/analyse/section.hpp"
+#include "chainlab/analyse/spectrum.hpp"
+#include "chainlab/batch/bifurcation.hpp"
 
 namespace chainlab::ui {
 

@@ -12,7 +12,7 @@
 
 #include "ChainFrame.hpp"
 #include "ChainScene.hpp"
-#include "chainlab/model.hpp"
+#include "chainlab/model/model.hpp"
 
 namespace chainlab::ui {
 

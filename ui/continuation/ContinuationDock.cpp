@@ -22,9 +22,10 @@
 
 #include "DockForm.hpp"
 #include "SweepFigures.hpp"
-#include "chainlab/io.hpp"
-#include "chainlab/periodic_orbit.hpp"
-#include "chainlab/steady_states.hpp"
+#include "chainlab/files/atomic_file.hpp"
+#include "chainlab/files/scenario_json.hpp"
+#include "chainlab/nonlinear/periodic_orbit.hpp"
+#include "chainlab/nonlinear/steady_states.hpp"
 
 namespace chainlab::ui {
 

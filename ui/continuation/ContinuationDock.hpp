@@ -20,7 +20,7 @@
 #include "FrequencyResponsePlot.hpp"
 #include "MultiplierPlot.hpp"
 #include "ResponseDiagram.hpp"
-#include "chainlab/steady_state_continuation.hpp"
+#include "chainlab/nonlinear/steady_state_continuation.hpp"
 
 class QComboBox;
 class QDoubleSpinBox;

@@ -12,7 +12,7 @@
 
 #include "ClickablePlot.hpp"
 #include "ResponseDiagram.hpp"
-#include "chainlab/bifurcation.hpp"
+#include "chainlab/batch/bifurcation.hpp"
 
 namespace chainlab::ui {
 

@@ -2,7 +2,7 @@
 
 #include <cmath>
 
-#include "chainlab/periodic_orbit.hpp"
+#include "chainlab/nonlinear/periodic_orbit.hpp"
 
 namespace chainlab::ui {
 

@@ -9,10 +9,10 @@
 #include <string>
 #include <vector>
 
-#include "chainlab/continuation_parameter.hpp"
-#include "chainlab/model.hpp"
-#include "chainlab/orbit_continuation.hpp"
-#include "chainlab/steady_state_continuation.hpp"
+#include "chainlab/model/model.hpp"
+#include "chainlab/nonlinear/continuation_parameter.hpp"
+#include "chainlab/nonlinear/orbit_continuation.hpp"
+#include "chainlab/nonlinear/steady_state_continuation.hpp"
 
 namespace chainlab::ui {
 

@@ -16,6 +16,7 @@
 #include <QTableWidget>
 #include <QVBoxLayout>
 #include <nlohmann/json.hpp>
+#include "chainlab/files/atomic_file.hpp"
 
 namespace chainlab::ui {
 

@@ -14,7 +14,7 @@
 
 #include "LyapunovPlot.hpp"
 #include "LyapunovRun.hpp"
-#include "chainlab/io.hpp"
+#include "chainlab/model/parsed.hpp"
 
 class QCheckBox;
 class QLabel;

@@ -6,7 +6,7 @@
 
 #include <qcustomplot.h>
 
-#include "chainlab/lyapunov.hpp"
+#include "chainlab/analyse/lyapunov.hpp"
 
 namespace chainlab::ui {
 

@@ -7,7 +7,7 @@
 #include <QTimer>
 #include <memory>
 
-#include "chainlab/lyapunov.hpp"
+#include "chainlab/analyse/lyapunov.hpp"
 
 namespace chainlab::ui {
 

@@ -7,9 +7,9 @@
 #include <string>
 
 #include "SweepFigures.hpp"  // FigureOptions, ensureGuiApplication
-#include "chainlab/model.hpp"
-#include "chainlab/spacetime.hpp"
-#include "chainlab/transmission.hpp"
+#include "chainlab/analyse/spacetime.hpp"
+#include "chainlab/analyse/transmission.hpp"
+#include "chainlab/model/model.hpp"
 
 namespace chainlab::ui {
 

@@ -7,7 +7,7 @@
 
 #include <deque>
 
-#include "chainlab/spacetime.hpp"
+#include "chainlab/analyse/spacetime.hpp"
 
 namespace chainlab::ui {
 

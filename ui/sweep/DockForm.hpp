@@ -5,7 +5,7 @@
 #include <QString>
 #include <vector>
 
-#include "chainlab/model.hpp"
+#include "chainlab/model/model.hpp"
 
 class QDoubleSpinBox;
 

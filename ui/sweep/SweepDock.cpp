@@ -25,7 +25,10 @@
 #include <mutex>
 
 #include "FigureFile.hpp"
-#include "chainlab/command_lines.hpp"
+#include "chainlab/files/atomic_file.hpp"
+#include "chainlab/files/command_lines.hpp"
+#include "chainlab/files/scenario_json.hpp"
+#include "chainlab/files/sweep_files.hpp"
 
 namespace chainlab::ui {
 

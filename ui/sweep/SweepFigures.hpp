@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "chainlab/sweep.hpp"
+#include "chainlab/batch/sweep.hpp"
 
 namespace chainlab::ui {
 

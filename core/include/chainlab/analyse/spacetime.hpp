@@ -1,0 +1,61 @@
+// The space–time picture of a run: X_i(τ) with i along one axis and τ along the other, reduced
+// for a long chain to at most the pixels it is drawn on. Consecutive grid samples form one
+// τ column and consecutive oscillators one row bin; each cell keeps the signed sample of largest
+// |X_i| in it (an extreme, not a mean or a pick: an oscillation faster than a column, or a
+// wave shorter than a bin, keeps its amplitude instead of averaging or aliasing away).
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <deque>
+#include <vector>
+
+#include "chainlab/integrate/trace.hpp"
+
+namespace chainlab {
+
+struct SpaceTimeColumn {
+    double tauFrom = 0.0, tauTo = 0.0;  // first and last sample of the column
+    std::vector<double> X;              // one value per oscillator bin
+};
+
+// Oscillator bins: bin b holds oscillators [b·n/B, (b+1)·n/B) (0-based), B = min(bins, n).
+std::size_t oscillatorBinCount(std::size_t n, std::size_t bins);
+std::size_t oscillatorBinFirst(std::size_t n, std::size_t binCount, std::size_t bin);
+
+class SpaceTimeAccumulator {
+  public:
+    // Samples with τ ≥ tauFrom, samplesPerColumn of them per column; at most maxColumns columns
+    // are kept (the oldest dropped first: a rolling view of a live run).
+    SpaceTimeAccumulator(std::size_t n, std::size_t oscillatorBins, std::size_t samplesPerColumn,
+                         double tauFrom = 0.0, std::size_t maxColumns = SIZE_MAX);
+
+    void add(const TraceChunk& chunk);
+    // Closes a partly filled last column (the end of a run).
+    void finish();
+    void clear();
+
+    std::size_t n() const { return n_; }
+    std::size_t oscillatorBins() const { return bins_; }
+    std::size_t samplesPerColumn() const { return samplesPerColumn_; }
+    const std::deque<SpaceTimeColumn>& columns() const { return columns_; }
+    // Columns completed since the accumulator was made or cleared (dropped ones included).
+    std::size_t completedColumns() const { return completed_; }
+
+  private:
+    void closeColumn();
+
+    std::size_t n_, bins_, samplesPerColumn_, maxColumns_;
+    double tauFrom_;
+    std::vector<std::size_t> binOf_;  // oscillator → bin
+    std::deque<SpaceTimeColumn> columns_;
+    SpaceTimeColumn open_;
+    std::size_t openSamples_ = 0, completed_ = 0;
+    bool seenAny_ = false;
+    double lastTau_ = 0.0;
+};
+
+// Samples per column so that a window of `samples` samples fills at most `columns` columns.
+std::size_t samplesPerColumnFor(std::size_t samples, std::size_t columns);
+
+}  // namespace chainlab

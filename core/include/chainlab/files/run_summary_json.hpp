@@ -1,0 +1,24 @@
+// The JSON summary of a run (`simulate --json`) and of its transmission along the chain.
+#pragma once
+
+#include <vector>
+
+#include <nlohmann/json_fwd.hpp>
+
+#include "chainlab/analyse/analysis.hpp"
+#include "chainlab/analyse/transmission.hpp"
+#include "chainlab/integrate/simulate.hpp"
+
+namespace chainlab {
+
+// penetration_depth (null when none), decay_per_oscillator, fit_oscillators [first, last] and
+// the definition in words: the "transmission" of a run summary.
+nlohmann::json transmissionToJson(const Transmission& transmission);
+
+// JSON summary of a run, as documented in the README (`simulate --json`): tauEnd is the
+// scenario's τ_end, finalTau the time of finalState (τ_end for a finished run).
+nlohmann::json runSummaryToJson(const SteadyStateSummary& summary, const RunOutcome& outcome,
+                                double tauEnd, const std::vector<double>& finalState,
+                                double finalTau, double wallTimeSeconds);
+
+}  // namespace chainlab

@@ -1,0 +1,82 @@
+#include "chainlab/analyse/spacetime.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace chainlab {
+
+std::size_t oscillatorBinCount(std::size_t n, std::size_t bins) {
+    return std::max<std::size_t>(1, std::min(n, bins));
+}
+
+std::size_t oscillatorBinFirst(std::size_t n, std::size_t binCount, std::size_t bin) {
+    return bin * n / binCount;
+}
+
+std::size_t samplesPerColumnFor(std::size_t samples, std::size_t columns) {
+    columns = std::max<std::size_t>(1, columns);
+    return std::max<std::size_t>(1, (samples + columns - 1) / columns);
+}
+
+SpaceTimeAccumulator::SpaceTimeAccumulator(std::size_t n, std::size_t oscillatorBins,
+                                           std::size_t samplesPerColumn, double tauFrom,
+                                           std::size_t maxColumns)
+    : n_(n),
+      bins_(oscillatorBinCount(n, oscillatorBins)),
+      samplesPerColumn_(std::max<std::size_t>(1, samplesPerColumn)),
+      maxColumns_(std::max<std::size_t>(1, maxColumns)),
+      tauFrom_(tauFrom),
+      binOf_(n) {
+    for (std::size_t b = 0; b < bins_; ++b) {
+        const std::size_t last = oscillatorBinFirst(n, bins_, b + 1);
+        for (std::size_t i = oscillatorBinFirst(n, bins_, b); i < last; ++i) binOf_[i] = b;
+    }
+    open_.X.assign(bins_, 0.0);
+}
+
+void SpaceTimeAccumulator::clear() {
+    columns_.clear();
+    openSamples_ = completed_ = 0;
+    seenAny_ = false;
+    std::fill(open_.X.begin(), open_.X.end(), 0.0);
+}
+
+void SpaceTimeAccumulator::closeColumn() {
+    if (openSamples_ == 0) return;
+    columns_.push_back(open_);
+    if (columns_.size() > maxColumns_) columns_.pop_front();
+    ++completed_;
+    openSamples_ = 0;
+    std::fill(open_.X.begin(), open_.X.end(), 0.0);
+}
+
+void SpaceTimeAccumulator::add(const TraceChunk& chunk) {
+    if (chunk.n != n_) return;
+    double* extreme = open_.X.data();
+    for (std::size_t s = 0; s < chunk.samples(); ++s) {
+        // A sample seen before (chunks handed again after a catch-up) is skipped.
+        if (chunk.tau[s] < tauFrom_ || (seenAny_ && chunk.tau[s] <= lastTau_)) continue;
+        seenAny_ = true;
+        lastTau_ = chunk.tau[s];
+        if (openSamples_ == 0) open_.tauFrom = chunk.tau[s];
+        open_.tauTo = chunk.tau[s];
+        const double* row = chunk.X.data() + s * n_;
+        // The first sample of a column sets every bin; the others replace a smaller |X|.
+        if (openSamples_ == 0) {
+            for (std::size_t b = 0; b < bins_; ++b)
+                extreme[b] = row[oscillatorBinFirst(n_, bins_, b)];
+        }
+        for (std::size_t i = 0; i < n_; ++i) {
+            double& e = extreme[binOf_[i]];
+            if (std::fabs(row[i]) > std::fabs(e)) e = row[i];
+        }
+        if (++openSamples_ == samplesPerColumn_) closeColumn();
+    }
+}
+
+void SpaceTimeAccumulator::finish() {
+    closeColumn();
+}
+
+}  // namespace chainlab

@@ -1,0 +1,120 @@
+// Internal: the loop that steps a dense-output engine (dense_engine.hpp) and delivers its
+// solution on the uniform grid τ_I = I h, by dense output, so that sampling never changes the
+// step sequence. The observers are template parameters: no type-erased call per sample.
+// Shared by the full simulation, the window-only runs and the slow flow.
+#pragma once
+
+#include <algorithm>
+#include <atomic>
+#include <cmath>
+#include <cstddef>
+#include <cstdint>
+#include <exception>
+#include <string>
+#include <vector>
+
+#include "chainlab/integrate/simulate.hpp"
+#include "integrate/dense_engine.hpp"
+
+namespace chainlab::detail {
+
+// Every y[i], i < size, finite. The sampler checks each step's state: long states in one pass
+// vectorised for the CPU at hand (simulate.cpp), short ones inline (a call costs more than the
+// check).
+bool allFiniteLong(const double* y, std::size_t size);
+constexpr std::size_t kAllFiniteLongFrom = 64;  // components
+inline bool allFinite(const double* y, std::size_t size) {
+    if (size >= kAllFiniteLongFrom) return allFiniteLong(y, size);
+    bool finite = true;
+    for (std::size_t i = 0; i < size; ++i) finite &= std::isfinite(y[i]);
+    return finite;
+}
+
+// A sampler without a batch observer (see sampleOnGrid).
+struct NoBatches {
+    bool operator()(const double*, std::size_t) const { return false; }
+};
+
+struct GridPosition {
+    double h = 0.0;               // grid step
+    std::int64_t nextSample = 0;  // index of the next sample to deliver
+    double tau() const { return static_cast<double>(nextSample) * h; }
+};
+
+struct GridResult {
+    RunStatus status = RunStatus::Finished;
+    std::string message;
+    std::uint64_t steps = 0;
+};
+
+// Steps `engine` and delivers every grid sample up to tauTarget (inclusive, within rounding)
+// to sink(tau, const double* y). The engine must have been initialised at or before grid.tau().
+// positionsOnly: the sink reads the positions only (DenseEngine::positionsAt).
+// batch (optional): batch(taus, count) takes the samples of a step at once, or returns false
+// and they go one by one to the sink.
+template <class Sink, class Batch = NoBatches>
+GridResult sampleOnGrid(DenseEngine& engine, GridPosition& grid, double tauTarget, Sink& sink,
+                        const std::atomic<bool>* cancel, std::vector<double>& scratch,
+                        bool positionsOnly = false, Batch* batch = nullptr) {
+    GridResult result;
+    const std::size_t size = engine.stateSize();  // (a virtual call: not once per component)
+    scratch.resize(size);
+    const auto lastSample = static_cast<std::int64_t>(std::floor(tauTarget / grid.h + 1e-9));
+    std::vector<double> taus;
+    try {
+        while (grid.nextSample <= lastSample) {
+            const double tauSample = grid.tau();
+            if (batch != nullptr && engine.currentTime() >= tauSample) {
+                taus.clear();
+                for (GridPosition g = grid; g.nextSample <= lastSample; ++g.nextSample) {
+                    if (g.tau() > engine.currentTime()) break;
+                    taus.push_back(g.tau());
+                }
+                if ((*batch)(taus.data(), taus.size())) {
+                    grid.nextSample += static_cast<std::int64_t>(taus.size());
+                    continue;
+                }
+            }
+            if (engine.currentTime() >= tauSample) {
+                if (positionsOnly) {
+                    engine.positionsAt(tauSample, scratch.data());
+                } else {
+                    engine.stateAt(tauSample, scratch.data());
+                }
+                sink(tauSample, scratch.data());
+                ++grid.nextSample;
+                continue;
+            }
+            if (cancel != nullptr && cancel->load(std::memory_order_relaxed)) {
+                result.status = RunStatus::Cancelled;
+                return result;
+            }
+            engine.step();
+            ++result.steps;
+            const double* y = engine.currentState();
+            const bool finite = allFinite(y, size);  // the message only when it failed
+            for (std::size_t i = 0; i < size && !finite; ++i) {
+                if (!std::isfinite(y[i])) {
+                    result.status = RunStatus::Failed;
+                    result.message = "the solution became non-finite near τ = " +
+                                     std::to_string(engine.currentTime()) +
+                                     " (blow-up or singular state)";
+                    return result;
+                }
+            }
+            const double t = engine.currentTime();
+            if (engine.currentStep() < 1e-13 * std::max(1.0, std::fabs(t))) {
+                result.status = RunStatus::Failed;
+                result.message = "step size underflow near τ = " + std::to_string(t);
+                return result;
+            }
+        }
+    } catch (const std::exception& error) {
+        result.status = RunStatus::Failed;
+        result.message = std::string("the integrator failed near τ = ") +
+                         std::to_string(engine.currentTime()) + ": " + error.what();
+    }
+    return result;
+}
+
+}  // namespace chainlab::detail
