@@ -4,6 +4,7 @@
 #include <cmath>
 #include <complex>
 #include <limits>
+#include <optional>
 
 #include "correlation_engine.hpp"
 #include "simd_clones.hpp"
@@ -162,6 +163,31 @@ WindowMoments windowMoments(const double* x, const double* cosPsi, const double*
     return m;
 }
 
+// Windows of fewer periods than this correlate as CrossCorrelator: a second transform of each
+// series (its windowed role) costs less than SegmentCorrelator's history terms, lags²/2
+// products, which do not shrink with the window.
+constexpr std::size_t kSegmentFromPeriods = 4;
+
+// The correlator analyseWindow uses for its geometry.
+class WindowCorrelator {
+  public:
+    WindowCorrelator(std::size_t count, std::size_t periods, std::size_t lags) {
+        if (periods < kSegmentFromPeriods) {
+            cross_.emplace(count, periods * lags, lags);
+        } else {
+            segment_.emplace(count, periods * lags, lags);
+        }
+    }
+    // The curve without its shifts: the analysis reads the maximum only.
+    CorrelationCurve correlate(const double* xi, const double* xj) {
+        return cross_ ? cross_->correlate(xi, xj, false) : segment_->correlate(xi, xj, false);
+    }
+
+  private:
+    std::optional<CrossCorrelator> cross_;
+    std::optional<SegmentCorrelator> segment_;
+};
+
 }  // namespace
 
 void prepareWindowAnalysis(std::size_t count, int samplesPerPeriod, int windowPeriods) {
@@ -170,7 +196,7 @@ void prepareWindowAnalysis(std::size_t count, int samplesPerPeriod, int windowPe
     if (count < 2 * lags) return;
     const std::size_t periods = std::min<std::size_t>(
         static_cast<std::size_t>(std::max(1, windowPeriods)), (count - lags + 1) / lags);
-    const SegmentCorrelator plans(count, periods * lags, lags);
+    const WindowCorrelator plans(count, periods, lags);
 }
 
 namespace {
@@ -267,7 +293,9 @@ SteadyStateSummary analyseWindow(const WindowView& window, int samplesPerPeriod,
         sinTheta[J] = std::sin(theta);
     }
     const double norm = 1.0 / static_cast<double>(W);
-    detail::SegmentCorrelator correlator(count, W, lags);
+    WindowCorrelator correlator(count, periods, lags);
+    CorrelationCurve vsExciter;
+    summary.oscillators.reserve(n);
     for (std::size_t i = 1; i <= n; ++i) {
         const double* x = window.X[i];
         OscillatorSummary o;
@@ -286,12 +314,10 @@ SteadyStateSummary analyseWindow(const WindowView& window, int samplesPerPeriod,
         // The neighbour first: with X_0 transformed too, the correlator's cache then holds X_0,
         // X_{i−1}, X_i when X_{i+1} comes, and replaces X_{i−1}.
         const CorrelationCurve vsNeighbour = correlator.correlate(x, window.X[i - 1]);
-        CorrelationCurve vsExciter;
         if (pureExciter) {
-            vsExciter.shift.resize(lags);
+            // (The maximum only: no shifts.)
             vsExciter.r.resize(lags);
             for (std::size_t J = 0; J < lags; ++J) {
-                vsExciter.shift[J] = static_cast<double>(J) / static_cast<double>(lags);
                 vsExciter.r[J] = a0 * norm * (C * cosTheta[J] + S * sinTheta[J]);
             }
             detail::locateMaximum(vsExciter);

@@ -194,18 +194,44 @@ void crossSpectrum(const std::complex<double>* A, const std::complex<double>* B,
     }
 }
 
-// The lags as fractions of the period, and the maximum.
-void finishCurve(CorrelationCurve& curve) {
+// The lags as fractions of the period (if asked for), and the maximum.
+void finishCurve(CorrelationCurve& curve, bool withShifts) {
     const std::size_t lags = curve.r.size();
-    curve.shift.resize(lags);
-    for (std::size_t J = 0; J < lags; ++J)
-        curve.shift[J] = static_cast<double>(J) / static_cast<double>(lags);
+    if (withShifts) {
+        curve.shift.resize(lags);
+        for (std::size_t J = 0; J < lags; ++J)
+            curve.shift[J] = static_cast<double>(J) / static_cast<double>(lags);
+    }
     locateMaximum(curve);
+}
+
+// The index std::max_element gives (the first of the largest values; NaNs after r[0] never
+// taken), by a maximum in 8 independent parts, exact in any order, and a search for its first
+// occurrence. r[0] NaN: std::max_element itself.
+CHAINLAB_CLONES("avx512f", "avx2", "default")
+std::size_t firstLargest(const double* r, std::size_t count) {
+    if (count == 0 || std::isnan(r[0])) {
+        return static_cast<std::size_t>(std::max_element(r, r + count) - r);
+    }
+    constexpr std::size_t kParts = 8;
+    double part[kParts];
+    for (double& p : part) p = r[0];
+    std::size_t J = 0;
+    for (; J + kParts <= count; J += kParts) {
+        for (std::size_t k = 0; k < kParts; ++k) part[k] = r[J + k] > part[k] ? r[J + k] : part[k];
+    }
+    for (; J < count; ++J) part[0] = r[J] > part[0] ? r[J] : part[0];
+    double largest = part[0];
+    for (std::size_t k = 1; k < kParts; ++k) largest = part[k] > largest ? part[k] : largest;
+    for (J = 0; J < count; ++J) {
+        if (r[J] == largest) return J;
+    }
+    return 0;  // not reached: largest is one of the values
 }
 
 }  // namespace
 
-CorrelationCurve CrossCorrelator::correlate(const double* xi, const double* xj) {
+CorrelationCurve CrossCorrelator::correlate(const double* xi, const double* xj, bool withShifts) {
     CorrelationCurve curve;
     if (!valid_) return curve;
     const std::size_t first = count_ - W_;
@@ -222,7 +248,7 @@ CorrelationCurve CrossCorrelator::correlate(const double* xi, const double* xj) 
     } else {
         directCorrelation(xi, xj, first, W_, lags_, curve.r);
     }
-    finishCurve(curve);
+    finishCurve(curve, withShifts);
     return curve;
 }
 
@@ -299,7 +325,7 @@ const std::complex<double>* SegmentCorrelator::spectrum(const double* x) {
     return out;
 }
 
-CorrelationCurve SegmentCorrelator::correlate(const double* xi, const double* xj) {
+CorrelationCurve SegmentCorrelator::correlate(const double* xi, const double* xj, bool withShifts) {
     CorrelationCurve curve;
     if (!valid_) return curve;
     const double norm = 1.0 / static_cast<double>(W_);
@@ -322,15 +348,14 @@ CorrelationCurve SegmentCorrelator::correlate(const double* xi, const double* xj
     } else {
         directCorrelation(xi, xj, first, W_, lags_, curve.r);
     }
-    finishCurve(curve);
+    finishCurve(curve, withShifts);
     return curve;
 }
 
 void locateMaximum(CorrelationCurve& curve) {
     const std::size_t lags = curve.r.size();
     if (lags == 0) return;
-    const auto best = static_cast<std::size_t>(std::max_element(curve.r.begin(), curve.r.end()) -
-                                               curve.r.begin());
+    const std::size_t best = firstLargest(curve.r.data(), lags);
     // r is periodic in the lag over one period of a periodic steady state: refine the maximum
     // with a parabola through its cyclic neighbours.
     const double left = curve.r[(best + lags - 1) % lags];

@@ -27,8 +27,9 @@ class CrossCorrelator {
     CrossCorrelator& operator=(const CrossCorrelator&) = delete;
 
     // xi, xj of length `count`; their data must not change while this object is used (the
-    // spectra are cached by address).
-    CorrelationCurve correlate(const double* xi, const double* xj);
+    // spectra are cached by address). withShifts false: curve.shift left empty (a caller that
+    // reads only the maximum).
+    CorrelationCurve correlate(const double* xi, const double* xj, bool withShifts = true);
 
   private:
     struct Fft;  // FFTW plans and SIMD-aligned buffers (correlation.cpp)
@@ -63,7 +64,7 @@ class SegmentCorrelator {
 
     // As CrossCorrelator::correlate; the spectra of the last three series used are kept (by
     // address, least recently used replaced): X_i against X_0 and X_{i−1} transforms only X_i.
-    CorrelationCurve correlate(const double* xi, const double* xj);
+    CorrelationCurve correlate(const double* xi, const double* xj, bool withShifts = true);
 
   private:
     static constexpr int kSlots = 3;
@@ -95,7 +96,7 @@ SteadyStateSummary analyseWindow(const WindowView& window, int samplesPerPeriod,
 // run is still integrating. A no-op when they exist.
 void prepareWindowAnalysis(std::size_t count, int samplesPerPeriod, int windowPeriods);
 
-// Δτ_max and r_max of a curve whose r and shift are filled (shared with crossCorrelation).
+// Δτ_max and r_max of a curve whose r is filled (shared with crossCorrelation).
 void locateMaximum(CorrelationCurve& curve);
 
 }  // namespace chainlab::detail

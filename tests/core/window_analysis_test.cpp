@@ -188,6 +188,14 @@ TEST(WindowAnalysis, CorrelationsEqualThePairwiseOnes) {
     SeriesWindow still = syntheticWindow(3, count, h, Omega, phase, 0.0);
     for (double& x : still.X[0]) x = 0.0;
     expectCorrelationsAsPairwise(still, lags, periods, Omega, phase);
+    // A window of one and of three periods (each series transformed in both of its roles).
+    for (const int few : {1, 3}) {
+        const std::size_t shortCount = static_cast<std::size_t>((few + 1) * lags + 2);
+        expectCorrelationsAsPairwise(syntheticWindow(6, shortCount, h, Omega, phase, Omega), lags,
+                                     few, Omega, phase);
+        expectCorrelationsAsPairwise(syntheticWindow(6, shortCount, h, Omega, phase, 1.1 * Omega),
+                                     lags, few, Omega, phase);
+    }
     // A short window (direct sums, no transforms).
     const int few = 16;
     const double hFew = 2 * M_PI / Omega / few;
