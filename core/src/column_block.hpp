@@ -124,8 +124,11 @@ class ColumnBlock {
 // cache lines at a time, instead of n scattered stores per sample.
 class ColumnWriter {
   public:
-    ColumnWriter(ColumnBlock& block, std::size_t n) : block_(block), n_(n), stage_(kStage * n) {}
+    ColumnWriter(ColumnBlock& block, std::size_t n) : block_(block), n_(n) {}
     void add(const double* x) {
+        // Made at the first sample: a run whose samples all come in batches (reserve) needs
+        // none.
+        if (stage_.empty()) stage_.resize(kStage * n_);
         std::memcpy(stage_.data() + staged_ * n_, x, sizeof(double) * n_);
         if (++staged_ == kStage) flush();
     }

@@ -26,7 +26,8 @@ class DenseEngine {
         static_cast<void>(stride);
         return false;
     }
-    // positionsBatch taken (but for the end step): short chains on DOP853.
+    // positionsBatch taken (but for the end step): short chains and those of the wavefront on
+    // DOP853.
     virtual bool offersBatches() const { return false; }
     // The whole states at the `count` times taus of the last step (none at the run's end) as
     // rows: positions at x[s n + i], velocities at v[s n + i] (a TraceChunk's layout). False:

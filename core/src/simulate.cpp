@@ -96,9 +96,15 @@ void positionsAtWide(detail::Dop853Dense<0>& stepper, KernelSystem<0>& system, d
     stepper.calcComponents(tau, y, n);
 }
 
-// (Batches are taken for n < kWideFrom only: no 8-wide clone.)
 CHAINLAB_CLONES("avx2", "default")
 void positionsBatchLong(detail::Dop853Dense<0>& stepper, KernelSystem<0>& system,
+                        const double* taus, std::size_t count, double* out, std::size_t stride,
+                        std::size_t n) {
+    stepper.prepareDenseWith(system, n);
+    stepper.calcComponentsAt(taus, count, out, stride, n);
+}
+CHAINLAB_CLONES("avx512f", "avx2", "default")
+void positionsBatchWide(detail::Dop853Dense<0>& stepper, KernelSystem<0>& system,
                         const double* taus, std::size_t count, double* out, std::size_t stride,
                         std::size_t n) {
     stepper.prepareDenseWith(system, n);
@@ -115,9 +121,10 @@ class Dop853Engine final : public detail::DenseEngine {
           out_(dynamics.stateSize()),
           end_(dynamics.stateSize()),
           tauEnd_(run.tauEnd),
-          wide_(dynamics.size() >= kWideFrom) {
+          wide_(dynamics.size() >= kWideFrom),
+          blocked_(dynamics.size() >= kBlockFrom) {
         stepper_.bind(&system_);
-        if (dynamics.size() >= kBlockFrom) stepper_.setBlock(kBlockOscillators);
+        if (blocked_) stepper_.setBlock(kBlockOscillators);
     }
     void initialize(const double* y, double tau, double dt) override {
         VectorState y0(y, y + out_.size());
@@ -171,21 +178,26 @@ class Dop853Engine final : public detail::DenseEngine {
     }
     bool positionsBatch(const double* taus, std::size_t count, double* out,
                         std::size_t stride) override {
-        // Short chains only: there the cost per sample is the calls, not the values; for long
-        // ones the sample-by-sample staging (ColumnWriter: whole cache lines per column) is
-        // faster.
+        // Short chains, where the cost per sample is the calls, not the values, and chains of
+        // the wavefront, whose coefficients outgrow the cache: a sample by itself would read
+        // them all again from memory. Between the two the sample-by-sample staging
+        // (ColumnWriter: whole cache lines per column) is faster.
         const std::size_t n = out_.size() / 2;
-        if (n >= kWideFrom) return false;
+        if (wide_ && !blocked_) return false;
         if (count == 0 || taus[count - 1] == tauEnd_) return false;  // the exact end step
         if constexpr (N == 0) {
-            positionsBatchLong(stepper_, system_, taus, count, out, stride, n);
+            if (blocked_) {
+                positionsBatchWide(stepper_, system_, taus, count, out, stride, n);
+            } else {
+                positionsBatchLong(stepper_, system_, taus, count, out, stride, n);
+            }
         } else {
             stepper_.prepareDenseWith(system_, N);
             stepper_.calcComponentsAt(taus, count, out, stride, N);
         }
         return true;
     }
-    bool offersBatches() const override { return !wide_; }
+    bool offersBatches() const override { return !wide_ || blocked_; }
     // The trace's samples of a step at once for the shortest chains, where a sample's cost is
     // the calls around it rather than its values.
     bool statesBatch(const double* taus, std::size_t count, double* x, double* v) override {
@@ -211,7 +223,8 @@ class Dop853Engine final : public detail::DenseEngine {
     KernelSystem<N> system_;
     VectorState out_, end_;  // end_: the state at τ_end, exact, of the step endStep_
     double tauEnd_;
-    bool wide_;  // the 8-wide clones (n ≥ kWideFrom)
+    bool wide_;     // the 8-wide clones (n ≥ kWideFrom)
+    bool blocked_;  // the wavefront (n ≥ kBlockFrom)
     std::pair<double, double> endStep_{NAN, NAN};
 };
 

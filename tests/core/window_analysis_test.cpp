@@ -63,6 +63,26 @@ TEST(WindowAnalysis, LongChainWindowRunEqualsTheTraceRun) {
     EXPECT_NE(first.rMax, last.rMax);
 }
 
+// A chain of the wavefront stepper with a window of one period: the window-only run takes a
+// step's samples at once into its columns (the dense output of a batch of times), the traced run
+// one state at a time; the same samples, so the same summary, bit for bit.
+TEST(WindowAnalysis, WavefrontChainWindowRunEqualsTheTraceRun) {
+    Scenario s = basicScenario(5000);  // three blocks of the wavefront, the last a short one
+    s.excitation.Omega = 1.0;
+    s.run.samplesPerPeriod = 200;
+    s.analysis.windowPeriods = 1;
+    s.run.tauEnd = 3 * s.excitation.period();
+    const BatchResult fast = runAnalysed(s), full = runAnalysedTrace(s);
+    ASSERT_EQ(fast.outcome.status, RunStatus::Finished);
+    ASSERT_EQ(full.outcome.status, RunStatus::Finished);
+    EXPECT_EQ(fast.outcome.stats.steps, full.outcome.stats.steps);
+    EXPECT_EQ(fast.endState, full.endState);
+    ASSERT_TRUE(fast.summary.valid);
+    EXPECT_EQ(fast.summary.windowSamples, 200u);
+    expectSameSummary(fast.summary, full.summary, 0.0);
+    EXPECT_GT(fast.summary.oscillators.front().amplitude, 1e-3);
+}
+
 // A chain-like window: X_i = A_i cos(ψ − φ_i) + a second harmonic, ψ = Ωτ + phase; X_0 the
 // exciter a0 cos ψ plus `other` cos(1.1 Ωτ) (not the exciter's cosine, as after a live change of
 // Ω, when other ≠ 0).

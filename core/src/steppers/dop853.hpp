@@ -590,8 +590,8 @@ class Dop853Dense {
     void stepFrom(System& system, const double* x, const double* k0, double t, double h,
                   double* out) {
         const std::size_t m = M > 0 ? M : m_;
-        Kx_.resize(16 * m);
-        tmp_.resize(m);  // a stage's argument (after a step it holds nothing that is used)
+        Kx_.resize(12 * m);  // K_1..K_11 (K_0 is k0): stages writes no other row
+        tmp_.resize(m);      // a stage's argument (after a step it holds nothing that is used)
         stages(system, x, k0, Kx_.data(), t, h);
         double err5 = 0.0, err3 = 0.0;
         dop853::solution<M>(out, x, k0, Kx_.data(), m, h, atol_, rtol_, err5, err3,
