@@ -6,6 +6,17 @@
 //   CASE: W4 | L100k (window-only run, as simulate without --csv) | L100k-trace (every sample
 //         delivered, as simulate --csv / the GUI) | L10k (as L100k at n = 1e4) | F1k | F10k
 //         (friction)
+//
+// Measured (process CPU time of one run, all threads; 2 cores shared with other sessions'
+// builds, load 11.9-13.7; 10 rounds of W4 then L100k, old and new build alternating; medians,
+// the ratio's of the rounds' ratios):
+//                         W4 ns/osc/τ  L100k ns/osc/τ  L100k / W4  L100k user, sys  peak RSS
+//   before (daace4b)      166          354             2.13        1.55 s, 0.16 s   427 MB
+//   after (branch tip)    160          271             1.73        1.22 s, 0.11 s   411 MB
+// (W4's peak RSS 42.6 MB in both.) The 1.5× of W4 is not reached under that load: L100k's
+// stepper costs 1.5× W4's per oscillator and step (its stage rows stream through memory, W4's
+// stay in the cache), and the kernel's zeroing of the 322 MB window on the helper thread takes
+// 0.07-0.8 s of system time from run to run (W4's 34 MB: 0-0.01 s).
 #include <sys/resource.h>
 
 #include <chrono>
