@@ -8,15 +8,19 @@
 //         (friction)
 //
 // Measured (process CPU time of one run, all threads; 2 cores shared with other sessions'
-// builds, load 11.9-13.7; 10 rounds of W4 then L100k, old and new build alternating; medians,
-// the ratio's of the rounds' ratios):
+// builds; rounds of W4 then L100k, old and new build alternating; medians, the ratio's of the
+// rounds' ratios):
 //                         W4 ns/osc/τ  L100k ns/osc/τ  L100k / W4  L100k user, sys  peak RSS
+//   load 11.9-13.7, 10 rounds
 //   before (daace4b)      166          354             2.13        1.55 s, 0.16 s   427 MB
 //   after (branch tip)    160          271             1.73        1.22 s, 0.11 s   411 MB
-// (W4's peak RSS 42.6 MB in both.) The 1.5× of W4 is not reached under that load: L100k's
-// stepper costs 1.5× W4's per oscillator and step (its stage rows stream through memory, W4's
-// stay in the cache), and the kernel's zeroing of the 322 MB window on the helper thread takes
-// 0.07-0.8 s of system time from run to run (W4's 34 MB: 0-0.01 s).
+//   load 4.2-4.3, 15 rounds
+//   before (daace4b)      170          317             1.89        1.45 s, 0.12 s   427 MB
+//   after (branch tip)    167          268             1.55        1.18 s, 0.10 s   411 MB
+// (W4's peak RSS 42.6 MB in both.) What keeps L100k above 1.5× of W4: its stepper costs 1.5×
+// W4's per oscillator and step (its stage rows stream through memory, W4's stay in the cache),
+// so do its window's dense output and samples, and the kernel's zeroing of the 322 MB window on
+// the helper thread takes 0.07-0.8 s of system time from run to run (W4's 34 MB: 0-0.01 s).
 #include <sys/resource.h>
 
 #include <chrono>
