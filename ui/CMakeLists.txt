@@ -31,30 +31,34 @@ foreach(sub chainview sweep bifurcation lyapunov basins continuation spacetime)
 endforeach()
 
 add_library(chainlab_ui STATIC
-  TraceStore.cpp TraceStore.hpp
-  SimulationWorker.cpp SimulationWorker.hpp
-  SimulationController.cpp SimulationController.hpp
-  LiveAnalysis.cpp LiveAnalysis.hpp
+  # The live session: the simulation's controller and worker, the trace and its analysis.
+  live/TraceStore.cpp live/TraceStore.hpp
+  live/SimulationWorker.cpp live/SimulationWorker.hpp
+  live/SimulationController.cpp live/SimulationController.hpp
+  live/LiveAnalysis.cpp live/LiveAnalysis.hpp
+  # The plots: one file per view.
+  plots/DotThinning.cpp plots/DotThinning.hpp
+  plots/PlotBase.cpp plots/PlotBase.hpp plots/PlotContext.hpp
+  plots/TimeSeriesPlot.cpp plots/TimeSeriesPlot.hpp
+  plots/PhasePlot.cpp plots/PhasePlot.hpp
+  plots/CorrelationPlot.cpp plots/CorrelationPlot.hpp
+  plots/SectionPlot.cpp plots/SectionPlot.hpp plots/OscillatorBox.hpp
+  plots/SpectrumPlot.cpp plots/SpectrumPlot.hpp
+  plots/SpaceTimePlot.cpp plots/SpaceTimePlot.hpp
+  plots/SlowFlowPlot.cpp plots/SlowFlowPlot.hpp
+  plots/ModesPlot.cpp plots/ModesPlot.hpp
+  plots/FrictionLawPlot.cpp plots/FrictionLawPlot.hpp
+  # Sessions, autosave and export.
+  files/SessionIO.cpp files/SessionIO.hpp
+  files/Autosave.cpp files/Autosave.hpp
+  files/Exporter.cpp files/Exporter.hpp
+  # The window and its small widgets.
   BackgroundPriority.hpp
-  DotThinning.cpp DotThinning.hpp
-  PlotBase.cpp PlotBase.hpp PlotContext.hpp
-  TimeSeriesPlot.cpp TimeSeriesPlot.hpp
-  PhasePlot.cpp PhasePlot.hpp
-  CorrelationPlot.cpp CorrelationPlot.hpp
-  SectionPlot.cpp SectionPlot.hpp OscillatorBox.hpp
-  SpectrumPlot.cpp SpectrumPlot.hpp
-  SpaceTimePlot.cpp SpaceTimePlot.hpp
   ResponseStatus.cpp ResponseStatus.hpp
-  SlowFlowPlot.cpp SlowFlowPlot.hpp
-  ModesPlot.cpp ModesPlot.hpp
-  FrictionLawPlot.cpp FrictionLawPlot.hpp
   NumberField.cpp NumberField.hpp
   ChainTables.cpp ChainTables.hpp
   ParameterPanel.cpp ParameterPanel.hpp
   OscillatorChooser.cpp OscillatorChooser.hpp
-  SessionIO.cpp SessionIO.hpp
-  Autosave.cpp Autosave.hpp
-  Exporter.cpp Exporter.hpp
   MainWindow.cpp MainWindow.hpp
   MainWindowFiles.cpp
   ScreenshotRun.cpp ScreenshotRun.hpp

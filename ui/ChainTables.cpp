@@ -4,7 +4,7 @@
 #include <cmath>
 #include <limits>
 
-#include "PlotBase.hpp"
+#include "plots/PlotBase.hpp"
 
 namespace chainlab::ui {
 

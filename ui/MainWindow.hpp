@@ -17,12 +17,12 @@
 #include <optional>
 #include <vector>
 
-#include "Autosave.hpp"
-#include "LiveAnalysis.hpp"
-#include "PlotContext.hpp"
-#include "SessionIO.hpp"
-#include "SimulationController.hpp"
 #include "chainlab/model.hpp"
+#include "files/Autosave.hpp"
+#include "files/SessionIO.hpp"
+#include "live/LiveAnalysis.hpp"
+#include "live/SimulationController.hpp"
+#include "plots/PlotContext.hpp"
 
 class QTextBrowser;
 class QToolBar;

@@ -17,12 +17,12 @@
 #include <QToolBar>
 
 #include <nlohmann/json.hpp>
-#include "Exporter.hpp"
 #include "MainWindow.hpp"
 #include "OscillatorChooser.hpp"
 #include "ParameterPanel.hpp"
-#include "PhasePlot.hpp"
-#include "TimeSeriesPlot.hpp"
+#include "files/Exporter.hpp"
+#include "plots/PhasePlot.hpp"
+#include "plots/TimeSeriesPlot.hpp"
 
 #include "chainlab/command_lines.hpp"
 #include "chainlab/presets.hpp"

@@ -6,7 +6,7 @@
 #include <algorithm>
 
 #include "Palette.hpp"
-#include "PlotBase.hpp"
+#include "plots/PlotBase.hpp"
 
 namespace chainlab::ui {
 

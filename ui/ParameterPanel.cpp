@@ -9,10 +9,10 @@
 #include <limits>
 
 #include "ChainTables.hpp"
-#include "FrictionLawPlot.hpp"
 #include "NumberField.hpp"
 #include "chainlab/modes.hpp"
 #include "chainlab/predictions.hpp"
+#include "plots/FrictionLawPlot.hpp"
 
 namespace chainlab::ui {
 

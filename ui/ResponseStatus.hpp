@@ -6,7 +6,7 @@
 #include <QLabel>
 #include <optional>
 
-#include "LiveAnalysis.hpp"
+#include "live/LiveAnalysis.hpp"
 
 namespace chainlab::ui {
 

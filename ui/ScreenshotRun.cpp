@@ -3,11 +3,11 @@
 #include <QCoreApplication>
 #include <algorithm>
 
-#include "Exporter.hpp"
 #include "MainWindow.hpp"
-#include "ModesPlot.hpp"
 #include "OscillatorChooser.hpp"
-#include "PlotBase.hpp"
+#include "files/Exporter.hpp"
+#include "plots/ModesPlot.hpp"
+#include "plots/PlotBase.hpp"
 
 namespace chainlab::ui {
 

@@ -8,8 +8,8 @@
 
 #include <nlohmann/json.hpp>
 
-#include "SessionIO.hpp"
 #include "catalogue.hpp"
+#include "files/SessionIO.hpp"
 #include "process.hpp"
 
 namespace chainlab::hardening {
@@ -44,8 +44,7 @@ TEST(BadSession, BasesEmbeddedAreAccepted) {
         ScratchDir dir;
         const fs::path file = dir.path() / "base.chainlab";
         std::ofstream(file, std::ios::binary) << R"({"schema": 1, "scenario": )" << *base << "}";
-        const Parsed<ui::Session> parsed =
-            ui::loadSession(QString::fromStdString(file.string()));
+        const Parsed<ui::Session> parsed = ui::loadSession(QString::fromStdString(file.string()));
         EXPECT_TRUE(parsed.ok()) << (parsed.problems.empty() ? "" : toString(parsed.problems[0]));
     }
 }

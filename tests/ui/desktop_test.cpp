@@ -14,12 +14,12 @@
 #include "About.hpp"
 #include "MainWindow.hpp"
 #include "ParameterPanel.hpp"
-#include "SessionIO.hpp"
-#include "SlowFlowPlot.hpp"
 #include "WindowSize.hpp"
 #include "chainlab/presets.hpp"
 #include "chainview/ChainScene.hpp"
 #include "chainview/ChainView.hpp"
+#include "files/SessionIO.hpp"
+#include "plots/SlowFlowPlot.hpp"
 #include "ui_test_support.hpp"
 
 using namespace chainlab;

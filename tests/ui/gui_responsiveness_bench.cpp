@@ -26,10 +26,10 @@
 #include <vector>
 
 #include "MainWindow.hpp"
-#include "PlotBase.hpp"
-#include "TraceStore.hpp"
 #include "chainlab/model.hpp"
 #include "chainview/ChainView.hpp"
+#include "live/TraceStore.hpp"
+#include "plots/PlotBase.hpp"
 
 using namespace chainlab;
 using namespace chainlab::ui;

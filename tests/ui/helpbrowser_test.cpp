@@ -12,7 +12,7 @@
 
 #include "HelpBrowser.hpp"
 #include "MainWindow.hpp"
-#include "TimeSeriesPlot.hpp"
+#include "plots/TimeSeriesPlot.hpp"
 #include "ui_test_support.hpp"
 
 using namespace chainlab::ui;

@@ -10,13 +10,13 @@
 #include <QTemporaryDir>
 #include <QtTest>
 
-#include "CorrelationPlot.hpp"
 #include "MainWindow.hpp"
 #include "NumberField.hpp"
 #include "ParameterPanel.hpp"
-#include "PlotBase.hpp"
 #include "chainlab/presets.hpp"
 #include "chainview/ChainView.hpp"
+#include "plots/CorrelationPlot.hpp"
+#include "plots/PlotBase.hpp"
 #include "ui_test_support.hpp"
 
 using namespace chainlab;

@@ -8,7 +8,7 @@
 #include <QtTest>
 
 #include "Palette.hpp"
-#include "SessionIO.hpp"
+#include "files/SessionIO.hpp"
 #include "ui_test_support.hpp"
 
 using namespace chainlab;

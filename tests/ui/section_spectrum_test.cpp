@@ -14,11 +14,11 @@
 
 #include "LyapunovPanel.hpp"
 #include "MainWindow.hpp"
-#include "SectionPlot.hpp"
-#include "SpectrumPlot.hpp"
 #include "chainlab/model.hpp"
 #include "chainlab/modes.hpp"
 #include "chainlab/spectrum.hpp"
+#include "plots/SectionPlot.hpp"
+#include "plots/SpectrumPlot.hpp"
 #include "ui_test_support.hpp"
 
 using namespace chainlab;

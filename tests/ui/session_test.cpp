@@ -9,13 +9,13 @@
 #include <QTemporaryDir>
 #include <QtTest>
 
-#include "Autosave.hpp"
 #include "MainWindow.hpp"
 #include "OscillatorChooser.hpp"
 #include "ParameterPanel.hpp"
-#include "SessionIO.hpp"
-#include "TimeSeriesPlot.hpp"
 #include "chainlab/command_lines.hpp"
+#include "files/Autosave.hpp"
+#include "files/SessionIO.hpp"
+#include "plots/TimeSeriesPlot.hpp"
 #include "ui_test_support.hpp"
 
 using namespace chainlab;

@@ -10,8 +10,8 @@
 
 #include "MainWindow.hpp"
 #include "SpaceTimeLayer.hpp"
-#include "SpaceTimePlot.hpp"
 #include "chainlab/transmission.hpp"
+#include "plots/SpaceTimePlot.hpp"
 #include "ui_test_support.hpp"
 
 using namespace chainlab;

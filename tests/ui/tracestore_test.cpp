@@ -13,8 +13,8 @@
 #include <utility>
 #include <vector>
 
-#include "DotThinning.hpp"
-#include "TraceStore.hpp"
+#include "live/TraceStore.hpp"
+#include "plots/DotThinning.hpp"
 
 using namespace chainlab;
 using namespace chainlab::ui;

@@ -5,9 +5,9 @@
 #include <cstddef>
 #include <vector>
 
-#include "LiveAnalysis.hpp"
-#include "TraceStore.hpp"
 #include "chainlab/model.hpp"
+#include "live/LiveAnalysis.hpp"
+#include "live/TraceStore.hpp"
 
 namespace chainlab::ui {
 

@@ -5,8 +5,8 @@
 #include <algorithm>
 #include <limits>
 
-#include "SimulationController.hpp"
 #include "SpaceTimeLayer.hpp"
+#include "live/SimulationController.hpp"
 
 namespace chainlab::ui {
 

@@ -4,9 +4,9 @@
 #include <QDir>
 #include <QFile>
 
-#include "PlotBase.hpp"
 #include "chainlab/io.hpp"
 #include "chainview/ChainView.hpp"
+#include "plots/PlotBase.hpp"
 
 namespace chainlab::ui {
 

@@ -8,7 +8,7 @@
 #include <limits>
 
 #include "Palette.hpp"
-#include "SimulationController.hpp"
+#include "live/SimulationController.hpp"
 
 namespace chainlab::ui {
 
