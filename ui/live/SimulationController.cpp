@@ -48,6 +48,7 @@ SimulationController::SimulationController(QObject* parent) : QObject(parent) {
     qRegisterMetaType<chainlab::TraceChunkPtr>("chainlab::TraceChunkPtr");
     qRegisterMetaType<chainlab::SlowFlowChunkPtr>("chainlab::SlowFlowChunkPtr");
     qRegisterMetaType<chainlab::ui::HistorySlicePtr>("chainlab::ui::HistorySlicePtr");
+    qRegisterMetaType<chainlab::ui::StopReason>("chainlab::ui::StopReason");
     worker_ = new SimulationWorker;
     worker_->moveToThread(&thread_);
     connect(&thread_, &QThread::finished, worker_, &QObject::deleteLater);
@@ -71,7 +72,8 @@ SimulationController::SimulationController(QObject* parent) : QObject(parent) {
 }
 
 SimulationController::~SimulationController() {
-    worker_->supersede(++generation_);  // the running slice returns within one solver step
+    // The running slice returns within one solver step.
+    worker_->supersede(++generation_, StopReason::Cancelled);
     thread_.quit();
     thread_.wait();
 }
@@ -261,7 +263,7 @@ void SimulationController::onLiveEdit(double tau, double a0, double Omega, doubl
     emit liveEditApplied(tau, what);
 }
 
-void SimulationController::onStopped(int status, const QString& message, double tau,
+void SimulationController::onStopped(StopReason reason, const QString& message, double tau,
                                      quint64 generation) {
     if (generation != generation_) return;
     drainChunks(-1.0);  // what the run delivered is in the store before it counts as stopped
@@ -272,15 +274,17 @@ void SimulationController::onStopped(int status, const QString& message, double 
     // step h of it); a single step that ends earlier leaves the run paused.
     const bool atEnd = !forever_ && tau_ + store_.gridStep() > scenario_.run.tauEnd;
     stepTarget_ = -1.0;
-    if (status == static_cast<int>(RunStatus::Failed)) {
+    lastStopReason_ = reason;
+    if (reason == StopReason::Failed) {
         lastError_ = message;
         setState(State::Failed);
         emit failed(message);
-    } else if (status == static_cast<int>(RunStatus::Finished) && atEnd) {
+    } else if (reason == StopReason::Finished && atEnd) {
         setState(State::Finished);
     } else {
         setState(State::Paused);
     }
+    emit stopped(reason);
 }
 
 }  // namespace chainlab::ui

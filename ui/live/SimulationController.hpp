@@ -55,6 +55,8 @@ class SimulationController : public QObject {
     const std::vector<Marker>& markers() const { return markers_; }
     quint64 generation() const { return generation_; }
     QString lastError() const { return lastError_; }
+    // Why the worker's last run of this generation stopped (Finished before any run).
+    StopReason lastStopReason() const { return lastStopReason_; }
     // Why the slow flow of this run could not be integrated; empty when it could (or is still
     // being integrated).
     QString slowFlowProblem() const { return slowFlowProblem_; }
@@ -65,6 +67,8 @@ class SimulationController : public QObject {
     void runRestarted();
     void liveEditApplied(double tau, const QString& what);
     void failed(const QString& message);
+    // A run of this generation stopped (a finished step, a pause, the end, a failure).
+    void stopped(chainlab::ui::StopReason reason);
     void slowFlowFailed(const QString& message);
     // Each chunk as it enters the store (views that must see every sample, not only the
     // latest ones the store keeps at full resolution).
@@ -80,7 +84,7 @@ class SimulationController : public QObject {
     void onProgress(double tau, double stepsPerSecond, quint64 generation);
     void onLiveEdit(double tau, double a0, double Omega, double phase, const QString& what,
                     quint64 generation);
-    void onStopped(int status, const QString& message, double tau, quint64 generation);
+    void onStopped(StopReason reason, const QString& message, double tau, quint64 generation);
     // Appends the chunks received so far to the store, for at most budgetMs of GUI time
     // (the rest on the next pass of the event loop); budgetMs < 0: all of them.
     void drainChunks(double budgetMs);
@@ -109,6 +113,7 @@ class SimulationController : public QObject {
     double stepTarget_ = -1.0;  // target of a single step, < 0 when none
     bool forever_ = false;
     QString lastError_;
+    StopReason lastStopReason_ = StopReason::Finished;
     QString slowFlowProblem_;
 };
 

@@ -2,7 +2,6 @@
 
 #include "BackgroundPriority.hpp"
 
-#include <QThread>
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -49,6 +48,20 @@ void SimulationWorker::stopSlowFlow() {
 void SimulationWorker::setSpeed(double tauPerSecond) {
     speed_.store(tauPerSecond);
     speedChanged_.store(true);
+    wake();
+}
+
+void SimulationWorker::waitForRoom(int limit) {
+    std::unique_lock<std::mutex> lock(waitMutex_);
+    wakeUp_.wait(lock, [&] { return inFlight_.load() < limit || cancel_.load(); });
+}
+
+void SimulationWorker::waitUntil(Clock::time_point until, quint64 runId) {
+    std::unique_lock<std::mutex> lock(waitMutex_);
+    wakeUp_.wait_until(lock, until, [&] {
+        return cancel_.load() || runId <= pauseUpTo_.load() || hasPending_.load() ||
+               speedChanged_.load();
+    });
 }
 
 void SimulationWorker::queueLiveEdit(const LiveEdit& edit) {
@@ -57,6 +70,7 @@ void SimulationWorker::queueLiveEdit(const LiveEdit& edit) {
     if (edit.chain) pending_.chain = edit.chain;
     if (edit.friction) pending_.friction = edit.friction;
     hasPending_.store(true);
+    wake();
 }
 
 void SimulationWorker::setup(const chainlab::Scenario& scenario, quint64 generation,
@@ -143,12 +157,12 @@ bool SimulationWorker::applyPendingEdits() {
 void SimulationWorker::run(double tauTarget, quint64 generation, quint64 runId) {
     lowerThreadPriority(BackgroundWork::Simulation);
     if (!simulator_ || generation != generation_ || generation != latestGeneration_.load()) {
-        emit stopped(static_cast<int>(RunStatus::Cancelled), QString(), 0.0, generation);
+        emit stopped(cancelReason_.load(), QString(), 0.0, generation);
         return;
     }
     const auto sink = [this](TraceChunkPtr chunk) {
         // Back-pressure: wait (cancellably) while the GUI is behind.
-        while (inFlight_.load() >= kMaxChunksInFlight && !cancel_.load()) QThread::usleep(500);
+        waitForRoom(kMaxChunksInFlight);
         // A slice's last chunk is mostly reserved, unused space: keep only what it holds.
         if (chunk->tau.capacity() > 2 * chunk->tau.size())
             chunk = std::make_shared<const TraceChunk>(*chunk);
@@ -165,17 +179,16 @@ void SimulationWorker::run(double tauTarget, quint64 generation, quint64 runId) 
     double sliceTau = simulator_->excitation().period();
     auto lastProgress = Clock::now();
 
-    RunStatus status = RunStatus::Finished;
+    StopReason reason = StopReason::Finished;
     QString message;
-    bool paused = false;
     bool reachedTarget = false;
     while (true) {
         if (cancel_.load()) {
-            status = RunStatus::Cancelled;
+            reason = cancelReason_.load();
             break;
         }
         if (runId <= pauseUpTo_.load()) {
-            paused = true;
+            reason = StopReason::Paused;
             break;
         }
         if (applyPendingEdits() || speedChanged_.exchange(false)) {
@@ -197,7 +210,10 @@ void SimulationWorker::run(double tauTarget, quint64 generation, quint64 runId) 
             // Paced: stay level with wall time, a slice ahead at most.
             const double due = paceTau + speed * secondsSince(paceStart);
             if (tau >= due) {
-                QThread::msleep(2);
+                // Ahead of wall time: sleep until the run is due again (or a request comes).
+                waitUntil(paceStart + std::chrono::duration_cast<Clock::duration>(
+                                          std::chrono::duration<double>((tau - paceTau) / speed)),
+                          runId);
                 continue;
             }
             next = std::min(due + speed * kSliceSeconds, tauTarget);
@@ -225,17 +241,17 @@ void SimulationWorker::run(double tauTarget, quint64 generation, quint64 runId) 
         }
         if (outcome.status == RunStatus::Finished && next >= tauTarget) reachedTarget = true;
         if (outcome.status == RunStatus::Cancelled) {
-            status = RunStatus::Cancelled;
+            reason = cancelReason_.load();
             break;
         }
         if (outcome.status == RunStatus::Failed) {
-            status = RunStatus::Failed;
+            reason = StopReason::Failed;
             message = QString::fromStdString(outcome.message);
             break;
         }
     }
     emit progress(simulator_->tau(), stepsPerSecond, generation_);
-    emit stopped(paused ? -1 : static_cast<int>(status), message, simulator_->tau(), generation_);
+    emit stopped(reason, message, simulator_->tau(), generation_);
 }
 
 }  // namespace chainlab::ui

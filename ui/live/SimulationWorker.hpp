@@ -3,16 +3,22 @@
 // cancel are taken between slices, and the cancel flag handed to advanceTo stops a slice
 // within one solver step. Chunks leave by queued signal as immutable shared pointers, each with
 // its decimated history slice (the O(history) side of the trace never runs in the GUI thread).
+// Whenever it waits (the GUI behind by too many chunks, a paced run ahead of wall time) it
+// sleeps on a condition variable that every request from the GUI signals: a pause, a cancel, a
+// consumed chunk or an edit wakes it at once, no polling. Each run ends with a StopReason.
 #pragma once
 
 #include <QObject>
 #include <QString>
 #include <QThreadPool>
 #include <atomic>
+#include <chrono>
+#include <condition_variable>
 #include <memory>
 #include <mutex>
 #include <optional>
 
+#include "StopReason.hpp"
 #include "TraceStore.hpp"
 #include "chainlab/model.hpp"
 #include "chainlab/simulate.hpp"
@@ -34,20 +40,27 @@ class SimulationWorker : public QObject {
     ~SimulationWorker() override;
 
     // Thread-safe, callable from the GUI thread.
-    // Supersedes every run of an older generation (they return at once or at the next step).
-    void supersede(quint64 generation) {
+    // Supersedes every run of an older generation (they return at once or at the next step),
+    // which report `why` as their stop reason.
+    void supersede(quint64 generation, StopReason why = StopReason::Restarted) {
         latestGeneration_.store(generation);
+        cancelReason_.store(why);
         cancel_.store(true);
+        wake();
     }
     // Pauses every run posted with an id ≤ runId (a run posted later is not affected).
     void requestPause(quint64 runId) {
         quint64 now = pauseUpTo_.load();
         while (now < runId && !pauseUpTo_.compare_exchange_weak(now, runId)) {
         }
+        wake();
     }
     void setSpeed(double tauPerSecond);  // ≤ 0: as fast as possible
     void queueLiveEdit(const LiveEdit& edit);
-    void chunkConsumed() { inFlight_.fetch_sub(1); }
+    void chunkConsumed() {
+        inFlight_.fetch_sub(1);
+        wake();
+    }
 
   public slots:
     // Worker thread: a new run (generation tags every chunk so stale ones can be dropped);
@@ -66,14 +79,24 @@ class SimulationWorker : public QObject {
     void progress(double tau, double stepsPerSecond, quint64 generation);
     void liveEditApplied(double tau, double a0, double Omega, double phase, QString what,
                          quint64 generation);
-    // status: RunStatus as int, or -1 for paused.
-    void stopped(int status, QString message, double tau, quint64 generation);
+    // message: why it failed (Failed only).
+    void stopped(chainlab::ui::StopReason reason, QString message, double tau, quint64 generation);
 
   private:
     // Starts the slow flow to `horizon` on its own thread, so the run never waits for it.
     void computeSlowFlow(double horizon);
     void stopSlowFlow();
     bool applyPendingEdits();
+    // Wakes a wait below (after the flag it waits on was set, so no wake-up is lost).
+    void wake() {
+        { const std::lock_guard<std::mutex> lock(waitMutex_); }
+        wakeUp_.notify_all();
+    }
+    // Sleeps until the GUI holds fewer than `limit` chunks, or a cancel.
+    void waitForRoom(int limit);
+    // Sleeps until `until`, or sooner when a request of the GUI (cancel, pause of runId, edit,
+    // speed) wants the run loop's attention.
+    void waitUntil(std::chrono::steady_clock::time_point until, quint64 runId);
 
     std::unique_ptr<Simulator> simulator_;
     HistoryDecimator decimator_;
@@ -86,6 +109,9 @@ class SimulationWorker : public QObject {
 
     std::atomic<quint64> latestGeneration_{0};
     std::atomic<bool> cancel_{false};
+    std::atomic<StopReason> cancelReason_{StopReason::Restarted};
+    std::mutex waitMutex_;
+    std::condition_variable wakeUp_;
     std::atomic<quint64> pauseUpTo_{0};
     std::atomic<int> inFlight_{0};
     std::atomic<double> speed_{0.0};
