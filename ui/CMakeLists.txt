@@ -24,6 +24,15 @@ target_link_libraries(chainlab_palette PUBLIC Qt6::Gui)
 target_compile_options(chainlab_palette PRIVATE ${CHAINLAB_WARNINGS})
 set_target_properties(chainlab_palette PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
+# The figure base of every plot (plots/Figure: presentation mode, atomic export), a small library
+# of its own so that ui/sweep's and the docks' figures, built before chainlab_ui, derive from it.
+add_library(chainlab_figure STATIC plots/Figure.cpp plots/Figure.hpp)
+target_include_directories(chainlab_figure PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>)
+target_link_libraries(chainlab_figure PUBLIC chainlab::core Qt6::Widgets Qt6::PrintSupport Qt6::Svg
+                                             QCustomPlotQt6::QCustomPlotQt6)
+target_compile_options(chainlab_figure PRIVATE ${CHAINLAB_WARNINGS})
+set_target_properties(chainlab_figure PROPERTIES POSITION_INDEPENDENT_CODE ON)
+
 foreach(sub chainview sweep bifurcation lyapunov basins continuation spacetime)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${sub}/CMakeLists.txt)
     add_subdirectory(${sub})
@@ -36,6 +45,9 @@ add_library(chainlab_ui STATIC
   live/SimulationWorker.cpp live/SimulationWorker.hpp
   live/SimulationController.cpp live/SimulationController.hpp
   live/LiveAnalysis.cpp live/LiveAnalysis.hpp
+  live/StopReason.cpp live/StopReason.hpp
+  live/FrameScheduler.cpp live/FrameScheduler.hpp
+  live/LiveSession.cpp live/LiveSession.hpp
   # The plots: one file per view.
   plots/DotThinning.cpp plots/DotThinning.hpp
   plots/PlotBase.cpp plots/PlotBase.hpp plots/PlotContext.hpp
@@ -75,7 +87,7 @@ qt_add_resources(chainlab_ui chainlab_docs PREFIX /docs BASE ${PROJECT_SOURCE_DI
   FILES ${PROJECT_SOURCE_DIR}/docs/manual.md ${PROJECT_SOURCE_DIR}/docs/teaching.md
         ${PROJECT_SOURCE_DIR}/docs/mpi-scaling.md)
 target_include_directories(chainlab_ui PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>)
-target_link_libraries(chainlab_ui PUBLIC chainlab::core chainlab_palette Qt6::Widgets
+target_link_libraries(chainlab_ui PUBLIC chainlab::core chainlab_palette chainlab_figure Qt6::Widgets
                                          Qt6::PrintSupport Qt6::Svg QCustomPlotQt6::QCustomPlotQt6)
 foreach(lib chainlab_chainview chainlab_sweepui chainlab_bifurcationui chainlab_lyapunovui
             chainlab_basinsui chainlab_continuationui chainlab_spacetimeui)

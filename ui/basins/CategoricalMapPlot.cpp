@@ -44,7 +44,7 @@ QColor categoryColour(std::size_t k) {
     return viridis(std::fmod(0.618034 * static_cast<double>(k), 1.0));
 }
 
-CategoricalMapPlot::CategoricalMapPlot(QWidget* parent) : QCustomPlot(parent) {
+CategoricalMapPlot::CategoricalMapPlot(QWidget* parent) : Figure(parent) {
     plotLayout()->insertRow(0);
     title_ = new QCPTextElement(this, QString(), QFont(font().family(), 11, QFont::Bold));
     plotLayout()->addElement(0, 0, title_);

@@ -4,9 +4,9 @@
 // cell reports it.
 #pragma once
 
-#include <qcustomplot.h>
 #include <QColor>
 #include <QString>
+#include "plots/Figure.hpp"
 
 #include <vector>
 
@@ -33,7 +33,7 @@ bool onCategoryBoundary(const CategoricalGrid& grid, std::size_t index);
 // The colour of class k of a map: the Okabe–Ito hues for the first, then viridis.
 QColor categoryColour(std::size_t k);
 
-class CategoricalMapPlot : public QCustomPlot {
+class CategoricalMapPlot : public Figure {
     Q_OBJECT
   public:
     explicit CategoricalMapPlot(QWidget* parent = nullptr);

@@ -7,7 +7,7 @@
 
 namespace chainlab::ui {
 
-MultiplierPlot::MultiplierPlot(QWidget* parent) : QCustomPlot(parent) {
+MultiplierPlot::MultiplierPlot(QWidget* parent) : Figure(parent) {
     plotLayout()->insertRow(0);
     caption_ = new QCPTextElement(this, QString(), QFont(font().family(), 9));
     plotLayout()->addElement(0, 0, caption_);

@@ -3,14 +3,14 @@
 // eigenvalues against the imaginary axis (stable left of it).
 #pragma once
 
-#include <qcustomplot.h>
+#include "plots/Figure.hpp"
 
 #include <complex>
 #include <vector>
 
 namespace chainlab::ui {
 
-class MultiplierPlot : public QCustomPlot {
+class MultiplierPlot : public Figure {
     Q_OBJECT
   public:
     enum class Kind { Multipliers, Eigenvalues };

@@ -13,7 +13,7 @@ QString exponentSymbol(std::size_t k) {
     return QStringLiteral("λ") + digits;
 }
 
-LyapunovPlot::LyapunovPlot(QWidget* parent) : QCustomPlot(parent) {
+LyapunovPlot::LyapunovPlot(QWidget* parent) : Figure(parent) {
     xAxis->setLabel(tr("periods accumulated p"));
     yAxis->setLabel(tr("λₖ (τ⁻¹)"));
     legend->setVisible(true);
@@ -28,27 +28,10 @@ LyapunovPlot::LyapunovPlot(QWidget* parent) : QCustomPlot(parent) {
     applyStyle();
 }
 
-void LyapunovPlot::setPresentation(bool on) {
-    presentation_ = on;
-    applyStyle();
-    replot();
-}
-
 void LyapunovPlot::applyStyle() {
     // The sizes of the other plots (PlotBase), normal and presentation.
-    QFont ticks = font();
-    ticks.setPointSizeF(presentation_ ? 15.0 : 9.5);
-    QFont label = ticks;
-    label.setPointSizeF(presentation_ ? 17.0 : 10.5);
-    const double width = presentation_ ? 2.0 : 1.0;
-    for (QCPAxis* axis : {xAxis, yAxis}) {
-        axis->setTickLabelFont(ticks);
-        axis->setLabelFont(label);
-        QPen pen = axis->basePen();
-        pen.setWidthF(width);
-        axis->setBasePen(pen);
-    }
-    legend->setFont(ticks);
+    applyHouseFonts();
+    const double width = lineScale();
     for (int g = 0; g < graphCount(); ++g) {
         QPen pen = graph(g)->pen();
         pen.setWidthF(1.6 * width);
@@ -74,7 +57,7 @@ void LyapunovPlot::setResult(const LyapunovResult& result) {
         }
         QCPGraph* graph = addGraph();
         QPen pen(oscillatorColour(k + 1, m));
-        pen.setWidthF(presentation_ ? 3.2 : 1.6);
+        pen.setWidthF(presentation() ? 3.2 : 1.6);
         graph->setPen(pen);
         graph->setName(exponentSymbol(k + 1));
         graph->setData(p, value, true);

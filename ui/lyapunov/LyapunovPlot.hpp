@@ -4,13 +4,13 @@
 // the plots' presentation mode (larger fonts, thicker lines).
 #pragma once
 
-#include <qcustomplot.h>
+#include "plots/Figure.hpp"
 
 #include "chainlab/lyapunov.hpp"
 
 namespace chainlab::ui {
 
-class LyapunovPlot : public QCustomPlot {
+class LyapunovPlot : public Figure {
     Q_OBJECT
   public:
     explicit LyapunovPlot(QWidget* parent = nullptr);
@@ -18,16 +18,14 @@ class LyapunovPlot : public QCustomPlot {
     void setResult(const LyapunovResult& result);  // copies the curves
     void clear();
     void resetView();
-    void setPresentation(bool on);
-    bool presentation() const { return presentation_; }
     int curveCount() const { return graphCount(); }
 
   protected:
     void mouseDoubleClickEvent(QMouseEvent* event) override;
+    void applyPresentation(bool) override { applyStyle(); }
 
   private:
     QCPItemStraightLine* zero_ = nullptr;
-    bool presentation_ = false;
     void applyStyle();  // fonts and line widths for the mode
 };
 

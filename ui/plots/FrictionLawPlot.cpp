@@ -4,7 +4,7 @@
 
 namespace chainlab::ui {
 
-FrictionLawPlot::FrictionLawPlot(QWidget* parent) : QCustomPlot(parent) {
+FrictionLawPlot::FrictionLawPlot(QWidget* parent) : Figure(parent) {
     setMinimumHeight(110);
     QFont f = font();
     f.setPointSizeF(7.5);

@@ -3,11 +3,11 @@
 // sees what η does.
 #pragma once
 
-#include <qcustomplot.h>
+#include "Figure.hpp"
 
 namespace chainlab::ui {
 
-class FrictionLawPlot : public QCustomPlot {
+class FrictionLawPlot : public Figure {
     Q_OBJECT
   public:
     explicit FrictionLawPlot(QWidget* parent = nullptr);

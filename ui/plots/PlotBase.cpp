@@ -1,14 +1,7 @@
 #include "PlotBase.hpp"
 
-#include <QBuffer>
-#include <QFile>
-#include <QFileInfo>
-#include <QSvgGenerator>
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
-
-#include "chainlab/io.hpp"
 
 namespace chainlab::ui {
 
@@ -22,7 +15,7 @@ QString oscillatorLabel(std::size_t i) {
     return name;
 }
 
-PlotBase::PlotBase(const QString& title, QWidget* parent) : QCustomPlot(parent), title_(title) {
+PlotBase::PlotBase(const QString& title, QWidget* parent) : Figure(title, parent) {
     setObjectName(title);
     setInteractions(QCP::iRangeDrag | QCP::iRangeZoom);
     setNoAntialiasingOnDrag(true);
@@ -78,7 +71,7 @@ void PlotBase::styleAxes(QCPAxisRect* rect, const QString& xLabel, const QString
 
 QPen PlotBase::curvePen(const QColor& colour, double width, Qt::PenStyle style) const {
     // Widths above 1 px go through the stroker, far slower: thin lines unless presenting.
-    QPen pen(colour, presentation_ ? 2.0 * width : std::min(width, 1.0), style);
+    QPen pen(colour, presentation() ? 2.0 * width : std::min(width, 1.0), style);
     pen.setCosmetic(true);
     return pen;
 }
@@ -117,29 +110,6 @@ void PlotBase::setLive(bool live) {
     setNotAntialiasedElements(live ? QCP::aePlottables : QCP::aeNone);
 }
 
-void PlotBase::setPresentation(bool on) {
-    presentation_ = on;
-    applyFonts();
-    replot();
-}
-
-void PlotBase::applyFonts() {
-    QFont f = font();
-    f.setPointSizeF(presentation_ ? 15.0 : 9.5);
-    QFont label = f;
-    label.setPointSizeF(presentation_ ? 17.0 : 10.5);
-    for (QCPAxisRect* rect : axisRects()) {
-        for (QCPAxis* axis : rect->axes()) {
-            axis->setTickLabelFont(f);
-            axis->setLabelFont(label);
-            QPen pen = axis->basePen();
-            pen.setWidthF(lineScale());
-            axis->setBasePen(pen);
-        }
-    }
-    if (legend) legend->setFont(f);
-}
-
 void PlotBase::addMarkers(QCPAxisRect* rect, const std::vector<LiveMarker>& markers, bool labels) {
     for (QCPAbstractItem* item : markerItems_) removeItem(item);
     markerItems_.clear();
@@ -166,50 +136,6 @@ void PlotBase::addMarkers(QCPAxisRect* rect, const std::vector<LiveMarker>& mark
         text->setColor(QColor(200, 40, 40));
         markerItems_.push_back(text);
     }
-}
-
-bool PlotBase::exportTo(const QString& path, QString* error, int width, int height) {
-    const QString suffix = QFileInfo(path).suffix().toLower();
-    auto fail = [&](const QString& message) {
-        if (error) *error = message;
-        return false;
-    };
-    QByteArray bytes;
-    if (suffix == QLatin1String("png")) {
-        const QImage image = toPixmap(width, height, 1.0).toImage();
-        QBuffer buffer(&bytes);
-        buffer.open(QIODevice::WriteOnly);
-        if (!image.save(&buffer, "PNG")) return fail(QStringLiteral("could not encode PNG"));
-    } else if (suffix == QLatin1String("svg")) {
-        QBuffer buffer(&bytes);
-        buffer.open(QIODevice::WriteOnly);
-        QSvgGenerator generator;
-        generator.setOutputDevice(&buffer);
-        generator.setSize(QSize(width, height));
-        generator.setViewBox(QRect(0, 0, width, height));
-        generator.setTitle(title_);
-        QCPPainter painter(&generator);
-        toPainter(&painter, width, height);
-        painter.end();
-    } else if (suffix == QLatin1String("pdf")) {
-        // QCustomPlot writes PDFs to a path only: write beside the target, then rename.
-        const QString temporary = path + QStringLiteral(".part");
-        if (!savePdf(temporary, width, height))
-            return fail(QStringLiteral("could not write %1").arg(temporary));
-        if (std::rename(QFile::encodeName(temporary).constData(),
-                        QFile::encodeName(path).constData()) != 0) {
-            QFile::remove(temporary);
-            return fail(QStringLiteral("could not rename %1 to %2").arg(temporary, path));
-        }
-        return true;
-    } else {
-        return fail(
-            QStringLiteral("unknown export format \"%1\" (use .png, .pdf or .svg)").arg(suffix));
-    }
-    std::string message;
-    if (!writeFileAtomically(path.toStdString(), bytes.toStdString(), &message))
-        return fail(QString::fromStdString(message));
-    return true;
 }
 
 }  // namespace chainlab::ui

@@ -1,25 +1,26 @@
-// Common behaviour of every ChainLab plot: QCustomPlot with wheel zoom and drag pan, a
-// double-click (or "reset view") that returns to automatic ranges, export to PNG/PDF/SVG
-// written atomically, and a presentation mode with larger fonts and lines for projectors.
+// The live plots' base, on the figure base (presentation mode, atomic export): wheel zoom and
+// drag pan, a double-click (or "reset view") that returns to automatic ranges, the house fonts,
+// and the refresh from the TraceStore's context in the frame scheduler's two steps (refresh,
+// then the replot it asked for).
 #pragma once
 
-#include <qcustomplot.h>
 #include <QColor>
 #include <QString>
 #include <limits>
 #include <vector>
 
 #include "DotThinning.hpp"
+#include "Figure.hpp"
 #include "PlotContext.hpp"
 
 namespace chainlab::ui {
 
-class PlotBase : public QCustomPlot {
+class PlotBase : public Figure {
     Q_OBJECT
   public:
     explicit PlotBase(const QString& title, QWidget* parent = nullptr);
 
-    const QString& title() const { return title_; }
+    const QString& title() const { return figureName(); }
     // Redraws from the context; cheap when nothing changed (subclasses check revisions).
     virtual void refresh(const PlotContext& context) = 0;
     // Forgets the run (new scenario): clears curves.
@@ -29,19 +30,14 @@ class PlotBase : public QCustomPlot {
 
     void resetView();
     bool userView() const { return userView_; }
-    void setPresentation(bool on);
     // While a run streams in, curves are drawn without antialiasing (the raster engine's
     // antialiased polylines cost tens of ms per frame); a stopped run is drawn smooth.
     void setLive(bool live);
-    bool presentation() const { return presentation_; }
     // The main window draws a live frame in steps (each plot's refresh, then its replot, as
     // separate events) so that no single event holds the GUI thread for long: a staged plot's
     // refresh only marks the replot it needs, and the window replots it in the next step.
     void setStagedReplot(bool staged) { staged_ = staged; }
     bool replotPending() const { return replotPending_; }
-
-    // Writes PNG, PDF or SVG (by the file's extension) atomically.
-    bool exportTo(const QString& path, QString* error, int width = 1200, int height = 800);
 
   signals:
     void viewReset();
@@ -54,10 +50,10 @@ class PlotBase : public QCustomPlot {
     // Rescales every axis whose view the user has not taken over.
     void autoRange();
     void mouseDoubleClickEvent(QMouseEvent* event) override;
-    double lineScale() const { return presentation_ ? 2.0 : 1.0; }
     void addMarkers(QCPAxisRect* rect, const std::vector<LiveMarker>& markers, bool labels);
     // Subclasses call it once their axis rects exist.
-    void applyFonts();
+    void applyFonts() { applyHouseFonts(); }
+    void applyPresentation(bool) override { applyHouseFonts(); }
     // The end of a refresh that changed something: a queued replot, or a pending one if staged.
     void requestReplot();
 
@@ -77,9 +73,7 @@ class PlotBase : public QCustomPlot {
                               std::size_t maxShown = std::numeric_limits<std::size_t>::max());
 
   private:
-    QString title_;
     bool userView_ = false;
-    bool presentation_ = false;
     std::vector<QCPAbstractItem*> markerItems_;
     quint64 drawnRevision_ = ~0ull;
     std::vector<std::size_t> drawnChosen_;

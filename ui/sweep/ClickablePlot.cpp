@@ -4,7 +4,7 @@
 
 namespace chainlab::ui {
 
-ClickablePlot::ClickablePlot(QWidget* parent) : QCustomPlot(parent) {
+ClickablePlot::ClickablePlot(QWidget* parent) : Figure(parent) {
     connect(&clicks_, &ClickToCell::cellClicked, this, &ClickablePlot::itemClicked);
     plotLayout()->insertRow(0);
     title_ = new QCPTextElement(this, QString(), QFont(font().family(), 11, QFont::Bold));

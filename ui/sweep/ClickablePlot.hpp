@@ -4,13 +4,13 @@
 // Subclasses say which item is under a pixel, how to name it and what the full view is.
 #pragma once
 
-#include <qcustomplot.h>
+#include "plots/Figure.hpp"
 
 #include "SweepPlot.hpp"
 
 namespace chainlab::ui {
 
-class ClickablePlot : public QCustomPlot {
+class ClickablePlot : public Figure {
     Q_OBJECT
   public:
     explicit ClickablePlot(QWidget* parent = nullptr);

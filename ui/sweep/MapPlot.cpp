@@ -72,7 +72,7 @@ QCPRange spanOf(const std::vector<double>& values) {
 
 }  // namespace
 
-MapPlot::MapPlot(QWidget* parent) : QCustomPlot(parent) {
+MapPlot::MapPlot(QWidget* parent) : Figure(parent) {
     plotLayout()->insertRow(0);
     title_ = new QCPTextElement(this, QString(), QFont(font().family(), 11, QFont::Bold));
     plotLayout()->addElement(0, 0, title_);

@@ -5,13 +5,13 @@
 // for non-uniform chains) is drawn over it. Clicking a cell reports it.
 #pragma once
 
-#include <qcustomplot.h>
+#include "plots/Figure.hpp"
 
 #include "SweepPlot.hpp"
 
 namespace chainlab::ui {
 
-class MapPlot : public QCustomPlot {
+class MapPlot : public Figure {
     Q_OBJECT
   public:
     explicit MapPlot(QWidget* parent = nullptr);

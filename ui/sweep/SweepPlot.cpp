@@ -35,7 +35,7 @@ void ClickToCell::release(const QPoint& at, std::function<int(const QPoint&)> ce
     if (pending_ >= 0) timer_.start(QApplication::doubleClickInterval());
 }
 
-SweepPlot::SweepPlot(QWidget* parent) : QCustomPlot(parent) {
+SweepPlot::SweepPlot(QWidget* parent) : Figure(parent) {
     connect(&clicks_, &ClickToCell::cellClicked, this, &SweepPlot::cellClicked);
     plotLayout()->insertRow(0);
     title_ = new QCPTextElement(this, QString(), QFont(font().family(), 11, QFont::Bold));

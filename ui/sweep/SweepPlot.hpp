@@ -4,7 +4,7 @@
 // (pending, failed) leave gaps. Clicking a point reports its cell.
 #pragma once
 
-#include <qcustomplot.h>
+#include "plots/Figure.hpp"
 
 #include <QTimer>
 #include <functional>
@@ -33,7 +33,7 @@ class ClickToCell : public QObject {
     int pending_ = -1;
 };
 
-class SweepPlot : public QCustomPlot {
+class SweepPlot : public Figure {
     Q_OBJECT
   public:
     explicit SweepPlot(QWidget* parent = nullptr);
@@ -72,6 +72,6 @@ std::vector<std::size_t> shownSlots(const SweepDefinition& definition,
 // Saves a figure of options.width × options.height (savePlotFigure: PNG, PDF or SVG by the
 // file's extension), atomically (no partial file).
 bool saveFigure(QCustomPlot& plot, const FigureOptions& options, const std::string& path,
-                 std::string* error);
+                std::string* error);
 
 }  // namespace chainlab::ui
