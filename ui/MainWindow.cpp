@@ -93,20 +93,22 @@ MainWindow::MainWindow(const Options& options, QWidget* parent)
 
     connect(panel_, &ParameterPanel::edited, this, &MainWindow::onPanelEdited);
     connect(panel_, &ParameterPanel::runForeverChanged, this, [this](bool on) {
-        controller_.setRunForever(on);
+        controller().setRunForever(on);
         setDirty(true);
         updateActions();
     });
-    connect(&controller_, &SimulationController::stateChanged, this, &MainWindow::onStateChanged);
-    connect(&controller_, &SimulationController::runRestarted, this, &MainWindow::onRunRestarted);
-    connect(&controller_, &SimulationController::liveEditApplied, this,
+    connect(&session_.controller(), &SimulationController::stateChanged, this,
+            &MainWindow::onStateChanged);
+    connect(&session_.controller(), &SimulationController::runRestarted, this,
+            &MainWindow::onRunRestarted);
+    connect(&session_.controller(), &SimulationController::liveEditApplied, this,
             [this](double tau, const QString& what) {
                 panel_->setLiveStatus(tr("%1 applied at τ = %2").arg(what).arg(tau, 0, 'g', 6));
             });
-    connect(&controller_, &SimulationController::slowFlowFailed, this,
+    connect(&session_.controller(), &SimulationController::slowFlowFailed, this,
             [this](const QString& message) {
                 QString why = message;
-                const std::vector<double> x0 = controller_.scenario().initialDisplacements();
+                const std::vector<double> x0 = controller().scenario().initialDisplacements();
                 // Eq. 19 divides by a_i, and a_i(0) = X_i(0).
                 if (std::find(x0.begin(), x0.end(), 0.0) != x0.end())
                     why +=
@@ -114,28 +116,26 @@ MainWindow::MainWindow(const Options& options, QWidget* parent)
                            "and aᵢ(0) = Xᵢ(0) = 0 here. Start every Xᵢ(0) ≠ 0 to see it.");
                 slowFlow_->setSlowFlowProblem(why);
             });
-    connect(&controller_, &SimulationController::failed, this, [this](const QString& message) {
-        statusBar()->showMessage(tr("Run failed: %1").arg(message));
+    connect(&session_, &LiveSession::message, this,
+            [this](const QString& text) { statusBar()->showMessage(text, 8000); });
+    connect(&session_, &LiveSession::analysisUnavailable, this, [this](const QString& text) {
+        if (statusBar()->currentMessage() != text) statusBar()->showMessage(text);
     });
     connect(chooser_, &OscillatorChooser::changed, this, [this] {
-        drawnRevision_ = ~0ull;
+        session_.setAnalysedOscillators(chooser_->chosen());
+        session_.frames().markAllDirty();
         setDirty(true);
     });
-    connect(&analysis_, &LiveAnalysis::resultReady, this, [this] { drawnRevision_ = ~0ull; });
-    // One state of friction between the chain view's toggle and the panel.
+    connect(&session_, &LiveSession::viewsStale, this,
+            [this] { session_.frames().markAllDirty(); });
+    connect(&session_, &LiveSession::scenarioChanged, this,
+            [this](const Scenario& scenario) { showModelValues(scenario); });
+    // One state of friction between the chain view's toggle and the panel: the toggle edits
+    // the panel, whose edit changes the session's scenario, which every control then shows.
     connect(chainView_, &ChainView::frictionChanged, panel_, &ParameterPanel::setFriction);
 
-    refreshTimer_.setObjectName(QStringLiteral("refreshTimer"));  // named for the GUI bench
-    analysisTimer_.setObjectName(QStringLiteral("analysisTimer"));
-    frameTimer_.setObjectName(QStringLiteral("frameTimer"));
-    refreshTimer_.setTimerType(Qt::PreciseTimer);
-    connect(&refreshTimer_, &QTimer::timeout, this, &MainWindow::refreshTick);
-    refreshTimer_.start(30);     // ~33 Hz, so that jitter stays above 30 Hz
-    frameTimer_.setInterval(0);  // the next step on the next pass of the event loop
-    connect(&frameTimer_, &QTimer::timeout, this, &MainWindow::runFrameStep);
     for (PlotBase* p : plots_) p->setStagedReplot(true);
-    connect(&analysisTimer_, &QTimer::timeout, this, &MainWindow::analysisTick);
-    analysisTimer_.start(500);
+    registerFrameViews();
 
     setWindowIcon(QIcon(QStringLiteral(":/icons/chainlab.svg")));
     setAcceptDrops(true);
@@ -146,10 +146,9 @@ MainWindow::MainWindow(const Options& options, QWidget* parent)
         restoreState(settings.value(QStringLiteral("window/state")).toByteArray());
     }
     if (options_.autosave) {
-        autosave_ = std::make_unique<Autosave>(options_.autosaveDirectory);
-        autosave_->begin([this] { return sessionToText(currentSession()); },
-                         options_.autosaveIntervalMs);
-        if (autosave_->recoveryAvailable()) offerRecovery();
+        session_.enableAutosave(options_.autosaveDirectory, options_.autosaveIntervalMs,
+                                [this] { return sessionToText(currentSession()); });
+        if (session_.autosave()->recoveryAvailable()) offerRecovery();
     }
     openScenario(basicScenario(3));
     updateTitle();
@@ -157,7 +156,7 @@ MainWindow::MainWindow(const Options& options, QWidget* parent)
 
 MainWindow::~MainWindow() {
     // A window destroyed without close() (tests, the screenshot) still exits cleanly.
-    if (autosave_) autosave_->endCleanly();
+    if (session_.autosave()) session_.autosave()->endCleanly();
 }
 
 void MainWindow::buildDocks() {
@@ -198,10 +197,10 @@ void MainWindow::buildDocks() {
     slowFlow_ = new SlowFlowPlot;
     modes_ = new ModesPlot;
     auto* section = new SectionPlot;
-    section->follow(controller_);
+    section->follow(controller());
     auto* spectrum = new SpectrumPlot;
     auto* spaceTime = new SpaceTimePlot;
-    spaceTime->follow(controller_);
+    spaceTime->follow(controller());
     plots_ = {timeSeries_, phase_, correlation_, slowFlow_, modes_, section, spectrum, spaceTime};
     const QStringList names = {QStringLiteral("TimeSeriesDock"),  QStringLiteral("PhaseDock"),
                                QStringLiteral("CorrelationDock"), QStringLiteral("SlowFlowDock"),
@@ -235,9 +234,6 @@ void MainWindow::buildDocks() {
             splitDockWidget(chain, dock, Qt::Vertical);
         else
             tabifyDockWidget(plotDocks_.front(), dock);
-        connect(dock, &QDockWidget::visibilityChanged, this, [this](bool visible) {
-            if (visible) drawnRevision_ = ~0ull;  // draw it on the next tick
-        });
         plotDocks_[k] = dock;
     }
     auto* lyapunov = new LyapunovPanel(this);
@@ -277,9 +273,9 @@ void MainWindow::buildDocks() {
             [response, bifurcation] { response->setSweeps(&bifurcation->result()); });
 #endif
     // The running simulation's point, from each new steady-state analysis.
-    connect(&analysis_, &LiveAnalysis::resultReady, response, [this, response] {
-        const AnalysisResultPtr& latest = analysis_.latest();
-        response->setLiveSummary(controller_.scenario(), latest ? &latest->summary : nullptr);
+    connect(&analysis(), &LiveAnalysis::resultReady, response, [this, response] {
+        const AnalysisResultPtr& latest = analysis().latest();
+        response->setLiveSummary(controller().scenario(), latest ? &latest->summary : nullptr);
     });
     continuationDock_ = response;
 #endif
@@ -290,7 +286,7 @@ void MainWindow::buildDocks() {
     // A clicked cell's initial state opens here and runs live.
     connect(basins, &BasinDock::runScenarioRequested, this, [this](const Scenario& scenario) {
         openScenario(scenario);
-        if (panel_->isValid()) controller_.run();
+        if (panel_->isValid()) controller().run();
     });
     auto* multistability = new MultistabilityDock(this);
     addDockWidget(Qt::BottomDockWidgetArea, multistability);
@@ -392,24 +388,24 @@ void MainWindow::buildActions() {
     edit->addAction(tr("Ω → &anti-phase prediction"), panel_->antiPhaseButton(),
                     &QPushButton::click);
 
-    runAction_ = runMenu_->addAction(tr("Run ▶"), this, [this] { controller_.run(); });
+    runAction_ = runMenu_->addAction(tr("Run ▶"), this, [this] { controller().run(); });
     runAction_->setToolTip(tr("Run (Space)"));
-    pauseAction_ = runMenu_->addAction(tr("Pause ❚❚"), this, [this] { controller_.pause(); });
+    pauseAction_ = runMenu_->addAction(tr("Pause ❚❚"), this, [this] { controller().pause(); });
     auto* toggle = new QAction(tr("Run / pause"), this);
     toggle->setShortcut(QKeySequence(Qt::Key_Space));
     toggle->setShortcutContext(Qt::WindowShortcut);
     connect(toggle, &QAction::triggered, this, [this] {
-        if (controller_.isRunning())
-            controller_.pause();
+        if (controller().isRunning())
+            controller().pause();
         else if (runAction_->isEnabled())
-            controller_.run();
+            controller().run();
     });
     addAction(toggle);
     runMenu_->addAction(toggle);
-    stepAction_ = runMenu_->addAction(tr("Step"), this, [this] { controller_.step(); });
+    stepAction_ = runMenu_->addAction(tr("Step"), this, [this] { controller().step(); });
     stepAction_->setToolTip(tr("Advance one excitation period T = 2π/Ω"));
     resetAction_ = runMenu_->addAction(tr("Reset"), QKeySequence(QStringLiteral("Ctrl+R")), this,
-                                       [this] { controller_.reset(); });
+                                       [this] { controller().reset(); });
     resetAction_->setToolTip(tr("Back to τ = 0 with the current parameters (Ctrl+R)"));
 
     for (std::size_t k = 0; k < plotDocks_.size(); ++k) {
@@ -462,7 +458,7 @@ void MainWindow::buildToolBar() {
     bar->addWidget(speedLabel_);
     connect(speed_, &QSlider::valueChanged, this, [this](int v) {
         const double s = speedFromSlider(v);
-        controller_.setSpeed(s);
+        controller().setSpeed(s);
         speedLabel_->setText(s <= 0.0 ? tr("max") : tr("%1 τ/s").arg(s, 0, 'g', 3));
     });
     speedLabel_->setText(tr("max"));
@@ -531,15 +527,13 @@ void MainWindow::raisePlot(int index) {
     if (index < 0 || index >= static_cast<int>(plotDocks_.size())) return;
     plotDocks_[static_cast<std::size_t>(index)]->show();
     plotDocks_[static_cast<std::size_t>(index)]->raise();
-    drawnRevision_ = ~0ull;
 }
 
 void MainWindow::openScenario(const chainlab::Scenario& scenario) {
     panel_->setScenario(scenario);
     chooser_->setChain(scenario.size(), defaultChosen(scenario.size(), scenario.shownOscillators));
-    const Scenario shown = panel_->scenario();
-    if (panel_->isValid()) controller_.load(shown);
-    showModelValues(shown);
+    session_.setAnalysedOscillators(chooser_->chosen());
+    session_.load(panel_->scenario(), panel_->isValid());
     showPresetNote(scenario);
     updateActions();
 }
@@ -552,40 +546,37 @@ void MainWindow::showModelValues(const Scenario& scenario) {
 
 void MainWindow::onPanelEdited() {
     const Scenario s = panel_->scenario();
+    const std::size_t before = session_.controller().scenario().size();
+    const auto kind = session_.edit(s, panel_->isValid(), LiveSession::Origin::Panel);
     if (panel_->isValid()) {
-        const std::size_t before = controller_.scenario().size();
-        const auto kind = controller_.applyEdit(s);
-        if (s.size() != before || chooser_->size() != s.size())
+        if (s.size() != before || chooser_->size() != s.size()) {
             chooser_->setChain(s.size(), defaultChosen(s.size(), s.shownOscillators));
+            session_.setAnalysedOscillators(chooser_->chosen());
+        }
         if (kind == SimulationController::EditKind::Live)
             panel_->setLiveStatus(tr("edit pending (applied between slices)…"));
         else if (kind == SimulationController::EditKind::Restart)
             panel_->setLiveStatus(
                 tr("restarted from τ = 0 (n, initial state or sampling changed)"));
     }
-    showModelValues(s);
     exponentCheckedFor_ = nullptr;
     setDirty(true);
     updateActions();
 }
 
 void MainWindow::onStateChanged() {
-    for (PlotBase* p : plots_) p->setLive(controller_.isRunning());
+    for (PlotBase* p : plots_) p->setLive(controller().isRunning());
     updateActions();
     updateStatus();
-    if (!controller_.isRunning()) {
+    if (!controller().isRunning()) {
         updateReplaySource();
-        drawnRevision_ = ~0ull;
-        analysisTick();  // a final analysis of the stopped run
+        session_.frames().markAllDirty();
     }
 }
 
 void MainWindow::onRunRestarted() {
-    analysis_.clear();
-    startExcitation_ = controller_.scenario().excitation;
     for (PlotBase* p : plots_) p->clearRun();
-    drawnRevision_ = ~0ull;
-    drawnAnalysis_ = nullptr;
+    session_.frames().markAllDirty();
     exponentCheckedFor_ = nullptr;
     updateReplaySource();
     updateStatus();
@@ -593,7 +584,7 @@ void MainWindow::onRunRestarted() {
 
 void MainWindow::updateActions() {
     const bool valid = panel_->isValid();
-    const auto state = controller_.state();
+    const auto state = controller().state();
     const bool running = state == SimulationController::State::Running;
     const bool finished = state == SimulationController::State::Finished ||
                           state == SimulationController::State::Failed;
@@ -601,13 +592,13 @@ void MainWindow::updateActions() {
     pauseAction_->setEnabled(running);
     stepAction_->setEnabled(valid && !running && !finished);
     resetAction_->setEnabled(valid);
-    progress_->setVisible(!controller_.runForever());
+    progress_->setVisible(!controller().runForever());
 }
 
 void MainWindow::updateReplaySource() {
-    const TraceStore* store = &controller_.store();
-    const AnalysisResultPtr analysis = analysis_.latest();
-    const bool friction = controller_.scenario().friction.enabled;
+    const TraceStore* store = &controller().store();
+    const AnalysisResultPtr analysis = session_.analysis().latest();
+    const bool friction = controller().scenario().friction.enabled;
     chainView_->setReplaySource(
         [store, analysis, friction](double tau, ChainFrame& frame) {
             double t = 0.0, x0 = 0.0;
@@ -630,70 +621,58 @@ void MainWindow::updateReplaySource() {
 
 PlotContext MainWindow::makeContext() const {
     PlotContext c;
-    c.store = &controller_.store();
-    c.scenario = &controller_.scenario();
-    c.excitation = controller_.liveExcitation();
-    c.startExcitation = startExcitation_;
+    c.store = &controller().store();
+    c.scenario = &controller().scenario();
+    c.excitation = controller().liveExcitation();
+    c.startExcitation = session_.startExcitation();
     c.chosen = chooser_->chosen();
-    for (const auto& m : controller_.markers()) c.markers.push_back({m.tau, m.what});
-    c.analysis = analysis_.latest();
+    for (const auto& m : controller().markers()) c.markers.push_back({m.tau, m.what});
+    c.analysis = analysis().latest();
     return c;
 }
 
-void MainWindow::refreshTick() {
-    updateStatus();
-    // The last frame is still being drawn (a loaded machine): its remaining steps come first.
-    if (nextFrameStep_ < frameSteps_.size()) return;
-    const TraceStore& store = controller_.store();
-    const AnalysisResult* analysis = analysis_.latest().get();
-    const bool dataChanged = store.revision() != drawnRevision_ || analysis != drawnAnalysis_;
-    std::vector<PlotBase*> onScreen;
-    // A dock tab behind another is still isVisible(); only what is on screen is drawn, the
-    // others catch up when raised (visibilityChanged).
-    for (PlotBase* p : plots_)
-        if (!p->visibleRegion().isEmpty()) onScreen.push_back(p);
-    const bool replotPending = std::any_of(onScreen.begin(), onScreen.end(),
-                                           [](const PlotBase* p) { return p->replotPending(); });
-    if (!dataChanged && !replotPending) return;
-    frameSteps_.clear();
-    nextFrameStep_ = 0;
-    if (dataChanged) {
-        drawnRevision_ = store.revision();
-        drawnAnalysis_ = analysis;
-        auto context = std::make_shared<const PlotContext>(makeContext());
-        for (PlotBase* p : onScreen) frameSteps_.push_back([p, context] { p->refresh(*context); });
-    }
-    // The replots after all refreshes: a refresh costs a few ms, a replot up to ~10.
-    for (PlotBase* p : onScreen)
-        frameSteps_.push_back([p] {
+void MainWindow::registerFrameViews() {
+    FrameScheduler& frames = session_.frames();
+    frames.setTickHook([this] { frameTick(); });
+    frames.setFrameStartHook(
+        [this] { frameContext_ = std::make_shared<const PlotContext>(makeContext()); });
+    for (PlotBase* p : plots_) {
+        FrameScheduler::View view;
+        view.name = p->title();
+        // A dock tab behind another is still isVisible(); only what is on screen is drawn, the
+        // others stay dirty and catch up when raised.
+        view.onScreen = [p] { return !p->visibleRegion().isEmpty(); };
+        view.update = [this, p] { p->refresh(*frameContext_); };
+        view.draw = [p] {
             if (p->replotPending()) p->replot();
-        });
-    if (dataChanged) frameSteps_.push_back([this] { showChainFrame(); });
-    frameSteps_.push_back([this] {
-        ++refreshes_;
-        emit refreshed();
-    });
-    runFrameStep();
-    frameTimer_.start();
+        };
+        view.drawPending = [p] { return p->replotPending(); };
+        plotViews_.push_back(frames.addView(std::move(view)));
+    }
+    FrameScheduler::View chain;
+    chain.name = QStringLiteral("chain view");
+    chain.onScreen = [this] { return chainView_->isVisible(); };
+    chain.update = [this] { showChainFrame(); };
+    chainViewId_ = frames.addView(std::move(chain));
+    connect(&frames, &FrameScheduler::frameDrawn, this, &MainWindow::refreshed);
+    frames.start();
 }
 
-void MainWindow::runFrameStep() {
-    if (nextFrameStep_ >= frameSteps_.size()) {
-        frameTimer_.stop();
-        return;
+void MainWindow::frameTick() {
+    updateStatus();
+    const quint64 revision = controller().store().revision();
+    if (revision != seenRevision_) {
+        seenRevision_ = revision;
+        session_.frames().markAllDirty();
     }
-    // Moved out first: a step may start a new frame (a nested event loop in a test).
-    const std::function<void()> step = std::move(frameSteps_[nextFrameStep_++]);
-    step();
-    if (nextFrameStep_ >= frameSteps_.size()) frameTimer_.stop();
 }
 
 void MainWindow::showChainFrame() {
-    const TraceStore& store = controller_.store();
-    const AnalysisResult* analysis = analysis_.latest().get();
+    const TraceStore& store = controller().store();
+    const AnalysisResult* analysis = session_.analysis().latest().get();
     ChainFrame frame;
     if (!store.latest(frame.tau, frame.x0, frame.X, frame.V)) return;
-    frame.frictionEnabled = controller_.scenario().friction.enabled;
+    frame.frictionEnabled = controller().scenario().friction.enabled;
     if (analysis && analysis->summary.valid) {
         for (const OscillatorSummary& o : analysis->summary.oscillators) {
             frame.phase.push_back(o.harmonicPhase);
@@ -709,40 +688,11 @@ void MainWindow::refreshAll() {
         p->refresh(context);
         p->replot(QCustomPlot::rpImmediateRefresh);
     }
-    // Marked drawn below, so the chain view takes the same data now (else a screenshot could
-    // show a frame without the analysis' phases).
+    // The chain view takes the same data now (else a screenshot could show a frame without the
+    // analysis' phases).
     showChainFrame();
-    drawnRevision_ = controller_.store().revision();
-    drawnAnalysis_ = analysis_.latest().get();
+    chainView_->finishRendering();
     updateStatus();
-}
-
-void MainWindow::analysisTick() {
-    const TraceStore& store = controller_.store();
-    if (store.empty()) return;
-    const AnalysisResultPtr& latest = analysis_.latest();
-    if (!controller_.isRunning() && latest && latest->tauTo >= store.lastTau()) return;
-    const int windowPeriods = std::max(1, controller_.scenario().analysis.windowPeriods);
-    const Excitation excitation = controller_.liveExcitation();
-    // The live analysis copies its window (positions and velocities): not started when that
-    // cannot fit; the run and the plots go on.
-    const long lags =
-        store.gridStep() > 0.0 ? std::lround(excitation.period() / store.gridStep()) : 0;
-    const std::size_t samples =
-        static_cast<std::size_t>(windowPeriods + 1) * static_cast<std::size_t>(std::max(0L, lags)) +
-        2;
-    const std::string tooLarge =
-        windowTooLarge(store.n(), static_cast<int>(lags), windowPeriods, samples,
-                       WindowContents::PositionsAndVelocities, windowMemoryLimit());
-    if (!tooLarge.empty()) {
-        const QString text =
-            tr("No steady-state analysis: %1").arg(QString::fromStdString(tooLarge));
-        if (statusBar()->currentMessage() != text) statusBar()->showMessage(text);
-        return;
-    }
-    std::vector<std::size_t> oscillators = chooser_->chosen();
-    if (oscillators.empty()) oscillators.push_back(store.n());
-    analysis_.request(store, excitation, windowPeriods, oscillators, controller_.generation());
 }
 
 QString MainWindow::regimeText() const {
@@ -750,17 +700,17 @@ QString MainWindow::regimeText() const {
 }
 
 void MainWindow::updateStatus() {
-    const TraceStore& store = controller_.store();
-    const double tau = controller_.tau();
+    const TraceStore& store = controller().store();
+    const double tau = controller().tau();
     tauLabel_->setText(QStringLiteral("τ = %1").arg(tau, 0, 'f', 1));
-    rateLabel_->setText(tr("%1 steps/s").arg(controller_.stepsPerSecond(), 0, 'g', 3));
+    rateLabel_->setText(tr("%1 steps/s").arg(controller().stepsPerSecond(), 0, 'g', 3));
     memoryLabel_->setText(tr("%1 samples, %2 MB")
                               .arg(store.receivedSamples())
                               .arg(store.memoryBytes() / 1048576.0, 0, 'f', 1));
-    const double end = controller_.scenario().run.tauEnd;
+    const double end = controller().scenario().run.tauEnd;
     progress_->setValue(end > 0 ? static_cast<int>(std::lround(1000.0 * std::min(1.0, tau / end)))
                                 : 0);
-    const AnalysisResultPtr& a = analysis_.latest();
+    const AnalysisResultPtr& a = analysis().latest();
     responseLabel_->showAnalysis(a.get(), largestExponentOfLiveRun(a.get()));
     if (a && a->summary.valid && !a->summary.oscillators.empty()) {
         const OscillatorSummary& last = a->summary.oscillators.back();
@@ -806,8 +756,8 @@ void MainWindow::setPresentationMode(bool on) {
     QFont f = QApplication::font();
     f.setPointSizeF(on ? 14.0 : 9.5);
     QApplication::setFont(f);
-    for (PlotBase* p : plots_) p->setPresentation(on);
-    for (LyapunovPanel* l : findChildren<LyapunovPanel*>()) l->plot()->setPresentation(on);
+    // Every figure: the live plots, the docks' diagrams, the sweep and map plots.
+    for (Figure* figure : findChildren<Figure*>()) figure->setPresentation(on);
     if (on)
         showFullScreen();
     else

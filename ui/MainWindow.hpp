@@ -2,8 +2,8 @@
 // list, the chain view and the plots (time series, phase, correlation, slow flow, modes, section,
 // spectrum), every dock movable and the layout remembered with QSettings; the run toolbar with
 // speed control; the status bar with τ, steps per second, Δτ_max, the response class and the live
-// regime. One refresh timer (~30 Hz) redraws what is visible from the TraceStore; never per
-// sample.
+// regime. The live session (ui/live) runs the scenario; its frame scheduler redraws the views on
+// screen from the TraceStore at the display's refresh rate, never per sample.
 #pragma once
 
 #include <QLabel>
@@ -11,8 +11,6 @@
 #include <QPointer>
 #include <QProgressBar>
 #include <QSlider>
-#include <QTimer>
-#include <functional>
 #include <memory>
 #include <optional>
 #include <vector>
@@ -20,8 +18,7 @@
 #include "chainlab/model.hpp"
 #include "files/Autosave.hpp"
 #include "files/SessionIO.hpp"
-#include "live/LiveAnalysis.hpp"
-#include "live/SimulationController.hpp"
+#include "live/LiveSession.hpp"
 #include "plots/PlotContext.hpp"
 
 class QTextBrowser;
@@ -83,7 +80,7 @@ class MainWindow : public QMainWindow {
     bool recoveryOffered() const;
     bool restoreRecovery(QString* error = nullptr);
     void discardRecovery();
-    Autosave* autosave() const { return autosave_.get(); }
+    Autosave* autosave() const { return session_.autosave(); }
 
     // Redraws every plot now, visible or not, with an immediate replot (screenshots, tests).
     void refreshAll();
@@ -92,8 +89,11 @@ class MainWindow : public QMainWindow {
     void setConfirmations(bool on) { options_.confirmations = on; }
 
     // Access for tests and the screenshot runner.
-    SimulationController& controller() { return controller_; }
-    LiveAnalysis& analysis() { return analysis_; }
+    LiveSession& session() { return session_; }
+    SimulationController& controller() { return session_.controller(); }
+    LiveAnalysis& analysis() { return session_.analysis(); }
+    const SimulationController& controller() const { return session_.controller(); }
+    const LiveAnalysis& analysis() const { return session_.analysis(); }
     ParameterPanel* panel() const { return panel_; }
     ChainView* chainView() const { return chainView_; }
     OscillatorChooser* chooser() const { return chooser_; }
@@ -102,12 +102,12 @@ class MainWindow : public QMainWindow {
     ModesPlot* modesPlot() const { return modes_; }
     QAction* runAction() const { return runAction_; }
     QAction* pauseAction() const { return pauseAction_; }
-    quint64 refreshCount() const { return refreshes_; }
+    quint64 refreshCount() const { return session_.frames().framesDrawn(); }
     QString regimeText() const;
     void raisePlot(int index);
 
   signals:
-    void refreshed();  // after each refresh tick that redrew something
+    void refreshed();  // after each frame that redrew something
 
   protected:
     void closeEvent(QCloseEvent* event) override;
@@ -125,15 +125,16 @@ class MainWindow : public QMainWindow {
     void buildPresetsMenu();
     void onPanelEdited();
     // Every control outside the panel that shows a model value (the chain view's friction
-    // toggle, μ, η and caption, its Ω; the slow flow's friction note) from one scenario.
+    // toggle, μ, η and caption, its Ω; the slow flow's friction note) from the session's one
+    // scenario, whatever changed it.
     void showModelValues(const Scenario& scenario);
     void onStateChanged();
     void onRunRestarted();
-    void refreshTick();
-    // One step of the frame refreshTick() planned; the timer calls it until the frame is drawn.
-    void runFrameStep();
+    // The live views, registered with the session's frame scheduler.
+    void registerFrameViews();
+    // At every frame tick: the status bar, and new data mark the views dirty.
+    void frameTick();
     void showChainFrame();
-    void analysisTick();
     void updateStatus();
     void updateActions();
     void updateReplaySource();
@@ -157,9 +158,7 @@ class MainWindow : public QMainWindow {
     ViewSettings currentView() const;
 
     Options options_;
-    SimulationController controller_;
-    LiveAnalysis analysis_;
-    std::unique_ptr<Autosave> autosave_;
+    LiveSession session_;
     ParameterPanel* panel_ = nullptr;
     OscillatorChooser* chooser_ = nullptr;
     QTextBrowser* notes_ = nullptr;
@@ -201,18 +200,12 @@ class MainWindow : public QMainWindow {
     QProgressBar* progress_ = nullptr;
     QToolBar* recoveryBar_ = nullptr;
     QLabel* recoveryLabel_ = nullptr;
-    QTimer refreshTimer_, analysisTimer_;
-    // A live frame is drawn in steps (status, each visible plot's refresh, its replot, the
-    // chain view), one per pass of the event loop, so that the GUI thread never holds on to
-    // one long event: input and timers get their turn between the steps.
-    QTimer frameTimer_;
-    std::vector<std::function<void()>> frameSteps_;
-    std::size_t nextFrameStep_ = 0;
+    // What every view reads in a frame, gathered once at the frame's start.
+    std::shared_ptr<const PlotContext> frameContext_;
+    std::vector<FrameScheduler::ViewId> plotViews_;
+    FrameScheduler::ViewId chainViewId_ = 0;
+    quint64 seenRevision_ = 0;  // the store's revision the views were last marked for
     bool tabsPrepared_ = false;
-    quint64 refreshes_ = 0;
-    quint64 drawnRevision_ = ~0ull;
-    const AnalysisResult* drawnAnalysis_ = nullptr;
-    Excitation startExcitation_;
     QString sessionPath_;
     bool dirty_ = false;
 };

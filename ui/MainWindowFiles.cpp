@@ -122,8 +122,8 @@ ViewSettings MainWindow::currentView() const {
     v.chosen = chooser_->chosen();
     for (std::size_t k = 0; k < plotDocks_.size(); ++k)
         if (plots_[k]->isVisible()) v.currentPlot = plots_[k]->title().toStdString();
-    v.speed = controller_.speed();
-    v.runForever = controller_.runForever();
+    v.speed = controller().speed();
+    v.runForever = controller().runForever();
     return v;
 }
 
@@ -135,9 +135,9 @@ void MainWindow::applyView(const ViewSettings& v) {
     if (!v.chosen.empty()) chooser_->setChosen(v.chosen);
     for (std::size_t k = 0; k < plots_.size(); ++k)
         if (plots_[k]->title().toStdString() == v.currentPlot) raisePlot(static_cast<int>(k));
-    controller_.setRunForever(v.runForever);
+    controller().setRunForever(v.runForever);
     panel_->setRunForever(v.runForever);
-    controller_.setSpeed(v.speed);
+    controller().setSpeed(v.speed);
     // The slider shows it; its signal re-sets the same speed.
     const double s = v.speed;
     speed_->setValue(s <= 0.0 ? speed_->maximum()
@@ -442,7 +442,7 @@ void MainWindow::rebuildRecentMenu() {
 
 bool MainWindow::exportTraceCsv(const QString& path, QString* error) {
     std::string message;
-    if (!controller_.store().writeCsv(QFile::encodeName(path).toStdString(), &message)) {
+    if (!controller().store().writeCsv(QFile::encodeName(path).toStdString(), &message)) {
         if (error) *error = QString::fromStdString(message);
         return false;
     }
@@ -456,11 +456,11 @@ void MainWindow::exportCsvDialog() {
     QString error;
     if (!exportTraceCsv(path, &error))
         QMessageBox::warning(this, tr("Export trace"), error);
-    else if (controller_.store().historyStride() > 1)
+    else if (controller().store().historyStride() > 1)
         statusBar()->showMessage(
             tr("Exported; samples older than τ = %1 are every %2th (decimated history)")
-                .arg(controller_.store().recentFirstTau(), 0, 'f', 1)
-                .arg(controller_.store().historyStride()),
+                .arg(controller().store().recentFirstTau(), 0, 'f', 1)
+                .arg(controller().store().historyStride()),
             8000);
 }
 
@@ -501,13 +501,14 @@ bool MainWindow::recoveryOffered() const {
 void MainWindow::offerRecovery() {
     recoveryLabel_->setText(
         tr("  ChainLab did not exit cleanly. Restore the session autosaved at %1?  ")
-            .arg(autosave_->recoveryTime().toString(QStringLiteral("yyyy-MM-dd hh:mm:ss"))));
+            .arg(session_.autosave()->recoveryTime().toString(
+                QStringLiteral("yyyy-MM-dd hh:mm:ss"))));
     recoveryBar_->show();
 }
 
 bool MainWindow::restoreRecovery(QString* error) {
-    if (!autosave_ || !autosave_->recoveryAvailable()) return false;
-    const Parsed<Session> parsed = loadSession(autosave_->recoveryPath());
+    if (!session_.autosave() || !session_.autosave()->recoveryAvailable()) return false;
+    const Parsed<Session> parsed = loadSession(session_.autosave()->recoveryPath());
     if (!parsed.ok()) {
         if (error) *error = problemsText(parsed.problems);
         statusBar()->showMessage(tr("Recovery failed: %1").arg(problemsText(parsed.problems)));
@@ -515,7 +516,7 @@ bool MainWindow::restoreRecovery(QString* error) {
     }
     openScenario(parsed.value->scenario);
     applyView(parsed.value->view);
-    autosave_->discardRecovery();
+    session_.autosave()->discardRecovery();
     recoveryBar_->hide();
     sessionPath_.clear();
     setDirty(true);  // recovered work is unsaved work
@@ -524,7 +525,7 @@ bool MainWindow::restoreRecovery(QString* error) {
 }
 
 void MainWindow::discardRecovery() {
-    if (autosave_) autosave_->discardRecovery();
+    if (session_.autosave()) session_.autosave()->discardRecovery();
     recoveryBar_->hide();
 }
 
@@ -544,7 +545,7 @@ void MainWindow::closeEvent(QCloseEvent* event) {
         settings.setValue(QStringLiteral("window/geometry"), saveGeometry());
         settings.setValue(QStringLiteral("window/state"), saveState());
     }
-    if (autosave_) autosave_->endCleanly();
+    if (session_.autosave()) session_.autosave()->endCleanly();
     event->accept();
 }
 

@@ -1,0 +1,137 @@
+#include "FrameScheduler.hpp"
+
+#include <QScreen>
+#include <algorithm>
+#include <cmath>
+
+namespace chainlab::ui {
+
+FrameScheduler::FrameScheduler(QObject* parent) : QObject(parent) {
+    tickTimer_.setObjectName(QStringLiteral("frameClock"));  // named for the GUI bench
+    tickTimer_.setSingleShot(true);
+    tickTimer_.setTimerType(Qt::PreciseTimer);
+    connect(&tickTimer_, &QTimer::timeout, this, [this] {
+        tick();
+        scheduleTick();
+    });
+    stepTimer_.setObjectName(QStringLiteral("frameSteps"));
+    stepTimer_.setInterval(0);  // the rest of a frame on the next pass of the event loop
+    connect(&stepTimer_, &QTimer::timeout, this, [this] { runSteps(stepBudgetMs_); });
+}
+
+double FrameScheduler::frameIntervalMs(double refreshHz) {
+    if (!(refreshHz >= 1.0 && refreshHz <= 1000.0)) refreshHz = kDefaultRefreshHz;
+    return 1000.0 / refreshHz;
+}
+
+double FrameScheduler::refreshRateOf(const QScreen* screen) {
+    const double hz = screen != nullptr ? screen->refreshRate() : 0.0;
+    return hz >= 1.0 && hz <= 1000.0 ? hz : kDefaultRefreshHz;
+}
+
+double FrameScheduler::nextDueMs(double previousDueMs, double nowMs, double intervalMs) {
+    const double next = previousDueMs + intervalMs;
+    // Late by less than an interval: at once, keeping the phase (the mean rate stays the
+    // refresh rate); later: the missed ticks are dropped.
+    if (next >= nowMs || nowMs - next < intervalMs) return next;
+    return nowMs;
+}
+
+FrameScheduler::ViewId FrameScheduler::addView(View view) {
+    Entry entry;
+    static_cast<View&>(entry) = std::move(view);
+    views_.push_back(std::move(entry));
+    return views_.size() - 1;
+}
+
+void FrameScheduler::markDirty(ViewId view) {
+    if (view < views_.size()) views_[view].dirty = true;
+}
+
+void FrameScheduler::markAllDirty() {
+    for (Entry& v : views_) v.dirty = true;
+}
+
+void FrameScheduler::setRefreshRate(double hz) {
+    refreshHz_ = hz >= 1.0 && hz <= 1000.0 ? hz : kDefaultRefreshHz;
+}
+
+void FrameScheduler::start() {
+    if (running_) return;
+    running_ = true;
+    clock_.start();
+    dueMs_ = -frameIntervalMs();
+    scheduleTick();
+}
+
+void FrameScheduler::stop() {
+    running_ = false;
+    tickTimer_.stop();
+}
+
+void FrameScheduler::scheduleTick() {
+    if (!running_) return;
+    const double now = static_cast<double>(clock_.nsecsElapsed()) / 1e6;
+    dueMs_ = nextDueMs(dueMs_, now, frameIntervalMs());
+    // Rounded up: the timer never fires before the tick is due.
+    tickTimer_.start(std::max(0, static_cast<int>(std::ceil(dueMs_ - now))));
+}
+
+bool FrameScheduler::tick() {
+    if (tickHook_) tickHook_();
+    // The last frame is still being drawn (a loaded machine): its remaining steps come first.
+    if (frameInProgress()) return false;
+    if (!plan()) return false;
+    runSteps(stepBudgetMs_);
+    return true;
+}
+
+bool FrameScheduler::drawFrameNow() {
+    if (frameInProgress()) runSteps(-1.0);
+    if (!plan()) return false;
+    runSteps(-1.0);
+    return true;
+}
+
+bool FrameScheduler::plan() {
+    steps_.clear();
+    nextStep_ = 0;
+    std::vector<Entry*> drawn;
+    for (Entry& v : views_) {
+        if (v.onScreen && !v.onScreen()) continue;  // stays dirty until it is shown
+        const bool update = v.dirty;
+        if (!update && !(v.drawPending && v.drawPending())) continue;
+        // Cleared when planned: data that arrive before the step runs mark it again for the
+        // next frame.
+        v.dirty = false;
+        if (update && v.update) steps_.push_back(v.update);
+        drawn.push_back(&v);
+    }
+    if (drawn.empty()) return false;
+    if (frameStartHook_ && !steps_.empty()) steps_.insert(steps_.begin(), frameStartHook_);
+    // The draws after all updates: an update costs a few ms, a replot up to ~10.
+    for (Entry* v : drawn)
+        if (v->draw) steps_.push_back(v->draw);
+    steps_.push_back([this] {
+        ++frames_;
+        emit frameDrawn();
+    });
+    return true;
+}
+
+void FrameScheduler::runSteps(double budgetMs) {
+    QElapsedTimer spent;
+    spent.start();
+    while (nextStep_ < steps_.size()) {
+        // Moved out first: a step may run a nested event loop (a test) that ticks again.
+        const std::function<void()> step = std::move(steps_[nextStep_++]);
+        step();
+        if (budgetMs >= 0.0 && static_cast<double>(spent.nsecsElapsed()) > budgetMs * 1e6) break;
+    }
+    if (frameInProgress())
+        stepTimer_.start();
+    else
+        stepTimer_.stop();
+}
+
+}  // namespace chainlab::ui
