@@ -8,6 +8,7 @@ add_library(chainlab_chainview STATIC
   GlLoader.hpp GlFunctions.hpp GlFunctions.cpp
   ChainRenderer.hpp ChainRenderer.cpp
   OffscreenGlHost.hpp OffscreenGlHost.cpp
+  ChainRenderThread.hpp ChainRenderThread.cpp
   EglHost.hpp EglHost.cpp
   ChainGLWidget.hpp ChainGLWidget.cpp
   ChainView.hpp ChainView.cpp

@@ -24,6 +24,7 @@
 #include <memory>
 
 #include "ChainGLWidget.hpp"
+#include "ChainRenderThread.hpp"
 #include "OffscreenGlHost.hpp"
 
 namespace chainlab::ui {
@@ -32,33 +33,47 @@ namespace {
 
 constexpr int kScrubberSteps = 10000;
 
-// The offscreen hosts' display: paints the image the renderer drew for the current size.
+QSize devicePixelsOf(const QWidget* widget) {
+    const double dpr = widget->devicePixelRatioF();
+    return QSize(static_cast<int>(widget->width() * dpr + 0.5),
+                 static_cast<int>(widget->height() * dpr + 0.5));
+}
+
+// The offscreen hosts' display: blits the latest picture of the render thread (stretched while
+// one of a new size is on its way); it never draws itself.
 class ChainImageWidget : public QWidget {
   public:
-    using Paint = std::function<QImage(const QSize& devicePixels, double dpr)>;
-    ChainImageWidget(Paint paint, QWidget* parent) : QWidget(parent), paint_(std::move(paint)) {
+    // The picture to show for the widget's size in device pixels; null when there is none yet,
+    // with *failed set when the renderer cannot draw at all.
+    using Picture = std::function<QImage(const QSize& devicePixels, bool* failed)>;
+    ChainImageWidget(Picture picture, QWidget* parent)
+        : QWidget(parent), picture_(std::move(picture)) {
         setAttribute(Qt::WA_OpaquePaintEvent);
         setMinimumSize(160, 90);
     }
 
   protected:
     void paintEvent(QPaintEvent*) override {
-        const double dpr = devicePixelRatioF();
-        const QSize device(static_cast<int>(width() * dpr + 0.5),
-                           static_cast<int>(height() * dpr + 0.5));
-        QImage image = paint_(device, dpr);
+        bool failed = false;
+        QImage image = picture_(devicePixelsOf(this), &failed);
         QPainter painter(this);
         if (image.isNull()) {
             painter.fillRect(rect(), Qt::white);
-            painter.drawText(rect(), Qt::AlignCenter, QStringLiteral("chain view: no renderer"));
+            if (failed)
+                painter.drawText(rect(), Qt::AlignCenter,
+                                 QStringLiteral("chain view: no renderer"));
             return;
         }
-        image.setDevicePixelRatio(dpr);
-        painter.drawImage(QPointF(0, 0), image);
+        if (image.size() == devicePixelsOf(this)) {
+            image.setDevicePixelRatio(devicePixelRatioF());
+            painter.drawImage(QPointF(0, 0), image);
+        } else {
+            painter.drawImage(QRectF(rect()), image);
+        }
     }
 
   private:
-    Paint paint_;
+    Picture picture_;
 };
 
 bool hasCoreProfile() {
@@ -84,8 +99,13 @@ struct ChainView::Impl {
     Host host = Host::Egl;
     QWidget* canvas = nullptr;
     ChainGLWidget* glWidget = nullptr;
-    std::unique_ptr<OffscreenGlHost> offscreen;  // created on first use; null when not built
-    bool offscreenMade = false;
+    // The offscreen renderer's thread, created on first use; with it the latest picture it
+    // delivered (serial: the post it answers; older answers are dropped).
+    std::unique_ptr<ChainRenderThread> renderThread;
+    QImage picture;
+    bool pictureFailed = false;
+    quint64 postedSerial = 0, shownSerial = 0;
+    QSize postedDevice;
 
     ChainFrame live, replayed;
     bool haveReplayFrame = false;
@@ -172,18 +192,60 @@ struct ChainView::Impl {
         const ChainGeometry g =
             geometry(QSizeF(devicePixels.width() / dpr, devicePixels.height() / dpr));
         if (glWidget) return glWidget->renderImage(g, devicePixels);
-        OffscreenGlHost* h = offscreenHost();
-        return h ? h->render(g, devicePixels, dpr) : QImage();
+        return renderer()->renderNow(g, devicePixels, dpr);
     }
 
-    OffscreenGlHost* offscreenHost() {
-        if (!offscreenMade) offscreen = makeOffscreenHost(offscreenApiOf(host));
-        offscreenMade = true;
-        return offscreen.get();
+    ChainRenderThread* renderer() {
+        if (!renderThread) {
+            renderThread = std::make_unique<ChainRenderThread>(offscreenApiOf(host));
+            QObject::connect(renderThread.get(), &ChainRenderThread::frameReady, self,
+                             [this](const QImage& image, quint64 serial) { take(image, serial); });
+        }
+        return renderThread.get();
+    }
+
+    // The current frame posted to the render thread at the canvas' size.
+    void post() {
+        const QSize device = devicePixelsOf(canvas);
+        if (device.isEmpty()) return;
+        const double dpr = canvas->devicePixelRatioF();
+        postedDevice = device;
+        renderer()->post(geometry(QSizeF(device.width() / dpr, device.height() / dpr)), device, dpr,
+                         ++postedSerial);
+    }
+
+    void take(const QImage& image, quint64 serial) {
+        if (serial <= shownSerial) return;
+        shownSerial = serial;
+        picture = image;
+        pictureFailed = image.isNull();
+        if (canvas) canvas->update();
+    }
+
+    QImage pictureFor(const QSize& device, bool* failed) {
+        // A new size (a resize, the first showing): drawn for it unless already on its way.
+        if (!pictureFailed && picture.size() != device &&
+            (postedDevice != device || shownSerial == postedSerial))
+            post();
+        *failed = pictureFailed;
+        return picture;
+    }
+
+    // The current frame drawn now and shown (screenshots: the window is grabbed next).
+    void renderNow() {
+        if (glWidget || !canvas) return;
+        const QSize device = devicePixelsOf(canvas);
+        if (device.isEmpty()) return;
+        take(render(device, canvas->devicePixelRatioF()), ++postedSerial);
+        postedDevice = device;
     }
 
     void refresh() {
-        if (canvas) canvas->update();
+        if (!canvas) return;
+        if (glWidget)
+            canvas->update();
+        else
+            post();
     }
 
     void fetchReplayFrame() {
@@ -386,7 +448,7 @@ void ChainView::Impl::buildUi() {
         canvas = glWidget;
     } else {
         canvas = new ChainImageWidget(
-            [this](const QSize& device, double dpr) { return render(device, dpr); }, self);
+            [this](const QSize& device, bool* failed) { return pictureFor(device, failed); }, self);
     }
     canvas->setObjectName(QStringLiteral("chainCanvas"));
     canvas->setSizePolicy(QSizePolicy::Expanding, QSizePolicy::Expanding);
@@ -438,11 +500,17 @@ QString ChainView::rendererInfo() const {
     if (impl_->glWidget)
         return QStringLiteral("QOpenGLWidget host, GL %1").arg(impl_->glWidget->glInfo());
     const QString name = offscreenApiName(offscreenApiOf(impl_->host));
-    OffscreenGlHost* h = impl_->offscreenHost();
-    if (h == nullptr) return QStringLiteral("%1 host: not in this build").arg(name);
-    if (!h->ensure()) return QStringLiteral("%1 host: %2").arg(name, h->error());
-    return QStringLiteral("%1 host (%2), GL %3, %4")
-        .arg(name, h->contextInfo(), h->glVersion(), h->glRenderer());
+    QString info;
+    impl_->renderer()->call([&](OffscreenGlHost* h) {
+        if (h == nullptr)
+            info = QStringLiteral("%1 host: not in this build").arg(name);
+        else if (!h->ensure())
+            info = QStringLiteral("%1 host: %2").arg(name, h->error());
+        else
+            info = QStringLiteral("%1 host (%2), GL %3, %4")
+                       .arg(name, h->contextInfo(), h->glVersion(), h->glRenderer());
+    });
+    return info;
 }
 
 void ChainView::showFrame(const ChainFrame& frame) {
@@ -537,6 +605,10 @@ void ChainView::setReplayPlaying(bool playing) {
 
 ChainFrame ChainView::currentFrame() const {
     return impl_->drawnFrame();
+}
+
+void ChainView::finishRendering() {
+    impl_->renderNow();
 }
 
 QWidget* ChainView::canvas() const {

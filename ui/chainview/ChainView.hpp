@@ -73,6 +73,10 @@ class ChainView : public QWidget {
     bool exportSequence(const QString& directory, double tauFrom, double tauTo, int frames,
                         const QSize& size, QString* error = nullptr);
 
+    // Offscreen hosts draw on a render thread and the canvas shows each picture when it comes:
+    // this draws the current frame now and shows it (before the window is grabbed).
+    void finishRendering();
+
     QWidget* canvas() const;  // the drawing area (objectName "chainCanvas")
 
   signals:
