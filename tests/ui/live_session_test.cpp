@@ -15,6 +15,7 @@
 #include "MainWindow.hpp"
 #include "ParameterPanel.hpp"
 #include "chainlab/presets.hpp"
+#include "chainview/ChainScene.hpp"
 #include "chainview/ChainView.hpp"
 #include "live/FrameScheduler.hpp"
 #include "live/SimulationWorker.hpp"
@@ -253,6 +254,21 @@ class LiveSessionTest : public QObject {
             QVERIFY2(std::abs(mu->value() - f.mu) <= 0.5e-4 + 1e-12, what.c_str());
             QVERIFY2(std::abs(eta->value() - f.eta) <= 0.5 + 1e-9 * f.eta, what.c_str());
             QVERIFY2(slowFlow->frictionEnabled() == f.enabled, what.c_str());
+            // The chain view's caption, as its scene draws it.
+            SceneStyle style;
+            style.mu = f.mu;
+            style.eta = f.eta;
+            QString caption;
+            for (const TextLabel& label :
+                 buildChainGeometry(w.chainView()->currentFrame(), {}, style, QSizeF(800, 300))
+                     .labels)
+                if (label.text.contains(QLatin1String("dry friction"))) caption = label.text;
+            const QString expectedCaption = f.enabled
+                                                ? QStringLiteral("dry friction on (μ = %1, η = %2)")
+                                                      .arg(f.mu, 0, 'g', 4)
+                                                      .arg(f.eta, 0, 'g', 4)
+                                                : QStringLiteral("dry friction off");
+            QVERIFY2(caption.contains(expectedCaption), qPrintable(caption));
             QVERIFY2(w.controller().scenario().excitation.Omega == expected.excitation.Omega,
                      what.c_str());
         };

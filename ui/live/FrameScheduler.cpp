@@ -96,37 +96,46 @@ bool FrameScheduler::drawFrameNow() {
 bool FrameScheduler::plan() {
     steps_.clear();
     nextStep_ = 0;
-    std::vector<Entry*> drawn;
-    for (Entry& v : views_) {
+    // Kinds: 0 the frame start, 1 the end, 2 + 2k view k's update, 3 + 2k its draw.
+    std::vector<std::size_t> drawn;
+    for (std::size_t k = 0; k < views_.size(); ++k) {
+        Entry& v = views_[k];
         if (v.onScreen && !v.onScreen()) continue;  // stays dirty until it is shown
         const bool update = v.dirty;
         if (!update && !(v.drawPending && v.drawPending())) continue;
         // Cleared when planned: data that arrive before the step runs mark it again for the
         // next frame.
         v.dirty = false;
-        if (update && v.update) steps_.push_back(v.update);
-        drawn.push_back(&v);
+        if (update && v.update) steps_.push_back({v.update, 2 + 2 * k});
+        drawn.push_back(k);
     }
     if (drawn.empty()) return false;
-    if (frameStartHook_ && !steps_.empty()) steps_.insert(steps_.begin(), frameStartHook_);
+    if (frameStartHook_ && !steps_.empty()) steps_.insert(steps_.begin(), {frameStartHook_, 0});
     // The draws after all updates: an update costs a few ms, a replot up to ~10.
-    for (Entry* v : drawn)
-        if (v->draw) steps_.push_back(v->draw);
-    steps_.push_back([this] {
-        ++frames_;
-        emit frameDrawn();
-    });
+    for (std::size_t k : drawn)
+        if (views_[k].draw) steps_.push_back({views_[k].draw, 3 + 2 * k});
+    steps_.push_back({[this] {
+                          ++frames_;
+                          emit frameDrawn();
+                      },
+                      1});
+    stepCostMs_.resize(2 + 2 * views_.size(), 0.0);
     return true;
 }
 
 void FrameScheduler::runSteps(double budgetMs) {
     QElapsedTimer spent;
     spent.start();
+    bool first = true;
     while (nextStep_ < steps_.size()) {
+        const std::size_t kind = steps_[nextStep_].kind;
+        const double spentMs = static_cast<double>(spent.nsecsElapsed()) / 1e6;
+        if (!first && budgetMs >= 0.0 && spentMs + stepCostMs_[kind] > budgetMs) break;
+        first = false;
         // Moved out first: a step may run a nested event loop (a test) that ticks again.
-        const std::function<void()> step = std::move(steps_[nextStep_++]);
+        const std::function<void()> step = std::move(steps_[nextStep_++].run);
         step();
-        if (budgetMs >= 0.0 && static_cast<double>(spent.nsecsElapsed()) > budgetMs * 1e6) break;
+        stepCostMs_[kind] = static_cast<double>(spent.nsecsElapsed()) / 1e6 - spentMs;
     }
     if (frameInProgress())
         stepTimer_.start();

@@ -3,8 +3,9 @@
 // whether it is on screen. New data marks views dirty; a frame updates and draws the dirty
 // views that are on screen, and a view that is hidden stays dirty until it is shown, so it
 // catches up on its first frame without the whole window being redrawn. A frame's steps run
-// back to back until the step budget is spent, then yield to the event loop (input, timers)
-// and go on at its next pass.
+// back to back while the step budget allows, then yield to the event loop (input, timers) and
+// go on at its next pass: a step whose last run would overrun the budget waits for the next
+// pass (the first step of a pass always runs).
 //
 // The frame clock ticks at the screen's refresh rate (QScreen::refreshRate(), 60 Hz when the
 // screen reports none); each tick is due one interval after the previous one's due time, not
@@ -38,7 +39,7 @@ class FrameScheduler : public QObject {
 
     static constexpr double kDefaultRefreshHz = 60.0;
     // GUI time a frame's steps take in one pass of the event loop before they yield.
-    static constexpr double kDefaultStepBudgetMs = 4.0;
+    static constexpr double kDefaultStepBudgetMs = 3.0;
 
     explicit FrameScheduler(QObject* parent = nullptr);
 
@@ -87,12 +88,19 @@ class FrameScheduler : public QObject {
     struct Entry : View {
         bool dirty = true;
     };
+    // A planned step and what it is (frame start, a view's update or draw, frame end), which
+    // its measured cost is remembered under.
+    struct Step {
+        std::function<void()> run;
+        std::size_t kind = 0;
+    };
     bool plan();
     void runSteps(double budgetMs);
     void scheduleTick();
 
     std::vector<Entry> views_;
-    std::vector<std::function<void()>> steps_;
+    std::vector<Step> steps_;
+    std::vector<double> stepCostMs_;  // by Step::kind, the last run's wall time
     std::size_t nextStep_ = 0;
     std::function<void()> tickHook_, frameStartHook_;
     QTimer tickTimer_, stepTimer_;
