@@ -1,8 +1,10 @@
 // GUI responsiveness benchmark (not a test): while a chain of n oscillators runs as fast as
 // possible, a 1 ms QTimer probe records the longest GUI-thread stall and the window's refresh
 // rate is counted; then the latency of pause and of cancel (reset) is measured. By default for
-// n = 100 and then n = 3. Target (issue #3): no stall over 16 ms, refresh ≥ 30 Hz, cancel
-// within 100 ms.
+// n = 100 and then n = 3. Targets: no stall over 16 ms, refresh ≥ 30 Hz, cancel within 100 ms;
+// and the 60 Hz ones: refresh ≥ 58 Hz (the frame clock runs at the screen's rate, 60 Hz
+// offscreen) with no stall over 8 ms while the store holds CHAINLAB_BENCH_BUFFERED samples
+// (default 1e7; the run fills them first, for at most CHAINLAB_BENCH_FILL_S seconds, default 300).
 // The rss mode runs the window until its trace holds `samples` samples and prints the peak
 // RSS of the process (VmHWM) along the way (issue #5: it may not grow without bound with τ_end).
 // Usage: QT_QPA_PLATFORM=offscreen gui_responsiveness_bench [seconds] [n ...]
@@ -167,6 +169,23 @@ void benchOnce(double seconds, std::size_t n) {
     window.controller().setSpeed(0.0);
 
     runLoop(500, nullptr);  // let the window settle
+    // The store filled first: the frames are measured with the history a long run has.
+    const double buffered = qEnvironmentVariableIsSet("CHAINLAB_BENCH_BUFFERED")
+                                ? qEnvironmentVariable("CHAINLAB_BENCH_BUFFERED").toDouble()
+                                : 1e7;
+    const int fillSeconds = qEnvironmentVariableIsSet("CHAINLAB_BENCH_FILL_S")
+                                ? qEnvironmentVariableIntValue("CHAINLAB_BENCH_FILL_S")
+                                : 300;
+    QElapsedTimer fillClock;
+    fillClock.start();
+    if (buffered > 0) {
+        window.controller().run();
+        const TraceStore& st = window.controller().store();
+        runLoop(fillSeconds * 1000,
+                [&] { return static_cast<double>(st.receivedSamples()) >= buffered; });
+    }
+    const std::uint64_t bufferedAtStart = window.controller().store().receivedSamples();
+    const double fillSecondsTaken = fillClock.nsecsElapsed() / 1e9;
 
     std::vector<double> gaps;
     QElapsedTimer probeClock;
@@ -194,7 +213,7 @@ void benchOnce(double seconds, std::size_t n) {
     QObject::connect(&window, &MainWindow::refreshed,
                      [&] { refreshTimes.push_back(wall.nsecsElapsed() / 1e9); });
 
-    window.controller().run();
+    window.controller().run();  // (already running when the store was filled)
     wall.start();
     probeClock.start();
     probe.start();
@@ -318,6 +337,12 @@ void benchOnce(double seconds, std::size_t n) {
     std::printf("  targets: stall <= 16 ms: %s; refresh >= 30 Hz: %s; cancel <= 100 ms: %s\n",
                 stall <= 16 ? "met" : "MISSED", refreshHz >= 30 ? "met" : "MISSED",
                 cancelMs <= 100 ? "met" : "MISSED");
+    std::printf(
+        "  60 Hz (frame clock %.1f Hz): %.3g samples buffered at the start (filled in %.1f s); "
+        "refresh %.1f Hz >= 58: %s; stall %.1f ms <= 8: %s\n",
+        window.session().frames().refreshRate(), static_cast<double>(bufferedAtStart),
+        fillSecondsTaken, refreshHz, refreshHz >= 58 ? "met" : "MISSED", stall,
+        stall <= 8 ? "met" : "MISSED");
     std::printf(
         "  summary n = %zu: stall %.1f ms, p99 %.2f ms, refresh %.1f Hz, %llu samples, "
         "store %.1f MB, VmHWM %.1f MB; GUI CPU between ticks longest %.1f ms, p99 %.2f ms\n",
