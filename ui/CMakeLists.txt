@@ -24,6 +24,15 @@ target_link_libraries(chainlab_palette PUBLIC Qt6::Gui)
 target_compile_options(chainlab_palette PRIVATE ${CHAINLAB_WARNINGS})
 set_target_properties(chainlab_palette PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
+# The figure base of every plot (plots/Figure: presentation mode, atomic export), a small library
+# of its own so that ui/sweep's and the docks' figures, built before chainlab_ui, derive from it.
+add_library(chainlab_figure STATIC plots/Figure.cpp plots/Figure.hpp)
+target_include_directories(chainlab_figure PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>)
+target_link_libraries(chainlab_figure PUBLIC chainlab::core Qt6::Widgets Qt6::PrintSupport Qt6::Svg
+                                             QCustomPlotQt6::QCustomPlotQt6)
+target_compile_options(chainlab_figure PRIVATE ${CHAINLAB_WARNINGS})
+set_target_properties(chainlab_figure PROPERTIES POSITION_INDEPENDENT_CODE ON)
+
 foreach(sub chainview sweep bifurcation lyapunov basins continuation spacetime)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${sub}/CMakeLists.txt)
     add_subdirectory(${sub})
@@ -31,30 +40,37 @@ foreach(sub chainview sweep bifurcation lyapunov basins continuation spacetime)
 endforeach()
 
 add_library(chainlab_ui STATIC
-  TraceStore.cpp TraceStore.hpp
-  SimulationWorker.cpp SimulationWorker.hpp
-  SimulationController.cpp SimulationController.hpp
-  LiveAnalysis.cpp LiveAnalysis.hpp
+  # The live session: the simulation's controller and worker, the trace and its analysis.
+  live/TraceStore.cpp live/TraceStore.hpp
+  live/SimulationWorker.cpp live/SimulationWorker.hpp
+  live/SimulationController.cpp live/SimulationController.hpp
+  live/LiveAnalysis.cpp live/LiveAnalysis.hpp
+  live/StopReason.cpp live/StopReason.hpp
+  live/FrameScheduler.cpp live/FrameScheduler.hpp
+  live/LiveSession.cpp live/LiveSession.hpp
+  # The plots: one file per view.
+  plots/DotThinning.cpp plots/DotThinning.hpp
+  plots/PlotBase.cpp plots/PlotBase.hpp plots/PlotContext.hpp
+  plots/TimeSeriesPlot.cpp plots/TimeSeriesPlot.hpp
+  plots/PhasePlot.cpp plots/PhasePlot.hpp
+  plots/CorrelationPlot.cpp plots/CorrelationPlot.hpp
+  plots/SectionPlot.cpp plots/SectionPlot.hpp plots/OscillatorBox.hpp
+  plots/SpectrumPlot.cpp plots/SpectrumPlot.hpp
+  plots/SpaceTimePlot.cpp plots/SpaceTimePlot.hpp
+  plots/SlowFlowPlot.cpp plots/SlowFlowPlot.hpp
+  plots/ModesPlot.cpp plots/ModesPlot.hpp
+  plots/FrictionLawPlot.cpp plots/FrictionLawPlot.hpp
+  # Sessions, autosave and export.
+  files/SessionIO.cpp files/SessionIO.hpp
+  files/Autosave.cpp files/Autosave.hpp
+  files/Exporter.cpp files/Exporter.hpp
+  # The window and its small widgets.
   BackgroundPriority.hpp
-  DotThinning.cpp DotThinning.hpp
-  PlotBase.cpp PlotBase.hpp PlotContext.hpp
-  TimeSeriesPlot.cpp TimeSeriesPlot.hpp
-  PhasePlot.cpp PhasePlot.hpp
-  CorrelationPlot.cpp CorrelationPlot.hpp
-  SectionPlot.cpp SectionPlot.hpp OscillatorBox.hpp
-  SpectrumPlot.cpp SpectrumPlot.hpp
-  SpaceTimePlot.cpp SpaceTimePlot.hpp
   ResponseStatus.cpp ResponseStatus.hpp
-  SlowFlowPlot.cpp SlowFlowPlot.hpp
-  ModesPlot.cpp ModesPlot.hpp
-  FrictionLawPlot.cpp FrictionLawPlot.hpp
   NumberField.cpp NumberField.hpp
   ChainTables.cpp ChainTables.hpp
   ParameterPanel.cpp ParameterPanel.hpp
   OscillatorChooser.cpp OscillatorChooser.hpp
-  SessionIO.cpp SessionIO.hpp
-  Autosave.cpp Autosave.hpp
-  Exporter.cpp Exporter.hpp
   MainWindow.cpp MainWindow.hpp
   MainWindowFiles.cpp
   ScreenshotRun.cpp ScreenshotRun.hpp
@@ -71,7 +87,7 @@ qt_add_resources(chainlab_ui chainlab_docs PREFIX /docs BASE ${PROJECT_SOURCE_DI
   FILES ${PROJECT_SOURCE_DIR}/docs/manual.md ${PROJECT_SOURCE_DIR}/docs/teaching.md
         ${PROJECT_SOURCE_DIR}/docs/mpi-scaling.md)
 target_include_directories(chainlab_ui PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>)
-target_link_libraries(chainlab_ui PUBLIC chainlab::core chainlab_palette Qt6::Widgets
+target_link_libraries(chainlab_ui PUBLIC chainlab::core chainlab_palette chainlab_figure Qt6::Widgets
                                          Qt6::PrintSupport Qt6::Svg QCustomPlotQt6::QCustomPlotQt6)
 foreach(lib chainlab_chainview chainlab_sweepui chainlab_bifurcationui chainlab_lyapunovui
             chainlab_basinsui chainlab_continuationui chainlab_spacetimeui)

@@ -9,10 +9,10 @@
 #include <limits>
 
 #include "ChainTables.hpp"
-#include "FrictionLawPlot.hpp"
 #include "NumberField.hpp"
 #include "chainlab/model/modes.hpp"
 #include "chainlab/model/predictions.hpp"
+#include "plots/FrictionLawPlot.hpp"
 
 namespace chainlab::ui {
 

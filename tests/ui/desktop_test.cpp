@@ -14,14 +14,14 @@
 #include "About.hpp"
 #include "MainWindow.hpp"
 #include "ParameterPanel.hpp"
-#include "SessionIO.hpp"
-#include "SlowFlowPlot.hpp"
 #include "WindowSize.hpp"
 #include "chainlab/files/atomic_file.hpp"
 #include "chainlab/files/scenario_json.hpp"
 #include "chainlab/model/presets.hpp"
 #include "chainview/ChainScene.hpp"
 #include "chainview/ChainView.hpp"
+#include "files/SessionIO.hpp"
+#include "plots/SlowFlowPlot.hpp"
 #include "ui_test_support.hpp"
 
 using namespace chainlab;

@@ -14,11 +14,11 @@
 
 #include "LyapunovPanel.hpp"
 #include "MainWindow.hpp"
-#include "SectionPlot.hpp"
-#include "SpectrumPlot.hpp"
-#include "chainlab/analyse/spectrum.hpp"
 #include "chainlab/model/model.hpp"
 #include "chainlab/model/modes.hpp"
+#include "chainlab/analyse/spectrum.hpp"
+#include "plots/SectionPlot.hpp"
+#include "plots/SpectrumPlot.hpp"
 #include "ui_test_support.hpp"
 
 using namespace chainlab;

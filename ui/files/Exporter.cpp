@@ -4,9 +4,9 @@
 #include <QDir>
 #include <QFile>
 
-#include "PlotBase.hpp"
 #include "chainlab/files/atomic_file.hpp"
 #include "chainview/ChainView.hpp"
+#include "plots/PlotBase.hpp"
 
 namespace chainlab::ui {
 
