@@ -8,6 +8,8 @@ packages=(
   build-essential cmake ninja-build pkg-config git clang clang-tidy clang-format libclang-rt-14-dev
   # core
   libeigen3-dev libboost-dev nlohmann-json3-dev libomp-dev libfftw3-dev libhdf5-dev
+  # the CLI's option parser (header-only)
+  libcli11-dev
   # GUI and rendering
   qt6-base-dev qt6-base-dev-tools libqt6opengl6-dev qt6-svg-dev libqcustomplot-dev libqcustomplot2.1-qt6
   libgl-dev libegl-dev libegl-mesa0 libosmesa6-dev libglx-mesa0 libgl1-mesa-dri fonts-dejavu-core
