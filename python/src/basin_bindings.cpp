@@ -7,6 +7,7 @@
 #include <optional>
 #include <string>
 #include <tuple>
+#include <utility>
 #include <vector>
 
 #include <pybind11/numpy.h>
@@ -85,6 +86,29 @@ bool axesArguments(py::handle x, py::handle y, SweepAxis& xAxis, SweepAxis& yAxi
 Problem asBasinArgument(Problem p) {
     if (p.field == "max_periods") p.field = "periods";
     return p;
+}
+
+// What basins and multistability both take: the scenario, the two axes and how a run is
+// followed to its attractor.
+struct MapArguments {
+    py::handle scenario, x, y, preset, set;
+    AttractorArguments attractor;
+};
+
+// The one reader of those arguments into a map's definition: settings, axes and scenario, then
+// the core's validation (only with both axes given); raises ScenarioError with every problem,
+// those of the caller's own arguments first.
+template <class Definition>
+void readMapArguments(Definition& d, const MapArguments& a, const py::kwargs& overrides,
+                      std::vector<Problem> problems,
+                      std::vector<Problem> (*validate)(const Definition&)) {
+    d.settings = attractorSettings(a.attractor, problems);
+    const bool axesOk = axesArguments(a.x, a.y, d.x, d.y, problems);
+    d.base = resolveScenario(a.scenario, a.preset, a.set, overrides);
+    if (axesOk) {
+        for (const Problem& p : validate(d)) problems.push_back(asBasinArgument(p));
+    }
+    if (!problems.empty()) raiseProblems(problems);
 }
 
 py::dict attractorToPython(const Attractor& a, std::size_t n) {
@@ -264,18 +288,16 @@ void bindBasins(py::module_& m) {
            long long points, long long maxCycle, double settleTolerance, double matchTolerance,
            double divergenceBound, double extrapolationTolerance, int threads, py::object progress,
            py::handle preset, py::handle set, const py::kwargs& overrides) {
-            std::vector<Problem> problems;
             BasinMapDefinition d;
-            d.settings = attractorSettings(
-                {periods, checkEvery, points, maxCycle, settleTolerance, matchTolerance,
-                 divergenceBound, extrapolationTolerance, threads},
-                problems);
-            const bool axesOk = axesArguments(x, y, d.x, d.y, problems);
-            d.base = resolveScenario(scenario, preset, set, overrides);
-            if (axesOk) {
-                for (const Problem& p : validateBasinMap(d)) problems.push_back(asBasinArgument(p));
-            }
-            if (!problems.empty()) raiseProblems(problems);
+            readMapArguments(d,
+                             {scenario,
+                              x,
+                              y,
+                              preset,
+                              set,
+                              {periods, checkEvery, points, maxCycle, settleTolerance,
+                               matchTolerance, divergenceBound, extrapolationTolerance, threads}},
+                             overrides, {}, validateBasinMap);
             ProgressRelay relay;
             return runInterruptible<BasinMap>(
                 [&](const std::atomic<bool>& cancel) {
@@ -308,24 +330,21 @@ void bindBasins(py::module_& m) {
            double matchTolerance, double divergenceBound, double extrapolationTolerance,
            int threads, py::object progress, py::handle preset, py::handle set,
            const py::kwargs& overrides) {
-            std::vector<Problem> problems;
             MultistabilityDefinition d;
-            d.settings = attractorSettings(
-                {periods, checkEvery, points, maxCycle, settleTolerance, matchTolerance,
-                 divergenceBound, extrapolationTolerance, threads},
-                problems);
+            std::vector<Problem> problems;
             d.starts = countArgument(starts, "starts", -1, 1LL << 30, problems);
             d.seed = seed;
             d.boxX = boxX;
             d.boxV = boxV;
-            const bool axesOk = axesArguments(x, y, d.x, d.y, problems);
-            d.base = resolveScenario(scenario, preset, set, overrides);
-            if (axesOk) {
-                for (const Problem& p : validateMultistability(d)) {
-                    problems.push_back(asBasinArgument(p));
-                }
-            }
-            if (!problems.empty()) raiseProblems(problems);
+            readMapArguments(d,
+                             {scenario,
+                              x,
+                              y,
+                              preset,
+                              set,
+                              {periods, checkEvery, points, maxCycle, settleTolerance,
+                               matchTolerance, divergenceBound, extrapolationTolerance, threads}},
+                             overrides, std::move(problems), validateMultistability);
             ProgressRelay relay;
             return runInterruptible<MultistabilityMap>(
                 [&](const std::atomic<bool>& cancel) {
