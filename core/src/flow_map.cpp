@@ -42,20 +42,28 @@ FlowTaskResult runFlowTask(const ChainDynamics& shared, const FlowTask& task,
     for (std::size_t k = 0; k < task.count; ++k) y[(k + 1) * m + task.first + k] = 1.0;
     const double span = task.to - task.from;
     double dt = std::max(std::abs(span) / 200.0, 1e-12);
+    struct Cancelled {};
+    const auto poll = [&settings](const StateVector&, double) {
+        if (flowCancelled(settings)) throw Cancelled{};
+    };
     try {
         if (!dynamics.friction().enabled) {
             auto stepper = odeint::make_controlled(settings.atol, settings.rtol,
                                                    odeint::runge_kutta_fehlberg78<StateVector>());
-            result.steps = odeint::integrate_adaptive(stepper, system, y, task.from, task.to, dt);
+            result.steps =
+                odeint::integrate_adaptive(stepper, system, y, task.from, task.to, dt, poll);
         } else {
             const detail::ChainKernel kernel(dynamics);
             const detail::TangentRosenbrock4::System implicitSystem{&dynamics, &kernel, &system,
                                                                     task.count};
             odeint::rosenbrock4_controller<detail::TangentRosenbrock4> stepper(settings.atol,
                                                                                settings.rtol);
-            result.steps =
-                odeint::integrate_adaptive(stepper, implicitSystem, y, task.from, task.to, dt);
+            result.steps = odeint::integrate_adaptive(stepper, implicitSystem, y, task.from,
+                                                      task.to, dt, poll);
         }
+    } catch (const Cancelled&) {
+        result.message = "cancelled";
+        return result;
     } catch (const std::exception& e) {
         result.message = std::string("integrator failed: ") + e.what();
         return result;

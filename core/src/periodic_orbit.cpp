@@ -40,6 +40,15 @@ std::vector<Eigen::VectorXd> newtonStep(const detail::SegmentEvaluation& e) {
     return steps;
 }
 
+// A flow that failed because the cancel flag was set: the orbit says so.
+PeriodicOrbit& endIfCancelled(PeriodicOrbit& orbit, const FlowSettings& flow) {
+    if (flowCancelled(flow)) {
+        orbit.cancelled = true;
+        orbit.message = "cancelled";
+    }
+    return orbit;
+}
+
 const char* integratorName(const Scenario& scenario) {
     return scenario.friction.enabled ? "rosenbrock4" : "rkf78";
 }
@@ -128,7 +137,7 @@ PeriodicOrbit shootPeriodicOrbit(const Scenario& scenario, const std::vector<dou
         if (!f.ok) {
             orbit.state = guess;
             orbit.message = "the guess's segments: " + f.message;
-            return orbit;
+            return endIfCancelled(orbit, settings.flow);
         }
         x[j] = f.state;
     }
@@ -144,9 +153,14 @@ PeriodicOrbit shootPeriodicOrbit(const Scenario& scenario, const std::vector<dou
     orbit.state = x[0];
     if (!current.ok) {
         orbit.message = "the period map from the guess: " + current.message;
-        return orbit;
+        return endIfCancelled(orbit, settings.flow);
     }
     for (;;) {
+        if (flowCancelled(settings.flow)) {
+            orbit.cancelled = true;
+            orbit.message = "cancelled";
+            break;
+        }
         orbit.residual = current.error;
         orbit.tolerance = settings.tolerance * scaleOf(x);
         if (current.error <= orbit.tolerance) {
@@ -176,6 +190,7 @@ PeriodicOrbit shootPeriodicOrbit(const Scenario& scenario, const std::vector<dou
             detail::SegmentEvaluation next =
                 detail::evaluateSegments(dynamics, trial, orbit.period, settings.flow);
             orbit.steps += next.steps;
+            if (flowCancelled(settings.flow)) break;
             if (next.ok && next.error < current.error) {
                 x = std::move(trial);
                 current = std::move(next);
@@ -186,6 +201,7 @@ PeriodicOrbit shootPeriodicOrbit(const Scenario& scenario, const std::vector<dou
         }
         ++orbit.iterations;
         orbit.state = x[0];
+        if (!accepted && flowCancelled(settings.flow)) continue;  // said at the loop's top
         if (!accepted) {
             orbit.message =
                 "Newton stalled: no step along the Newton direction decreases the "
@@ -214,7 +230,12 @@ std::vector<double> stateAtPeriodStart(const Scenario& scenario, const std::vect
 
 OrbitGuess guessFromRun(const Scenario& scenario, const FlowSettings& flow) {
     OrbitGuess guess;
-    const BatchResult run = runAnalysed(scenario);
+    const BatchResult run = runAnalysed(scenario, flow.cancel);
+    if (run.outcome.status == RunStatus::Cancelled || flowCancelled(flow)) {
+        guess.cancelled = true;
+        guess.message = "cancelled";
+        return guess;
+    }
     if (run.outcome.status != RunStatus::Finished) {
         guess.message = "the scenario's run did not finish: " + run.outcome.message;
         return guess;
@@ -223,7 +244,10 @@ OrbitGuess guessFromRun(const Scenario& scenario, const FlowSettings& flow) {
     const double period = scenario.excitation.period();
     guess.tau = std::ceil(tau / period - 1e-9) * period;
     guess.state = stateAtPeriodStart(scenario, run.endState, tau, flow);
-    if (guess.state.empty())
+    guess.cancelled = guess.state.empty() && flowCancelled(flow);
+    if (guess.cancelled)
+        guess.message = "cancelled";
+    else if (guess.state.empty())
         guess.message = "the run's end state could not be carried to τ = 0 mod T";
     return guess;
 }

@@ -114,10 +114,12 @@ void bindFloquet(py::module_& m) {
                 run.origin = "slow-flow state";
             }
             if (!problems.empty()) raiseProblems(problems);
-            run = runInterruptible<FloquetRun>([&](const std::atomic<bool>&) {
+            run = runInterruptible<FloquetRun>([&](const std::atomic<bool>& cancel) {
                 FloquetRun r = run;
+                ShootingSettings cancellable = settings;
+                cancellable.flow.cancel = &cancel;
                 if (r.guess.empty()) {
-                    const OrbitGuess fromRun = guessFromRun(s, settings.flow);
+                    const OrbitGuess fromRun = guessFromRun(s, cancellable.flow);
                     if (fromRun.state.empty()) {
                         r.failure = fromRun.message;
                         return r;
@@ -125,7 +127,7 @@ void bindFloquet(py::module_& m) {
                     r.guess = fromRun.state;
                     r.origin = "the run's end state at tau = " + formatDouble(fromRun.tau);
                 }
-                r.orbit = shootPeriodicOrbit(s, r.guess, settings);
+                r.orbit = shootPeriodicOrbit(s, r.guess, cancellable);
                 return r;
             });
             if (!run.failure.empty()) {

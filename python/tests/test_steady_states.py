@@ -1,6 +1,9 @@
 """steady_states() against the CLI's `steady --json` and the harmonic balance; floquet() on a
-linear chain against exp(lambda T) of its eigenvalues."""
+linear chain against exp(lambda T) of its eigenvalues, and cancelled by KeyboardInterrupt."""
+import _thread
 import json
+import threading
+import time
 
 import numpy as np
 import pytest
@@ -92,3 +95,21 @@ def test_floquet_from_a_steady_state_of_the_slow_flow():
         chainlab.floquet(s, state=[1.0, 2.0, 3.0])
     with pytest.raises(chainlab.ScenarioError, match="segments"):
         chainlab.floquet(s, segments=0)
+
+
+@pytest.mark.parametrize("arguments", [
+    # The run giving the guess takes minutes.
+    {"preset": "fig6b", "run.tau_end": 1e7},
+    # The shooting: every period map of a chain of 300 integrates 600 tangent columns.
+    {"state": [0.0] * 600, "chain.n": 300, "max_iterations": 10000, "tolerance": 1e-15},
+], ids=["guess_run", "shooting"])
+def test_keyboard_interrupt_cancels_floquet(arguments):
+    timer = threading.Timer(0.3, _thread.interrupt_main)
+    start = time.monotonic()
+    timer.start()
+    with pytest.raises(KeyboardInterrupt):
+        chainlab.floquet(**arguments)
+    assert time.monotonic() - start < 2.0
+    timer.join()
+    # The module is usable afterwards.
+    assert chainlab.floquet(linear_chain(3, 1.0, 0.2, 0.5, 1.3), state=[0.0] * 6)["converged"]

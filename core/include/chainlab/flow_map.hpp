@@ -11,6 +11,7 @@
 // do not depend on the number of threads. The end state is that of the first block.
 #pragma once
 
+#include <atomic>
 #include <cstddef>
 #include <cstdint>
 #include <string>
@@ -27,7 +28,15 @@ struct FlowSettings {
     double atol = 1e-12;
     int tangentBlocks = 2;  // the columns' partition (clamped to 1..2n)
     int threads = 0;        // 0: OpenMP's default
+    // Polled after every step: once set, the integration stops and the flow is not ok, its
+    // message "cancelled" (flowCancelled tells it from a failure).
+    const std::atomic<bool>* cancel = nullptr;
 };
+
+// The flow's cancel flag is set.
+inline bool flowCancelled(const FlowSettings& settings) {
+    return settings.cancel != nullptr && settings.cancel->load(std::memory_order_relaxed);
+}
 
 struct FlowMap {
     bool ok = false;

@@ -46,6 +46,7 @@ std::vector<Problem> validateShooting(const ShootingSettings& settings);
 
 struct PeriodicOrbit {
     bool converged = false;
+    bool cancelled = false;     // settings.flow.cancel was set: not converged
     std::string message;        // why not converged
     std::vector<double> state;  // [X_1..X_n, V_1..V_n] at τ = 0 mod L
     double period = 0.0;        // L = kT
@@ -65,7 +66,8 @@ std::vector<std::complex<double>> floquetMultipliers(const Eigen::MatrixXd& mono
 bool multipliersStable(const std::vector<std::complex<double>>& multipliers);
 
 // Newton from `guess` (2n values, the state at τ = 0 mod L). The scenario's initial state and
-// τ_end are not used. On failure the orbit holds the last iterate and its residual.
+// τ_end are not used. On failure the orbit holds the last iterate and its residual. The cancel
+// flag of settings.flow ends it within one integration step (cancelled, message "cancelled").
 PeriodicOrbit shootPeriodicOrbit(const Scenario& scenario, const std::vector<double>& guess,
                                  const ShootingSettings& settings = {});
 
@@ -80,7 +82,9 @@ struct OrbitGuess {
     std::vector<double> state;  // empty when the run failed
     double tau = 0.0;           // the time of `state`, a multiple of T
     std::string message;        // why it failed
+    bool cancelled = false;     // flow.cancel was set during the run (state empty)
 };
+// flow.cancel cancels the run too.
 OrbitGuess guessFromRun(const Scenario& scenario, const FlowSettings& flow = {});
 // The slow flow's harmonic X_i ≈ a_i cos(Ωτ + phase + φ_i) (averaging.hpp) at τ = 0:
 // X_i = a_i cos(phase + φ_i), V_i = −Ω a_i sin(phase + φ_i).
