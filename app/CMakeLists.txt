@@ -2,6 +2,8 @@ add_executable(chainlab-cli
   cli/main.cpp
   cli/cli_common.cpp
   cli/provenance.cpp
+  cli/command_spec.cpp
+  cli/command_table.cpp
   cli/completion_command.cpp
   cli/run_commands.cpp
   cli/sweep_commands.cpp
@@ -18,7 +20,8 @@ add_executable(chainlab-cli
   cli/merge_command.cpp
   cli/basin_commands.cpp
 )
-target_link_libraries(chainlab-cli PRIVATE chainlab::core)
+find_package(CLI11 CONFIG REQUIRED)  # Debian libcli11-dev (header-only)
+target_link_libraries(chainlab-cli PRIVATE chainlab::core CLI11::CLI11)
 target_compile_options(chainlab-cli PRIVATE ${CHAINLAB_WARNINGS})
 target_compile_definitions(chainlab-cli PRIVATE CHAINLAB_VERSION="${PROJECT_VERSION}")
 # PNG output (sweep, map, reproduce, section, bifurcation, spectrum) through the GUI's plot

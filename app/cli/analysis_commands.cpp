@@ -62,16 +62,8 @@ int writeOrPrint(const Options& options, const std::string& name, const std::str
 
 }  // namespace
 
-int lyapunovCommand(const Arguments& args) {
-    if (helpRequested("lyapunov", args)) return kExitOk;
+int lyapunovCommand(const Options& options) {
     InterruptGuard guard;
-    Options options;
-    int code = kExitOk;
-    if (!parseOrReport(options, args,
-                       withScenarioOptions({"json", "exponents", "transient-periods", "periods"}),
-                       {}, code)) {
-        return code;
-    }
     std::vector<Problem> problems;
     const std::optional<Scenario> scenario = loadScenario(options, problems);
     LyapunovSettings settings;
@@ -110,18 +102,8 @@ int lyapunovCommand(const Arguments& args) {
     return interrupted() ? 130 : kExitSolverFailed;
 }
 
-int spectrumCommand(const Arguments& args) {
-    if (helpRequested("spectrum", args)) return kExitOk;
+int spectrumCommand(const Options& options) {
     InterruptGuard guard;
-    Options options;
-    int code = kExitOk;
-    if (!parseOrReport(
-            options, args,
-            withScenarioOptions({"csv", "json", "transient-periods", "periods", "harmonics",
-                                 "peak-floor", "png", "png-size", "oscillators"}),
-            {}, code)) {
-        return code;
-    }
     std::vector<Problem> problems;
     const std::optional<Scenario> scenario = loadScenario(options, problems);
     SpectrumSettings settings;

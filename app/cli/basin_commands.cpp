@@ -29,20 +29,6 @@ namespace chainlab::cli {
 
 namespace {
 
-std::vector<std::string> attractorOptions() {
-    return {"periods",
-            "check-every",
-            "points",
-            "max-cycle",
-            "settle-tolerance",
-            "match-tolerance",
-            "divergence-bound",
-            "extrapolation-tolerance",
-            "csv",
-            "json",
-            "threads"};
-}
-
 // --periods, --check-every, --points, --max-cycle and the tolerances into the settings; their
 // problems named by option.
 void readAttractorOptions(const Options& options, AttractorSettings& s,
@@ -234,17 +220,7 @@ int runBasinShard(const BasinMapDefinition& definition, const Shard& shard, int 
 
 }  // namespace
 
-int basinsCommand(const Arguments& args) {
-    if (helpRequested("basins", args)) return kExitOk;
-    Options options;
-    std::vector<std::string> valued = withScenarioOptions(attractorOptions());
-    for (const char* o : {"x", "y", "shard", "recurrence-radius", "recurrence-periods",
-                          "linearity-tolerance", "scout-stride"}) {
-        valued.push_back(o);
-    }
-    valued.insert(valued.end(), pngOptions().begin(), pngOptions().end());
-    int code = kExitOk;
-    if (!parseOrReport(options, args, valued, {"quiet", "no-orbits"}, code)) return code;
+int basinsCommand(const Options& options) {
     std::vector<Problem> problems;
     const std::optional<Scenario> scenario = loadScenario(options, problems);
     BasinMapDefinition definition;
@@ -328,14 +304,7 @@ int basinsCommand(const Arguments& args) {
     return kExitOk;
 }
 
-int multistabilityCommand(const Arguments& args) {
-    if (helpRequested("multistability", args)) return kExitOk;
-    Options options;
-    std::vector<std::string> valued = withScenarioOptions(attractorOptions());
-    for (const char* o : {"x", "y", "starts", "seed", "box-x", "box-v"}) valued.push_back(o);
-    valued.insert(valued.end(), pngOptions().begin(), pngOptions().end());
-    int code = kExitOk;
-    if (!parseOrReport(options, args, valued, {"quiet"}, code)) return code;
+int multistabilityCommand(const Options& options) {
     std::vector<Problem> problems;
     const std::optional<Scenario> scenario = loadScenario(options, problems);
     MultistabilityDefinition definition;

@@ -4,6 +4,7 @@
 #include <csignal>
 #include <cstdlib>
 #include <iostream>
+#include <stdexcept>
 
 #include <nlohmann/json.hpp>
 
@@ -12,57 +13,21 @@
 
 namespace chainlab::cli {
 
-bool Options::parse(const std::vector<std::string>& args, const std::vector<std::string>& valued,
-                    const std::vector<std::string>& flags, std::string& error) {
-    auto known = [](const std::vector<std::string>& list, const std::string& name) {
-        return std::find(list.begin(), list.end(), name) != list.end();
-    };
-    for (std::size_t k = 0; k < args.size(); ++k) {
-        const std::string& arg = args[k];
-        if (arg.rfind("--", 0) != 0) {
-            error = "unexpected argument \"" + arg + "\"";
-            return false;
-        }
-        std::string name = arg.substr(2), value;
-        const auto eq = name.find('=');
-        const bool inlineValue = eq != std::string::npos;
-        if (inlineValue) {
-            value = name.substr(eq + 1);
-            name = name.substr(0, eq);
-        }
-        if (known(flags, name)) {
-            if (inlineValue) {
-                error = "--" + name + " takes no value";
-                return false;
-            }
-            values_.emplace(name, "");
-        } else if (known(valued, name)) {
-            if (!inlineValue) {
-                if (k + 1 >= args.size()) {
-                    error = "--" + name + " needs a value";
-                    return false;
-                }
-                value = args[++k];
-            }
-            values_.emplace(name, value);
-        } else {
-            error = "unknown option --" + name + " (see --help)";
-            return false;
-        }
+void Options::add(const std::string& name, const std::string& value) {
+    checkDeclared(name);
+    values_.emplace(name, value);
+}
+
+void Options::checkDeclared(const std::string& name) const {
+    if (spec_->find(name) == nullptr) {
+        throw std::logic_error("chainlab-cli " + spec_->name + " reads --" + name +
+                               ", which it does not declare");
     }
-    // Data on standard output must not be interleaved with the human-readable table.
-    std::string toStdout;
-    for (const auto& [name, value] : values_) {
-        if (!isStandardStream(value) || !isOutputOption(name)) continue;
-        if (!toStdout.empty()) {
-            error = "--" + toStdout + " and --" + name +
-                    " both write to standard output (-): give one of them a file";
-            return false;
-        }
-        toStdout = name;
-    }
-    if (!toStdout.empty() && known(flags, "quiet")) values_.emplace("quiet", "");
-    return true;
+}
+
+bool Options::has(const std::string& name) const {
+    checkDeclared(name);
+    return values_.count(name) > 0;
 }
 
 bool isOutputOption(const std::string& name) {
@@ -71,11 +36,13 @@ bool isOutputOption(const std::string& name) {
 }
 
 std::string Options::get(const std::string& name, const std::string& fallback) const {
+    checkDeclared(name);
     const auto it = values_.find(name);
     return it == values_.end() ? fallback : it->second;
 }
 
 std::vector<std::string> Options::all(const std::string& name) const {
+    checkDeclared(name);
     std::vector<std::string> out;
     const auto range = values_.equal_range(name);
     for (auto it = range.first; it != range.second; ++it) out.push_back(it->second);
@@ -106,23 +73,6 @@ std::optional<long> Options::integer(const std::string& name,
         return std::nullopt;
     }
     return v;
-}
-
-bool parseOrReport(Options& options, const std::vector<std::string>& args,
-                   const std::vector<std::string>& valued, const std::vector<std::string>& flags,
-                   int& exitCode) {
-    std::string error;
-    if (!options.parse(args, valued, flags, error)) {
-        std::cerr << "chainlab-cli: " << error << "\n";
-        exitCode = kExitBadInput;
-        return false;
-    }
-    return true;
-}
-
-const std::vector<std::string>& scenarioOptions() {
-    static const std::vector<std::string> options{"preset", "scenario", "set"};
-    return options;
 }
 
 namespace {
@@ -252,11 +202,6 @@ int boundedOption(const Options& options, const std::string& name, long lo, long
                                              ")"});
     }
     return problems.size() == before ? static_cast<int>(*v) : fallback;
-}
-
-std::vector<std::string> withScenarioOptions(std::vector<std::string> valued) {
-    valued.insert(valued.end(), scenarioOptions().begin(), scenarioOptions().end());
-    return valued;
 }
 
 namespace {

@@ -1,4 +1,4 @@
-// Shared plumbing of chainlab-cli commands: option parsing, scenario loading (--preset,
+// Shared plumbing of chainlab-cli commands: parsed options, scenario loading (--preset,
 // --scenario, --set), exit codes and problem reporting.
 #pragma once
 
@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "chainlab/model.hpp"
+#include "command_spec.hpp"
 
 namespace chainlab::cli {
 
@@ -22,33 +23,30 @@ enum ExitCode : int {
 // The options that name a file the command writes: "-" there is standard output.
 bool isOutputOption(const std::string& name);
 
-// Options of one command: --name value, --name=value, or bare --flag. At most one output
-// option may be "-"; when one is, a command that takes --quiet is quiet (its table would mix
-// with the data).
+// The parsed options of one command (command_spec.hpp parses them by its declaration). Asking
+// for an option the command does not declare is a programming error (std::logic_error): what a
+// command reads is what its --help lists.
 class Options {
   public:
-    // flags: options that take no value.
-    bool parse(const std::vector<std::string>& args, const std::vector<std::string>& valued,
-               const std::vector<std::string>& flags, std::string& error);
-    bool has(const std::string& name) const { return values_.count(name) > 0; }
+    explicit Options(const CommandSpec& spec) : spec_(&spec) {}
+    void add(const std::string& name, const std::string& value);  // a flag: empty value
+    void addPositional(const std::string& value) { positionals_.push_back(value); }
+
+    bool has(const std::string& name) const;
     std::string get(const std::string& name, const std::string& fallback = "") const;
     std::vector<std::string> all(const std::string& name) const;  // repeated options
+    const std::vector<std::string>& positionals() const { return positionals_; }
     // Numeric option; records a problem naming the option when it is not a number.
     std::optional<double> number(const std::string& name, std::vector<Problem>& problems) const;
     std::optional<long> integer(const std::string& name, std::vector<Problem>& problems) const;
+    const CommandSpec& spec() const { return *spec_; }
 
   private:
+    void checkDeclared(const std::string& name) const;
+    const CommandSpec* spec_;
     std::multimap<std::string, std::string> values_;
+    std::vector<std::string> positionals_;
 };
-
-// Parses a command's options; on a bad option prints it to stderr, sets exitCode to
-// kExitBadInput and returns false.
-bool parseOrReport(Options& options, const std::vector<std::string>& args,
-                   const std::vector<std::string>& valued, const std::vector<std::string>& flags,
-                   int& exitCode);
-
-// Options every scenario command takes.
-const std::vector<std::string>& scenarioOptions();  // --preset --scenario --set
 
 // Builds the scenario from --preset NAME or --scenario FILE (default: the basic data set) and
 // applies every --set key.path=value. Problems are returned by field name.
@@ -70,8 +68,6 @@ std::string axisSpec(const Options& options, std::vector<Problem>& problems);
 // when it is not a whole number or out of range (then fallback too).
 int boundedOption(const Options& options, const std::string& name, long lo, long hi, int fallback,
                   std::vector<Problem>& problems);
-// The command's own valued options followed by the scenario options.
-std::vector<std::string> withScenarioOptions(std::vector<std::string> valued);
 
 // Set by Ctrl+C (SIGINT) or SIGTERM while an InterruptGuard lives: a long run polls it as its
 // cancel flag and ends cleanly, with what it computed written (exit code 130).

@@ -1,5 +1,5 @@
-// The chainlab-cli commands. Each takes the arguments after the command name and returns the
-// process exit code (cli_common.hpp).
+// The chainlab-cli commands. Each takes its parsed options (declared in command_table.cpp) and
+// returns the process exit code (cli_common.hpp).
 #pragma once
 
 #include <string>
@@ -7,31 +7,33 @@
 
 #include "chainlab/hdf5_output.hpp"
 #include "chainlab/sweep.hpp"
+#include "cli_common.hpp"
+#include "command_spec.hpp"
 
 namespace chainlab::cli {
 
 using Arguments = std::vector<std::string>;
 
-int simulateCommand(const Arguments& args);
-int slowFlowCommand(const Arguments& args);
-int modesCommand(const Arguments& args);
-int responseCommand(const Arguments& args);
-int presetsCommand(const Arguments& args);
-int sweepCommand(const Arguments& args);           // sweep_commands.cpp
-int mapCommand(const Arguments& args);             // sweep_commands.cpp
-int reproduceCommand(const Arguments& args);       // reproduce_commands.cpp
-int sectionCommand(const Arguments& args);         // section_commands.cpp
-int bifurcationCommand(const Arguments& args);     // section_commands.cpp
-int lyapunovCommand(const Arguments& args);        // analysis_commands.cpp
-int spectrumCommand(const Arguments& args);        // analysis_commands.cpp
-int mergeCommand(const Arguments& args);           // merge_command.cpp
-int floquetCommand(const Arguments& args);         // floquet_commands.cpp
-int basinsCommand(const Arguments& args);          // basin_commands.cpp
-int multistabilityCommand(const Arguments& args);  // basin_commands.cpp
-int steadyCommand(const Arguments& args);          // continuation_commands.cpp
-int continueCommand(const Arguments& args);        // continuation_commands.cpp
-int spaceTimeCommand(const Arguments& args);       // spacetime_commands.cpp
-int completionCommand(const Arguments& args);      // completion_command.cpp
+int simulateCommand(const Options& options);
+int slowFlowCommand(const Options& options);
+int modesCommand(const Options& options);
+int responseCommand(const Options& options);
+int presetsCommand(const Options& options);
+int sweepCommand(const Options& options);           // sweep_commands.cpp
+int mapCommand(const Options& options);             // sweep_commands.cpp
+int reproduceCommand(const Options& options);       // reproduce_commands.cpp
+int sectionCommand(const Options& options);         // section_commands.cpp
+int bifurcationCommand(const Options& options);     // section_commands.cpp
+int lyapunovCommand(const Options& options);        // analysis_commands.cpp
+int spectrumCommand(const Options& options);        // analysis_commands.cpp
+int mergeCommand(const Options& options);           // merge_command.cpp
+int floquetCommand(const Options& options);         // floquet_commands.cpp
+int basinsCommand(const Options& options);          // basin_commands.cpp
+int multistabilityCommand(const Options& options);  // basin_commands.cpp
+int steadyCommand(const Options& options);          // continuation_commands.cpp
+int continueCommand(const Options& options);        // continuation_commands.cpp
+int spaceTimeCommand(const Options& options);       // spacetime_commands.cpp
+int completionCommand(const Options& options);      // completion_command.cpp
 
 // The root attributes of an HDF5 trace (spacetime_commands.cpp): scenario, chainlab_version.
 H5Attributes traceAttributes(const Scenario& scenario);
@@ -52,17 +54,11 @@ bool writePng(const SweepResult& result, const std::string& path, const std::str
               const std::string& title, std::string& error);
 
 struct Command {
-    const char* name;
-    const char* summary;
-    const char* usage;  // printed by `chainlab-cli COMMAND --help`
-    int (*run)(const Arguments& args);
+    CommandSpec spec;  // what it takes: the parser, --help and the completion's words
+    int (*run)(const Options& options);
 };
 
 const std::vector<Command>& commands();
-// The usage text --help prints: the command's own, with the scenario options when it reads one.
-std::string commandUsage(const Command& command);
-
-// True (and prints the command's usage) when args ask for help.
-bool helpRequested(const char* commandName, const Arguments& args);
+const Command* findCommand(const std::string& name);  // nullptr: no such command
 
 }  // namespace chainlab::cli

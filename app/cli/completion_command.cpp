@@ -1,6 +1,5 @@
-// `chainlab-cli completion bash`: a bash completion script made from the command table, so the
-// options it offers are the ones each command's --help lists (a test checks that they are the
-// ones the command takes).
+// `chainlab-cli completion bash`: a bash completion script made from the commands'
+// declarations (command_table.cpp), the ones their parser and --help are made from.
 #include <cstdio>
 #include <map>
 #include <set>
@@ -19,34 +18,11 @@ struct CommandOptions {
     std::set<std::string> files;  // options whose value is a file or folder
 };
 
-bool isValueStart(char c) {
-    return c >= 'A' && c <= 'Z';
-}
-
-// Every "--name" of a usage text, and whether the word after it (FILE, DIR, PART.json) names a
-// file; option names are lower-case letters, digits and dashes.
-CommandOptions optionsInUsage(const std::string& usage) {
+CommandOptions declaredOptions(const CommandSpec& spec) {
     CommandOptions out;
-    auto nameChar = [](char c) {
-        return (c >= 'a' && c <= 'z') || (c >= '0' && c <= '9') || c == '-';
-    };
-    for (std::size_t at = usage.find("--"); at != std::string::npos; at = usage.find("--", at)) {
-        std::size_t end = at + 2;
-        while (end < usage.size() && nameChar(usage[end])) ++end;
-        if (end == at + 2 || usage[at + 2] == '-') {
-            at = end;
-            continue;
-        }
-        const std::string name = usage.substr(at, end - at);
-        out.all.insert(name);
-        if (end + 1 < usage.size() && usage[end] == ' ' && isValueStart(usage[end + 1])) {
-            const std::string value =
-                usage.substr(end + 1, usage.find_first_of(" ]\n", end + 1) - end - 1);
-            if (value.rfind("FILE", 0) == 0 || value == "DIR" || value.rfind("PART", 0) == 0) {
-                out.files.insert(name);
-            }
-        }
-        at = end;
+    for (const OptionSpec& o : spec.options) {
+        out.all.insert("--" + o.name);
+        if (o.namesFile()) out.files.insert("--" + o.name);
     }
     out.all.insert("--help");
     return out;
@@ -63,9 +39,9 @@ void printBashScript() {
     std::set<std::string> fileOptions;
     std::map<std::string, CommandOptions> byCommand;
     for (const Command& c : commands()) {
-        names.insert(c.name);
-        byCommand[c.name] = optionsInUsage(commandUsage(c));
-        fileOptions.insert(byCommand[c.name].files.begin(), byCommand[c.name].files.end());
+        names.insert(c.spec.name);
+        CommandOptions& options = byCommand[c.spec.name] = declaredOptions(c.spec);
+        fileOptions.insert(options.files.begin(), options.files.end());
     }
     std::set<std::string> presets;
     for (const PresetInfo& p : listPresets()) presets.insert(p.name);
@@ -101,8 +77,8 @@ void printBashScript() {
 
 }  // namespace
 
-int completionCommand(const Arguments& args) {
-    if (helpRequested("completion", args)) return kExitOk;
+int completionCommand(const Options& options) {
+    const std::vector<std::string>& args = options.positionals();
     if (args.size() != 1 || args[0] != "bash") {
         std::fprintf(stderr, "chainlab-cli: completion needs the shell: bash (is \"%s\")\n",
                      args.empty() ? "" : args[0].c_str());

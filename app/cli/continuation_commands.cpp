@@ -28,16 +28,6 @@ namespace chainlab::cli {
 
 namespace {
 
-bool checkWritable(const Options& options, std::vector<Problem>& problems) {
-    for (const char* name : {"csv", "json"}) {
-        std::string error;
-        if (options.has(name) && !outputWritable(options.get(name), error)) {
-            problems.push_back({std::string("--") + name, error});
-        }
-    }
-    return problems.empty();
-}
-
 // --random-starts N and --seed S into the search options.
 void readSearchOptions(const Options& options, SteadyStateOptions& search,
                        std::vector<Problem>& problems) {
@@ -67,15 +57,8 @@ double seconds(std::chrono::steady_clock::time_point start) {
 
 }  // namespace
 
-int steadyCommand(const Arguments& args) {
-    if (helpRequested("steady", args)) return kExitOk;
+int steadyCommand(const Options& options) {
     InterruptGuard guard;
-    Options options;
-    int code = kExitOk;
-    if (!parseOrReport(options, args, withScenarioOptions({"json", "random-starts", "seed"}),
-                       {"quiet"}, code)) {
-        return code;
-    }
     std::vector<Problem> problems;
     const std::optional<Scenario> scenario = loadScenario(options, problems);
     SteadyStateOptions search;
@@ -83,7 +66,7 @@ int steadyCommand(const Arguments& args) {
     if (scenario) {
         for (const Problem& p : slowFlowSteadyStateProblems(*scenario)) problems.push_back(p);
     }
-    if (!scenario || !checkWritable(options, problems) || !problems.empty()) {
+    if (!scenario || !checkOutputs(options, {"json"}, problems) || !problems.empty()) {
         return reportProblems(problems);
     }
     search.cancel = &interruptFlag();
@@ -483,22 +466,8 @@ int continueOrbitBranch(const Options& options, const ContinueRequest& request) 
 
 }  // namespace
 
-int continueCommand(const Arguments& args) {
-    if (helpRequested("continue", args)) return kExitOk;
+int continueCommand(const Options& options) {
     InterruptGuard guard;
-    Options options;
-    std::vector<std::string> valued{"param",        "from",          "to",       "method",
-                                    "csv",          "json",          "max-step", "max-points",
-                                    "max-branches", "random-starts", "seed",     "oscillators"};
-    // --method orbit's shooting and start
-    for (const char* o : {"periods", "segments", "tolerance", "rtol", "atol", "threads", "state"}) {
-        valued.push_back(o);
-    }
-    valued.insert(valued.end(), pngOptions().begin(), pngOptions().end());
-    int code = kExitOk;
-    if (!parseOrReport(options, args, withScenarioOptions(valued), {"quiet", "one-end"}, code)) {
-        return code;
-    }
     std::vector<Problem> problems;
     const std::optional<Scenario> scenario = loadScenario(options, problems);
     ContinueRequest request;
@@ -521,7 +490,7 @@ int continueCommand(const Arguments& args) {
     }
     if (scenario && request.png)
         request.drawn = figureOscillators(options, scenario->size(), problems);
-    if (!scenario || !checkWritable(options, problems) || !problems.empty()) {
+    if (!scenario || !checkOutputs(options, {"csv", "json"}, problems) || !problems.empty()) {
         return reportProblems(problems);
     }
     request.scenario = *scenario;

@@ -25,11 +25,6 @@ constexpr const char* kNoFigures = "PNG output needs the GUI build (CHAINLAB_BUI
 
 }  // namespace
 
-const std::vector<std::string>& pngOptions() {
-    static const std::vector<std::string> names{"png", "png-size"};
-    return names;
-}
-
 std::optional<PngRequest> readPngRequest(const Options& options, std::vector<Problem>& problems) {
     if (!options.has("png")) {
         if (options.has("png-size")) problems.push_back({"--png-size", "needs --png FILE"});

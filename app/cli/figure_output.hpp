@@ -22,7 +22,6 @@ struct PngRequest {
     int width = 900, height = 600;
 };
 
-// The valued options a command with a figure takes: png, png-size.
 const std::vector<std::string>& pngOptions();
 // Nothing without --png. With it: a problem naming --png when the file cannot be written or
 // the figure plugin cannot be loaded (or the build has no GUI), naming --png-size when the size

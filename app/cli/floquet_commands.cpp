@@ -62,17 +62,8 @@ void printTable(const Scenario& scenario, const PeriodicOrbit& orbit) {
 
 }  // namespace
 
-int floquetCommand(const Arguments& args) {
-    if (helpRequested("floquet", args)) return kExitOk;
-    Options options;
-    int code = kExitOk;
-    if (!parseOrReport(
-            options, args,
-            withScenarioOptions({"state", "slow-flow", "periods", "segments", "tolerance",
-                                 "max-iterations", "rtol", "atol", "threads", "json"}),
-            {"quiet"}, code)) {
-        return code;
-    }
+int floquetCommand(const Options& options) {
+    InterruptGuard guard;  // Ctrl+C ends the run or the shooting within a step, nothing written
     std::vector<Problem> problems;
     const std::optional<Scenario> scenario = loadScenario(options, problems);
     ShootingSettings settings;
@@ -81,6 +72,7 @@ int floquetCommand(const Arguments& args) {
     settings.maxIterations =
         boundedOption(options, "max-iterations", 0, 10000, settings.maxIterations, problems);
     settings.flow.threads = boundedOption(options, "threads", 0, 1024, 0, problems);
+    settings.flow.cancel = &interruptFlag();
     for (const auto& [name, target] :
          {std::pair<const char*, double*>{"tolerance", &settings.tolerance},
           {"rtol", &settings.flow.rtol},
@@ -119,6 +111,10 @@ int floquetCommand(const Arguments& args) {
     std::string origin = "given state";
     if (guess.empty()) {
         const OrbitGuess fromRun = guessFromRun(*scenario, settings.flow);
+        if (fromRun.cancelled) {
+            std::cerr << "chainlab-cli: interrupted during the run giving the guess\n";
+            return 130;
+        }
         if (fromRun.state.empty()) {
             std::cerr << "chainlab-cli: failed: " << fromRun.message << "\n";
             return kExitSolverFailed;
@@ -129,6 +125,11 @@ int floquetCommand(const Arguments& args) {
         origin = "slow-flow state";
     }
     const PeriodicOrbit orbit = shootPeriodicOrbit(*scenario, guess, settings);
+    if (orbit.cancelled) {
+        std::cerr << "chainlab-cli: interrupted after " << orbit.iterations
+                  << " Newton iterations\n";
+        return 130;
+    }
     if (!options.has("quiet")) {
         std::printf("from %s\n", origin.c_str());
         printTable(*scenario, orbit);

@@ -83,20 +83,8 @@ std::string documentKind(const std::string& file) {
 
 }  // namespace
 
-int mergeCommand(const Arguments& args) {
-    if (helpRequested("merge", args)) return kExitOk;
-    std::vector<std::string> partFiles;
-    std::size_t first = 0;
-    while (first < args.size() && !args[first].empty() && args[first][0] != '-') {
-        partFiles.push_back(args[first++]);
-    }
-    Options options;
-    int code = kExitOk;
-    if (!parseOrReport(options,
-                       Arguments(args.begin() + static_cast<std::ptrdiff_t>(first), args.end()),
-                       {"csv", "json", "png", "plot"}, {}, code)) {
-        return code;
-    }
+int mergeCommand(const Options& options) {
+    const std::vector<std::string>& partFiles = options.positionals();
     std::vector<Problem> problems;
     if (partFiles.empty()) problems.push_back({"PART.json", "give the shards' --json files"});
     if (!options.has("csv") && !options.has("json") && !options.has("png")) {

@@ -317,19 +317,12 @@ int singleRun(const std::string& name, Context& c) {
 
 }  // namespace
 
-int reproduceCommand(const Arguments& args) {
-    if (helpRequested("reproduce", args)) return kExitOk;
-    if (args.empty() || args[0].rfind("--", 0) == 0) {
+int reproduceCommand(const Options& options) {
+    if (options.positionals().empty()) {
         std::cerr << "chainlab-cli: reproduce needs a figure (see reproduce --help)\n";
         return kExitBadInput;
     }
-    const std::string fig = args[0];
-    Options options;
-    int code = kExitOk;
-    if (!parseOrReport(options, Arguments(args.begin() + 1, args.end()), {"out", "threads"},
-                       {"coarse", "no-png", "quiet"}, code)) {
-        return code;
-    }
+    const std::string fig = options.positionals().front();
     std::vector<Problem> problems;
     Context c;
     c.out = options.get("out", ".");

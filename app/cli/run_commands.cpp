@@ -56,18 +56,10 @@ void printSummary(const Scenario& s, const SteadyStateSummary& summary, const Ru
 
 }  // namespace
 
-int simulateCommand(const Arguments& args) {
-    if (helpRequested("simulate", args)) return kExitOk;
+int simulateCommand(const Options& options) {
     // Before any output file exists: Ctrl+C then always ends in a consistent trace, never
     // in a leftover temporary file.
     InterruptGuard guard;
-    Options options;
-    int code = kExitOk;
-    std::vector<std::string> valued{"csv", "json", "h5"};
-    valued.insert(valued.end(), pngOptions().begin(), pngOptions().end());
-    if (!parseOrReport(options, args, withScenarioOptions(valued), {"quiet"}, code)) {
-        return code;
-    }
     std::vector<Problem> problems;
     const std::optional<Scenario> scenario = loadScenario(options, problems);
     const std::optional<PngRequest> png = readPngRequest(options, problems);
@@ -138,16 +130,10 @@ int simulateCommand(const Arguments& args) {
     return kExitOk;
 }
 
-int slowFlowCommand(const Arguments& args) {
-    if (helpRequested("slowflow", args)) return kExitOk;
+int slowFlowCommand(const Options& options) {
     // Before any output file exists: Ctrl+C then always ends in a consistent trace, never
     // in a leftover temporary file.
     InterruptGuard guard;
-    Options options;
-    int code = kExitOk;
-    if (!parseOrReport(options, args, withScenarioOptions({"csv", "error-csv"}), {"quiet"}, code)) {
-        return code;
-    }
     std::vector<Problem> problems;
     const std::optional<Scenario> scenario = loadScenario(options, problems);
     if (!scenario || !checkOutputs(options, {"csv", "error-csv"}, problems)) {
@@ -220,13 +206,7 @@ int slowFlowCommand(const Arguments& args) {
     return outcome.status == RunStatus::Cancelled ? 130 : kExitOk;
 }
 
-int modesCommand(const Arguments& args) {
-    if (helpRequested("modes", args)) return kExitOk;
-    Options options;
-    int code = kExitOk;
-    if (!parseOrReport(options, args, withScenarioOptions({"json"}), {"shapes"}, code)) {
-        return code;
-    }
+int modesCommand(const Options& options) {
     std::vector<Problem> problems;
     const std::optional<Scenario> scenario = loadScenario(options, problems);
     if (!scenario || !checkOutputs(options, {"json"}, problems)) return reportProblems(problems);
@@ -257,14 +237,7 @@ int modesCommand(const Arguments& args) {
     return kExitOk;
 }
 
-int responseCommand(const Arguments& args) {
-    if (helpRequested("response", args)) return kExitOk;
-    Options options;
-    int code = kExitOk;
-    if (!parseOrReport(options, args, withScenarioOptions({"csv", "from", "to", "points"}), {},
-                       code)) {
-        return code;
-    }
+int responseCommand(const Options& options) {
     std::vector<Problem> problems;
     const std::optional<Scenario> scenario = loadScenario(options, problems);
     const double from = options.number("from", problems).value_or(0.01);
@@ -301,11 +274,7 @@ int responseCommand(const Arguments& args) {
     return kExitOk;
 }
 
-int presetsCommand(const Arguments& args) {
-    if (helpRequested("presets", args)) return kExitOk;
-    Options options;
-    int code = kExitOk;
-    if (!parseOrReport(options, args, {}, {"paths"}, code)) return code;
+int presetsCommand(const Options& options) {
     const std::vector<PresetInfo> presets = listPresets();
     if (presets.empty()) {
         std::cerr << "chainlab-cli: no presets found (searched:";

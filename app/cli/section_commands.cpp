@@ -28,12 +28,6 @@ namespace chainlab::cli {
 
 namespace {
 
-const std::vector<std::string>& sectionValued() {
-    static const std::vector<std::string> v{"transient-periods", "periods", "phase", "tolerance",
-                                            "lyapunov-periods",  "csv",     "json"};
-    return v;
-}
-
 // --transient-periods, --periods, --phase, --tolerance into the settings.
 void readSectionOptions(const Options& options, SectionSettings& section,
                         ClassificationSettings& classification, std::vector<Problem>& problems) {
@@ -81,16 +75,8 @@ std::string sectionCsv(const StroboscopicSection& section) {
 
 }  // namespace
 
-int sectionCommand(const Arguments& args) {
-    if (helpRequested("section", args)) return kExitOk;
+int sectionCommand(const Options& options) {
     InterruptGuard guard;
-    Options options;
-    std::vector<std::string> valued = sectionValued();
-    valued.insert(valued.end(), pngOptions().begin(), pngOptions().end());
-    valued.push_back("oscillators");
-    valued.insert(valued.end(), scenarioOptions().begin(), scenarioOptions().end());
-    int code = kExitOk;
-    if (!parseOrReport(options, args, valued, {"quiet"}, code)) return code;
     std::vector<Problem> problems;
     const std::optional<Scenario> scenario = loadScenario(options, problems);
     SectionSettings settings;
@@ -161,19 +147,8 @@ int sectionCommand(const Arguments& args) {
     return section.outcome.status == RunStatus::Cancelled ? 130 : kExitOk;
 }
 
-int bifurcationCommand(const Arguments& args) {
-    if (helpRequested("bifurcation", args)) return kExitOk;
+int bifurcationCommand(const Options& options) {
     InterruptGuard guard;
-    Options options;
-    std::vector<std::string> valued = sectionValued();
-    valued.insert(valued.end(), pngOptions().begin(), pngOptions().end());
-    for (const char* o :
-         {"param", "from", "to", "step", "values", "direction", "oscillators", "threads"}) {
-        valued.push_back(o);
-    }
-    valued.insert(valued.end(), scenarioOptions().begin(), scenarioOptions().end());
-    int code = kExitOk;
-    if (!parseOrReport(options, args, valued, {"quiet"}, code)) return code;
     std::vector<Problem> problems;
     const std::optional<Scenario> scenario = loadScenario(options, problems);
     BifurcationDefinition definition;

@@ -27,15 +27,8 @@ H5Attributes traceAttributes(const Scenario& scenario) {
             {"columns", "tau (K), X0 (K), X (K x n), V (K x n): sample k, oscillator i-1"}};
 }
 
-int spaceTimeCommand(const Arguments& args) {
-    if (helpRequested("spacetime", args)) return kExitOk;
+int spaceTimeCommand(const Options& options) {
     InterruptGuard guard;
-    Options options;
-    std::vector<std::string> valued{"from", "to", "columns", "rows", "csv", "h5"};
-    valued.insert(valued.end(), pngOptions().begin(), pngOptions().end());
-    valued.insert(valued.end(), scenarioOptions().begin(), scenarioOptions().end());
-    int code = kExitOk;
-    if (!parseOrReport(options, args, valued, {"quiet"}, code)) return code;
     std::vector<Problem> problems;
     std::optional<Scenario> scenario = loadScenario(options, problems);
     const std::optional<PngRequest> png = readPngRequest(options, problems);

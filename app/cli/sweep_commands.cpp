@@ -42,13 +42,6 @@ std::string duration(double seconds) {
     return buffer;
 }
 
-const std::vector<std::string>& commonValued() {
-    static const std::vector<std::string> v{
-        "omega-from", "oscillators",      "csv",  "json", "png", "plot", "threads",
-        "load",       "lyapunov-periods", "shard"};
-    return v;
-}
-
 }  // namespace
 
 SweepRunReport runSweepWithProgress(const SweepDefinition& definition, int threads, bool quiet,
@@ -238,14 +231,7 @@ int runAndWrite(const Options& options, SweepDefinition definition,
 
 }  // namespace
 
-int sweepCommand(const Arguments& args) {
-    if (helpRequested("sweep", args)) return kExitOk;
-    Options options;
-    std::vector<std::string> valued = commonValued();
-    for (const char* o : {"param", "from", "to", "step", "values", "h5"}) valued.push_back(o);
-    valued.insert(valued.end(), scenarioOptions().begin(), scenarioOptions().end());
-    int code = kExitOk;
-    if (!parseOrReport(options, args, valued, {}, code)) return code;
+int sweepCommand(const Options& options) {
     if (options.has("load")) return writeSaved(options);
     std::vector<Problem> problems;
     const std::optional<Scenario> scenario = loadScenario(options, problems);
@@ -262,16 +248,7 @@ int sweepCommand(const Arguments& args) {
     return runAndWrite(options, definition, problems);
 }
 
-int mapCommand(const Arguments& args) {
-    if (helpRequested("map", args)) return kExitOk;
-    Options options;
-    std::vector<std::string> valued = commonValued();
-    valued.push_back("x");
-    valued.push_back("y");
-    valued.push_back("h5");
-    valued.insert(valued.end(), scenarioOptions().begin(), scenarioOptions().end());
-    int code = kExitOk;
-    if (!parseOrReport(options, args, valued, {}, code)) return code;
+int mapCommand(const Options& options) {
     if (options.has("load")) return writeSaved(options);
     std::vector<Problem> problems;
     const std::optional<Scenario> scenario = loadScenario(options, problems);

@@ -1,5 +1,5 @@
 add_executable(cli_tests cli_test.cpp section_cli_test.cpp analysis_cli_test.cpp
-                         longchain_cli_test.cpp conventions_cli_test.cpp)
+                         longchain_cli_test.cpp conventions_cli_test.cpp options_cli_test.cpp)
 target_link_libraries(cli_tests PRIVATE chainlab::core GTest::gtest_main nlohmann_json::nlohmann_json)
 chainlab_unity_build(cli_tests)
 target_compile_options(cli_tests PRIVATE ${CHAINLAB_WARNINGS})

@@ -346,6 +346,58 @@ INSTANTIATE_TEST_SUITE_P(Catalogue, Interrupt, ::testing::Values(0, 5, 20, 60, -
                                           : "after_start_plus_" + std::to_string(p) + "ms";
                          });
 
+// Ctrl+C in floquet, in each of its two long phases: the run to tau_end that gives the guess
+// (a run of minutes) and the shooting itself (a chain of 300: every period map integrates 600
+// tangent columns). It ends with exit 130 soon after the signal and writes nothing.
+struct FloquetPhase {
+    std::string name;
+    std::vector<std::string> args;
+    std::string said;
+};
+void PrintTo(const FloquetPhase& phase, std::ostream* os) {
+    *os << phase.name;
+}
+class FloquetInterrupt : public ::testing::TestWithParam<FloquetPhase> {};
+
+TEST_P(FloquetInterrupt, ExitsWith130AndWritesNothing) {
+    CliCase c;
+    std::vector<std::string> args{"floquet", "--json", (c.out() / "f.json").string()};
+    args.insert(args.end(), GetParam().args.begin(), GetParam().args.end());
+    std::optional<std::chrono::milliseconds> sentAt;
+    const auto start = std::chrono::steady_clock::now();
+    const Outcome o = c.cli(args, [&](pid_t pid, std::chrono::milliseconds elapsed) {
+        if (!sentAt && elapsed.count() >= 400) {  // long after the handler is in place
+            ::kill(pid, SIGINT);
+            sentAt = elapsed;
+        }
+    });
+    ASSERT_TRUE(sentAt);
+    const auto took = std::chrono::duration_cast<std::chrono::milliseconds>(
+        std::chrono::steady_clock::now() - start);
+    EXPECT_EQ(o.exitCode, 130) << describe(o);
+    EXPECT_NE(o.err.find("interrupted " + GetParam().said), std::string::npos) << describe(o);
+    EXPECT_LT((took - *sentAt).count(), 3000) << "the cancel flag is not polled";
+    EXPECT_TRUE(c.outputs().empty()) << c.outputs().front();
+    EXPECT_TRUE(leftoverTemporaries(c.root()).empty());
+    EXPECT_TRUE(o.out.empty()) << describe(o);  // --json: the table is on stdout otherwise
+}
+
+std::vector<std::string> shootingFromRest(int n) {
+    std::string zeros = "0";
+    for (int k = 1; k < 2 * n; ++k) zeros += ",0";
+    return {"--quiet", "--set",       "chain.n=" + std::to_string(n),
+            "--state", zeros,         "--max-iterations",
+            "10000",   "--tolerance", "1e-15"};
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Catalogue, FloquetInterrupt,
+    ::testing::Values(FloquetPhase{"guess_run",
+                                   {"--quiet", "--preset", "fig6b", "--set", "run.tau_end=1e7"},
+                                   "during the run giving the guess"},
+                      FloquetPhase{"shooting", shootingFromRest(300), "after"}),
+    [](const ::testing::TestParamInfo<FloquetPhase>& info) { return info.param.name; });
+
 // Command-line conventions: help on stdout with exit 0, the version, per-command help.
 std::vector<std::string> commandNames() {
     CliCase c;
