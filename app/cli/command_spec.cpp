@@ -78,6 +78,16 @@ class HelpFormatter : public CLI::Formatter {
         }
         return out + "\n";
     }
+    std::string make_help(const CLI::App* app, std::string name,
+                          CLI::AppFormatMode mode) const override {
+        // CLI11 ends the options with a blank line and starts the footer with another.
+        std::string text = CLI::Formatter::make_help(app, std::move(name), mode);
+        for (std::size_t at = text.find("\n\n\n"); at != std::string::npos;
+             at = text.find("\n\n\n", at)) {
+            text.erase(at, 1);
+        }
+        return text;
+    }
     std::string make_option_name(const CLI::Option* option, bool positional) const override {
         if (!positional) return CLI::Formatter::make_option_name(option, positional);
         return option->get_type_name() + (option->get_expected_max() > 1 ? " ..." : "");
