@@ -110,7 +110,7 @@ TEST_F(Options, EveryCommandTakesExactlyTheOptionsItsHelpLists) {
     }
 }
 
-TEST_F(Options, UnknownOptionsMissingValuesAndFlagValuesExitTwoNamingTheOption) {
+TEST_F(Options, UnknownRepeatedOrMalformedOptionsExitTwoNamingTheOption) {
     for (const std::string& name : commandNames(run("--help"))) {
         SCOPED_TRACE(name);
         const std::string help = run(name + " --help").out;
@@ -120,10 +120,11 @@ TEST_F(Options, UnknownOptionsMissingValuesAndFlagValuesExitTwoNamingTheOption) 
         EXPECT_NE(unknown.err.find("unknown option --frobnicate "), std::string::npos)
             << unknown.err;
         EXPECT_TRUE(unknown.out.empty());
-        // The last option listed that takes a value, given none; the first flag, given one.
+        // The first option (by name) that takes a value, given none and given twice (never the
+        // repeatable --set: --preset comes first); the first flag, given a value.
         std::string valuedOption, flag;
         for (const auto& [option, valued] : helpOptions(help)) {
-            if (valued) valuedOption = option;
+            if (valued && valuedOption.empty()) valuedOption = option;
             if (!valued && flag.empty() && option != "--help") flag = option;
         }
         ASSERT_FALSE(valuedOption.empty() && name != "presets" && name != "completion");
@@ -132,6 +133,10 @@ TEST_F(Options, UnknownOptionsMissingValuesAndFlagValuesExitTwoNamingTheOption) 
             EXPECT_EQ(r.code, 2);
             EXPECT_EQ(r.err.rfind("chainlab-cli: " + valuedOption + " needs a value (", 0), 0u)
                 << r.err;
+            const Result twice =
+                run(name + lead + " " + valuedOption + " 1 " + valuedOption + " 2");
+            EXPECT_EQ(twice.code, 2);
+            EXPECT_EQ(twice.err, "chainlab-cli: " + valuedOption + " is given more than once\n");
         }
         if (!flag.empty()) {
             const Result r = run(name + lead + " " + flag + "=yes");
