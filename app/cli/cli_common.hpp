@@ -9,7 +9,7 @@
 #include <string>
 #include <vector>
 
-#include "chainlab/model.hpp"
+#include "chainlab/model/model.hpp"
 #include "command_spec.hpp"
 
 namespace chainlab::cli {

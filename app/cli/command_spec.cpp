@@ -6,7 +6,7 @@
 #include <memory>
 #include <utility>
 
-#include "chainlab/io.hpp"
+#include "chainlab/files/atomic_file.hpp"
 #include "cli_common.hpp"
 
 namespace chainlab::cli {
