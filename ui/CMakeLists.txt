@@ -51,6 +51,7 @@ add_library(chainlab_ui STATIC
   NumberField.cpp NumberField.hpp
   ChainTables.cpp ChainTables.hpp
   ParameterPanel.cpp ParameterPanel.hpp
+  ParameterHistory.cpp ParameterHistory.hpp
   OscillatorChooser.cpp OscillatorChooser.hpp
   SessionIO.cpp SessionIO.hpp
   Autosave.cpp Autosave.hpp

@@ -26,6 +26,7 @@
 #include "ModesPlot.hpp"
 #include "OscillatorChooser.hpp"
 #include "Palette.hpp"
+#include "ParameterHistory.hpp"
 #include "ParameterPanel.hpp"
 #include "PhasePlot.hpp"
 #include "ResponseStatus.hpp"
@@ -85,6 +86,17 @@ MainWindow::MainWindow(const Options& options, QWidget* parent)
     setDockNestingEnabled(true);
     setDockOptions(dockOptions() | QMainWindow::AllowTabbedDocks | QMainWindow::GroupedDragging);
     setTabPosition(Qt::AllDockWidgetAreas, QTabWidget::North);
+    history_ = new ParameterHistory(
+        [this](const Scenario& scenario, bool load) {
+            if (load) {
+                openScenario(scenario);
+            } else {
+                panel_->setScenario(scenario);
+                onPanelEdited();
+            }
+            setDirty(true);
+        },
+        this);
     buildDocks();
     buildActions();
     buildToolBar();
@@ -92,6 +104,8 @@ MainWindow::MainWindow(const Options& options, QWidget* parent)
     buildPresetsMenu();
 
     connect(panel_, &ParameterPanel::edited, this, &MainWindow::onPanelEdited);
+    connect(panel_, &ParameterPanel::edited, history_,
+            [this] { history_->recordEdit(panel_->scenario()); });
     connect(panel_, &ParameterPanel::runForeverChanged, this, [this](bool on) {
         controller_.setRunForever(on);
         setDirty(true);
@@ -152,6 +166,7 @@ MainWindow::MainWindow(const Options& options, QWidget* parent)
         if (autosave_->recoveryAvailable()) offerRecovery();
     }
     openScenario(basicScenario(3));
+    history_->reset(panel_->scenario());
     updateTitle();
 }
 
@@ -375,6 +390,16 @@ void MainWindow::buildActions() {
     fileMenu_->addSeparator();
     fileMenu_->addAction(tr("&Quit"), QKeySequence::Quit, this, &QWidget::close);
 
+    QAction* undo = history_->stack()->createUndoAction(this, tr("Undo"));
+    undo->setObjectName(QStringLiteral("undoAction"));
+    undo->setShortcut(QKeySequence::Undo);
+    QAction* redo = history_->stack()->createRedoAction(this, tr("Redo"));
+    redo->setObjectName(QStringLiteral("redoAction"));
+    redo->setShortcuts(
+        {QKeySequence(QStringLiteral("Ctrl+Shift+Z")), QKeySequence(QStringLiteral("Ctrl+Y"))});
+    edit->addAction(undo);
+    edit->addAction(redo);
+    edit->addSeparator();
     QAction* copyLine = edit->addAction(
         tr("Copy as &command line"), QKeySequence(QStringLiteral("Ctrl+Shift+C")), this, [this] {
             QGuiApplication::clipboard()->setText(scenarioCommandLine());
@@ -542,6 +567,10 @@ void MainWindow::openScenario(const chainlab::Scenario& scenario) {
     showModelValues(shown);
     showPresetNote(scenario);
     updateActions();
+    history_->recordLoad(shown,
+                         scenario.title.empty()
+                             ? tr("scenario")
+                             : QStringLiteral("“%1”").arg(QString::fromStdString(scenario.title)));
 }
 
 void MainWindow::showModelValues(const Scenario& scenario) {

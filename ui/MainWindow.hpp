@@ -39,6 +39,7 @@ class CorrelationPlot;
 class SlowFlowPlot;
 class ModesPlot;
 class ResponseStatus;
+class ParameterHistory;
 
 class MainWindow : public QMainWindow {
     Q_OBJECT
@@ -95,6 +96,7 @@ class MainWindow : public QMainWindow {
     SimulationController& controller() { return controller_; }
     LiveAnalysis& analysis() { return analysis_; }
     ParameterPanel* panel() const { return panel_; }
+    ParameterHistory* history() const { return history_; }
     ChainView* chainView() const { return chainView_; }
     OscillatorChooser* chooser() const { return chooser_; }
     const std::vector<PlotBase*>& plots() const { return plots_; }
@@ -161,6 +163,7 @@ class MainWindow : public QMainWindow {
     LiveAnalysis analysis_;
     std::unique_ptr<Autosave> autosave_;
     ParameterPanel* panel_ = nullptr;
+    ParameterHistory* history_ = nullptr;  // undo/redo of the panel's scenario
     OscillatorChooser* chooser_ = nullptr;
     QTextBrowser* notes_ = nullptr;
     ChainView* chainView_ = nullptr;
