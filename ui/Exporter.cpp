@@ -28,7 +28,8 @@ bool writePngAtomically(const QImage& image, const QString& path, QString* error
 }
 
 bool exportFigures(const QString& directory, const std::vector<PlotBase*>& plots,
-                   ChainView* chainView, QStringList* written, QString* error) {
+                   ChainView* chainView, QStringList* written, QString* error,
+                   const FigureSize& size) {
     QDir dir(directory);
     if (!dir.exists() && !QDir().mkpath(directory)) {
         if (error) *error = QStringLiteral("cannot create %1").arg(directory);
@@ -38,7 +39,7 @@ bool exportFigures(const QString& directory, const std::vector<PlotBase*>& plots
         const QString base = plot->title().toLower().replace(' ', '-').replace(QChar(0x2013), '-');
         for (const char* suffix : {"png", "pdf", "svg"}) {
             const QString path = dir.filePath(base + '.' + QLatin1String(suffix));
-            if (!plot->exportTo(path, error)) return false;
+            if (!plot->exportTo(path, size, error)) return false;
             if (written) *written << path;
         }
     }

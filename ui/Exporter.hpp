@@ -7,13 +7,18 @@
 #include <QStringList>
 #include <vector>
 
+#include "FigureFile.hpp"
+
 namespace chainlab::ui {
 
 class PlotBase;
 class ChainView;
 
+// Each plot at `size` (FigureFile: the PNG's pixels and resolution, the PDF's and SVG's
+// physical size).
 bool exportFigures(const QString& directory, const std::vector<PlotBase*>& plots,
-                   ChainView* chainView, QStringList* written, QString* error);
+                   ChainView* chainView, QStringList* written, QString* error,
+                   const FigureSize& size = FigureSize{});
 // Encodes the image as PNG and writes it atomically.
 bool writePngAtomically(const QImage& image, const QString& path, QString* error);
 

@@ -18,6 +18,7 @@
 #include <vector>
 
 #include "Autosave.hpp"
+#include "FigureFile.hpp"
 #include "LiveAnalysis.hpp"
 #include "PlotContext.hpp"
 #include "SessionIO.hpp"
@@ -78,7 +79,7 @@ class MainWindow : public QMainWindow {
     Session currentSession() const;
     bool exportTraceCsv(const QString& path, QString* error = nullptr);
     bool exportAllFigures(const QString& directory, QStringList* written = nullptr,
-                          QString* error = nullptr);
+                          QString* error = nullptr, const FigureSize& size = FigureSize{});
 
     // Recovery after an unclean exit (offered in a bar at the top, not a modal dialog).
     bool recoveryOffered() const;

@@ -18,6 +18,7 @@
 
 #include <nlohmann/json.hpp>
 #include "Exporter.hpp"
+#include "FigureExportDialog.hpp"
 #include "MainWindow.hpp"
 #include "OscillatorChooser.hpp"
 #include "ParameterPanel.hpp"
@@ -474,21 +475,28 @@ void MainWindow::exportPlotDialog() {
         current->title().toLower().replace(' ', '-').replace(QChar(0x2013), '-') + ".png",
         tr("PNG (*.png);;PDF (*.pdf);;SVG (*.svg)"));
     if (path.isEmpty()) return;
+    const std::optional<FigureSize> size =
+        FigureExportDialog::ask(this, tr("Size of %1").arg(current->title()));
+    if (!size) return;
     QString error;
-    if (!current->exportTo(path, &error)) QMessageBox::warning(this, tr("Export"), error);
+    if (!current->exportTo(path, *size, &error)) QMessageBox::warning(this, tr("Export"), error);
 }
 
-bool MainWindow::exportAllFigures(const QString& directory, QStringList* written, QString* error) {
+bool MainWindow::exportAllFigures(const QString& directory, QStringList* written, QString* error,
+                                  const FigureSize& size) {
     refreshAll();
-    return exportFigures(directory, plots_, chainView_, written, error);
+    return exportFigures(directory, plots_, chainView_, written, error, size);
 }
 
 void MainWindow::exportAllDialog() {
     const QString dir = QFileDialog::getExistingDirectory(this, tr("Export all figures to"));
     if (dir.isEmpty()) return;
+    const std::optional<FigureSize> size =
+        FigureExportDialog::ask(this, tr("Size of every figure"));
+    if (!size) return;
     QStringList written;
     QString error;
-    if (!exportAllFigures(dir, &written, &error))
+    if (!exportAllFigures(dir, &written, &error, *size))
         QMessageBox::warning(this, tr("Export all figures"), error);
     else
         statusBar()->showMessage(tr("Wrote %1 files to %2").arg(written.size()).arg(dir), 6000);

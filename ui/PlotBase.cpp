@@ -1,14 +1,9 @@
 #include "PlotBase.hpp"
 
-#include <QBuffer>
 #include <QFile>
 #include <QFileInfo>
-#include <QSvgGenerator>
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
-
-#include "chainlab/io.hpp"
 
 namespace chainlab::ui {
 
@@ -169,47 +164,23 @@ void PlotBase::addMarkers(QCPAxisRect* rect, const std::vector<LiveMarker>& mark
 }
 
 bool PlotBase::exportTo(const QString& path, QString* error, int width, int height) {
+    return exportTo(path, FigureSize{width, height, 96.0}, error);
+}
+
+bool PlotBase::exportTo(const QString& path, const FigureSize& size, QString* error) {
     const QString suffix = QFileInfo(path).suffix().toLower();
-    auto fail = [&](const QString& message) {
-        if (error) *error = message;
+    if (suffix != QLatin1String("png") && suffix != QLatin1String("svg") &&
+        suffix != QLatin1String("pdf")) {
+        if (error)
+            *error =
+                QStringLiteral("unknown export format \"%1\" (use .png, .pdf or .svg)").arg(suffix);
         return false;
-    };
-    QByteArray bytes;
-    if (suffix == QLatin1String("png")) {
-        const QImage image = toPixmap(width, height, 1.0).toImage();
-        QBuffer buffer(&bytes);
-        buffer.open(QIODevice::WriteOnly);
-        if (!image.save(&buffer, "PNG")) return fail(QStringLiteral("could not encode PNG"));
-    } else if (suffix == QLatin1String("svg")) {
-        QBuffer buffer(&bytes);
-        buffer.open(QIODevice::WriteOnly);
-        QSvgGenerator generator;
-        generator.setOutputDevice(&buffer);
-        generator.setSize(QSize(width, height));
-        generator.setViewBox(QRect(0, 0, width, height));
-        generator.setTitle(title_);
-        QCPPainter painter(&generator);
-        toPainter(&painter, width, height);
-        painter.end();
-    } else if (suffix == QLatin1String("pdf")) {
-        // QCustomPlot writes PDFs to a path only: write beside the target, then rename.
-        const QString temporary = path + QStringLiteral(".part");
-        if (!savePdf(temporary, width, height))
-            return fail(QStringLiteral("could not write %1").arg(temporary));
-        if (std::rename(QFile::encodeName(temporary).constData(),
-                        QFile::encodeName(path).constData()) != 0) {
-            QFile::remove(temporary);
-            return fail(QStringLiteral("could not rename %1 to %2").arg(temporary, path));
-        }
-        return true;
-    } else {
-        return fail(
-            QStringLiteral("unknown export format \"%1\" (use .png, .pdf or .svg)").arg(suffix));
     }
     std::string message;
-    if (!writeFileAtomically(path.toStdString(), bytes.toStdString(), &message))
-        return fail(QString::fromStdString(message));
-    return true;
+    if (savePlotFigure(*this, size, QFile::encodeName(path).toStdString(), &message, title_))
+        return true;
+    if (error) *error = QString::fromStdString(message);
+    return false;
 }
 
 }  // namespace chainlab::ui

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "DotThinning.hpp"
+#include "FigureFile.hpp"
 #include "PlotContext.hpp"
 
 namespace chainlab::ui {
@@ -40,8 +41,10 @@ class PlotBase : public QCustomPlot {
     void setStagedReplot(bool staged) { staged_ = staged; }
     bool replotPending() const { return replotPending_; }
 
-    // Writes PNG, PDF or SVG (by the file's extension) atomically.
+    // Writes PNG, PDF or SVG (by the file's extension) atomically, width × height pixels at
+    // 96 dpi, or of the size chosen in the figure export dialog (FigureFile).
     bool exportTo(const QString& path, QString* error, int width = 1200, int height = 800);
+    bool exportTo(const QString& path, const FigureSize& size, QString* error);
 
   signals:
     void viewReset();

@@ -4,6 +4,7 @@
 #include "BasinFigures.hpp"
 #include "BasinGrids.hpp"
 #include "DockForm.hpp"
+#include "FigureExportDialog.hpp"
 
 #include <QDoubleSpinBox>
 #include <QFileDialog>
@@ -406,8 +407,12 @@ bool BasinDock::exportJson(const QString& path, QString* error) const {
     return ok;
 }
 
-bool BasinDock::exportPng(const QString& path) const {
-    return writeBasinPng(result_, FigureOptions{}, path.toStdString(), nullptr);
+bool BasinDock::exportPng(const QString& path, const FigureSize& size) const {
+    FigureOptions options;
+    options.width = size.width;
+    options.height = size.height;
+    options.dpi = size.dpi;
+    return writeBasinPng(result_, options, path.toStdString(), nullptr);
 }
 
 void BasinDock::chooseAndExport(const QString& kind) {
@@ -415,10 +420,15 @@ void BasinDock::chooseAndExport(const QString& kind) {
         this, tr("Export basins as %1").arg(kind), QStringLiteral("basins.") + kind.toLower(),
         kind + QStringLiteral(" (*.") + kind.toLower() + QStringLiteral(")"));
     if (path.isEmpty()) return;
+    std::optional<FigureSize> size;
+    if (kind != QStringLiteral("CSV") && kind != QStringLiteral("JSON")) {
+        size = FigureExportDialog::ask(this, QString());
+        if (!size) return;
+    }
     QString error;
     const bool ok = kind == QStringLiteral("CSV")    ? exportCsv(path, &error)
                     : kind == QStringLiteral("JSON") ? exportJson(path, &error)
-                                                     : exportPng(path);
+                                                     : exportPng(path, *size);
     if (!ok) problems_->setText(error.isEmpty() ? tr("Could not write %1").arg(path) : error);
 }
 

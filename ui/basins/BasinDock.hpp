@@ -7,6 +7,8 @@
 // and the map are saved with the session (toJson / fromJson).
 #pragma once
 
+#include "FigureFile.hpp"
+
 #include <QDockWidget>
 #include <QTimer>
 #include <memory>
@@ -50,7 +52,7 @@ class BasinDock : public QDockWidget {
 
     bool exportCsv(const QString& path, QString* error = nullptr) const;
     bool exportJson(const QString& path, QString* error = nullptr) const;
-    bool exportPng(const QString& path) const;
+    bool exportPng(const QString& path, const FigureSize& size = FigureSize{}) const;
 
     CategoricalMapPlot* plot() const { return plot_; }
     QString statusText() const;

@@ -4,6 +4,7 @@
 #include "BasinFigures.hpp"
 #include "BasinGrids.hpp"
 #include "DockForm.hpp"
+#include "FigureExportDialog.hpp"
 
 #include <QDoubleSpinBox>
 #include <QFileDialog>
@@ -304,8 +305,12 @@ bool MultistabilityDock::exportJson(const QString& path, QString* error) const {
     return ok;
 }
 
-bool MultistabilityDock::exportPng(const QString& path) const {
-    return writeMultistabilityPng(result_, FigureOptions{}, path.toStdString(), nullptr);
+bool MultistabilityDock::exportPng(const QString& path, const FigureSize& size) const {
+    FigureOptions options;
+    options.width = size.width;
+    options.height = size.height;
+    options.dpi = size.dpi;
+    return writeMultistabilityPng(result_, options, path.toStdString(), nullptr);
 }
 
 void MultistabilityDock::chooseAndExport(const QString& kind) {
@@ -314,10 +319,15 @@ void MultistabilityDock::chooseAndExport(const QString& kind) {
         QStringLiteral("multistability.") + kind.toLower(),
         kind + QStringLiteral(" (*.") + kind.toLower() + QStringLiteral(")"));
     if (path.isEmpty()) return;
+    std::optional<FigureSize> size;
+    if (kind != QStringLiteral("CSV") && kind != QStringLiteral("JSON")) {
+        size = FigureExportDialog::ask(this, QString());
+        if (!size) return;
+    }
     QString error;
     const bool ok = kind == QStringLiteral("CSV")    ? exportCsv(path, &error)
                     : kind == QStringLiteral("JSON") ? exportJson(path, &error)
-                                                     : exportPng(path);
+                                                     : exportPng(path, *size);
     if (!ok) problems_->setText(error.isEmpty() ? tr("Could not write %1").arg(path) : error);
 }
 

@@ -6,6 +6,8 @@
 // map as CSV / JSON (as chainlab-cli multistability writes them) and PNG.
 #pragma once
 
+#include "FigureFile.hpp"
+
 #include <QDockWidget>
 #include <QTimer>
 #include <memory>
@@ -41,7 +43,7 @@ class MultistabilityDock : public QDockWidget {
 
     bool exportCsv(const QString& path, QString* error = nullptr) const;
     bool exportJson(const QString& path, QString* error = nullptr) const;
-    bool exportPng(const QString& path) const;
+    bool exportPng(const QString& path, const FigureSize& size = FigureSize{}) const;
 
     CategoricalMapPlot* plot() const { return plot_; }
     QString statusText() const;

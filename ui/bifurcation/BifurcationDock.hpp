@@ -8,6 +8,8 @@
 // result are saved with the session (toJson/fromJson), or exported as CSV / JSON / PNG / PDF.
 #pragma once
 
+#include "FigureFile.hpp"
+
 #include <QDockWidget>
 #include <QTimer>
 #include <memory>
@@ -57,8 +59,8 @@ class BifurcationDock : public QDockWidget {
     bool exportJson(const QString& path, QString* error = nullptr) const;
     // Shows a result exported as JSON (here or by `chainlab-cli bifurcation --json`).
     bool loadJson(const QString& path, QString* error = nullptr);
-    bool exportPng(const QString& path) const;
-    bool exportPdf(const QString& path) const;
+    bool exportPng(const QString& path, const FigureSize& size = FigureSize{}) const;
+    bool exportPdf(const QString& path, const FigureSize& size = FigureSize{}) const;
 
     BifurcationPlot* plot() const { return plot_; }
     QString statusText() const;

@@ -9,27 +9,11 @@
 #include <QLabel>
 #include <QLineEdit>
 #include <QSpinBox>
-#include <cstdio>
 
 #include "DockForm.hpp"
+#include "FigureExportDialog.hpp"
 
 namespace chainlab::ui {
-
-namespace {
-
-// Writes through a sibling file renamed into place, so that a failed export leaves no half file.
-template <typename Save>
-bool saveAtomically(const QString& path, Save save) {
-    const QString partial = path + QStringLiteral(".partial");
-    if (!save(partial)) {
-        QFile::remove(partial);
-        return false;
-    }
-    return std::rename(QFile::encodeName(partial).constData(),
-                       QFile::encodeName(path).constData()) == 0;
-}
-
-}  // namespace
 
 nlohmann::json BifurcationDock::formToJson() const {
     return {{"parameter", parameter_->currentData().toString().toStdString()},
@@ -151,12 +135,12 @@ bool BifurcationDock::loadJson(const QString& path, QString* error) {
     return true;
 }
 
-bool BifurcationDock::exportPng(const QString& path) const {
-    return saveAtomically(path, [this](const QString& p) { return plot_->savePng(p, 1200, 800); });
+bool BifurcationDock::exportPng(const QString& path, const FigureSize& size) const {
+    return savePlotFigure(*plot_, size, path.toStdString(), nullptr);
 }
 
-bool BifurcationDock::exportPdf(const QString& path) const {
-    return saveAtomically(path, [this](const QString& p) { return plot_->savePdf(p, 1200, 800); });
+bool BifurcationDock::exportPdf(const QString& path, const FigureSize& size) const {
+    return savePlotFigure(*plot_, size, path.toStdString(), nullptr);
 }
 
 void BifurcationDock::chooseAndExport(const QString& kind) {
@@ -171,10 +155,10 @@ void BifurcationDock::chooseAndExport(const QString& kind) {
         ok = exportCsv(path, &error);
     else if (kind == QLatin1String("JSON"))
         ok = exportJson(path, &error);
-    else if (kind == QLatin1String("PNG"))
-        ok = exportPng(path);
+    else if (const std::optional<FigureSize> size = FigureExportDialog::ask(this, QString()))
+        ok = kind == QLatin1String("PNG") ? exportPng(path, *size) : exportPdf(path, *size);
     else
-        ok = exportPdf(path);
+        return;
     problems_->setText(ok ? QString()
                           : tr("Export failed: %1").arg(error.isEmpty() ? path : error));
 }

@@ -21,6 +21,7 @@
 #include <nlohmann/json.hpp>
 
 #include "DockForm.hpp"
+#include "FigureExportDialog.hpp"
 #include "SweepFigures.hpp"
 #include "chainlab/io.hpp"
 #include "chainlab/periodic_orbit.hpp"
@@ -557,21 +558,12 @@ bool ContinuationDock::exportJson(const QString& path, QString* error) const {
     return false;
 }
 
-bool ContinuationDock::exportPng(const QString& path, QString* error) const {
-    // Written beside the target and renamed over it: a failed export leaves no half file.
-    const QString temporary = path + QStringLiteral(".part.png");
-    if (!plot_->savePng(temporary, 1200, 800)) {
-        if (error) *error = tr("cannot write %1").arg(temporary);
-        QFile::remove(temporary);
-        return false;
-    }
-    QFile::remove(path);
-    if (!QFile::rename(temporary, path)) {
-        if (error) *error = tr("cannot write %1").arg(path);
-        QFile::remove(temporary);
-        return false;
-    }
-    return true;
+bool ContinuationDock::exportPng(const QString& path, QString* error,
+                                 const FigureSize& size) const {
+    std::string message;
+    if (savePlotFigure(*plot_, size, path.toStdString(), &message)) return true;
+    if (error) *error = QString::fromStdString(message);
+    return false;
 }
 
 void ContinuationDock::chooseAndExport(const QString& kind) {
@@ -581,9 +573,14 @@ void ContinuationDock::chooseAndExport(const QString& kind) {
         QDir::home().filePath(QStringLiteral("frequency-response.") + kind.toLower()), filter);
     if (path.isEmpty()) return;
     QString error;
+    std::optional<FigureSize> size;
+    if (kind != QLatin1String("CSV") && kind != QLatin1String("JSON")) {
+        size = FigureExportDialog::ask(this, QString());
+        if (!size) return;
+    }
     const bool ok = kind == QLatin1String("CSV")    ? exportCsv(path, &error)
                     : kind == QLatin1String("JSON") ? exportJson(path, &error)
-                                                    : exportPng(path, &error);
+                                                    : exportPng(path, &error, *size);
     if (!ok) problems_->setText(error);
 }
 

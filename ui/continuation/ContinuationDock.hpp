@@ -11,6 +11,8 @@
 // with the session (toJson / fromJson).
 #pragma once
 
+#include "FigureFile.hpp"
+
 #include <QDockWidget>
 #include <QTimer>
 #include <memory>
@@ -77,7 +79,8 @@ class ContinuationDock : public QDockWidget {
 
     bool exportCsv(const QString& path, QString* error = nullptr) const;
     bool exportJson(const QString& path, QString* error = nullptr) const;
-    bool exportPng(const QString& path, QString* error = nullptr) const;
+    bool exportPng(const QString& path, QString* error = nullptr,
+                   const FigureSize& size = FigureSize{}) const;
     // Waits for the spectrum of the last clicked point (tests).
     bool waitForSpectrum(int msecs);
 

@@ -10,5 +10,7 @@ target_include_directories(chainlab_lyapunovui PUBLIC $<BUILD_INTERFACE:${CMAKE_
 target_link_libraries(chainlab_lyapunovui PUBLIC chainlab::core chainlab_palette Qt6::Widgets
                                                  Qt6::PrintSupport QCustomPlotQt6::QCustomPlotQt6)
 target_compile_options(chainlab_lyapunovui PRIVATE ${CHAINLAB_WARNINGS})
+# The figure export (its size dialog and writer) is ui/sweep's.
+target_link_libraries(chainlab_lyapunovui PUBLIC chainlab_sweepui)
 set_target_properties(chainlab_lyapunovui PROPERTIES POSITION_INDEPENDENT_CODE ON)
 chainlab_use_qt_pch(chainlab_lyapunovui)

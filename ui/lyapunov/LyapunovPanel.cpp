@@ -1,6 +1,5 @@
 #include "LyapunovPanel.hpp"
 
-#include <QBuffer>
 #include <QCheckBox>
 #include <QFileDialog>
 #include <QFormLayout>
@@ -16,6 +15,8 @@
 #include <QTableWidget>
 #include <QVBoxLayout>
 #include <nlohmann/json.hpp>
+
+#include "FigureExportDialog.hpp"
 
 namespace chainlab::ui {
 
@@ -306,17 +307,9 @@ bool LyapunovPanel::exportJson(const QString& path, QString* error) const {
     return false;
 }
 
-bool LyapunovPanel::exportPng(const QString& path, QString* error) const {
-    // Rendered to memory first, then written atomically like the other files.
-    QByteArray bytes;
-    QBuffer buffer(&bytes);
-    buffer.open(QIODevice::WriteOnly);
-    if (!plot_->toPixmap(1200, 800).save(&buffer, "PNG")) {
-        if (error) *error = tr("the plot could not be rendered");
-        return false;
-    }
+bool LyapunovPanel::exportPng(const QString& path, QString* error, const FigureSize& size) const {
     std::string message;
-    if (writeFileAtomically(path.toStdString(), bytes.toStdString(), &message)) return true;
+    if (savePlotFigure(*plot_, size, path.toStdString(), &message)) return true;
     if (error) *error = QString::fromStdString(message);
     return false;
 }
@@ -333,8 +326,10 @@ void LyapunovPanel::chooseAndExport(const QString& kind) {
         ok = exportCsv(path, &error);
     else if (kind == QLatin1String("JSON"))
         ok = exportJson(path, &error);
+    else if (const std::optional<FigureSize> size = FigureExportDialog::ask(this, QString()))
+        ok = exportPng(path, &error, *size);
     else
-        ok = exportPng(path, &error);
+        return;
     problems_->setText(ok ? QString()
                           : tr("Export failed: %1").arg(error.isEmpty() ? path : error));
 }

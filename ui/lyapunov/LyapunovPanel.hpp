@@ -8,6 +8,8 @@
 // `lyapunov --json` document, the running estimates as CSV, the plot as PNG.
 #pragma once
 
+#include "FigureFile.hpp"
+
 #include <QDockWidget>
 #include <QElapsedTimer>
 #include <functional>
@@ -45,7 +47,8 @@ class LyapunovPanel : public QDockWidget {
 
     bool exportCsv(const QString& path, QString* error = nullptr) const;
     bool exportJson(const QString& path, QString* error = nullptr) const;
-    bool exportPng(const QString& path, QString* error = nullptr) const;
+    bool exportPng(const QString& path, QString* error = nullptr,
+                   const FigureSize& size = FigureSize{}) const;
 
     // The widgets, for the main window's shortcuts and the tests.
     QSpinBox* exponentsBox() const { return exponents_; }

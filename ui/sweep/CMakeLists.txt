@@ -3,6 +3,7 @@ set(CMAKE_AUTOMOC ON)
 add_library(chainlab_sweepui STATIC
   SweepFigures.cpp SweepFigures.hpp
   FigureFile.cpp FigureFile.hpp
+  FigureExportDialog.cpp FigureExportDialog.hpp
   SweepPlot.cpp SweepPlot.hpp
   ClickablePlot.cpp ClickablePlot.hpp
   MapPlot.cpp MapPlot.hpp

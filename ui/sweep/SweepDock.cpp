@@ -2,6 +2,7 @@
 
 #include "BackgroundPriority.hpp"
 #include "DockForm.hpp"
+#include "FigureExportDialog.hpp"
 
 #include <QClipboard>
 #include <QComboBox>
@@ -446,9 +447,9 @@ QCustomPlot* SweepDock::currentPlot() const {
     return result_.definition.isMap() ? static_cast<QCustomPlot*>(mapPlot_) : sweepPlot_;
 }
 
-bool SweepDock::exportFigure(const QString& path, QString* error) const {
+bool SweepDock::exportFigure(const QString& path, QString* error, const FigureSize& size) const {
     std::string message;
-    if (savePlotFigure(*currentPlot(), 1200, 800, path.toStdString(), &message)) return true;
+    if (savePlotFigure(*currentPlot(), size, path.toStdString(), &message)) return true;
     if (error) *error = QString::fromStdString(message);
     return false;
 }
@@ -479,8 +480,10 @@ void SweepDock::chooseAndExport(const QString& kind) {
         ok = exportCsv(path, &error);
     else if (kind == QLatin1String("JSON"))
         ok = exportJson(path, &error);
+    else if (const std::optional<FigureSize> size = FigureExportDialog::ask(this, QString()))
+        ok = exportFigure(path, &error, *size);  // PNG, PDF or SVG by the file's extension
     else
-        ok = exportFigure(path, &error);  // PNG, PDF or SVG by the file's extension
+        return;
     problems_->setText(ok ? QString()
                           : tr("Export failed: %1").arg(error.isEmpty() ? path : error));
 }

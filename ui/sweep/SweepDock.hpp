@@ -6,6 +6,8 @@
 // session (toJson/fromJson) or exported as CSV / JSON / PNG / PDF.
 #pragma once
 
+#include "FigureFile.hpp"
+
 #include <QDockWidget>
 #include <QTimer>
 #include <memory>
@@ -54,7 +56,8 @@ class SweepDock : public QDockWidget {
     bool exportCsv(const QString& path, QString* error = nullptr) const;
     bool exportJson(const QString& path, QString* error = nullptr) const;
     // The plot as PNG, PDF or SVG by the file's extension (savePlotFigure), atomically.
-    bool exportFigure(const QString& path, QString* error = nullptr) const;
+    bool exportFigure(const QString& path, QString* error = nullptr,
+                      const FigureSize& size = FigureSize{}) const;
     // The form's definition to the clipboard as a chainlab-cli command line or a Python
     // script; the form's problems shown instead when it has any.
     void copyDefinition(bool python);

@@ -220,7 +220,8 @@ bool ensureGuiApplication(std::string* error) {
 
 bool saveFigure(QCustomPlot& plot, const FigureOptions& options, const std::string& path,
                 std::string* error) {
-    return savePlotFigure(plot, options.width, options.height, path, error);
+    return savePlotFigure(plot, FigureSize{options.width, options.height, options.dpi}, path,
+                          error);
 }
 
 bool writeSweepPng(const SweepResult& result, const FigureOptions& options, const std::string& path,

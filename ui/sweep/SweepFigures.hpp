@@ -51,6 +51,7 @@ struct FigureOptions {
     std::vector<std::size_t> shown;  // which of definition.oscillators (indices); empty: all
     std::string title;               // typeset by the plots (typesetSymbols)
     int width = 900, height = 600;
+    double dpi = 96.0;              // the PNG's resolution (FigureFile)
     bool logY = false;              // sweeps: logarithmic value axis (ranges that span decades)
     double yMin = 0.0, yMax = 0.0;  // sweeps: fixed value range when yMax > yMin
 };

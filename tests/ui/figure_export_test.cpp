@@ -1,0 +1,177 @@
+// Figure export with a size and a resolution: the PNG has the pixels asked for and carries the
+// resolution, the PDF's page and the SVG's size are the same physical size, every file appears
+// whole (written beside the target and renamed) or not at all, and the size dialog converts
+// units and remembers the choice.
+#include <QDir>
+#include <QFile>
+#include <QImage>
+#include <QRegularExpression>
+#include <QTemporaryDir>
+#include <QtTest>
+
+#include "FigureExportDialog.hpp"
+#include "FigureFile.hpp"
+#include "TimeSeriesPlot.hpp"
+#include "ui_test_support.hpp"
+
+using namespace chainlab;
+using namespace chainlab::ui;
+
+namespace {
+
+// A plot with a visible curve, so that an export has something to show.
+void drawSine(QCustomPlot& plot) {
+    QVector<double> x, y;
+    for (int k = 0; k <= 200; ++k) {
+        x << k * 0.05;
+        y << std::sin(k * 0.05);
+    }
+    plot.addGraph()->setData(x, y);
+    plot.graph(0)->setPen(QPen(Qt::blue, 2.0));
+    plot.xAxis->setRange(0, 10);
+    plot.yAxis->setRange(-1.2, 1.2);
+    plot.xAxis->setLabel(QStringLiteral("τ"));
+}
+
+QByteArray readAll(const QString& path) {
+    QFile file(path);
+    return file.open(QIODevice::ReadOnly) ? file.readAll() : QByteArray();
+}
+
+// Numbers of the PDF's /MediaBox [x0 y0 x1 y1].
+QList<double> mediaBox(const QByteArray& pdf) {
+    const QRegularExpression box(
+        QStringLiteral("/MediaBox\\s*\\[\\s*([-\\d.]+)\\s+([-\\d.]+)\\s+"
+                       "([-\\d.]+)\\s+([-\\d.]+)\\s*\\]"));
+    const QRegularExpressionMatch m = box.match(QString::fromLatin1(pdf));
+    QList<double> numbers;
+    if (m.hasMatch())
+        for (int k = 1; k <= 4; ++k) numbers << m.captured(k).toDouble();
+    return numbers;
+}
+
+int nonWhitePixels(const QImage& image) {
+    int count = 0;
+    for (int y = 0; y < image.height(); y += 2)
+        for (int x = 0; x < image.width(); x += 2)
+            if (qGray(image.pixel(x, y)) < 200) ++count;
+    return count;
+}
+
+}  // namespace
+
+class FigureExportTest : public QObject {
+    Q_OBJECT
+  private slots:
+    void initTestCase() { testing::isolate(); }
+
+    void pngHasThePixelsAndTheResolution() {
+        QTemporaryDir dir;
+        TimeSeriesPlot plot;
+        drawSine(plot);
+        const QString png = dir.filePath(QStringLiteral("series.png"));
+        QString error;
+        QVERIFY2(plot.exportTo(png, FigureSize{1200, 800, 300.0}, &error), qPrintable(error));
+        const QImage image(png);
+        QCOMPARE(image.size(), QSize(1200, 800));
+        // 300 dots per inch = 300 / 0.0254 dots per metre.
+        QCOMPARE(image.dotsPerMeterX(), 11811);
+        QCOMPARE(image.dotsPerMeterY(), 11811);
+        // The curve is drawn, and lines keep their point size: at 300 dpi a 2 pt line is
+        // thicker in pixels than at 96 dpi, so more of the same-sized image is ink.
+        const int inkAt300 = nonWhitePixels(image);
+        QVERIFY(inkAt300 > 1000);
+        const QString screen = dir.filePath(QStringLiteral("screen.png"));
+        QVERIFY(plot.exportTo(screen, FigureSize{1200, 800, 96.0}, &error));
+        const QImage at96(screen);
+        QCOMPARE(at96.size(), QSize(1200, 800));
+        QCOMPARE(at96.dotsPerMeterX(), 3780);  // 96 dpi
+        QVERIFY2(inkAt300 > 2 * nonWhitePixels(at96),
+                 qPrintable(QStringLiteral("%1 vs %2").arg(inkAt300).arg(nonWhitePixels(at96))));
+    }
+
+    void pdfAndSvgHaveThePhysicalSize() {
+        QTemporaryDir dir;
+        QCustomPlot plot;
+        drawSine(plot);
+        // 1200 × 800 px at 300 dpi: 4 × 2.667 inches = 288 × 192 points = 101.6 × 67.73 mm.
+        const FigureSize size{1200, 800, 300.0};
+        std::string message;
+        const QString pdf = dir.filePath(QStringLiteral("f.pdf"));
+        QVERIFY2(savePlotFigure(plot, size, pdf.toStdString(), &message), message.c_str());
+        const QList<double> box = mediaBox(readAll(pdf));
+        QCOMPARE(box.size(), 4);
+        QVERIFY2(std::abs(box[2] - box[0] - 288.0) < 0.5, qPrintable(QString::number(box[2])));
+        QVERIFY2(std::abs(box[3] - box[1] - 192.0) < 0.5, qPrintable(QString::number(box[3])));
+        const QString svg = dir.filePath(QStringLiteral("f.svg"));
+        QVERIFY2(savePlotFigure(plot, size, svg.toStdString(), &message), message.c_str());
+        const QString text = QString::fromUtf8(readAll(svg));
+        const QRegularExpressionMatch w =
+            QRegularExpression(QStringLiteral("width=\"([\\d.]+)mm\"")).match(text);
+        const QRegularExpressionMatch h =
+            QRegularExpression(QStringLiteral("height=\"([\\d.]+)mm\"")).match(text);
+        QVERIFY(w.hasMatch() && h.hasMatch());
+        QVERIFY2(std::abs(w.captured(1).toDouble() - 101.6) < 0.3, qPrintable(w.captured(1)));
+        QVERIFY2(std::abs(h.captured(1).toDouble() - 67.73) < 0.3, qPrintable(h.captured(1)));
+    }
+
+    void filesAppearWholeOrNotAtAll() {
+        QTemporaryDir dir;
+        QCustomPlot plot;
+        drawSine(plot);
+        std::string message;
+        for (const char* name : {"a.png", "a.pdf", "a.svg"}) {
+            const QString path = dir.filePath(QLatin1String(name));
+            QFile old(path);
+            QVERIFY(old.open(QIODevice::WriteOnly));
+            old.write("old contents");
+            old.close();
+            QVERIFY2(
+                savePlotFigure(plot, FigureSize{640, 480, 150.0}, path.toStdString(), &message),
+                message.c_str());
+            QVERIFY(!readAll(path).startsWith("old contents"));
+        }
+        QCOMPARE(QImage(dir.filePath(QStringLiteral("a.png"))).size(), QSize(640, 480));
+        QVERIFY(readAll(dir.filePath(QStringLiteral("a.pdf"))).startsWith("%PDF"));
+        // Nothing but the three figures: no temporary file is left beside them.
+        QCOMPARE(QDir(dir.path()).entryList(QDir::Files | QDir::Hidden).size(), 3);
+        // Into a folder that does not exist: an error, and no file anywhere.
+        const QString missing = dir.filePath(QStringLiteral("no/such/dir/f.png"));
+        message.clear();
+        QVERIFY(!savePlotFigure(plot, FigureSize{}, missing.toStdString(), &message));
+        QVERIFY(!message.empty());
+        QVERIFY(!QFile::exists(missing));
+        QVERIFY(!savePlotFigure(plot, FigureSize{0, 800, 96.0}, dir.filePath("z.png").toStdString(),
+                                &message));
+        QCOMPARE(QDir(dir.path()).entryList(QDir::Files | QDir::Hidden).size(), 3);
+    }
+
+    void dialogConvertsUnitsAndRemembersTheSize() {
+        {
+            FigureExportDialog dialog;
+            dialog.setFigureSize(FigureSize{1200, 800, 300.0});
+            dialog.setUnit(FigureUnit::Centimetres);
+            // 1200 px at 300 dpi = 4 in = 10.16 cm.
+            const FigureSize same = dialog.figureSize();
+            QCOMPARE(same.width, 1200);
+            QCOMPARE(same.height, 800);
+            dialog.setShownSize(8.0, 6.0);  // cm at 300 dpi: 945 × 709 px
+            QCOMPARE(dialog.figureSize().width, 945);
+            QCOMPARE(dialog.figureSize().height, 709);
+            QVERIFY(dialog.summary().contains(QStringLiteral("945 × 709 px")));
+            dialog.accept();
+        }
+        const FigureSize remembered = FigureExportDialog::remembered();
+        QCOMPARE(remembered.width, 945);
+        QCOMPARE(remembered.height, 709);
+        QCOMPARE(remembered.dpi, 300.0);
+        FigureExportDialog again;
+        QCOMPARE(again.unit(), FigureUnit::Centimetres);
+        QCOMPARE(again.figureSize().width, 945);
+        again.setUnit(FigureUnit::Inches);
+        QCOMPARE(again.figureSize().width, 945);
+    }
+};
+
+QTEST_MAIN(FigureExportTest)
+#include "figure_export_test.moc"
