@@ -1,11 +1,13 @@
 // ChainScene: the geometry of one instant of the chain, without GL.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "ChainScene.hpp"
 #include "GoldenStates.hpp"
 #include "Palette.hpp"
+#include "chainlab/simulate.hpp"
 
 using namespace chainlab::ui;
 
@@ -18,6 +20,37 @@ ChainFrame restFrame(std::size_t n) {
     f.X.assign(n, 0.0);
     f.V.assign(n, 0.1);
     return f;
+}
+
+// The paper's Fig. 6b set (Eqs. 33–34, Ω at the anti-phase prediction 2.074) for n
+// oscillators, integrated to tauEnd: every sample as a frame.
+std::vector<ChainFrame> fig6bTrace(std::size_t n, double tauEnd) {
+    chainlab::Scenario s = chainlab::basicScenario(n);
+    s.chain.alpha = 1.0;
+    s.chain.beta = 0.1;
+    s.chain.gamma = 0.02;
+    s.excitation.a0 = 0.5;
+    s.excitation.Omega = 2.074;
+    s.initialX = {0.25};
+    s.run.samplesPerPeriod = 24;
+    s.run.tauEnd = tauEnd;
+    std::vector<ChainFrame> frames;
+    chainlab::Simulator simulator(s);
+    const chainlab::RunOutcome outcome =
+        simulator.advanceTo(tauEnd, [&](const chainlab::TraceChunkPtr& chunk) {
+            for (std::size_t k = 0; k < chunk->samples(); ++k) {
+                ChainFrame f;
+                f.tau = chunk->tau[k];
+                f.x0 = chunk->x0[k];
+                f.X.assign(chunk->X.begin() + static_cast<long>(k * n),
+                           chunk->X.begin() + static_cast<long>((k + 1) * n));
+                f.V.assign(chunk->V.begin() + static_cast<long>(k * n),
+                           chunk->V.begin() + static_cast<long>((k + 1) * n));
+                frames.push_back(std::move(f));
+            }
+        });
+    EXPECT_EQ(outcome.status, chainlab::RunStatus::Finished) << outcome.message;
+    return frames;
 }
 
 double luminance(const QColor& c) {
@@ -144,6 +177,57 @@ TEST(ChainScene, InstantaneousPhaseRecoversTheHarmonicPhaseRelativeToTheExciter)
                                                   tau, Omega, psi);
             const double wrapped = std::remainder(got - phi, 2.0 * M_PI);
             EXPECT_NEAR(wrapped, 0.0, 1e-9) << "phi " << phi << " tau " << tau;
+        }
+    }
+}
+
+// Anti-phase (Fig. 6b): neighbours swing towards each other. In every scale mode, with the
+// amplitudes the view tracks or none (each block then at its full drawn swing), no two blocks
+// touch and every spring is drawn with a length, for a short and a long chain.
+TEST(ChainScene, AntiPhaseNeighboursNeverTouchAndEverySpringKeepsALength) {
+    for (const std::size_t n : {std::size_t(3), std::size_t(100)}) {
+        const std::vector<ChainFrame> frames = fig6bTrace(n, n == 3 ? 600.0 : 300.0);
+        ASSERT_GT(frames.size(), 2000u);
+        // The running envelope of |X_i| over the trace, as the view keeps one.
+        std::vector<double> envelope(n + 1, 0.0);
+        SceneStyle fixed, huge, truth;
+        fixed.scale = huge.scale = DisplacementScale::Fixed;
+        huge.fixedFactor = 1e4;
+        truth.scale = DisplacementScale::True;
+        const SceneStyle styles[] = {SceneStyle{}, fixed, huge, truth};
+        double smallestGap = 1e9, smallestSpring = 1e9;
+        std::size_t checked = 0;
+        for (std::size_t k = 0; k < frames.size(); ++k) {
+            const ChainFrame& f = frames[k];
+            envelope[0] = std::max(envelope[0], std::abs(f.x0));
+            for (std::size_t i = 0; i < n; ++i)
+                envelope[i + 1] = std::max(envelope[i + 1], std::abs(f.X[i]));
+            if (k % 3 != 0) continue;
+            for (const SceneStyle& style : styles)
+                for (const QSizeF size : {kSize, QSizeF(700, 260)})
+                    for (const bool tracked : {true, false}) {
+                        const ChainGeometry g = buildChainGeometry(
+                            f, tracked ? envelope : std::vector<double>{}, style, size);
+                        ASSERT_EQ(g.massRects.size(), n);
+                        ASSERT_EQ(g.coils.size(), n) << "a spring is not drawn";
+                        smallestGap =
+                            std::min(smallestGap, g.massRects[0].left() - g.exciterRect.right());
+                        for (std::size_t i = 1; i < n; ++i)
+                            smallestGap = std::min(
+                                smallestGap, g.massRects[i].left() - g.massRects[i - 1].right());
+                        for (const CoilInstance& c : g.coils)
+                            smallestSpring =
+                                std::min(smallestSpring, static_cast<double>(c.xTo - c.xFrom));
+                        ++checked;
+                    }
+        }
+        EXPECT_GT(checked, 10000u);
+        EXPECT_GT(smallestGap, 0.0) << "n = " << n;
+        EXPECT_GT(smallestSpring, 0.0) << "n = " << n;
+        // The blocks do move: at the true scale of n = 3 the largest swing reaches the limit.
+        if (n == 3) {
+            const ChainGeometry rest = buildChainGeometry(restFrame(3), {}, SceneStyle{}, kSize);
+            EXPECT_GT(rest.displacementLimit, 0.1 * rest.spacing);
         }
     }
 }

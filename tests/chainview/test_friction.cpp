@@ -96,11 +96,15 @@ TEST(DryFrictionToggle, ToggleRedrawsTheLiveViewWithRoughGround) {
     const QImage rough = view.renderImage(golden::goldenSize());
     ASSERT_FALSE(smooth.isNull());
     EXPECT_NE(smooth, rough);
-    // The hatching under the ground line (y = 320 + 5) is there only with friction.
+    // The hatching under the ground line is there only with friction.
+    const int y = static_cast<int>(buildChainGeometry(view.currentFrame(), {}, SceneStyle{},
+                                                      QSizeF(golden::goldenSize()))
+                                       .groundY) +
+                  5;
     int darkSmooth = 0, darkRough = 0;
     for (int x = 20; x < golden::kWidth - 20; ++x) {
-        darkSmooth += qGray(smooth.pixel(x, 325)) < 200;
-        darkRough += qGray(rough.pixel(x, 325)) < 200;
+        darkSmooth += qGray(smooth.pixel(x, y)) < 200;
+        darkRough += qGray(rough.pixel(x, y)) < 200;
     }
     EXPECT_EQ(darkSmooth, 0);
     EXPECT_GT(darkRough, 100);

@@ -4,6 +4,7 @@
 add_library(chainlab_chainview STATIC
   ChainFrame.hpp
   ChainScene.hpp ChainScene.cpp
+  FlowLayout.hpp FlowLayout.cpp
   ChainOverlay.hpp ChainOverlay.cpp
   GlLoader.hpp GlFunctions.hpp GlFunctions.cpp
   ChainRenderer.hpp ChainRenderer.cpp

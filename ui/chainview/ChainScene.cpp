@@ -13,6 +13,8 @@ constexpr double kMargin = 14.0;
 constexpr double kLineHeight = 18.0;
 constexpr double kTextSize = 13.0;
 constexpr int kLegendCells = 48;
+// Share of a spring's rest length that is never taken by the motion of its two ends.
+constexpr double kMinGapShare = 0.3;
 
 const QColor kInk(40, 40, 40);        // ground, outlines of the exciter and legend
 const QColor kSpringInk(70, 70, 70);  // coils and dashpots
@@ -83,18 +85,41 @@ QColor textOn(const QColor& fill) {
     return luminance > 0.5 ? QColor(20, 20, 20) : QColor(250, 250, 250);
 }
 
-QString scaleText(const SceneStyle& style) {
+// The scale mode in words; `drawn` is the drawing scale of the common modes ("X = 1 ↦ 81 px").
+QString scaleText(const SceneStyle& style, const QString& drawn, bool brief) {
+    const QString scale = drawn.isEmpty() ? QString() : QStringLiteral(", ") + drawn;
     switch (style.scale) {
         case DisplacementScale::Auto:
-            return QStringLiteral(
-                "displacement scale: auto — per-mass normalised (each Xᵢ ÷ its own amplitude)");
+            return brief ? QStringLiteral("scale: auto, per-mass normalised")
+                         : QStringLiteral(
+                               "displacement scale: auto — per-mass normalised (each Xᵢ ÷ its "
+                               "own amplitude)");
         case DisplacementScale::True:
-            return QStringLiteral("displacement scale: true — one factor for X₀ and every mass");
+            return brief ? QStringLiteral("scale: true%1").arg(scale)
+                         : QStringLiteral(
+                               "displacement scale: true — one factor for X₀ and "
+                               "every mass%1")
+                               .arg(scale);
         case DisplacementScale::Fixed:
-            return QStringLiteral("displacement scale: fixed ×%1 (true scale × %1, clipped)")
-                .arg(style.fixedFactor, 0, 'g', 4);
+            return brief ? QStringLiteral("scale: fixed ×%1%2, clipped")
+                               .arg(style.fixedFactor, 0, 'g', 4)
+                               .arg(scale)
+                         : QStringLiteral(
+                               "displacement scale: fixed ×%1 (true scale × %1%2, "
+                               "clipped)")
+                               .arg(style.fixedFactor, 0, 'g', 4)
+                               .arg(scale);
     }
     return {};
+}
+
+QString legendTitleText(bool phaseKnown) {
+    return phaseKnown ? QStringLiteral("phase of Xᵢ relative to X₀")
+                      : QStringLiteral("phase of Xᵢ relative to X₀: unknown");
+}
+
+double legendWidth(double W) {
+    return std::min(300.0, 0.3 * W);
 }
 
 void addDashpot(ChainGeometry& g, double xl, double xr, double restLength, double y, double hc,
@@ -113,12 +138,10 @@ void addDashpot(ChainGeometry& g, double xl, double xr, double restLength, doubl
 }
 
 void addLegend(ChainGeometry& g, double W, bool phaseKnown) {
-    const double width = std::min(300.0, 0.3 * W);
+    const double width = legendWidth(W);
     const double x = W - kMargin - width, titleY = kMargin, stripY = kMargin + kLineHeight;
     const double stripH = 14.0;
-    g.labels.push_back({QPointF(x + width, titleY),
-                        phaseKnown ? QStringLiteral("phase of Xᵢ relative to X₀")
-                                   : QStringLiteral("phase of Xᵢ relative to X₀: unknown"),
+    g.labels.push_back({QPointF(x + width, titleY), legendTitleText(phaseKnown),
                         Qt::AlignRight | Qt::AlignTop, kTextSize, QColor(30, 30, 30), false});
     const double cell = width / kLegendCells;
     for (int k = 0; k < kLegendCells; ++k) {
@@ -143,6 +166,11 @@ void addLegend(ChainGeometry& g, double W, bool phaseKnown) {
 }
 
 }  // namespace
+
+double estimatedTextWidth(const TextLabel& label) {
+    // DejaVu Sans (the overlay's font): about 0.55 em a character, 0.62 bold; rounded up.
+    return static_cast<double>(label.text.size()) * label.pixelSize * (label.bold ? 0.66 : 0.6);
+}
 
 const char* displacementScaleName(DisplacementScale scale) {
     switch (scale) {
@@ -194,26 +222,6 @@ ChainGeometry buildChainGeometry(const ChainFrame& frame, const std::vector<doub
     g.roughGround = friction;
     const bool phaseKnown = frame.phase.size() == n && n > 0;
 
-    // Header: scale mode, τ and friction on the left; the phase legend on the right.
-    g.labels.push_back({QPointF(kMargin, kMargin), scaleText(style), Qt::AlignLeft | Qt::AlignTop,
-                        kTextSize, QColor(20, 20, 20), style.scale == DisplacementScale::Auto});
-    QString second = style.showTau ? QStringLiteral("τ = %1").arg(frame.tau, 0, 'f', 2) : QString();
-    if (!second.isEmpty()) second += QStringLiteral("     ");
-    second += friction ? QStringLiteral("dry friction on (μ = %1, η = %2): rough ground")
-                             .arg(style.mu, 0, 'g', 4)
-                             .arg(style.eta, 0, 'g', 4)
-                       : QStringLiteral("dry friction off");
-    g.labels.push_back({QPointF(kMargin, kMargin + kLineHeight), second,
-                        Qt::AlignLeft | Qt::AlignTop, kTextSize, QColor(40, 40, 40), false});
-    addLegend(g, W, phaseKnown);
-
-    // Vertical layout: chain band between the header and the ground line.
-    const double top = kMargin + 3.0 * kLineHeight + 10.0;
-    const double groundY = std::round(H - 40.0);
-    g.groundY = groundY;
-    const double band = std::max(groundY - top, 10.0);
-    const double h = std::clamp(0.62 * band, 6.0, 110.0);
-
     // Horizontal: the drive box, the exciter's slot (never narrower than ~12 % of the chain, so
     // that the exciter stays visible for n = 1000), then n equal slots for the masses.
     const double boxW = 26.0, chainLeft = kMargin + boxW + 14.0, chainRight = W - kMargin;
@@ -222,14 +230,79 @@ ChainGeometry buildChainGeometry(const ChainFrame& frame, const std::vector<doub
     const double se = n > 0 ? std::max(uniform, std::min(140.0, 0.12 * chainWidth)) : chainWidth;
     const double s = n > 0 ? (chainWidth - se) / static_cast<double>(n) : chainWidth;
     g.spacing = s;
-    const double w = std::clamp(0.45 * s, 1.0, 110.0);
-    const double we = std::clamp(0.3 * se, 1.0, 26.0);
-    const double limit = std::max(0.5 * (s - w) - 1.0, 0.35 * s);
-    const double limit0 = std::max(0.5 * (se - we) - 1.0, 0.35 * se);
+    // Blocks take a bit over a third of their slot, so that the springs between them have room
+    // to be seen; at a few pixels per slot (a thousand masses) a pixel, or nine tenths of the
+    // slot, so that the chain reads as a band of colour.
+    const double w = std::clamp(0.36 * s, std::min(1.0, 0.9 * s), 110.0);
+    const double we = std::clamp(0.3 * se, std::min(1.0, 0.9 * se), 26.0);
+    const bool numbersInside = w >= 16.0 && n <= 40;
+
+    // Vertical layout: chain band between the header and the ground line; the oscillator
+    // numbers go under the ground only when they do not fit in the blocks.
+    const double top = kMargin + 3.0 * kLineHeight + 10.0;
+    const double groundY = std::round(H - (numbersInside || n == 0 ? 16.0 : 40.0));
+    g.groundY = groundY;
+    const double band = std::max(groundY - top, 10.0);
+    // On a short view the blocks give way: the exciter's label and arrow (about 32 px over the
+    // exciter) stay under the captions, the blocks under the phase legend.
+    const double captionsBottom = kMargin + (friction ? 3.0 : 2.0) * kLineHeight;
+    const double legendBottom = kMargin + 3.0 * kLineHeight + 15.0;
+    const double wheelRoom = 12.0;  // the largest wheels
+    const double h = std::max(6.0, std::min({0.62 * band, 110.0,
+                                             groundY - wheelRoom - captionsBottom - 34.0,
+                                             groundY - wheelRoom - legendBottom - 4.0}));
+    // A drawn displacement stops at ±limit: two neighbours moving towards each other as far as
+    // they can still leave kMinGapShare of the rest length between them, so no two blocks touch
+    // and every spring keeps a visible length, in anti-phase and in every scale mode.
+    const double limit = 0.5 * (1.0 - kMinGapShare) * (s - w);
+    const double limit0 = 0.5 * (1.0 - kMinGapShare) * (se - we);
+    g.displacementLimit = limit;
     // Auto normalises each block in its own slot; True and Fixed need one factor in pixels.
     const bool common = style.scale != DisplacementScale::Auto;
     const double unit = common && n > 0 ? 0.8 * std::min(limit, limit0) : 0.8 * limit;
     const double unit0 = common && n > 0 ? unit : 0.8 * limit0;
+    // Header: scale mode, τ and friction on the left; the phase legend on the right. Each
+    // caption in its long form where it fits left of the legend, else in its short form, else
+    // in smaller type, so that no caption runs into the legend.
+    const double legendLeft = W - kMargin - legendWidth(W);
+    const TextLabel legendTitle{QPointF(), legendTitleText(phaseKnown), 0, kTextSize, QColor(),
+                                false};
+    // The first line shares its row with the legend's title, the others with its strip.
+    const double titleLeft = std::min(legendLeft, W - kMargin - estimatedTextWidth(legendTitle));
+    auto caption = [&](double y, const QString& full, const QString& brief, bool bold,
+                       const QColor& colour) {
+        const double room =
+            std::max((y <= kMargin ? titleLeft : legendLeft) - kMargin - 12.0, 40.0);
+        TextLabel label{QPointF(kMargin, y), full,   Qt::AlignLeft | Qt::AlignTop,
+                        kTextSize,           colour, bold};
+        if (estimatedTextWidth(label) > room) label.text = brief;
+        const double width = estimatedTextWidth(label);
+        if (width > room) label.pixelSize = std::max(7.0, kTextSize * room / width);
+        g.labels.push_back(label);
+    };
+    // The drawing scale of the common modes: one unit of X in pixels, and the clip.
+    QString drawn;
+    const double largest = largestAmplitude(amplitude);
+    if (common && usable(largest))
+        drawn = QStringLiteral("X = 1 ↦ %1 px")
+                    .arg((style.scale == DisplacementScale::Fixed ? style.fixedFactor : 1.0) *
+                             unit / largest,
+                         0, 'g', 3);
+    caption(kMargin, scaleText(style, drawn, false), scaleText(style, drawn, true),
+            style.scale == DisplacementScale::Auto, QColor(20, 20, 20));
+    const QString tau =
+        style.showTau ? QStringLiteral("τ = %1").arg(frame.tau, 0, 'f', 2) : QString();
+    const QString state = friction ? QStringLiteral("dry friction on (μ = %1, η = %2)")
+                                         .arg(style.mu, 0, 'g', 4)
+                                         .arg(style.eta, 0, 'g', 4)
+                                   : QStringLiteral("dry friction off");
+    const QString gap = tau.isEmpty() ? QString() : QStringLiteral("     ");
+    caption(kMargin + kLineHeight,
+            tau + gap + state + (friction ? QStringLiteral(": rough ground") : QString()),
+            tau + (tau.isEmpty() ? QString() : QStringLiteral("   ")) + state, false,
+            QColor(40, 40, 40));
+    addLegend(g, W, phaseKnown);
+
     auto rest = [&](std::size_t k) {
         return k == 0 ? chainLeft + 0.5 * se : chainLeft + se + s * (static_cast<double>(k) - 0.5);
     };
@@ -318,7 +391,6 @@ ChainGeometry buildChainGeometry(const ChainFrame& frame, const std::vector<doub
     g.massRects.reserve(n);
     g.massFill.reserve(n);
     g.stuck.assign(n, false);
-    const bool numbersInside = w >= 16.0 && n <= 40;
     std::size_t stuckCount = 0;
     for (std::size_t i = 1; i <= n; ++i) {
         const double x = centre[i] - 0.5 * w, y = massBottom - h;
@@ -350,12 +422,19 @@ ChainGeometry buildChainGeometry(const ChainFrame& frame, const std::vector<doub
     if (friction) {
         const double y = kMargin + 2.0 * kLineHeight;
         g.rects.push_back(rect(kMargin, y + 4.0, 18.0, 7.0, kStuckInk, kStuckInk, 0.0, 0.0));
-        g.labels.push_back({QPointF(kMargin + 24.0, y),
-                            QStringLiteral("stuck (|dXᵢ/dτ| < %1): %2 of %3")
-                                .arg(style.stuckThreshold, 0, 'g', 3)
-                                .arg(stuckCount)
-                                .arg(n),
-                            Qt::AlignLeft | Qt::AlignTop, kTextSize, QColor(40, 40, 40), false});
+        TextLabel stuckLabel{QPointF(kMargin + 24.0, y),
+                             QStringLiteral("stuck (|dXᵢ/dτ| < %1): %2 of %3")
+                                 .arg(style.stuckThreshold, 0, 'g', 3)
+                                 .arg(stuckCount)
+                                 .arg(n),
+                             Qt::AlignLeft | Qt::AlignTop,
+                             kTextSize,
+                             QColor(40, 40, 40),
+                             false};
+        const double room = std::max(W - kMargin - legendWidth(W) - kMargin - 36.0, 40.0);
+        const double width = estimatedTextWidth(stuckLabel);
+        if (width > room) stuckLabel.pixelSize = std::max(7.0, kTextSize * room / width);
+        g.labels.push_back(stuckLabel);
     }
 
     // Oscillator numbers under the ground when they do not fit in the blocks.

@@ -54,6 +54,10 @@ struct TextLabel {
     bool bold = false;
 };
 
+// An upper estimate of a label's width in pixels in the overlay's font (DejaVu Sans), for a
+// layout without font metrics: the header's captions are fitted left of the phase legend.
+double estimatedTextWidth(const TextLabel& label);
+
 struct SceneStyle {
     DisplacementScale scale = DisplacementScale::Auto;
     double fixedFactor = 10.0;
@@ -80,6 +84,9 @@ struct ChainGeometry {
     std::vector<bool> stuck;
     double groundY = 0.0;
     double spacing = 0.0;  // equilibrium distance between neighbouring blocks
+    // Largest drawn displacement of a mass in pixels: neighbours keep a gap of at least
+    // (1 − 2·limit/(spacing − block width)) of their spring's rest length.
+    double displacementLimit = 0.0;
     bool roughGround = false;
     QRectF legendRect;
 };

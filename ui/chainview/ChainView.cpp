@@ -10,20 +10,22 @@
 #include <QHBoxLayout>
 #include <QInputDialog>
 #include <QLabel>
+#include <QMenu>
 #include <QOffscreenSurface>
 #include <QOpenGLContext>
 #include <QPainter>
 #include <QSignalBlocker>
 #include <QSlider>
 #include <QTimer>
-#include <QToolBar>
 #include <QToolButton>
 #include <QVBoxLayout>
 #include <algorithm>
 #include <cmath>
 #include <memory>
+#include <utility>
 
 #include "ChainGLWidget.hpp"
+#include "FlowLayout.hpp"
 #include "OffscreenGlHost.hpp"
 
 namespace chainlab::ui {
@@ -31,6 +33,8 @@ namespace chainlab::ui {
 namespace {
 
 constexpr int kScrubberSteps = 10000;
+// The chain's picture needs its three caption lines, the blocks and the ground.
+constexpr int kMinCanvasHeight = 160;
 
 // The offscreen hosts' display: paints the image the renderer drew for the current size.
 class ChainImageWidget : public QWidget {
@@ -114,6 +118,9 @@ struct ChainView::Impl {
     QDoubleSpinBox* speedSpin = nullptr;
     QSlider* scrubber = nullptr;
     QLabel* tauLabel = nullptr;
+    QWidget* replayGroup = nullptr;
+    QWidget* header = nullptr;
+    QAction* exportSequenceAction = nullptr;
 
     // The frame to draw, completed: phase from (X, V, Ω) when missing, friction from the
     // scenario in live mode (one state with the toggle), from the trace in replay.
@@ -231,6 +238,8 @@ struct ChainView::Impl {
         for (QWidget* w : {static_cast<QWidget*>(playButton), static_cast<QWidget*>(speedSpin),
                            static_cast<QWidget*>(scrubber)})
             w->setEnabled(replay && source);
+        replayGroup->setVisible(replay);
+        exportSequenceAction->setEnabled(static_cast<bool>(source));
         factorSpin->setEnabled(style.scale == DisplacementScale::Fixed);
         const QSignalBlocker block(playbackCombo);
         playbackCombo->setCurrentIndex(replay ? 1 : 0);
@@ -252,23 +261,37 @@ void ChainView::Impl::buildUi() {
     auto* layout = new QVBoxLayout(self);
     layout->setContentsMargins(0, 0, 0, 0);
     layout->setSpacing(0);
-    auto* bar = new QToolBar(self);
+    // The header: groups of controls in a row that wraps on a narrow view (a QToolBar would
+    // hide the controls that do not fit behind its extension button).
+    auto* bar = new QWidget(self);
     bar->setObjectName(QStringLiteral("chainViewToolbar"));
-    bar->setIconSize(QSize(16, 16));
+    header = bar;
+    auto* flow = new FlowLayout(bar);
+    flow->setContentsMargins(4, 2, 4, 2);
+    auto group = [bar, flow](const char* name) {
+        auto* box = new QWidget(bar);
+        box->setObjectName(QLatin1String(name));
+        auto* row = new QHBoxLayout(box);
+        row->setContentsMargins(0, 0, 0, 0);
+        row->setSpacing(4);
+        flow->addWidget(box);
+        return std::make_pair(box, row);
+    };
 
-    frictionBox = new QCheckBox(tr("Dry friction"), bar);
+    auto [frictionGroup, frictionRow] = group("frictionControls");
+    frictionBox = new QCheckBox(tr("Dry friction"), frictionGroup);
     frictionBox->setObjectName(QStringLiteral("frictionToggle"));
     frictionBox->setToolTip(
         tr("Coulomb friction on every mass, f = −(2μ/π)·arctan(η·dXᵢ/dτ) "
            "(Eq. 43); applied to the running scenario at once"));
-    muSpin = new QDoubleSpinBox(bar);
+    muSpin = new QDoubleSpinBox(frictionGroup);
     muSpin->setObjectName(QStringLiteral("frictionMu"));
     muSpin->setDecimals(4);
     muSpin->setRange(0.0, 10.0);
     muSpin->setSingleStep(0.01);
     muSpin->setPrefix(QStringLiteral("μ = "));
     muSpin->setToolTip(tr("μ: friction coefficient (Eq. 43)"));
-    etaSpin = new QDoubleSpinBox(bar);
+    etaSpin = new QDoubleSpinBox(frictionGroup);
     etaSpin->setObjectName(QStringLiteral("frictionEta"));
     etaSpin->setDecimals(0);
     etaSpin->setRange(1.0, 1e9);
@@ -278,9 +301,9 @@ void ChainView::Impl::buildUi() {
     const QSignalBlocker b1(muSpin), b2(etaSpin);
     muSpin->setValue(friction.mu);
     etaSpin->setValue(friction.eta);
-    bar->addWidget(frictionBox);
-    bar->addWidget(muSpin);
-    bar->addWidget(etaSpin);
+    frictionRow->addWidget(frictionBox);
+    frictionRow->addWidget(muSpin);
+    frictionRow->addWidget(etaSpin);
     connect(frictionBox, &QCheckBox::toggled, self, [this] { emitFriction(); });
     connect(muSpin, &QDoubleSpinBox::editingFinished, self, [this] {
         if (muSpin->value() != friction.mu) emitFriction();
@@ -288,25 +311,35 @@ void ChainView::Impl::buildUi() {
     connect(etaSpin, &QDoubleSpinBox::editingFinished, self, [this] {
         if (etaSpin->value() != friction.eta) emitFriction();
     });
-    bar->addSeparator();
 
-    scaleCombo = new QComboBox(bar);
+    auto [scaleGroup, scaleRow] = group("scaleControls");
+    scaleCombo = new QComboBox(scaleGroup);
     scaleCombo->setObjectName(QStringLiteral("scaleMode"));
-    scaleCombo->addItem(tr("auto (per-mass normalised)"));
-    scaleCombo->addItem(tr("fixed factor"));
-    scaleCombo->addItem(tr("true scale"));
+    // Short names in the header; the caption over the chain spells the mode out.
+    scaleCombo->addItem(tr("auto"));
+    scaleCombo->setItemData(0, tr("Per-mass normalised: each Xᵢ ÷ its own amplitude"),
+                            Qt::ToolTipRole);
+    scaleCombo->addItem(tr("fixed"));
+    scaleCombo->setItemData(1, tr("The true scale magnified by the factor, clipped"),
+                            Qt::ToolTipRole);
+    scaleCombo->addItem(tr("true"));
+    scaleCombo->setItemData(2, tr("One factor for X₀ and every mass: relative sizes are real"),
+                            Qt::ToolTipRole);
     scaleCombo->setToolTip(
         tr("Displacement scale: per-mass normalised, the true scale "
            "magnified by a factor, or one factor for all"));
-    factorSpin = new QDoubleSpinBox(bar);
+    factorSpin = new QDoubleSpinBox(scaleGroup);
     factorSpin->setObjectName(QStringLiteral("scaleFactor"));
     factorSpin->setRange(1.0, 1e6);
     factorSpin->setDecimals(0);
     factorSpin->setValue(style.fixedFactor);
     factorSpin->setPrefix(QStringLiteral("×"));
-    bar->addWidget(new QLabel(tr(" scale "), bar));
-    bar->addWidget(scaleCombo);
-    bar->addWidget(factorSpin);
+    factorSpin->setToolTip(tr("Magnification of the fixed scale"));
+    auto* scaleLabel = new QLabel(tr("scale"), scaleGroup);
+    scaleLabel->setObjectName(QStringLiteral("scaleLabel"));
+    scaleRow->addWidget(scaleLabel);
+    scaleRow->addWidget(scaleCombo);
+    scaleRow->addWidget(factorSpin);
     connect(scaleCombo, qOverload<int>(&QComboBox::currentIndexChanged), self, [this](int index) {
         const DisplacementScale modes[] = {DisplacementScale::Auto, DisplacementScale::Fixed,
                                            DisplacementScale::True};
@@ -314,33 +347,41 @@ void ChainView::Impl::buildUi() {
     });
     connect(factorSpin, qOverload<double>(&QDoubleSpinBox::valueChanged), self,
             [this](double f) { self->setDisplacementScale(style.scale, f); });
-    bar->addSeparator();
 
-    playbackCombo = new QComboBox(bar);
+    auto [modeGroup, modeRow] = group("playbackControls");
+    playbackCombo = new QComboBox(modeGroup);
     playbackCombo->setObjectName(QStringLiteral("playbackMode"));
     playbackCombo->addItem(tr("live"));
     playbackCombo->addItem(tr("replay"));
     playbackCombo->setToolTip(tr("Follow the running simulation, or replay the stored trace"));
-    playButton = new QToolButton(bar);
+    modeRow->addWidget(playbackCombo);
+    // The replay's controls, shown in replay only (live, they have nothing to act on).
+    auto [replay, replayRow] = group("replayControls");
+    replayGroup = replay;
+    playButton = new QToolButton(replay);
     playButton->setObjectName(QStringLiteral("replayPlay"));
     playButton->setCheckable(true);
     playButton->setText(QStringLiteral("▶"));
-    speedSpin = new QDoubleSpinBox(bar);
+    playButton->setToolTip(tr("Play or pause the replay"));
+    speedSpin = new QDoubleSpinBox(replay);
     speedSpin->setObjectName(QStringLiteral("replaySpeed"));
     speedSpin->setRange(0.01, 1e5);
     speedSpin->setValue(replaySpeed);
     speedSpin->setSuffix(QStringLiteral(" τ/s"));
-    scrubber = new QSlider(Qt::Horizontal, bar);
+    speedSpin->setToolTip(tr("Replay speed: τ per second"));
+    scrubber = new QSlider(Qt::Horizontal, replay);
     scrubber->setObjectName(QStringLiteral("replayScrubber"));
     scrubber->setRange(0, kScrubberSteps);
-    scrubber->setMinimumWidth(120);
-    tauLabel = new QLabel(bar);
-    tauLabel->setMinimumWidth(80);
-    bar->addWidget(playbackCombo);
-    bar->addWidget(playButton);
-    bar->addWidget(speedSpin);
-    bar->addWidget(scrubber);
-    bar->addWidget(tauLabel);
+    scrubber->setMinimumWidth(140);
+    scrubber->setToolTip(tr("τ of the replayed frame within the stored trace"));
+    tauLabel = new QLabel(replay);
+    tauLabel->setObjectName(QStringLiteral("replayTau"));
+    tauLabel->setMinimumWidth(
+        tauLabel->fontMetrics().horizontalAdvance(QStringLiteral("τ = 000000.0")));
+    replayRow->addWidget(playButton);
+    replayRow->addWidget(speedSpin);
+    replayRow->addWidget(scrubber);
+    replayRow->addWidget(tauLabel);
     connect(
         playbackCombo, qOverload<int>(&QComboBox::currentIndexChanged), self,
         [this](int index) { self->setPlayback(index == 1 ? Playback::Replay : Playback::Live); });
@@ -351,9 +392,18 @@ void ChainView::Impl::buildUi() {
         replayTau = tauFirst + (tauLast - tauFirst) * v / kScrubberSteps;
         fetchReplayFrame();
     });
-    bar->addSeparator();
 
-    auto* png = bar->addAction(tr("PNG…"));
+    // The exports, used now and then: one button with a menu.
+    auto [exportGroup, exportRow] = group("exportControls");
+    auto* exportButton = new QToolButton(exportGroup);
+    exportButton->setObjectName(QStringLiteral("chainExport"));
+    exportButton->setText(tr("Export"));
+    exportButton->setPopupMode(QToolButton::InstantPopup);
+    exportButton->setToolButtonStyle(Qt::ToolButtonTextOnly);
+    auto* exportMenu = new QMenu(exportButton);
+    exportButton->setMenu(exportMenu);
+    exportRow->addWidget(exportButton);
+    auto* png = exportMenu->addAction(tr("PNG image…"));
     png->setObjectName(QStringLiteral("exportPng"));
     png->setToolTip(tr("Export the view as a PNG image"));
     connect(png, &QAction::triggered, self, [this] {
@@ -361,7 +411,7 @@ void ChainView::Impl::buildUi() {
             self, tr("Export chain view"), QStringLiteral("chain.png"), tr("PNG images (*.png)"));
         if (!path.isEmpty()) self->exportPng(path, canvas->size() * 2);
     });
-    auto* sequence = bar->addAction(tr("Sequence…"));
+    auto* sequence = exportMenu->addAction(tr("Frame sequence…"));
     sequence->setObjectName(QStringLiteral("exportSequence"));
     sequence->setToolTip(tr("Export the replay from the current τ to the end as numbered PNGs"));
     connect(sequence, &QAction::triggered, self, [this] {
@@ -376,6 +426,7 @@ void ChainView::Impl::buildUi() {
                                  suggested, 2, 100000, 1, &ok);
         if (ok) self->exportSequence(dir, replayTau, tauLast, frames, canvas->size());
     });
+    exportSequenceAction = sequence;
     layout->addWidget(bar);
 
     replayTimer.setInterval(33);  // ~30 Hz, like the other views
@@ -389,6 +440,7 @@ void ChainView::Impl::buildUi() {
             [this](const QSize& device, double dpr) { return render(device, dpr); }, self);
     }
     canvas->setObjectName(QStringLiteral("chainCanvas"));
+    canvas->setMinimumHeight(kMinCanvasHeight);
     canvas->setSizePolicy(QSizePolicy::Expanding, QSizePolicy::Expanding);
     layout->addWidget(canvas, 1);
     updateControls();
@@ -406,6 +458,12 @@ ChainView::ChainView(Host host, QWidget* parent) : QWidget(parent), impl_(new Im
 ChainView::~ChainView() {
     impl_->replayTimer.stop();
     delete impl_;
+}
+
+void ChainView::resizeEvent(QResizeEvent* event) {
+    QWidget::resizeEvent(event);
+    const int needed = impl_->header->heightForWidth(width()) + kMinCanvasHeight;
+    if (needed != minimumHeight()) setMinimumHeight(needed);
 }
 
 ChainView::Host ChainView::availableHost() {

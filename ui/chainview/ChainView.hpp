@@ -78,6 +78,11 @@ class ChainView : public QWidget {
   signals:
     void frictionChanged(const chainlab::Friction& friction);  // user toggled or edited μ, η
 
+  protected:
+    // The header wraps onto more rows on a narrow view; the view's minimum height follows, so
+    // that the chain under it keeps room to be drawn.
+    void resizeEvent(QResizeEvent* event) override;
+
   private:
     struct Impl;
     Impl* impl_;
