@@ -52,7 +52,7 @@ class BasinDock : public QDockWidget {
 
     bool exportCsv(const QString& path, QString* error = nullptr) const;
     bool exportJson(const QString& path, QString* error = nullptr) const;
-    bool exportPng(const QString& path, const FigureSize& size = FigureSize{}) const;
+    bool exportPng(const QString& path, const FigureSize& size = FigureSize{900, 600, 96.0}) const;
 
     CategoricalMapPlot* plot() const { return plot_; }
     QString statusText() const;
