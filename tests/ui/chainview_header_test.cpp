@@ -3,6 +3,7 @@
 // and the chain still has room; the captions drawn over the chain (measured in the overlay's
 // font) stay clear of the phase legend. CHAINLAB_HEADER_SHOTS=DIR writes a screenshot of each
 // case there, to look at.
+#include <QDockWidget>
 #include <QFontMetricsF>
 #include <QtTest>
 
@@ -50,7 +51,10 @@ class ChainViewHeaderTest : public QObject {
         return o;
     }
 
-    static void checkHeader(MainWindow& w, const QString& what, bool replay) {
+    // wholeChain: the chain's picture also fits whole in its dock (not in presentation mode at
+    // 1280 × 720, where the docks' minimum heights add up to more than the window).
+    static void checkHeader(MainWindow& w, const QString& what, bool replay,
+                            bool wholeChain = true) {
         QWidget* header = w.chainView()->findChild<QWidget*>(QStringLiteral("chainViewToolbar"));
         QVERIFY(header);
         QStringList expected = {"frictionToggle", "frictionMu",   "frictionEta", "scaleMode",
@@ -81,8 +85,19 @@ class ChainViewHeaderTest : public QObject {
                 QVERIFY2(!r.intersects(inWindow(controls[b], &w)),
                          qPrintable(name + " overlaps " + controls[b]->objectName()));
         }
-        // The chain keeps a picture under the header.
-        QVERIFY2(w.chainView()->canvas()->height() >= 90, qPrintable(what));
+        // The chain keeps a picture under the header, whole inside its dock.
+        QWidget* canvas = w.chainView()->canvas();
+        QVERIFY2(canvas->height() >= 150, qPrintable(what));
+        auto* dock = qobject_cast<QDockWidget*>(w.chainView()->parentWidget());
+        QVERIFY(dock);
+        QVERIFY2(!wholeChain ||
+                     (view.contains(inWindow(canvas, &w)) && inWindow(dock, &w).contains(view)),
+                 qPrintable(QStringLiteral("%1: the chain is cut off (view %2 px high in a %3 px "
+                                           "dock, canvas %4 px)")
+                                .arg(what)
+                                .arg(view.height())
+                                .arg(dock->height())
+                                .arg(canvas->height())));
 
         // The captions over the chain, in the font the overlay draws them with, stay left of
         // the phase legend and its title.
@@ -171,10 +186,10 @@ class ChainViewHeaderTest : public QObject {
             if (QTest::currentTestFailed()) return;
             auto* toggle = w.chainView()->findChild<QWidget*>(QStringLiteral("frictionToggle"));
             QVERIFY(toggle->font().pointSizeF() >= 14.0);  // the projector's large type
-            checkHeader(w, QStringLiteral("presentation live"), false);
+            checkHeader(w, QStringLiteral("presentation live"), false, false);
             w.chainView()->setPlayback(ChainView::Playback::Replay);
             QApplication::processEvents();
-            checkHeader(w, QStringLiteral("presentation replay"), true);
+            checkHeader(w, QStringLiteral("presentation replay"), true, false);
             w.setPresentationMode(false);
         }
         QApplication::setFont(normal);

@@ -239,6 +239,7 @@ struct ChainView::Impl {
                            static_cast<QWidget*>(scrubber)})
             w->setEnabled(replay && source);
         replayGroup->setVisible(replay);
+        updateMinimumHeight();
         exportSequenceAction->setEnabled(static_cast<bool>(source));
         factorSpin->setEnabled(style.scale == DisplacementScale::Fixed);
         const QSignalBlocker block(playbackCombo);
@@ -252,6 +253,11 @@ struct ChainView::Impl {
         friction.eta = etaSpin->value();
         refresh();
         emit self->frictionChanged(friction);
+    }
+
+    void updateMinimumHeight() {
+        const int needed = header->heightForWidth(self->width()) + kMinCanvasHeight;
+        if (needed != self->minimumHeight()) self->setMinimumHeight(needed);
     }
 
     void buildUi();
@@ -462,8 +468,13 @@ ChainView::~ChainView() {
 
 void ChainView::resizeEvent(QResizeEvent* event) {
     QWidget::resizeEvent(event);
-    const int needed = impl_->header->heightForWidth(width()) + kMinCanvasHeight;
-    if (needed != minimumHeight()) setMinimumHeight(needed);
+    impl_->updateMinimumHeight();
+}
+
+bool ChainView::event(QEvent* event) {
+    // A group shown or hidden, or a new font, changes the header's rows without a resize.
+    if (event->type() == QEvent::LayoutRequest) impl_->updateMinimumHeight();
+    return QWidget::event(event);
 }
 
 ChainView::Host ChainView::availableHost() {

@@ -82,6 +82,7 @@ class ChainView : public QWidget {
     // The header wraps onto more rows on a narrow view; the view's minimum height follows, so
     // that the chain under it keeps room to be drawn.
     void resizeEvent(QResizeEvent* event) override;
+    bool event(QEvent* event) override;  // the header's rows change: LayoutRequest
 
   private:
     struct Impl;
