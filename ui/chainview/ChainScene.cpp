@@ -248,9 +248,9 @@ ChainGeometry buildChainGeometry(const ChainFrame& frame, const std::vector<doub
     const double captionsBottom = kMargin + (friction ? 3.0 : 2.0) * kLineHeight;
     const double legendBottom = kMargin + 3.0 * kLineHeight + 15.0;
     const double wheelRoom = 12.0;  // the largest wheels
-    const double h = std::max(6.0, std::min({0.62 * band, 110.0,
-                                             groundY - wheelRoom - captionsBottom - 34.0,
-                                             groundY - wheelRoom - legendBottom - 4.0}));
+    const double h =
+        std::max(6.0, std::min({0.62 * band, 110.0, groundY - wheelRoom - captionsBottom - 34.0,
+                                groundY - wheelRoom - legendBottom - 4.0}));
     // A drawn displacement stops at ±limit: two neighbours moving towards each other as far as
     // they can still leave kMinGapShare of the rest length between them, so no two blocks touch
     // and every spring keeps a visible length, in anti-phase and in every scale mode.
