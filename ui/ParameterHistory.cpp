@@ -8,7 +8,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "chainlab/io.hpp"
+#include "chainlab/files/scenario_json.hpp"
 
 namespace chainlab::ui {
 

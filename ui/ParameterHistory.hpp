@@ -11,7 +11,7 @@
 #include <functional>
 #include <string>
 
-#include "chainlab/model.hpp"
+#include "chainlab/model/model.hpp"
 
 namespace chainlab::ui {
 

@@ -7,7 +7,7 @@
 #include "ChainScene.hpp"
 #include "GoldenStates.hpp"
 #include "Palette.hpp"
-#include "chainlab/simulate.hpp"
+#include "chainlab/integrate/simulate.hpp"
 
 using namespace chainlab::ui;
 

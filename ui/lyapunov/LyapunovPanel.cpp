@@ -15,6 +15,7 @@
 #include <QTableWidget>
 #include <QVBoxLayout>
 #include <nlohmann/json.hpp>
+#include "chainlab/files/atomic_file.hpp"
 
 #include "FigureExportDialog.hpp"
 
