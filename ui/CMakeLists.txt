@@ -26,7 +26,8 @@ set_target_properties(chainlab_palette PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
 # The figure base of every plot (plots/Figure: presentation mode, atomic export), a small library
 # of its own so that ui/sweep's and the docks' figures, built before chainlab_ui, derive from it.
-add_library(chainlab_figure STATIC plots/Figure.cpp plots/Figure.hpp)
+add_library(chainlab_figure STATIC plots/Figure.cpp plots/Figure.hpp plots/FigureFile.cpp
+                                   plots/FigureFile.hpp)
 target_include_directories(chainlab_figure PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>)
 target_link_libraries(chainlab_figure PUBLIC chainlab::core Qt6::Widgets Qt6::PrintSupport Qt6::Svg
                                              QCustomPlotQt6::QCustomPlotQt6)
@@ -70,6 +71,7 @@ add_library(chainlab_ui STATIC
   NumberField.cpp NumberField.hpp
   ChainTables.cpp ChainTables.hpp
   ParameterPanel.cpp ParameterPanel.hpp
+  ParameterHistory.cpp ParameterHistory.hpp
   OscillatorChooser.cpp OscillatorChooser.hpp
   MainWindow.cpp MainWindow.hpp
   MainWindowFiles.cpp

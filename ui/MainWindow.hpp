@@ -19,6 +19,7 @@
 #include "files/Autosave.hpp"
 #include "files/SessionIO.hpp"
 #include "live/LiveSession.hpp"
+#include "plots/FigureFile.hpp"
 #include "plots/PlotContext.hpp"
 
 class QTextBrowser;
@@ -36,6 +37,7 @@ class CorrelationPlot;
 class SlowFlowPlot;
 class ModesPlot;
 class ResponseStatus;
+class ParameterHistory;
 
 class MainWindow : public QMainWindow {
     Q_OBJECT
@@ -74,7 +76,7 @@ class MainWindow : public QMainWindow {
     Session currentSession() const;
     bool exportTraceCsv(const QString& path, QString* error = nullptr);
     bool exportAllFigures(const QString& directory, QStringList* written = nullptr,
-                          QString* error = nullptr);
+                          QString* error = nullptr, const FigureSize& size = FigureSize{});
 
     // Recovery after an unclean exit (offered in a bar at the top, not a modal dialog).
     bool recoveryOffered() const;
@@ -95,6 +97,7 @@ class MainWindow : public QMainWindow {
     const SimulationController& controller() const { return session_.controller(); }
     const LiveAnalysis& analysis() const { return session_.analysis(); }
     ParameterPanel* panel() const { return panel_; }
+    ParameterHistory* history() const { return history_; }
     ChainView* chainView() const { return chainView_; }
     OscillatorChooser* chooser() const { return chooser_; }
     const std::vector<PlotBase*>& plots() const { return plots_; }
@@ -160,6 +163,7 @@ class MainWindow : public QMainWindow {
     Options options_;
     LiveSession session_;
     ParameterPanel* panel_ = nullptr;
+    ParameterHistory* history_ = nullptr;  // undo/redo of the panel's scenario
     OscillatorChooser* chooser_ = nullptr;
     QTextBrowser* notes_ = nullptr;
     ChainView* chainView_ = nullptr;

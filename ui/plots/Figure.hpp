@@ -11,6 +11,8 @@
 #include <qcustomplot.h>
 #include <QString>
 
+#include "FigureFile.hpp"
+
 namespace chainlab::ui {
 
 class Figure : public QCustomPlot {
@@ -28,8 +30,10 @@ class Figure : public QCustomPlot {
     // Line widths scale with the mode.
     double lineScale() const { return presentation_ ? 2.0 : 1.0; }
 
-    // Writes PNG, PDF or SVG (by the file's extension) of width × height, atomically.
+    // Writes PNG, PDF or SVG (by the file's extension) atomically: width × height pixels at
+    // 96 dpi, or of the size and dpi chosen in the figure export dialog (FigureFile.hpp).
     bool exportTo(const QString& path, QString* error, int width = 1200, int height = 800);
+    bool exportTo(const QString& path, const FigureSize& size, QString* error);
 
     static constexpr double kPresentationScale = 15.0 / 9.5;
 
