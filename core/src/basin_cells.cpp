@@ -273,21 +273,11 @@ Parsed<BasinMapDefinition> basinDefinitionFromJson(const json& j) {
             if (v.is_number()) axis->values.push_back(v.get<double>());
         }
     }
-    const json s = j.value("settings", json::object());
-    AttractorSettings& t = d.settings;
-    t.maxPeriods = s.value("max_periods", t.maxPeriods);
-    t.checkEvery = s.value("check_every", t.checkEvery);
-    t.points = s.value("points", t.points);
-    t.maxCycle = s.value("max_cycle", t.maxCycle);
-    t.settleTolerance = s.value("settle_tolerance", t.settleTolerance);
-    t.matchTolerance = s.value("match_tolerance", t.matchTolerance);
-    t.divergenceBound = s.value("divergence_bound", t.divergenceBound);
-    t.extrapolationTolerance = s.value("extrapolation_tolerance", t.extrapolationTolerance);
-    t.shootOrbits = s.value("shoot_orbits", t.shootOrbits);
-    t.recurrenceRadius = s.value("recurrence_radius", t.recurrenceRadius);
-    t.recurrencePeriods = s.value("recurrence_periods", t.recurrencePeriods);
-    t.linearityTolerance = s.value("linearity_tolerance", t.linearityTolerance);
-    t.scoutStride = s.value("scout_stride", t.scoutStride);
+    try {
+        d.settings = attractorSettingsFromJson(j.value("settings", json::object()));
+    } catch (const json::exception&) {
+        out.problems.push_back({"definition.settings", "has a value of the wrong type"});
+    }
     if (out.problems.empty()) {
         for (const Problem& p : validateBasinMap(d)) {
             out.problems.push_back({"definition." + p.field, p.message});

@@ -244,6 +244,8 @@ bool attractorOrbitFromJson(const json& j, std::size_t n, AttractorOrbit& o) {
     return true;
 }
 
+}  // namespace
+
 bool attractorFromJson(const json& j, std::size_t n, Attractor& a) {
     if (!j.is_object() || !j.value("id", json()).is_number_integer() ||
         !j.value("label", json()).is_string()) {
@@ -282,7 +284,24 @@ bool attractorFromJson(const json& j, std::size_t n, Attractor& a) {
     return true;
 }
 
-}  // namespace
+AttractorSettings attractorSettingsFromJson(const json& s) {
+    AttractorSettings t;
+    if (!s.is_object()) return t;
+    t.maxPeriods = s.value("max_periods", t.maxPeriods);
+    t.checkEvery = s.value("check_every", t.checkEvery);
+    t.points = s.value("points", t.points);
+    t.maxCycle = s.value("max_cycle", t.maxCycle);
+    t.settleTolerance = s.value("settle_tolerance", t.settleTolerance);
+    t.matchTolerance = s.value("match_tolerance", t.matchTolerance);
+    t.divergenceBound = s.value("divergence_bound", t.divergenceBound);
+    t.extrapolationTolerance = s.value("extrapolation_tolerance", t.extrapolationTolerance);
+    t.shootOrbits = s.value("shoot_orbits", t.shootOrbits);
+    t.recurrenceRadius = s.value("recurrence_radius", t.recurrenceRadius);
+    t.recurrencePeriods = s.value("recurrence_periods", t.recurrencePeriods);
+    t.linearityTolerance = s.value("linearity_tolerance", t.linearityTolerance);
+    t.scoutStride = s.value("scout_stride", t.scoutStride);
+    return t;
+}
 
 Parsed<BasinMap> basinMapFromJson(const json& j) {
     Parsed<BasinMap> out;
@@ -305,7 +324,13 @@ Parsed<BasinMap> basinMapFromJson(const json& j) {
     }
     for (std::size_t k = 0; k < attractors.size(); ++k) {
         Attractor a;
-        if (!attractorFromJson(attractors[k], n, a)) {
+        bool read = false;
+        try {
+            read = attractorFromJson(attractors[k], n, a);
+        } catch (const json::exception&) {
+            read = false;  // a value of the wrong type
+        }
+        if (!read) {
             out.problems.push_back(
                 {"attractors[" + std::to_string(k) + "]", "is not an attractor of this map"});
             return out;

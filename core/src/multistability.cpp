@@ -4,6 +4,8 @@
 #include <chrono>
 #include <cmath>
 #include <sstream>
+#include <type_traits>
+#include <utility>
 
 #include <omp.h>
 #include <nlohmann/json.hpp>
@@ -267,6 +269,163 @@ json multistabilityToJson(const MultistabilityMap& map) {
     j["wall_time_s"] = map.wallSeconds;
     j["threads"] = map.threads;
     return j;
+}
+
+namespace {
+
+// The definition of multistabilityToJson's "definition"; problems prefixed "definition.".
+void definitionFromJson(const json& j, MultistabilityDefinition& d,
+                        std::vector<Problem>& problems) {
+    if (!j.is_object()) {
+        problems.push_back({"definition", "must be an object"});
+        return;
+    }
+    const Parsed<Scenario> scenario = scenarioFromJson(j.value("scenario", json::object()));
+    for (const Problem& p : scenario.problems)
+        problems.push_back({"definition.scenario." + p.field, p.message});
+    if (scenario.value) d.base = *scenario.value;
+    for (const auto& [field, axis] : {std::pair<const char*, SweepAxis*>{"x", &d.x}, {"y", &d.y}}) {
+        const json a = j.value(field, json());
+        if (!a.is_object() || !a.value("parameter", json()).is_string() ||
+            !a.value("values", json()).is_array()) {
+            problems.push_back(
+                {std::string("definition.") + field, "needs \"parameter\" and \"values\""});
+            continue;
+        }
+        axis->parameter = a["parameter"].get<std::string>();
+        for (const json& v : a["values"]) {
+            if (!v.is_number()) {
+                problems.push_back(
+                    {std::string("definition.") + field + ".values", "must be numbers"});
+                break;
+            }
+            axis->values.push_back(v.get<double>());
+        }
+    }
+    const auto integer = [&](const char* key, auto& value) {
+        const json v = j.value(key, json());
+        if (!v.is_number_integer() && !v.is_number_unsigned())
+            problems.push_back({std::string("definition.") + key, "must be an integer"});
+        else
+            value = v.get<std::remove_reference_t<decltype(value)>>();
+    };
+    const auto number = [&](const char* key, double& value) {
+        const json v = j.value(key, json());
+        if (!v.is_number())
+            problems.push_back({std::string("definition.") + key, "must be a number"});
+        else
+            value = v.get<double>();
+    };
+    integer("starts", d.starts);
+    integer("seed", d.seed);
+    number("box_x", d.boxX);
+    number("box_v", d.boxV);
+    const json settings = j.value("settings", json::object());
+    if (!settings.is_object()) {
+        problems.push_back({"definition.settings", "must be an object"});
+        return;
+    }
+    try {
+        d.settings = attractorSettingsFromJson(settings);
+    } catch (const json::exception&) {
+        problems.push_back({"definition.settings", "has a value of the wrong type"});
+    }
+}
+
+}  // namespace
+
+Parsed<MultistabilityMap> multistabilityFromJson(const json& j) {
+    Parsed<MultistabilityMap> out;
+    if (!j.is_object() || j.value("kind", std::string()) != "chainlab-multistability") {
+        out.problems.push_back(
+            {"kind", "is not a multistability map (\"kind\": \"chainlab-multistability\")"});
+        return out;
+    }
+    MultistabilityMap map;
+    MultistabilityDefinition& d = map.definition;
+    definitionFromJson(j.value("definition", json()), d, out.problems);
+    if (out.problems.empty()) {
+        for (const Problem& p : validateMultistability(d))
+            out.problems.push_back({"definition." + p.field, p.message});
+    }
+    if (!out.problems.empty()) return out;
+    const json cells = j.value("cells", json());
+    if (!cells.is_array() || cells.size() != d.cellCount()) {
+        out.problems.push_back(
+            {"cells", "needs one entry per cell (" + std::to_string(d.cellCount()) + ")"});
+        return out;
+    }
+    const std::size_t n = d.base.size();
+    for (std::size_t k = 0; k < cells.size(); ++k) {
+        const json& c = cells[k];
+        const std::string field = "cells[" + std::to_string(k) + "]";
+        const auto fail = [&](const std::string& key, const std::string& message) {
+            out.problems.push_back({field + (key.empty() ? "" : "." + key), message});
+            return out;
+        };
+        if (!c.is_object()) return fail("", "must be an object");
+        MultistabilityCell cell;
+        // The values are the grid's, row by row, as runMultistability lays them out.
+        cell.values = {d.x.values[k % d.columns()], d.y.values[k / d.columns()]};
+        for (const auto& [key, value] :
+             {std::pair<const char*, double>{"x", cell.values[0]}, {"y", cell.values[1]}}) {
+            if (!c.value(key, json()).is_number() || c[key].get<double>() != value)
+                return fail(key, "is not the grid's value of this cell");
+        }
+        const std::string status =
+            c.value("status", json()).is_string() ? c["status"].get<std::string>() : std::string();
+        bool known = false;
+        for (CellStatus s :
+             {CellStatus::Pending, CellStatus::Ok, CellStatus::Failed, CellStatus::Cancelled}) {
+            if (status == cellStatusName(s)) {
+                cell.status = s;
+                known = true;
+            }
+        }
+        if (!known) return fail("status", "unknown \"" + status + "\"");
+        if (c.contains("message")) {
+            if (!c["message"].is_string()) return fail("message", "must be a string");
+            cell.message = c["message"].get<std::string>();
+        }
+        for (const auto& [key, count] :
+             {std::pair<const char*, std::size_t*>{"attractors", &cell.attractors},
+              {"not_settled", &cell.notSettled},
+              {"diverged", &cell.diverged},
+              {"cancelled", &cell.cancelled}}) {
+            const json v = c.value(key, json());
+            if (!v.is_number_unsigned() && !(v.is_number_integer() && v.get<long long>() >= 0))
+                return fail(key, "must be a count");
+            *count = v.get<std::size_t>();
+        }
+        const json found = c.value("found", json::array());
+        if (!found.is_array()) return fail("found", "must be an array");
+        for (std::size_t a = 0; a < found.size(); ++a) {
+            Attractor attractor;
+            bool ok = false;
+            try {
+                ok = attractorFromJson(found[a], n, attractor);
+            } catch (const json::exception&) {
+                ok = false;
+            }
+            if (!ok) return fail("found[" + std::to_string(a) + "]", "is not an attractor");
+            cell.found.push_back(std::move(attractor));
+        }
+        if (cell.found.size() != cell.attractors)
+            return fail("attractors", "differs from the number found");
+        const json ids = c.value("start_ids", json::array());
+        if (!ids.is_array()) return fail("start_ids", "must be an array");
+        for (const json& id : ids) {
+            if (!id.is_number_integer()) return fail("start_ids", "must be integers");
+            cell.startIds.push_back(id.get<int>());
+        }
+        map.cells.push_back(std::move(cell));
+    }
+    if (j.contains("wall_time_s") && j["wall_time_s"].is_number())
+        map.wallSeconds = j["wall_time_s"].get<double>();
+    if (j.contains("threads") && j["threads"].is_number_integer())
+        map.threads = j["threads"].get<int>();
+    out.value = std::move(map);
+    return out;
 }
 
 }  // namespace chainlab

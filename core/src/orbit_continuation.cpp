@@ -4,6 +4,7 @@
 #include <cmath>
 #include <memory>
 #include <sstream>
+#include <utility>
 
 #include <Eigen/Dense>
 #include <nlohmann/json.hpp>
@@ -184,6 +185,8 @@ OrbitContinuationResult continueOrbits(const Scenario& scenario, std::vector<dou
     }
     const ContinuationParameter parameter = *parseContinuationParameter(settings.parameter);
     result.parameter = parameter.name;
+    result.from = settings.from;
+    result.to = settings.to;
     Scenario start = scenario;
     applyContinuationParameter(start, parameter, settings.from);
     if (guess.empty()) {
@@ -280,8 +283,12 @@ std::string orbitContinuationCsv(const OrbitContinuationResult& result) {
 nlohmann::json orbitContinuationToJson(const Scenario& scenario,
                                        const OrbitContinuationResult& result) {
     nlohmann::json j;
+    j["schema"] = 1;
+    j["kind"] = "chainlab-continuation";
     j["method"] = "orbit";
     j["parameter"] = result.parameter;
+    j["from"] = result.from;
+    j["to"] = result.to;
     j["periods"] = result.shooting.periods;
     j["segments"] = result.shooting.segments;
     j["ok"] = result.ok;
@@ -321,7 +328,204 @@ nlohmann::json orbitContinuationToJson(const Scenario& scenario,
                    {"rtol", result.shooting.flow.rtol},
                    {"atol", result.shooting.flow.atol},
                    {"newton_tolerance", result.newtonTolerance}};
+    j["scenario"] = scenarioToJson(scenario);
     return j;
+}
+
+namespace {
+
+using nlohmann::json;
+
+// [X, V] of n oscillators from {"X": [...], "V": [...]}; empty when it is not one.
+std::vector<double> stateFromJson(const json& j) {
+    if (!j.is_object() || !j.value("X", json()).is_array() || !j.value("V", json()).is_array() ||
+        j["X"].size() != j["V"].size() || j["X"].empty())
+        return {};
+    std::vector<double> state;
+    for (const char* key : {"X", "V"}) {
+        for (const json& x : j[key]) {
+            if (!x.is_number()) return {};
+            state.push_back(x.get<double>());
+        }
+    }
+    return state;
+}
+
+bool multipliersFromJson(const json& j, std::vector<std::complex<double>>& out) {
+    if (!j.is_array()) return false;
+    for (const json& mu : j) {
+        if (!mu.is_array() || mu.size() != 2 || !mu[0].is_number() || !mu[1].is_number())
+            return false;
+        out.emplace_back(mu[0].get<double>(), mu[1].get<double>());
+    }
+    return true;
+}
+
+bool isNumber(const json& j, const char* key) {
+    return j.contains(key) && j[key].is_number();
+}
+
+}  // namespace
+
+Parsed<OrbitContinuationResult> orbitContinuationFromJson(const json& j) {
+    Parsed<OrbitContinuationResult> out;
+    const auto fail = [&out](const std::string& field, const std::string& message) {
+        out.problems.push_back({field, message});
+        return out;
+    };
+    if (!j.is_object() || j.value("method", json()) != "orbit" ||
+        (j.contains("kind") && j["kind"] != "chainlab-continuation"))
+        return fail("kind",
+                    "is not an orbit continuation (\"kind\": \"chainlab-continuation\", "
+                    "\"method\": \"orbit\")");
+    if (j.contains("schema") && j["schema"] != 1) return fail("schema", "must be 1");
+    OrbitContinuationResult r;
+    if (!j.value("parameter", json()).is_string()) return fail("parameter", "must be a string");
+    r.parameter = j["parameter"].get<std::string>();
+    std::string message;
+    if (!parseContinuationParameter(r.parameter, &message))
+        return fail("parameter", message.empty() ? "unknown parameter" : message);
+    for (const auto& [key, value] : {std::pair<const char*, int*>{"periods", &r.shooting.periods},
+                                     {"segments", &r.shooting.segments}}) {
+        if (!j.value(key, json()).is_number_integer() || j[key].get<int>() < 1)
+            return fail(key, "must be a positive integer");
+        *value = j[key].get<int>();
+    }
+    if (!j.value("ok", json()).is_boolean()) return fail("ok", "must be true or false");
+    r.ok = j["ok"].get<bool>();
+    const std::string status =
+        j.value("status", json()).is_string() ? j["status"].get<std::string>() : std::string();
+    bool known = false;
+    for (ContinuationStatus s :
+         {ContinuationStatus::ReachedEnd, ContinuationStatus::MaxPoints,
+          ContinuationStatus::StepTooSmall, ContinuationStatus::InitialPointFailed,
+          ContinuationStatus::Cancelled}) {
+        if (status == continuationStatusName(s)) {
+            r.branch.status = s;
+            known = true;
+        }
+    }
+    if (!known) return fail("status", "unknown \"" + status + "\"");
+    if (j.contains("message")) {
+        if (!j["message"].is_string()) return fail("message", "must be a string");
+        r.message = r.branch.message = j["message"].get<std::string>();
+    }
+    for (const auto& [key, value] :
+         {std::pair<const char*, long*>{"newton_iterations", &r.branch.newtonIterations}}) {
+        if (!j.value(key, json()).is_number_integer()) return fail(key, "must be an integer");
+        *value = j[key].get<long>();
+    }
+    if (j.contains("rejected_steps")) {
+        if (!j["rejected_steps"].is_number_unsigned())
+            return fail("rejected_steps", "must be a count");
+        r.branch.rejectedSteps = j["rejected_steps"].get<std::size_t>();
+    }
+    const json branches = j.value("branches", json());
+    if (!branches.is_array() || branches.size() != 1 || !branches[0].is_object() ||
+        !branches[0].value("points", json()).is_array())
+        return fail("branches", "needs one branch with its \"points\"");
+    const json& points = branches[0]["points"];
+    std::size_t dimension = 0;
+    for (std::size_t k = 0; k < points.size(); ++k) {
+        const json& q = points[k];
+        const std::string field = "branches[0].points[" + std::to_string(k) + "]";
+        if (!q.is_object()) return fail(field, "must be an object");
+        OrbitBranchPoint o;
+        if (!isNumber(q, "parameter")) return fail(field + ".parameter", "must be a number");
+        o.parameter = q["parameter"].get<double>();
+        o.state = stateFromJson(q.value("state", json()));
+        if (o.state.empty() || (dimension != 0 && o.state.size() != dimension))
+            return fail(field + ".state", "needs X and V of the branch's n oscillators");
+        dimension = o.state.size();
+        const json amplitude = q.value("amplitude", json::array());
+        if (!amplitude.is_array()) return fail(field + ".amplitude", "must be an array");
+        for (const json& a : amplitude) {
+            if (!a.is_number()) return fail(field + ".amplitude", "must be numbers");
+            o.amplitude.push_back(a.get<double>());
+        }
+        if (!o.amplitude.empty() && o.amplitude.size() != dimension / 2)
+            return fail(field + ".amplitude", "needs one per oscillator");
+        if (!multipliersFromJson(q.value("multipliers", json()), o.multipliers))
+            return fail(field + ".multipliers", "must be [re, im] pairs");
+        if (!q.value("stable", json()).is_boolean())
+            return fail(field + ".stable", "must be true or false");
+        o.stable = q["stable"].get<bool>();
+        if (!q.value("newton_iterations", json()).is_number_integer())
+            return fail(field + ".newton_iterations", "must be an integer");
+        o.newtonIterations = q["newton_iterations"].get<int>();
+        if (!q.value("event", json()).is_string())
+            return fail(field + ".event", "must be a string");
+        o.event = q["event"].get<std::string>();
+        ContinuationPoint c;
+        c.p = o.parameter;
+        c.u = Eigen::Map<const Eigen::VectorXd>(o.state.data(),
+                                                static_cast<Eigen::Index>(o.state.size()));
+        c.spectrum = Eigen::Map<const Eigen::VectorXcd>(
+            o.multipliers.data(), static_cast<Eigen::Index>(o.multipliers.size()));
+        c.stable = o.stable;
+        c.newtonIterations = o.newtonIterations;
+        c.event = o.event;
+        r.branch.points.push_back(std::move(c));
+        r.points.push_back(std::move(o));
+    }
+    const json events = j.value("events", json::array());
+    if (!events.is_array()) return fail("events", "must be an array");
+    for (std::size_t k = 0; k < events.size(); ++k) {
+        const json& e = events[k];
+        const std::string field = "events[" + std::to_string(k) + "]";
+        if (!e.is_object() || !e.value("type", json()).is_string())
+            return fail(field + ".type", "must be a string");
+        ContinuationEvent event;
+        event.name = e["type"].get<std::string>();
+        bool named = false;
+        for (ContinuationEventType t :
+             {ContinuationEventType::Fold, ContinuationEventType::Hopf,
+              ContinuationEventType::PeriodDoubling, ContinuationEventType::NeimarkSacker,
+              ContinuationEventType::BranchPoint}) {
+            if (event.name == continuationEventTypeName(t)) {
+                event.type = t;
+                named = true;
+            }
+        }
+        if (!named) event.type = ContinuationEventType::TestFunction;
+        if (!isNumber(e, "parameter")) return fail(field + ".parameter", "must be a number");
+        event.parameter = e["parameter"].get<double>();
+        if (!e.value("index", json()).is_number_unsigned() ||
+            e["index"].get<std::size_t>() >= r.points.size())
+            return fail(field + ".index", "must be the index of a point of the branch");
+        event.index = e["index"].get<std::size_t>();
+        event.u = r.branch.points[event.index].u;
+        if (e.contains("angle")) {
+            if (!e["angle"].is_number()) return fail(field + ".angle", "must be a number");
+            event.frequency = e["angle"].get<double>();
+        }
+        r.branch.events.push_back(std::move(event));
+    }
+    r.from = r.points.empty() ? 0.0 : r.points.front().parameter;
+    r.to = r.points.empty() ? 0.0 : r.points.back().parameter;
+    for (const auto& [key, value] :
+         {std::pair<const char*, double*>{"from", &r.from}, {"to", &r.to}}) {
+        if (!j.contains(key)) continue;
+        if (!j[key].is_number()) return fail(key, "must be a number");
+        *value = j[key].get<double>();
+    }
+    const json solver = j.value("solver", json::object());
+    if (!solver.is_object()) return fail("solver", "must be an object");
+    for (const auto& [key, value] : {std::pair<const char*, double*>{"rtol", &r.shooting.flow.rtol},
+                                     {"atol", &r.shooting.flow.atol},
+                                     {"newton_tolerance", &r.newtonTolerance}}) {
+        if (!solver.contains(key)) continue;
+        if (!solver[key].is_number()) return fail(std::string("solver.") + key, "must be a number");
+        *value = solver[key].get<double>();
+    }
+    if (!r.points.empty()) {
+        r.start.converged = true;
+        r.start.state = r.points.front().state;
+        r.start.multipliers = r.points.front().multipliers;
+        r.start.stable = r.points.front().stable;
+    }
+    out.value = std::move(r);
+    return out;
 }
 
 }  // namespace chainlab

@@ -78,5 +78,37 @@ TEST(Multistability, AnInvalidCellFailsAloneAndBadDefinitionsAreNamed) {
     EXPECT_EQ(validateMultistability(d)[0].field, "starts");
 }
 
+// The reader gives back what the writer wrote, key for key; a broken document is refused
+// naming its key.
+TEST(Multistability, TheJsonReadsBackExactly) {
+    MultistabilityDefinition d = duffingOmegaMap();
+    d.x.values = {0.9, 1.12};
+    d.starts = 4;
+    const MultistabilityMap map = runMultistability(d);
+    const nlohmann::json j = multistabilityToJson(map);
+    const Parsed<MultistabilityMap> back = multistabilityFromJson(nlohmann::json::parse(j.dump(1)));
+    ASSERT_TRUE(back.ok()) << toString(back.problems.front());
+    EXPECT_EQ(multistabilityToJson(*back.value), j);
+    ASSERT_EQ(back.value->cells.size(), map.cells.size());
+    for (std::size_t c = 0; c < map.cells.size(); ++c) {
+        EXPECT_EQ(back.value->cells[c].attractors, map.cells[c].attractors);
+        EXPECT_EQ(back.value->cells[c].startIds, map.cells[c].startIds);
+        EXPECT_EQ(back.value->cells[c].values, map.cells[c].values);
+    }
+    EXPECT_EQ(back.value->maxAttractors(), map.maxAttractors());
+    const auto problemOf = [&](const char* pointer, const nlohmann::json& value) {
+        nlohmann::json bad = j;
+        bad[nlohmann::json::json_pointer(pointer)] = value;
+        const Parsed<MultistabilityMap> p = multistabilityFromJson(bad);
+        return p.ok() ? std::string("(accepted)") : p.problems.front().field;
+    };
+    EXPECT_EQ(problemOf("/kind", "chainlab-basins"), "kind");
+    EXPECT_EQ(problemOf("/definition/starts", "many"), "definition.starts");
+    EXPECT_EQ(problemOf("/definition/x/parameter", "kappa"), "definition.x");
+    EXPECT_EQ(problemOf("/cells/1/status", "done"), "cells[1].status");
+    EXPECT_EQ(problemOf("/cells/0/attractors", 7), "cells[0].attractors");
+    EXPECT_EQ(problemOf("/cells/1/x", 5.0), "cells[1].x");
+}
+
 }  // namespace
 }  // namespace chainlab

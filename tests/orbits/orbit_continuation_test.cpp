@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
 
 #include <nlohmann/json.hpp>
 
@@ -73,6 +74,55 @@ TEST(OrbitContinuation, DuffingFoldsAreTheHarmonicBalanceFolds) {
     EXPECT_EQ(j["events"][0]["type"], "fold");
     EXPECT_EQ(j["events"][0]["parameter"].get<double>(), r.branch.events[0].parameter);
     EXPECT_EQ(j["branches"][0]["points"].size(), r.points.size());
+}
+
+// The reader gives back what the writer wrote: the document again, key for key, and the
+// branch's folds and points exactly; a broken document is refused naming its key.
+TEST(OrbitContinuation, TheJsonReadsBackExactly) {
+    const HarmonicBalanceDuffing hb;
+    const OrbitContinuationResult r = duffingBranch(hb);
+    ASSERT_TRUE(r.ok) << r.message;
+    const Scenario s = oneOscillatorScenario(hb.alpha, hb.beta, hb.gamma, hb.a0, 1.0);
+    const nlohmann::json j = orbitContinuationToJson(s, r);
+    EXPECT_EQ(j["kind"], "chainlab-continuation");
+    EXPECT_EQ(j["from"].get<double>(), 1.0);
+    EXPECT_EQ(j["to"].get<double>(), 1.25);
+    // Through text, as a file holds it.
+    const Parsed<OrbitContinuationResult> back =
+        orbitContinuationFromJson(nlohmann::json::parse(j.dump(1)));
+    ASSERT_TRUE(back.ok()) << toString(back.problems.front());
+    EXPECT_EQ(orbitContinuationToJson(s, *back.value), j);
+    EXPECT_EQ(foldsOf(*back.value), foldsOf(r));
+    ASSERT_EQ(back.value->points.size(), r.points.size());
+    for (std::size_t k = 0; k < r.points.size(); ++k) {
+        EXPECT_EQ(back.value->points[k].parameter, r.points[k].parameter);
+        EXPECT_EQ(back.value->points[k].state, r.points[k].state);
+        EXPECT_EQ(back.value->points[k].amplitude, r.points[k].amplitude);
+        EXPECT_EQ(back.value->points[k].multipliers, r.points[k].multipliers);
+        EXPECT_EQ(back.value->points[k].stable, r.points[k].stable);
+    }
+    EXPECT_EQ(back.value->newtonIterationsPerPoint(), r.newtonIterationsPerPoint());
+    EXPECT_EQ(back.value->branch.status, r.branch.status);
+    EXPECT_EQ(back.value->shooting.periods, r.shooting.periods);
+
+    // Without "kind" (an older CLI file) it is still read by its method.
+    nlohmann::json old = j;
+    old.erase("kind");
+    old.erase("schema");
+    EXPECT_TRUE(orbitContinuationFromJson(old).ok());
+    const auto problemOf = [&](const std::function<void(nlohmann::json&)>& spoil) {
+        nlohmann::json bad = j;
+        spoil(bad);
+        const Parsed<OrbitContinuationResult> p = orbitContinuationFromJson(bad);
+        return p.ok() ? std::string("(accepted)") : p.problems.front().field;
+    };
+    EXPECT_EQ(problemOf([](nlohmann::json& b) { b["method"] = "slowflow"; }), "kind");
+    EXPECT_EQ(problemOf([](nlohmann::json& b) { b["parameter"] = "kappa"; }), "parameter");
+    EXPECT_EQ(problemOf([](nlohmann::json& b) { b["branches"][0]["points"][2]["state"]["V"] = 1; }),
+              "branches[0].points[2].state");
+    EXPECT_EQ(problemOf([](nlohmann::json& b) { b["events"][1]["index"] = 100000; }),
+              "events[1].index");
+    EXPECT_EQ(problemOf([](nlohmann::json& b) { b["status"] = "done"; }), "status");
 }
 
 TEST(OrbitContinuation, FastSettingsFindTheFoldsOfFullNewtonWithShortSteps) {

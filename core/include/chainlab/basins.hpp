@@ -84,6 +84,10 @@ nlohmann::json basinMapToJson(const BasinMap& map);
 // name the part ("definition.x", "attractors[2]", "cells.id").
 Parsed<BasinMap> basinMapFromJson(const nlohmann::json& json);
 nlohmann::json attractorSettingsToJson(const AttractorSettings& settings);
+// The settings back; keys left out keep their defaults.
+AttractorSettings attractorSettingsFromJson(const nlohmann::json& json);
 nlohmann::json attractorToJson(const Attractor& attractor, std::size_t n);
+// An attractor of n oscillators back from attractorToJson's object; false when it is not one.
+bool attractorFromJson(const nlohmann::json& json, std::size_t n, Attractor& attractor);
 
 }  // namespace chainlab

@@ -79,5 +79,8 @@ std::string multistabilityCsv(const MultistabilityMap& map);
 // [{"x", "y", "status", "message", "attractors", "not_settled", "diverged", "cancelled",
 // "found": [{"label", "period", "cells", "section", ...}], "start_ids"}], "max_attractors"}.
 nlohmann::json multistabilityToJson(const MultistabilityMap& map);
+// The map back from multistabilityToJson's document (a CLI --json file); problems name the key
+// ("kind", "definition.x", "cells[3].status", …).
+Parsed<MultistabilityMap> multistabilityFromJson(const nlohmann::json& json);
 
 }  // namespace chainlab

@@ -54,9 +54,10 @@ struct OrbitBranchPoint {
 };
 
 struct OrbitContinuationResult {
-    bool ok = false;        // the start converged and the branch was followed
-    std::string message;    // why not, or why the branch stopped early
-    std::string parameter;  // canonical name
+    bool ok = false;              // the start converged and the branch was followed
+    std::string message;          // why not, or why the branch stopped early
+    std::string parameter;        // canonical name
+    double from = 0.0, to = 0.0;  // the settings' interval
     ShootingSettings shooting;
     double newtonTolerance = 0.0;          // the corrector's, from the settings
     PeriodicOrbit start;                   // the orbit at `from` the branch starts with
@@ -79,11 +80,18 @@ ContinuationProblem orbitContinuationProblem(const Scenario& scenario,
 
 // CSV: parameter, A1..An (amplitudes), stable, max_modulus, newton_iterations, event.
 std::string orbitContinuationCsv(const OrbitContinuationResult& result);
-// JSON: parameter, method "orbit", periods, segments, status, message, newton_iterations,
-// newton_iterations_per_point, branches [{points: [{parameter, amplitude, state {X, V},
-// multipliers [[re, im]], stable, newton_iterations, event}]}], events [{type, parameter,
-// index, state {X, V}, multipliers}], solver.
+// JSON: schema 1, kind "chainlab-continuation", method "orbit", parameter, from, to, periods,
+// segments, ok, status, message, newton_iterations, newton_iterations_per_point,
+// rejected_steps, branches [{points: [{parameter, amplitude, state {X, V}, multipliers
+// [[re, im]], stable, newton_iterations, event}]}], events [{type, parameter, index, state {X,
+// V}, multipliers, angle}], solver {method, rtol, atol, newton_tolerance}, scenario.
 nlohmann::json orbitContinuationToJson(const Scenario& scenario,
                                        const OrbitContinuationResult& result);
+// The result back from orbitContinuationToJson's document (a CLI --json file, a session); the
+// problems name the key ("kind", "branches[0].points[3].state", "events[1].index", …). The
+// file keeps x_0 of each point only: the branch's points have it as u, and the start orbit is
+// the first point. A document without "kind" is read by its method "orbit" (the CLI wrote
+// none before).
+Parsed<OrbitContinuationResult> orbitContinuationFromJson(const nlohmann::json& json);
 
 }  // namespace chainlab
