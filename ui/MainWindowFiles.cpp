@@ -16,6 +16,7 @@
 #include <QTextBrowser>
 #include <QToolBar>
 
+#include <functional>
 #include <nlohmann/json.hpp>
 #include "Exporter.hpp"
 #include "MainWindow.hpp"
@@ -34,6 +35,7 @@
 #endif
 #ifdef CHAINLAB_HAVE_BASINSUI
 #include "BasinDock.hpp"
+#include "MultistabilityDock.hpp"
 #endif
 #ifdef CHAINLAB_HAVE_CONTINUATIONUI
 #include "ContinuationDock.hpp"
@@ -252,34 +254,80 @@ QString MainWindow::scenarioPython() const {
     return QString::fromStdString(simulatePython(panel_->scenario()));
 }
 
-// A JSON result of chainlab-cli: a sweep or map opens in its dock, any other its scenario (the
-// provenance every result carries). False when the file is not one.
+// A JSON result of chainlab-cli: a sweep or map, bifurcation diagram, basin or multistability
+// map or continued branches open in their dock, drawn as computed, and the dock's base scenario
+// here; any other result its scenario (the provenance every result carries). False when the
+// file is not a result; true with `error` set when it is one that cannot be opened.
 bool MainWindow::openResultFile(const std::string& file, QString* error) {
     const std::optional<std::string> text = readTextFile(file);
     const nlohmann::json j = text ? nlohmann::json::parse(*text, nullptr, false) : nlohmann::json();
     if (!j.is_object()) return false;
+    const std::string kind = j.value("kind", nlohmann::json()).is_string()
+                                 ? j["kind"].get<std::string>()
+                                 : std::string();
+    QDockWidget* dock = nullptr;
+    std::function<bool(QString*)> open;
+    std::function<Scenario()> base;
+    const auto into = [&](auto* d) {
+        dock = d;
+        open = [d, &j](QString* message) { return d->openResult(j, message); };
+        base = [d] { return d->baseScenario(); };
+    };
 #ifdef CHAINLAB_HAVE_SWEEPUI
-    if (j.value("kind", std::string()) == "chainlab-sweep" && sweepDock_ != nullptr) {
-        const Parsed<SweepResult> result = sweepResultFromJson(j);
-        if (!result.ok()) {
-            if (error) *error = problemsText(result.problems);
-            return true;
-        }
-        openScenario(result.value->definition.base);
-        auto* sweep = static_cast<SweepDock*>(sweepDock_);
-        sweep->setResult(*result.value);
-        sweep->show();
-        sweep->raise();
-        return true;
+    if (kind == "chainlab-sweep" && sweepDock_ != nullptr)
+        into(static_cast<SweepDock*>(sweepDock_));
+#endif
+#ifdef CHAINLAB_HAVE_BIFURCATIONUI
+    if (kind == "chainlab-bifurcation" && bifurcationDock_ != nullptr)
+        into(static_cast<BifurcationDock*>(bifurcationDock_));
+#endif
+#ifdef CHAINLAB_HAVE_BASINSUI
+    if (kind == "chainlab-basins") {
+        if (auto* d = findChild<BasinDock*>()) into(d);
+    }
+    if (kind == "chainlab-multistability") {
+        if (auto* d = findChild<MultistabilityDock*>()) into(d);
     }
 #endif
+#ifdef CHAINLAB_HAVE_CONTINUATIONUI
+    // chainlab-cli continue --method orbit wrote no kind before it had one: its method tells.
+    const bool orbits = kind.empty() && j.value("method", nlohmann::json()) == "orbit";
+    if ((kind == "chainlab-continuation" || orbits) && continuationDock_ != nullptr)
+        into(static_cast<ContinuationDock*>(continuationDock_));
+#endif
+    if (dock != nullptr) {
+        QString message;
+        bool opened = false;
+        try {
+            opened = open(&message);
+        } catch (const nlohmann::json::exception& e) {
+            // A reader that met a value of the wrong type: the file is refused, not the app.
+            message = tr("%1: a value of the wrong type (%2)")
+                          .arg(QString::fromStdString(kind), QString::fromUtf8(e.what()));
+        }
+        if (!opened) {
+            if (error) *error = message.isEmpty() ? tr("not a readable result") : message;
+            return true;
+        }
+        openScenario(base());
+        dock->show();
+        dock->raise();
+        return true;
+    }
     if (!j.contains("provenance") || !j["provenance"].is_object() ||
         !j["provenance"].contains("scenario")) {
+        if (kind.rfind("chainlab-", 0) == 0) {
+            if (error)
+                *error = tr("kind: \"%1\" opens in no dock, and the file has no "
+                            "provenance.scenario to open")
+                             .arg(QString::fromStdString(kind));
+            return true;
+        }
         return false;
     }
     const Parsed<Scenario> scenario = scenarioFromJson(j["provenance"]["scenario"]);
     if (!scenario.ok()) {
-        if (error) *error = problemsText(scenario.problems);
+        if (error) *error = tr("provenance.scenario: %1").arg(problemsText(scenario.problems));
         return true;
     }
     openScenario(*scenario.value);

@@ -303,6 +303,57 @@ class ContinuationDockTest : public QObject {
         QVERIFY(!w.openSessionFile(path, &error));
         QVERIFY2(error.contains(QStringLiteral("continuation")), qPrintable(error));
     }
+
+    // Periodic-orbit branches are kept with the session too: restored in another window from
+    // the saved numbers, their folds exactly the computed ones, drawn without a run.
+    void theSessionKeepsOrbitBranches() {
+        MainWindow::Options o;
+        o.autosave = false;
+        o.restoreLayout = false;
+        o.confirmations = false;
+        QTemporaryDir dir;
+        const QString path = dir.filePath(QStringLiteral("orbits.chainlab"));
+        std::vector<double> folds;
+        nlohmann::json saved;
+        {
+            MainWindow w(o);
+            w.openScenario(singleDuffing());
+            auto* dock = w.findChild<ContinuationDock*>();
+            dock->setBaseScenario(singleDuffing());
+            dock->setRequest("Omega", 1.0, 1.3, "orbit");
+            QVERIFY(runToEnd(*dock));
+            QVERIFY(dock->orbitResult().ok);
+            for (const ContinuationEvent& e : dock->orbitResult().branch.events) {
+                if (e.type == ContinuationEventType::Fold) folds.push_back(e.parameter);
+            }
+            QCOMPARE(folds.size(), std::size_t{2});
+            saved = orbitContinuationToJson(singleDuffing(), dock->orbitResult());
+            QString error;
+            QVERIFY2(w.saveSessionFile(path, &error), qPrintable(error));
+        }
+        MainWindow w(o);
+        auto* dock = w.findChild<ContinuationDock*>();
+        QString error;
+        QVERIFY2(w.openSessionFile(path, &error), qPrintable(error));
+        QVERIFY(!dock->isRunning());
+        QCOMPARE(dock->requestFromForm().value->method, std::string("orbit"));
+        QCOMPARE(dock->diagram().method, std::string("orbit"));
+        std::vector<double> restored;
+        for (const ContinuationEvent& e : dock->orbitResult().branch.events) {
+            if (e.type == ContinuationEventType::Fold) restored.push_back(e.parameter);
+        }
+        QCOMPARE(restored, folds);  // exactly: the saved numbers, not recomputed ones
+        std::vector<double> drawn = dock->plot()->eventParameters("fold");
+        std::vector<double> sorted = folds;
+        std::sort(drawn.begin(), drawn.end());
+        std::sort(sorted.begin(), sorted.end());
+        QCOMPARE(drawn, sorted);
+        QCOMPARE(orbitContinuationToJson(singleDuffing(), dock->orbitResult()), saved);
+        // Its points' multipliers are shown as saved.
+        const ResponsePoint& p = dock->diagram().branches[0].points[1];
+        dock->openPoint(1);
+        QCOMPARE(dock->spectrumPlot()->values(), p.multipliers);
+    }
 };
 
 QTEST_MAIN(ContinuationDockTest)

@@ -1,41 +1,24 @@
 #include "BasinDock.hpp"
 
-#include "BackgroundPriority.hpp"
 #include "BasinFigures.hpp"
 #include "BasinGrids.hpp"
 #include "DockForm.hpp"
 
 #include <QDoubleSpinBox>
-#include <QFileDialog>
 #include <QFormLayout>
 #include <QHBoxLayout>
 #include <QLabel>
 #include <QLineEdit>
-#include <QMenu>
 #include <QProgressBar>
 #include <QPushButton>
 #include <QSpinBox>
 #include <QSplitter>
-#include <QThread>
 #include <QVBoxLayout>
-#include <atomic>
-#include <mutex>
 #include <nlohmann/json.hpp>
 
 #include "chainlab/io.hpp"
 
 namespace chainlab::ui {
-
-// The worker: runBasinMap on a QThread; the GUI's poll timer reads the progress.
-struct BasinDock::Run {
-    BasinMapDefinition definition;
-    std::atomic<bool> cancel{false};
-    std::atomic<bool> done{false};
-    std::mutex mutex;
-    BatchProgress progress;
-    BasinMap final;
-    QThread* thread = nullptr;
-};
 
 namespace {
 
@@ -85,17 +68,12 @@ BasinDock::BasinDock(QWidget* parent) : QDockWidget(tr("Basins of attraction"), 
     splitter->setStretchFactor(1, 1);
     setWidget(splitter);
     connect(plot_, &CategoricalMapPlot::cellClicked, this, &BasinDock::openCell);
-    poll_.setInterval(100);
-    connect(&poll_, &QTimer::timeout, this, &BasinDock::pollRun);
+    run_ = std::make_unique<Run>(
+        RunControls{runButton_, cancelButton_, progress_, status_, tr("cells")},
+        Run::Handlers{{}, [this](BasinMap&& result, bool) { finishRun(std::move(result)); }, {}});
 }
 
-BasinDock::~BasinDock() {
-    if (run_ && run_->thread != nullptr) {
-        run_->cancel = true;
-        run_->thread->wait();
-        delete run_->thread;
-    }
-}
+BasinDock::~BasinDock() = default;
 
 void BasinDock::buildForm(QWidget* panel) {
     auto* form = new QFormLayout;
@@ -140,16 +118,18 @@ void BasinDock::buildForm(QWidget* panel) {
         tr("Two cells reach the same attractor when their cycles agree within this "
            "fraction of the amplitude scale"));
     form->addRow(tr("Match tolerance"), match_);
+    problems_ = problemsLabel();
     runButton_ = new QPushButton(tr("Run"));
     cancelButton_ = new QPushButton(tr("Cancel"));
     cancelButton_->setEnabled(false);
     auto* exportButton = new QPushButton(tr("Export"));
-    auto* exportMenu = new QMenu(exportButton);
-    for (const QString& kind :
-         {QStringLiteral("CSV"), QStringLiteral("JSON"), QStringLiteral("PNG")}) {
-        exportMenu->addAction(kind, this, [this, kind] { chooseAndExport(kind); });
-    }
-    exportButton->setMenu(exportMenu);
+    addExportMenu(exportButton, problems_, tr("basins"), QStringLiteral("basins"),
+                  {QStringLiteral("CSV"), QStringLiteral("JSON"), QStringLiteral("PNG")},
+                  [this](const QString& kind, const QString& path, QString* error) {
+                      if (kind == QLatin1String("CSV")) return exportCsv(path, error);
+                      if (kind == QLatin1String("JSON")) return exportJson(path, error);
+                      return exportPng(path);
+                  });
     auto* buttons = new QHBoxLayout;
     buttons->addWidget(runButton_);
     buttons->addWidget(cancelButton_);
@@ -159,9 +139,6 @@ void BasinDock::buildForm(QWidget* panel) {
     progress_->setValue(0);
     status_ = new QLabel;
     status_->setWordWrap(true);
-    problems_ = new QLabel;
-    problems_->setWordWrap(true);
-    problems_->setStyleSheet(QStringLiteral("color: #b00020"));
     auto* hint = new QLabel(tr("Click a cell to run its initial state in the main window."));
     hint->setWordWrap(true);
     auto* layout = new QVBoxLayout(panel);
@@ -217,71 +194,28 @@ bool BasinDock::start() {
         problems_->setText(problemLines(d.problems));
         return false;
     }
-    if (run_ && run_->thread != nullptr) {
-        run_->thread->wait();
-        delete run_->thread;
-    }
-    run_ = std::make_unique<Run>();
-    run_->definition = *d.value;
-    Run* run = run_.get();
-    run->thread = QThread::create([run] {
-        lowerThreadPriority(BackgroundWork::Simulation);
-        BasinOptions options;
-        options.cancel = &run->cancel;
-        options.onCell = [run](std::size_t, const BatchProgress& p) {
-            std::lock_guard<std::mutex> lock(run->mutex);
-            run->progress = p;
-        };
-        BasinMap map = runBasinMap(run->definition, options);
-        std::lock_guard<std::mutex> lock(run->mutex);
-        run->final = std::move(map);
-        run->done = true;
-    });
-    progress_->setRange(0, static_cast<int>(d.value->cellCount()));
-    progress_->setValue(0);
-    status_->setText(tr("Running %1 cells…").arg(d.value->cellCount()));
-    runButton_->setEnabled(false);
-    cancelButton_->setEnabled(true);
-    run->thread->start();
-    poll_.start();
-    return true;
+    const BasinMapDefinition definition = *d.value;
+    return run_->start(
+        [definition](Run::Job& job) {
+            BasinOptions options;
+            options.cancel = job.cancelFlag();
+            options.onCell = [&job](std::size_t, const BatchProgress& p) { job.report(p); };
+            return runBasinMap(definition, options);
+        },
+        d.value->cellCount(), tr("Running %1 cells…").arg(d.value->cellCount()));
 }
 
 void BasinDock::cancel() {
-    if (run_) run_->cancel = true;
+    run_->cancel();
 }
 
 bool BasinDock::isRunning() const {
-    return run_ && run_->thread != nullptr && !run_->done;
+    return run_->isRunning();
 }
 
-void BasinDock::pollRun() {
-    if (!run_) return;
-    BatchProgress p;
-    {
-        std::lock_guard<std::mutex> lock(run_->mutex);
-        p = run_->progress;
-    }
-    if (run_->done) {
-        finishRun();
-        return;
-    }
-    progress_->setValue(static_cast<int>(p.done));
-    status_->setText(tr("%1 / %2 cells, %3 elapsed, about %4 left")
-                         .arg(p.done)
-                         .arg(p.total)
-                         .arg(durationText(p.elapsedSeconds))
-                         .arg(durationText(p.remainingSeconds)));
-}
-
-void BasinDock::finishRun() {
-    run_->thread->wait();
-    result_ = std::move(run_->final);
-    poll_.stop();
-    runButton_->setEnabled(true);
-    cancelButton_->setEnabled(false);
+void BasinDock::finishRun(BasinMap&& result) {
+    result_ = std::move(result);
     showResult();
-    progress_->setValue(progress_->maximum());
     emit finished();
 }
 
@@ -299,6 +233,34 @@ void BasinDock::showResult() {
 void BasinDock::setResult(const BasinMap& map) {
     result_ = map;
     showResult();
+}
+
+void BasinDock::setDefinition(const BasinMapDefinition& d) {
+    base_ = d.base;
+    const auto axis = [](const SweepAxis& a, QLineEdit* name, QDoubleSpinBox* from,
+                         QDoubleSpinBox* to, QSpinBox* count) {
+        name->setText(QString::fromStdString(a.parameter));
+        if (a.values.empty()) return;
+        from->setValue(a.values.front());
+        to->setValue(a.values.back());
+        count->setValue(static_cast<int>(a.values.size()));
+    };
+    axis(d.x, xName_, xFrom_, xTo_, xCount_);
+    axis(d.y, yName_, yFrom_, yTo_, yCount_);
+    periods_->setValue(d.settings.maxPeriods);
+    settle_->setValue(d.settings.settleTolerance);
+    match_->setValue(d.settings.matchTolerance);
+}
+
+bool BasinDock::openResult(const nlohmann::json& document, QString* error) {
+    const Parsed<BasinMap> r = basinMapFromJson(document);
+    if (!r.ok() || isRunning()) {
+        if (error) *error = r.ok() ? tr("a basin map is being computed") : problemLines(r.problems);
+        return false;
+    }
+    setDefinition(r.value->definition);
+    setResult(*r.value);
+    return true;
 }
 
 nlohmann::json BasinDock::formToJson() const {
@@ -408,18 +370,6 @@ bool BasinDock::exportJson(const QString& path, QString* error) const {
 
 bool BasinDock::exportPng(const QString& path) const {
     return writeBasinPng(result_, FigureOptions{}, path.toStdString(), nullptr);
-}
-
-void BasinDock::chooseAndExport(const QString& kind) {
-    const QString path = QFileDialog::getSaveFileName(
-        this, tr("Export basins as %1").arg(kind), QStringLiteral("basins.") + kind.toLower(),
-        kind + QStringLiteral(" (*.") + kind.toLower() + QStringLiteral(")"));
-    if (path.isEmpty()) return;
-    QString error;
-    const bool ok = kind == QStringLiteral("CSV")    ? exportCsv(path, &error)
-                    : kind == QStringLiteral("JSON") ? exportJson(path, &error)
-                                                     : exportPng(path);
-    if (!ok) problems_->setText(error.isEmpty() ? tr("Could not write %1").arg(path) : error);
 }
 
 QString BasinDock::statusText() const {

@@ -8,12 +8,12 @@
 #pragma once
 
 #include <QDockWidget>
-#include <QTimer>
 #include <memory>
 
 #include <nlohmann/json.hpp>
 
 #include "CategoricalMapPlot.hpp"
+#include "DockRun.hpp"
 #include "chainlab/basins.hpp"
 
 class QDoubleSpinBox;
@@ -47,6 +47,12 @@ class BasinDock : public QDockWidget {
     nlohmann::json toJson() const;
     bool fromJson(const nlohmann::json& json, QString* error = nullptr);
     void setResult(const BasinMap& map);
+    // Fills the form from a definition (its base becomes the base scenario).
+    void setDefinition(const BasinMapDefinition& definition);
+    // A result file of chainlab-cli basins (basinMapToJson's document) drawn as it is, the form
+    // set from its definition; false with the problems (naming the key) and the dock unchanged
+    // when it is not one or a map is being computed.
+    bool openResult(const nlohmann::json& document, QString* error = nullptr);
 
     bool exportCsv(const QString& path, QString* error = nullptr) const;
     bool exportJson(const QString& path, QString* error = nullptr) const;
@@ -65,11 +71,9 @@ class BasinDock : public QDockWidget {
     void openCell(int index);
 
   private:
-    struct Run;
-    std::unique_ptr<Run> run_;
+    using Run = DockRun<BasinMap>;  // runBasinMap on a worker thread
     Scenario base_;
     BasinMap result_;
-    QTimer poll_;
 
     QLineEdit* xName_ = nullptr;
     QDoubleSpinBox* xFrom_ = nullptr;
@@ -88,14 +92,13 @@ class BasinDock : public QDockWidget {
     QLabel* status_ = nullptr;
     QLabel* problems_ = nullptr;
     CategoricalMapPlot* plot_ = nullptr;
+    std::unique_ptr<Run> run_;  // last: destroyed (cancelled and joined) first
 
     void buildForm(QWidget* panel);
-    void pollRun();
-    void finishRun();
+    void finishRun(BasinMap&& result);
     void showResult();
     nlohmann::json formToJson() const;
     void formFromJson(const nlohmann::json& form);
-    void chooseAndExport(const QString& kind);
 };
 
 }  // namespace chainlab::ui

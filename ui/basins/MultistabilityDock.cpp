@@ -1,41 +1,24 @@
 #include "MultistabilityDock.hpp"
 
-#include "BackgroundPriority.hpp"
 #include "BasinFigures.hpp"
 #include "BasinGrids.hpp"
 #include "DockForm.hpp"
 
 #include <QDoubleSpinBox>
-#include <QFileDialog>
 #include <QFormLayout>
 #include <QHBoxLayout>
 #include <QLabel>
 #include <QLineEdit>
-#include <QMenu>
 #include <QProgressBar>
 #include <QPushButton>
 #include <QSpinBox>
 #include <QSplitter>
-#include <QThread>
 #include <QVBoxLayout>
-#include <atomic>
-#include <mutex>
 #include <nlohmann/json.hpp>
 
 #include "chainlab/io.hpp"
 
 namespace chainlab::ui {
-
-// The worker: runMultistability on a QThread; the GUI's poll timer reads the progress.
-struct MultistabilityDock::Run {
-    MultistabilityDefinition definition;
-    std::atomic<bool> cancel{false};
-    std::atomic<bool> done{false};
-    std::mutex mutex;
-    BatchProgress progress;
-    MultistabilityMap final;
-    QThread* thread = nullptr;
-};
 
 namespace {
 
@@ -72,17 +55,13 @@ MultistabilityDock::MultistabilityDock(QWidget* parent)
     splitter->addWidget(plot_);
     splitter->setStretchFactor(1, 1);
     setWidget(splitter);
-    poll_.setInterval(100);
-    connect(&poll_, &QTimer::timeout, this, &MultistabilityDock::pollRun);
+    run_ = std::make_unique<Run>(
+        RunControls{runButton_, cancelButton_, progress_, status_, tr("runs")},
+        Run::Handlers{
+            {}, [this](MultistabilityMap&& result, bool) { finishRun(std::move(result)); }, {}});
 }
 
-MultistabilityDock::~MultistabilityDock() {
-    if (run_ && run_->thread != nullptr) {
-        run_->cancel = true;
-        run_->thread->wait();
-        delete run_->thread;
-    }
-}
+MultistabilityDock::~MultistabilityDock() = default;
 
 void MultistabilityDock::buildForm(QWidget* panel) {
     auto* form = new QFormLayout;
@@ -131,16 +110,19 @@ void MultistabilityDock::buildForm(QWidget* panel) {
     periods_->setValue(300);
     periods_->setToolTip(tr("Forcing periods a run may take to be identified"));
     form->addRow(tr("Periods at most"), periods_);
+    problems_ = problemsLabel();
     runButton_ = new QPushButton(tr("Run"));
     cancelButton_ = new QPushButton(tr("Cancel"));
     cancelButton_->setEnabled(false);
     auto* exportButton = new QPushButton(tr("Export"));
-    auto* exportMenu = new QMenu(exportButton);
-    for (const QString& kind :
-         {QStringLiteral("CSV"), QStringLiteral("JSON"), QStringLiteral("PNG")}) {
-        exportMenu->addAction(kind, this, [this, kind] { chooseAndExport(kind); });
-    }
-    exportButton->setMenu(exportMenu);
+    addExportMenu(exportButton, problems_, tr("the multistability map"),
+                  QStringLiteral("multistability"),
+                  {QStringLiteral("CSV"), QStringLiteral("JSON"), QStringLiteral("PNG")},
+                  [this](const QString& kind, const QString& path, QString* error) {
+                      if (kind == QLatin1String("CSV")) return exportCsv(path, error);
+                      if (kind == QLatin1String("JSON")) return exportJson(path, error);
+                      return exportPng(path);
+                  });
     auto* buttons = new QHBoxLayout;
     buttons->addWidget(runButton_);
     buttons->addWidget(cancelButton_);
@@ -150,9 +132,6 @@ void MultistabilityDock::buildForm(QWidget* panel) {
     progress_->setValue(0);
     status_ = new QLabel;
     status_->setWordWrap(true);
-    problems_ = new QLabel;
-    problems_->setWordWrap(true);
-    problems_->setStyleSheet(QStringLiteral("color: #b00020"));
     auto* layout = new QVBoxLayout(panel);
     layout->addLayout(form);
     layout->addLayout(buttons);
@@ -208,71 +187,34 @@ bool MultistabilityDock::start() {
         problems_->setText(problemLines(d.problems));
         return false;
     }
-    if (run_ && run_->thread != nullptr) {
-        run_->thread->wait();
-        delete run_->thread;
-    }
-    run_ = std::make_unique<Run>();
-    run_->definition = *d.value;
-    Run* run = run_.get();
-    run->thread = QThread::create([run] {
-        lowerThreadPriority(BackgroundWork::Simulation);
-        MultistabilityOptions options;
-        options.cancel = &run->cancel;
-        options.onRun = [run](const BatchProgress& p) {
-            std::lock_guard<std::mutex> lock(run->mutex);
-            run->progress = p;
-        };
-        MultistabilityMap map = runMultistability(run->definition, options);
-        std::lock_guard<std::mutex> lock(run->mutex);
-        run->final = std::move(map);
-        run->done = true;
-    });
     const std::size_t runs = d.value->cellCount() * static_cast<std::size_t>(d.value->starts);
-    progress_->setRange(0, static_cast<int>(std::min<std::size_t>(runs, 2147483647)));
-    progress_->setValue(0);
-    status_->setText(
+    const MultistabilityDefinition definition = *d.value;
+    return run_->start(
+        [definition](Run::Job& job) {
+            MultistabilityOptions options;
+            options.cancel = job.cancelFlag();
+            options.onRun = [&job](const BatchProgress& p) { job.report(p); };
+            return runMultistability(definition, options);
+        },
+        runs,
         tr("Running %1 cells × %2 initial states…").arg(d.value->cellCount()).arg(d.value->starts));
-    runButton_->setEnabled(false);
-    cancelButton_->setEnabled(true);
-    run->thread->start();
-    poll_.start();
-    return true;
 }
 
 void MultistabilityDock::cancel() {
-    if (run_) run_->cancel = true;
+    run_->cancel();
 }
 
 bool MultistabilityDock::isRunning() const {
-    return run_ && run_->thread != nullptr && !run_->done;
+    return run_->isRunning();
 }
 
-void MultistabilityDock::pollRun() {
-    if (!run_) return;
-    BatchProgress p;
-    {
-        std::lock_guard<std::mutex> lock(run_->mutex);
-        p = run_->progress;
-    }
-    if (run_->done) {
-        finishRun();
-        return;
-    }
-    progress_->setValue(static_cast<int>(p.done));
-    status_->setText(tr("%1 / %2 runs, %3 elapsed, about %4 left")
-                         .arg(p.done)
-                         .arg(p.total)
-                         .arg(durationText(p.elapsedSeconds))
-                         .arg(durationText(p.remainingSeconds)));
+void MultistabilityDock::finishRun(MultistabilityMap&& result) {
+    setResult(result);
+    emit finished();
 }
 
-void MultistabilityDock::finishRun() {
-    run_->thread->wait();
-    result_ = std::move(run_->final);
-    poll_.stop();
-    runButton_->setEnabled(true);
-    cancelButton_->setEnabled(false);
+void MultistabilityDock::setResult(const MultistabilityMap& map) {
+    result_ = map;
     std::size_t failed = 0, cancelled = 0;
     for (const MultistabilityCell& c : result_.cells) {
         failed += c.status == CellStatus::Failed;
@@ -284,9 +226,39 @@ void MultistabilityDock::finishRun() {
                          .arg(failed)
                          .arg(cancelled)
                          .arg(durationText(result_.wallSeconds)));
-    progress_->setValue(progress_->maximum());
     plot_->setGrid(multistabilityGrid(result_));
-    emit finished();
+}
+
+void MultistabilityDock::setDefinition(const MultistabilityDefinition& d) {
+    base_ = d.base;
+    const auto axis = [](const SweepAxis& a, QLineEdit* name, QDoubleSpinBox* from,
+                         QDoubleSpinBox* to, QSpinBox* count) {
+        name->setText(QString::fromStdString(a.parameter));
+        if (a.values.empty()) return;
+        from->setValue(a.values.front());
+        to->setValue(a.values.back());
+        count->setValue(static_cast<int>(a.values.size()));
+    };
+    axis(d.x, xName_, xFrom_, xTo_, xCount_);
+    axis(d.y, yName_, yFrom_, yTo_, yCount_);
+    starts_->setValue(d.starts);
+    seed_->setValue(static_cast<int>(std::min<std::uint64_t>(d.seed, 2147483647)));
+    boxX_->setValue(d.boxX);
+    boxV_->setValue(d.boxV);
+    periods_->setValue(d.settings.maxPeriods);
+}
+
+bool MultistabilityDock::openResult(const nlohmann::json& document, QString* error) {
+    const Parsed<MultistabilityMap> r = multistabilityFromJson(document);
+    if (!r.ok() || isRunning()) {
+        if (error)
+            *error =
+                r.ok() ? tr("a multistability map is being computed") : problemLines(r.problems);
+        return false;
+    }
+    setDefinition(r.value->definition);
+    setResult(*r.value);
+    return true;
 }
 
 bool MultistabilityDock::exportCsv(const QString& path, QString* error) const {
@@ -306,19 +278,6 @@ bool MultistabilityDock::exportJson(const QString& path, QString* error) const {
 
 bool MultistabilityDock::exportPng(const QString& path) const {
     return writeMultistabilityPng(result_, FigureOptions{}, path.toStdString(), nullptr);
-}
-
-void MultistabilityDock::chooseAndExport(const QString& kind) {
-    const QString path = QFileDialog::getSaveFileName(
-        this, tr("Export the multistability map as %1").arg(kind),
-        QStringLiteral("multistability.") + kind.toLower(),
-        kind + QStringLiteral(" (*.") + kind.toLower() + QStringLiteral(")"));
-    if (path.isEmpty()) return;
-    QString error;
-    const bool ok = kind == QStringLiteral("CSV")    ? exportCsv(path, &error)
-                    : kind == QStringLiteral("JSON") ? exportJson(path, &error)
-                                                     : exportPng(path);
-    if (!ok) problems_->setText(error.isEmpty() ? tr("Could not write %1").arg(path) : error);
 }
 
 QString MultistabilityDock::statusText() const {

@@ -7,10 +7,11 @@
 #pragma once
 
 #include <QDockWidget>
-#include <QTimer>
 #include <memory>
+#include <nlohmann/json.hpp>
 
 #include "CategoricalMapPlot.hpp"
+#include "DockRun.hpp"
 #include "chainlab/multistability.hpp"
 
 class QDoubleSpinBox;
@@ -38,6 +39,14 @@ class MultistabilityDock : public QDockWidget {
     void cancel();
     bool isRunning() const;
     const MultistabilityMap& result() const { return result_; }
+    // Shows a finished map without recomputing.
+    void setResult(const MultistabilityMap& map);
+    // Fills the form from a definition (its base becomes the base scenario).
+    void setDefinition(const MultistabilityDefinition& definition);
+    // A result file of chainlab-cli multistability (multistabilityToJson's document) drawn as
+    // it is, the form set from its definition; false with the problems (naming the key) and
+    // the dock unchanged when it is not one or a map is being computed.
+    bool openResult(const nlohmann::json& document, QString* error = nullptr);
 
     bool exportCsv(const QString& path, QString* error = nullptr) const;
     bool exportJson(const QString& path, QString* error = nullptr) const;
@@ -51,11 +60,9 @@ class MultistabilityDock : public QDockWidget {
     void finished();  // a run ended (done or cancelled)
 
   private:
-    struct Run;
-    std::unique_ptr<Run> run_;
+    using Run = DockRun<MultistabilityMap>;  // runMultistability on a worker thread
     Scenario base_;
     MultistabilityMap result_;
-    QTimer poll_;
 
     QLineEdit* xName_ = nullptr;
     QDoubleSpinBox* xFrom_ = nullptr;
@@ -76,11 +83,10 @@ class MultistabilityDock : public QDockWidget {
     QLabel* status_ = nullptr;
     QLabel* problems_ = nullptr;
     CategoricalMapPlot* plot_ = nullptr;
+    std::unique_ptr<Run> run_;  // last: destroyed (cancelled and joined) first
 
     void buildForm(QWidget* panel);
-    void pollRun();
-    void finishRun();
-    void chooseAndExport(const QString& kind);
+    void finishRun(MultistabilityMap&& result);
 };
 
 }  // namespace chainlab::ui

@@ -1,6 +1,5 @@
 #include "BifurcationDock.hpp"
 
-#include "BackgroundPriority.hpp"
 #include "DockForm.hpp"
 
 #include <QComboBox>
@@ -10,34 +9,15 @@
 #include <QHBoxLayout>
 #include <QLabel>
 #include <QLineEdit>
-#include <QMenu>
 #include <QProgressBar>
 #include <QPushButton>
 #include <QSpinBox>
 #include <QSplitter>
-#include <QThread>
 #include <QVBoxLayout>
 #include <algorithm>
-#include <atomic>
-#include <mutex>
 #include <tuple>
 
 namespace chainlab::ui {
-
-// The worker: runBifurcation on a QThread; finished cells wait in `ready` until the GUI's poll
-// timer takes them (the GUI redraws on a timer, never per cell).
-struct BifurcationDock::Run {
-    BifurcationDefinition definition;
-    std::atomic<bool> cancel{false};
-    std::atomic<bool> done{false};
-    std::mutex mutex;
-    std::vector<BifurcationCell> ready;
-    SweepProgress progress;
-    BifurcationResult final;
-    QThread* thread = nullptr;
-    // Cells of each direction placed so far: a direction reports its cells in order.
-    std::size_t upPlaced = 0, downPlaced = 0;
-};
 
 namespace {
 
@@ -75,18 +55,17 @@ BifurcationDock::BifurcationDock(QWidget* parent) : QDockWidget(tr("Bifurcation 
     splitter->setStretchFactor(1, 1);
     setWidget(splitter);
     connect(plot_, &BifurcationPlot::cellClicked, this, &BifurcationDock::openCell);
-    poll_.setInterval(100);
-    connect(&poll_, &QTimer::timeout, this, &BifurcationDock::pollRun);
+    Run::Handlers handlers;
+    handlers.progress = [this](std::vector<BifurcationCell>& cells, const RunProgress&) {
+        placeCells(cells);
+    };
+    handlers.finished = [this](BifurcationResult&& result, bool) { finishRun(std::move(result)); };
+    run_ = std::make_unique<Run>(RunControls{runButton_, cancelButton_, progress_, status_},
+                                 std::move(handlers));
     updateSpacing();
 }
 
-BifurcationDock::~BifurcationDock() {
-    if (run_ && run_->thread != nullptr) {
-        run_->cancel = true;
-        run_->thread->wait();
-        delete run_->thread;
-    }
-}
+BifurcationDock::~BifurcationDock() = default;
 
 void BifurcationDock::buildForm(QWidget* panel) {
     auto* form = new QFormLayout;
@@ -164,6 +143,7 @@ void BifurcationDock::buildForm(QWidget* panel) {
         tr("Where in the period the points are taken: τ_s/T in [0, 1), the "
            "section at τ = τ_s + kT"));
     form->addRow(tr("Section phase"), phase_);
+    problems_ = problemsLabel();
     runButton_ = new QPushButton(tr("Run"));
     runButton_->setToolTip(tr("Compute the diagram in the background from the base scenario"));
     cancelButton_ = new QPushButton(tr("Cancel"));
@@ -173,11 +153,15 @@ void BifurcationDock::buildForm(QWidget* panel) {
     exportButton->setToolTip(
         tr("The points as CSV, the whole result as JSON, the figure as PNG or "
            "PDF"));
-    auto* exportMenu = new QMenu(exportButton);
-    for (const QString& kind : {QStringLiteral("CSV"), QStringLiteral("JSON"),
-                                QStringLiteral("PNG"), QStringLiteral("PDF")}) {
-        exportMenu->addAction(kind, this, [this, kind] { chooseAndExport(kind); });
-    }
+    QMenu* exportMenu = addExportMenu(
+        exportButton, problems_, tr("bifurcation diagram"), QStringLiteral("bifurcation"),
+        {QStringLiteral("CSV"), QStringLiteral("JSON"), QStringLiteral("PNG"),
+         QStringLiteral("PDF")},
+        [this](const QString& kind, const QString& path, QString* error) {
+            if (kind == QLatin1String("CSV")) return exportCsv(path, error);
+            if (kind == QLatin1String("JSON")) return exportJson(path, error);
+            return kind == QLatin1String("PNG") ? exportPng(path) : exportPdf(path);
+        });
     exportMenu->addAction(tr("Load results (JSON)…"), this, [this] {
         const QString path = QFileDialog::getOpenFileName(this, tr("Load a bifurcation diagram"),
                                                           QString(), tr("JSON (*.json)"));
@@ -185,7 +169,6 @@ void BifurcationDock::buildForm(QWidget* panel) {
         QString error;
         if (!loadJson(path, &error)) problems_->setText(error);
     });
-    exportButton->setMenu(exportMenu);
     auto* buttons = new QHBoxLayout;
     buttons->addWidget(runButton_);
     buttons->addWidget(cancelButton_);
@@ -195,9 +178,6 @@ void BifurcationDock::buildForm(QWidget* panel) {
     progress_->setValue(0);
     status_ = new QLabel(tr("Not run"));
     status_->setWordWrap(true);
-    problems_ = new QLabel;
-    problems_->setWordWrap(true);
-    problems_->setStyleSheet(QStringLiteral("color: #b00020"));
     auto* hint =
         new QLabel(tr("Hover over a mark for its response; click it to open that state "
                       "in the main window and run it."));
@@ -304,12 +284,6 @@ bool BifurcationDock::start() {
         problems_->setText(problemLines(d.problems));
         return false;
     }
-    if (run_ && run_->thread != nullptr) {
-        run_->thread->wait();
-        delete run_->thread;
-    }
-    run_ = std::make_unique<Run>();
-    run_->definition = *d.value;
     // Every cell pending, in the order each direction runs them, so the diagram fills in.
     result_ = BifurcationResult{};
     result_.definition = *d.value;
@@ -328,86 +302,48 @@ bool BifurcationDock::start() {
             cells->push_back(cell);
         }
     }
-    Run* run = run_.get();
-    run->thread = QThread::create([run] {
-        lowerThreadPriority(BackgroundWork::Simulation);
-        BifurcationOptions options;
-        options.cancel = &run->cancel;
-        options.onCell = [run](const BifurcationCell& cell, const SweepProgress& p) {
-            std::lock_guard<std::mutex> lock(run->mutex);
-            run->ready.push_back(cell);
-            run->progress = p;
-        };
-        BifurcationResult r = runBifurcation(run->definition, options);
-        std::lock_guard<std::mutex> lock(run->mutex);
-        run->final = std::move(r);
-        run->done = true;
-    });
+    upPlaced_ = downPlaced_ = 0;
     const std::size_t total = result_.upCells.size() + result_.downCells.size();
-    progress_->setRange(0, static_cast<int>(total));
-    progress_->setValue(0);
-    status_->setText(tr("Starting %1 cells…").arg(total));
-    runButton_->setEnabled(false);
-    cancelButton_->setEnabled(true);
     plot_->forgetUserView();
     plot_->rebuild();
-    run->thread->start();
-    poll_.start();
-    return true;
+    const BifurcationDefinition definition = *d.value;
+    return run_->start(
+        [definition](Run::Job& job) {
+            BifurcationOptions options;
+            options.cancel = job.cancelFlag();
+            options.onCell = [&job](const BifurcationCell& cell, const SweepProgress& p) {
+                job.post(cell, p);
+            };
+            return runBifurcation(definition, options);
+        },
+        total, tr("Starting %1 cells…").arg(total));
 }
 
 void BifurcationDock::cancel() {
-    if (run_) run_->cancel = true;
+    run_->cancel();
 }
 
 bool BifurcationDock::isRunning() const {
-    return run_ && run_->thread != nullptr && !run_->done;
+    return run_->isRunning();
 }
 
-void BifurcationDock::pollRun() {
-    if (!run_) return;
-    std::vector<BifurcationCell> ready;
-    SweepProgress p;
-    bool done = false;
-    {
-        std::lock_guard<std::mutex> lock(run_->mutex);
-        ready.swap(run_->ready);
-        p = run_->progress;
-        done = run_->done;
-    }
-    if (done) {
-        finishRun();
-        return;
-    }
+void BifurcationDock::placeCells(std::vector<BifurcationCell>& ready) {
     for (BifurcationCell& cell : ready) {
         const bool up = cell.direction == SweepDirection::Up;
         std::vector<BifurcationCell>& cells = up ? result_.upCells : result_.downCells;
-        std::size_t& placed = up ? run_->upPlaced : run_->downPlaced;
+        std::size_t& placed = up ? upPlaced_ : downPlaced_;
         if (placed < cells.size()) cells[placed++] = std::move(cell);
     }
-    if (ready.empty()) return;
-    progress_->setValue(static_cast<int>(p.done));
-    status_->setText(tr("%1 / %2 cells, %3 failed — elapsed %4, remaining ~%5")
-                         .arg(p.done)
-                         .arg(p.total)
-                         .arg(p.failed)
-                         .arg(durationText(p.elapsedSeconds))
-                         .arg(durationText(p.remainingSeconds)));
     plot_->rebuild();
 }
 
-void BifurcationDock::finishRun() {
-    run_->thread->wait();
-    result_ = std::move(run_->final);
-    poll_.stop();
-    runButton_->setEnabled(true);
-    cancelButton_->setEnabled(false);
+void BifurcationDock::finishRun(BifurcationResult&& result) {
+    result_ = std::move(result);
     status_->setText(tr("%1 ok, %2 failed, %3 cancelled in %4")
                          .arg(result_.count(CellStatus::Ok))
                          .arg(result_.count(CellStatus::Failed))
                          .arg(result_.count(CellStatus::Cancelled))
                          .arg(durationText(result_.wallSeconds)));
-    progress_->setValue(progress_->maximum());
     showFailures();
     plot_->rebuild();
     emit finished();

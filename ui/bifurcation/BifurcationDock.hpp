@@ -9,11 +9,11 @@
 #pragma once
 
 #include <QDockWidget>
-#include <QTimer>
 #include <memory>
 #include <nlohmann/json.hpp>
 
 #include "BifurcationPlot.hpp"
+#include "DockRun.hpp"
 #include "chainlab/bifurcation.hpp"
 
 class QComboBox;
@@ -57,6 +57,9 @@ class BifurcationDock : public QDockWidget {
     bool exportJson(const QString& path, QString* error = nullptr) const;
     // Shows a result exported as JSON (here or by `chainlab-cli bifurcation --json`).
     bool loadJson(const QString& path, QString* error = nullptr);
+    // The same from the parsed document: drawn as it is, the form set from its definition;
+    // false with the problems (naming the key) and the dock unchanged otherwise.
+    bool openResult(const nlohmann::json& document, QString* error = nullptr);
     bool exportPng(const QString& path) const;
     bool exportPdf(const QString& path) const;
 
@@ -73,11 +76,12 @@ class BifurcationDock : public QDockWidget {
     void openCell(int index);
 
   private:
-    struct Run;  // the worker thread and the cells it hands over
-    std::unique_ptr<Run> run_;
+    // runBifurcation on a worker thread, handing over each finished cell.
+    using Run = DockRun<BifurcationResult, BifurcationCell>;
     Scenario base_;
     BifurcationResult result_;
-    QTimer poll_;
+    // Cells of each direction placed so far: a direction reports its cells in order.
+    std::size_t upPlaced_ = 0, downPlaced_ = 0;
 
     QComboBox* parameter_ = nullptr;
     QDoubleSpinBox* from_ = nullptr;
@@ -96,15 +100,15 @@ class BifurcationDock : public QDockWidget {
     QLabel* status_ = nullptr;
     QLabel* problems_ = nullptr;
     BifurcationPlot* plot_ = nullptr;
+    std::unique_ptr<Run> run_;  // last: destroyed (cancelled and joined) first
 
     void buildForm(QWidget* panel);
     void updateSpacing();
-    void pollRun();
-    void finishRun();
+    void placeCells(std::vector<BifurcationCell>& cells);
+    void finishRun(BifurcationResult&& result);
     void showFailures();
     nlohmann::json formToJson() const;
     void formFromJson(const nlohmann::json& form);
-    void chooseAndExport(const QString& kind);
 };
 
 }  // namespace chainlab::ui

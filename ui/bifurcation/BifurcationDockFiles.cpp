@@ -5,31 +5,13 @@
 #include <QComboBox>
 #include <QDoubleSpinBox>
 #include <QFile>
-#include <QFileDialog>
 #include <QLabel>
 #include <QLineEdit>
 #include <QSpinBox>
-#include <cstdio>
 
 #include "DockForm.hpp"
 
 namespace chainlab::ui {
-
-namespace {
-
-// Writes through a sibling file renamed into place, so that a failed export leaves no half file.
-template <typename Save>
-bool saveAtomically(const QString& path, Save save) {
-    const QString partial = path + QStringLiteral(".partial");
-    if (!save(partial)) {
-        QFile::remove(partial);
-        return false;
-    }
-    return std::rename(QFile::encodeName(partial).constData(),
-                       QFile::encodeName(path).constData()) == 0;
-}
-
-}  // namespace
 
 nlohmann::json BifurcationDock::formToJson() const {
     return {{"parameter", parameter_->currentData().toString().toStdString()},
@@ -139,7 +121,10 @@ bool BifurcationDock::loadJson(const QString& path, QString* error) {
         if (error) *error = QString::fromStdString(message);
         return false;
     }
-    const nlohmann::json j = nlohmann::json::parse(*text, nullptr, false);
+    return openResult(nlohmann::json::parse(*text, nullptr, false), error);
+}
+
+bool BifurcationDock::openResult(const nlohmann::json& j, QString* error) {
     const Parsed<BifurcationResult> r = bifurcationResultFromJson(j);
     if (!r.ok() || isRunning()) {
         if (error)
@@ -152,31 +137,11 @@ bool BifurcationDock::loadJson(const QString& path, QString* error) {
 }
 
 bool BifurcationDock::exportPng(const QString& path) const {
-    return saveAtomically(path, [this](const QString& p) { return plot_->savePng(p, 1200, 800); });
+    return exportPlotFigure(*plot_, path, nullptr);
 }
 
 bool BifurcationDock::exportPdf(const QString& path) const {
-    return saveAtomically(path, [this](const QString& p) { return plot_->savePdf(p, 1200, 800); });
-}
-
-void BifurcationDock::chooseAndExport(const QString& kind) {
-    const QString suffix = kind.toLower();
-    const QString path = QFileDialog::getSaveFileName(
-        this, tr("Export bifurcation diagram as %1").arg(kind),
-        QStringLiteral("bifurcation.") + suffix, QStringLiteral("%1 (*.%2)").arg(kind, suffix));
-    if (path.isEmpty()) return;
-    QString error;
-    bool ok = false;
-    if (kind == QLatin1String("CSV"))
-        ok = exportCsv(path, &error);
-    else if (kind == QLatin1String("JSON"))
-        ok = exportJson(path, &error);
-    else if (kind == QLatin1String("PNG"))
-        ok = exportPng(path);
-    else
-        ok = exportPdf(path);
-    problems_->setText(ok ? QString()
-                          : tr("Export failed: %1").arg(error.isEmpty() ? path : error));
+    return exportPlotFigure(*plot_, path, nullptr);
 }
 
 }  // namespace chainlab::ui

@@ -1,23 +1,17 @@
 #include "ContinuationDock.hpp"
 
 #include <QComboBox>
-#include <QDir>
 #include <QDoubleSpinBox>
-#include <QFile>
-#include <QFileDialog>
 #include <QFormLayout>
 #include <QHBoxLayout>
 #include <QLabel>
-#include <QMenu>
 #include <QPushButton>
 #include <QSpinBox>
 #include <QSplitter>
-#include <QThread>
 #include <QVBoxLayout>
-#include <atomic>
+#include <algorithm>
 #include <cmath>
 #include <map>
-#include <mutex>
 #include <nlohmann/json.hpp>
 
 #include "DockForm.hpp"
@@ -28,42 +22,11 @@
 
 namespace chainlab::ui {
 
-// The worker: continueSteadyStates on a QThread; the GUI polls its progress on a timer.
-struct ContinuationDock::Run {
-    Scenario base;
-    Request request;
-    std::atomic<bool> cancel{false};
-    std::atomic<bool> done{false};
-    std::atomic<std::size_t> points{0};
-    std::atomic<double> at{0.0};
-    SteadyStateContinuationResult result;
-    OrbitContinuationResult orbits;
-    QThread* thread = nullptr;
-};
-
-// The periodic orbit at a clicked point, shot from its slow-flow state on a thread.
-struct ContinuationDock::SpectrumJob {
-    Scenario scenario;
-    std::vector<double> guess;
-    std::vector<std::complex<double>> eigenvalues;  // the slow flow's, shown if shooting fails
-    std::atomic<bool> done{false};
-    PeriodicOrbit orbit;
-    QThread* thread = nullptr;
-    QString where;
-};
-
 namespace {
 
 // Parameters a steady state varies continuously in (continuation_parameter.hpp); the link
 // coefficients (alpha_left.<i>, ...) are typed in.
 const char* const kParameters[] = {"Omega", "a0", "alpha", "beta", "gamma"};
-
-void stopThread(QThread*& thread) {
-    if (thread == nullptr) return;
-    thread->wait();
-    delete thread;
-    thread = nullptr;
-}
 
 }  // namespace
 
@@ -85,21 +48,25 @@ ContinuationDock::ContinuationDock(QWidget* parent)
     splitter->setStretchFactor(2, 1);
     setWidget(splitter);
     connect(plot_, &FrequencyResponsePlot::pointClicked, this, &ContinuationDock::openPoint);
-    poll_.setInterval(100);
-    connect(&poll_, &QTimer::timeout, this, [this] {
-        pollRun();
-        pollSpectrum();
-    });
+    Run::Handlers handlers;
+    handlers.label = [this](const Progress& p) {
+        return tr("Continuing: %1 points, at %2 = %3")
+            .arg(p.points)
+            .arg(parameter_->currentText())
+            .arg(p.at, 0, 'g', 5);
+    };
+    handlers.finished = [this](Branches&& branches, bool cancelled) {
+        finishRun(std::move(branches), cancelled);
+    };
+    run_ = std::make_unique<Run>(RunControls{runButton_, cancelButton_, nullptr, status_},
+                                 std::move(handlers));
+    spectrumRun_ = std::make_unique<SpectrumRun>(
+        RunControls{}, SpectrumRun::Handlers{
+                           {}, [this](PeriodicOrbit&& orbit, bool) { showSpectrum(orbit); }, {}});
     plot_->rebuild();
 }
 
-ContinuationDock::~ContinuationDock() {
-    if (run_) {
-        run_->cancel = true;
-        stopThread(run_->thread);
-    }
-    if (spectrumJob_) stopThread(spectrumJob_->thread);
-}
+ContinuationDock::~ContinuationDock() = default;
 
 void ContinuationDock::buildForm(QWidget* panel) {
     auto* form = new QFormLayout;
@@ -136,6 +103,7 @@ void ContinuationDock::buildForm(QWidget* panel) {
     oscillator_->setRange(1, 1);
     oscillator_->setToolTip(tr("The oscillator i whose amplitude is plotted"));
     form->addRow(tr("Oscillator shown"), oscillator_);
+    problems_ = problemsLabel();
     runButton_ = new QPushButton(tr("Run"));
     runButton_->setToolTip(tr("Continue the branches in the background (Ctrl+Shift+F opens this)"));
     cancelButton_ = new QPushButton(tr("Cancel"));
@@ -143,21 +111,20 @@ void ContinuationDock::buildForm(QWidget* panel) {
     cancelButton_->setEnabled(false);
     auto* exportButton = new QPushButton(tr("Export…"));
     exportButton->setToolTip(tr("The branch points as CSV, the result as JSON, the figure as PNG"));
-    auto* exportMenu = new QMenu(exportButton);
-    for (const QString& kind :
-         {QStringLiteral("CSV"), QStringLiteral("JSON"), QStringLiteral("PNG")}) {
-        exportMenu->addAction(kind, this, [this, kind] { chooseAndExport(kind); });
-    }
-    exportButton->setMenu(exportMenu);
+    addExportMenu(exportButton, problems_, tr("the frequency response"),
+                  QStringLiteral("frequency-response"),
+                  {QStringLiteral("CSV"), QStringLiteral("JSON"), QStringLiteral("PNG")},
+                  [this](const QString& kind, const QString& path, QString* error) {
+                      if (kind == QLatin1String("CSV")) return exportCsv(path, error);
+                      if (kind == QLatin1String("JSON")) return exportJson(path, error);
+                      return exportPng(path, error);
+                  });
     auto* buttons = new QHBoxLayout;
     buttons->addWidget(runButton_);
     buttons->addWidget(cancelButton_);
     buttons->addWidget(exportButton);
     status_ = new QLabel(tr("Not run"));
     status_->setWordWrap(true);
-    problems_ = new QLabel;
-    problems_->setWordWrap(true);
-    problems_->setStyleSheet(QStringLiteral("color: #b00020"));
     auto* hint = new QLabel(
         tr("Solid: stable, dashed: unstable; F folds (where sweeps jump), H Hopf points, BP "
            "branch points. Click a point to run that state in the main window."));
@@ -249,84 +216,61 @@ bool ContinuationDock::start() {
         return false;
     }
     problems_->clear();
-    if (run_) stopThread(run_->thread);
-    run_ = std::make_unique<Run>();
-    run_->base = base_;
-    run_->request = *request.value;
-    Run* run = run_.get();
-    run->thread = QThread::create([run] {
-        const auto progress = [run](const ContinuationProgress& p) {
-            run->points.fetch_add(1);
-            run->at.store(p.parameter);
-        };
-        const Request& r = run->request;
-        if (r.method == "orbit") {
-            OrbitContinuationSettings settings;
-            settings.parameter = r.parameter;
-            settings.from = r.from;
-            settings.to = r.to;
-            settings.continuation.cancel = &run->cancel;
-            settings.continuation.progress = progress;
-            run->orbits = continueOrbits(run->base, {}, settings);
-        } else {
-            SteadyStateContinuationOptions options;
-            options.continuation.cancel = &run->cancel;
-            options.search.cancel = &run->cancel;
-            options.continuation.progress = progress;
-            run->result = continueSteadyStates(run->base, r.parameter, r.from, r.to, options);
-        }
-        run->done = true;
-    });
-    run->thread->start(QThread::LowPriority);
-    runButton_->setEnabled(false);
-    cancelButton_->setEnabled(true);
-    status_->setText(run->request.method == "orbit" ? tr("Shooting the orbit at %1 = %2…")
-                                                          .arg(parameter_->currentText())
-                                                          .arg(run->request.from)
-                                                    : tr("Finding the steady states at %1 = %2…")
-                                                          .arg(parameter_->currentText())
-                                                          .arg(run->request.from));
-    poll_.start();
-    return true;
+    runRequest_ = *request.value;
+    const Scenario base = base_;
+    const Request r = runRequest_;
+    const QString text =
+        r.method == "orbit"
+            ? tr("Shooting the orbit at %1 = %2…").arg(parameter_->currentText()).arg(r.from)
+            : tr("Finding the steady states at %1 = %2…")
+                  .arg(parameter_->currentText())
+                  .arg(r.from);
+    return run_->start(
+        [base, r](Run::Job& job) {
+            Progress counted;
+            const auto progress = [&job, &counted](const ContinuationProgress& p) {
+                ++counted.points;
+                counted.at = p.parameter;
+                job.report(counted);
+            };
+            Branches out;
+            if (r.method == "orbit") {
+                OrbitContinuationSettings settings;
+                settings.parameter = r.parameter;
+                settings.from = r.from;
+                settings.to = r.to;
+                settings.continuation.cancel = job.cancelFlag();
+                settings.continuation.progress = progress;
+                out.orbits = continueOrbits(base, {}, settings);
+            } else {
+                SteadyStateContinuationOptions options;
+                options.continuation.cancel = job.cancelFlag();
+                options.search.cancel = job.cancelFlag();
+                options.continuation.progress = progress;
+                out.slowFlow = continueSteadyStates(base, r.parameter, r.from, r.to, options);
+            }
+            return out;
+        },
+        0, text);
 }
 
 void ContinuationDock::cancel() {
-    if (run_) run_->cancel = true;
+    run_->cancel();
 }
 
 bool ContinuationDock::isRunning() const {
-    return run_ && run_->thread != nullptr && !run_->done;
+    return run_->isRunning();
 }
 
 bool ContinuationDock::waitForRun(int msecs) {
-    if (!run_ || run_->thread == nullptr) return true;
-    if (!run_->thread->wait(QDeadlineTimer(msecs))) return false;
-    pollRun();
-    return true;
+    return run_->wait(msecs);
 }
 
-void ContinuationDock::pollRun() {
-    if (!run_ || run_->thread == nullptr) return;
-    if (!run_->done) {
-        status_->setText(tr("Continuing: %1 points, at %2 = %3")
-                             .arg(run_->points.load())
-                             .arg(parameter_->currentText())
-                             .arg(run_->at.load(), 0, 'g', 5));
-        return;
-    }
-    finishRun();
-}
-
-void ContinuationDock::finishRun() {
-    stopThread(run_->thread);
-    const Request request = run_->request;
-    const bool cancelled = run_->cancel || run_->result.cancelled;
-    result_ = std::move(run_->result);
-    orbitResult_ = std::move(run_->orbits);
-    runButton_->setEnabled(true);
-    cancelButton_->setEnabled(false);
-    showResult(request.method, request.from, request.to, cancelled);
-    if (!spectrumJob_ || spectrumJob_->done || spectrumJob_->thread == nullptr) poll_.stop();
+void ContinuationDock::finishRun(Branches&& branches, bool cancelled) {
+    cancelled = cancelled || branches.slowFlow.cancelled;
+    result_ = std::move(branches.slowFlow);
+    orbitResult_ = std::move(branches.orbits);
+    showResult(runRequest_.method, runRequest_.from, runRequest_.to, cancelled);
     emit finished();
 }
 
@@ -375,9 +319,12 @@ nlohmann::json ContinuationDock::toJson() const {
                                  {"method", method_->currentData().toString().toStdString()},
                                  {"oscillator", oscillator_->value()}};
     nlohmann::json j = {{"form", form}, {"base", scenarioToJson(base_)}};
-    j["result"] = diagram_.method == "slowflow" && !result_.branches.empty()
-                      ? steadyStateContinuationToJson(result_)
-                      : nlohmann::json();
+    if (diagram_.method == "slowflow" && !result_.branches.empty())
+        j["result"] = steadyStateContinuationToJson(result_);
+    else if (diagram_.method == "orbit" && !orbitResult_.points.empty())
+        j["result"] = orbitContinuationToJson(base_, orbitResult_);
+    else
+        j["result"] = nlohmann::json();
     return j;
 }
 
@@ -405,16 +352,29 @@ bool ContinuationDock::fromJson(const nlohmann::json& j, QString* error) {
     if (oscillator < 1 || static_cast<std::size_t>(oscillator) > base.value->size())
         return fail(tr("form: oscillator must be 1 … %1").arg(base.value->size()));
     std::optional<SteadyStateContinuationResult> result;
+    std::optional<OrbitContinuationResult> orbits;
+    const std::size_t n = base.value->size();
     if (j.contains("result") && !j["result"].is_null()) {
-        Parsed<SteadyStateContinuationResult> r = steadyStateContinuationFromJson(j["result"]);
-        if (!r.ok()) return fail(tr("result: %1").arg(problemLines(r.problems)));
-        for (const SteadyStateBranch& b : r.value->branches) {
-            for (const SteadyStateBranchPoint& p : b.points) {
-                if (p.a.size() != base.value->size())
-                    return fail(tr("result: its branches are not of the base scenario"));
+        const nlohmann::json& saved = j["result"];
+        if (saved.is_object() && saved.value("method", std::string()) == "orbit") {
+            Parsed<OrbitContinuationResult> r = orbitContinuationFromJson(saved);
+            if (!r.ok()) return fail(tr("result: %1").arg(problemLines(r.problems)));
+            for (const OrbitBranchPoint& p : r.value->points) {
+                if (p.state.size() != 2 * n)
+                    return fail(tr("result: its branch is not of the base scenario"));
             }
+            orbits = std::move(*r.value);
+        } else {
+            Parsed<SteadyStateContinuationResult> r = steadyStateContinuationFromJson(saved);
+            if (!r.ok()) return fail(tr("result: %1").arg(problemLines(r.problems)));
+            for (const SteadyStateBranch& b : r.value->branches) {
+                for (const SteadyStateBranchPoint& p : b.points) {
+                    if (p.a.size() != n)
+                        return fail(tr("result: its branches are not of the base scenario"));
+                }
+            }
+            result = std::move(*r.value);
         }
-        result = std::move(*r.value);
     }
     if (isRunning()) return fail(tr("a continuation is running"));
     setBaseScenario(*base.value);
@@ -422,10 +382,13 @@ bool ContinuationDock::fromJson(const nlohmann::json& j, QString* error) {
                form["to"].get<double>(), method);
     oscillator_->setValue(oscillator);
     problems_->clear();
-    orbitResult_ = {};
+    orbitResult_ = orbits ? std::move(*orbits) : OrbitContinuationResult{};
     result_ = result ? std::move(*result) : SteadyStateContinuationResult{};
     if (result) {
         showResult("slowflow", result_.from, result_.to, result_.cancelled);
+    } else if (orbits) {
+        showResult("orbit", orbitResult_.from, orbitResult_.to,
+                   orbitResult_.branch.status == ContinuationStatus::Cancelled);
     } else {
         diagram_ = {};
         status_->setText(tr("Not run"));
@@ -436,72 +399,102 @@ bool ContinuationDock::fromJson(const nlohmann::json& j, QString* error) {
     return true;
 }
 
+bool ContinuationDock::openResult(const nlohmann::json& document, QString* error) {
+    const auto fail = [error](const QString& message) {
+        if (error) *error = message;
+        return false;
+    };
+    if (!document.is_object()) return fail(tr("kind: not a continuation"));
+    // The file's scenario: its own, or the provenance's (chainlab-cli writes both).
+    nlohmann::json scenario = document.value("scenario", nlohmann::json());
+    if (scenario.is_null() && document.value("provenance", nlohmann::json()).is_object())
+        scenario = document["provenance"].value("scenario", nlohmann::json());
+    if (scenario.is_null())
+        return fail(tr("scenario: missing (the base scenario of the branches)"));
+    std::string parameter;
+    double from = 0.0, to = 0.0;
+    const bool orbit = document.value("method", std::string()) == "orbit";
+    if (orbit) {
+        const Parsed<OrbitContinuationResult> r = orbitContinuationFromJson(document);
+        if (!r.ok()) return fail(problemLines(r.problems));
+        parameter = r.value->parameter;
+        from = r.value->from;
+        to = r.value->to;
+    } else {
+        const Parsed<SteadyStateContinuationResult> r = steadyStateContinuationFromJson(document);
+        if (!r.ok()) return fail(problemLines(r.problems));
+        parameter = r.value->parameter.name;
+        from = r.value->from;
+        to = r.value->to;
+    }
+    const Parsed<Scenario> base = scenarioFromJson(scenario);
+    if (!base.ok()) return fail(tr("scenario: %1").arg(problemLines(base.problems)));
+    const int n = static_cast<int>(base.value->size());
+    const nlohmann::json state = {
+        {"form",
+         {{"parameter", parameter},
+          {"from", from},
+          {"to", to},
+          {"method", orbit ? "orbit" : "slowflow"},
+          {"oscillator", std::clamp(oscillator_->value(), 1, std::max(1, n))}}},
+        {"base", scenario},
+        {"result", document}};
+    return fromJson(state, error);
+}
+
 void ContinuationDock::openPoint(int index) {
     std::size_t branch = 0, k = 0;
     if (!plot_->pointOf(index, branch, k)) return;
     const std::optional<Scenario> scenario = scenarioAtPoint(base_, diagram_, branch, k);
     if (!scenario) return;
     emit openScenarioRequested(*scenario);
-    if (spectrumJob_) stopThread(spectrumJob_->thread);
+    spectrumRun_->wait(-1);  // the shooting has no cancel; the last click's spectrum wins
     const ResponsePoint& p = diagram_.branches[branch].points[k];
-    const QString where =
+    spectrumWhere_ =
         QStringLiteral("%1 = %2")
             .arg(QString::fromStdString(continuationParameterSymbol(diagram_.parameter)))
             .arg(p.parameter, 0, 'g', 5);
     if (!p.multipliers.empty()) {  // an orbit's point: its multipliers are known
-        spectrumJob_.reset();
         spectrum_->setSpectrum(MultiplierPlot::Kind::Multipliers, p.multipliers,
                                tr("Floquet multipliers of the orbit at %1: %2")
-                                   .arg(where, p.stable ? tr("stable") : tr("unstable")));
+                                   .arg(spectrumWhere_, p.stable ? tr("stable") : tr("unstable")));
         return;
     }
     // A slow-flow point: its eigenvalues at once, its orbit's multipliers when shot.
-    spectrumJob_ = std::make_unique<SpectrumJob>();
-    SpectrumJob* job = spectrumJob_.get();
-    job->scenario = *scenario;
-    job->guess = stateFromSlowFlow(*scenario, p.a, p.phi);
-    job->where = where;
-    const SteadyState state =
-        describeSteadyState(CartesianSlowFlow(scenario->buildChain(), scenario->excitation),
-                            cartesianFromPolar(p.a, p.phi));
-    job->eigenvalues = state.eigenvalues;
-    spectrum_->setSpectrum(MultiplierPlot::Kind::Eigenvalues, job->eigenvalues,
-                           tr("Slow-flow eigenvalues at %1; shooting the orbit…").arg(job->where));
-    job->thread = QThread::create([job] {
-        ShootingSettings settings;
-        job->orbit = shootPeriodicOrbit(job->scenario, job->guess, settings);
-        job->done = true;
-    });
-    job->thread->start(QThread::LowPriority);
-    poll_.start();
+    const Scenario shot = *scenario;
+    const std::vector<double> guess = stateFromSlowFlow(shot, p.a, p.phi);
+    const SteadyState state = describeSteadyState(
+        CartesianSlowFlow(shot.buildChain(), shot.excitation), cartesianFromPolar(p.a, p.phi));
+    spectrumEigenvalues_ = state.eigenvalues;
+    spectrum_->setSpectrum(
+        MultiplierPlot::Kind::Eigenvalues, spectrumEigenvalues_,
+        tr("Slow-flow eigenvalues at %1; shooting the orbit…").arg(spectrumWhere_));
+    spectrumRun_->start(
+        [shot, guess](SpectrumRun::Job&) {
+            ShootingSettings settings;
+            return shootPeriodicOrbit(shot, guess, settings);
+        },
+        0, QString(), BackgroundWork::Auxiliary);
 }
 
-void ContinuationDock::pollSpectrum() {
-    if (!spectrumJob_ || spectrumJob_->thread == nullptr || !spectrumJob_->done) return;
-    stopThread(spectrumJob_->thread);
-    const PeriodicOrbit& orbit = spectrumJob_->orbit;
+void ContinuationDock::showSpectrum(const PeriodicOrbit& orbit) {
     if (orbit.converged) {
         double largest = 0;
         for (const auto& mu : orbit.multipliers) largest = std::max(largest, std::abs(mu));
         spectrum_->setSpectrum(
             MultiplierPlot::Kind::Multipliers, orbit.multipliers,
             tr("Floquet multipliers of the orbit at %1: %2 (|μ|max = %3)")
-                .arg(spectrumJob_->where, orbit.stable ? tr("stable") : tr("unstable"))
+                .arg(spectrumWhere_, orbit.stable ? tr("stable") : tr("unstable"))
                 .arg(largest, 0, 'g', 4));
     } else {
-        spectrum_->setSpectrum(
-            MultiplierPlot::Kind::Eigenvalues, spectrumJob_->eigenvalues,
-            tr("Slow-flow eigenvalues at %1 (the orbit did not converge: %2)")
-                .arg(spectrumJob_->where, QString::fromStdString(orbit.message)));
+        spectrum_->setSpectrum(MultiplierPlot::Kind::Eigenvalues, spectrumEigenvalues_,
+                               tr("Slow-flow eigenvalues at %1 (the orbit did not converge: %2)")
+                                   .arg(spectrumWhere_, QString::fromStdString(orbit.message)));
     }
-    if (!isRunning()) poll_.stop();
 }
 
 bool ContinuationDock::waitForSpectrum(int msecs) {
-    if (!spectrumJob_ || spectrumJob_->thread == nullptr) return true;
-    if (!spectrumJob_->thread->wait(QDeadlineTimer(msecs))) return false;
-    pollSpectrum();
-    return true;
+    return spectrumRun_->wait(msecs);
 }
 
 void ContinuationDock::setSweeps(const BifurcationResult* sweeps) {
@@ -558,33 +551,7 @@ bool ContinuationDock::exportJson(const QString& path, QString* error) const {
 }
 
 bool ContinuationDock::exportPng(const QString& path, QString* error) const {
-    // Written beside the target and renamed over it: a failed export leaves no half file.
-    const QString temporary = path + QStringLiteral(".part.png");
-    if (!plot_->savePng(temporary, 1200, 800)) {
-        if (error) *error = tr("cannot write %1").arg(temporary);
-        QFile::remove(temporary);
-        return false;
-    }
-    QFile::remove(path);
-    if (!QFile::rename(temporary, path)) {
-        if (error) *error = tr("cannot write %1").arg(path);
-        QFile::remove(temporary);
-        return false;
-    }
-    return true;
-}
-
-void ContinuationDock::chooseAndExport(const QString& kind) {
-    const QString filter = kind + QStringLiteral(" (*.") + kind.toLower() + QStringLiteral(")");
-    const QString path = QFileDialog::getSaveFileName(
-        this, tr("Export the frequency response"),
-        QDir::home().filePath(QStringLiteral("frequency-response.") + kind.toLower()), filter);
-    if (path.isEmpty()) return;
-    QString error;
-    const bool ok = kind == QLatin1String("CSV")    ? exportCsv(path, &error)
-                    : kind == QLatin1String("JSON") ? exportJson(path, &error)
-                                                    : exportPng(path, &error);
-    if (!ok) problems_->setText(error);
+    return exportPlotFigure(*plot_, path, error);
 }
 
 }  // namespace chainlab::ui

@@ -7,16 +7,16 @@
 // with progress and Cancel. Clicking a branch point opens that state in the main window and
 // runs it, and shows the Floquet multipliers of its orbit on the unit circle (for a slow-flow
 // point, the orbit shot from its state off the GUI thread; the slow flow's eigenvalues when
-// shooting does not converge). The form, the base scenario and the slow-flow branches are saved
-// with the session (toJson / fromJson).
+// shooting does not converge). The form, the base scenario and the branches are saved with the
+// session (toJson / fromJson).
 #pragma once
 
 #include <QDockWidget>
-#include <QTimer>
 #include <memory>
 #include <nlohmann/json.hpp>
 #include <optional>
 
+#include "DockRun.hpp"
 #include "FrequencyResponsePlot.hpp"
 #include "MultiplierPlot.hpp"
 #include "ResponseDiagram.hpp"
@@ -69,11 +69,14 @@ class ContinuationDock : public QDockWidget {
     void setLiveSummary(const Scenario& running, const SteadyStateSummary* summary);
 
     // {"form": {"parameter", "from", "to", "method", "oscillator"}, "base": scenario, "result":
-    // steadyStateContinuationToJson or null (periodic-orbit branches are not kept: the core has
-    // no reader for them)}. fromJson checks every part before it replaces anything, and
-    // redraws the saved branches without computing.
+    // steadyStateContinuationToJson or orbitContinuationToJson, or null}. fromJson checks every
+    // part before it replaces anything, and redraws the saved branches without computing.
     nlohmann::json toJson() const;
     bool fromJson(const nlohmann::json& json, QString* error = nullptr);
+    // A result file of chainlab-cli continue (--method slowflow or orbit) drawn as it is, the
+    // form and the base scenario set from it; false with the problems (naming the key) and the
+    // dock unchanged when it is not one or a continuation is running.
+    bool openResult(const nlohmann::json& document, QString* error = nullptr);
 
     bool exportCsv(const QString& path, QString* error = nullptr) const;
     bool exportJson(const QString& path, QString* error = nullptr) const;
@@ -89,15 +92,26 @@ class ContinuationDock : public QDockWidget {
     void openPoint(int index);
 
   private:
-    struct Run;
-    struct SpectrumJob;
-    std::unique_ptr<Run> run_;
-    std::unique_ptr<SpectrumJob> spectrumJob_;
+    // What a run computed (one of the two, by its method) and how far it is.
+    struct Branches {
+        SteadyStateContinuationResult slowFlow;
+        OrbitContinuationResult orbits;
+    };
+    struct Progress {
+        std::size_t points = 0;
+        double at = 0.0;  // the parameter of the last point
+    };
+    using Run = DockRun<Branches, NoUpdate, Progress>;
+    // The periodic orbit at a clicked slow-flow point, shot from its state.
+    using SpectrumRun = DockRun<PeriodicOrbit>;
     Scenario base_;
+    Request runRequest_;  // of the latest run
     SteadyStateContinuationResult result_;
     OrbitContinuationResult orbitResult_;
     ResponseDiagram diagram_;
-    QTimer poll_;
+    // The clicked point's slow-flow eigenvalues (shown if shooting fails) and where it is.
+    std::vector<std::complex<double>> spectrumEigenvalues_;
+    QString spectrumWhere_;
     QComboBox* parameter_ = nullptr;
     QDoubleSpinBox *from_ = nullptr, *to_ = nullptr;
     QComboBox* method_ = nullptr;
@@ -108,15 +122,15 @@ class ContinuationDock : public QDockWidget {
     MultiplierPlot* spectrum_ = nullptr;
     std::optional<Scenario> running_;
     std::optional<SteadyStateSummary> liveSummary_;
+    std::unique_ptr<Run> run_;  // last: destroyed (cancelled and joined) first
+    std::unique_ptr<SpectrumRun> spectrumRun_;
 
     void buildForm(QWidget* panel);
     std::string formParameter() const;
-    void pollRun();
-    void finishRun();
+    void finishRun(Branches&& branches, bool cancelled);
     void showResult(const std::string& method, double from, double to, bool cancelled);
-    void pollSpectrum();
+    void showSpectrum(const PeriodicOrbit& orbit);
     void updateCurrentPoint();
-    void chooseAndExport(const QString& kind);
 };
 
 }  // namespace chainlab::ui

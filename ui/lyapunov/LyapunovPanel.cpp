@@ -1,13 +1,10 @@
 #include "LyapunovPanel.hpp"
 
-#include <QBuffer>
 #include <QCheckBox>
-#include <QFileDialog>
 #include <QFormLayout>
 #include <QHBoxLayout>
 #include <QHeaderView>
 #include <QLabel>
-#include <QMenu>
 #include <QProgressBar>
 #include <QPushButton>
 #include <QShortcut>
@@ -16,6 +13,8 @@
 #include <QTableWidget>
 #include <QVBoxLayout>
 #include <nlohmann/json.hpp>
+
+#include "DockForm.hpp"
 
 namespace chainlab::ui {
 
@@ -116,6 +115,7 @@ QWidget* LyapunovPanel::buildForm() {
     form->addRow(tr("Periods accumulated"), periods_);
     connect(fullSpectrum_, &QCheckBox::toggled, exponents_, &QWidget::setDisabled);
 
+    problems_ = problemsLabel();
     runButton_ = new QPushButton(tr("Run"));
     runButton_->setToolTip(tr("Compute for the current scenario (Ctrl+Return)"));
     cancelButton_ = new QPushButton(tr("Cancel"));
@@ -125,12 +125,13 @@ QWidget* LyapunovPanel::buildForm() {
     exportButton_->setToolTip(
         tr("The result as JSON (as chainlab-cli lyapunov --json), the "
            "running estimates as CSV, the plot as PNG"));
-    auto* exportMenu = new QMenu(exportButton_);
-    for (const QString& kind :
-         {QStringLiteral("CSV"), QStringLiteral("JSON"), QStringLiteral("PNG")}) {
-        exportMenu->addAction(kind, this, [this, kind] { chooseAndExport(kind); });
-    }
-    exportButton_->setMenu(exportMenu);
+    addExportMenu(exportButton_, problems_, tr("Lyapunov exponents"), QStringLiteral("lyapunov"),
+                  {QStringLiteral("CSV"), QStringLiteral("JSON"), QStringLiteral("PNG")},
+                  [this](const QString& kind, const QString& path, QString* error) {
+                      if (kind == QLatin1String("CSV")) return exportCsv(path, error);
+                      if (kind == QLatin1String("JSON")) return exportJson(path, error);
+                      return exportPng(path, error);
+                  });
     exportButton_->setEnabled(false);
     auto* buttons = new QHBoxLayout;
     buttons->addWidget(runButton_);
@@ -142,9 +143,6 @@ QWidget* LyapunovPanel::buildForm() {
     progress_->setToolTip(tr("Forcing periods integrated, transient included"));
     status_ = new QLabel(tr("Not run"));
     status_->setWordWrap(true);
-    problems_ = new QLabel;
-    problems_->setWordWrap(true);
-    problems_->setStyleSheet(QStringLiteral("color: #b00020"));
     auto* layout = new QVBoxLayout(panel);
     layout->addLayout(form);
     layout->addLayout(buttons);
@@ -307,36 +305,7 @@ bool LyapunovPanel::exportJson(const QString& path, QString* error) const {
 }
 
 bool LyapunovPanel::exportPng(const QString& path, QString* error) const {
-    // Rendered to memory first, then written atomically like the other files.
-    QByteArray bytes;
-    QBuffer buffer(&bytes);
-    buffer.open(QIODevice::WriteOnly);
-    if (!plot_->toPixmap(1200, 800).save(&buffer, "PNG")) {
-        if (error) *error = tr("the plot could not be rendered");
-        return false;
-    }
-    std::string message;
-    if (writeFileAtomically(path.toStdString(), bytes.toStdString(), &message)) return true;
-    if (error) *error = QString::fromStdString(message);
-    return false;
-}
-
-void LyapunovPanel::chooseAndExport(const QString& kind) {
-    const QString suffix = kind.toLower();
-    const QString path = QFileDialog::getSaveFileName(
-        this, tr("Export Lyapunov exponents as %1").arg(kind), QStringLiteral("lyapunov.") + suffix,
-        QStringLiteral("%1 (*.%2)").arg(kind, suffix));
-    if (path.isEmpty()) return;
-    QString error;
-    bool ok = false;
-    if (kind == QLatin1String("CSV"))
-        ok = exportCsv(path, &error);
-    else if (kind == QLatin1String("JSON"))
-        ok = exportJson(path, &error);
-    else
-        ok = exportPng(path, &error);
-    problems_->setText(ok ? QString()
-                          : tr("Export failed: %1").arg(error.isEmpty() ? path : error));
+    return exportPlotFigure(*plot_, path, error);
 }
 
 }  // namespace chainlab::ui

@@ -89,7 +89,6 @@ class LyapunovPanel : public QDockWidget {
     void showProblems(const std::vector<Problem>& problems);
     void showProgress(int done, int total);
     void showResult();
-    void chooseAndExport(const QString& kind);
 };
 
 }  // namespace chainlab::ui

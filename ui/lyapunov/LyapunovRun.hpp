@@ -1,11 +1,12 @@
-// One Lyapunov computation in the background: core lyapunovExponents on a QThread with a cancel
-// flag; the periods done are read by a GUI-thread timer and the result is handed over when the
-// thread ends (finished() is emitted on the GUI thread, never per period).
+// One Lyapunov computation in the background: core lyapunovExponents as a DockRun (a QThread with
+// a cancel flag); the periods done are read by its GUI-thread timer and the result is handed
+// over when the thread ends (finished() is emitted on the GUI thread, never per period).
 #pragma once
 
 #include <QObject>
-#include <QTimer>
 #include <memory>
+
+#include "DockRun.hpp"
 
 #include "chainlab/lyapunov.hpp"
 
@@ -33,13 +34,15 @@ class LyapunovRun : public QObject {
     void finished();                     // result() holds the outcome (done, cancelled, failed)
 
   private:
-    struct Worker;  // the thread and what it shares with the GUI thread
-    std::unique_ptr<Worker> worker_;
+    struct Periods {
+        int done = 0, total = 0;  // forcing periods, transient included
+    };
+    using Worker = DockRun<LyapunovResult, NoUpdate, Periods>;
     Scenario scenario_;
     LyapunovSettings settings_;
     LyapunovResult result_;
-    QTimer poll_;
-    void pollWorker();
+    Periods periods_;
+    std::unique_ptr<Worker> worker_;  // last: destroyed (cancelled and joined) first
 };
 
 }  // namespace chainlab::ui

@@ -8,6 +8,7 @@ add_library(chainlab_sweepui STATIC
   MapPlot.cpp MapPlot.hpp
   SweepDock.cpp SweepDock.hpp
   DockForm.cpp DockForm.hpp
+  DockRun.cpp DockRun.hpp
 )
 target_include_directories(chainlab_sweepui PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>)
 target_link_libraries(chainlab_sweepui PUBLIC chainlab::core Qt6::Widgets Qt6::PrintSupport

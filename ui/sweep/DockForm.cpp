@@ -1,8 +1,15 @@
 #include "DockForm.hpp"
 
 #include <QDoubleSpinBox>
+#include <QFile>
+#include <QFileDialog>
+#include <QLabel>
+#include <QMenu>
+#include <QPushButton>
 #include <QStringList>
 #include <cmath>
+
+#include "FigureFile.hpp"
 
 namespace chainlab::ui {
 
@@ -25,6 +32,43 @@ QString problemLines(const std::vector<Problem>& problems) {
     QStringList lines;
     for (const Problem& p : problems) lines << QString::fromStdString(toString(p));
     return lines.join('\n');
+}
+
+QLabel* problemsLabel() {
+    auto* label = new QLabel;
+    label->setWordWrap(true);
+    label->setStyleSheet(QStringLiteral("color: #b00020"));
+    return label;
+}
+
+QMenu* addExportMenu(QPushButton* button, QLabel* problems, const QString& what,
+                     const QString& stem, const QStringList& kinds, ExportWriter write) {
+    auto* menu = new QMenu(button);
+    for (const QString& kind : kinds) {
+        menu->addAction(kind, button, [button, problems, what, stem, kind, write] {
+            const QString suffix = kind.toLower();
+            const QString path = QFileDialog::getSaveFileName(
+                button, QObject::tr("Export %1 as %2").arg(what, kind), stem + '.' + suffix,
+                QStringLiteral("%1 (*.%2)").arg(kind, suffix));
+            if (path.isEmpty()) return;
+            QString error;
+            const bool ok = write(kind, path, &error);
+            if (problems != nullptr)
+                problems->setText(
+                    ok ? QString()
+                       : QObject::tr("Export failed: %1").arg(error.isEmpty() ? path : error));
+        });
+    }
+    button->setMenu(menu);
+    return menu;
+}
+
+bool exportPlotFigure(QCustomPlot& plot, const QString& path, QString* error) {
+    std::string message;
+    if (savePlotFigure(plot, 1200, 800, QFile::encodeName(path).toStdString(), &message))
+        return true;
+    if (error) *error = QString::fromStdString(message);
+    return false;
 }
 
 }  // namespace chainlab::ui

@@ -1,13 +1,21 @@
-// Small pieces shared by the analysis docks' forms (Sweep / Map, Bifurcation): the number field
-// of a range and the run time as the progress line shows it.
+// Small pieces shared by the analysis docks' forms (Sweep / Map, Bifurcation, Basins, …): the
+// number field of a range, the run time as the progress line shows it, the problems under the
+// form and the Export menu.
 #pragma once
 
 #include <QString>
+#include <QStringList>
+#include <functional>
 #include <vector>
 
 #include "chainlab/model.hpp"
 
 class QDoubleSpinBox;
+class QLabel;
+class QMenu;
+class QPushButton;
+class QWidget;
+class QCustomPlot;
 
 namespace chainlab::ui {
 
@@ -17,5 +25,18 @@ QDoubleSpinBox* numberBox(double value);
 QString durationText(double seconds);
 // Problems as the lines shown under a form, "field: message" each.
 QString problemLines(const std::vector<Problem>& problems);
+
+// The red, word-wrapped label under a form for its problems.
+QLabel* problemsLabel();
+
+// Writes the export of `kind` ("CSV", "JSON", "PNG", …) to path; false with the reason.
+using ExportWriter = std::function<bool(const QString& kind, const QString& path, QString* error)>;
+// The Export button's menu: one entry per kind, which asks where to write `stem.<kind>` ("Export
+// <what> as <kind>") and calls write; a failure is shown in `problems`. The menu is returned for
+// the dock's own entries.
+QMenu* addExportMenu(QPushButton* button, QLabel* problems, const QString& what,
+                     const QString& stem, const QStringList& kinds, ExportWriter write);
+// A plot's figure at the docks' export size (1200 × 800), PNG, PDF or SVG by the extension.
+bool exportPlotFigure(QCustomPlot& plot, const QString& path, QString* error);
 
 }  // namespace chainlab::ui

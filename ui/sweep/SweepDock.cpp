@@ -1,6 +1,5 @@
 #include "SweepDock.hpp"
 
-#include "BackgroundPriority.hpp"
 #include "DockForm.hpp"
 
 #include <QClipboard>
@@ -19,29 +18,11 @@
 #include <QSpinBox>
 #include <QSplitter>
 #include <QStackedWidget>
-#include <QThread>
 #include <QVBoxLayout>
-#include <atomic>
-#include <mutex>
 
-#include "FigureFile.hpp"
 #include "chainlab/command_lines.hpp"
 
 namespace chainlab::ui {
-
-// The worker: runSweep on a QThread; finished cells wait in `ready` until the GUI's poll timer
-// takes them (the GUI redraws on a timer, never per cell).
-struct SweepDock::Run {
-    SweepDefinition definition;
-    std::atomic<bool> cancel{false};
-    std::atomic<bool> done{false};
-    std::mutex mutex;
-    std::vector<std::pair<std::size_t, SweepCell>> ready;
-    SweepProgress progress;
-    SweepResult final;
-    QThread* thread = nullptr;
-    int threads = 0;
-};
 
 namespace {
 
@@ -68,18 +49,21 @@ SweepDock::SweepDock(QWidget* parent) : QDockWidget(tr("Sweep / Map"), parent) {
     setWidget(splitter);
     connect(sweepPlot_, &SweepPlot::cellClicked, this, &SweepDock::openCell);
     connect(mapPlot_, &MapPlot::cellClicked, this, &SweepDock::openCell);
-    poll_.setInterval(100);
-    connect(&poll_, &QTimer::timeout, this, &SweepDock::pollRun);
+    Run::Handlers handlers;
+    handlers.progress = [this](std::vector<std::pair<std::size_t, SweepCell>>& cells,
+                               const RunProgress&) {
+        for (auto& [index, cell] : cells) {
+            if (index < result_.cells.size()) result_.cells[index] = std::move(cell);
+        }
+        replot();
+    };
+    handlers.finished = [this](SweepResult&& result, bool) { finishRun(std::move(result)); };
+    run_ = std::make_unique<Run>(RunControls{runButton_, cancelButton_, progress_, status_},
+                                 std::move(handlers));
     updateMode();
 }
 
-SweepDock::~SweepDock() {
-    if (run_ && run_->thread != nullptr) {
-        run_->cancel = true;
-        run_->thread->wait();
-        delete run_->thread;
-    }
-}
+SweepDock::~SweepDock() = default;
 
 void SweepDock::buildForm(QWidget* panel) {
     auto* form = new QFormLayout;
@@ -132,16 +116,20 @@ void SweepDock::buildForm(QWidget* panel) {
         quantity_->addItem(QString::fromStdString(sweepQuantityLabel(q)), static_cast<int>(q));
     }
     form->addRow(tr("Plot"), quantity_);
+    problems_ = problemsLabel();
     runButton_ = new QPushButton(tr("Run"));
     cancelButton_ = new QPushButton(tr("Cancel"));
     cancelButton_->setEnabled(false);
     auto* exportButton = new QPushButton(tr("Export…"));
-    auto* exportMenu = new QMenu(exportButton);
-    for (const QString& kind :
-         {QStringLiteral("CSV"), QStringLiteral("JSON"), QStringLiteral("PNG"),
-          QStringLiteral("PDF"), QStringLiteral("SVG")}) {
-        exportMenu->addAction(kind, this, [this, kind] { chooseAndExport(kind); });
-    }
+    QMenu* exportMenu = addExportMenu(
+        exportButton, problems_, tr("sweep"), QStringLiteral("sweep"),
+        {QStringLiteral("CSV"), QStringLiteral("JSON"), QStringLiteral("PNG"),
+         QStringLiteral("PDF"), QStringLiteral("SVG")},
+        [this](const QString& kind, const QString& path, QString* error) {
+            if (kind == QLatin1String("CSV")) return exportCsv(path, error);
+            if (kind == QLatin1String("JSON")) return exportJson(path, error);
+            return exportFigure(path, error);  // PNG, PDF or SVG by the file's extension
+        });
     exportMenu->addSeparator();
     QAction* copyLine =
         exportMenu->addAction(tr("Copy as command line"), this, [this] { copyDefinition(false); });
@@ -161,7 +149,6 @@ void SweepDock::buildForm(QWidget* panel) {
         }
         setResult(*loaded.value);
     });
-    exportButton->setMenu(exportMenu);
     auto* buttons = new QHBoxLayout;
     buttons->addWidget(runButton_);
     buttons->addWidget(cancelButton_);
@@ -170,9 +157,6 @@ void SweepDock::buildForm(QWidget* panel) {
     progress_->setRange(0, 1);
     progress_->setValue(0);
     status_ = new QLabel(tr("Not run"));
-    problems_ = new QLabel;
-    problems_->setWordWrap(true);
-    problems_->setStyleSheet(QStringLiteral("color: #b00020"));
     auto* layout = new QVBoxLayout(panel);
     layout->addLayout(form);
     layout->addLayout(buttons);
@@ -252,13 +236,6 @@ bool SweepDock::start() {
         problems_->setText(lines.join('\n'));
         return false;
     }
-    if (run_ && run_->thread != nullptr) {
-        run_->thread->wait();
-        delete run_->thread;
-    }
-    run_ = std::make_unique<Run>();
-    run_->definition = *d.value;
-    run_->threads = threads_->value();
     // Every cell pending, so that the plots show the grid filling up.
     result_ = SweepResult{};
     result_.definition = *d.value;
@@ -268,89 +245,48 @@ bool SweepDock::start() {
         cell.oscillators.resize(d.value->oscillators.size());
         result_.cells.push_back(cell);
     }
-    Run* run = run_.get();
-    run->thread = QThread::create([run] {
-        lowerThreadPriority(BackgroundWork::Simulation);
-        SweepOptions options;
-        options.threads = run->threads;
-        options.cancel = &run->cancel;
-        options.onCell = [run](std::size_t index, const SweepCell& cell, const SweepProgress& p) {
-            std::lock_guard<std::mutex> lock(run->mutex);
-            run->ready.emplace_back(index, cell);
-            run->progress = p;
-        };
-        SweepResult r = runSweep(run->definition, options);
-        std::lock_guard<std::mutex> lock(run->mutex);
-        run->final = std::move(r);
-        run->done = true;
-    });
-    progress_->setRange(0, static_cast<int>(d.value->cellCount()));
-    progress_->setValue(0);
-    status_->setText(tr("Starting %1 cells…").arg(d.value->cellCount()));
-    runButton_->setEnabled(false);
-    cancelButton_->setEnabled(true);
     updateMode();
     replot();
-    run->thread->start();
-    poll_.start();
-    return true;
+    const SweepDefinition definition = *d.value;
+    const int threads = threads_->value();
+    return run_->start(
+        [definition, threads](Run::Job& job) {
+            SweepOptions options;
+            options.threads = threads;
+            options.cancel = job.cancelFlag();
+            options.onCell = [&job](std::size_t index, const SweepCell& cell,
+                                    const SweepProgress& p) {
+                job.post({index, cell}, p);
+            };
+            return runSweep(definition, options);
+        },
+        d.value->cellCount(), tr("Starting %1 cells…").arg(d.value->cellCount()));
 }
 
 void SweepDock::cancel() {
-    if (run_) run_->cancel = true;
+    run_->cancel();
 }
 
 bool SweepDock::isRunning() const {
-    return run_ && run_->thread != nullptr && !run_->done;
+    return run_->isRunning();
 }
 
-void SweepDock::pollRun() {
-    if (!run_) return;
-    std::vector<std::pair<std::size_t, SweepCell>> ready;
-    SweepProgress p;
-    bool done = false;
-    {
-        std::lock_guard<std::mutex> lock(run_->mutex);
-        ready.swap(run_->ready);
-        p = run_->progress;
-        done = run_->done;
-    }
-    for (auto& [index, cell] : ready) {
-        if (index < result_.cells.size()) result_.cells[index] = std::move(cell);
-    }
-    if (done) {
-        run_->thread->wait();
-        result_ = std::move(run_->final);
-        poll_.stop();
-        runButton_->setEnabled(true);
-        cancelButton_->setEnabled(false);
-        status_->setText(tr("%1 ok, %2 failed, %3 cancelled in %4 (%5 threads)")
-                             .arg(result_.count(CellStatus::Ok))
-                             .arg(result_.count(CellStatus::Failed))
-                             .arg(result_.count(CellStatus::Cancelled))
-                             .arg(durationText(result_.wallSeconds))
-                             .arg(result_.threads));
-        for (const SweepCell& c : result_.cells) {
-            if (c.status == CellStatus::Failed) {
-                problems_->setText(
-                    tr("First failed cell: %1").arg(QString::fromStdString(c.message)));
-                break;
-            }
+void SweepDock::finishRun(SweepResult&& result) {
+    result_ = std::move(result);
+    status_->setText(tr("%1 ok, %2 failed, %3 cancelled in %4 (%5 threads)")
+                         .arg(result_.count(CellStatus::Ok))
+                         .arg(result_.count(CellStatus::Failed))
+                         .arg(result_.count(CellStatus::Cancelled))
+                         .arg(durationText(result_.wallSeconds))
+                         .arg(result_.threads));
+    for (const SweepCell& c : result_.cells) {
+        if (c.status == CellStatus::Failed) {
+            problems_->setText(tr("First failed cell: %1").arg(QString::fromStdString(c.message)));
+            break;
         }
-        progress_->setValue(static_cast<int>(result_.cells.size()));
-        replot();
-        emit finished();
-        return;
     }
-    if (ready.empty()) return;
-    progress_->setValue(static_cast<int>(p.done));
-    status_->setText(tr("%1 / %2 cells, %3 failed — elapsed %4, remaining ~%5")
-                         .arg(p.done)
-                         .arg(p.total)
-                         .arg(p.failed)
-                         .arg(durationText(p.elapsedSeconds))
-                         .arg(durationText(p.remainingSeconds)));
     replot();
+    emit finished();
 }
 
 void SweepDock::setResult(const SweepResult& result) {
@@ -365,6 +301,16 @@ void SweepDock::setResult(const SweepResult& result) {
                          .arg(result_.count(CellStatus::Failed))
                          .arg(result_.cells.size()));
     replot();
+}
+
+bool SweepDock::openResult(const nlohmann::json& document, QString* error) {
+    const Parsed<SweepResult> r = sweepResultFromJson(document);
+    if (!r.ok() || isRunning()) {
+        if (error) *error = r.ok() ? tr("a sweep is running") : problemLines(r.problems);
+        return false;
+    }
+    setResult(*r.value);
+    return true;
 }
 
 void SweepDock::replot() {
@@ -447,10 +393,7 @@ QCustomPlot* SweepDock::currentPlot() const {
 }
 
 bool SweepDock::exportFigure(const QString& path, QString* error) const {
-    std::string message;
-    if (savePlotFigure(*currentPlot(), 1200, 800, path.toStdString(), &message)) return true;
-    if (error) *error = QString::fromStdString(message);
-    return false;
+    return exportPlotFigure(*currentPlot(), path, error);
 }
 
 void SweepDock::copyDefinition(bool python) {
@@ -465,24 +408,6 @@ void SweepDock::copyDefinition(bool python) {
     QGuiApplication::clipboard()->setText(QString::fromStdString(text));
     problems_->clear();
     status_->setText(python ? tr("Python script copied") : tr("Command line copied"));
-}
-
-void SweepDock::chooseAndExport(const QString& kind) {
-    const QString suffix = kind.toLower();
-    const QString path = QFileDialog::getSaveFileName(
-        this, tr("Export sweep as %1").arg(kind), QStringLiteral("sweep.") + suffix,
-        QStringLiteral("%1 (*.%2)").arg(kind, suffix));
-    if (path.isEmpty()) return;
-    QString error;
-    bool ok = false;
-    if (kind == QLatin1String("CSV"))
-        ok = exportCsv(path, &error);
-    else if (kind == QLatin1String("JSON"))
-        ok = exportJson(path, &error);
-    else
-        ok = exportFigure(path, &error);  // PNG, PDF or SVG by the file's extension
-    problems_->setText(ok ? QString()
-                          : tr("Export failed: %1").arg(error.isEmpty() ? path : error));
 }
 
 }  // namespace chainlab::ui

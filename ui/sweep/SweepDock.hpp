@@ -7,10 +7,11 @@
 #pragma once
 
 #include <QDockWidget>
-#include <QTimer>
 #include <memory>
 #include <nlohmann/json.hpp>
+#include <utility>
 
+#include "DockRun.hpp"
 #include "MapPlot.hpp"
 #include "SweepPlot.hpp"
 
@@ -47,6 +48,11 @@ class SweepDock : public QDockWidget {
     // Shows a finished result (e.g. loaded from a session) without recomputing.
     void setResult(const SweepResult& result);
 
+    // A result file of chainlab-cli sweep / map (sweepResultToJson's document) drawn as it is,
+    // the form set from its definition; false with the problems (naming the key) and the dock
+    // unchanged when it is not one or a sweep is running.
+    bool openResult(const nlohmann::json& document, QString* error = nullptr);
+
     // Session state: the form and the results (the core sweep JSON), and back.
     nlohmann::json toJson() const;
     bool fromJson(const nlohmann::json& json, QString* error = nullptr);
@@ -67,11 +73,10 @@ class SweepDock : public QDockWidget {
     void finished();  // a run ended (done or cancelled)
 
   private:
-    struct Run;  // the worker thread and the cells it hands over
-    std::unique_ptr<Run> run_;
+    // runSweep on a worker thread, handing over each finished cell with its index.
+    using Run = DockRun<SweepResult, std::pair<std::size_t, SweepCell>>;
     Scenario base_;
     SweepResult result_;
-    QTimer poll_;
 
     QComboBox* mode_ = nullptr;
     QComboBox* parameter_[2] = {nullptr, nullptr};
@@ -91,13 +96,13 @@ class SweepDock : public QDockWidget {
     QStackedWidget* plots_ = nullptr;
     SweepPlot* sweepPlot_ = nullptr;
     MapPlot* mapPlot_ = nullptr;
+    std::unique_ptr<Run> run_;  // last: destroyed (cancelled and joined) first
 
     void buildForm(QWidget* panel);
     void updateMode();
-    void pollRun();
+    void finishRun(SweepResult&& result);
     void replot();
     void openCell(int index);
-    void chooseAndExport(const QString& kind);
     QCustomPlot* currentPlot() const;
 };
 
