@@ -1,11 +1,16 @@
 // The Sweep / Map GUI (Qt Test, offscreen): plots built from results, the Eq. 35 overlay, the
 // dock running a real (short) sweep, opening a cell, session round trip, offscreen PNGs.
 #include <QImage>
+#include <QLabel>
+#include <QProgressBar>
+#include <QPushButton>
 #include <QSignalSpy>
 #include <QTemporaryDir>
+#include <QThread>
 #include <QtTest>
 #include <cmath>
 
+#include "DockRun.hpp"
 #include "MapPlot.hpp"
 #include "SweepDock.hpp"
 #include "SweepPlot.hpp"
@@ -281,6 +286,83 @@ class SweepUiTest : public QObject {
         QVERIFY2(writeSweepPng(sweep, FigureOptions{}, line, &error), error.c_str());
         QVERIFY(QFile::exists(QString::fromStdString(line)));
         QVERIFY(!writeMapPng(sweep, FigureOptions{}, line, &error));  // a sweep is no map
+    }
+
+    // The docks' shared run: Run off and Cancel on while it runs, the posted updates and the
+    // result handed over on the GUI thread, Cancel reaching the worker, the label as
+    // progressText writes it; destroying it mid-run cancels and joins the worker.
+    void theDocksRunHandsOverUpdatesAndTheResult() {
+        QPushButton run, cancel;
+        QProgressBar bar;
+        QLabel label;
+        std::vector<int> posted;
+        int result = 0;
+        bool cancelled = true;
+        DockRun<int, int>::Handlers handlers;
+        handlers.progress = [&](std::vector<int>& updates, const RunProgress&) {
+            posted.insert(posted.end(), updates.begin(), updates.end());
+        };
+        handlers.finished = [&](int&& r, bool c) {
+            result = r;
+            cancelled = c;
+        };
+        {
+            DockRun<int, int> job(RunControls{&run, &cancel, &bar, &label, QStringLiteral("runs")},
+                                  handlers);
+            QVERIFY(!cancel.isEnabled());
+            QVERIFY(job.start(
+                [](DockRun<int, int>::Job& j) {
+                    int sum = 0;
+                    for (int k = 1; k <= 4; ++k) {
+                        RunProgress p;
+                        p.done = static_cast<std::size_t>(k);
+                        p.total = 4;
+                        j.post(k, p);
+                        sum += k;
+                    }
+                    return sum;
+                },
+                4, QStringLiteral("Starting")));
+            QVERIFY(!run.isEnabled() && cancel.isEnabled());
+            QCOMPARE(label.text(), QStringLiteral("Starting"));
+            QVERIFY(job.wait(10000));
+            QCOMPARE(result, 10);
+            QVERIFY(!cancelled);
+            QCOMPARE(posted, (std::vector<int>{1, 2, 3, 4}));
+            QVERIFY(run.isEnabled() && !cancel.isEnabled());
+            QCOMPARE(bar.value(), 4);
+            QVERIFY2(label.text().startsWith(QStringLiteral("4 / 4 runs — elapsed")),
+                     qPrintable(label.text()));
+
+            // Cancel reaches the worker, which returns what it has.
+            QVERIFY(job.start(
+                [](DockRun<int, int>::Job& j) {
+                    while (!j.cancelled()) QThread::msleep(1);
+                    return -1;
+                },
+                1, QString()));
+            QVERIFY(job.isRunning());
+            job.cancel();
+            QVERIFY(job.wait(10000));
+            QCOMPARE(result, -1);
+            QVERIFY(cancelled);
+
+            QVERIFY(job.start(
+                [](DockRun<int, int>::Job& j) {
+                    while (!j.cancelled()) QThread::msleep(1);
+                    return 0;
+                },
+                1, QString()));
+        }  // destroyed running: cancelled and joined, nothing handed over
+        QCOMPARE(result, -1);
+        RunProgress p;
+        p.done = 3;
+        p.total = 8;
+        p.failed = 1;
+        p.elapsedSeconds = 65;
+        p.remainingSeconds = 7;
+        QCOMPARE(progressText(p, QStringLiteral("cells")),
+                 QStringLiteral("3 / 8 cells, 1 failed — elapsed 1:05, remaining ~0:07"));
     }
 };
 
