@@ -16,11 +16,11 @@
 #include "MainWindow.hpp"
 #include "MultistabilityDock.hpp"
 #include "ParameterPanel.hpp"
-#include "chainlab/basins.hpp"
-#include "chainlab/bifurcation.hpp"
-#include "chainlab/multistability.hpp"
-#include "chainlab/orbit_continuation.hpp"
-#include "chainlab/steady_state_continuation.hpp"
+#include "chainlab/batch/basins.hpp"
+#include "chainlab/batch/bifurcation.hpp"
+#include "chainlab/batch/multistability.hpp"
+#include "chainlab/nonlinear/orbit_continuation.hpp"
+#include "chainlab/nonlinear/steady_state_continuation.hpp"
 #include "ui_test_support.hpp"
 
 using namespace chainlab;

@@ -14,7 +14,7 @@
 
 #include "CategoricalMapPlot.hpp"
 #include "DockRun.hpp"
-#include "chainlab/basins.hpp"
+#include "chainlab/batch/basins.hpp"
 
 class QDoubleSpinBox;
 class QLabel;

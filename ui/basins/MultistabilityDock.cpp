@@ -16,7 +16,8 @@
 #include <QVBoxLayout>
 #include <nlohmann/json.hpp>
 
-#include "chainlab/io.hpp"
+#include "chainlab/files/atomic_file.hpp"
+#include "chainlab/model/parsed.hpp"
 
 namespace chainlab::ui {
 

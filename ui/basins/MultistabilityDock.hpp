@@ -12,7 +12,7 @@
 
 #include "CategoricalMapPlot.hpp"
 #include "DockRun.hpp"
-#include "chainlab/multistability.hpp"
+#include "chainlab/batch/multistability.hpp"
 
 class QDoubleSpinBox;
 class QLabel;

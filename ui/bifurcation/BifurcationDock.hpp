@@ -14,7 +14,7 @@
 
 #include "BifurcationPlot.hpp"
 #include "DockRun.hpp"
-#include "chainlab/bifurcation.hpp"
+#include "chainlab/batch/bifurcation.hpp"
 
 class QComboBox;
 class QDoubleSpinBox;

@@ -10,6 +10,8 @@
 #include <QSpinBox>
 
 #include "DockForm.hpp"
+#include "chainlab/files/atomic_file.hpp"
+#include "chainlab/files/scenario_json.hpp"
 
 namespace chainlab::ui {
 

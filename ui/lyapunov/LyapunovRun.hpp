@@ -7,8 +7,7 @@
 #include <memory>
 
 #include "DockRun.hpp"
-
-#include "chainlab/lyapunov.hpp"
+#include "chainlab/analyse/lyapunov.hpp"
 
 namespace chainlab::ui {
 

@@ -8,7 +8,7 @@
 #include <functional>
 #include <vector>
 
-#include "chainlab/model.hpp"
+#include "chainlab/model/model.hpp"
 
 class QDoubleSpinBox;
 class QLabel;

@@ -23,7 +23,7 @@
 #include <vector>
 
 #include "BackgroundPriority.hpp"
-#include "chainlab/batch.hpp"
+#include "chainlab/batch/batch.hpp"
 
 namespace chainlab::ui {
 

@@ -20,7 +20,10 @@
 #include <QStackedWidget>
 #include <QVBoxLayout>
 
-#include "chainlab/command_lines.hpp"
+#include "chainlab/files/atomic_file.hpp"
+#include "chainlab/files/command_lines.hpp"
+#include "chainlab/files/scenario_json.hpp"
+#include "chainlab/files/sweep_files.hpp"
 
 namespace chainlab::ui {
 
