@@ -561,7 +561,7 @@ void MainWindow::openScenario(const chainlab::Scenario& scenario) {
     session_.load(panel_->scenario(), panel_->isValid());
     showPresetNote(scenario);
     updateActions();
-    history_->recordLoad(shown,
+    history_->recordLoad(panel_->scenario(),
                          scenario.title.empty()
                              ? tr("scenario")
                              : QStringLiteral("“%1”").arg(QString::fromStdString(scenario.title)));

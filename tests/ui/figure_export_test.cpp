@@ -11,7 +11,7 @@
 
 #include "FigureExportDialog.hpp"
 #include "plots/FigureFile.hpp"
-#include "TimeSeriesPlot.hpp"
+#include "plots/TimeSeriesPlot.hpp"
 #include "ui_test_support.hpp"
 
 using namespace chainlab;

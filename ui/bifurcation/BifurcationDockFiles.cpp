@@ -5,7 +5,6 @@
 #include <QComboBox>
 #include <QDoubleSpinBox>
 #include <QFile>
-#include <QFileDialog>
 #include <QLabel>
 #include <QLineEdit>
 #include <QSpinBox>
@@ -125,7 +124,10 @@ bool BifurcationDock::loadJson(const QString& path, QString* error) {
         if (error) *error = QString::fromStdString(message);
         return false;
     }
-    const nlohmann::json j = nlohmann::json::parse(*text, nullptr, false);
+    return openResult(nlohmann::json::parse(*text, nullptr, false), error);
+}
+
+bool BifurcationDock::openResult(const nlohmann::json& j, QString* error) {
     const Parsed<BifurcationResult> r = bifurcationResultFromJson(j);
     if (!r.ok() || isRunning()) {
         if (error)
@@ -138,31 +140,11 @@ bool BifurcationDock::loadJson(const QString& path, QString* error) {
 }
 
 bool BifurcationDock::exportPng(const QString& path, const FigureSize& size) const {
-    return savePlotFigure(*plot_, size, path.toStdString(), nullptr);
+    return exportPlotFigure(*plot_, path, size, nullptr);
 }
 
 bool BifurcationDock::exportPdf(const QString& path, const FigureSize& size) const {
-    return savePlotFigure(*plot_, size, path.toStdString(), nullptr);
-}
-
-void BifurcationDock::chooseAndExport(const QString& kind) {
-    const QString suffix = kind.toLower();
-    const QString path = QFileDialog::getSaveFileName(
-        this, tr("Export bifurcation diagram as %1").arg(kind),
-        QStringLiteral("bifurcation.") + suffix, QStringLiteral("%1 (*.%2)").arg(kind, suffix));
-    if (path.isEmpty()) return;
-    QString error;
-    bool ok = false;
-    if (kind == QLatin1String("CSV"))
-        ok = exportCsv(path, &error);
-    else if (kind == QLatin1String("JSON"))
-        ok = exportJson(path, &error);
-    else if (const std::optional<FigureSize> size = FigureExportDialog::ask(this, QString()))
-        ok = kind == QLatin1String("PNG") ? exportPng(path, *size) : exportPdf(path, *size);
-    else
-        return;
-    problems_->setText(ok ? QString()
-                          : tr("Export failed: %1").arg(error.isEmpty() ? path : error));
+    return exportPlotFigure(*plot_, path, size, nullptr);
 }
 
 }  // namespace chainlab::ui
