@@ -19,6 +19,9 @@ namespace {
 struct Case {
     std::size_t n, block;
     bool uniform, friction;
+    // The blocked stepper keeps the stages of the steps ending before this only in its
+    // buffer (setDenseFrom): their dense output repeats the stages (11 evaluations more).
+    double denseFrom = -INFINITY;
 };
 
 ChainDynamics makeDynamics(const Case& c) {
@@ -58,7 +61,7 @@ void expectBitwiseEqual(const std::vector<double>& a, const std::vector<double>&
 void expectSameRun(const Case& c) {
     SCOPED_TRACE(::testing::Message()
                  << "n = " << c.n << ", block " << c.block << (c.uniform ? "" : ", non-uniform")
-                 << (c.friction ? ", friction" : ""));
+                 << (c.friction ? ", friction" : "") << ", dense from " << c.denseFrom);
     const ChainDynamics dynamics = makeDynamics(c);
     std::uint64_t plainCount = 0, blockedCount = 0;
     detail::KernelSystem<0> plainSystem{detail::ChainKernel(dynamics), &plainCount};
@@ -69,6 +72,7 @@ void expectSameRun(const Case& c) {
     plain.bind(&plainSystem);
     blocked.bind(&blockedSystem);
     blocked.setBlock(c.block);
+    blocked.setDenseFrom(c.denseFrom);
     const std::size_t n = c.n;
     std::vector<double> y0(2 * n);
     for (std::size_t i = 0; i < 2 * n; ++i) y0[i] = 0.3 * std::sin(0.7 + 1.3 * double(i));
@@ -76,6 +80,7 @@ void expectSameRun(const Case& c) {
     blocked.initialize(y0, 0.0, 1.5);
     std::vector<double> a(2 * n), b(2 * n), pa(n), pb(n);
     constexpr std::size_t kSteps = 30;
+    std::uint64_t repeated = 0;  // steps whose stages the dense output computed again
     for (std::size_t step = 0; step < kSteps; ++step) {
         const auto sa = plain.do_step(plainSystem);
         const auto sb = blocked.do_step(blockedSystem);
@@ -83,6 +88,7 @@ void expectSameRun(const Case& c) {
         ASSERT_EQ(plain.current_time_step(), blocked.current_time_step()) << "step " << step;
         expectBitwiseEqual(plain.current_state(), blocked.current_state(), "state", step);
         const double mid = sa.first + 0.37 * (sa.second - sa.first);
+        if ((step % 3 == 0 || step % 2 == 0) && sb.second < c.denseFrom) ++repeated;
         if (step % 3 == 0) {
             // The positions' dense output only (the window's), then the whole state's.
             plain.prepareDenseWith(plainSystem, n);
@@ -97,7 +103,13 @@ void expectSameRun(const Case& c) {
             expectBitwiseEqual(a, b, "dense output", step);
         }
     }
-    EXPECT_EQ(plainCount, blockedCount);
+    EXPECT_EQ(plainCount + 11 * repeated, blockedCount);
+    if (c.denseFrom > 0.0) {
+        EXPECT_GT(repeated, 0u);
+    }
+    if (c.denseFrom > 0.0 && std::isfinite(c.denseFrom)) {
+        EXPECT_GT(plain.current_time(), c.denseFrom);  // steps of both kinds
+    }
     // More evaluations than accepted steps need (12 each, +1 at the start): some were rejected.
     EXPECT_GT(plainCount, 12 * kSteps + 1);
     EXPECT_GT(plain.current_time(), 0.5);
@@ -113,6 +125,15 @@ TEST(BlockedStages, WavefrontEqualsStageAfterStageBitForBit) {
     expectSameRun({127, 64, true, false});     // one short of whole blocks
     expectSameRun({64, 64, true, false});      // one block exactly
     expectSameRun({200, 1, false, false});     // blocks of one oscillator
+}
+
+TEST(BlockedStages, StagesInTheBufferGiveTheSameStepsAndDenseOutput) {
+    expectSameRun({1000, 64, true, false, 0.3});
+    expectSameRun({300, 32, false, false, 0.3});
+    expectSameRun({256, 64, false, true, 0.3});
+    expectSameRun({129, 64, true, false, 0.3});
+    expectSameRun({200, 1, false, false, 0.3});
+    expectSameRun({100, 16, true, false, INFINITY});  // no step keeps its stages
 }
 
 }  // namespace

@@ -136,6 +136,7 @@ WindowedEnd runWindowed(const Scenario& scenario, const std::atomic<bool>* cance
     };
     detail::GridResult run;
     if (probe == nullptr) {
+        engine->denseFrom(grid.tau());  // the window's first sample
         run = detail::sampleOnGrid(*engine, grid, scenario.run.tauEnd, deliver, cancel, scratch,
                                    true, batchSink);
     } else {

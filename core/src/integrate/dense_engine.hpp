@@ -39,6 +39,10 @@ class DenseEngine {
     }
     // statesBatch taken (but for the end step): chains of n ≤ 4 on DOP853.
     virtual bool offersStateBatches() const { return false; }
+    // No dense output will be asked of the steps that end before tau (the transient before an
+    // analysis window): an engine may then keep less of them. A hint: asked all the same, the
+    // dense output is the same.
+    virtual void denseFrom(double tau) { static_cast<void>(tau); }
     virtual const double* currentState() const = 0;
     virtual double currentTime() const = 0;
     virtual double currentStep() const = 0;

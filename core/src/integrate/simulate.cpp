@@ -213,6 +213,7 @@ class Dop853Engine final : public detail::DenseEngine {
         }
     }
     bool offersStateBatches() const override { return N > 0; }
+    void denseFrom(double tau) override { stepper_.setDenseFrom(tau); }
     const double* currentState() const override { return stepper_.current_state().data(); }
     double currentTime() const override { return stepper_.current_time(); }
     double currentStep() const override { return stepper_.current_time_step(); }

@@ -14,6 +14,7 @@
 #include <array>
 #include <cmath>
 #include <cstddef>
+#include <limits>
 #include <stdexcept>
 #include <string>
 #include <type_traits>
@@ -382,6 +383,12 @@ class Dop853Dense {
     // same operations as stage after stage: the results are the same, bit for bit.
     void setBlock(std::size_t oscillators) { block_ = oscillators; }
     std::size_t block() const { return block_; }
+    // Steps of the wavefront that end before t keep their stages 2..12 only in a few blocks'
+    // buffer, not in the stage rows (2n doubles each, from memory at every step): the caller
+    // takes no dense output of them (a run's transient before its window). The dense output of
+    // such a step all the same repeats its stages first (the same values). −∞ (the default):
+    // every step keeps them.
+    void setDenseFrom(double t) { denseFrom_ = t; }
 
     template <class State>
     void initialize(const State& x0, double t0, double dt0) {
@@ -402,6 +409,7 @@ class Dop853Dense {
         cur_ = 0;
         old_ = 12;
         reject_ = false;
+        stagesKept_ = true;
         piLogDivisor_ = dop853::piLogDivisor(dop853::kLogOldMin);
     }
 
@@ -422,8 +430,10 @@ class Dop853Dense {
             if (maxStep_ > 0.0 && h_ > maxStep_) h_ = maxStep_;
             const double h = h_;
             double err5 = 0.0, err3 = 0.0;
+            bool kept = true;
             if (blocked(system)) {
-                blockedTry(system, x_.data(), k0, K, t_, h, err5, err3);
+                kept = !(t_ + h < denseFrom_);
+                blockedTry(system, x_.data(), k0, K, t_, h, err5, err3, kept);
             } else {
                 stages(system, x_.data(), k0, K, t_, h);
                 dop853::solution<M>(tmp_.data(), x_.data(), k0, K, m, h, atol_, rtol_, err5, err3,
@@ -452,6 +462,7 @@ class Dop853Dense {
                 cur_ = 12 - cur_;
                 evaluate(system, x_.data(), K + cur_ * m, t_, 12);
                 denseCount_ = 0;
+                stagesKept_ = kept;
                 if (reject_) hNew = std::min(hNew, h);
                 reject_ = false;
                 lastStep_ = h;
@@ -703,27 +714,48 @@ class Dop853Dense {
         }
     }
 
+    // Where the wavefront keeps the stage rows: component i of row j's positions at
+    // x[j stride + i − off], of its velocities at v[j stride + i − off]. The stage rows
+    // themselves (K_), or a buffer of a few blocks that slides along the chain (off > 0).
+    struct Rows {
+        double* x;
+        double* v;
+        std::size_t stride, off;
+    };
+    // The buffer keeps the oscillators from kBehind before the front on: the stages read their
+    // predecessors at most 12 oscillators behind it.
+    static constexpr std::size_t kBehind = 16;
+
     // Stage Row on oscillators [lo, hi) of the wavefront (see setBlock): its argument's
     // positions on [lo − 1, hi + 1) into xs (the neighbours the accelerations read; the ends
     // recomputed by the next block, the same values), its velocities straight into K_Row^X on
-    // [lo, hi + 1), then the accelerations K_Row^V on [lo, hi).
+    // [lo, hi + 1), then the accelerations K_Row^V on [lo, hi). The arrays indexed by component
+    // are offset by rows.off, so that the sums are those over the whole rows.
     template <int Row, class System>
     void blockStage(System& system, const double* base, const double* k0, const double* k12,
-                    double* K, double h, std::size_t lo, std::size_t hi, double* xs) {
-        const std::size_t m = m_, n = m / 2;
-        double* f = K + static_cast<std::size_t>(Row) * m;
+                    const Rows& rows, double h, std::size_t lo, std::size_t hi, double* xs) {
+        const std::size_t n = m_ / 2, off = rows.off, S = rows.stride;
+        double* fx = rows.x + static_cast<std::size_t>(Row) * S;
+        double* fv = rows.v + static_cast<std::size_t>(Row) * S;
         const std::size_t from = lo > 0 ? lo - 1 : 0, to = std::min(hi + 1, n);
-        dop853::combineRange<Row>(xs, from, to, base, k0, k12, K, m, h);
-        dop853::combineRange<Row>(f + lo, n + lo, n + to, base, k0, k12, K, m, h);
-        system.stageSecondOrderRange(xs + (lo - from), f + lo, f + n + lo, lo, hi, Row);
+        const double* k12x = k12 != nullptr ? k12 + off : nullptr;
+        const double* k12v = k12 != nullptr ? k12 + n + off : nullptr;
+        dop853::combineRange<Row>(xs, from - off, to - off, base + off, k0 + off, k12x, rows.x, S,
+                                  h);
+        dop853::combineRange<Row>(fx + (lo - off), lo - off, to - off, base + n + off, k0 + n + off,
+                                  k12v, rows.v, S, h);
+        system.stageSecondOrderRange(xs + (lo - from), fx + (lo - off), fv + (lo - off), lo, hi,
+                                     Row);
     }
 
-    // The wavefront of rows First..Last (each a row of the tableau, stored at K + row m): at
-    // front w, row First + r covers the oscillators [w B − r, (w + 1) B − r) within the chain;
-    // finish(lo, hi) then takes the oscillators the last row has completed.
+    // The wavefront of rows First..Last (each a row of the tableau): at front w, row First + r
+    // covers the oscillators [w B − r, (w + 1) B − r) within the chain; finish(lo, hi, rows)
+    // then takes the oscillators the last row has completed. slide: rows is a buffer of
+    // stride ≥ B + 2 kBehind, moved on at each front (its rows First..Last).
     template <int First, int... R, class System, class Finish>
     void wavefront(System& system, const double* base, const double* k0, const double* k12,
-                   double* K, double h, Finish&& finish, std::integer_sequence<int, R...>) {
+                   Rows rows, bool slide, double h, Finish&& finish,
+                   std::integer_sequence<int, R...>) {
         constexpr int kRows = sizeof...(R);
         const auto n = static_cast<std::ptrdiff_t>(m_ / 2);
         const auto B = static_cast<std::ptrdiff_t>(block_);
@@ -733,44 +765,69 @@ class Dop853Dense {
             return static_cast<std::size_t>(std::clamp<std::ptrdiff_t>(i, 0, n));
         };
         for (std::ptrdiff_t front = 0; front * B - (kRows - 1) < n; ++front) {
+            if (slide) {
+                const auto behind = static_cast<std::ptrdiff_t>(kBehind);
+                const auto off =
+                    static_cast<std::size_t>(std::max<std::ptrdiff_t>(0, front * B - behind));
+                const std::size_t shift = off - rows.off;
+                if (shift > 0) {
+                    for (int j = First; j < First + kRows; ++j) {
+                        double* x = rows.x + static_cast<std::size_t>(j) * rows.stride;
+                        double* v = rows.v + static_cast<std::size_t>(j) * rows.stride;
+                        std::copy(x + shift, x + rows.stride, x);
+                        std::copy(v + shift, v + rows.stride, v);
+                    }
+                    rows.off = off;
+                }
+            }
             (
                 [&] {
                     const std::size_t lo = clampToChain(front * B - R);
                     const std::size_t hi = clampToChain((front + 1) * B - R);
                     if (lo < hi) {
-                        blockStage<First + R>(system, base, k0, k12, K, h, lo, hi,
+                        blockStage<First + R>(system, base, k0, k12, rows, h, lo, hi,
                                               xs_.data() + static_cast<std::size_t>(R) * stride);
                     }
                 }(),
                 ...);
             const std::size_t lo = clampToChain(front * B - (kRows - 1));
             const std::size_t hi = clampToChain((front + 1) * B - (kRows - 1));
-            if (lo < hi) finish(lo, hi);
+            if (lo < hi) finish(lo, hi, rows);
         }
     }
 
     // A try's stages 2..12 and its solution and error estimates in one wavefront; tmp_ takes
     // the solution (x and K_0 are not written: a rejected try leaves the state as it was).
+    // keep: the stages into the stage rows K (for the dense output), else into the buffer.
     template <class System>
     __attribute__((flatten, optimize("no-tree-loop-distribute-patterns"))) void blockedTry(
         System& system, const double* x, const double* k0, double* K, double t, double h,
-        double& err5, double& err3) {
+        double& err5, double& err3, bool keep) {
         if constexpr (M == 0 && HasStageRange<System>::value) {
             const std::size_t m = m_, n = m / 2;
             begin(system, t, h);
             double* xn = tmp_.data();
-            const auto finish = [&](std::size_t lo, std::size_t hi) {
-                dop853::solutionRange<M>(xn, x, k0, K, m, h, atol_, rtol_, lo, hi, err5, err3,
+            Rows rows{K, K + n, m, 0};
+            if (!keep) {
+                const std::size_t S = block_ + 2 * kBehind;
+                stageBuffer_.resize(2 * 12 * S);
+                rows = Rows{stageBuffer_.data(), stageBuffer_.data() + 12 * S, S, 0};
+            }
+            const auto finish = [&](std::size_t lo, std::size_t hi, const Rows& r) {
+                const std::size_t o = r.off;
+                dop853::solutionRange<M>(xn + o, x + o, k0 + o, r.x, r.stride, h, atol_, rtol_,
+                                         lo - o, hi - o, err5, err3,
                                          std::make_integer_sequence<int, 11>{});
-                dop853::solutionRange<M>(xn, x, k0, K, m, h, atol_, rtol_, n + lo, n + hi, err5,
-                                         err3, std::make_integer_sequence<int, 11>{});
+                dop853::solutionRange<M>(xn + n + o, x + n + o, k0 + n + o, r.v, r.stride, h, atol_,
+                                         rtol_, lo - o, hi - o, err5, err3,
+                                         std::make_integer_sequence<int, 11>{});
             };
-            wavefront<1>(system, x, k0, nullptr, K, h, finish,
+            wavefront<1>(system, x, k0, nullptr, rows, !keep, h, finish,
                          std::make_integer_sequence<int, 11>{});
         } else {
             static_cast<void>(system), static_cast<void>(x), static_cast<void>(k0);
             static_cast<void>(K), static_cast<void>(t), static_cast<void>(h);
-            static_cast<void>(err5), static_cast<void>(err3);
+            static_cast<void>(err5), static_cast<void>(err3), static_cast<void>(keep);
         }
     }
 
@@ -783,7 +840,7 @@ class Dop853Dense {
         if constexpr (M == 0 && HasStageRange<System>::value) {
             const std::size_t m = m_, n = m / 2;
             const double* xOld = xOld_.data();
-            const auto finish = [&](std::size_t lo, std::size_t hi) {
+            const auto finish = [&](std::size_t lo, std::size_t hi, const Rows&) {
                 dop853::denseCoefficients<M>(cont_.data(), xOld, x_.data(), k0, k12, K, m, lo,
                                              std::min(hi, count), h,
                                              std::make_integer_sequence<int, 15>{});
@@ -791,7 +848,7 @@ class Dop853Dense {
                                              std::min(n + hi, count), h,
                                              std::make_integer_sequence<int, 15>{});
             };
-            wavefront<13>(system, xOld, k0, k12, K, h, finish,
+            wavefront<13>(system, xOld, k0, k12, Rows{K, K + n, m, 0}, false, h, finish,
                           std::make_integer_sequence<int, 3>{});
         } else {
             static_cast<void>(system), static_cast<void>(k0), static_cast<void>(k12);
@@ -816,6 +873,14 @@ class Dop853Dense {
         const double h = lastStep_;
         double* K = K_.data();
         const double *k0 = K + old_ * m, *k12 = K + cur_ * m;
+        if (blocked(system) && !stagesKept_) {
+            // The step's stages again, into the stage rows: the same values (the solution into
+            // tmp_, which after a step holds nothing that is used, and the error estimates are
+            // the step's own).
+            double err5 = 0.0, err3 = 0.0;
+            blockedTry(system, xOld_.data(), k0, K, tOld_, h, err5, err3, true);
+            stagesKept_ = true;
+        }
         if constexpr (HasDenseHook<System>::value) {
             tStage_ = tOld_;
             hStage_ = h;
@@ -852,18 +917,21 @@ class Dop853Dense {
     double atol_, rtol_, maxStep_;
     std::size_t m_ = 0;
     state_type x_, xOld_, tmp_, tmp2_;
-    std::vector<double> K_;        // stage j at K_ + j m (16 stages)
-    std::vector<double> cont_;     // dense-output coefficient r at cont_ + r m
-    std::vector<double> Kx_;       // stages of exactStateAt's step
-    std::vector<double> yv_, fv_;  // vector scratch for generic systems
-    std::vector<double> xs_;       // the wavefront's stage positions, block_ + 2 per row
-    std::size_t block_ = 0;        // oscillators per block of the wavefront (0: none)
+    std::vector<double> K_;            // stage j at K_ + j m (16 stages)
+    std::vector<double> cont_;         // dense-output coefficient r at cont_ + r m
+    std::vector<double> Kx_;           // stages of exactStateAt's step
+    std::vector<double> yv_, fv_;      // vector scratch for generic systems
+    std::vector<double> xs_;           // the wavefront's stage positions, block_ + 2 per row
+    std::vector<double> stageBuffer_;  // the wavefront's stages of a step whose are not kept
+    std::size_t block_ = 0;            // oscillators per block of the wavefront (0: none)
     double t_ = 0.0, tOld_ = 0.0, h_ = 0.0, lastStep_ = 0.0;
     double piLogDivisor_ = 0.0;           // log2 (err_old^β safe) of the PI control
     double tStage_ = 0.0, hStage_ = 0.0;  // the try whose stages are being computed
     std::size_t cur_ = 0, old_ = 12;      // slots of f(t_) and f(t_old): 0 and 12 in turn
     std::size_t denseCount_ = 0;          // components of the last step's dense output ready
     bool haveDerivative_ = false, reject_ = false;
+    double denseFrom_ = -std::numeric_limits<double>::infinity();  // see setDenseFrom
+    bool stagesKept_ = true;  // K_1..K_11 of the last step are in K_
     void* denseSystem_ = nullptr;
     void (*denseCall_)(void*, Dop853Dense&) = nullptr;
     void (*exactCall_)(void*, Dop853Dense&, double) = nullptr;
