@@ -17,10 +17,15 @@
 //   load 4.2-4.3, 15 rounds
 //   before (daace4b)      170          317             1.89        1.45 s, 0.12 s   427 MB
 //   after (branch tip)    167          268             1.55        1.18 s, 0.10 s   411 MB
-// (W4's peak RSS 42.6 MB in both.) What keeps L100k above 1.5× of W4: its stepper costs 1.5×
-// W4's per oscillator and step (its stage rows stream through memory, W4's stay in the cache),
-// so do its window's dense output and samples, and the kernel's zeroing of the 322 MB window on
-// the helper thread takes 0.07-0.8 s of system time from run to run (W4's 34 MB: 0-0.01 s).
+//   load 6.4-6.6, 6 rounds (user and sys time not recorded)
+//   before (ecb4bbe)      158          261             1.69        -                411 MB
+//   after (longchain2)    153          204             1.34        -                412 MB
+// (W4's peak RSS 42.6 MB in all.) The last rows: the transient's steps keep their stages in a
+// buffer of a block per stage (Dop853Dense::setDenseFrom) instead of streaming 11 stage rows
+// of 1.6 MB each through memory at every step; the window's steps still keep them in the rows.
+// What remains above W4: those window steps, the window's dense output and samples, and the
+// kernel's zeroing of the 322 MB window on the helper thread (0.07-0.8 s of system time from
+// run to run; W4's 34 MB: 0-0.01 s).
 #include <sys/resource.h>
 
 #include <chrono>
