@@ -50,6 +50,7 @@ add_library(chainlab_ui STATIC
   live/LiveSession.cpp live/LiveSession.hpp
   # The plots: one file per view.
   plots/DotThinning.cpp plots/DotThinning.hpp
+  plots/ColumnDecimation.cpp plots/ColumnDecimation.hpp
   plots/PlotBase.cpp plots/PlotBase.hpp plots/PlotContext.hpp
   plots/TimeSeriesPlot.cpp plots/TimeSeriesPlot.hpp
   plots/PhasePlot.cpp plots/PhasePlot.hpp

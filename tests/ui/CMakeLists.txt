@@ -37,6 +37,13 @@ target_link_libraries(gui_responsiveness_bench PRIVATE chainlab::ui)
 target_compile_options(gui_responsiveness_bench PRIVATE ${CHAINLAB_WARNINGS})
 chainlab_use_qt_pch(gui_responsiveness_bench)
 
+# The live line plots' pixel-column decimation (no GUI needed).
+add_executable(column_decimation_test column_decimation_test.cpp)
+target_link_libraries(column_decimation_test PRIVATE chainlab::ui GTest::gtest_main)
+target_compile_options(column_decimation_test PRIVATE ${CHAINLAB_WARNINGS})
+gtest_discover_tests(column_decimation_test TEST_PREFIX "ui.column_decimation." DISCOVERY_TIMEOUT 60
+  PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=offscreen" LABELS gui)
+
 # The store's bounded history (no GUI needed).
 add_executable(tracestore_test tracestore_test.cpp)
 target_link_libraries(tracestore_test PRIVATE chainlab::ui GTest::gtest_main)

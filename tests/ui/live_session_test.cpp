@@ -9,6 +9,7 @@
 #include <QTemporaryDir>
 #include <QThread>
 #include <QtTest>
+#include <atomic>
 #include <cmath>
 #include <limits>
 
@@ -226,6 +227,43 @@ class LiveSessionTest : public QObject {
         thread.quit();
         thread.wait();
         QCOMPARE(stopReasonText(StopReason::Restarted), QStringLiteral("restarted"));
+    }
+
+    // A run the solver cannot continue ((X_1 − X_0)³ overflows at once): failed, with the
+    // solver's reason, and the samples up to the failure delivered.
+    void workerReportsASolverFailure() {
+        qRegisterMetaType<chainlab::ui::StopReason>("chainlab::ui::StopReason");
+        QThread thread;
+        auto* worker = new SimulationWorker;
+        worker->moveToThread(&thread);
+        connect(&thread, &QThread::finished, worker, &QObject::deleteLater);
+        std::atomic<int> chunks{0};
+        connect(
+            worker, &SimulationWorker::chunkReady, worker,
+            [worker, &chunks] {
+                ++chunks;
+                worker->chunkConsumed();
+            },
+            Qt::DirectConnection);
+        QSignalSpy stopped(worker, &SimulationWorker::stopped);
+        thread.start();
+        Scenario s = basicScenario(3);
+        s.run.tauEnd = 50.0;
+        s.initialX = {1e120};
+        worker->supersede(1);
+        QMetaObject::invokeMethod(worker, [worker, s] {
+            worker->setup(s, 1, 1u << 16);
+            worker->run(10.0, 1, 1);
+        });
+        QTRY_COMPARE(stopped.count(), 1);
+        thread.quit();
+        thread.wait();
+        QCOMPARE(stopped.at(0).at(0).value<StopReason>(), StopReason::Failed);
+        const QString message = stopped.at(0).at(1).toString();
+        QVERIFY2(message.contains(QStringLiteral("non-finite")), qPrintable(message));
+        QVERIFY(stopped.at(0).at(2).toDouble() < 10.0);  // it stopped short of the target
+        QCOMPARE(stopped.at(0).at(3).toULongLong(), 1ull);
+        QVERIFY(chunks.load() >= 1);
     }
 
     // Whatever changes the scenario (a preset, a session, the chain view's toggle), every

@@ -108,6 +108,8 @@ void PlotBase::mouseDoubleClickEvent(QMouseEvent* event) {
 
 void PlotBase::setLive(bool live) {
     setNotAntialiasedElements(live ? QCP::aePlottables : QCP::aeNone);
+    if (live_ && !live) forgetDrawn(false);
+    live_ = live;
 }
 
 void PlotBase::addMarkers(QCPAxisRect* rect, const std::vector<LiveMarker>& markers, bool labels) {

@@ -32,7 +32,10 @@ class PlotBase : public Figure {
     bool userView() const { return userView_; }
     // While a run streams in, curves are drawn without antialiasing (the raster engine's
     // antialiased polylines cost tens of ms per frame); a stopped run is drawn smooth.
+    // A live frame may also reduce its curves to the pixel columns they paint; the first refresh
+    // after the run stops draws them from every sample again.
     void setLive(bool live);
+    bool live() const { return live_; }
     // The main window draws a live frame in steps (each plot's refresh, then its replot, as
     // separate events) so that no single event holds the GUI thread for long: a staged plot's
     // refresh only marks the replot it needs, and the window replots it in the next step.
@@ -80,6 +83,7 @@ class PlotBase : public Figure {
     bool chosenDrawn_ = false;
     bool staged_ = false;
     bool replotPending_ = false;
+    bool live_ = false;
 };
 
 // "X_3" and the like in the paper's notation with a real subscript digit where one exists.

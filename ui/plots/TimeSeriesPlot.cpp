@@ -6,13 +6,15 @@
 #include <cmath>
 #include <limits>
 
+#include "ColumnDecimation.hpp"
 #include "Palette.hpp"
 
 namespace chainlab::ui {
 
 namespace {
 constexpr std::size_t kMaxPoints = 3000;  // per curve, after min/max decimation
-constexpr double kLogFloor = 1e-12;       // |X| below this is drawn at the floor
+constexpr int kColumnsPerPixel = 2;
+constexpr double kLogFloor = 1e-12;  // |X| below this is drawn at the floor
 }  // namespace
 
 TimeSeriesPlot::TimeSeriesPlot(QWidget* parent) : PlotBase(tr("Time series"), parent) {
@@ -109,23 +111,28 @@ void TimeSeriesPlot::refresh(const PlotContext& context) {
         graph(static_cast<int>(k))->setData(t, y, true);
         hasData_ = hasData_ || !t.isEmpty();
     }
-    // Envelopes ±a_i from the slow flow over the same range (a single +a_i on a log axis).
+    // Envelopes ±a_i from the slow flow over the same range (a single +a_i on a log axis). A
+    // long run's slow flow holds far more samples than the rect has pixels: live frames keep
+    // the extremes of each of kColumnsPerPixel columns per pixel, a stopped run draws them all.
     const std::size_t first = store.slowLowerBound(tauFrom);
     const std::size_t last = store.slowUpperBound(store.lastTau());
+    const double xFrom = first < last ? store.slowTau(first) : 0.0;
+    const int columns = live() ? kColumnsPerPixel * std::max(1, axisRect()->width()) : 0;
     for (std::size_t k = 0; k < which.size(); ++k) {
         const std::size_t i = which[k];
-        QVector<double> t, up, down;
+        ColumnDecimator up(xFrom, store.lastTau(), columns), down(xFrom, store.lastTau(), columns);
         if (i > 0) {
             for (std::size_t s = first; s < last; ++s) {
                 const double a = std::abs(store.slowA(s, i));
-                t.push_back(store.slowTau(s));
-                up.push_back(log ? std::max(a, kLogFloor) : a);
-                down.push_back(-a);
+                const double tau = store.slowTau(s);
+                up.add(tau, log ? std::max(a, kLogFloor) : a);
+                if (!log) down.add(tau, -a);
             }
         }
-        graph(static_cast<int>(which.size() + 2 * k))->setData(t, up, true);
-        graph(static_cast<int>(which.size() + 2 * k + 1))
-            ->setData(log ? QVector<double>() : t, down, true);
+        up.finish();
+        down.finish();
+        graph(static_cast<int>(which.size() + 2 * k))->setData(up.t(), up.y(), true);
+        graph(static_cast<int>(which.size() + 2 * k + 1))->setData(down.t(), down.y(), true);
     }
     addMarkers(axisRect(), context.markers, true);
     autoRange();
