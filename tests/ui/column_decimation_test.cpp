@@ -56,7 +56,9 @@ TEST(ColumnDecimation, KeepsEveryColumnsFirstMinMaxAndLastExactly) {
     ASSERT_EQ(d.t().size(), d.y().size());
     std::set<std::pair<double, double>> got;
     for (int k = 0; k < d.t().size(); ++k) {
-        if (k > 0) EXPECT_LT(d.t()[k - 1], d.t()[k]);  // time order, each point once
+        if (k > 0) {
+            EXPECT_LT(d.t()[k - 1], d.t()[k]);  // time order, each point once
+        }
         got.insert({d.t()[k], d.y()[k]});
     }
     EXPECT_EQ(got, expected);
