@@ -15,6 +15,7 @@ add_executable(chainlab-cli
   cli/spacetime_commands.cpp
   cli/figure_output.cpp
   cli/plugin_loader.cpp
+  cli/hdf5_writers.cpp
   cli/mpi_jobs.cpp
   cli/distributed_jobs.cpp
   cli/merge_command.cpp
@@ -49,6 +50,23 @@ if(TARGET chainlab_sweepui)
   target_link_libraries(chainlab-cli PRIVATE ${CMAKE_DL_LIBS})
   add_dependencies(chainlab-cli chainlab_figures)  # building the CLI builds its figures
   install(TARGETS chainlab_figures LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}/chainlab)
+endif()
+# HDF5 output (--h5) in a plugin loaded on first use (hdf5_writers.hpp): libhdf5's dependencies
+# stay out of every other run's start.
+if(CHAINLAB_HDF5)
+  add_library(chainlab_hdf5_plugin MODULE cli/hdf5_plugin.cpp)
+  target_link_libraries(chainlab_hdf5_plugin PRIVATE chainlab::hdf5)
+  target_compile_options(chainlab_hdf5_plugin PRIVATE ${CHAINLAB_WARNINGS})
+  set_target_properties(chainlab_hdf5_plugin PROPERTIES
+    PREFIX "" OUTPUT_NAME chainlab-hdf5 CXX_VISIBILITY_PRESET hidden
+    LIBRARY_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+  set(hdf5_file chainlab-hdf5${CMAKE_SHARED_MODULE_SUFFIX})
+  file(RELATIVE_PATH hdf5_installed ${CMAKE_INSTALL_FULL_BINDIR}
+       ${CMAKE_INSTALL_FULL_LIBDIR}/chainlab/${hdf5_file})
+  target_compile_definitions(chainlab-cli PRIVATE CHAINLAB_HDF5_PLUGIN_NAME="${hdf5_file}"
+    CHAINLAB_HDF5_PLUGIN_INSTALLED="${hdf5_installed}")
+  add_dependencies(chainlab-cli chainlab_hdf5_plugin)
+  install(TARGETS chainlab_hdf5_plugin LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}/chainlab)
 endif()
 if(CHAINLAB_MPI)
   add_library(chainlab_mpi MODULE cli/mpi_plugin.cpp)

@@ -41,7 +41,6 @@ add_library(chainlab_core
   src/batch/basin_cells.cpp
   src/batch/multistability.cpp
   src/analyse/transmission.cpp
-  src/files/hdf5_output.cpp
   src/analyse/spacetime.cpp
   src/analyse/spacetime_run.cpp
   src/integrate/window_memory.cpp
@@ -64,11 +63,27 @@ if(NOT CHAINLAB_LANE_CLONES)
   target_compile_definitions(chainlab_core PRIVATE CHAINLAB_NO_LANE_CLONES)
 endif()
 
-# HDF5 output (hdf5_output.hpp): Debian's serial libhdf5 (hdf5.pc may point at the MPI build),
-# on when found; without it the writers report kNoHdf5Message.
+# HDF5 output (hdf5_output.hpp) in a library of its own, outside chainlab_core: libhdf5 pulls in
+# some thirty libraries (curl, krb5, gnutls, ...) whose loading would dominate a short CLI run's
+# start, so the CLI reaches it through a plugin loaded on --h5 (app/cli/hdf5_writers.hpp).
+# Debian's serial libhdf5 (hdf5.pc may point at the MPI build), on when found; without it the
+# writers report kNoHdf5Message.
 pkg_check_modules(CHAINLAB_HDF5_LIB QUIET IMPORTED_TARGET GLOBAL hdf5-serial)
 if(NOT CHAINLAB_HDF5_LIB_FOUND)
   pkg_check_modules(CHAINLAB_HDF5_LIB QUIET IMPORTED_TARGET GLOBAL hdf5)
+endif()
+option(CHAINLAB_HDF5 "HDF5 output of traces and sweeps (--h5, libhdf5)" ${CHAINLAB_HDF5_LIB_FOUND})
+add_library(chainlab_hdf5 STATIC src/files/hdf5_output.cpp)
+add_library(chainlab::hdf5 ALIAS chainlab_hdf5)
+target_link_libraries(chainlab_hdf5 PUBLIC chainlab_core)
+target_compile_options(chainlab_hdf5 PRIVATE ${CHAINLAB_WARNINGS})
+set_target_properties(chainlab_hdf5 PROPERTIES POSITION_INDEPENDENT_CODE ON)
+if(CHAINLAB_HDF5)
+  if(NOT CHAINLAB_HDF5_LIB_FOUND)
+    message(FATAL_ERROR "CHAINLAB_HDF5=ON needs libhdf5-dev (packaging/setup-debian.sh installs it)")
+  endif()
+  target_link_libraries(chainlab_hdf5 PRIVATE PkgConfig::CHAINLAB_HDF5_LIB)
+  target_compile_definitions(chainlab_hdf5 PRIVATE CHAINLAB_HAVE_HDF5=1)
 endif()
 option(CHAINLAB_HDF5 "HDF5 output of traces and sweeps (--h5, libhdf5)" ${CHAINLAB_HDF5_LIB_FOUND})
 if(CHAINLAB_HDF5)

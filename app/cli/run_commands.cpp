@@ -6,13 +6,13 @@
 #include <cstdio>
 #include <deque>
 #include <iostream>
+#include <memory>
 
 #include <nlohmann/json.hpp>
 
 #include "chainlab/analyse/analysis.hpp"
 #include "chainlab/batch/batch.hpp"
 #include "chainlab/files/atomic_file.hpp"
-#include "chainlab/files/hdf5_output.hpp"
 #include "chainlab/files/run_summary_json.hpp"
 #include "chainlab/files/trace_csv.hpp"
 #include "chainlab/integrate/simulate.hpp"
@@ -24,6 +24,7 @@
 #include "cli_common.hpp"
 #include "commands.hpp"
 #include "figure_output.hpp"
+#include "hdf5_writers.hpp"
 #include "provenance.hpp"
 
 namespace chainlab::cli {
@@ -65,7 +66,9 @@ int simulateCommand(const Options& options) {
     std::vector<Problem> problems;
     const std::optional<Scenario> scenario = loadScenario(options, problems);
     const std::optional<PngRequest> png = readPngRequest(options, problems);
-    if (options.has("h5") && !hdf5Available()) problems.push_back({"--h5", kNoHdf5Message});
+    std::string h5Missing;
+    const Hdf5Writers* h5Writers = options.has("h5") ? hdf5Writers(&h5Missing) : nullptr;
+    if (options.has("h5") && h5Writers == nullptr) problems.push_back({"--h5", h5Missing});
     if (!scenario || !checkOutputs(options, {"csv", "json", "h5"}, problems)) {
         return reportProblems(problems);
     }
@@ -82,18 +85,18 @@ int simulateCommand(const Options& options) {
     BatchResult run;
     if (traced) {
         std::optional<TraceCsvWriter> csv;
-        std::optional<TraceH5Writer> h5;
+        std::unique_ptr<TraceFileWriter> h5;
         if (options.has("csv")) {
             csv.emplace(options.get("csv"), s.size());
             if (!csv->open(&error)) return reportProblems({{"--csv", error}});
         }
         if (options.has("h5")) {
-            h5.emplace(options.get("h5"), s.size(), traceAttributes(s));
+            h5 = h5Writers->traceWriter(options.get("h5"), s.size(), traceAttributes(s));
             if (!h5->open(&error)) return reportProblems({{"--h5", error}});
         }
         run = runAnalysedTrace(s, &interruptFlag(), [&](TraceChunkPtr chunk) {
             if (csv) csv->write(*chunk);
-            if (h5) h5->write(*chunk);
+            if (h5) h5->write(*chunk, 0);
         });
         // Whatever happened, what was computed is kept.
         if (csv && !csv->commit(&error)) return reportProblems({{"--csv", error}});

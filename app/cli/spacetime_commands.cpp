@@ -4,17 +4,18 @@
 #include <chrono>
 #include <cstdio>
 #include <iostream>
+#include <memory>
 
 #include <nlohmann/json.hpp>
 
 #include "chainlab/analyse/spacetime_run.hpp"
 #include "chainlab/files/atomic_file.hpp"
-#include "chainlab/files/hdf5_output.hpp"
 #include "chainlab/files/scenario_json.hpp"
 #include "chainlab/integrate/simulate.hpp"
 #include "cli_common.hpp"
 #include "commands.hpp"
 #include "figure_output.hpp"
+#include "hdf5_writers.hpp"
 
 #ifndef CHAINLAB_VERSION
 #define CHAINLAB_VERSION "0.0.0"
@@ -33,7 +34,9 @@ int spaceTimeCommand(const Options& options) {
     std::vector<Problem> problems;
     std::optional<Scenario> scenario = loadScenario(options, problems);
     const std::optional<PngRequest> png = readPngRequest(options, problems);
-    if (options.has("h5") && !hdf5Available()) problems.push_back({"--h5", kNoHdf5Message});
+    std::string h5Missing;
+    const Hdf5Writers* h5Writers = options.has("h5") ? hdf5Writers(&h5Missing) : nullptr;
+    if (options.has("h5") && h5Writers == nullptr) problems.push_back({"--h5", h5Missing});
     if (!options.has("csv") && !options.has("h5") && !png) {
         problems.push_back({"--png", "give --png, --csv or --h5: the command writes nothing else"});
     }
@@ -67,9 +70,9 @@ int spaceTimeCommand(const Options& options) {
     const double from = spaceTimeFrom(s, window), to = s.run.tauEnd;
     const auto start = std::chrono::steady_clock::now();
     std::string error;
-    std::optional<TraceH5Writer> h5;
+    std::unique_ptr<TraceFileWriter> h5;
     if (options.has("h5")) {
-        h5.emplace(options.get("h5"), n, traceAttributes(s));
+        h5 = h5Writers->traceWriter(options.get("h5"), n, traceAttributes(s));
         if (!h5->open(&error)) return reportProblems({{"--h5", error}});
     }
     const SpaceTimeRun run =

@@ -13,12 +13,12 @@
 #include "chainlab/batch/sweep.hpp"
 #include "chainlab/batch/sweep_shards.hpp"
 #include "chainlab/files/atomic_file.hpp"
-#include "chainlab/files/hdf5_output.hpp"
 #include "chainlab/files/sweep_files.hpp"
 #include "chainlab/model/parsed.hpp"
 #include "cli_common.hpp"
 #include "commands.hpp"
 #include "distributed_jobs.hpp"
+#include "hdf5_writers.hpp"
 #include "mpi_jobs.hpp"
 #include "provenance.hpp"
 #ifdef CHAINLAB_CLI_PLOTS
@@ -128,7 +128,9 @@ bool writePng(const SweepResult& result, const std::string& path, const std::str
 namespace {
 
 bool writeSweepH5File(const std::string& path, const SweepResult& result, std::string& error) {
-    return writeSweepH5(path, result, {{"chainlab_version", CHAINLAB_VERSION}}, &error);
+    const Hdf5Writers* writers = hdf5Writers(&error);
+    return writers != nullptr &&
+           writers->writeSweep(path, result, {{"chainlab_version", CHAINLAB_VERSION}}, &error);
 }
 
 // --load FILE: a saved result (JSON) written again as CSV / PNG, nothing recomputed.
@@ -186,7 +188,10 @@ int runAndWrite(const Options& options, SweepDefinition definition,
             }
         }
     }
-    if (options.has("h5") && !hdf5Available()) problems.push_back({"--h5", kNoHdf5Message});
+    std::string h5Missing;
+    if (options.has("h5") && hdf5Writers(&h5Missing) == nullptr) {
+        problems.push_back({"--h5", h5Missing});
+    }
 #ifndef CHAINLAB_CLI_PLOTS
     if (options.has("png")) problems.push_back({"--png", "needs the GUI build of ChainLab"});
 #endif

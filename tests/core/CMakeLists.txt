@@ -31,7 +31,7 @@ target_compile_definitions(core_tests PRIVATE
 gtest_discover_tests(core_tests PROPERTIES LABELS core DISCOVERY_TIMEOUT 60)
 if(CHAINLAB_HDF5)
   target_sources(core_tests PRIVATE hdf5_output_test.cpp)
-  target_link_libraries(core_tests PRIVATE PkgConfig::CHAINLAB_HDF5_LIB)
+  target_link_libraries(core_tests PRIVATE chainlab::hdf5 PkgConfig::CHAINLAB_HDF5_LIB)
 endif()
 # Its own executable: it replaces operator new to count the bytes live (long_chain_test.cpp).
 add_executable(long_chain_tests long_chain_test.cpp)

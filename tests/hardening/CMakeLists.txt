@@ -1,11 +1,13 @@
-# Issue #6 hardening and packaging tests: the bad-input catalogue (core parser and CLI), the
+# Hardening and packaging tests: the bad-input catalogue (core parser and CLI), the
 # replay of the fuzz corpus and past crashes, the desktop/AppStream validators and an install
 # into a staging prefix.
 
 add_executable(hardening_parser_catalogue parser_catalogue_test.cpp)
 target_link_libraries(hardening_parser_catalogue PRIVATE chainlab::core GTest::gtest_main)
 target_compile_options(hardening_parser_catalogue PRIVATE ${CHAINLAB_WARNINGS})
-gtest_discover_tests(hardening_parser_catalogue TEST_PREFIX "hardening." DISCOVERY_TIMEOUT 60)
+# Label "hardening": the parser's catalogue and the corpus replay run again under ASan + UBSan.
+gtest_discover_tests(hardening_parser_catalogue TEST_PREFIX "hardening." DISCOVERY_TIMEOUT 60
+                     PROPERTIES LABELS hardening)
 
 add_executable(hardening_corpus_replay corpus_replay_test.cpp)
 target_include_directories(hardening_corpus_replay PRIVATE ${PROJECT_SOURCE_DIR}/fuzz)
@@ -15,7 +17,8 @@ target_compile_definitions(hardening_corpus_replay PRIVATE
   CHAINLAB_FUZZ_CORPUS_DIR="${PROJECT_SOURCE_DIR}/fuzz/corpus"
   CHAINLAB_CRASHES_DIR="${CMAKE_CURRENT_SOURCE_DIR}/crashes"
   CHAINLAB_PRESETS_DIR="${PROJECT_SOURCE_DIR}/resources/presets")
-gtest_discover_tests(hardening_corpus_replay TEST_PREFIX "hardening." DISCOVERY_TIMEOUT 60)
+gtest_discover_tests(hardening_corpus_replay TEST_PREFIX "hardening." DISCOVERY_TIMEOUT 60
+                     PROPERTIES LABELS hardening)
 
 # The same catalogue inside session files, through the GUI's loader (also used by recovery).
 if(TARGET chainlab_ui)
@@ -70,7 +73,8 @@ endif()
 add_test(NAME hardening.install_to_staging_prefix
          COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${CMAKE_BINARY_DIR}
                  -DSTAGE=${CMAKE_CURRENT_BINARY_DIR}/staging -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
-                 -DGUI=${gui} -DMANPAGE=${manpage} -DAPPSTREAMCLI=${APPSTREAMCLI}
+                 -DGUI=${gui} -DMANPAGE=${manpage} -DHDF5=${CHAINLAB_HDF5}
+                 -DAPPSTREAMCLI=${APPSTREAMCLI}
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/install_test.cmake)
 set_tests_properties(hardening.install_to_staging_prefix PROPERTIES
   ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0" TIMEOUT 300)

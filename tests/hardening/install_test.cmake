@@ -2,8 +2,9 @@
 # directory, with CHAINLAB_PRESET_DIR unset: the presets it lists and loads must be the
 # installed copies (not the source tree the binary was built from). The staged tree is then
 # moved elsewhere and must still work (the presets are found relative to the executable).
+# With HDF5=ON the installed CLI must also find its HDF5 plugin (lib/chainlab/).
 # Usage: cmake -DBUILD_DIR=<build> -DSTAGE=<scratch dir> -DSOURCE_DIR=<source> [-DGUI=ON]
-#              [-DAPPSTREAMCLI=<appstreamcli>] -P install_test.cmake
+#              [-DHDF5=ON] [-DAPPSTREAMCLI=<appstreamcli>] -P install_test.cmake
 cmake_minimum_required(VERSION 3.25)
 
 file(REMOVE_RECURSE ${STAGE})
@@ -64,6 +65,14 @@ function(check_presets root)
     message(FATAL_ERROR "installed simulate --preset fig6b: status ${status}")
   endif()
   message(STATUS "${root}: fig6b ${status}, chain regime ${regime}")
+  if(HDF5)
+    run_installed(${root} ignored simulate --preset fig6b --set run.tau_end=5 --quiet --h5 t.h5)
+    message(STATUS "${root}: simulate --h5 wrote an HDF5 file")
+    file(READ ${STAGE}/work/t.h5 signature LIMIT 4 HEX)
+    if(NOT signature STREQUAL "89484446")
+      message(FATAL_ERROR "installed simulate --h5 wrote no HDF5 file (starts ${signature})")
+    endif()
+  endif()
   file(REMOVE_RECURSE ${STAGE}/work)
 endfunction()
 
