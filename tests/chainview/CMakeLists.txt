@@ -1,4 +1,4 @@
-# Tests of the chain view (issue #7). Golden references live in tests/golden (README there).
+# Tests of the chain view. Golden references live in tests/golden (README there).
 set(chainview_golden_dir ${CMAKE_CURRENT_SOURCE_DIR}/../golden)
 
 add_executable(chainview_scene_test test_chainscene.cpp)

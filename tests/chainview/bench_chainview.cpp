@@ -1,4 +1,4 @@
-// Frame time of the chain view's windowless hosts at 1280×360 (issue #7): scene geometry, then
+// Frame time of the chain view's windowless hosts at 1280×360: scene geometry, then
 // the full render (GL draw, text overlay, read-back into a QImage). Not a test: run it by hand,
 //   build/<preset>/tests/chainview/chainview_bench [frames] [egl|osmesa]
 #include <QElapsedTimer>

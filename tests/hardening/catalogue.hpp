@@ -1,4 +1,4 @@
-// The catalogue of bad scenario files (issue #6): each is a document that must be refused with
+// The catalogue of bad scenario files: each is a document that must be refused with
 // a problem naming `field`. Shared by the parser test (core scenarioFromText) and the CLI test
 // (chainlab-cli simulate --scenario FILE), so both see the same inputs.
 #pragma once

@@ -1,4 +1,4 @@
-// chainlab-cli against the catalogue of bad inputs (issue #6): every bad scenario file, option,
+// chainlab-cli against the catalogue of bad inputs: every bad scenario file, option,
 // override, preset or output path ends with exit code 2, one stderr line per problem naming the
 // field, nothing on stdout, no output file and no temporary file left. Solver failures end with
 // exit code 3 and the data computed so far; Ctrl+C at any moment leaves a consistent trace.

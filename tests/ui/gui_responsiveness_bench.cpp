@@ -6,7 +6,7 @@
 // offscreen) with no stall over 8 ms while the store holds CHAINLAB_BENCH_BUFFERED samples
 // (default 1e7; the run fills them first, for at most CHAINLAB_BENCH_FILL_S seconds, default 300).
 // The rss mode runs the window until its trace holds `samples` samples and prints the peak
-// RSS of the process (VmHWM) along the way (issue #5: it may not grow without bound with τ_end).
+// RSS of the process (VmHWM) along the way (it may not grow without bound with τ_end).
 // Usage: QT_QPA_PLATFORM=offscreen gui_responsiveness_bench [seconds] [n ...]
 //        QT_QPA_PLATFORM=offscreen gui_responsiveness_bench rss [samples] [n]
 #include <sys/resource.h>

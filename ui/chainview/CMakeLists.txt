@@ -1,4 +1,4 @@
-# The chain view (issue #7): ChainScene (geometry, no GL), ChainRenderer (GL 3.3 core through one
+# The chain view: ChainScene (geometry, no GL), ChainRenderer (GL 3.3 core through one
 # loader), its hosts (windowless EGL or OSMesa into a QImage; QOpenGLWidget) and the ChainView
 # widget.
 add_library(chainlab_chainview STATIC

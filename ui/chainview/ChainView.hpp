@@ -1,4 +1,4 @@
-// Contract between the main window and the chain view (issue #7 implements it).
+// Contract between the main window and the chain view.
 // The animated picture of the chain: exciter, masses, springs, dampers, ground; masses coloured
 // by phase relative to the exciter (Palette::phaseColour). Hosts the GL renderer in a
 // QOpenGLWidget on a real display, or a windowless EGL or OSMesa context into a QImage.
@@ -36,7 +36,7 @@ class ChainView : public QWidget {
     // The current picture (for export, screenshots and tests).
     QImage renderImage(const QSize& size);
 
-    // --- Additions beyond the lead's contract (issue #7) ---
+    // --- Beyond the main window's contract: the view's own controls ---
 
     // Which GL host draws the picture. Auto: on the offscreen platform or when no OpenGL 3.3
     // core context can be had, a windowless one (EGL when it initialises, OSMesa otherwise);

@@ -1,4 +1,4 @@
-# Sweep / Map dock and its plots (issue #4). Also used offscreen by chainlab-cli for PNGs.
+# Sweep / Map dock and its plots. Also used offscreen by chainlab-cli for PNGs.
 set(CMAKE_AUTOMOC ON)
 add_library(chainlab_sweepui STATIC
   SweepFigures.cpp SweepFigures.hpp

@@ -16,10 +16,12 @@
 // One ISA at -O3, inlined whole (the short chains' stepper, whose step is a few hundred
 // operations: calls and -O2's scheduling dominate it).
 #define CHAINLAB_O3 __attribute__((flatten, optimize("O3", "fp-contract=off")))
-#elif defined(__GNUC__) && !defined(__clang__)
+#elif defined(__GNUC__) && !defined(__clang__) && !defined(CHAINLAB_NO_LANE_CLONES)
 #define CHAINLAB_CLONES(...) __attribute__((flatten, optimize("no-tree-loop-distribute-patterns")))
 #define CHAINLAB_O3
 #else
+// Plain functions: the sanitizer builds, where flattening the stepper into every caller would
+// cost most of simulate.cpp's compile time and check nothing more.
 #define CHAINLAB_CLONES(...)
 #define CHAINLAB_O3
 #endif
