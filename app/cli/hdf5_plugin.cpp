@@ -5,8 +5,7 @@ namespace {
 
 class Hdf5TraceFile final : public chainlab::cli::TraceFileWriter {
   public:
-    Hdf5TraceFile(const std::string& path, std::size_t n,
-                  const chainlab::H5Attributes& attributes)
+    Hdf5TraceFile(const std::string& path, std::size_t n, const chainlab::H5Attributes& attributes)
         : writer_(path, n, attributes) {}
     bool open(std::string* error) override { return writer_.open(error); }
     void write(const chainlab::TraceChunk& chunk, std::size_t first) override {
