@@ -58,6 +58,10 @@ namespace chainlab::ui {
 
 namespace {
 
+// The application font's size, normally and in presentation mode (legible from the back of a
+// room); the chain view's own type follows the same ratio.
+constexpr double kNormalPointSize = 9.5, kPresentationPointSize = 14.0;
+
 // Speed slider: 0..99 → 10^(v/25) τ per second (1 … ~9000), 100 → as fast as possible.
 constexpr int kFastest = 100;
 double speedFromSlider(int v) {
@@ -783,8 +787,9 @@ std::optional<double> MainWindow::largestExponentOfLiveRun(const AnalysisResult*
 void MainWindow::setPresentationMode(bool on) {
     if (presentationAction_->isChecked() != on) presentationAction_->setChecked(on);
     QFont f = QApplication::font();
-    f.setPointSizeF(on ? 14.0 : 9.5);
+    f.setPointSizeF(on ? kPresentationPointSize : kNormalPointSize);
     QApplication::setFont(f);
+    chainView_->setTextScale(on ? kPresentationPointSize / kNormalPointSize : 1.0);
     // Every figure: the live plots, the docks' diagrams, the sweep and map plots.
     for (Figure* figure : findChildren<Figure*>()) figure->setPresentation(on);
     if (on)

@@ -112,6 +112,7 @@ class ChainViewHeaderTest : public QObject {
                 frame.tau = 12345.67;
                 SceneStyle style;
                 style.scale = scale;
+                style.textScale = w.chainView()->textScale();
                 const ChainGeometry g =
                     buildChainGeometry(frame, std::vector<double>(frame.X.size() + 1, 0.5), style,
                                        QSizeF(w.chainView()->canvas()->size()));
@@ -186,11 +187,14 @@ class ChainViewHeaderTest : public QObject {
             if (QTest::currentTestFailed()) return;
             auto* toggle = w.chainView()->findChild<QWidget*>(QStringLiteral("frictionToggle"));
             QVERIFY(toggle->font().pointSizeF() >= 14.0);  // the projector's large type
+            // The drawing's own captions and numbers grow with the window's text.
+            QCOMPARE(w.chainView()->textScale(), 14.0 / 9.5);
             checkHeader(w, QStringLiteral("presentation live"), false, false);
             w.chainView()->setPlayback(ChainView::Playback::Replay);
             QApplication::processEvents();
             checkHeader(w, QStringLiteral("presentation replay"), true, false);
             w.setPresentationMode(false);
+            QCOMPARE(w.chainView()->textScale(), 1.0);
         }
         QApplication::setFont(normal);
     }

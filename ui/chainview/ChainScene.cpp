@@ -1,6 +1,7 @@
 #include "ChainScene.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 
 #include "Palette.hpp"
@@ -13,8 +14,17 @@ constexpr double kMargin = 14.0;
 constexpr double kLineHeight = 18.0;
 constexpr double kTextSize = 13.0;
 constexpr int kLegendCells = 48;
+// The header's type: the sizes above at textScale 1, all scaled together (presentation mode).
+struct Type {
+    double scale = 1.0;
+    double px(double size) const { return size * scale; }
+    double text() const { return px(kTextSize); }
+    double line() const { return px(kLineHeight); }
+};
 // Share of a spring's rest length that is never taken by the motion of its two ends.
 constexpr double kMinGapShare = 0.3;
+// Blocks lower than this are hard to see from a classroom's back row.
+constexpr double kMinBlockHeight = 25.0;
 
 const QColor kInk(40, 40, 40);        // ground, outlines of the exciter and legend
 const QColor kSpringInk(70, 70, 70);  // coils and dashpots
@@ -118,8 +128,30 @@ QString legendTitleText(bool phaseKnown) {
                       : QStringLiteral("phase of Xᵢ relative to X₀: unknown");
 }
 
-double legendWidth(double W) {
-    return std::min(300.0, 0.3 * W);
+// The phase strip's three tick labels, under a strip of `width` from x.
+std::array<TextLabel, 3> legendTicks(double x, double width, double y, const Type& type) {
+    const QColor ink(30, 30, 30);
+    const double size = type.px(kTextSize - 1);
+    return {{
+        {QPointF(x, y), QStringLiteral("0 = in phase"), Qt::AlignLeft | Qt::AlignTop, size, ink,
+         false},
+        {QPointF(x + 0.5 * width, y), QStringLiteral("π = anti-phase"),
+         Qt::AlignHCenter | Qt::AlignTop, size, ink, true},
+        {QPointF(x + width, y), QStringLiteral("2π"), Qt::AlignRight | Qt::AlignTop, size, ink,
+         false},
+    }};
+}
+
+// The strip width its tick labels need, none running into the middle one.
+double legendTicksWidth(const std::array<TextLabel, 3>& ticks) {
+    return 2.0 * (std::max(estimatedTextWidth(ticks[0]), estimatedTextWidth(ticks[2])) +
+                  0.5 * estimatedTextWidth(ticks[1]) + 6.0);
+}
+
+// A third of the view up to 300 px, wider (up to 45 % of the view) where its tick labels need it.
+double legendWidth(double W, const Type& type) {
+    const double needed = legendTicksWidth(legendTicks(0.0, 0.0, 0.0, type));
+    return std::min(std::max(std::min(300.0, 0.3 * W), needed), std::max(0.45 * W, 0.0));
 }
 
 void addDashpot(ChainGeometry& g, double xl, double xr, double restLength, double y, double hc,
@@ -137,12 +169,12 @@ void addDashpot(ChainGeometry& g, double xl, double xr, double restLength, doubl
     g.lines.push_back(segment(xp, y, xr, y, kSpringInk, width));
 }
 
-void addLegend(ChainGeometry& g, double W, bool phaseKnown) {
-    const double width = legendWidth(W);
-    const double x = W - kMargin - width, titleY = kMargin, stripY = kMargin + kLineHeight;
+void addLegend(ChainGeometry& g, double W, bool phaseKnown, const Type& type) {
+    const double width = legendWidth(W, type);
+    const double x = W - kMargin - width, titleY = kMargin, stripY = kMargin + type.line();
     const double stripH = 14.0;
     g.labels.push_back({QPointF(x + width, titleY), legendTitleText(phaseKnown),
-                        Qt::AlignRight | Qt::AlignTop, kTextSize, QColor(30, 30, 30), false});
+                        Qt::AlignRight | Qt::AlignTop, type.text(), QColor(30, 30, 30), false});
     const double cell = width / kLegendCells;
     for (int k = 0; k < kLegendCells; ++k) {
         const double phase = 2.0 * M_PI * (k + 0.5) / kLegendCells;
@@ -156,13 +188,14 @@ void addLegend(ChainGeometry& g, double W, bool phaseKnown) {
     for (double f : {0.0, 0.5, 1.0})
         g.marks.push_back(segment(x + f * width, tickY, x + f * width, tickY + 4.0, kInk, 1.0));
     const double textY = tickY + 5.0;
-    g.labels.push_back({QPointF(x, textY), QStringLiteral("0 = in phase"),
-                        Qt::AlignLeft | Qt::AlignTop, kTextSize - 1, QColor(30, 30, 30), false});
-    g.labels.push_back({QPointF(x + 0.5 * width, textY), QStringLiteral("π = anti-phase"),
-                        Qt::AlignHCenter | Qt::AlignTop, kTextSize - 1, QColor(30, 30, 30), true});
-    g.labels.push_back({QPointF(x + width, textY), QStringLiteral("2π"),
-                        Qt::AlignRight | Qt::AlignTop, kTextSize - 1, QColor(30, 30, 30), false});
-    g.legendRect = QRectF(x, titleY, width, textY + kLineHeight - titleY);
+    // In smaller type where even the widest strip is too narrow for them.
+    std::array<TextLabel, 3> ticks = legendTicks(x, width, textY, type);
+    const double needed = legendTicksWidth(ticks);
+    if (needed > width) {
+        for (TextLabel& t : ticks) t.pixelSize = std::max(7.0, t.pixelSize * width / needed);
+    }
+    g.labels.insert(g.labels.end(), ticks.begin(), ticks.end());
+    g.legendRect = QRectF(x, titleY, width, textY + type.line() - titleY);
 }
 
 }  // namespace
@@ -239,18 +272,26 @@ ChainGeometry buildChainGeometry(const ChainFrame& frame, const std::vector<doub
 
     // Vertical layout: chain band between the header and the ground line; the oscillator
     // numbers go under the ground only when they do not fit in the blocks.
-    const double top = kMargin + 3.0 * kLineHeight + 10.0;
     const double groundY = std::round(H - (numbersInside || n == 0 ? 16.0 : 40.0));
     g.groundY = groundY;
-    const double band = std::max(groundY - top, 10.0);
     // On a short view the blocks give way: the exciter's label and arrow (about 32 px over the
     // exciter) stay under the captions, the blocks under the phase legend.
-    const double captionsBottom = kMargin + (friction ? 3.0 : 2.0) * kLineHeight;
-    const double legendBottom = kMargin + 3.0 * kLineHeight + 15.0;
     const double wheelRoom = 12.0;  // the largest wheels
-    const double h =
-        std::max(6.0, std::min({0.62 * band, 110.0, groundY - wheelRoom - captionsBottom - 34.0,
-                                groundY - wheelRoom - legendBottom - 4.0}));
+    const auto blockHeight = [&](const Type& t) {
+        const double band = std::max(groundY - (kMargin + 3.0 * t.line() + 10.0), 10.0);
+        const double captionsBottom = kMargin + (friction ? 3.0 : 2.0) * t.line();
+        const double legendBottom = kMargin + 3.0 * t.line() + 15.0;
+        return std::max(6.0,
+                        std::min({0.62 * band, 110.0, groundY - wheelRoom - captionsBottom - 34.0,
+                                  groundY - wheelRoom - legendBottom - 4.0}));
+    };
+    // The header's type as large as asked while the blocks keep kMinBlockHeight (or, on a view
+    // too short even at the normal type, their height at it); smaller where it would not.
+    Type type{std::clamp(style.textScale, 0.5, 3.0)};
+    const double blocksWanted = std::min(kMinBlockHeight, blockHeight(Type{}));
+    while (type.scale > 1.0 && blockHeight(type) < blocksWanted)
+        type.scale = std::max(1.0, type.scale - 0.05);
+    const double h = blockHeight(type);
     // A drawn displacement stops at ±limit: two neighbours moving towards each other as far as
     // they can still leave kMinGapShare of the rest length between them, so no two blocks touch
     // and every spring keeps a visible length, in anti-phase and in every scale mode.
@@ -264,8 +305,8 @@ ChainGeometry buildChainGeometry(const ChainFrame& frame, const std::vector<doub
     // Header: scale mode, τ and friction on the left; the phase legend on the right. Each
     // caption in its long form where it fits left of the legend, else in its short form, else
     // in smaller type, so that no caption runs into the legend.
-    const double legendLeft = W - kMargin - legendWidth(W);
-    const TextLabel legendTitle{QPointF(), legendTitleText(phaseKnown), 0, kTextSize, QColor(),
+    const double legendLeft = W - kMargin - legendWidth(W, type);
+    const TextLabel legendTitle{QPointF(), legendTitleText(phaseKnown), 0, type.text(), QColor(),
                                 false};
     // The first line shares its row with the legend's title, the others with its strip.
     const double titleLeft = std::min(legendLeft, W - kMargin - estimatedTextWidth(legendTitle));
@@ -274,10 +315,10 @@ ChainGeometry buildChainGeometry(const ChainFrame& frame, const std::vector<doub
         const double room =
             std::max((y <= kMargin ? titleLeft : legendLeft) - kMargin - 12.0, 40.0);
         TextLabel label{QPointF(kMargin, y), full,   Qt::AlignLeft | Qt::AlignTop,
-                        kTextSize,           colour, bold};
+                        type.text(),         colour, bold};
         if (estimatedTextWidth(label) > room) label.text = brief;
         const double width = estimatedTextWidth(label);
-        if (width > room) label.pixelSize = std::max(7.0, kTextSize * room / width);
+        if (width > room) label.pixelSize = std::max(7.0, type.text() * room / width);
         g.labels.push_back(label);
     };
     // The drawing scale of the common modes: one unit of X in pixels, and the clip.
@@ -297,11 +338,11 @@ ChainGeometry buildChainGeometry(const ChainFrame& frame, const std::vector<doub
                                          .arg(style.eta, 0, 'g', 4)
                                    : QStringLiteral("dry friction off");
     const QString gap = tau.isEmpty() ? QString() : QStringLiteral("     ");
-    caption(kMargin + kLineHeight,
+    caption(kMargin + type.line(),
             tau + gap + state + (friction ? QStringLiteral(": rough ground") : QString()),
             tau + (tau.isEmpty() ? QString() : QStringLiteral("   ")) + state, false,
             QColor(40, 40, 40));
-    addLegend(g, W, phaseKnown);
+    addLegend(g, W, phaseKnown, type);
 
     auto rest = [&](std::size_t k) {
         return k == 0 ? chainLeft + 0.5 * se : chainLeft + se + s * (static_cast<double>(k) - 0.5);
@@ -341,8 +382,8 @@ ChainGeometry buildChainGeometry(const ChainFrame& frame, const std::vector<doub
         g.marks.push_back(segment(tip, arrowY, tip - sign * 5.0, arrowY + 4.0, kInk, 1.4));
     }
     g.labels.push_back({QPointF(c0, arrowY - 6.0), QStringLiteral("X₀ = a₀ cos Ωτ"),
-                        Qt::AlignHCenter | Qt::AlignBottom, kTextSize - 1, QColor(30, 30, 30),
-                        false});
+                        Qt::AlignHCenter | Qt::AlignBottom, type.px(kTextSize - 1),
+                        QColor(30, 30, 30), false});
 
     // Springs (coils) and dashpots between neighbours, sized by the rest length so that a coil
     // keeps its turns and visibly stretches and compresses.
@@ -420,7 +461,7 @@ ChainGeometry buildChainGeometry(const ChainFrame& frame, const std::vector<doub
     }
 
     if (friction) {
-        const double y = kMargin + 2.0 * kLineHeight;
+        const double y = kMargin + 2.0 * type.line();
         g.rects.push_back(rect(kMargin, y + 4.0, 18.0, 7.0, kStuckInk, kStuckInk, 0.0, 0.0));
         TextLabel stuckLabel{QPointF(kMargin + 24.0, y),
                              QStringLiteral("stuck (|dXᵢ/dτ| < %1): %2 of %3")
@@ -428,12 +469,12 @@ ChainGeometry buildChainGeometry(const ChainFrame& frame, const std::vector<doub
                                  .arg(stuckCount)
                                  .arg(n),
                              Qt::AlignLeft | Qt::AlignTop,
-                             kTextSize,
+                             type.text(),
                              QColor(40, 40, 40),
                              false};
-        const double room = std::max(W - kMargin - legendWidth(W) - kMargin - 36.0, 40.0);
+        const double room = std::max(W - kMargin - legendWidth(W, type) - kMargin - 36.0, 40.0);
         const double width = estimatedTextWidth(stuckLabel);
-        if (width > room) stuckLabel.pixelSize = std::max(7.0, kTextSize * room / width);
+        if (width > room) stuckLabel.pixelSize = std::max(7.0, type.text() * room / width);
         g.labels.push_back(stuckLabel);
     }
 
@@ -445,7 +486,8 @@ ChainGeometry buildChainGeometry(const ChainFrame& frame, const std::vector<doub
             const double x = rest(i);
             g.marks.push_back(segment(x, groundY + 10.0, x, groundY + 13.0, kInk, 1.0));
             g.labels.push_back({QPointF(x, y + 2.0), QString::number(i),
-                                Qt::AlignHCenter | Qt::AlignTop, kTextSize - 2, kInk, false});
+                                Qt::AlignHCenter | Qt::AlignTop, type.px(kTextSize - 2), kInk,
+                                false});
         };
         label(1);
         for (std::size_t i = static_cast<std::size_t>(step); i <= n; i += step)

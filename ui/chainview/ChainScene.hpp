@@ -64,6 +64,7 @@ struct SceneStyle {
     double stuckThreshold = 1e-3;  // |dX_i/dτ| below this is drawn as stuck (friction on)
     double mu = 0.05, eta = 1e5;   // shown next to the rough ground
     bool showTau = true;
+    double textScale = 1.0;  // the header's type and line height (presentation mode: larger)
 };
 
 // Largest number of turns a coil can have (the renderer draws this many segments per coil).

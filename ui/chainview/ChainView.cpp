@@ -631,6 +631,16 @@ void ChainView::setDisplacementScale(DisplacementScale scale, double fixedFactor
     impl_->refresh();
 }
 
+void ChainView::setTextScale(double scale) {
+    if (!(scale > 0.0) || scale == impl_->style.textScale) return;
+    impl_->style.textScale = scale;
+    impl_->refresh();
+}
+
+double ChainView::textScale() const {
+    return impl_->style.textScale;
+}
+
 DisplacementScale ChainView::displacementScale() const {
     return impl_->style.scale;
 }

@@ -53,6 +53,10 @@ class ChainView : public QWidget {
     void setExcitation(const chainlab::Excitation& excitation);
 
     void setDisplacementScale(DisplacementScale scale, double fixedFactor = 10.0);
+    // The drawing's own type (captions, legend, numbers) relative to its normal size; the main
+    // window's presentation mode enlarges it with the rest of the window's text.
+    void setTextScale(double scale);
+    double textScale() const;
     DisplacementScale displacementScale() const;
     double fixedFactor() const;
 
