@@ -223,6 +223,7 @@ void benchOnce(double seconds, std::size_t n) {
     const std::uint64_t blocksStart = window.controller().store().blocksTaken();
     const double loadStart = loadAverage();
     worstGaps.clear();
+    window.session().frames().resetStepStats();
     // Visit every plot tab in turn so each one's redraw cost is included.
     int tab = 0;
     QTimer tabs;
@@ -241,6 +242,7 @@ void benchOnce(double seconds, std::size_t n) {
                        : static_cast<int>(seconds * 1000 / 5));
     runLoop(static_cast<int>(seconds * 1000), nullptr);
     probe.stop();
+    std::vector<FrameScheduler::StepStats> steps = window.session().frames().stepStats();
     const double guiCpuMs = threadCpuMs() - cpuStart;
     const long switches = involuntarySwitches() - switchesStart;
     const long faults = minorFaults() - faultsStart;
@@ -269,6 +271,15 @@ void benchOnce(double seconds, std::size_t n) {
     window.controller().pause();
     runLoop(5000, [&] { return !window.controller().isRunning(); });
 
+    // The frame steps of the measured seconds, the costliest first.
+    std::sort(steps.begin(), steps.end(),
+              [](const auto& a, const auto& b) { return a.longestMs > b.longestMs; });
+    std::printf("  frame steps (longest / mean ms wall, count):");
+    for (const auto& st : steps)
+        if (st.count > 0)
+            std::printf(" %s %.1f/%.2f %zu;", qPrintable(st.name), st.longestMs,
+                        st.totalMs / static_cast<double>(st.count), st.count);
+    std::printf("\n");
     // Where a frame's time goes: each plot redrawn and painted, and the chain view.
     std::printf("  per-frame cost (ms wall/cpu):");
     for (PlotBase* p : window.plots()) {

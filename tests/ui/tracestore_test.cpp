@@ -353,6 +353,27 @@ TEST(TraceStore, SlowFlowKeepsTheChunksTruncatesAndInterpolates) {
         }
     };
     checkBounds();
+    // The one-pass visit of strided samples equals the indexed accessors, across chunks, and
+    // stops at the samples held.
+    const auto checkVisit = [&](std::size_t first, std::size_t stride) {
+        std::size_t sample = first, visited = 0;
+        store.forEachSlowSample(first, 1000, stride,
+                                [&](double tau, const double* amplitude, const double* phase) {
+                                    EXPECT_EQ(tau, store.slowTau(sample)) << sample;
+                                    for (std::size_t i = 1; i <= n; ++i) {
+                                        EXPECT_EQ(amplitude[i - 1], store.slowA(sample, i));
+                                        EXPECT_EQ(phase[i - 1], store.slowPhi(sample, i));
+                                    }
+                                    sample += stride;
+                                    ++visited;
+                                });
+        const std::size_t held = store.slowSamples();
+        EXPECT_EQ(visited, first < held ? (held - first + stride - 1) / stride : 0u);
+    };
+    for (const std::size_t stride : {1u, 7u, 100u, 150u}) {
+        checkVisit(0, stride);
+        checkVisit(99, stride);
+    }
     double a = 0.0, phi = 0.0;
     ASSERT_TRUE(store.slowFlowAt(49.75, 1, a, phi));  // across the first chunk boundary
     EXPECT_DOUBLE_EQ(a, 50.75);
@@ -373,6 +394,8 @@ TEST(TraceStore, SlowFlowKeepsTheChunksTruncatesAndInterpolates) {
     EXPECT_EQ(store.slowSamples(), 201u);
     EXPECT_EQ(store.slowTau(200), 100.0);
     checkBounds();  // the counted samples end inside a chunk
+    checkVisit(0, 1);
+    checkVisit(150, 13);
     store.appendSlowFlow(slowChunk(400, 100));
     EXPECT_EQ(store.slowSamples(), 201u);
     EXPECT_FALSE(store.slowFlowAt(120.0, 1, a, phi));

@@ -120,6 +120,7 @@ bool FrameScheduler::plan() {
                       },
                       1});
     stepCostMs_.resize(2 + 2 * views_.size(), 0.0);
+    stats_.resize(stepCostMs_.size());
     return true;
 }
 
@@ -135,12 +136,36 @@ void FrameScheduler::runSteps(double budgetMs) {
         // Moved out first: a step may run a nested event loop (a test) that ticks again.
         const std::function<void()> step = std::move(steps_[nextStep_++].run);
         step();
-        stepCostMs_[kind] = static_cast<double>(spent.nsecsElapsed()) / 1e6 - spentMs;
+        const double cost = static_cast<double>(spent.nsecsElapsed()) / 1e6 - spentMs;
+        stepCostMs_[kind] = cost;
+        StepStats& stats = stats_[kind];
+        ++stats.count;
+        stats.totalMs += cost;
+        stats.longestMs = std::max(stats.longestMs, cost);
     }
     if (frameInProgress())
         stepTimer_.start();
     else
         stepTimer_.stop();
+}
+
+std::vector<FrameScheduler::StepStats> FrameScheduler::stepStats() const {
+    std::vector<StepStats> out = stats_;
+    for (std::size_t kind = 0; kind < out.size(); ++kind) {
+        if (kind < 2) {
+            out[kind].name =
+                kind == 0 ? QStringLiteral("frame start") : QStringLiteral("frame end");
+        } else {
+            const std::size_t view = (kind - 2) / 2;
+            out[kind].name = views_[view].name +
+                             (kind % 2 == 0 ? QStringLiteral(" update") : QStringLiteral(" draw"));
+        }
+    }
+    return out;
+}
+
+void FrameScheduler::resetStepStats() {
+    for (StepStats& s : stats_) s = StepStats{};
 }
 
 }  // namespace chainlab::ui

@@ -71,6 +71,16 @@ class FrameScheduler : public QObject {
     bool frameInProgress() const { return nextStep_ < steps_.size(); }
     quint64 framesDrawn() const { return frames_; }
 
+    // What each kind of step has cost since the last reset (wall time), for the GUI bench:
+    // "frame start", "<view> update", "<view> draw", "frame end".
+    struct StepStats {
+        QString name;
+        std::size_t count = 0;
+        double totalMs = 0.0, longestMs = 0.0;
+    };
+    std::vector<StepStats> stepStats() const;
+    void resetStepStats();
+
     // The pacing, as pure functions. The interval of a refresh rate (the default rate when the
     // screen reports none or nonsense).
     static double frameIntervalMs(double refreshHz);
@@ -101,6 +111,7 @@ class FrameScheduler : public QObject {
     std::vector<Entry> views_;
     std::vector<Step> steps_;
     std::vector<double> stepCostMs_;  // by Step::kind, the last run's wall time
+    std::vector<StepStats> stats_;    // by Step::kind
     std::size_t nextStep_ = 0;
     std::function<void()> tickHook_, frameStartHook_;
     QTimer tickTimer_, stepTimer_;

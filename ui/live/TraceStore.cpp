@@ -392,27 +392,47 @@ std::size_t TraceStore::slowUpperBound(double tau) const {
         tau, [](auto first, auto last, double t) { return std::upper_bound(first, last, t); });
 }
 
+TraceStore::SlowAt TraceStore::nextSlow(const SlowAt& at) const {
+    if (at.s + 1 < at.chunk->samples()) return {at.chunk, at.s + 1, at.c};
+    return {slowChunks_[at.c + 1].get(), 0, at.c + 1};
+}
+
+TraceStore::SlowAt TraceStore::previousSlow(const SlowAt& at) const {
+    if (at.s > 0) return {at.chunk, at.s - 1, at.c};
+    const SlowFlowChunk* before = slowChunks_[at.c - 1].get();
+    return {before, before->samples() - 1, at.c - 1};
+}
+
 bool TraceStore::slowFlowAt(double tau, std::size_t i, double& a, double& phi,
                             std::size_t* cursor) const {
     if (slowCount_ < 2 || i < 1 || i > n_ || tau < slowTau(0) || tau > slowTau(slowCount_ - 1))
         return false;
     // k = the first sample with τ > tau, kept within [1, count − 1] (the interval's right end).
     // With a cursor: a few steps from the last interval, else (a sparse caller on a dense slow
-    // flow, or backwards) the bisection — a walk over the whole gap would cost O(samples).
+    // flow, or backwards) the bisection — a walk over the whole gap would cost O(samples). The
+    // chunk of k is looked up once; the steps and the interval's ends move within the chunks.
     std::size_t k = cursor ? std::clamp<std::size_t>(*cursor, 1, slowCount_ - 1) : 0;
+    SlowAt right{};
     const bool inside = [&] {
-        if (!cursor || slowTau(k - 1) > tau) return false;
-        for (int steps = 0; steps < 8; ++steps, ++k) {
-            if (k == slowCount_ - 1 || slowTau(k) > tau) return true;
+        if (!cursor) return false;
+        right = slowAt(k);
+        if (previousSlow(right).tau() > tau) return false;
+        for (int steps = 0; steps < 8; ++steps, ++k, right = nextSlow(right)) {
+            if (k == slowCount_ - 1 || right.tau() > tau) return true;
         }
         return false;
     }();
-    if (!inside) k = std::clamp<std::size_t>(slowUpperBound(tau), 1, slowCount_ - 1);
+    if (!inside) {
+        k = std::clamp<std::size_t>(slowUpperBound(tau), 1, slowCount_ - 1);
+        right = slowAt(k);
+    }
     if (cursor) *cursor = k;
-    const double t0 = slowTau(k - 1), t1 = slowTau(k);
+    const SlowAt left = previousSlow(right);
+    const double t0 = left.tau(), t1 = right.tau();
     const double f = t1 > t0 ? (tau - t0) / (t1 - t0) : 0.0;
-    a = slowA(k - 1, i) + f * (slowA(k, i) - slowA(k - 1, i));
-    phi = slowPhi(k - 1, i) + f * (slowPhi(k, i) - slowPhi(k - 1, i));
+    const std::size_t l = left.s * n_ + i - 1, r = right.s * n_ + i - 1;
+    a = left.chunk->a[l] + f * (right.chunk->a[r] - left.chunk->a[l]);
+    phi = left.chunk->phi[l] + f * (right.chunk->phi[r] - left.chunk->phi[l]);
     return true;
 }
 

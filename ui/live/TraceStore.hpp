@@ -142,6 +142,23 @@ class TraceStore {
         const SlowAt at = slowAt(sample);
         return at.chunk->phi[at.s * n_ + i - 1];
     }
+    // Visits samples first, first + stride, ... below last (at most slowSamples()) in one pass
+    // over the chunks: visit(τ, a row, φ row), rows of n values (a_1..a_n, φ_1..φ_n). O(samples
+    // visited + chunks), where the indexed accessors above pay a search of the chunks each.
+    template <class Visit>
+    void forEachSlowSample(std::size_t first, std::size_t last, std::size_t stride,
+                           Visit&& visit) const {
+        last = std::min(last, slowCount_);
+        stride = std::max<std::size_t>(1, stride);
+        if (first >= last) return;
+        std::size_t c = slowAt(first).c;
+        for (std::size_t sample = first; sample < last; sample += stride) {
+            while (sample >= slowStarts_[c] + slowChunks_[c]->samples()) ++c;
+            const SlowFlowChunk& chunk = *slowChunks_[c];
+            const std::size_t s = sample - slowStarts_[c];
+            visit(chunk.tau[s], &chunk.a[s * n_], &chunk.phi[s * n_]);
+        }
+    }
     // The first slow-flow sample with τ ≥ tau (lower) or τ > tau (upper); slowSamples() if none.
     std::size_t slowLowerBound(double tau) const;
     std::size_t slowUpperBound(double tau) const;
@@ -185,7 +202,12 @@ class TraceStore {
     struct SlowAt {
         const SlowFlowChunk* chunk;
         std::size_t s;
+        std::size_t c;  // the chunk's index
+        double tau() const { return chunk->tau[s]; }
     };
+    // The samples after and before `at` (which must exist).
+    SlowAt nextSlow(const SlowAt& at) const;
+    SlowAt previousSlow(const SlowAt& at) const;
     std::size_t slowTotal() const;  // samples held, the truncated ones included
     template <class Bound>
     std::size_t slowBound(double tau, Bound bound) const;
@@ -193,7 +215,7 @@ class TraceStore {
         const std::size_t c = static_cast<std::size_t>(
             std::upper_bound(slowStarts_.begin(), slowStarts_.end(), sample) - slowStarts_.begin() -
             1);
-        return {slowChunks_[c].get(), sample - slowStarts_[c]};
+        return {slowChunks_[c].get(), sample - slowStarts_[c], c};
     }
 
     std::size_t budget_;

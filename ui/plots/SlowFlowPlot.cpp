@@ -201,13 +201,13 @@ void SlowFlowPlot::refresh(const PlotContext& context) {
         const std::size_t i = chosen[k];
         QVector<double> t, a, theta;
         const std::size_t stride = std::max<std::size_t>(1, shown / kMaxPoints);
-        for (std::size_t s = 0; s < shown; s += stride) {
-            const double phiPrev = i > 1 ? store.slowPhi(s, i - 1) : 0.0;
-            const double th = wrapPhase(store.slowPhi(s, i) - phiPrev);
-            t.push_back(store.slowTau(s));
-            a.push_back(store.slowA(s, i));
-            theta.push_back(th);
-        }
+        store.forEachSlowSample(0, shown, stride,
+                                [&](double tau, const double* amplitude, const double* phase) {
+                                    const double phiPrev = i > 1 ? phase[i - 2] : 0.0;
+                                    t.push_back(tau);
+                                    a.push_back(amplitude[i - 1]);
+                                    theta.push_back(wrapPhase(phase[i - 1] - phiPrev));
+                                });
         graph(static_cast<int>(k))->setData(t, a, true);
         hasData_ = hasData_ || !t.isEmpty();
         thetaT_[k] = std::move(t);
@@ -219,7 +219,14 @@ void SlowFlowPlot::refresh(const PlotContext& context) {
     const double phase0 = context.startExcitation.phase;
     // Strided, not min/max: e_i needs X_i at exact sample times, and O(points) keeps the frame
     // cheap however long the history.
-    const std::vector<TraceCurve> x = store.stridedPositions(tauFrom, chosen, 2 * kMaxPoints);
+    // Each point reads the store at a place of its own (cache misses over a long history): a
+    // live frame takes two per pixel column of the rect, a stopped run up to 2·kMaxPoints.
+    const std::size_t errorPoints =
+        live()
+            ? std::min<std::size_t>(
+                  2 * kMaxPoints, 2 * static_cast<std::size_t>(std::max(errorRect_->width(), 100)))
+            : 2 * kMaxPoints;
+    const std::vector<TraceCurve> x = store.stridedPositions(tauFrom, chosen, errorPoints);
     for (std::size_t k = 0; k < m; ++k) {
         QVector<double> t, e;
         std::size_t cursor = 0;  // x[k].t increases: the slow-flow interval only moves forward

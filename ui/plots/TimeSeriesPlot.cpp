@@ -122,12 +122,12 @@ void TimeSeriesPlot::refresh(const PlotContext& context) {
         const std::size_t i = which[k];
         ColumnDecimator up(xFrom, store.lastTau(), columns), down(xFrom, store.lastTau(), columns);
         if (i > 0) {
-            for (std::size_t s = first; s < last; ++s) {
-                const double a = std::abs(store.slowA(s, i));
-                const double tau = store.slowTau(s);
-                up.add(tau, log ? std::max(a, kLogFloor) : a);
-                if (!log) down.add(tau, -a);
-            }
+            store.forEachSlowSample(first, last, 1,
+                                    [&](double tau, const double* amplitude, const double*) {
+                                        const double a = std::abs(amplitude[i - 1]);
+                                        up.add(tau, log ? std::max(a, kLogFloor) : a);
+                                        if (!log) down.add(tau, -a);
+                                    });
         }
         up.finish();
         down.finish();
