@@ -60,6 +60,7 @@ add_library(chainlab_ui STATIC
   plots/SpectrumPlot.cpp plots/SpectrumPlot.hpp
   plots/SpaceTimePlot.cpp plots/SpaceTimePlot.hpp
   plots/SlowFlowPlot.cpp plots/SlowFlowPlot.hpp
+  plots/SlowFlowCurves.cpp plots/SlowFlowCurves.hpp
   plots/ModesPlot.cpp plots/ModesPlot.hpp
   plots/FrictionLawPlot.cpp plots/FrictionLawPlot.hpp
   # Sessions, autosave and export.

@@ -51,7 +51,7 @@ gtest_discover_tests(column_decimation_test TEST_PREFIX "ui.column_decimation." 
   PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=offscreen" LABELS gui)
 
 # The store's bounded history (no GUI needed).
-add_executable(tracestore_test tracestore_test.cpp)
+add_executable(tracestore_test tracestore_test.cpp slowflow_curves_test.cpp)
 target_link_libraries(tracestore_test PRIVATE chainlab::ui GTest::gtest_main)
 target_compile_options(tracestore_test PRIVATE ${CHAINLAB_WARNINGS})
 chainlab_use_qt_pch(tracestore_test)

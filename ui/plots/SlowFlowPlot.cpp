@@ -5,21 +5,17 @@
 #include <limits>
 
 #include "Palette.hpp"
-#include "chainlab/model/averaging.hpp"
 
 namespace chainlab::ui {
 
 namespace {
 constexpr std::size_t kMaxShown = 12;
-constexpr std::size_t kMaxPoints = 3000;
+constexpr std::size_t kMaxPoints = 3000;  // per curve
 
-double wrapPhase(double phase) {
-    const double w = std::remainder(phase, 2.0 * M_PI);
-    return w <= -M_PI ? w + 2.0 * M_PI : w;
-}
 }  // namespace
 
-SlowFlowPlot::SlowFlowPlot(QWidget* parent) : PlotBase(tr("Slow flow"), parent) {
+SlowFlowPlot::SlowFlowPlot(QWidget* parent)
+    : PlotBase(tr("Slow flow"), parent), curves_(kMaxPoints) {
     plotLayout()->clear();
     amplitudeRect_ = new QCPAxisRect(this);
     phaseRect_ = new QCPAxisRect(this);
@@ -139,6 +135,7 @@ void SlowFlowPlot::updateNotice() {
 }
 
 void SlowFlowPlot::clearRun() {
+    curves_.clear();
     thetaT_.clear();
     thetaV_.clear();
     clearGraphs();
@@ -192,52 +189,20 @@ void SlowFlowPlot::refresh(const PlotContext& context) {
     const double tauLast = store.lastTau();
     const double tauFrom = slowCount == 0 ? 0.0 : store.slowTau(0);
     const std::size_t m = chosen.size();
+    // Brought up to the store: O(what the run computed since the last frame).
+    curves_.update(store, chosen, context.startExcitation.Omega, context.startExcitation.phase);
     hasData_ = false;
     thetaT_.assign(m, {});
     thetaV_.assign(m, {});
-    // At most ~kMaxPoints of the slow flow (8 samples per period) per curve, up to the run's τ.
-    const std::size_t shown = store.slowUpperBound(tauLast);
-    for (std::size_t k = 0; k < m; ++k) {
-        const std::size_t i = chosen[k];
-        QVector<double> t, a, theta;
-        const std::size_t stride = std::max<std::size_t>(1, shown / kMaxPoints);
-        store.forEachSlowSample(0, shown, stride,
-                                [&](double tau, const double* amplitude, const double* phase) {
-                                    const double phiPrev = i > 1 ? phase[i - 2] : 0.0;
-                                    t.push_back(tau);
-                                    a.push_back(amplitude[i - 1]);
-                                    theta.push_back(wrapPhase(phase[i - 1] - phiPrev));
-                                });
-        graph(static_cast<int>(k))->setData(t, a, true);
-        hasData_ = hasData_ || !t.isEmpty();
-        thetaT_[k] = std::move(t);
-        thetaV_[k] = std::move(theta);
+    for (std::size_t k = 0; k < m && k < curves_.curves().size(); ++k) {
+        const SlowFlowCurves::Curve& c = curves_.curves()[k];
+        graph(static_cast<int>(k))->setData(c.t, c.a, true);
+        hasData_ = hasData_ || !c.t.isEmpty();
+        thetaT_[k] = c.t;
+        thetaV_[k] = c.theta;
+        graph(static_cast<int>(2 * m + k))->setData(c.errorT, c.error, true);
     }
     thetaThinned_ = false;  // drawn by thinDots() once the layout of this replot is known
-    // e_i at the stored samples where the slow flow exists (X_i is the full solution).
-    const double Omega = context.startExcitation.Omega;
-    const double phase0 = context.startExcitation.phase;
-    // Strided, not min/max: e_i needs X_i at exact sample times, and O(points) keeps the frame
-    // cheap however long the history.
-    // Each point reads the store at a place of its own (cache misses over a long history): a
-    // live frame takes two per pixel column of the rect, a stopped run up to 2·kMaxPoints.
-    const std::size_t errorPoints =
-        live()
-            ? std::min<std::size_t>(
-                  2 * kMaxPoints, 2 * static_cast<std::size_t>(std::max(errorRect_->width(), 100)))
-            : 2 * kMaxPoints;
-    const std::vector<TraceCurve> x = store.stridedPositions(tauFrom, chosen, errorPoints);
-    for (std::size_t k = 0; k < m; ++k) {
-        QVector<double> t, e;
-        std::size_t cursor = 0;  // x[k].t increases: the slow-flow interval only moves forward
-        for (std::size_t j = 0; j < x[k].t.size(); ++j) {
-            double a, phi;
-            if (!store.slowFlowAt(x[k].t[j], chosen[k], a, phi, &cursor)) continue;
-            t.push_back(x[k].t[j]);
-            e.push_back(x[k].y[j] - reconstructedPosition(a, phi + phase0, Omega, x[k].t[j]));
-        }
-        graph(static_cast<int>(2 * m + k))->setData(t, e, true);
-    }
     addMarkers(amplitudeRect_, context.markers, true);
     updateNotice();
     if (!userView()) {

@@ -7,6 +7,7 @@
 #pragma once
 
 #include "PlotBase.hpp"
+#include "SlowFlowCurves.hpp"
 
 namespace chainlab::ui {
 
@@ -37,6 +38,7 @@ class SlowFlowPlot : public PlotBase {
     bool friction_ = false;
     QString problem_;
     QCPItemText* notice_;
+    SlowFlowCurves curves_;
     // θ_i as refreshed, before thinning to the pixels of the axis rect (graphs m..2m-1).
     std::vector<QVector<double>> thetaT_, thetaV_;
     DotGrid thinnedFor_;
