@@ -90,6 +90,32 @@ class FigureExportTest : public QObject {
                  qPrintable(QStringLiteral("%1 vs %2").arg(inkAt300).arg(nonWhitePixels(at96))));
     }
 
+    // While a run streams in, a live plot draws its curves one pixel wide and without
+    // antialiasing (the raster engine's fast path); when it stops, and in every export, at their
+    // own width.
+    void streamingLookIsCheapButExportsAndStoppedRunsAreNot() {
+        QTemporaryDir dir;
+        TimeSeriesPlot plot;
+        drawSine(plot);
+        QString error;
+        const QString finished = dir.filePath(QStringLiteral("finished.png"));
+        QVERIFY2(plot.exportTo(finished, FigureSize{800, 600, 96.0}, &error), qPrintable(error));
+        plot.setLive(true);
+        QCOMPARE(plot.graph(0)->pen().widthF(), 1.0);
+        QVERIFY(plot.notAntialiasedElements().testFlag(QCP::aePlottables));
+        const QString whileLive = dir.filePath(QStringLiteral("live.png"));
+        QVERIFY2(plot.exportTo(whileLive, FigureSize{800, 600, 96.0}, &error), qPrintable(error));
+        QCOMPARE(QImage(whileLive), QImage(finished));  // the export's look, not the stream's
+        QCOMPARE(plot.graph(0)->pen().widthF(), 1.0);   // and back to it
+        plot.setLive(false);
+        QCOMPARE(plot.graph(0)->pen().widthF(), 2.0);
+        QVERIFY(!plot.notAntialiasedElements().testFlag(QCP::aePlottables));
+        // Presentation mode keeps its thick curves while live (a projector needs them).
+        plot.setPresentation(true);
+        plot.setLive(true);
+        QCOMPARE(plot.graph(0)->pen().widthF(), 2.0);
+    }
+
     void pdfAndSvgHaveThePhysicalSize() {
         QTemporaryDir dir;
         QCustomPlot plot;

@@ -73,8 +73,11 @@ bool Figure::exportTo(const QString& path, const FigureSize& size, QString* erro
         return false;
     }
     std::string message;
-    if (savePlotFigure(*this, size, QFile::encodeName(path).toStdString(), &message, name_))
-        return true;
+    beginExport();
+    const bool saved =
+        savePlotFigure(*this, size, QFile::encodeName(path).toStdString(), &message, name_);
+    endExport();
+    if (saved) return true;
     if (error) *error = QString::fromStdString(message);
     return false;
 }

@@ -38,6 +38,10 @@ class Figure : public QCustomPlot {
     static constexpr double kPresentationScale = 15.0 / 9.5;
 
   protected:
+    // Around an export: a figure drawn in a cheaper look while it streams (PlotBase) switches to
+    // its finished look for the file, and back.
+    virtual void beginExport() {}
+    virtual void endExport() {}
     // The mode's look; by default fonts and axis lines scaled (see the header comment).
     virtual void applyPresentation(bool on);
     // The house fonts of the live plots for the current mode, on every axis and the legend:

@@ -33,6 +33,7 @@ PlotBase::PlotBase(const QString& title, QWidget* parent) : Figure(title, parent
 }
 
 void PlotBase::requestReplot() {
+    applyCurveLook();  // curves made by this refresh
     if (staged_)
         replotPending_ = true;
     else
@@ -107,9 +108,42 @@ void PlotBase::mouseDoubleClickEvent(QMouseEvent* event) {
 }
 
 void PlotBase::setLive(bool live) {
-    setNotAntialiasedElements(live ? QCP::aePlottables : QCP::aeNone);
     if (live_ && !live) forgetDrawn(false);
     live_ = live;
+    applyCurveLook();
+}
+
+void PlotBase::applyCurveLook() {
+    const bool streaming = streamingLook();
+    setNotAntialiasedElements(streaming ? QCP::aePlottables : QCP::aeNone);
+    // The curve's own width, and the width this function last gave it: a pen set since (a new
+    // curve, a restyled one) brings a new own width.
+    static const char* const kOwnWidth = "chainlabOwnPenWidth";
+    static const char* const kGivenWidth = "chainlabGivenPenWidth";
+    for (int k = 0; k < plottableCount(); ++k) {
+        QCPAbstractPlottable* p = plottable(k);
+        QPen pen = p->pen();
+        const QVariant given = p->property(kGivenWidth);
+        if (!given.isValid() || given.toDouble() != pen.widthF())
+            p->setProperty(kOwnWidth, pen.widthF());
+        const double own = p->property(kOwnWidth).toDouble();
+        const double width = streaming && !presentation() ? std::min(1.0, own) : own;
+        p->setProperty(kGivenWidth, width);
+        if (pen.widthF() != width) {
+            pen.setWidthF(width);
+            p->setPen(pen);
+        }
+    }
+}
+
+void PlotBase::beginExport() {
+    exporting_ = true;
+    applyCurveLook();
+}
+
+void PlotBase::endExport() {
+    exporting_ = false;
+    applyCurveLook();
 }
 
 void PlotBase::addMarkers(QCPAxisRect* rect, const std::vector<LiveMarker>& markers, bool labels) {

@@ -30,8 +30,10 @@ class PlotBase : public Figure {
 
     void resetView();
     bool userView() const { return userView_; }
-    // While a run streams in, curves are drawn without antialiasing (the raster engine's
-    // antialiased polylines cost tens of ms per frame); a stopped run is drawn smooth.
+    // While a run streams in, curves are drawn without antialiasing and, outside presentation
+    // mode, one pixel wide: the raster engine draws such lines on its fast path, where wider or
+    // antialiased ones are stroked as polygons at two to four times the cost. A stopped run, and
+    // every export, is drawn smooth at the curves' own widths.
     // A live frame may also reduce its curves to the pixel columns they paint; the first refresh
     // after the run stops draws them from every sample again.
     void setLive(bool live);
@@ -56,7 +58,12 @@ class PlotBase : public Figure {
     void addMarkers(QCPAxisRect* rect, const std::vector<LiveMarker>& markers, bool labels);
     // Subclasses call it once their axis rects exist.
     void applyFonts() { applyHouseFonts(); }
-    void applyPresentation(bool) override { applyHouseFonts(); }
+    void applyPresentation(bool) override {
+        applyHouseFonts();
+        applyCurveLook();
+    }
+    void beginExport() override;
+    void endExport() override;
     // The end of a refresh that changed something: a queued replot, or a pending one if staged.
     void requestReplot();
 
@@ -76,7 +83,13 @@ class PlotBase : public Figure {
                               std::size_t maxShown = std::numeric_limits<std::size_t>::max());
 
   private:
+    // The pens and antialiasing of the look in force (live or finished); curves keep their own
+    // width in a property, so a plottable made while live gets it back when the run stops.
+    void applyCurveLook();
+    bool streamingLook() const { return live_ && !exporting_; }
+
     bool userView_ = false;
+    bool exporting_ = false;
     std::vector<QCPAbstractItem*> markerItems_;
     quint64 drawnRevision_ = ~0ull;
     std::vector<std::size_t> drawnChosen_;
