@@ -156,6 +156,10 @@ class DockRun {
     void join() {
         if (!job_ || job_->thread_ == nullptr) return;
         job_->thread_->wait();
+        // QThread::wait orders the thread's end before this point through a futex of Qt's,
+        // which ThreadSanitizer cannot see; the job's mutex, the last thing the thread
+        // releases, states the same order in a way it can.
+        { const std::lock_guard<std::mutex> lock(job_->mutex_); }
         delete job_->thread_;
         job_->thread_ = nullptr;
     }
