@@ -34,12 +34,13 @@ endif()
 
 set(CHAINLAB_WARNINGS -Wall -Wextra -Wpedantic)
 
-# Test executables and the Python module are many files that each spend most of their compile
-# time on the same headers (GoogleTest, nlohmann/json, Eigen, pybind11): a unity build parses
-# them once per batch of files. Their files keep file-local names apart for this.
-option(CHAINLAB_UNITY_TESTS "Compile multi-file test targets and the Python module as unity builds" ON)
+# The core library, the test executables and the Python module are many files that each spend
+# most of their compile time on the same headers (Eigen, nlohmann/json, odeint, GoogleTest,
+# pybind11): a unity build parses them once per batch of files. Their files keep file-local
+# names apart for this. Off (-DCHAINLAB_UNITY=OFF) an edit recompiles one file, not its batch.
+option(CHAINLAB_UNITY "Compile the core, multi-file test targets and the Python module as unity builds" ON)
 function(chainlab_unity_build target)
-  if(CHAINLAB_UNITY_TESTS)
+  if(CHAINLAB_UNITY)
     set_target_properties(${target} PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 4)
   endif()
 endfunction()

@@ -62,6 +62,16 @@ set_target_properties(chainlab_core PROPERTIES POSITION_INDEPENDENT_CODE ON)
 if(NOT CHAINLAB_LANE_CLONES)
   target_compile_definitions(chainlab_core PRIVATE CHAINLAB_NO_LANE_CLONES)
 endif()
+# Most of the core's files spend their compile time parsing Eigen, nlohmann-json and odeint: the
+# unity build parses them once per batch. The two files of the SIMD-lane steppers stay alone:
+# their time is code generation, which batching does not share, and together they would make
+# one long pole of the parallel build. correlation.cpp too: its correlators' private workspaces
+# derive from file-local types, which GCC accepts only in a file compiled alone
+# (-Wsubobject-linkage).
+chainlab_unity_build(chainlab_core)
+set_source_files_properties(src/integrate/simulate.cpp src/integrate/dop853_lanes.cpp
+                            src/analyse/correlation.cpp
+                            TARGET_DIRECTORY chainlab_core PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
 
 # HDF5 output (hdf5_output.hpp) in a library of its own, outside chainlab_core: libhdf5 pulls in
 # some thirty libraries (curl, krb5, gnutls, ...) whose loading would dominate a short CLI run's
