@@ -24,15 +24,6 @@ namespace chainlab::ui {
 
 namespace {
 
-// Evenly spaced values, the ends included.
-std::vector<double> evenValues(double from, double to, int count) {
-    std::vector<double> values;
-    for (int k = 0; k < count; ++k) {
-        values.push_back(count == 1 ? from : from + (to - from) * k / (count - 1));
-    }
-    return values;
-}
-
 // Core's field names as the form labels them.
 std::string formField(const std::string& field) {
     static const std::pair<const char*, const char*> names[] = {
@@ -82,27 +73,10 @@ void BasinDock::buildForm(QWidget* panel) {
     const QString coordinateTip =
         tr("An initial-state coordinate: X0.<i> or V0.<i> (oscillator i), X0 or V0 (all "
            "oscillators at once)");
-    const auto axisRow = [&](const QString& label, const QString& name, double from, double to,
-                             QLineEdit*& nameField, QDoubleSpinBox*& fromBox,
-                             QDoubleSpinBox*& toBox, QSpinBox*& countBox) {
-        nameField = new QLineEdit(name);
-        nameField->setToolTip(coordinateTip);
-        fromBox = numberBox(from);
-        toBox = numberBox(to);
-        countBox = new QSpinBox;
-        countBox->setRange(1, 4096);
-        countBox->setValue(41);
-        countBox->setToolTip(tr("Evenly spaced values, the ends included"));
-        auto* row = new QHBoxLayout;
-        row->addWidget(nameField);
-        row->addWidget(fromBox);
-        row->addWidget(new QLabel(QStringLiteral("…")));
-        row->addWidget(toBox);
-        row->addWidget(countBox);
-        form->addRow(label, row);
-    };
-    axisRow(tr("x coordinate"), QStringLiteral("X0.1"), -3.0, 3.0, xName_, xFrom_, xTo_, xCount_);
-    axisRow(tr("y coordinate"), QStringLiteral("V0.1"), -3.0, 3.0, yName_, yFrom_, yTo_, yCount_);
+    xAxis_ = addGridAxisRow(form, tr("x coordinate"), coordinateTip,
+                            {QStringLiteral("X0.1"), -3.0, 3.0, 41}, "x");
+    yAxis_ = addGridAxisRow(form, tr("y coordinate"), coordinateTip,
+                            {QStringLiteral("V0.1"), -3.0, 3.0, 41}, "y");
     periods_ = new QSpinBox;
     periods_->setRange(4, 10000000);
     periods_->setValue(300);
@@ -153,8 +127,6 @@ void BasinDock::buildForm(QWidget* panel) {
     layout->addWidget(hint);
     layout->addStretch(1);
     const std::pair<QWidget*, const char*> names[] = {
-        {xName_, "xName"},     {xFrom_, "xFrom"},   {xTo_, "xTo"},    {xCount_, "xCount"},
-        {yName_, "yName"},     {yFrom_, "yFrom"},   {yTo_, "yTo"},    {yCount_, "yCount"},
         {periods_, "periods"}, {settle_, "settle"}, {match_, "match"}};
     for (const auto& [widget, name] : names) widget->setObjectName(QString::fromLatin1(name));
     connect(runButton_, &QPushButton::clicked, this, [this] { start(); });
@@ -169,12 +141,10 @@ Parsed<BasinMapDefinition> BasinDock::definitionFromForm() const {
     Parsed<BasinMapDefinition> out;
     BasinMapDefinition d;
     d.base = base_;
-    if (xTo_->value() < xFrom_->value()) out.problems.push_back({"x coordinate", "to < from"});
-    if (yTo_->value() < yFrom_->value()) out.problems.push_back({"y coordinate", "to < from"});
-    d.x = {xName_->text().trimmed().toStdString(),
-           evenValues(xFrom_->value(), xTo_->value(), xCount_->value())};
-    d.y = {yName_->text().trimmed().toStdString(),
-           evenValues(yFrom_->value(), yTo_->value(), yCount_->value())};
+    if (gridAxisReversed(xAxis_)) out.problems.push_back({"x coordinate", "to < from"});
+    if (gridAxisReversed(yAxis_)) out.problems.push_back({"y coordinate", "to < from"});
+    d.x = gridAxis(xAxis_);
+    d.y = gridAxis(yAxis_);
     d.settings.maxPeriods = periods_->value();
     d.settings.points = std::min(d.settings.points, d.settings.maxPeriods);
     d.settings.maxCycle = std::min(d.settings.maxCycle, d.settings.points / 2);
@@ -240,16 +210,8 @@ void BasinDock::setResult(const BasinMap& map) {
 
 void BasinDock::setDefinition(const BasinMapDefinition& d) {
     base_ = d.base;
-    const auto axis = [](const SweepAxis& a, QLineEdit* name, QDoubleSpinBox* from,
-                         QDoubleSpinBox* to, QSpinBox* count) {
-        name->setText(QString::fromStdString(a.parameter));
-        if (a.values.empty()) return;
-        from->setValue(a.values.front());
-        to->setValue(a.values.back());
-        count->setValue(static_cast<int>(a.values.size()));
-    };
-    axis(d.x, xName_, xFrom_, xTo_, xCount_);
-    axis(d.y, yName_, yFrom_, yTo_, yCount_);
+    showGridAxis(d.x, xAxis_);
+    showGridAxis(d.y, yAxis_);
     periods_->setValue(d.settings.maxPeriods);
     settle_->setValue(d.settings.settleTolerance);
     match_->setValue(d.settings.matchTolerance);
@@ -267,17 +229,12 @@ bool BasinDock::openResult(const nlohmann::json& document, QString* error) {
 }
 
 nlohmann::json BasinDock::formToJson() const {
-    return {{"x", xName_->text().toStdString()},
-            {"x_from", xFrom_->value()},
-            {"x_to", xTo_->value()},
-            {"x_count", xCount_->value()},
-            {"y", yName_->text().toStdString()},
-            {"y_from", yFrom_->value()},
-            {"y_to", yTo_->value()},
-            {"y_count", yCount_->value()},
-            {"periods", periods_->value()},
-            {"settle_tolerance", settle_->value()},
-            {"match_tolerance", match_->value()}};
+    nlohmann::json form = {{"periods", periods_->value()},
+                           {"settle_tolerance", settle_->value()},
+                           {"match_tolerance", match_->value()}};
+    gridAxisToJson(xAxis_, "x", form);
+    gridAxisToJson(yAxis_, "y", form);
+    return form;
 }
 
 void BasinDock::formFromJson(const nlohmann::json& form) {
@@ -289,18 +246,8 @@ void BasinDock::formFromJson(const nlohmann::json& form) {
         if (form.contains(key) && form[key].is_number_integer())
             box->setValue(form[key].get<int>());
     };
-    const auto text = [&](const char* key, QLineEdit* field) {
-        if (form.contains(key) && form[key].is_string())
-            field->setText(QString::fromStdString(form[key].get<std::string>()));
-    };
-    text("x", xName_);
-    number("x_from", xFrom_);
-    number("x_to", xTo_);
-    whole("x_count", xCount_);
-    text("y", yName_);
-    number("y_from", yFrom_);
-    number("y_to", yTo_);
-    whole("y_count", yCount_);
+    gridAxisFromJson(form, "x", xAxis_);
+    gridAxisFromJson(form, "y", yAxis_);
     whole("periods", periods_);
     number("settle_tolerance", settle_);
     number("match_tolerance", match_);

@@ -16,6 +16,7 @@
 
 #include "CategoricalMapPlot.hpp"
 #include "DockRun.hpp"
+#include "GridAxisFields.hpp"
 #include "chainlab/batch/basins.hpp"
 
 class QDoubleSpinBox;
@@ -77,14 +78,8 @@ class BasinDock : public QDockWidget {
     Scenario base_;
     BasinMap result_;
 
-    QLineEdit* xName_ = nullptr;
-    QDoubleSpinBox* xFrom_ = nullptr;
-    QDoubleSpinBox* xTo_ = nullptr;
-    QSpinBox* xCount_ = nullptr;
-    QLineEdit* yName_ = nullptr;
-    QDoubleSpinBox* yFrom_ = nullptr;
-    QDoubleSpinBox* yTo_ = nullptr;
-    QSpinBox* yCount_ = nullptr;
+    GridAxisFields xAxis_;
+    GridAxisFields yAxis_;
     QSpinBox* periods_ = nullptr;
     QDoubleSpinBox* settle_ = nullptr;
     QDoubleSpinBox* match_ = nullptr;

@@ -10,6 +10,7 @@ add_library(chainlab_basinsui STATIC
   BasinFigures.cpp BasinFigures.hpp
   BasinDock.cpp BasinDock.hpp
   MultistabilityDock.cpp MultistabilityDock.hpp
+  GridAxisFields.cpp GridAxisFields.hpp
 )
 target_include_directories(chainlab_basinsui PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>)
 target_link_libraries(chainlab_basinsui PUBLIC chainlab_sweepui)

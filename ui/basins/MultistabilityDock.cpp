@@ -24,14 +24,6 @@ namespace chainlab::ui {
 
 namespace {
 
-std::vector<double> evenValues(double from, double to, int count) {
-    std::vector<double> values;
-    for (int k = 0; k < count; ++k) {
-        values.push_back(count == 1 ? from : from + (to - from) * k / (count - 1));
-    }
-    return values;
-}
-
 // Core's field names as the form labels them.
 std::string formField(const std::string& field) {
     static const std::pair<const char*, const char*> names[] = {
@@ -69,28 +61,10 @@ void MultistabilityDock::buildForm(QWidget* panel) {
     auto* form = new QFormLayout;
     const QString parameterTip =
         tr("A parameter of the scenario: a0, Omega, alpha, beta, gamma, mu or eta");
-    const auto axisRow = [&](const QString& label, const QString& name, double from, double to,
-                             int count, QLineEdit*& nameField, QDoubleSpinBox*& fromBox,
-                             QDoubleSpinBox*& toBox, QSpinBox*& countBox) {
-        nameField = new QLineEdit(name);
-        nameField->setToolTip(parameterTip);
-        fromBox = numberBox(from);
-        toBox = numberBox(to);
-        countBox = new QSpinBox;
-        countBox->setRange(1, 4096);
-        countBox->setValue(count);
-        countBox->setToolTip(tr("Evenly spaced values, the ends included"));
-        auto* row = new QHBoxLayout;
-        row->addWidget(nameField);
-        row->addWidget(fromBox);
-        row->addWidget(new QLabel(QStringLiteral("…")));
-        row->addWidget(toBox);
-        row->addWidget(countBox);
-        form->addRow(label, row);
-    };
-    axisRow(tr("x parameter"), QStringLiteral("Omega"), 1.9, 2.3, 21, xName_, xFrom_, xTo_,
-            xCount_);
-    axisRow(tr("y parameter"), QStringLiteral("a0"), 0.1, 1.0, 10, yName_, yFrom_, yTo_, yCount_);
+    xAxis_ = addGridAxisRow(form, tr("x parameter"), parameterTip,
+                            {QStringLiteral("Omega"), 1.9, 2.3, 21}, "x");
+    yAxis_ = addGridAxisRow(form, tr("y parameter"), parameterTip,
+                            {QStringLiteral("a0"), 0.1, 1.0, 10}, "y");
     starts_ = new QSpinBox;
     starts_->setRange(1, 1024);
     starts_->setValue(8);
@@ -141,11 +115,11 @@ void MultistabilityDock::buildForm(QWidget* panel) {
     layout->addWidget(status_);
     layout->addWidget(problems_);
     layout->addStretch(1);
-    const std::pair<QWidget*, const char*> names[] = {
-        {xName_, "xName"},    {xFrom_, "xFrom"}, {xTo_, "xTo"},   {xCount_, "xCount"},
-        {yName_, "yName"},    {yFrom_, "yFrom"}, {yTo_, "yTo"},   {yCount_, "yCount"},
-        {starts_, "starts"},  {seed_, "seed"},   {boxX_, "boxX"}, {boxV_, "boxV"},
-        {periods_, "periods"}};
+    const std::pair<QWidget*, const char*> names[] = {{starts_, "starts"},
+                                                      {seed_, "seed"},
+                                                      {boxX_, "boxX"},
+                                                      {boxV_, "boxV"},
+                                                      {periods_, "periods"}};
     for (const auto& [widget, name] : names) widget->setObjectName(QString::fromLatin1(name));
     connect(runButton_, &QPushButton::clicked, this, [this] { start(); });
     connect(cancelButton_, &QPushButton::clicked, this, &MultistabilityDock::cancel);
@@ -159,12 +133,10 @@ Parsed<MultistabilityDefinition> MultistabilityDock::definitionFromForm() const 
     Parsed<MultistabilityDefinition> out;
     MultistabilityDefinition d;
     d.base = base_;
-    if (xTo_->value() < xFrom_->value()) out.problems.push_back({"x parameter", "to < from"});
-    if (yTo_->value() < yFrom_->value()) out.problems.push_back({"y parameter", "to < from"});
-    d.x = {xName_->text().trimmed().toStdString(),
-           evenValues(xFrom_->value(), xTo_->value(), xCount_->value())};
-    d.y = {yName_->text().trimmed().toStdString(),
-           evenValues(yFrom_->value(), yTo_->value(), yCount_->value())};
+    if (gridAxisReversed(xAxis_)) out.problems.push_back({"x parameter", "to < from"});
+    if (gridAxisReversed(yAxis_)) out.problems.push_back({"y parameter", "to < from"});
+    d.x = gridAxis(xAxis_);
+    d.y = gridAxis(yAxis_);
     d.starts = starts_->value();
     d.seed = static_cast<std::uint64_t>(seed_->value());
     d.boxX = boxX_->value();
@@ -233,16 +205,8 @@ void MultistabilityDock::setResult(const MultistabilityMap& map) {
 
 void MultistabilityDock::setDefinition(const MultistabilityDefinition& d) {
     base_ = d.base;
-    const auto axis = [](const SweepAxis& a, QLineEdit* name, QDoubleSpinBox* from,
-                         QDoubleSpinBox* to, QSpinBox* count) {
-        name->setText(QString::fromStdString(a.parameter));
-        if (a.values.empty()) return;
-        from->setValue(a.values.front());
-        to->setValue(a.values.back());
-        count->setValue(static_cast<int>(a.values.size()));
-    };
-    axis(d.x, xName_, xFrom_, xTo_, xCount_);
-    axis(d.y, yName_, yFrom_, yTo_, yCount_);
+    showGridAxis(d.x, xAxis_);
+    showGridAxis(d.y, yAxis_);
     starts_->setValue(d.starts);
     seed_->setValue(static_cast<int>(std::min<std::uint64_t>(d.seed, 2147483647)));
     boxX_->setValue(d.boxX);

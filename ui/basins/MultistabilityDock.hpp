@@ -14,6 +14,7 @@
 
 #include "CategoricalMapPlot.hpp"
 #include "DockRun.hpp"
+#include "GridAxisFields.hpp"
 #include "chainlab/batch/multistability.hpp"
 
 class QDoubleSpinBox;
@@ -66,14 +67,8 @@ class MultistabilityDock : public QDockWidget {
     Scenario base_;
     MultistabilityMap result_;
 
-    QLineEdit* xName_ = nullptr;
-    QDoubleSpinBox* xFrom_ = nullptr;
-    QDoubleSpinBox* xTo_ = nullptr;
-    QSpinBox* xCount_ = nullptr;
-    QLineEdit* yName_ = nullptr;
-    QDoubleSpinBox* yFrom_ = nullptr;
-    QDoubleSpinBox* yTo_ = nullptr;
-    QSpinBox* yCount_ = nullptr;
+    GridAxisFields xAxis_;
+    GridAxisFields yAxis_;
     QSpinBox* starts_ = nullptr;
     QSpinBox* seed_ = nullptr;
     QDoubleSpinBox* boxX_ = nullptr;
