@@ -126,16 +126,6 @@ class ProgressLine {
     std::chrono::steady_clock::time_point last_;
 };
 
-bool checkWritable(const Options& options, std::vector<Problem>& problems) {
-    for (const char* name : {"csv", "json"}) {
-        std::string error;
-        if (options.has(name) && !outputWritable(options.get(name), error)) {
-            problems.push_back({std::string("--") + name, error});
-        }
-    }
-    return problems.empty();
-}
-
 #ifdef CHAINLAB_CLI_PLOTS
 ui::FigureOptions figureOptionsOf(const PngRequest& png) {
     ui::FigureOptions options;
@@ -267,7 +257,7 @@ int basinsCommand(const Options& options) {
             problems.push_back({"--shard", "is for separate jobs; under mpirun give no shard"});
         }
     }
-    if (!checkWritable(options, problems)) return reportProblems(problems);
+    if (!checkOutputs(options, {"csv", "json"}, problems)) return reportProblems(problems);
 
     const bool quiet = options.has("quiet");
     if (shard) return runBasinShard(definition, *shard, static_cast<int>(threads), quiet, options);
@@ -339,7 +329,7 @@ int multistabilityCommand(const Options& options) {
             problems.push_back(asOption(p));
         }
     }
-    if (!checkWritable(options, problems)) return reportProblems(problems);
+    if (!checkOutputs(options, {"csv", "json"}, problems)) return reportProblems(problems);
 
     const bool quiet = options.has("quiet");
     ProgressLine progress("multistability", quiet);

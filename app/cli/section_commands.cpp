@@ -51,16 +51,6 @@ void readSectionOptions(const Options& options, SectionSettings& section,
     }
 }
 
-bool checkWritable(const Options& options, std::vector<Problem>& problems) {
-    for (const char* name : {"csv", "json"}) {
-        std::string error;
-        if (options.has(name) && !outputWritable(options.get(name), error)) {
-            problems.push_back({std::string("--") + name, error});
-        }
-    }
-    return problems.empty();
-}
-
 std::string sectionCsv(const StroboscopicSection& section) {
     std::string text = "k,tau";
     for (std::size_t i = 1; i <= section.n; ++i) text += ",X" + std::to_string(i);
@@ -95,7 +85,8 @@ int sectionCommand(const Options& options) {
     const std::vector<std::size_t> drawn =
         scenario && png ? figureOscillators(options, scenario->size(), problems)
                         : std::vector<std::size_t>{};
-    if (!scenario || !checkWritable(options, problems)) return reportProblems(problems);
+    if (!scenario || !checkOutputs(options, {"csv", "json"}, problems))
+        return reportProblems(problems);
     const auto start = std::chrono::steady_clock::now();
     const StroboscopicSection section = stroboscopicSection(*scenario, settings, &interruptFlag());
     const double seconds =
@@ -189,7 +180,7 @@ int bifurcationCommand(const Options& options) {
             problems.push_back({option ? "--" + p.field : p.field, p.message});
         }
     }
-    if (!checkWritable(options, problems)) return reportProblems(problems);
+    if (!checkOutputs(options, {"csv", "json"}, problems)) return reportProblems(problems);
 
     BifurcationOptions run;
     run.threads = static_cast<int>(threads);

@@ -9,7 +9,8 @@ namespace chainlab::ui {
 
 namespace {
 
-std::string shortNumber(double v) {
+// Four significant digits: the diagram's title is short.
+std::string fourDigits(double v) {
     std::ostringstream out;
     out.precision(4);
     out << v;
@@ -31,11 +32,11 @@ std::string bifurcationFigureTitle(const BifurcationDefinition& d) {
     const std::optional<SweepParameter> p = parseSweepParameter(d.parameter);
     std::string title = "Bifurcation diagram over " + sweepAxisLabel(d.parameter);
     if (!p || p->kind != SweepParameter::Kind::Omega)
-        title += ", Ω = " + shortNumber(d.base.excitation.Omega);
+        title += ", Ω = " + fourDigits(d.base.excitation.Omega);
     if (!p || p->kind != SweepParameter::Kind::A0)
-        title += ", a0 = " + shortNumber(d.base.excitation.a0);
+        title += ", a0 = " + fourDigits(d.base.excitation.a0);
     title += ", n = " + std::to_string(d.base.size());
-    if (d.base.friction.enabled) title += ", dry friction μ = " + shortNumber(d.base.friction.mu);
+    if (d.base.friction.enabled) title += ", dry friction μ = " + fourDigits(d.base.friction.mu);
     return title;
 }
 

@@ -8,25 +8,20 @@
 
 #include "BifurcationPlot.hpp"
 #include "Palette.hpp"
+#include "SweepFigures.hpp"
 #include "SweepPlot.hpp"
 
 namespace chainlab::ui {
 
 namespace {
 
-std::string shortNumber(double v) {
-    char buffer[32];
-    std::snprintf(buffer, sizeof buffer, "%.6g", v);
-    return buffer;
-}
-
 // ", Ω = 1.2, a0 = 0.1, n = 3": the values run (a --set may have changed the preset's).
 std::string runValues(const Scenario& scenario, double Omega, std::size_t n) {
-    std::string text = ", Ω = " + shortNumber(Omega) +
-                       ", a0 = " + shortNumber(scenario.excitation.a0) +
+    std::string text = ", Ω = " + titleNumber(Omega) +
+                       ", a0 = " + titleNumber(scenario.excitation.a0) +
                        ", n = " + std::to_string(n);
     if (scenario.friction.enabled)
-        text += ", dry friction μ = " + shortNumber(scenario.friction.mu);
+        text += ", dry friction μ = " + titleNumber(scenario.friction.mu);
     return text;
 }
 

@@ -14,3 +14,4 @@ target_link_libraries(chainlab_lyapunovui PUBLIC chainlab_sweepui chainlab::core
 target_compile_options(chainlab_lyapunovui PRIVATE ${CHAINLAB_WARNINGS})
 set_target_properties(chainlab_lyapunovui PROPERTIES POSITION_INDEPENDENT_CODE ON)
 chainlab_use_qt_pch(chainlab_lyapunovui)
+chainlab_unity_build(chainlab_lyapunovui)

@@ -5,10 +5,10 @@
 #include <cstdio>
 #include <cstdlib>
 
-#include "plots/FigureFile.hpp"
 #include "MapPlot.hpp"
 #include "Palette.hpp"
 #include "SweepPlot.hpp"
+#include "plots/FigureFile.hpp"
 
 namespace chainlab::ui {
 
@@ -86,17 +86,17 @@ const char* superscriptOf(char c) {
     }
 }
 
-std::string shortNumber(double v) {
-    char buffer[32];
-    std::snprintf(buffer, sizeof buffer, "%.6g", v);
-    return buffer;
-}
-
 bool isTokenChar(char c) {
     return (c >= '0' && c <= '9') || (c >= 'a' && c <= 'z') || c == '(' || c == ')';
 }
 
 }  // namespace
+
+std::string titleNumber(double v) {
+    char buffer[32];
+    std::snprintf(buffer, sizeof buffer, "%.6g", v);
+    return buffer;
+}
 
 std::string typesetSymbols(const std::string& plain) {
     static const std::string kMinus = "−";  // U+2212, as core writes X_i−1
@@ -160,9 +160,9 @@ std::string sweepFigureTitle(const SweepDefinition& d) {
     if (d.omegaRule == OmegaRule::AntiPhasePrediction)
         title += ", Ω at the anti-phase prediction";
     else if (!omegaSwept)
-        title += ", Ω = " + shortNumber(d.base.excitation.Omega);
+        title += ", Ω = " + titleNumber(d.base.excitation.Omega);
     if (!nSwept) title += ", n = " + std::to_string(d.base.size());
-    if (d.base.friction.enabled) title += ", dry friction μ = " + shortNumber(d.base.friction.mu);
+    if (d.base.friction.enabled) title += ", dry friction μ = " + titleNumber(d.base.friction.mu);
     return title;
 }
 

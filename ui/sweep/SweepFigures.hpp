@@ -45,6 +45,8 @@ std::string sweepAxisLabel(const std::string& parameter);
 // What a sweep or map figure is titled by: what was swept, how Ω was chosen and the chain, e.g.
 // "Sweep of a0, Ω at the anti-phase prediction, n = 3" or "Map of α × Ω, n = 3".
 std::string sweepFigureTitle(const SweepDefinition& definition);
+// A value as the figures' titles show it: six significant digits ("%.6g").
+std::string titleNumber(double v);
 
 struct FigureOptions {
     SweepQuantity quantity = SweepQuantity::DtauMax;
