@@ -24,7 +24,6 @@ add_executable(chainlab-cli
 find_package(CLI11 CONFIG REQUIRED)  # Debian libcli11-dev (header-only)
 target_link_libraries(chainlab-cli PRIVATE chainlab::core CLI11::CLI11 ${CMAKE_DL_LIBS})
 target_compile_options(chainlab-cli PRIVATE ${CHAINLAB_WARNINGS})
-chainlab_unity_build(chainlab-cli)
 target_compile_definitions(chainlab-cli PRIVATE CHAINLAB_VERSION="${PROJECT_VERSION}")
 # A plugin of the CLI (cli/plugin_loader.hpp): the module `target` built from `source` as
 # chainlab-NAME, next to the CLI in the build tree and in lib/chainlab/ once installed. The CLI
