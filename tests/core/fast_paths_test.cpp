@@ -516,6 +516,89 @@ TEST(FastPaths, FftwCorrelationEqualsTheDirectSumAndTheKissfftTransform) {
     }
 }
 
+// X_0..X_n of a W1-like chain (n = 3, Ω = 2.0736, 200 samples a period) over its whole run.
+SeriesWindow chainTrajectory(double tauEnd) {
+    Scenario s = basicScenario(3);
+    s.excitation.a0 = 0.5;
+    s.excitation.Omega = 2.0736;
+    s.run.samplesPerPeriod = 200;
+    s.run.tauEnd = tauEnd;
+    Simulator simulator(s);
+    WindowCollector collector(s.size(), 0.0, simulator.gridStep());
+    simulator.advanceTo(s.run.tauEnd, [&](TraceChunkPtr chunk) { collector.add(*chunk); });
+    return collector.window();
+}
+
+// The direct sums (no transform) on a real trajectory: bit for bit the plain loop over I in
+// order, within 1e-12 of max |r| of the exact (long double) sums and of both transform paths,
+// and the same maximum.
+TEST(FastPaths, DirectCorrelationIsThePlainSumAndAgreesWithTheTransforms) {
+    const SeriesWindow w = chainTrajectory(80.0);  // 26 periods
+    const std::size_t lags = 200, W = 20 * lags, count = w.samples();
+    ASSERT_GE(count, W + lags);
+    const std::size_t first = count - W;
+    detail::DirectCorrelator direct(count, W, lags);
+    detail::CrossCorrelator cross(count, W, lags);
+    detail::SegmentCorrelator segment(count, W, lags);
+    for (std::size_t i = 1; i <= 3; ++i) {
+        const double *xi = w.X[i].data(), *xj = w.X[i - 1].data();
+        const CorrelationCurve d = direct.correlate(xi, xj);
+        const CorrelationCurve c = cross.correlate(xi, xj);
+        const CorrelationCurve g = segment.correlate(xi, xj);
+        ASSERT_EQ(d.r.size(), lags);
+        ASSERT_EQ(d.shift, c.shift);
+        double scale = 0.0;
+        for (double v : d.r) scale = std::max(scale, std::fabs(v));
+        ASSERT_GT(scale, 1e-3);
+        for (std::size_t J = 0; J < lags; ++J) {
+            double plain = 0.0;
+            long double exact = 0.0L;
+            for (std::size_t I = first; I < count; ++I) {
+                plain += xi[I] * xj[I - J];
+                exact += static_cast<long double>(xi[I]) * xj[I - J];
+            }
+            EXPECT_EQ(d.r[J], plain * (1.0 / static_cast<double>(W))) << i << " " << J;
+            EXPECT_NEAR(d.r[J], static_cast<double>(exact / W), 1e-13 * scale) << i << " " << J;
+            EXPECT_NEAR(d.r[J], c.r[J], 1e-12 * scale) << i << " " << J;
+            EXPECT_NEAR(d.r[J], g.r[J], 1e-12 * scale) << i << " " << J;
+        }
+        EXPECT_NEAR(d.dtauMax, c.dtauMax, 1e-10) << i;
+        EXPECT_NEAR(d.rMax, c.rMax, 1e-12 * scale) << i;
+        EXPECT_NEAR(d.dtauMax, g.dtauMax, 1e-10) << i;
+    }
+}
+
+// X_i = A cos(θ − 2πs), X_j = B cos θ over whole periods of L samples: r_J = (AB/2) cos(2π(J/L −
+// s)) at every lag. Lag counts below, at and across the sums' blocks of 32 lags.
+TEST(FastPaths, DirectCorrelationIsTheClosedFormOfTwoSinusoids) {
+    const double A = 0.8, B = 1.3;
+    for (const std::size_t L : {7u, 32u, 45u, 200u}) {
+        for (const double s : {0.0, 0.137, 0.5, 0.861}) {
+            const std::size_t periods = 12, W = periods * L, count = W + L + 3;
+            std::vector<double> xi(count), xj(count);
+            for (std::size_t I = 0; I < count; ++I) {
+                const double theta = 2 * M_PI * static_cast<double>(I) / static_cast<double>(L);
+                xi[I] = A * std::cos(theta - 2 * M_PI * s);
+                xj[I] = B * std::cos(theta);
+            }
+            detail::DirectCorrelator direct(count, W, L);
+            const CorrelationCurve c = direct.correlate(xi.data(), xj.data());
+            ASSERT_EQ(c.r.size(), L);
+            for (std::size_t J = 0; J < L; ++J) {
+                const double expected =
+                    0.5 * A * B * std::cos(2 * M_PI * (static_cast<double>(J) / L - s));
+                EXPECT_NEAR(c.r[J], expected, 1e-12) << L << " " << s << " " << J;
+                EXPECT_EQ(c.shift[J], static_cast<double>(J) / static_cast<double>(L));
+            }
+            // The parabola through the samples around the maximum: within its error of s.
+            EXPECT_NEAR(std::remainder(c.dtauMax - s, 1.0), 0.0, L >= 45 ? 2e-4 : 2e-2) << L;
+        }
+    }
+    // The same geometry conditions as the transforms: too short a series gives no curve.
+    std::vector<double> x(250, 1.0);
+    EXPECT_TRUE(detail::DirectCorrelator(250, 200, 100).correlate(x.data(), x.data()).r.empty());
+}
+
 // Sweeps analyse cells on several threads: plans of several sizes made at once, same results.
 TEST(FastPaths, FftwCorrelationOnSeveralThreadsGivesTheSerialResults) {
     const std::vector<std::size_t> periods{7, 11, 13, 20, 23, 29};

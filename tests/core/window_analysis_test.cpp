@@ -198,9 +198,14 @@ TEST(WindowAnalysis, CorrelationsEqualThePairwiseOnes) {
     const int lags = 200, periods = 20;
     const double Omega = 1.3, phase = 0.4, h = 2 * M_PI / Omega / lags;
     const std::size_t count = (periods + 1) * lags + 1;
-    // X_0 is the exciter's cosine: the closed form.
+    // X_0 is the exciter's cosine: the closed form. Twelve oscillators: the direct sums; twenty:
+    // the transforms.
     expectCorrelationsAsPairwise(syntheticWindow(12, count, h, Omega, phase, Omega), lags, periods,
                                  Omega, phase);
+    expectCorrelationsAsPairwise(syntheticWindow(20, count, h, Omega, phase, Omega), lags, periods,
+                                 Omega, phase);
+    expectCorrelationsAsPairwise(syntheticWindow(20, count, h, Omega, phase, 1.1 * Omega), lags,
+                                 periods, Omega, phase);
     // X_0 at another frequency (as after a live change of Ω): X_0 transformed as any series.
     expectCorrelationsAsPairwise(syntheticWindow(12, count, h, Omega, phase, 1.1 * Omega), lags,
                                  periods, Omega, phase);

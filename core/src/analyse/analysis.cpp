@@ -168,35 +168,46 @@ WindowMoments windowMoments(const double* x, const double* cosPsi, const double*
 // products, which do not shrink with the window.
 constexpr std::size_t kSegmentFromPeriods = 4;
 
-// The correlator analyseWindow uses for its geometry.
+// Below this many multiply-adds over all of a window's correlations (n pairs of W samples and
+// lags lags each) they are summed directly: the first time in a process, making the transforms'
+// plans costs more than these sums, and a run alone waits for the plans.
+constexpr std::size_t kDirectWindowLimit = std::size_t(10) << 20;
+
+// The correlator analyseWindow uses for its geometry (n oscillators).
 class WindowCorrelator {
   public:
-    WindowCorrelator(std::size_t count, std::size_t periods, std::size_t lags) {
-        if (periods < kSegmentFromPeriods) {
-            cross_.emplace(count, periods * lags, lags);
+    WindowCorrelator(std::size_t count, std::size_t n, std::size_t periods, std::size_t lags) {
+        const std::size_t W = periods * lags;
+        if (n * W * lags <= kDirectWindowLimit) {
+            direct_.emplace(count, W, lags);
+        } else if (periods < kSegmentFromPeriods) {
+            cross_.emplace(count, W, lags);
         } else {
-            segment_.emplace(count, periods * lags, lags);
+            segment_.emplace(count, W, lags);
         }
     }
     // The curve without its shifts: the analysis reads the maximum only.
     CorrelationCurve correlate(const double* xi, const double* xj) {
+        if (direct_) return direct_->correlate(xi, xj, false);
         return cross_ ? cross_->correlate(xi, xj, false) : segment_->correlate(xi, xj, false);
     }
 
   private:
+    std::optional<DirectCorrelator> direct_;
     std::optional<CrossCorrelator> cross_;
     std::optional<SegmentCorrelator> segment_;
 };
 
 }  // namespace
 
-void prepareWindowAnalysis(std::size_t count, int samplesPerPeriod, int windowPeriods) {
+void prepareWindowAnalysis(std::size_t count, std::size_t n, int samplesPerPeriod,
+                           int windowPeriods) {
     // The segment analyseWindow correlates, as it computes it below.
     const auto lags = static_cast<std::size_t>(std::max(1, samplesPerPeriod));
     if (count < 2 * lags) return;
     const std::size_t periods = std::min<std::size_t>(
         static_cast<std::size_t>(std::max(1, windowPeriods)), (count - lags + 1) / lags);
-    const WindowCorrelator plans(count, periods, lags);
+    const WindowCorrelator plans(count, n, periods, lags);
 }
 
 namespace {
@@ -293,7 +304,7 @@ SteadyStateSummary analyseWindow(const WindowView& window, int samplesPerPeriod,
         sinTheta[J] = std::sin(theta);
     }
     const double norm = 1.0 / static_cast<double>(W);
-    WindowCorrelator correlator(count, periods, lags);
+    WindowCorrelator correlator(count, n, periods, lags);
     CorrelationCurve vsExciter;
     summary.oscillators.reserve(n);
     for (std::size_t i = 1; i <= n; ++i) {

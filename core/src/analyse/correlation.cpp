@@ -119,7 +119,6 @@ CrossCorrelator::CrossCorrelator(std::size_t count, std::size_t windowSamples, s
     valid_ = lags > 0 && windowSamples > 0 && count >= windowSamples + lags - 1;
     if (!valid_) return;
     useFft_ = windowSamples * lags > kDirectLimit;
-    r_.resize(lags);
     if (!useFft_) return;
     N_ = fftSize(windowSamples + lags - 1);
     fft_ = std::make_unique<Fft>();
@@ -169,18 +168,45 @@ const std::complex<double>* CrossCorrelator::spectrum(const double* x, bool wind
 
 namespace {
 
-// r_J = (1/W) Σ_I xi[first + I] · xj[first + I − J]: small windows, where a transform costs more.
-void directCorrelation(const double* xi, const double* xj, std::size_t first, std::size_t W,
-                       std::size_t lags, std::vector<double>& r) {
+// The lags a blocked sum holds in registers at once (4 AVX-512 vectors).
+constexpr std::size_t kLagBlock = 32;
+
+// r_J = (1/W) Σ_I xi[first + I] · xj[first + I − J], J < lags, each sum over I in order from
+// +0 as a plain loop adds them. With xj's segment reversed (rb[k] = xj[first + W − 1 − k]),
+// xj[first + I − J] = rb[W − 1 − I + J] runs forward in J: a block of 32 lags takes
+// xi[first + I] · rb[...] for every I into 32 sums held in registers, instead of one sum per
+// lag whose additions wait on each other. The lanes are independent: the same on every CPU.
+// rb: W + lags − 1 + kLagBlock values of scratch (the block past the last lag reads zeros).
+CHAINLAB_CLONES("avx512f", "avx2", "default")
+void directSums(const double* xi, const double* xj, std::size_t first, std::size_t W,
+                std::size_t lags, double* rb, double* r) {
+    const std::size_t length = W + lags - 1;
+    const double* last = xj + first + W - 1;
+    for (std::size_t k = 0; k < length; ++k) rb[k] = *(last - k);
+    for (std::size_t k = length; k < length + kLagBlock; ++k) rb[k] = 0.0;
+    const double* a = xi + first;
     const double norm = 1.0 / static_cast<double>(W);
-    for (std::size_t J = 0; J < lags; ++J) {
-        const double* a = xi + first;
-        const double* b = xj + first - J;
-        double sum = 0.0;
-        for (std::size_t I = 0; I < W; ++I) sum += a[I] * b[I];
-        r[J] = sum * norm;
+    for (std::size_t J0 = 0; J0 < lags; J0 += kLagBlock) {
+        double sum[kLagBlock] = {};
+        for (std::size_t I = 0; I < W; ++I) {
+            const double aI = a[I];
+            const double* src = rb + (W - 1 - I + J0);
+            for (std::size_t k = 0; k < kLagBlock; ++k) sum[k] += aI * src[k];
+        }
+        for (std::size_t k = 0; k < kLagBlock && J0 + k < lags; ++k) r[J0 + k] = sum[k] * norm;
     }
 }
+
+}  // namespace
+
+void directCorrelation(const double* xi, const double* xj, std::size_t first, std::size_t W,
+                       std::size_t lags, std::vector<double>& scratch, std::vector<double>& r) {
+    scratch.resize(W + lags - 1 + kLagBlock);
+    r.resize(lags);
+    directSums(xi, xj, first, W, lags, scratch.data(), r.data());
+}
+
+namespace {
 
 // P = A·conj(B), bin by bin, spelled out: std::complex's operator* checks for NaN/inf per
 // product. Lanes independent: the same on every CPU (simd_clones.hpp).
@@ -246,7 +272,7 @@ CorrelationCurve CrossCorrelator::correlate(const double* xi, const double* xj, 
         const double scale = norm / static_cast<double>(N_);
         for (std::size_t J = 0; J < lags_; ++J) curve.r[J] = r[J] * scale;
     } else {
-        directCorrelation(xi, xj, first, W_, lags_, curve.r);
+        directCorrelation(xi, xj, first, W_, lags_, scratch_, curve.r);
     }
     finishCurve(curve, withShifts);
     return curve;
@@ -346,8 +372,21 @@ CorrelationCurve SegmentCorrelator::correlate(const double* xi, const double* xj
         const double scale = 1.0 / static_cast<double>(N_);
         for (std::size_t J = 0; J < lags_; ++J) curve.r[J] = (r[J] * scale - h[J]) * norm;
     } else {
-        directCorrelation(xi, xj, first, W_, lags_, curve.r);
+        directCorrelation(xi, xj, first, W_, lags_, scratch_, curve.r);
     }
+    finishCurve(curve, withShifts);
+    return curve;
+}
+
+DirectCorrelator::DirectCorrelator(std::size_t count, std::size_t windowSamples, std::size_t lags)
+    : count_(count), W_(windowSamples), lags_(lags) {
+    valid_ = lags > 0 && windowSamples > 0 && count >= windowSamples + lags - 1;
+}
+
+CorrelationCurve DirectCorrelator::correlate(const double* xi, const double* xj, bool withShifts) {
+    CorrelationCurve curve;
+    if (!valid_) return curve;
+    directCorrelation(xi, xj, count_ - W_, W_, lags_, scratch_, curve.r);
     finishCurve(curve, withShifts);
     return curve;
 }

@@ -38,7 +38,7 @@ class CrossCorrelator {
     std::size_t count_, W_, lags_, N_ = 0;
     bool valid_ = false, useFft_ = false;
     std::unique_ptr<Fft> fft_;
-    std::vector<double> r_;
+    std::vector<double> scratch_;  // the direct sums' reversed series
     struct Cached {
         const double* x = nullptr;
         int slot = 0;  // spectrum storage in Fft
@@ -74,8 +74,28 @@ class SegmentCorrelator {
     std::size_t count_, W_, lags_, N_ = 0;
     bool valid_ = false, useFft_ = false;
     std::unique_ptr<Fft> fft_;
+    std::vector<double> scratch_;
     const double* cached_[kSlots] = {nullptr, nullptr, nullptr};
     std::size_t lastUse_[kSlots] = {0, 0, 0}, clock_ = 0;
+};
+
+// r_J = (1/W) Σ_{I=first}^{first+W−1} xi[I] xj[I − J] for J < lags by the sums themselves,
+// each summed over I in order (the plain loop's rounding, blocked over the lags for speed):
+// no transform and no plan, for windows whose sums cost less than making the plans. scratch is
+// resized to W + lags − 1 + 32 values; r to lags.
+void directCorrelation(const double* xi, const double* xj, std::size_t first, std::size_t W,
+                       std::size_t lags, std::vector<double>& scratch, std::vector<double>& r);
+
+// The curves of CrossCorrelator (same geometry, same conditions) by directCorrelation only.
+class DirectCorrelator {
+  public:
+    DirectCorrelator(std::size_t count, std::size_t windowSamples, std::size_t lags);
+    CorrelationCurve correlate(const double* xi, const double* xj, bool withShifts = true);
+
+  private:
+    std::size_t count_, W_, lags_;
+    bool valid_ = false;
+    std::vector<double> scratch_;
 };
 
 // A window of samples as analyseSteadyState reads it, wherever the series are stored: X[0] the
@@ -94,7 +114,8 @@ SteadyStateSummary analyseWindow(const WindowView& window, int samplesPerPeriod,
 // Makes the transforms' plans that analyseWindow of `count` samples with these settings will
 // use (FFTW's planner is slow the first time in a process): e.g. on a second thread while the
 // run is still integrating. A no-op when they exist.
-void prepareWindowAnalysis(std::size_t count, int samplesPerPeriod, int windowPeriods);
+void prepareWindowAnalysis(std::size_t count, std::size_t n, int samplesPerPeriod,
+                           int windowPeriods);
 
 // Δτ_max and r_max of a curve whose r is filled (shared with crossCorrelation).
 void locateMaximum(CorrelationCurve& curve);

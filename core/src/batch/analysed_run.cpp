@@ -44,7 +44,8 @@ std::thread prepareWindowAside(const detail::ColumnBlock& columns, std::size_t e
         return std::thread([&columns, expected, &scenario] {
             columns.populate();
             try {
-                detail::prepareWindowAnalysis(expected, scenario.run.samplesPerPeriod,
+                detail::prepareWindowAnalysis(expected, scenario.size(),
+                                              scenario.run.samplesPerPeriod,
                                               scenario.analysis.windowPeriods);
             } catch (const std::exception&) {
                 // Only a head start: the analysis makes the plans itself and reports a failure.
