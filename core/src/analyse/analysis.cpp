@@ -322,9 +322,6 @@ SteadyStateSummary analyseWindow(const WindowView& window, int samplesPerPeriod,
         sum *= 2.0 / static_cast<double>(W);
         o.harmonicAmplitude = std::abs(sum);
         o.harmonicPhase = std::arg(sum);
-        // The neighbour first: with X_0 transformed too, the correlator's cache then holds X_0,
-        // X_{i−1}, X_i when X_{i+1} comes, and replaces X_{i−1}.
-        const CorrelationCurve vsNeighbour = correlator.correlate(x, window.X[i - 1]);
         if (pureExciter) {
             // (The maximum only: no shifts.)
             vsExciter.r.resize(lags);
@@ -332,9 +329,14 @@ SteadyStateSummary analyseWindow(const WindowView& window, int samplesPerPeriod,
                 vsExciter.r[J] = a0 * norm * (C * cosTheta[J] + S * sinTheta[J]);
             }
             detail::locateMaximum(vsExciter);
-        } else {
-            vsExciter = correlator.correlate(x, x0);
         }
+        // X_1's neighbour is X_0: when that is the exciter's cosine, the closed form above is
+        // that correlation. The neighbour before X_0 otherwise: with X_0 transformed too, the
+        // correlator's cache then holds X_0, X_{i−1}, X_i when X_{i+1} comes, and replaces
+        // X_{i−1}.
+        const CorrelationCurve vsNeighbour =
+            i == 1 && pureExciter ? vsExciter : correlator.correlate(x, window.X[i - 1]);
+        if (!pureExciter) vsExciter = correlator.correlate(x, x0);
         o.dtauMax = vsExciter.dtauMax;
         o.rMax = vsExciter.rMax;
         o.dtauMaxNeighbour = vsNeighbour.dtauMax;
