@@ -111,9 +111,10 @@ struct WindowView {
 SteadyStateSummary analyseWindow(const WindowView& window, int samplesPerPeriod, int windowPeriods,
                                  double Omega, double exciterPhase);
 
-// Makes the transforms' plans that analyseWindow of `count` samples with these settings will
-// use (FFTW's planner is slow the first time in a process): e.g. on a second thread while the
-// run is still integrating. A no-op when they exist.
+// Makes the transforms' plans that analyseWindow of `count` samples of n oscillators with these
+// settings will use (FFTW's planner is slow the first time in a process): e.g. on a second
+// thread while the run is still integrating. A no-op when they exist or when the window's
+// correlations are summed directly.
 void prepareWindowAnalysis(std::size_t count, std::size_t n, int samplesPerPeriod,
                            int windowPeriods);
 
