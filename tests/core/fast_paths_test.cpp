@@ -569,10 +569,10 @@ TEST(FastPaths, DirectCorrelationIsThePlainSumAndAgreesWithTheTransforms) {
 }
 
 // X_i = A cos(θ − 2πs), X_j = B cos θ over whole periods of L samples: r_J = (AB/2) cos(2π(J/L −
-// s)) at every lag. Lag counts below, at and across the sums' blocks of 32 lags.
+// s)) at every lag. Lag counts below, at and across the sums' blocks of 32 and of 40 lags.
 TEST(FastPaths, DirectCorrelationIsTheClosedFormOfTwoSinusoids) {
     const double A = 0.8, B = 1.3;
-    for (const std::size_t L : {7u, 32u, 45u, 200u}) {
+    for (const std::size_t L : {7u, 32u, 45u, 80u, 200u}) {
         for (const double s : {0.0, 0.137, 0.5, 0.861}) {
             const std::size_t periods = 12, W = periods * L, count = W + L + 3;
             std::vector<double> xi(count), xj(count);

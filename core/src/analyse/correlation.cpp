@@ -168,32 +168,45 @@ const std::complex<double>* CrossCorrelator::spectrum(const double* x, bool wind
 
 namespace {
 
-// The lags a blocked sum holds in registers at once (4 AVX-512 vectors).
-constexpr std::size_t kLagBlock = 32;
+// The lags a blocked sum holds in registers at once: 4 or 5 AVX-512 vectors, whichever leaves
+// fewer unused lags in the last block (200 lags: 5 blocks of 40 rather than 7 of 32).
+constexpr std::size_t kLagBlock = 32, kWideLagBlock = 40;
+
+// Block after block of `block` lags of directSums (inlined into each of its clones).
+template <std::size_t block>
+void lagBlocks(const double* a, const double* rb, std::size_t W, std::size_t lags, double norm,
+               double* r) {
+    for (std::size_t J0 = 0; J0 < lags; J0 += block) {
+        double sum[block] = {};
+        for (std::size_t I = 0; I < W; ++I) {
+            const double aI = a[I];
+            const double* src = rb + (W - 1 - I + J0);
+            for (std::size_t k = 0; k < block; ++k) sum[k] += aI * src[k];
+        }
+        for (std::size_t k = 0; k < block && J0 + k < lags; ++k) r[J0 + k] = sum[k] * norm;
+    }
+}
 
 // r_J = (1/W) Σ_I xi[first + I] · xj[first + I − J], J < lags, each sum over I in order from
 // +0 as a plain loop adds them. With xj's segment reversed (rb[k] = xj[first + W − 1 − k]),
-// xj[first + I − J] = rb[W − 1 − I + J] runs forward in J: a block of 32 lags takes
-// xi[first + I] · rb[...] for every I into 32 sums held in registers, instead of one sum per
-// lag whose additions wait on each other. The lanes are independent: the same on every CPU.
-// rb: W + lags − 1 + kLagBlock values of scratch (the block past the last lag reads zeros).
+// xj[first + I − J] = rb[W − 1 − I + J] runs forward in J: a block of lags takes
+// xi[first + I] · rb[...] for every I into sums held in registers, instead of one sum per lag
+// whose additions wait on each other. The lanes are independent: the same on every CPU and for
+// either block size. rb: W + lags − 1 + kWideLagBlock values of scratch (a block past the last
+// lag reads zeros).
 CHAINLAB_CLONES("avx512f", "avx2", "default")
 void directSums(const double* xi, const double* xj, std::size_t first, std::size_t W,
                 std::size_t lags, double* rb, double* r) {
     const std::size_t length = W + lags - 1;
     const double* last = xj + first + W - 1;
     for (std::size_t k = 0; k < length; ++k) rb[k] = *(last - k);
-    for (std::size_t k = length; k < length + kLagBlock; ++k) rb[k] = 0.0;
-    const double* a = xi + first;
+    for (std::size_t k = length; k < length + kWideLagBlock; ++k) rb[k] = 0.0;
     const double norm = 1.0 / static_cast<double>(W);
-    for (std::size_t J0 = 0; J0 < lags; J0 += kLagBlock) {
-        double sum[kLagBlock] = {};
-        for (std::size_t I = 0; I < W; ++I) {
-            const double aI = a[I];
-            const double* src = rb + (W - 1 - I + J0);
-            for (std::size_t k = 0; k < kLagBlock; ++k) sum[k] += aI * src[k];
-        }
-        for (std::size_t k = 0; k < kLagBlock && J0 + k < lags; ++k) r[J0 + k] = sum[k] * norm;
+    const auto padded = [lags](std::size_t block) { return (lags + block - 1) / block * block; };
+    if (padded(kWideLagBlock) < padded(kLagBlock)) {
+        lagBlocks<kWideLagBlock>(xi + first, rb, W, lags, norm, r);
+    } else {
+        lagBlocks<kLagBlock>(xi + first, rb, W, lags, norm, r);
     }
 }
 
@@ -201,7 +214,7 @@ void directSums(const double* xi, const double* xj, std::size_t first, std::size
 
 void directCorrelation(const double* xi, const double* xj, std::size_t first, std::size_t W,
                        std::size_t lags, std::vector<double>& scratch, std::vector<double>& r) {
-    scratch.resize(W + lags - 1 + kLagBlock);
+    scratch.resize(W + lags - 1 + kWideLagBlock);
     r.resize(lags);
     directSums(xi, xj, first, W, lags, scratch.data(), r.data());
 }

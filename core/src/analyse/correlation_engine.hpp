@@ -82,7 +82,7 @@ class SegmentCorrelator {
 // r_J = (1/W) Σ_{I=first}^{first+W−1} xi[I] xj[I − J] for J < lags by the sums themselves,
 // each summed over I in order (the plain loop's rounding, blocked over the lags for speed):
 // no transform and no plan, for windows whose sums cost less than making the plans. scratch is
-// resized to W + lags − 1 + 32 values; r to lags.
+// resized to W + lags − 1 + 40 values; r to lags.
 void directCorrelation(const double* xi, const double* xj, std::size_t first, std::size_t W,
                        std::size_t lags, std::vector<double>& scratch, std::vector<double>& r);
 
