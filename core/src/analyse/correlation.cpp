@@ -119,7 +119,6 @@ CrossCorrelator::CrossCorrelator(std::size_t count, std::size_t windowSamples, s
     valid_ = lags > 0 && windowSamples > 0 && count >= windowSamples + lags - 1;
     if (!valid_) return;
     useFft_ = windowSamples * lags > kDirectLimit;
-    r_.resize(lags);
     if (!useFft_) return;
     N_ = fftSize(windowSamples + lags - 1);
     fft_ = std::make_unique<Fft>();
@@ -169,18 +168,58 @@ const std::complex<double>* CrossCorrelator::spectrum(const double* x, bool wind
 
 namespace {
 
-// r_J = (1/W) Σ_I xi[first + I] · xj[first + I − J]: small windows, where a transform costs more.
-void directCorrelation(const double* xi, const double* xj, std::size_t first, std::size_t W,
-                       std::size_t lags, std::vector<double>& r) {
-    const double norm = 1.0 / static_cast<double>(W);
-    for (std::size_t J = 0; J < lags; ++J) {
-        const double* a = xi + first;
-        const double* b = xj + first - J;
-        double sum = 0.0;
-        for (std::size_t I = 0; I < W; ++I) sum += a[I] * b[I];
-        r[J] = sum * norm;
+// The lags a blocked sum holds in registers at once: 4 or 5 AVX-512 vectors, whichever leaves
+// fewer unused lags in the last block (200 lags: 5 blocks of 40 rather than 7 of 32).
+constexpr std::size_t kLagBlock = 32, kWideLagBlock = 40;
+
+// Block after block of `block` lags of directSums (inlined into each of its clones).
+template <std::size_t block>
+void lagBlocks(const double* a, const double* rb, std::size_t W, std::size_t lags, double norm,
+               double* r) {
+    for (std::size_t J0 = 0; J0 < lags; J0 += block) {
+        double sum[block] = {};
+        for (std::size_t I = 0; I < W; ++I) {
+            const double aI = a[I];
+            const double* src = rb + (W - 1 - I + J0);
+            for (std::size_t k = 0; k < block; ++k) sum[k] += aI * src[k];
+        }
+        for (std::size_t k = 0; k < block && J0 + k < lags; ++k) r[J0 + k] = sum[k] * norm;
     }
 }
+
+// r_J = (1/W) Σ_I xi[first + I] · xj[first + I − J], J < lags, each sum over I in order from
+// +0 as a plain loop adds them. With xj's segment reversed (rb[k] = xj[first + W − 1 − k]),
+// xj[first + I − J] = rb[W − 1 − I + J] runs forward in J: a block of lags takes
+// xi[first + I] · rb[...] for every I into sums held in registers, instead of one sum per lag
+// whose additions wait on each other. The lanes are independent: the same on every CPU and for
+// either block size. rb: W + lags − 1 + kWideLagBlock values of scratch (a block past the last
+// lag reads zeros).
+CHAINLAB_CLONES("avx512f", "avx2", "default")
+void directSums(const double* xi, const double* xj, std::size_t first, std::size_t W,
+                std::size_t lags, double* rb, double* r) {
+    const std::size_t length = W + lags - 1;
+    const double* last = xj + first + W - 1;
+    for (std::size_t k = 0; k < length; ++k) rb[k] = *(last - k);
+    for (std::size_t k = length; k < length + kWideLagBlock; ++k) rb[k] = 0.0;
+    const double norm = 1.0 / static_cast<double>(W);
+    const auto padded = [lags](std::size_t block) { return (lags + block - 1) / block * block; };
+    if (padded(kWideLagBlock) < padded(kLagBlock)) {
+        lagBlocks<kWideLagBlock>(xi + first, rb, W, lags, norm, r);
+    } else {
+        lagBlocks<kLagBlock>(xi + first, rb, W, lags, norm, r);
+    }
+}
+
+}  // namespace
+
+void directCorrelation(const double* xi, const double* xj, std::size_t first, std::size_t W,
+                       std::size_t lags, std::vector<double>& scratch, std::vector<double>& r) {
+    scratch.resize(W + lags - 1 + kWideLagBlock);
+    r.resize(lags);
+    directSums(xi, xj, first, W, lags, scratch.data(), r.data());
+}
+
+namespace {
 
 // P = A·conj(B), bin by bin, spelled out: std::complex's operator* checks for NaN/inf per
 // product. Lanes independent: the same on every CPU (simd_clones.hpp).
@@ -246,7 +285,7 @@ CorrelationCurve CrossCorrelator::correlate(const double* xi, const double* xj, 
         const double scale = norm / static_cast<double>(N_);
         for (std::size_t J = 0; J < lags_; ++J) curve.r[J] = r[J] * scale;
     } else {
-        directCorrelation(xi, xj, first, W_, lags_, curve.r);
+        directCorrelation(xi, xj, first, W_, lags_, scratch_, curve.r);
     }
     finishCurve(curve, withShifts);
     return curve;
@@ -346,8 +385,21 @@ CorrelationCurve SegmentCorrelator::correlate(const double* xi, const double* xj
         const double scale = 1.0 / static_cast<double>(N_);
         for (std::size_t J = 0; J < lags_; ++J) curve.r[J] = (r[J] * scale - h[J]) * norm;
     } else {
-        directCorrelation(xi, xj, first, W_, lags_, curve.r);
+        directCorrelation(xi, xj, first, W_, lags_, scratch_, curve.r);
     }
+    finishCurve(curve, withShifts);
+    return curve;
+}
+
+DirectCorrelator::DirectCorrelator(std::size_t count, std::size_t windowSamples, std::size_t lags)
+    : count_(count), W_(windowSamples), lags_(lags) {
+    valid_ = lags > 0 && windowSamples > 0 && count >= windowSamples + lags - 1;
+}
+
+CorrelationCurve DirectCorrelator::correlate(const double* xi, const double* xj, bool withShifts) {
+    CorrelationCurve curve;
+    if (!valid_) return curve;
+    directCorrelation(xi, xj, count_ - W_, W_, lags_, scratch_, curve.r);
     finishCurve(curve, withShifts);
     return curve;
 }
