@@ -5,9 +5,12 @@
 #include <QDir>
 #include <QFile>
 #include <QImage>
+#include <QRandomGenerator>
 #include <QRegularExpression>
 #include <QTemporaryDir>
 #include <QtTest>
+#include <algorithm>
+#include <cmath>
 
 #include "FigureExportDialog.hpp"
 #include "plots/FigureFile.hpp"
@@ -48,6 +51,35 @@ QList<double> mediaBox(const QByteArray& pdf) {
     if (m.hasMatch())
         for (int k = 1; k <= 4; ++k) numbers << m.captured(k).toDouble();
     return numbers;
+}
+
+// A plot of square dots, by DotGraph or by QCPGraph itself: random positions, many on half and
+// whole pixels and some past the axis rect's edges (clipped).
+QImage drawDots(bool dotGraph, double size, bool antialiased) {
+    QCustomPlot plot;
+    plot.resize(400, 300);
+    plot.xAxis->setRange(0, 1);
+    plot.yAxis->setRange(0, 1);
+    QRandomGenerator random(7);
+    const QColor colours[] = {QColor(200, 30, 60), QColor(20, 120, 220), QColor(30, 160, 40)};
+    for (const QColor& colour : colours) {
+        QCPGraph* g =
+            dotGraph ? new DotGraph(plot.xAxis, plot.yAxis) : new QCPGraph(plot.xAxis, plot.yAxis);
+        g->setLineStyle(QCPGraph::lsNone);
+        g->setAdaptiveSampling(false);
+        g->setScatterStyle(QCPScatterStyle(QCPScatterStyle::ssSquare, colour, colour, size));
+        g->setAntialiasedScatters(antialiased);
+        QVector<double> x, y;
+        for (int k = 0; k < 3000; ++k) {
+            x << random.bounded(1.1) - 0.05;
+            y << random.bounded(1.1) - 0.05;
+        }
+        std::sort(x.begin(), x.end());
+        // Whole and half pixels of the 400-pixel-wide plot, roughly: the rule's edge cases.
+        for (int k = 0; k < x.size(); k += 5) x[k] = std::round(x[k] * 800.0) / 800.0;
+        g->setData(x, y, true);
+    }
+    return plot.toPixmap(400, 300).toImage();
 }
 
 int nonWhitePixels(const QImage& image) {
@@ -114,6 +146,47 @@ class FigureExportTest : public QObject {
         plot.setPresentation(true);
         plot.setLive(true);
         QCOMPARE(plot.graph(0)->pen().widthF(), 2.0);
+    }
+
+    // DotGraph blits the squares of a streaming plot; the pixels must be QCPGraph's own.
+    void blittedDotsAreTheRasterEnginesSquares() {
+        for (double size : {2.0, 3.0, 4.0}) {
+            const QImage own = drawDots(false, size, false);
+            QVERIFY(nonWhitePixels(own) > 1000);
+            QCOMPARE(drawDots(true, size, false), own);
+            // Antialiased (a stopped run, an export): QCPGraph's drawing itself.
+            QCOMPARE(drawDots(true, size, true), drawDots(false, size, true));
+        }
+    }
+
+    // The slow flow's dots are drawn crisp, and blitted, only while the run streams.
+    void dotGraphsAreCrispOnlyWhileStreaming() {
+        TimeSeriesPlot plot;
+        drawSine(plot);
+        auto* dots = new DotGraph(plot.xAxis, plot.yAxis);
+        plot.setLive(true);
+        QVERIFY(!dots->antialiasedScatters());
+        plot.setLive(false);
+        QVERIFY(dots->antialiasedScatters());
+    }
+
+    // A live plot paints one buffer where QCustomPlot would paint two (its overlay layer's own):
+    // the same pixels on screen.
+    void oneBufferPaintsWhatTwoDid() {
+        TimeSeriesPlot plot;
+        drawSine(plot);
+        plot.resize(500, 350);
+        plot.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&plot));
+        QCPLayer* overlay = plot.layer(QStringLiteral("overlay"));
+        QVERIFY(overlay != nullptr);
+        QCOMPARE(overlay->mode(), QCPLayer::lmLogical);
+        plot.replot(QCustomPlot::rpImmediateRefresh);
+        const QImage shared = plot.grab().toImage();
+        overlay->setMode(QCPLayer::lmBuffered);
+        plot.replot(QCustomPlot::rpImmediateRefresh);
+        QCOMPARE(plot.grab().toImage(), shared);
+        QVERIFY(nonWhitePixels(shared) > 100);
     }
 
     void pdfAndSvgHaveThePhysicalSize() {

@@ -21,6 +21,10 @@ PlotBase::PlotBase(const QString& title, QWidget* parent) : Figure(title, parent
     setNoAntialiasingOnDrag(true);
     // Solid thin lines through QPainter's fast polyline path.
     setPlottingHint(QCP::phFastPolylines, true);
+    // QCustomPlot gives its overlay layer (selection rects, which these plots do not use) a
+    // buffer of its own: an empty full-size image cleared at every replot and blended at every
+    // paint. Shared with the other layers, it costs nothing and changes no pixel.
+    if (QCPLayer* overlay = layer(QStringLiteral("overlay"))) overlay->setMode(QCPLayer::lmLogical);
     setMinimumSize(320, 220);
     // Any wheel or drag hands the view to the user until "reset view".
     connect(this, &QCustomPlot::mouseWheel, this, [this] { userView_ = true; });
@@ -133,6 +137,40 @@ void PlotBase::applyCurveLook() {
             pen.setWidthF(width);
             p->setPen(pen);
         }
+        if (auto* dots = dynamic_cast<DotGraph*>(p)) dots->setAntialiasedScatters(!streaming);
+    }
+}
+
+void DotGraph::drawScatterPlot(QCPPainter* painter, const QVector<QPointF>& scatters,
+                               const QCPScatterStyle& style) const {
+    applyScattersAntialiasingHint(painter);
+    style.applyTo(painter, mPen);
+    const QPen pen = painter->pen();
+    const QBrush brush = painter->brush();
+    const double size = style.size();
+    // The conditions of the pixel rule above: a one-pixel solid pen of the brush's opaque
+    // colour on the raster engine, untransformed, over the default composition.
+    const bool blit =
+        !painter->antialiasing() && style.shape() == QCPScatterStyle::ssSquare && size >= 1.0 &&
+        size == std::floor(size) && pen.style() == Qt::SolidLine && pen.widthF() <= 1.0 &&
+        pen.brush().style() == Qt::SolidPattern && brush.style() == Qt::SolidPattern &&
+        pen.color() == brush.color() && brush.color().alpha() == 255 &&
+        painter->transform().type() == QTransform::TxNone &&
+        painter->compositionMode() == QPainter::CompositionMode_SourceOver &&
+        !painter->modes().testFlag(QCPPainter::pmVectorized) && painter->paintEngine() != nullptr &&
+        painter->paintEngine()->type() == QPaintEngine::Raster;
+    if (!blit) {
+        QCPGraph::drawScatterPlot(painter, scatters, style);
+        return;
+    }
+    const double half = size / 2.0;
+    const int side = static_cast<int>(size) + 1;
+    const QColor colour = brush.color();
+    for (const QPointF& p : scatters) {
+        if (!std::isfinite(p.x()) || !std::isfinite(p.y())) continue;
+        painter->fillRect(QRect(static_cast<int>(std::floor(p.x() - half)),
+                                static_cast<int>(std::floor(p.y() - half)), side, side),
+                          colour);
     }
 }
 

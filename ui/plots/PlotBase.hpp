@@ -99,6 +99,20 @@ class PlotBase : public Figure {
     bool live_ = false;
 };
 
+// A scatter graph of opaque squares (the slow flow's θ dots). Drawn without antialiasing (while a
+// run streams), a square of side s covers the (s + 1)² pixels from the floor of its top-left
+// corner, exactly what QPainter's rect with that pen and brush covers; filled as integer rects,
+// which the raster engine blits instead of rasterizing each one, several times cheaper. Any
+// other look (antialiased, translucent, a vector export) is QCPGraph's own drawing.
+class DotGraph : public QCPGraph {
+  public:
+    using QCPGraph::QCPGraph;
+
+  protected:
+    void drawScatterPlot(QCPPainter* painter, const QVector<QPointF>& scatters,
+                         const QCPScatterStyle& style) const override;
+};
+
 // "X_3" and the like in the paper's notation with a real subscript digit where one exists.
 QString oscillatorLabel(std::size_t i);
 

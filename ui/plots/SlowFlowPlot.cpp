@@ -167,12 +167,14 @@ void SlowFlowPlot::refresh(const PlotContext& context) {
         clearGraphs();
         for (QCPAxisRect* r : {amplitudeRect_, phaseRect_, errorRect_}) {
             for (std::size_t i : chosen) {
-                QCPGraph* g = addGraph(r->axis(QCPAxis::atBottom), r->axis(QCPAxis::atLeft));
+                QCPAxis* key = r->axis(QCPAxis::atBottom);
+                QCPAxis* value = r->axis(QCPAxis::atLeft);
+                QCPGraph* g = r == phaseRect_ ? new DotGraph(key, value) : addGraph(key, value);
                 g->setPen(curvePen(oscillatorColour(i, n), 1.4));
                 if (r == phaseRect_) {
                     // θ lives on a circle: dots, so a wrap at ±π draws no vertical stroke.
                     g->setLineStyle(QCPGraph::lsNone);
-                    // Squares, not discs: the raster engine fills rects fast, ellipses slowly.
+                    // Squares, not discs: while streaming they are blitted (DotGraph).
                     QColor c = oscillatorColour(i, n);
                     g->setScatterStyle(
                         QCPScatterStyle(QCPScatterStyle::ssSquare, c, c, 2.0 * lineScale()));
