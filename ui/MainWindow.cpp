@@ -58,6 +58,18 @@ namespace chainlab::ui {
 
 namespace {
 
+// A status field that changes at every frame (τ, the rate): the text of a label of fixed size
+// changes without a relayout, where any other label's new text relays the whole window out (the
+// status bar's size hint is recomputed, then the main window's with its docks). The size only
+// grows, when a text or a font needs more room.
+void setStatusText(QLabel* label, const QString& text) {
+    if (label->text() != text) label->setText(text);
+    const QSize hint = label->sizeHint();  // cached by the label until its text or font change
+    const int width = std::max(hint.width(), label->minimumWidth());
+    if (width > label->maximumWidth() || hint.height() != label->maximumHeight())
+        label->setFixedSize(width, hint.height());
+}
+
 // The application font's size, normally and in presentation mode (legible from the back of a
 // room); the chain view's own type follows the same ratio.
 constexpr double kNormalPointSize = 9.5, kPresentationPointSize = 14.0;
@@ -735,11 +747,11 @@ QString MainWindow::regimeText() const {
 void MainWindow::updateStatus() {
     const TraceStore& store = controller().store();
     const double tau = controller().tau();
-    tauLabel_->setText(QStringLiteral("τ = %1").arg(tau, 0, 'f', 1));
-    rateLabel_->setText(tr("%1 steps/s").arg(controller().stepsPerSecond(), 0, 'g', 3));
-    memoryLabel_->setText(tr("%1 samples, %2 MB")
-                              .arg(store.receivedSamples())
-                              .arg(store.memoryBytes() / 1048576.0, 0, 'f', 1));
+    setStatusText(tauLabel_, QStringLiteral("τ = %1").arg(tau, 0, 'f', 1));
+    setStatusText(rateLabel_, tr("%1 steps/s").arg(controller().stepsPerSecond(), 0, 'g', 3));
+    setStatusText(memoryLabel_, tr("%1 samples, %2 MB")
+                                    .arg(store.receivedSamples())
+                                    .arg(store.memoryBytes() / 1048576.0, 0, 'f', 1));
     const double end = controller().scenario().run.tauEnd;
     progress_->setValue(end > 0 ? static_cast<int>(std::lround(1000.0 * std::min(1.0, tau / end)))
                                 : 0);
@@ -747,23 +759,25 @@ void MainWindow::updateStatus() {
     responseLabel_->showAnalysis(a.get(), largestExponentOfLiveRun(a.get()));
     if (a && a->summary.valid && !a->summary.oscillators.empty()) {
         const OscillatorSummary& last = a->summary.oscillators.back();
-        dtauLabel_->setText(QStringLiteral("Δτ_max(%1) = %2")
-                                .arg(oscillatorLabel(last.i))
-                                .arg(last.dtauMax, 0, 'g', 4));
+        setStatusText(dtauLabel_, QStringLiteral("Δτ_max(%1) = %2")
+                                      .arg(oscillatorLabel(last.i))
+                                      .arg(last.dtauMax, 0, 'g', 4));
         const Regime r = a->summary.chainRegime;
         regimeBadge_->setText(regimeLabel(r));
         const QColor c = r == Regime::InPhase     ? phaseColour(0.35)
                          : r == Regime::AntiPhase ? phaseColour(M_PI)
                                                   : QColor(110, 110, 110);
-        regimeBadge_->setStyleSheet(
-            QStringLiteral("QLabel { background: %1; color: %2; font-weight: bold; "
-                           "border-radius: 4px; padding: 2px 8px; }")
-                .arg(c.name(),
-                     c.lightnessF() > 0.6 ? QStringLiteral("black") : QStringLiteral("white")));
+        // Set only when it changes: a style sheet set, even the same, repolishes the badge.
+        const QString sheet = QStringLiteral(
+                                  "QLabel { background: %1; color: %2; font-weight: bold; "
+                                  "border-radius: 4px; padding: 2px 8px; }")
+                                  .arg(c.name(), c.lightnessF() > 0.6 ? QStringLiteral("black")
+                                                                      : QStringLiteral("white"));
+        if (regimeBadge_->styleSheet() != sheet) regimeBadge_->setStyleSheet(sheet);
     } else {
-        dtauLabel_->setText(QStringLiteral("Δτ_max = –"));
+        setStatusText(dtauLabel_, QStringLiteral("Δτ_max = –"));
         regimeBadge_->setText(QStringLiteral("—"));
-        regimeBadge_->setStyleSheet(QString());
+        if (!regimeBadge_->styleSheet().isEmpty()) regimeBadge_->setStyleSheet(QString());
     }
 }
 
