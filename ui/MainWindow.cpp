@@ -58,18 +58,6 @@ namespace chainlab::ui {
 
 namespace {
 
-// A status field that changes at every frame (τ, the rate): the text of a label of fixed size
-// changes without a relayout, where any other label's new text relays the whole window out (the
-// status bar's size hint is recomputed, then the main window's with its docks). The size only
-// grows, when a text or a font needs more room.
-void setStatusText(QLabel* label, const QString& text) {
-    if (label->text() != text) label->setText(text);
-    const QSize hint = label->sizeHint();  // cached by the label until its text or font change
-    const int width = std::max(hint.width(), label->minimumWidth());
-    if (width > label->maximumWidth() || hint.height() != label->maximumHeight())
-        label->setFixedSize(width, hint.height());
-}
-
 // The application font's size, normally and in presentation mode (legible from the back of a
 // room); the chain view's own type follows the same ratio.
 constexpr double kNormalPointSize = 9.5, kPresentationPointSize = 14.0;
@@ -747,9 +735,9 @@ QString MainWindow::regimeText() const {
 void MainWindow::updateStatus() {
     const TraceStore& store = controller().store();
     const double tau = controller().tau();
-    setStatusText(tauLabel_, QStringLiteral("τ = %1").arg(tau, 0, 'f', 1));
-    setStatusText(rateLabel_, tr("%1 steps/s").arg(controller().stepsPerSecond(), 0, 'g', 3));
-    setStatusText(memoryLabel_, tr("%1 samples, %2 MB")
+    setSteadyText(tauLabel_, QStringLiteral("τ = %1").arg(tau, 0, 'f', 1));
+    setSteadyText(rateLabel_, tr("%1 steps/s").arg(controller().stepsPerSecond(), 0, 'g', 3));
+    setSteadyText(memoryLabel_, tr("%1 samples, %2 MB")
                                     .arg(store.receivedSamples())
                                     .arg(store.memoryBytes() / 1048576.0, 0, 'f', 1));
     const double end = controller().scenario().run.tauEnd;
@@ -759,7 +747,7 @@ void MainWindow::updateStatus() {
     responseLabel_->showAnalysis(a.get(), largestExponentOfLiveRun(a.get()));
     if (a && a->summary.valid && !a->summary.oscillators.empty()) {
         const OscillatorSummary& last = a->summary.oscillators.back();
-        setStatusText(dtauLabel_, QStringLiteral("Δτ_max(%1) = %2")
+        setSteadyText(dtauLabel_, QStringLiteral("Δτ_max(%1) = %2")
                                       .arg(oscillatorLabel(last.i))
                                       .arg(last.dtauMax, 0, 'g', 4));
         const Regime r = a->summary.chainRegime;
@@ -775,7 +763,7 @@ void MainWindow::updateStatus() {
                                                                       : QStringLiteral("white"));
         if (regimeBadge_->styleSheet() != sheet) regimeBadge_->setStyleSheet(sheet);
     } else {
-        setStatusText(dtauLabel_, QStringLiteral("Δτ_max = –"));
+        setSteadyText(dtauLabel_, QStringLiteral("Δτ_max = –"));
         regimeBadge_->setText(QStringLiteral("—"));
         if (!regimeBadge_->styleSheet().isEmpty()) regimeBadge_->setStyleSheet(QString());
     }

@@ -5,14 +5,18 @@
 #include <QFile>
 #include <QFontMetrics>
 #include <QImage>
+#include <QLabel>
 #include <QLineEdit>
+#include <QMainWindow>
 #include <QPainter>
+#include <QStatusBar>
 #include <QTemporaryDir>
 #include <QtTest>
 
 #include "MainWindow.hpp"
 #include "NumberField.hpp"
 #include "ParameterPanel.hpp"
+#include "ResponseStatus.hpp"
 #include "chainlab/model/presets.hpp"
 #include "chainview/ChainView.hpp"
 #include "plots/CorrelationPlot.hpp"
@@ -41,6 +45,39 @@ class MainWindowTest : public QObject {
         testing::writePreset(presets_.path(), QStringLiteral("test-basic"),
                              testing::testScenario());
         qputenv("CHAINLAB_PRESET_DIR", presets_.path().toUtf8());
+    }
+
+    // A status field that changes at every frame relays nothing out, and its text always fits.
+    void steadyStatusTextRelaysNothingOut() {
+        QMainWindow w;
+        w.setCentralWidget(new QWidget);
+        auto* label = new QLabel;
+        w.statusBar()->addPermanentWidget(label);
+        w.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&w));
+        setSteadyText(label, QStringLiteral("τ = 888.8"));  // the field's first size: a relayout
+        QTest::qWait(50);
+        struct LayoutRequests : QObject {
+            int count = 0;
+            bool eventFilter(QObject*, QEvent* e) override {
+                if (e->type() == QEvent::LayoutRequest) ++count;
+                return false;
+            }
+        } requests;
+        w.installEventFilter(&requests);
+        w.statusBar()->installEventFilter(&requests);
+        for (int k = 0; k < 50; ++k) {
+            setSteadyText(label, QStringLiteral("τ = %1").arg(100.0 + 1.1 * k, 0, 'f', 1));
+            QCoreApplication::processEvents();
+            QVERIFY(label->width() >= label->sizeHint().width());
+        }
+        QCOMPARE(requests.count, 0);
+        // A longer text grows the field, at the cost of one relayout.
+        setSteadyText(label, QStringLiteral("τ = 123456789.0"));
+        QCoreApplication::processEvents();
+        QVERIFY(label->width() >= label->sizeHint().width());
+        QVERIFY(requests.count > 0);
+        QCOMPARE(label->text(), QStringLiteral("τ = 123456789.0"));
     }
 
     void windowOpensWithDocksAndPlots() {
