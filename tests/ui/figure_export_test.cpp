@@ -53,7 +53,7 @@ QList<double> mediaBox(const QByteArray& pdf) {
     return numbers;
 }
 
-// A plot of square dots, by DotGraph or by QCPGraph itself: random positions, many on half and
+// A plot of square dots, by LiveGraph or by QCPGraph itself: random positions, many on half and
 // whole pixels and some past the axis rect's edges (clipped).
 QImage drawDots(bool dotGraph, double size, bool antialiased) {
     QCustomPlot plot;
@@ -64,7 +64,7 @@ QImage drawDots(bool dotGraph, double size, bool antialiased) {
     const QColor colours[] = {QColor(200, 30, 60), QColor(20, 120, 220), QColor(30, 160, 40)};
     for (const QColor& colour : colours) {
         QCPGraph* g =
-            dotGraph ? new DotGraph(plot.xAxis, plot.yAxis) : new QCPGraph(plot.xAxis, plot.yAxis);
+            dotGraph ? new LiveGraph(plot.xAxis, plot.yAxis) : new QCPGraph(plot.xAxis, plot.yAxis);
         g->setLineStyle(QCPGraph::lsNone);
         g->setAdaptiveSampling(false);
         g->setScatterStyle(QCPScatterStyle(QCPScatterStyle::ssSquare, colour, colour, size));
@@ -80,6 +80,37 @@ QImage drawDots(bool dotGraph, double size, bool antialiased) {
         g->setData(x, y, true);
     }
     return plot.toPixmap(400, 300).toImage();
+}
+
+// A plot of solid thin lines, by LiveGraph or by QCPGraph itself: dense oscillations (many
+// segments per pixel column), NaN gaps, steps.
+QImage drawLines(bool liveGraph, bool antialiased, double width) {
+    QCustomPlot plot;
+    plot.resize(400, 300);
+    plot.setPlottingHint(QCP::phFastPolylines, true);
+    if (!antialiased) plot.setNotAntialiasedElements(QCP::aePlottables);
+    plot.xAxis->setRange(0, 10);
+    plot.yAxis->setRange(-1.5, 1.5);
+    const QColor colours[] = {QColor(200, 30, 60), QColor(20, 120, 220, 140)};
+    for (int k = 0; k < 2; ++k) {
+        QCPGraph* g = liveGraph ? new LiveGraph(plot.xAxis, plot.yAxis)
+                                : new QCPGraph(plot.xAxis, plot.yAxis);
+        QPen pen(colours[k], width);
+        pen.setCosmetic(true);
+        g->setPen(pen);
+        if (k == 1) g->setLineStyle(QCPGraph::lsStepLeft);
+        QVector<double> x, y;
+        for (int j = 0; j < 4000; ++j) {
+            x << -0.5 + 11.0 * j / 4000.0;
+            y << (j % 700 == 3 || j % 700 == 4 ? qQNaN() : 1.4 * std::sin(0.11 * j + k));
+        }
+        g->setData(x, y, true);
+    }
+    // Through the paint buffers, as on screen (an export draws every line as a polyline).
+    plot.show();
+    if (!QTest::qWaitForWindowExposed(&plot)) return {};
+    plot.replot(QCustomPlot::rpImmediateRefresh);
+    return plot.grab().toImage();
 }
 
 int nonWhitePixels(const QImage& image) {
@@ -148,7 +179,7 @@ class FigureExportTest : public QObject {
         QCOMPARE(plot.graph(0)->pen().widthF(), 2.0);
     }
 
-    // DotGraph blits the squares of a streaming plot; the pixels must be QCPGraph's own.
+    // LiveGraph blits the squares of a streaming plot; the pixels must be QCPGraph's own.
     void blittedDotsAreTheRasterEnginesSquares() {
         for (double size : {2.0, 3.0, 4.0}) {
             const QImage own = drawDots(false, size, false);
@@ -159,11 +190,24 @@ class FigureExportTest : public QObject {
         }
     }
 
+    // LiveGraph draws the thin lines of a streaming plot in one batch; the pixels must be
+    // QCPGraph's own, gaps and translucent lines included.
+    void batchedLinesAreQcpGraphsSegments() {
+        for (double width : {1.0, 0.0}) {
+            const QImage own = drawLines(false, false, width);
+            QVERIFY(nonWhitePixels(own) > 1000);
+            QCOMPARE(drawLines(true, false, width), own);
+        }
+        // Antialiased or wide (a stopped run, an export): QCPGraph's drawing itself.
+        QCOMPARE(drawLines(true, true, 1.0), drawLines(false, true, 1.0));
+        QCOMPARE(drawLines(true, false, 2.0), drawLines(false, false, 2.0));
+    }
+
     // The slow flow's dots are drawn crisp, and blitted, only while the run streams.
     void dotGraphsAreCrispOnlyWhileStreaming() {
         TimeSeriesPlot plot;
         drawSine(plot);
-        auto* dots = new DotGraph(plot.xAxis, plot.yAxis);
+        auto* dots = new LiveGraph(plot.xAxis, plot.yAxis);
         plot.setLive(true);
         QVERIFY(!dots->antialiasedScatters());
         plot.setLive(false);

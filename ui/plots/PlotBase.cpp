@@ -137,12 +137,65 @@ void PlotBase::applyCurveLook() {
             pen.setWidthF(width);
             p->setPen(pen);
         }
-        if (auto* dots = dynamic_cast<DotGraph*>(p)) dots->setAntialiasedScatters(!streaming);
+        if (auto* dots = dynamic_cast<LiveGraph*>(p)) dots->setAntialiasedScatters(!streaming);
     }
 }
 
-void DotGraph::drawScatterPlot(QCPPainter* painter, const QVector<QPointF>& scatters,
-                               const QCPScatterStyle& style) const {
+namespace {
+
+// The raster engine untransformed: where the batch paths give QCustomPlot's pixels.
+bool rasterUntransformed(const QCPPainter* painter) {
+    return painter->transform().type() == QTransform::TxNone &&
+           painter->compositionMode() == QPainter::CompositionMode_SourceOver &&
+           !painter->modes().testFlag(QCPPainter::pmVectorized) &&
+           painter->paintEngine() != nullptr &&
+           painter->paintEngine()->type() == QPaintEngine::Raster;
+}
+
+}  // namespace
+
+void LiveGraph::drawLinePlot(QCPPainter* painter, const QVector<QPointF>& lines) const {
+    if (painter->pen().style() == Qt::NoPen || painter->pen().color().alpha() == 0) return;
+    applyDefaultAntialiasingHint(painter);
+    // QCustomPlot's own reduction of a one-pixel pen to a cosmetic one.
+    QPen pen = painter->pen();
+    if (!painter->modes().testFlag(QCPPainter::pmVectorized) && qFuzzyCompare(pen.widthF(), 1.0))
+        pen.setWidth(0);
+    const bool batch = !painter->antialiasing() && pen.style() == Qt::SolidLine &&
+                       pen.widthF() <= 1.0 && pen.brush().style() == Qt::SolidPattern &&
+                       mParentPlot->plottingHints().testFlag(QCP::phFastPolylines) &&
+                       !painter->modes().testFlag(QCPPainter::pmNoCaching) &&
+                       rasterUntransformed(painter);
+    if (!batch) {
+        QCPGraph::drawLinePlot(painter, lines);
+        return;
+    }
+    painter->setPen(pen);
+    // QCPAbstractPlottable1D::drawPolyline's segments: from the first point with both
+    // coordinates, each point to the next, a NaN breaking the line; each segment rounded to
+    // whole pixels as QCPPainter::drawLine rounds it without antialiasing.
+    const auto isNan = [](const QPointF& p) { return qIsNaN(p.x()) || qIsNaN(p.y()); };
+    QVector<QLine> segments;
+    segments.reserve(lines.size());
+    int i = 0;
+    while (i < lines.size() && isNan(lines.at(i))) ++i;
+    ++i;
+    bool lastIsNan = false;
+    for (; i < lines.size(); ++i) {
+        if (!isNan(lines.at(i))) {
+            if (!lastIsNan)
+                segments.push_back(QLineF(lines.at(i - 1), lines.at(i)).toLine());
+            else
+                lastIsNan = false;
+        } else {
+            lastIsNan = true;
+        }
+    }
+    painter->drawLines(segments.constData(), static_cast<int>(segments.size()));
+}
+
+void LiveGraph::drawScatterPlot(QCPPainter* painter, const QVector<QPointF>& scatters,
+                                const QCPScatterStyle& style) const {
     applyScattersAntialiasingHint(painter);
     style.applyTo(painter, mPen);
     const QPen pen = painter->pen();
@@ -150,15 +203,11 @@ void DotGraph::drawScatterPlot(QCPPainter* painter, const QVector<QPointF>& scat
     const double size = style.size();
     // The conditions of the pixel rule above: a one-pixel solid pen of the brush's opaque
     // colour on the raster engine, untransformed, over the default composition.
-    const bool blit =
-        !painter->antialiasing() && style.shape() == QCPScatterStyle::ssSquare && size >= 1.0 &&
-        size == std::floor(size) && pen.style() == Qt::SolidLine && pen.widthF() <= 1.0 &&
-        pen.brush().style() == Qt::SolidPattern && brush.style() == Qt::SolidPattern &&
-        pen.color() == brush.color() && brush.color().alpha() == 255 &&
-        painter->transform().type() == QTransform::TxNone &&
-        painter->compositionMode() == QPainter::CompositionMode_SourceOver &&
-        !painter->modes().testFlag(QCPPainter::pmVectorized) && painter->paintEngine() != nullptr &&
-        painter->paintEngine()->type() == QPaintEngine::Raster;
+    const bool blit = !painter->antialiasing() && style.shape() == QCPScatterStyle::ssSquare &&
+                      size >= 1.0 && size == std::floor(size) && pen.style() == Qt::SolidLine &&
+                      pen.widthF() <= 1.0 && pen.brush().style() == Qt::SolidPattern &&
+                      brush.style() == Qt::SolidPattern && pen.color() == brush.color() &&
+                      brush.color().alpha() == 255 && rasterUntransformed(painter);
     if (!blit) {
         QCPGraph::drawScatterPlot(painter, scatters, style);
         return;

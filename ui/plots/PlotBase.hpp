@@ -99,16 +99,20 @@ class PlotBase : public Figure {
     bool live_ = false;
 };
 
-// A scatter graph of opaque squares (the slow flow's θ dots). Drawn without antialiasing (while a
-// run streams), a square of side s covers the (s + 1)² pixels from the floor of its top-left
-// corner, exactly what QPainter's rect with that pen and brush covers; filled as integer rects,
-// which the raster engine blits instead of rasterizing each one, several times cheaper. Any
-// other look (antialiased, translucent, a vector export) is QCPGraph's own drawing.
-class DotGraph : public QCPGraph {
+// The live plots' graph: QCPGraph, whose non-antialiased drawing (while a run streams) takes
+// the raster engine's batch paths for the same pixels. Lines: QCustomPlot draws a solid thin
+// line as one integer segment per call, each call setting up the engine's stroker anew; here the
+// same segments go in one call (the stroker draws and blends them one by one all the same).
+// Opaque squares (the slow flow's θ dots): a square of side s covers the (s + 1)² pixels from the
+// floor of its top-left corner, exactly what QPainter's rect with that pen and brush covers,
+// and is filled as that integer rect, which the engine blits instead of rasterizing. Any other
+// look (antialiased, wide or dashed, a vector export) is QCPGraph's own drawing.
+class LiveGraph : public QCPGraph {
   public:
     using QCPGraph::QCPGraph;
 
   protected:
+    void drawLinePlot(QCPPainter* painter, const QVector<QPointF>& lines) const override;
     void drawScatterPlot(QCPPainter* painter, const QVector<QPointF>& scatters,
                          const QCPScatterStyle& style) const override;
 };

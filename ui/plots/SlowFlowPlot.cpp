@@ -169,12 +169,12 @@ void SlowFlowPlot::refresh(const PlotContext& context) {
             for (std::size_t i : chosen) {
                 QCPAxis* key = r->axis(QCPAxis::atBottom);
                 QCPAxis* value = r->axis(QCPAxis::atLeft);
-                QCPGraph* g = r == phaseRect_ ? new DotGraph(key, value) : addGraph(key, value);
+                QCPGraph* g = new LiveGraph(key, value);
                 g->setPen(curvePen(oscillatorColour(i, n), 1.4));
                 if (r == phaseRect_) {
                     // θ lives on a circle: dots, so a wrap at ±π draws no vertical stroke.
                     g->setLineStyle(QCPGraph::lsNone);
-                    // Squares, not discs: while streaming they are blitted (DotGraph).
+                    // Squares, not discs: while streaming they are blitted (LiveGraph).
                     QColor c = oscillatorColour(i, n);
                     g->setScatterStyle(
                         QCPScatterStyle(QCPScatterStyle::ssSquare, c, c, 2.0 * lineScale()));

@@ -82,7 +82,7 @@ void TimeSeriesPlot::refresh(const PlotContext& context) {
     if (change == TraceChange::Chosen || graphCount() != static_cast<int>(3 * which.size())) {
         clearGraphs();
         for (std::size_t i : which) {
-            QCPGraph* g = addGraph();
+            QCPGraph* g = new LiveGraph(xAxis, yAxis);
             g->setName(i == 0 ? QStringLiteral("X₀ (exciter)") : oscillatorLabel(i));
             g->setPen(curvePen(oscillatorColour(i, n), i == 0 ? 1.2 : 1.5));
             g->setAdaptiveSampling(true);
@@ -90,7 +90,7 @@ void TimeSeriesPlot::refresh(const PlotContext& context) {
         for (std::size_t k = 0; k < which.size(); ++k) {
             const std::size_t i = which[k];
             for (int sign = 0; sign < 2; ++sign) {
-                QCPGraph* g = addGraph();
+                QCPGraph* g = new LiveGraph(xAxis, yAxis);
                 g->setPen(curvePen(oscillatorColour(i, n), 1.1, Qt::DashLine));
                 g->removeFromLegend();
                 if (sign == 0 && i > 0) g->setName(QStringLiteral("a") + oscillatorLabel(i).mid(1));
