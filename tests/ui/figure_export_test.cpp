@@ -113,6 +113,33 @@ QImage drawLines(bool liveGraph, bool antialiased, double width) {
     return plot.grab().toImage();
 }
 
+// Closed translucent curves, by LiveCurve or by QCPCurve itself, through the paint buffers.
+QImage drawCurves(bool liveCurve) {
+    QCustomPlot plot;
+    plot.resize(400, 300);
+    plot.setNotAntialiasedElements(QCP::aePlottables);
+    plot.xAxis->setRange(-1.6, 1.6);
+    plot.yAxis->setRange(-1.6, 1.6);
+    for (int k = 0; k < 8; ++k) {
+        QCPCurve* c = liveCurve ? new LiveCurve(plot.xAxis, plot.yAxis)
+                                : new QCPCurve(plot.xAxis, plot.yAxis);
+        QPen pen(QColor(20, 120, 220, 40 + 25 * k), 1.0);
+        pen.setCosmetic(true);
+        c->setPen(pen);
+        QVector<double> x, y;
+        for (int j = 0; j < 300; ++j) {
+            const double t = 0.05 * j + k;
+            x << 1.5 * std::sin(1.3 * t);
+            y << 1.5 * std::cos(2.1 * t);
+        }
+        c->setData(x, y);
+    }
+    plot.show();
+    if (!QTest::qWaitForWindowExposed(&plot)) return {};
+    plot.replot(QCustomPlot::rpImmediateRefresh);
+    return plot.grab().toImage();
+}
+
 int nonWhitePixels(const QImage& image) {
     int count = 0;
     for (int y = 0; y < image.height(); y += 2)
@@ -201,6 +228,12 @@ class FigureExportTest : public QObject {
         // Antialiased or wide (a stopped run, an export): QCPGraph's drawing itself.
         QCOMPARE(drawLines(true, true, 1.0), drawLines(false, true, 1.0));
         QCOMPARE(drawLines(true, false, 2.0), drawLines(false, false, 2.0));
+    }
+
+    void batchedCurvesAreQcpCurvesSegments() {
+        const QImage own = drawCurves(false);
+        QVERIFY(nonWhitePixels(own) > 1000);
+        QCOMPARE(drawCurves(true), own);
     }
 
     // The slow flow's dots are drawn crisp, and blitted, only while the run streams.

@@ -59,7 +59,7 @@ void PhasePlot::refresh(const PlotContext& context) {
         for (std::size_t i : chosen) {
             const QColor base = oscillatorColour(i, n);
             for (int s = 0; s < kSegments; ++s) {
-                auto* curve = new QCPCurve(xAxis, yAxis);
+                auto* curve = new LiveCurve(xAxis, yAxis);
                 QColor c = base;
                 // Oldest segment faint, newest opaque.
                 c.setAlphaF(static_cast<float>(0.08 + 0.92 * (s + 1) / kSegments));

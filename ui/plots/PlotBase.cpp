@@ -152,28 +152,23 @@ bool rasterUntransformed(const QCPPainter* painter) {
            painter->paintEngine()->type() == QPaintEngine::Raster;
 }
 
-}  // namespace
-
-void LiveGraph::drawLinePlot(QCPPainter* painter, const QVector<QPointF>& lines) const {
-    if (painter->pen().style() == Qt::NoPen || painter->pen().color().alpha() == 0) return;
-    applyDefaultAntialiasingHint(painter);
+// QCPAbstractPlottable1D::drawPolyline of a plottable's `lines` in one batch, when the pen and the
+// painter give the same pixels that way (see LiveGraph); false when they do not (nothing drawn).
+bool drawThinSegments(QCPPainter* painter, const QCustomPlot* plot, const QVector<QPointF>& lines) {
     // QCustomPlot's own reduction of a one-pixel pen to a cosmetic one.
     QPen pen = painter->pen();
     if (!painter->modes().testFlag(QCPPainter::pmVectorized) && qFuzzyCompare(pen.widthF(), 1.0))
         pen.setWidth(0);
     const bool batch = !painter->antialiasing() && pen.style() == Qt::SolidLine &&
                        pen.widthF() <= 1.0 && pen.brush().style() == Qt::SolidPattern &&
-                       mParentPlot->plottingHints().testFlag(QCP::phFastPolylines) &&
+                       plot->plottingHints().testFlag(QCP::phFastPolylines) &&
                        !painter->modes().testFlag(QCPPainter::pmNoCaching) &&
                        rasterUntransformed(painter);
-    if (!batch) {
-        QCPGraph::drawLinePlot(painter, lines);
-        return;
-    }
+    if (!batch) return false;
     painter->setPen(pen);
-    // QCPAbstractPlottable1D::drawPolyline's segments: from the first point with both
-    // coordinates, each point to the next, a NaN breaking the line; each segment rounded to
-    // whole pixels as QCPPainter::drawLine rounds it without antialiasing.
+    // drawPolyline's segments: from the first point with both coordinates, each point to the
+    // next, a NaN breaking the line; each segment rounded to whole pixels as QCPPainter::drawLine
+    // rounds it without antialiasing.
     const auto isNan = [](const QPointF& p) { return qIsNaN(p.x()) || qIsNaN(p.y()); };
     QVector<QLine> segments;
     segments.reserve(lines.size());
@@ -192,6 +187,21 @@ void LiveGraph::drawLinePlot(QCPPainter* painter, const QVector<QPointF>& lines)
         }
     }
     painter->drawLines(segments.constData(), static_cast<int>(segments.size()));
+    return true;
+}
+
+}  // namespace
+
+void LiveGraph::drawLinePlot(QCPPainter* painter, const QVector<QPointF>& lines) const {
+    if (painter->pen().style() == Qt::NoPen || painter->pen().color().alpha() == 0) return;
+    applyDefaultAntialiasingHint(painter);
+    if (!drawThinSegments(painter, mParentPlot, lines)) QCPGraph::drawLinePlot(painter, lines);
+}
+
+void LiveCurve::drawCurveLine(QCPPainter* painter, const QVector<QPointF>& lines) const {
+    if (painter->pen().style() == Qt::NoPen || painter->pen().color().alpha() == 0) return;
+    applyDefaultAntialiasingHint(painter);
+    if (!drawThinSegments(painter, mParentPlot, lines)) QCPCurve::drawCurveLine(painter, lines);
 }
 
 void LiveGraph::drawScatterPlot(QCPPainter* painter, const QVector<QPointF>& scatters,

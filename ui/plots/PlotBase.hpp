@@ -117,6 +117,15 @@ class LiveGraph : public QCPGraph {
                          const QCPScatterStyle& style) const override;
 };
 
+// The phase portrait's curve: QCPCurve with LiveGraph's batch of thin segments.
+class LiveCurve : public QCPCurve {
+  public:
+    using QCPCurve::QCPCurve;
+
+  protected:
+    void drawCurveLine(QCPPainter* painter, const QVector<QPointF>& lines) const override;
+};
+
 // "X_3" and the like in the paper's notation with a real subscript digit where one exists.
 QString oscillatorLabel(std::size_t i);
 
