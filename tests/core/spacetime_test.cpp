@@ -66,6 +66,33 @@ TEST(SpaceTime, WindowStartRepeatsAndRollingColumns) {
     EXPECT_DOUBLE_EQ(grid.columns().back().X[2], 13.2);
 }
 
+// A rolling grid reuses its dropped columns' storage: what it keeps is the newest columns of a
+// grid that keeps them all, whatever the chunking.
+TEST(SpaceTime, RollingColumnsAreTheNewestOfAllColumns) {
+    const std::size_t n = 7;
+    const auto f = [](std::size_t s, std::size_t i) {
+        return std::sin(0.37 * double(s) + double(i)) * double(i + 1);
+    };
+    for (std::size_t perColumn : {1u, 3u}) {
+        SpaceTimeAccumulator all(n, 4, perColumn), rolling(n, 4, perColumn, 0.0, 5);
+        for (std::size_t first = 0; first < 200; first += 13) {
+            const TraceChunk c = makeChunk(n, first, 13, 0.1, f);
+            all.add(c);
+            rolling.add(c);
+        }
+        ASSERT_EQ(rolling.columns().size(), 5u);
+        ASSERT_EQ(rolling.completedColumns(), all.completedColumns());
+        const std::size_t skip = all.columns().size() - 5;
+        for (std::size_t k = 0; k < 5; ++k) {
+            const SpaceTimeColumn& a = all.columns()[skip + k];
+            const SpaceTimeColumn& r = rolling.columns()[k];
+            EXPECT_EQ(r.tauFrom, a.tauFrom);
+            EXPECT_EQ(r.tauTo, a.tauTo);
+            EXPECT_EQ(r.X, a.X);
+        }
+    }
+}
+
 TEST(SpaceTime, DecimationFitsTheWindowIntoTheColumns) {
     EXPECT_EQ(samplesPerColumnFor(1000, 800), 2u);
     EXPECT_EQ(samplesPerColumnFor(800, 800), 1u);

@@ -28,7 +28,9 @@ SpaceTimeAccumulator::SpaceTimeAccumulator(std::size_t n, std::size_t oscillator
       maxColumns_(std::max<std::size_t>(1, maxColumns)),
       tauFrom_(tauFrom),
       binOf_(n) {
+    firstOf_.resize(bins_);
     for (std::size_t b = 0; b < bins_; ++b) {
+        firstOf_[b] = oscillatorBinFirst(n, bins_, b);
         const std::size_t last = oscillatorBinFirst(n, bins_, b + 1);
         for (std::size_t i = oscillatorBinFirst(n, bins_, b); i < last; ++i) binOf_[i] = b;
     }
@@ -44,8 +46,18 @@ void SpaceTimeAccumulator::clear() {
 
 void SpaceTimeAccumulator::closeColumn() {
     if (openSamples_ == 0) return;
-    columns_.push_back(open_);
-    if (columns_.size() > maxColumns_) columns_.pop_front();
+    if (columns_.size() >= maxColumns_) {
+        // The dropped column's storage takes the new one: a live run closes a column every
+        // sample or few, and an allocation and a free each time would cost more than the rest.
+        SpaceTimeColumn recycled = std::move(columns_.front());
+        columns_.pop_front();
+        recycled.tauFrom = open_.tauFrom;
+        recycled.tauTo = open_.tauTo;
+        recycled.X.assign(open_.X.begin(), open_.X.end());
+        columns_.push_back(std::move(recycled));
+    } else {
+        columns_.push_back(open_);
+    }
     ++completed_;
     openSamples_ = 0;
     std::fill(open_.X.begin(), open_.X.end(), 0.0);
@@ -63,10 +75,8 @@ void SpaceTimeAccumulator::add(const TraceChunk& chunk) {
         open_.tauTo = chunk.tau[s];
         const double* row = chunk.X.data() + s * n_;
         // The first sample of a column sets every bin; the others replace a smaller |X|.
-        if (openSamples_ == 0) {
-            for (std::size_t b = 0; b < bins_; ++b)
-                extreme[b] = row[oscillatorBinFirst(n_, bins_, b)];
-        }
+        if (openSamples_ == 0)
+            for (std::size_t b = 0; b < bins_; ++b) extreme[b] = row[firstOf_[b]];
         for (std::size_t i = 0; i < n_; ++i) {
             double& e = extreme[binOf_[i]];
             if (std::fabs(row[i]) > std::fabs(e)) e = row[i];

@@ -47,7 +47,8 @@ class SpaceTimeAccumulator {
 
     std::size_t n_, bins_, samplesPerColumn_, maxColumns_;
     double tauFrom_;
-    std::vector<std::size_t> binOf_;  // oscillator → bin
+    std::vector<std::size_t> binOf_;    // oscillator → bin
+    std::vector<std::size_t> firstOf_;  // bin → its first oscillator
     std::deque<SpaceTimeColumn> columns_;
     SpaceTimeColumn open_;
     std::size_t openSamples_ = 0, completed_ = 0;
