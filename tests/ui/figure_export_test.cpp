@@ -5,9 +5,12 @@
 #include <QDir>
 #include <QFile>
 #include <QImage>
+#include <QRandomGenerator>
 #include <QRegularExpression>
 #include <QTemporaryDir>
 #include <QtTest>
+#include <algorithm>
+#include <cmath>
 
 #include "FigureExportDialog.hpp"
 #include "plots/FigureFile.hpp"
@@ -48,6 +51,93 @@ QList<double> mediaBox(const QByteArray& pdf) {
     if (m.hasMatch())
         for (int k = 1; k <= 4; ++k) numbers << m.captured(k).toDouble();
     return numbers;
+}
+
+// A plot of square dots, by LiveGraph or by QCPGraph itself: random positions, many on half and
+// whole pixels and some past the axis rect's edges (clipped).
+QImage drawDots(bool dotGraph, double size, bool antialiased) {
+    QCustomPlot plot;
+    plot.resize(400, 300);
+    plot.xAxis->setRange(0, 1);
+    plot.yAxis->setRange(0, 1);
+    QRandomGenerator random(7);
+    const QColor colours[] = {QColor(200, 30, 60), QColor(20, 120, 220), QColor(30, 160, 40)};
+    for (const QColor& colour : colours) {
+        QCPGraph* g =
+            dotGraph ? new LiveGraph(plot.xAxis, plot.yAxis) : new QCPGraph(plot.xAxis, plot.yAxis);
+        g->setLineStyle(QCPGraph::lsNone);
+        g->setAdaptiveSampling(false);
+        g->setScatterStyle(QCPScatterStyle(QCPScatterStyle::ssSquare, colour, colour, size));
+        g->setAntialiasedScatters(antialiased);
+        QVector<double> x, y;
+        for (int k = 0; k < 3000; ++k) {
+            x << random.bounded(1.1) - 0.05;
+            y << random.bounded(1.1) - 0.05;
+        }
+        std::sort(x.begin(), x.end());
+        // Whole and half pixels of the 400-pixel-wide plot, roughly: the rule's edge cases.
+        for (int k = 0; k < x.size(); k += 5) x[k] = std::round(x[k] * 800.0) / 800.0;
+        g->setData(x, y, true);
+    }
+    return plot.toPixmap(400, 300).toImage();
+}
+
+// A plot of solid thin lines, by LiveGraph or by QCPGraph itself: dense oscillations (many
+// segments per pixel column), NaN gaps, steps.
+QImage drawLines(bool liveGraph, bool antialiased, double width) {
+    QCustomPlot plot;
+    plot.resize(400, 300);
+    plot.setPlottingHint(QCP::phFastPolylines, true);
+    if (!antialiased) plot.setNotAntialiasedElements(QCP::aePlottables);
+    plot.xAxis->setRange(0, 10);
+    plot.yAxis->setRange(-1.5, 1.5);
+    const QColor colours[] = {QColor(200, 30, 60), QColor(20, 120, 220, 140)};
+    for (int k = 0; k < 2; ++k) {
+        QCPGraph* g = liveGraph ? new LiveGraph(plot.xAxis, plot.yAxis)
+                                : new QCPGraph(plot.xAxis, plot.yAxis);
+        QPen pen(colours[k], width);
+        pen.setCosmetic(true);
+        g->setPen(pen);
+        if (k == 1) g->setLineStyle(QCPGraph::lsStepLeft);
+        QVector<double> x, y;
+        for (int j = 0; j < 4000; ++j) {
+            x << -0.5 + 11.0 * j / 4000.0;
+            y << (j % 700 == 3 || j % 700 == 4 ? qQNaN() : 1.4 * std::sin(0.11 * j + k));
+        }
+        g->setData(x, y, true);
+    }
+    // Through the paint buffers, as on screen (an export draws every line as a polyline).
+    plot.show();
+    if (!QTest::qWaitForWindowExposed(&plot)) return {};
+    plot.replot(QCustomPlot::rpImmediateRefresh);
+    return plot.grab().toImage();
+}
+
+// Closed translucent curves, by LiveCurve or by QCPCurve itself, through the paint buffers.
+QImage drawCurves(bool liveCurve) {
+    QCustomPlot plot;
+    plot.resize(400, 300);
+    plot.setNotAntialiasedElements(QCP::aePlottables);
+    plot.xAxis->setRange(-1.6, 1.6);
+    plot.yAxis->setRange(-1.6, 1.6);
+    for (int k = 0; k < 8; ++k) {
+        QCPCurve* c = liveCurve ? new LiveCurve(plot.xAxis, plot.yAxis)
+                                : new QCPCurve(plot.xAxis, plot.yAxis);
+        QPen pen(QColor(20, 120, 220, 40 + 25 * k), 1.0);
+        pen.setCosmetic(true);
+        c->setPen(pen);
+        QVector<double> x, y;
+        for (int j = 0; j < 300; ++j) {
+            const double t = 0.05 * j + k;
+            x << 1.5 * std::sin(1.3 * t);
+            y << 1.5 * std::cos(2.1 * t);
+        }
+        c->setData(x, y);
+    }
+    plot.show();
+    if (!QTest::qWaitForWindowExposed(&plot)) return {};
+    plot.replot(QCustomPlot::rpImmediateRefresh);
+    return plot.grab().toImage();
 }
 
 int nonWhitePixels(const QImage& image) {
@@ -114,6 +204,66 @@ class FigureExportTest : public QObject {
         plot.setPresentation(true);
         plot.setLive(true);
         QCOMPARE(plot.graph(0)->pen().widthF(), 2.0);
+    }
+
+    // LiveGraph blits the squares of a streaming plot; the pixels must be QCPGraph's own.
+    void blittedDotsAreTheRasterEnginesSquares() {
+        for (double size : {2.0, 3.0, 4.0}) {
+            const QImage own = drawDots(false, size, false);
+            QVERIFY(nonWhitePixels(own) > 1000);
+            QCOMPARE(drawDots(true, size, false), own);
+            // Antialiased (a stopped run, an export): QCPGraph's drawing itself.
+            QCOMPARE(drawDots(true, size, true), drawDots(false, size, true));
+        }
+    }
+
+    // LiveGraph draws the thin lines of a streaming plot in one batch; the pixels must be
+    // QCPGraph's own, gaps and translucent lines included.
+    void batchedLinesAreQcpGraphsSegments() {
+        for (double width : {1.0, 0.0}) {
+            const QImage own = drawLines(false, false, width);
+            QVERIFY(nonWhitePixels(own) > 1000);
+            QCOMPARE(drawLines(true, false, width), own);
+        }
+        // Antialiased or wide (a stopped run, an export): QCPGraph's drawing itself.
+        QCOMPARE(drawLines(true, true, 1.0), drawLines(false, true, 1.0));
+        QCOMPARE(drawLines(true, false, 2.0), drawLines(false, false, 2.0));
+    }
+
+    void batchedCurvesAreQcpCurvesSegments() {
+        const QImage own = drawCurves(false);
+        QVERIFY(nonWhitePixels(own) > 1000);
+        QCOMPARE(drawCurves(true), own);
+    }
+
+    // The slow flow's dots are drawn crisp, and blitted, only while the run streams.
+    void dotGraphsAreCrispOnlyWhileStreaming() {
+        TimeSeriesPlot plot;
+        drawSine(plot);
+        auto* dots = new LiveGraph(plot.xAxis, plot.yAxis);
+        plot.setLive(true);
+        QVERIFY(!dots->antialiasedScatters());
+        plot.setLive(false);
+        QVERIFY(dots->antialiasedScatters());
+    }
+
+    // A live plot paints one buffer where QCustomPlot would paint two (its overlay layer's own):
+    // the same pixels on screen.
+    void oneBufferPaintsWhatTwoDid() {
+        TimeSeriesPlot plot;
+        drawSine(plot);
+        plot.resize(500, 350);
+        plot.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&plot));
+        QCPLayer* overlay = plot.layer(QStringLiteral("overlay"));
+        QVERIFY(overlay != nullptr);
+        QCOMPARE(overlay->mode(), QCPLayer::lmLogical);
+        plot.replot(QCustomPlot::rpImmediateRefresh);
+        const QImage shared = plot.grab().toImage();
+        overlay->setMode(QCPLayer::lmBuffered);
+        plot.replot(QCustomPlot::rpImmediateRefresh);
+        QCOMPARE(plot.grab().toImage(), shared);
+        QVERIFY(nonWhitePixels(shared) > 100);
     }
 
     void pdfAndSvgHaveThePhysicalSize() {
