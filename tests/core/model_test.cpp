@@ -43,6 +43,20 @@ TEST(Eq31Corrected, UniformChainHasIdenticalDetunings) {
     for (std::size_t i = 0; i < 5; ++i) EXPECT_DOUBLE_EQ(c.omegaSquared(i), 2.6);
 }
 
+TEST(Chain, SameChainComparesEveryCoefficient) {
+    const Chain c = uniformChain(3, 1.0, 0.1, 0.02);
+    EXPECT_TRUE(sameChain(c, uniformChain(3, 1.0, 0.1, 0.02)));
+    EXPECT_FALSE(sameChain(c, uniformChain(4, 1.0, 0.1, 0.02)));
+    std::vector<double> Chain::*const coefficients[] = {&Chain::alphaLeft, &Chain::alphaRight,
+                                                        &Chain::betaLeft,  &Chain::betaRight,
+                                                        &Chain::gammaLeft, &Chain::gammaRight};
+    for (auto coefficient : coefficients) {
+        Chain d = c;
+        (d.*coefficient)[1] += 1e-12;
+        EXPECT_FALSE(sameChain(c, d));
+    }
+}
+
 TEST(Eq35, AntiPhasePredictionOfTheBasicSet) {
     EXPECT_NEAR(antiPhasePredictionUniform(1.0, 0.1, 0.5), 2.0736, 5e-5);
     EXPECT_NEAR(antiPhasePredictionUniform(1.0, 0.1, 0.8), 2.1836, 5e-5);

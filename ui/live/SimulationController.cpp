@@ -30,11 +30,6 @@ bool sameRunSetup(const Scenario& a, const Scenario& b) {
            a.run.atol == b.run.atol && a.run.method == b.run.method;
 }
 
-bool sameChain(const Chain& a, const Chain& b) {
-    return a.alphaLeft == b.alphaLeft && a.alphaRight == b.alphaRight && a.betaLeft == b.betaLeft &&
-           a.betaRight == b.betaRight && a.gammaLeft == b.gammaLeft && a.gammaRight == b.gammaRight;
-}
-
 bool sameFriction(const Friction& a, const Friction& b) {
     return a.enabled == b.enabled && a.mu == b.mu && a.eta == b.eta;
 }

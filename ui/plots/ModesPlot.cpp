@@ -13,13 +13,8 @@ namespace chainlab::ui {
 
 namespace {
 constexpr int kResponsePoints = 600;
-constexpr std::size_t kMaxShown = 12;
+constexpr std::size_t kMaxModeOscillators = 12;
 constexpr std::size_t kMaxModeLines = 200;
-
-bool sameChain(const Chain& a, const Chain& b) {
-    return a.alphaLeft == b.alphaLeft && a.alphaRight == b.alphaRight && a.betaLeft == b.betaLeft &&
-           a.betaRight == b.betaRight && a.gammaLeft == b.gammaLeft && a.gammaRight == b.gammaRight;
-}
 }  // namespace
 
 ModesPlot::ModesPlot(QWidget* parent) : PlotBase(tr("Modes"), parent) {
@@ -49,7 +44,7 @@ void ModesPlot::refresh(const PlotContext& context) {
     const Chain chain = context.scenario->buildChain();
     const double a0 = context.excitation.a0;
     std::vector<std::size_t> oscillators = context.chosen;
-    if (oscillators.size() > kMaxShown) oscillators.resize(kMaxShown);
+    if (oscillators.size() > kMaxModeOscillators) oscillators.resize(kMaxModeOscillators);
     if (!busy_ && (!sameChain(chain, requestedChain_) || a0 != requestedA0 ||
                    oscillators != requestedOscillators_)) {
         requestedChain_ = chain;
@@ -104,7 +99,7 @@ void ModesPlot::computed(std::shared_ptr<const Computed> result) {
 void ModesPlot::redraw(const PlotContext& context) {
     if (!current_ || !context.scenario) return;
     std::vector<std::size_t> chosen = context.chosen;
-    if (chosen.size() > kMaxShown) chosen.resize(kMaxShown);
+    if (chosen.size() > kMaxModeOscillators) chosen.resize(kMaxModeOscillators);
     const double Omega = context.excitation.Omega;
     const double prediction = antiPhasePrediction(*context.scenario);
     if (drawn_ == current_.get() && chosen == drawnChosen_ && Omega == drawnOmega_ &&

@@ -9,8 +9,8 @@
 namespace chainlab::ui {
 
 namespace {
-constexpr int kSegments = 8;          // alpha steps of the fading window
-constexpr std::size_t kMaxShown = 8;  // oscillators drawn at once
+constexpr int kSegments = 8;                     // alpha steps of the fading window
+constexpr std::size_t kMaxPhaseOscillators = 8;  // oscillators drawn at once
 }  // namespace
 
 PhasePlot::PhasePlot(QWidget* parent) : PlotBase(tr("Phase portrait"), parent) {
@@ -50,7 +50,7 @@ void PhasePlot::clearRun() {
 
 void PhasePlot::refresh(const PlotContext& context) {
     const TraceStore& store = *context.store;
-    const auto [chosen, change] = beginRefresh(context, kMaxShown);
+    const auto [chosen, change] = beginRefresh(context, kMaxPhaseOscillators);
     if (change == TraceChange::None) return;
     const std::size_t n = store.n();
     if (change == TraceChange::Chosen) {

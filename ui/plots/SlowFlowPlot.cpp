@@ -9,13 +9,13 @@
 namespace chainlab::ui {
 
 namespace {
-constexpr std::size_t kMaxShown = 12;
-constexpr std::size_t kMaxPoints = 3000;  // per curve
+constexpr std::size_t kMaxSlowFlowOscillators = 12;
+constexpr std::size_t kSlowFlowPointsPerCurve = 3000;  // per curve
 
 }  // namespace
 
 SlowFlowPlot::SlowFlowPlot(QWidget* parent)
-    : PlotBase(tr("Slow flow"), parent), curves_(kMaxPoints) {
+    : PlotBase(tr("Slow flow"), parent), curves_(kSlowFlowPointsPerCurve) {
     plotLayout()->clear();
     amplitudeRect_ = new QCPAxisRect(this);
     phaseRect_ = new QCPAxisRect(this);
@@ -148,7 +148,7 @@ void SlowFlowPlot::clearRun() {
 
 void SlowFlowPlot::refresh(const PlotContext& context) {
     const TraceStore& store = *context.store;
-    const auto [chosen, change] = beginRefresh(context, kMaxShown);
+    const auto [chosen, change] = beginRefresh(context, kMaxSlowFlowOscillators);
     if (change == TraceChange::None) return;
     if (friction_) {
         if (hasData_ || graphCount() > 0) {

@@ -12,7 +12,7 @@
 namespace chainlab::ui {
 
 namespace {
-constexpr std::size_t kMaxPoints = 3000;  // per curve, after min/max decimation
+constexpr std::size_t kTimeSeriesPointsPerCurve = 3000;  // per curve, after min/max decimation
 constexpr int kColumnsPerPixel = 2;
 constexpr double kLogFloor = 1e-12;  // |X| below this is drawn at the floor
 }  // namespace
@@ -101,7 +101,8 @@ void TimeSeriesPlot::refresh(const PlotContext& context) {
     const double period = context.excitation.period();
     const double tauFrom = whole_->isChecked() ? -std::numeric_limits<double>::infinity()
                                                : store.lastTau() - periods_->value() * period;
-    const std::vector<TraceCurve> curves = store.positions(tauFrom, which, kMaxPoints);
+    const std::vector<TraceCurve> curves =
+        store.positions(tauFrom, which, kTimeSeriesPointsPerCurve);
     hasData_ = false;
     for (std::size_t k = 0; k < which.size(); ++k) {
         QVector<double> t(curves[k].t.begin(), curves[k].t.end());

@@ -7,6 +7,11 @@
 
 namespace chainlab {
 
+bool sameChain(const Chain& a, const Chain& b) {
+    return a.alphaLeft == b.alphaLeft && a.alphaRight == b.alphaRight && a.betaLeft == b.betaLeft &&
+           a.betaRight == b.betaRight && a.gammaLeft == b.gammaLeft && a.gammaRight == b.gammaRight;
+}
+
 Chain uniformChain(std::size_t n, double alpha, double beta, double gamma) {
     Chain chain;
     chain.alphaLeft.assign(n, alpha);

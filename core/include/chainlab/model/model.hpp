@@ -21,6 +21,8 @@ struct Chain {
     // ω_i² = α_{i,i-1} + α_{i,i+1} (Eq. 7), index i-1.
     double omegaSquared(std::size_t index) const { return alphaLeft[index] + alphaRight[index]; }
 };
+// Every coefficient equal: the same chain.
+bool sameChain(const Chain& a, const Chain& b);
 
 // Eq. 31 as corrected in SPEC §3: every coefficient equals α, β, γ except the last oscillator's
 // left link, which is doubled.
