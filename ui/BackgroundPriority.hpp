@@ -14,8 +14,10 @@
 
 namespace chainlab::ui {
 
-// How much less than the GUI thread a background thread gets.
-enum class BackgroundWork { Simulation = 4, Auxiliary = 8 };
+// How much less than the GUI thread a background thread gets. The chain view's renderer draws
+// every frame too, so it stays just below the GUI thread (with the rasteriser threads that
+// llvmpipe starts from it), which then wins the core when both are due.
+enum class BackgroundWork { Render = 2, Simulation = 4, Auxiliary = 8 };
 
 // Lowers the calling thread's priority to `work` below the process's base (idempotent: the
 // nice value is absolute, so a pooled thread that runs the call again stays where it was).

@@ -1,5 +1,7 @@
 #include "ChainRenderThread.hpp"
 
+#include "BackgroundPriority.hpp"
+
 namespace chainlab::ui {
 
 ChainRenderThread::ChainRenderThread(OffscreenApi api, QObject* parent)
@@ -48,6 +50,7 @@ QImage ChainRenderThread::renderNow(const ChainGeometry& geometry, const QSize& 
 }
 
 void ChainRenderThread::loop() {
+    lowerThreadPriority(BackgroundWork::Render);  // before the context starts llvmpipe's threads
     std::unique_lock<std::mutex> lock(mutex_);
     while (true) {
         wake_.wait(lock, [&] { return quit_ || pending_ || call_; });
