@@ -53,6 +53,7 @@ add_library(chainlab_ui STATIC
   plots/DotThinning.cpp plots/DotThinning.hpp
   plots/ColumnDecimation.cpp plots/ColumnDecimation.hpp
   plots/PlotBase.cpp plots/PlotBase.hpp plots/PlotContext.hpp
+  plots/LiveGraph.cpp plots/LiveGraph.hpp
   plots/TimeSeriesPlot.cpp plots/TimeSeriesPlot.hpp
   plots/PhasePlot.cpp plots/PhasePlot.hpp
   plots/CorrelationPlot.cpp plots/CorrelationPlot.hpp
