@@ -49,11 +49,10 @@ void SpaceTimeAccumulator::closeColumn() {
     if (columns_.size() >= maxColumns_) {
         // The dropped column's storage takes the new one: a live run closes a column every
         // sample or few, and an allocation and a free each time would cost more than the rest.
+        // (A vector's copy assignment keeps its storage when it is large enough.)
         SpaceTimeColumn recycled = std::move(columns_.front());
         columns_.pop_front();
-        recycled.tauFrom = open_.tauFrom;
-        recycled.tauTo = open_.tauTo;
-        recycled.X.assign(open_.X.begin(), open_.X.end());
+        recycled = open_;
         columns_.push_back(std::move(recycled));
     } else {
         columns_.push_back(open_);
