@@ -509,10 +509,12 @@ TEST(FastPaths, FftwCorrelationEqualsTheDirectSumAndTheKissfftTransform) {
             EXPECT_NEAR(c.r[J], static_cast<double>(sum / W), 1e-12) << J;
             EXPECT_NEAR(c.r[J], kiss[J], 1e-12) << J;
         }
-        // crossCorrelation (a correlator of its own) gives the same curve.
+        // crossCorrelation (the cheapest method for one curve: here the direct sums) agrees to
+        // rounding.
         const CorrelationCurve single = crossCorrelation(xi->data(), xj->data(), count, W, lags);
-        EXPECT_EQ(single.r, c.r);
-        EXPECT_EQ(single.dtauMax, c.dtauMax);
+        ASSERT_EQ(single.r.size(), lags);
+        for (std::size_t J = 0; J < lags; ++J) EXPECT_NEAR(single.r[J], c.r[J], 1e-12) << J;
+        EXPECT_NEAR(single.dtauMax, c.dtauMax, 1e-10);
     }
 }
 
@@ -599,6 +601,36 @@ TEST(FastPaths, DirectCorrelationIsTheClosedFormOfTwoSinusoids) {
     EXPECT_TRUE(detail::DirectCorrelator(250, 200, 100).correlate(x.data(), x.data()).r.empty());
 }
 
+// The one choice of method: the direct sums while their cost over all the curves stays below
+// making the plans (so the curves are the plain sums bit for bit), the transforms beyond, with
+// the segment transforms once the window holds several periods.
+TEST(FastPaths, CorrelatorChoosesTheMethodFromTheCostOfAllItsCurves) {
+    const std::size_t lags = 200, W = 20 * lags, count = W + 2 * lags;
+    const std::vector<double> xi = testSignal(count, 0.4), xj = testSignal(count, 1.7);
+    const CorrelationCurve direct =
+        detail::DirectCorrelator(count, W, lags).correlate(xi.data(), xj.data());
+    const CorrelationCurve segment =
+        detail::SegmentCorrelator(count, W, lags).correlate(xi.data(), xj.data());
+    const CorrelationCurve cross =
+        detail::CrossCorrelator(count, 3 * lags, lags).correlate(xi.data(), xj.data());
+    ASSERT_NE(direct.r, segment.r);  // they differ by rounding, so the choice shows
+    // n = 3 and 12 (W1, W5) sum directly, n = 1000 (W4) transforms.
+    for (const std::size_t curves : {1u, 3u, 12u}) {
+        EXPECT_EQ(detail::Correlator(count, W, lags, curves).correlate(xi.data(), xj.data()).r,
+                  direct.r)
+            << curves;
+    }
+    EXPECT_EQ(detail::Correlator(count, W, lags, 1000).correlate(xi.data(), xj.data()).r,
+              segment.r);
+    EXPECT_EQ(detail::Correlator(count, 3 * lags, lags, 1000).correlate(xi.data(), xj.data()).r,
+              cross.r);
+    // A short window's single curve: the sums are cheaper than its transforms at any count.
+    const CorrelationCurve shortDirect =
+        detail::DirectCorrelator(count, 100, 100).correlate(xi.data(), xj.data());
+    EXPECT_EQ(detail::Correlator(count, 100, 100, 100000).correlate(xi.data(), xj.data()).r,
+              shortDirect.r);
+}
+
 // Sweeps analyse cells on several threads: plans of several sizes made at once, same results.
 TEST(FastPaths, FftwCorrelationOnSeveralThreadsGivesTheSerialResults) {
     const std::vector<std::size_t> periods{7, 11, 13, 20, 23, 29};
@@ -606,7 +638,7 @@ TEST(FastPaths, FftwCorrelationOnSeveralThreadsGivesTheSerialResults) {
     auto run = [&](std::size_t k, std::vector<std::vector<double>>& out) {
         const std::size_t lags = 150, W = periods[k] * lags, count = W + lags;
         const std::vector<double> a = testSignal(count, 0.3), b = testSignal(count, 0.9);
-        out[k] = crossCorrelation(a.data(), b.data(), count, W, lags).r;
+        out[k] = detail::CrossCorrelator(count, W, lags).correlate(a.data(), b.data()).r;
     };
     std::vector<std::thread> threads;
     for (std::size_t k = 0; k < periods.size(); ++k)

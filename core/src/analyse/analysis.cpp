@@ -4,7 +4,6 @@
 #include <cmath>
 #include <complex>
 #include <limits>
-#include <optional>
 
 #include "analyse/correlation_engine.hpp"
 #include "integrate/simd_clones.hpp"
@@ -163,41 +162,6 @@ WindowMoments windowMoments(const double* x, const double* cosPsi, const double*
     return m;
 }
 
-// Windows of fewer periods than this correlate as CrossCorrelator: a second transform of each
-// series (its windowed role) costs less than SegmentCorrelator's history terms, lags²/2
-// products, which do not shrink with the window.
-constexpr std::size_t kSegmentFromPeriods = 4;
-
-// Below this many multiply-adds over all of a window's correlations (n pairs of W samples and
-// lags lags each) they are summed directly: the first time in a process, making the transforms'
-// plans costs more than these sums, and a run alone waits for the plans.
-constexpr std::size_t kDirectWindowLimit = std::size_t(10) << 20;
-
-// The correlator analyseWindow uses for its geometry (n oscillators).
-class WindowCorrelator {
-  public:
-    WindowCorrelator(std::size_t count, std::size_t n, std::size_t periods, std::size_t lags) {
-        const std::size_t W = periods * lags;
-        if (n * W * lags <= kDirectWindowLimit) {
-            direct_.emplace(count, W, lags);
-        } else if (periods < kSegmentFromPeriods) {
-            cross_.emplace(count, W, lags);
-        } else {
-            segment_.emplace(count, W, lags);
-        }
-    }
-    // The curve without its shifts: the analysis reads the maximum only.
-    CorrelationCurve correlate(const double* xi, const double* xj) {
-        if (direct_) return direct_->correlate(xi, xj, false);
-        return cross_ ? cross_->correlate(xi, xj, false) : segment_->correlate(xi, xj, false);
-    }
-
-  private:
-    std::optional<DirectCorrelator> direct_;
-    std::optional<CrossCorrelator> cross_;
-    std::optional<SegmentCorrelator> segment_;
-};
-
 }  // namespace
 
 void prepareWindowAnalysis(std::size_t count, std::size_t n, int samplesPerPeriod,
@@ -207,7 +171,7 @@ void prepareWindowAnalysis(std::size_t count, std::size_t n, int samplesPerPerio
     if (count < 2 * lags) return;
     const std::size_t periods = std::min<std::size_t>(
         static_cast<std::size_t>(std::max(1, windowPeriods)), (count - lags + 1) / lags);
-    const WindowCorrelator plans(count, n, periods, lags);
+    const Correlator plans(count, periods * lags, lags, n);
 }
 
 namespace {
@@ -304,7 +268,9 @@ SteadyStateSummary analyseWindow(const WindowView& window, int samplesPerPeriod,
         sinTheta[J] = std::sin(theta);
     }
     const double norm = 1.0 / static_cast<double>(W);
-    WindowCorrelator correlator(count, n, periods, lags);
+    // One curve per oscillator against its neighbour (those against X_0 are the closed form
+    // above in the usual case).
+    Correlator correlator(count, W, lags, n);
     CorrelationCurve vsExciter;
     summary.oscillators.reserve(n);
     for (std::size_t i = 1; i <= n; ++i) {
@@ -335,8 +301,8 @@ SteadyStateSummary analyseWindow(const WindowView& window, int samplesPerPeriod,
         // correlator's cache then holds X_0, X_{i−1}, X_i when X_{i+1} comes, and replaces
         // X_{i−1}.
         const CorrelationCurve vsNeighbour =
-            i == 1 && pureExciter ? vsExciter : correlator.correlate(x, window.X[i - 1]);
-        if (!pureExciter) vsExciter = correlator.correlate(x, x0);
+            i == 1 && pureExciter ? vsExciter : correlator.correlate(x, window.X[i - 1], false);
+        if (!pureExciter) vsExciter = correlator.correlate(x, x0, false);
         o.dtauMax = vsExciter.dtauMax;
         o.rMax = vsExciter.rMax;
         o.dtauMaxNeighbour = vsNeighbour.dtauMax;

@@ -26,9 +26,6 @@ std::mutex& fftwPlannerMutex() {
 
 namespace {
 
-// Below this many multiply-adds the direct sum is cheaper than three transforms.
-constexpr std::size_t kDirectLimit = 1u << 15;
-
 // The smallest N ≥ minimum that is a multiple of 4 with only the factors 2, 3, 5 (FFTW's fast
 // codelets; the same sizes as with the kissfft of before).
 std::size_t fftSize(std::size_t minimum) {
@@ -118,8 +115,6 @@ CrossCorrelator::CrossCorrelator(std::size_t count, std::size_t windowSamples, s
     : count_(count), W_(windowSamples), lags_(lags) {
     valid_ = lags > 0 && windowSamples > 0 && count >= windowSamples + lags - 1;
     if (!valid_) return;
-    useFft_ = windowSamples * lags > kDirectLimit;
-    if (!useFft_) return;
     N_ = fftSize(windowSamples + lags - 1);
     fft_ = std::make_unique<Fft>();
     fft_->plans = plansFor(N_);
@@ -273,20 +268,15 @@ std::size_t firstLargest(const double* r, std::size_t count) {
 CorrelationCurve CrossCorrelator::correlate(const double* xi, const double* xj, bool withShifts) {
     CorrelationCurve curve;
     if (!valid_) return curve;
-    const std::size_t first = count_ - W_;
     curve.r.resize(lags_);
-    if (useFft_) {
-        const std::complex<double>* A = spectrum(xi, true);
-        const std::complex<double>* B = spectrum(xj, false);
-        crossSpectrum(A, B, fft_->product.get(), fft_->bins);
-        double* r = fft_->output.get();
-        fftw_execute_dft_c2r(fft_->plans.inverse, fft_->product.get(), r);  // destroys P
-        const double norm = 1.0 / static_cast<double>(W_);
-        const double scale = norm / static_cast<double>(N_);
-        for (std::size_t J = 0; J < lags_; ++J) curve.r[J] = r[J] * scale;
-    } else {
-        directCorrelation(xi, xj, first, W_, lags_, scratch_, curve.r);
-    }
+    const std::complex<double>* A = spectrum(xi, true);
+    const std::complex<double>* B = spectrum(xj, false);
+    crossSpectrum(A, B, fft_->product.get(), fft_->bins);
+    double* r = fft_->output.get();
+    fftw_execute_dft_c2r(fft_->plans.inverse, fft_->product.get(), r);  // destroys P
+    const double norm = 1.0 / static_cast<double>(W_);
+    const double scale = norm / static_cast<double>(N_);
+    for (std::size_t J = 0; J < lags_; ++J) curve.r[J] = r[J] * scale;
     finishCurve(curve, withShifts);
     return curve;
 }
@@ -327,8 +317,6 @@ SegmentCorrelator::SegmentCorrelator(std::size_t count, std::size_t windowSample
     : count_(count), W_(windowSamples), lags_(lags) {
     valid_ = lags > 0 && windowSamples > 0 && count >= windowSamples + lags - 1;
     if (!valid_) return;
-    useFft_ = windowSamples * lags > kDirectLimit;
-    if (!useFft_) return;
     N_ = fastFftSize(windowSamples + 2 * (lags - 1));
     fft_ = std::make_unique<Fft>();
     fft_->plans = plansFor(N_);
@@ -370,23 +358,18 @@ CorrelationCurve SegmentCorrelator::correlate(const double* xi, const double* xj
     const double norm = 1.0 / static_cast<double>(W_);
     const std::size_t first = count_ - W_;
     curve.r.resize(lags_);
-    if (useFft_) {
-        const std::complex<double>* A = spectrum(xi);
-        const std::complex<double>* B = spectrum(xj);
-        crossSpectrum(A, B, fft_->product.get(), fft_->bins);
-        double* r = fft_->output.get();
-        fftw_execute_dft_c2r(fft_->plans.inverse, fft_->product.get(), r);  // destroys P
-        // The history: xi at segment indices m < lags − 1 (before the window), paired with xj
-        // at m − J.
-        const std::size_t history = lags_ - 1;
-        double* h = fft_->head.data();
-        historyTerms(xi + (first - history), xj + (first - history), history, fft_->reversed.data(),
-                     h);
-        const double scale = 1.0 / static_cast<double>(N_);
-        for (std::size_t J = 0; J < lags_; ++J) curve.r[J] = (r[J] * scale - h[J]) * norm;
-    } else {
-        directCorrelation(xi, xj, first, W_, lags_, scratch_, curve.r);
-    }
+    const std::complex<double>* A = spectrum(xi);
+    const std::complex<double>* B = spectrum(xj);
+    crossSpectrum(A, B, fft_->product.get(), fft_->bins);
+    double* r = fft_->output.get();
+    fftw_execute_dft_c2r(fft_->plans.inverse, fft_->product.get(), r);  // destroys P
+    // The history: xi at segment indices m < lags − 1 (before the window), paired with xj at
+    // m − J.
+    const std::size_t history = lags_ - 1;
+    double* h = fft_->head.data();
+    historyTerms(xi + (first - history), xj + (first - history), history, fft_->reversed.data(), h);
+    const double scale = 1.0 / static_cast<double>(N_);
+    for (std::size_t J = 0; J < lags_; ++J) curve.r[J] = (r[J] * scale - h[J]) * norm;
     finishCurve(curve, withShifts);
     return curve;
 }
@@ -402,6 +385,38 @@ CorrelationCurve DirectCorrelator::correlate(const double* xi, const double* xj,
     directCorrelation(xi, xj, count_ - W_, W_, lags_, scratch_, curve.r);
     finishCurve(curve, withShifts);
     return curve;
+}
+
+namespace {
+
+// Below this many multiply-adds a curve's sums cost less than its three transforms.
+constexpr std::size_t kDirectPerCurve = std::size_t(1) << 15;
+// Below this many over all of the curves, the sums cost less than making the transforms' plans
+// (FFTW's planner is slow the first time in a process, and a run alone waits for it).
+constexpr std::size_t kDirectPerCorrelator = std::size_t(10) << 20;
+// Windows of fewer periods than this transform each series twice (CrossCorrelator): that costs
+// less than SegmentCorrelator's history terms, lags²/2 products, which do not shrink with the
+// window.
+constexpr std::size_t kSegmentFromPeriods = 4;
+
+}  // namespace
+
+Correlator::Correlator(std::size_t count, std::size_t windowSamples, std::size_t lags,
+                       std::size_t curves) {
+    const std::size_t sums = windowSamples * lags;
+    if (sums <= kDirectPerCurve || curves * sums <= kDirectPerCorrelator) {
+        direct_.emplace(count, windowSamples, lags);
+    } else if (lags == 0 || windowSamples / lags < kSegmentFromPeriods) {
+        cross_.emplace(count, windowSamples, lags);
+    } else {
+        segment_.emplace(count, windowSamples, lags);
+    }
+}
+
+CorrelationCurve Correlator::correlate(const double* xi, const double* xj, bool withShifts) {
+    if (direct_) return direct_->correlate(xi, xj, withShifts);
+    if (cross_) return cross_->correlate(xi, xj, withShifts);
+    return segment_->correlate(xi, xj, withShifts);
 }
 
 void locateMaximum(CorrelationCurve& curve) {
@@ -431,7 +446,7 @@ void locateMaximum(CorrelationCurve& curve) {
 
 CorrelationCurve crossCorrelation(const double* xi, const double* xj, std::size_t count,
                                   std::size_t windowSamples, std::size_t lags) {
-    detail::CrossCorrelator correlator(count, windowSamples, lags);
+    detail::Correlator correlator(count, windowSamples, lags, 1);
     return correlator.correlate(xi, xj);
 }
 

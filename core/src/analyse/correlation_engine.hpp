@@ -1,5 +1,6 @@
 // Internal: Eq. 39 for many pairs of one window at once (the steady-state analysis correlates
-// every oscillator with X_0 and with its left neighbour). Long windows go through a real FFT of
+// every oscillator with X_0 and with its left neighbour), by one of three methods that
+// Correlator (at the end) chooses between by one cost rule. CrossCorrelator: a real FFT of
 // size N ≥ W + lags − 1: the windowed X_i sits at [lags−1, W+lags−1) of a zero-padded buffer,
 // the delayed X_j at [0, W+lags−1), and IFFT(A·conj(B))[J] is then exactly the lag-J sum (no
 // cyclic wrap reaches the first `lags` outputs). The spectra of a series are cached, so each
@@ -11,6 +12,7 @@
 #include <complex>
 #include <cstddef>
 #include <memory>
+#include <optional>
 #include <vector>
 
 #include "chainlab/analyse/analysis.hpp"
@@ -36,9 +38,8 @@ class CrossCorrelator {
     const std::complex<double>* spectrum(const double* x, bool windowRole);
 
     std::size_t count_, W_, lags_, N_ = 0;
-    bool valid_ = false, useFft_ = false;
+    bool valid_ = false;
     std::unique_ptr<Fft> fft_;
-    std::vector<double> scratch_;  // the direct sums' reversed series
     struct Cached {
         const double* x = nullptr;
         int slot = 0;  // spectrum storage in Fft
@@ -72,9 +73,8 @@ class SegmentCorrelator {
     const std::complex<double>* spectrum(const double* x);
 
     std::size_t count_, W_, lags_, N_ = 0;
-    bool valid_ = false, useFft_ = false;
+    bool valid_ = false;
     std::unique_ptr<Fft> fft_;
-    std::vector<double> scratch_;
     const double* cached_[kSlots] = {nullptr, nullptr, nullptr};
     std::size_t lastUse_[kSlots] = {0, 0, 0}, clock_ = 0;
 };
@@ -96,6 +96,22 @@ class DirectCorrelator {
     std::size_t count_, W_, lags_;
     bool valid_ = false;
     std::vector<double> scratch_;
+};
+
+// The cheapest of the three for `curves` curves of this geometry, chosen from the geometry only
+// (so that a run's results never depend on what ran before it in the process): the direct sums
+// while they cost less than the transforms or than making the transforms' plans, then
+// SegmentCorrelator for windows of several periods, CrossCorrelator for shorter ones. The
+// results agree to rounding whichever it takes.
+class Correlator {
+  public:
+    Correlator(std::size_t count, std::size_t windowSamples, std::size_t lags, std::size_t curves);
+    CorrelationCurve correlate(const double* xi, const double* xj, bool withShifts = true);
+
+  private:
+    std::optional<DirectCorrelator> direct_;
+    std::optional<CrossCorrelator> cross_;
+    std::optional<SegmentCorrelator> segment_;
 };
 
 // A window of samples as analyseSteadyState reads it, wherever the series are stored: X[0] the
