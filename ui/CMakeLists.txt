@@ -71,6 +71,7 @@ add_library(chainlab_ui STATIC
   # The window and its small widgets.
   BackgroundPriority.hpp
   ResponseStatus.cpp ResponseStatus.hpp
+  SteadyText.cpp SteadyText.hpp
   NumberField.cpp NumberField.hpp
   ChainTables.cpp ChainTables.hpp
   ParameterPanel.cpp ParameterPanel.hpp

@@ -27,6 +27,7 @@
 #include "ParameterHistory.hpp"
 #include "ParameterPanel.hpp"
 #include "ResponseStatus.hpp"
+#include "SteadyText.hpp"
 #include "WindowSize.hpp"
 #include "chainlab/analyse/correlation.hpp"
 #include "chainlab/files/scenario_json.hpp"

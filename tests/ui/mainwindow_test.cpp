@@ -17,6 +17,7 @@
 #include "NumberField.hpp"
 #include "ParameterPanel.hpp"
 #include "ResponseStatus.hpp"
+#include "SteadyText.hpp"
 #include "chainlab/model/presets.hpp"
 #include "chainview/ChainView.hpp"
 #include "plots/CorrelationPlot.hpp"
