@@ -94,38 +94,21 @@ void BasinDock::buildForm(QWidget* panel) {
         tr("Two cells reach the same attractor when their cycles agree within this "
            "fraction of the amplitude scale"));
     form->addRow(tr("Match tolerance"), match_);
-    problems_ = problemsLabel();
-    runButton_ = new QPushButton(tr("Run"));
-    cancelButton_ = new QPushButton(tr("Cancel"));
-    cancelButton_->setEnabled(false);
-    auto* exportButton = new QPushButton(tr("Export"));
+    const DockControls controls = addDockControls(
+        panel, form, tr("Click a cell to run its initial state in the main window."));
+    problems_ = controls.problems;
+    runButton_ = controls.run;
+    cancelButton_ = controls.cancel;
+    progress_ = controls.progress;
+    status_ = controls.status;
     addExportMenu(
-        exportButton, problems_, tr("basins"), QStringLiteral("basins"),
+        controls.exportButton, problems_, tr("basins"), QStringLiteral("basins"),
         {QStringLiteral("CSV"), QStringLiteral("JSON"), QStringLiteral("PNG")},
         [this](const QString& kind, const QString& path, const FigureSize& size, QString* error) {
             if (kind == QLatin1String("CSV")) return exportCsv(path, error);
             if (kind == QLatin1String("JSON")) return exportJson(path, error);
             return exportPng(path, size);
         });
-    auto* buttons = new QHBoxLayout;
-    buttons->addWidget(runButton_);
-    buttons->addWidget(cancelButton_);
-    buttons->addWidget(exportButton);
-    progress_ = new QProgressBar;
-    progress_->setRange(0, 1);
-    progress_->setValue(0);
-    status_ = new QLabel;
-    status_->setWordWrap(true);
-    auto* hint = new QLabel(tr("Click a cell to run its initial state in the main window."));
-    hint->setWordWrap(true);
-    auto* layout = new QVBoxLayout(panel);
-    layout->addLayout(form);
-    layout->addLayout(buttons);
-    layout->addWidget(progress_);
-    layout->addWidget(status_);
-    layout->addWidget(problems_);
-    layout->addWidget(hint);
-    layout->addStretch(1);
     const std::pair<QWidget*, const char*> names[] = {
         {periods_, "periods"}, {settle_, "settle"}, {match_, "match"}};
     for (const auto& [widget, name] : names) widget->setObjectName(QString::fromLatin1(name));

@@ -86,35 +86,21 @@ void MultistabilityDock::buildForm(QWidget* panel) {
     periods_->setValue(300);
     periods_->setToolTip(tr("Forcing periods a run may take to be identified"));
     form->addRow(tr("Periods at most"), periods_);
-    problems_ = problemsLabel();
-    runButton_ = new QPushButton(tr("Run"));
-    cancelButton_ = new QPushButton(tr("Cancel"));
-    cancelButton_->setEnabled(false);
-    auto* exportButton = new QPushButton(tr("Export"));
+    const DockControls controls = addDockControls(panel, form);
+    problems_ = controls.problems;
+    runButton_ = controls.run;
+    cancelButton_ = controls.cancel;
+    progress_ = controls.progress;
+    status_ = controls.status;
     addExportMenu(
-        exportButton, problems_, tr("the multistability map"), QStringLiteral("multistability"),
+        controls.exportButton, problems_, tr("the multistability map"),
+        QStringLiteral("multistability"),
         {QStringLiteral("CSV"), QStringLiteral("JSON"), QStringLiteral("PNG")},
         [this](const QString& kind, const QString& path, const FigureSize& size, QString* error) {
             if (kind == QLatin1String("CSV")) return exportCsv(path, error);
             if (kind == QLatin1String("JSON")) return exportJson(path, error);
             return exportPng(path, size);
         });
-    auto* buttons = new QHBoxLayout;
-    buttons->addWidget(runButton_);
-    buttons->addWidget(cancelButton_);
-    buttons->addWidget(exportButton);
-    progress_ = new QProgressBar;
-    progress_->setRange(0, 1);
-    progress_->setValue(0);
-    status_ = new QLabel;
-    status_->setWordWrap(true);
-    auto* layout = new QVBoxLayout(panel);
-    layout->addLayout(form);
-    layout->addLayout(buttons);
-    layout->addWidget(progress_);
-    layout->addWidget(status_);
-    layout->addWidget(problems_);
-    layout->addStretch(1);
     const std::pair<QWidget*, const char*> names[] = {{starts_, "starts"},
                                                       {seed_, "seed"},
                                                       {boxX_, "boxX"},

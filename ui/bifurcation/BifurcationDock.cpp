@@ -143,18 +143,22 @@ void BifurcationDock::buildForm(QWidget* panel) {
         tr("Where in the period the points are taken: τ_s/T in [0, 1), the "
            "section at τ = τ_s + kT"));
     form->addRow(tr("Section phase"), phase_);
-    problems_ = problemsLabel();
-    runButton_ = new QPushButton(tr("Run"));
+    const DockControls controls =
+        addDockControls(panel, form,
+                        tr("Hover over a mark for its response; click it to open that state "
+                           "in the main window and run it."));
+    problems_ = controls.problems;
+    runButton_ = controls.run;
     runButton_->setToolTip(tr("Compute the diagram in the background from the base scenario"));
-    cancelButton_ = new QPushButton(tr("Cancel"));
+    cancelButton_ = controls.cancel;
     cancelButton_->setToolTip(tr("Stop the run at its next step; the cells done are kept"));
-    cancelButton_->setEnabled(false);
-    auto* exportButton = new QPushButton(tr("Export…"));
-    exportButton->setToolTip(
+    progress_ = controls.progress;
+    status_ = controls.status;
+    controls.exportButton->setToolTip(
         tr("The points as CSV, the whole result as JSON, the figure as PNG or "
            "PDF"));
     QMenu* exportMenu = addExportMenu(
-        exportButton, problems_, tr("bifurcation diagram"), QStringLiteral("bifurcation"),
+        controls.exportButton, problems_, tr("bifurcation diagram"), QStringLiteral("bifurcation"),
         {QStringLiteral("CSV"), QStringLiteral("JSON"), QStringLiteral("PNG"),
          QStringLiteral("PDF")},
         [this](const QString& kind, const QString& path, const FigureSize& size, QString* error) {
@@ -169,27 +173,6 @@ void BifurcationDock::buildForm(QWidget* panel) {
         QString error;
         if (!loadJson(path, &error)) problems_->setText(error);
     });
-    auto* buttons = new QHBoxLayout;
-    buttons->addWidget(runButton_);
-    buttons->addWidget(cancelButton_);
-    buttons->addWidget(exportButton);
-    progress_ = new QProgressBar;
-    progress_->setRange(0, 1);
-    progress_->setValue(0);
-    status_ = new QLabel(tr("Not run"));
-    status_->setWordWrap(true);
-    auto* hint =
-        new QLabel(tr("Hover over a mark for its response; click it to open that state "
-                      "in the main window and run it."));
-    hint->setWordWrap(true);
-    auto* layout = new QVBoxLayout(panel);
-    layout->addLayout(form);
-    layout->addLayout(buttons);
-    layout->addWidget(progress_);
-    layout->addWidget(status_);
-    layout->addWidget(problems_);
-    layout->addWidget(hint);
-    layout->addStretch(1);
     // Named for tests and scripts, as the form labels them.
     const std::pair<QWidget*, const char*> names[] = {{parameter_, "parameter"},
                                                       {from_, "from"},

@@ -105,39 +105,28 @@ void ContinuationDock::buildForm(QWidget* panel) {
     oscillator_->setRange(1, 1);
     oscillator_->setToolTip(tr("The oscillator i whose amplitude is plotted"));
     form->addRow(tr("Oscillator shown"), oscillator_);
-    problems_ = problemsLabel();
-    runButton_ = new QPushButton(tr("Run"));
+    const DockControls controls = addDockControls(
+        panel, form,
+        tr("Solid: stable, dashed: unstable; F folds (where sweeps jump), H Hopf points, BP "
+           "branch points. Click a point to run that state in the main window."),
+        false);
+    problems_ = controls.problems;
+    runButton_ = controls.run;
     runButton_->setToolTip(tr("Continue the branches in the background (Ctrl+Shift+F opens this)"));
-    cancelButton_ = new QPushButton(tr("Cancel"));
+    cancelButton_ = controls.cancel;
     cancelButton_->setToolTip(tr("Stop at the next point; the branches so far are kept"));
-    cancelButton_->setEnabled(false);
-    auto* exportButton = new QPushButton(tr("Export…"));
-    exportButton->setToolTip(tr("The branch points as CSV, the result as JSON, the figure as PNG"));
+    status_ = controls.status;
+    controls.exportButton->setToolTip(
+        tr("The branch points as CSV, the result as JSON, the figure as PNG"));
     addExportMenu(
-        exportButton, problems_, tr("the frequency response"), QStringLiteral("frequency-response"),
+        controls.exportButton, problems_, tr("the frequency response"),
+        QStringLiteral("frequency-response"),
         {QStringLiteral("CSV"), QStringLiteral("JSON"), QStringLiteral("PNG")},
         [this](const QString& kind, const QString& path, const FigureSize& size, QString* error) {
             if (kind == QLatin1String("CSV")) return exportCsv(path, error);
             if (kind == QLatin1String("JSON")) return exportJson(path, error);
             return exportPng(path, error, size);
         });
-    auto* buttons = new QHBoxLayout;
-    buttons->addWidget(runButton_);
-    buttons->addWidget(cancelButton_);
-    buttons->addWidget(exportButton);
-    status_ = new QLabel(tr("Not run"));
-    status_->setWordWrap(true);
-    auto* hint = new QLabel(
-        tr("Solid: stable, dashed: unstable; F folds (where sweeps jump), H Hopf points, BP "
-           "branch points. Click a point to run that state in the main window."));
-    hint->setWordWrap(true);
-    auto* layout = new QVBoxLayout(panel);
-    layout->addLayout(form);
-    layout->addLayout(buttons);
-    layout->addWidget(status_);
-    layout->addWidget(problems_);
-    layout->addWidget(hint);
-    layout->addStretch(1);
     const std::pair<QWidget*, const char*> names[] = {{parameter_, "parameter"},
                                                       {from_, "from"},
                                                       {to_, "to"},

@@ -117,13 +117,16 @@ QWidget* LyapunovPanel::buildForm() {
     form->addRow(tr("Periods accumulated"), periods_);
     connect(fullSpectrum_, &QCheckBox::toggled, exponents_, &QWidget::setDisabled);
 
-    problems_ = problemsLabel();
-    runButton_ = new QPushButton(tr("Run"));
+    const DockControls controls = addDockControls(panel, form);
+    problems_ = controls.problems;
+    runButton_ = controls.run;
     runButton_->setToolTip(tr("Compute for the current scenario (Ctrl+Return)"));
-    cancelButton_ = new QPushButton(tr("Cancel"));
+    cancelButton_ = controls.cancel;
     cancelButton_->setToolTip(tr("Stop the computation (Esc); the estimate so far is kept"));
-    cancelButton_->setEnabled(false);
-    exportButton_ = new QPushButton(tr("Export…"));
+    progress_ = controls.progress;
+    progress_->setToolTip(tr("Forcing periods integrated, transient included"));
+    status_ = controls.status;
+    exportButton_ = controls.exportButton;
     exportButton_->setToolTip(
         tr("The result as JSON (as chainlab-cli lyapunov --json), the "
            "running estimates as CSV, the plot as PNG"));
@@ -136,23 +139,6 @@ QWidget* LyapunovPanel::buildForm() {
             return exportPng(path, error, size);
         });
     exportButton_->setEnabled(false);
-    auto* buttons = new QHBoxLayout;
-    buttons->addWidget(runButton_);
-    buttons->addWidget(cancelButton_);
-    buttons->addWidget(exportButton_);
-    progress_ = new QProgressBar;
-    progress_->setRange(0, 1);
-    progress_->setValue(0);
-    progress_->setToolTip(tr("Forcing periods integrated, transient included"));
-    status_ = new QLabel(tr("Not run"));
-    status_->setWordWrap(true);
-    auto* layout = new QVBoxLayout(panel);
-    layout->addLayout(form);
-    layout->addLayout(buttons);
-    layout->addWidget(progress_);
-    layout->addWidget(status_);
-    layout->addWidget(problems_);
-    layout->addStretch(1);
     connect(runButton_, &QPushButton::clicked, this, [this] { start(); });
     connect(cancelButton_, &QPushButton::clicked, this, &LyapunovPanel::cancel);
     return panel;

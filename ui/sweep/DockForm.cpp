@@ -3,10 +3,14 @@
 #include <QDoubleSpinBox>
 #include <QFile>
 #include <QFileDialog>
+#include <QFormLayout>
+#include <QHBoxLayout>
 #include <QLabel>
 #include <QMenu>
+#include <QProgressBar>
 #include <QPushButton>
 #include <QStringList>
+#include <QVBoxLayout>
 #include <cmath>
 #include <optional>
 
@@ -41,6 +45,43 @@ QLabel* problemsLabel() {
     label->setWordWrap(true);
     label->setStyleSheet(QStringLiteral("color: #b00020"));
     return label;
+}
+
+DockControls addDockControls(QWidget* panel, QFormLayout* form, const QString& hint,
+                             bool withProgress) {
+    DockControls c;
+    c.problems = problemsLabel();
+    c.run = new QPushButton(QObject::tr("Run"));
+    c.run->setToolTip(QObject::tr("Run in the background from the form's settings"));
+    c.cancel = new QPushButton(QObject::tr("Cancel"));
+    c.cancel->setToolTip(QObject::tr("Stop at the next step; what is done is kept"));
+    c.cancel->setEnabled(false);
+    c.exportButton = new QPushButton(QObject::tr("Export…"));
+    c.exportButton->setToolTip(QObject::tr("Write the result or the figure to a file"));
+    auto* buttons = new QHBoxLayout;
+    buttons->addWidget(c.run);
+    buttons->addWidget(c.cancel);
+    buttons->addWidget(c.exportButton);
+    auto* layout = new QVBoxLayout(panel);
+    layout->addLayout(form);
+    layout->addLayout(buttons);
+    if (withProgress) {
+        c.progress = new QProgressBar;
+        c.progress->setRange(0, 1);
+        c.progress->setValue(0);
+        layout->addWidget(c.progress);
+    }
+    c.status = new QLabel(QObject::tr("Not run"));
+    c.status->setWordWrap(true);
+    layout->addWidget(c.status);
+    layout->addWidget(c.problems);
+    if (!hint.isEmpty()) {
+        auto* hintLabel = new QLabel(hint);
+        hintLabel->setWordWrap(true);
+        layout->addWidget(hintLabel);
+    }
+    layout->addStretch(1);
+    return c;
 }
 
 QMenu* addExportMenu(QPushButton* button, QLabel* problems, const QString& what,

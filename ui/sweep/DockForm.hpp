@@ -1,6 +1,6 @@
 // Small pieces shared by the analysis docks' forms (Sweep / Map, Bifurcation, Basins, …): the
-// number field of a range, the run time as the progress line shows it, the problems under the
-// form and the Export menu.
+// number field of a range, the run time as the progress line shows it, the controls under the
+// form (Run, Cancel, Export, progress, status, problems) and the Export menu.
 #pragma once
 
 #include <QString>
@@ -11,8 +11,10 @@
 #include "chainlab/model/model.hpp"
 
 class QDoubleSpinBox;
+class QFormLayout;
 class QLabel;
 class QMenu;
+class QProgressBar;
 class QPushButton;
 class QWidget;
 class QCustomPlot;
@@ -30,6 +32,21 @@ QString problemLines(const std::vector<Problem>& problems);
 
 // The red, word-wrapped label under a form for its problems.
 QLabel* problemsLabel();
+
+// The controls under an analysis dock's form, the same in every dock.
+struct DockControls {
+    QPushButton* run = nullptr;
+    QPushButton* cancel = nullptr;        // disabled until a run starts
+    QPushButton* exportButton = nullptr;  // its menu is the dock's (addExportMenu)
+    QProgressBar* progress = nullptr;     // null in a dock without a counted run
+    QLabel* status = nullptr;             // "Not run" until the first run
+    QLabel* problems = nullptr;           // problemsLabel()
+};
+// Lays out in `panel`'s new column: `form`, then Run, Cancel and Export… in a row, the progress
+// bar (if withProgress), the status, the problems and the hint (if any), with the stretch below.
+// The buttons carry general tooltips that a dock may make more precise.
+DockControls addDockControls(QWidget* panel, QFormLayout* form, const QString& hint = {},
+                             bool withProgress = true);
 
 // Writes the export of `kind` ("CSV", "JSON", "PNG", …) to path, a figure of `size`; false with
 // the reason.

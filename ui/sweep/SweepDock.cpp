@@ -121,13 +121,14 @@ void SweepDock::buildForm(QWidget* panel) {
         quantity_->addItem(QString::fromStdString(sweepQuantityLabel(q)), static_cast<int>(q));
     }
     form->addRow(tr("Plot"), quantity_);
-    problems_ = problemsLabel();
-    runButton_ = new QPushButton(tr("Run"));
-    cancelButton_ = new QPushButton(tr("Cancel"));
-    cancelButton_->setEnabled(false);
-    auto* exportButton = new QPushButton(tr("Export…"));
+    const DockControls controls = addDockControls(panel, form);
+    problems_ = controls.problems;
+    runButton_ = controls.run;
+    cancelButton_ = controls.cancel;
+    progress_ = controls.progress;
+    status_ = controls.status;
     QMenu* exportMenu = addExportMenu(
-        exportButton, problems_, tr("sweep"), QStringLiteral("sweep"),
+        controls.exportButton, problems_, tr("sweep"), QStringLiteral("sweep"),
         {QStringLiteral("CSV"), QStringLiteral("JSON"), QStringLiteral("PNG"),
          QStringLiteral("PDF"), QStringLiteral("SVG")},
         [this](const QString& kind, const QString& path, const FigureSize& size, QString* error) {
@@ -154,21 +155,6 @@ void SweepDock::buildForm(QWidget* panel) {
         }
         setResult(*loaded.value);
     });
-    auto* buttons = new QHBoxLayout;
-    buttons->addWidget(runButton_);
-    buttons->addWidget(cancelButton_);
-    buttons->addWidget(exportButton);
-    progress_ = new QProgressBar;
-    progress_->setRange(0, 1);
-    progress_->setValue(0);
-    status_ = new QLabel(tr("Not run"));
-    auto* layout = new QVBoxLayout(panel);
-    layout->addLayout(form);
-    layout->addLayout(buttons);
-    layout->addWidget(progress_);
-    layout->addWidget(status_);
-    layout->addWidget(problems_);
-    layout->addStretch(1);
     connect(mode_, &QComboBox::currentIndexChanged, this, &SweepDock::updateMode);
     connect(quantity_, &QComboBox::currentIndexChanged, this, &SweepDock::replot);
     connect(runButton_, &QPushButton::clicked, this, [this] { start(); });
