@@ -19,6 +19,7 @@
 #include "integrate/engine_factory.hpp"
 #include "integrate/exciter_sampler.hpp"
 #include "integrate/grid_sampler.hpp"
+#include "integrate/window_writer.hpp"
 
 namespace chainlab {
 
@@ -74,7 +75,7 @@ WindowedEnd runWindowed(const Scenario& scenario, const std::atomic<bool>* cance
     grid.h = period / scenario.run.samplesPerPeriod;
     detail::EvaluationCounters counters;
     detail::ChainKernel kernel;
-    std::unique_ptr<detail::DenseEngine> engine = detail::makeEngine(
+    std::unique_ptr<detail::AnyEngine> engine = detail::makeEngine(
         scenario.resolvedMethod(), &dynamics, scenario.run, period / 4.0, counters, kernel);
     std::vector<double> y = scenario.initialState();
     y.resize(2 * n, 0.0);
@@ -92,42 +93,10 @@ WindowedEnd runWindowed(const Scenario& scenario, const std::atomic<bool>* cance
     std::thread aside;
     const JoinOnExit joinAside{aside};
     if (prepareAside) aside = prepareWindowAside(columns, expected, scenario);
-    detail::ColumnWriter writer(columns, n);
-    std::vector<double> tauWindow;
-    tauWindow.reserve(expected);
-    double* x0Column = columns.column(0);
-    detail::ExciterSampler exciter(scenario.excitation, grid.h);
-    bool overflow = false;  // more samples than the grid has: never expected, but then the
-                            // Simulator path runs
-    auto deliver = [&](double tau, const double* state) {
-        if (tauWindow.size() == expected) {
-            overflow = true;
-            return;
-        }
-        x0Column[tauWindow.size()] = exciter(tau);
-        tauWindow.push_back(tau);
-        writer.add(state);
-    };
-    // The samples of a step at once, straight into their columns (DOP853's dense output).
-    const auto batch = [&](const double* taus, std::size_t count) {
-        if (n == 0 || tauWindow.size() + count > expected) return false;  // deliver decides
-        const std::size_t row = tauWindow.size();
-        if (!engine->positionsBatch(taus, count, columns.column(1) + row, columns.stride())) {
-            return false;
-        }
-        writer.reserve(count);
-        for (std::size_t k = 0; k < count; ++k) {
-            x0Column[tauWindow.size()] = exciter(taus[k]);
-            tauWindow.push_back(taus[k]);
-        }
-        return true;
-    };
-    if (first == 0) deliver(0.0, y.data());
+    detail::WindowWriter window(columns, n, expected,
+                                detail::ExciterSampler(scenario.excitation, grid.h));
+    if (first == 0) window(0.0, y.data());
     grid.nextSample = std::max<std::int64_t>(first, 1);
-    std::vector<double> scratch;
-    // Batches only where the engine takes them (short chains on DOP853): the sampler would
-    // otherwise list a step's sample times again at every sample, for a refusal.
-    const auto* batchSink = engine->offersBatches() ? &batch : nullptr;
     const auto fillStats = [&](std::uint64_t steps) {
         result.outcome.stats.method = scenario.resolvedMethod();
         result.outcome.stats.steps = steps;
@@ -138,19 +107,17 @@ WindowedEnd runWindowed(const Scenario& scenario, const std::atomic<bool>* cance
     detail::GridResult run;
     if (probe == nullptr) {
         engine->denseFrom(grid.tau());  // the window's first sample
-        run = detail::sampleOnGrid(*engine, grid, scenario.run.tauEnd, deliver, cancel, scratch,
-                                   true, batchSink);
+        run = engine->sample(grid, scenario.run.tauEnd, window, cancel);
     } else {
         // The same steps, in segments from one period to the next: the window's samples up to
-        // τ_k, the steps on to τ_k when no sample asked for them, the state there by dense
-        // output.
+        // τ_k, then the state at τ_k (by dense output, after the steps on to τ_k when no sample
+        // asked for them).
         std::vector<double> state(2 * n);
         for (std::int64_t k = 1;; ++k) {
             const double tauK = static_cast<double>(k) * period;
             const bool atEnd = !(tauK < scenario.run.tauEnd);
             const detail::GridResult segment =
-                detail::sampleOnGrid(*engine, grid, atEnd ? scenario.run.tauEnd : tauK, deliver,
-                                     cancel, scratch, true, batchSink);
+                engine->sample(grid, atEnd ? scenario.run.tauEnd : tauK, window, cancel);
             run.steps += segment.steps;
             if (segment.status != RunStatus::Finished) {
                 run.status = segment.status;
@@ -158,21 +125,13 @@ WindowedEnd runWindowed(const Scenario& scenario, const std::atomic<bool>* cance
                 break;
             }
             if (atEnd) break;
-            while (engine->currentTime() < tauK) {
-                if (cancel != nullptr && cancel->load(std::memory_order_relaxed)) {
-                    run.status = RunStatus::Cancelled;
-                    break;
-                }
-                engine->step();
-                ++run.steps;
-                const double t = engine->currentTime();
-                if (!detail::allFinite(engine->currentState(), 2 * n) ||
-                    engine->currentStep() < 1e-13 * std::max(1.0, std::fabs(t))) {
-                    return WindowedEnd::Fallback;  // the Simulator path reports it
-                }
+            const detail::GridResult toK = engine->stateAt(tauK, state.data(), cancel);
+            run.steps += toK.steps;
+            if (toK.status == RunStatus::Cancelled) {
+                run.status = RunStatus::Cancelled;
+                break;
             }
-            if (run.status != RunStatus::Finished) break;
-            engine->stateAt(tauK, state.data());
+            if (toK.status != RunStatus::Finished) return WindowedEnd::Fallback;  // reported there
             if ((*probe)(k, state.data())) {
                 result.outcome.status = RunStatus::Finished;
                 result.outcome.tau = tauK;
@@ -190,33 +149,25 @@ WindowedEnd runWindowed(const Scenario& scenario, const std::atomic<bool>* cance
         fillStats(run.steps);
         return WindowedEnd::Cancelled;
     }
-    if (run.status != RunStatus::Finished || overflow) return WindowedEnd::Fallback;
+    if (run.status != RunStatus::Finished || window.overflowed()) return WindowedEnd::Fallback;
     // The state at exactly τ_end, as Simulator::stateAt.
-    std::uint64_t steps = run.steps;
-    const double tauEnd = scenario.run.tauEnd;
-    try {
-        while (engine->currentTime() < tauEnd) {
-            engine->step();
-            ++steps;
-            if (!std::isfinite(engine->currentState()[0])) return WindowedEnd::Fallback;
-        }
-        result.endState.resize(2 * n);
-        engine->stateAt(tauEnd, result.endState.data());
-    } catch (const std::exception&) {
-        return WindowedEnd::Fallback;
-    }
-    writer.flush();
+    result.endState.resize(2 * n);
+    const detail::GridResult toEnd =
+        engine->stateAt(scenario.run.tauEnd, result.endState.data(), nullptr);
+    if (toEnd.status != RunStatus::Finished) return WindowedEnd::Fallback;
+    const std::uint64_t steps = run.steps + toEnd.steps;
+    window.flush();
     if (aside.joinable()) aside.join();
-    detail::WindowView window;
-    window.count = tauWindow.size();
-    window.tau = tauWindow.data();
-    for (std::size_t i = 0; i <= n; ++i) window.X.push_back(columns.column(i));
+    detail::WindowView view;
+    view.count = window.taus().size();
+    view.tau = window.taus().data();
+    for (std::size_t i = 0; i <= n; ++i) view.X.push_back(columns.column(i));
     result.outcome.status = RunStatus::Finished;
     result.outcome.tau = static_cast<double>(last) * grid.h;
     fillStats(steps);
-    result.summary = detail::analyseWindow(window, scenario.run.samplesPerPeriod,
-                                           scenario.analysis.windowPeriods,
-                                           scenario.excitation.Omega, scenario.excitation.phase);
+    result.summary =
+        detail::analyseWindow(view, scenario.run.samplesPerPeriod, scenario.analysis.windowPeriods,
+                              scenario.excitation.Omega, scenario.excitation.phase);
     return WindowedEnd::Finished;
 }
 

@@ -8,7 +8,7 @@
 
 #include "chainlab/model/dynamics.hpp"
 #include "chainlab/model/model.hpp"
-#include "integrate/dense_engine.hpp"
+#include "integrate/any_engine.hpp"
 #include "integrate/steppers/chain_kernel.hpp"
 
 namespace chainlab::detail {
@@ -20,9 +20,10 @@ struct EvaluationCounters {
 
 // DOP853 on the inline kernel (n fixed at compile time for n ≤ 4), odeint's dopri5 on
 // ChainDynamics, or Rosenbrock 4 with the tridiagonal Jacobian (kernel is then filled and must
-// outlive the engine). dynamics must outlive the engine.
-std::unique_ptr<DenseEngine> makeEngine(Method method, const ChainDynamics* dynamics,
-                                        const RunSettings& run, double maxStep,
-                                        EvaluationCounters& counters, ChainKernel& kernel);
+// outlive the engine). dynamics must outlive the engine. The vector width of a long chain's
+// kernels is chosen here, once.
+std::unique_ptr<AnyEngine> makeEngine(Method method, const ChainDynamics* dynamics,
+                                      const RunSettings& run, double maxStep,
+                                      EvaluationCounters& counters, ChainKernel& kernel);
 
 }  // namespace chainlab::detail

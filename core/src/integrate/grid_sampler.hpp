@@ -1,7 +1,9 @@
 // Internal: the loop that steps a dense-output engine (dense_engine.hpp) and delivers its
 // solution on the uniform grid τ_I = I h, by dense output, so that sampling never changes the
-// step sequence. The observers are template parameters: no type-erased call per sample.
-// Shared by the full simulation, the window-only runs and the slow flow.
+// step sequence, as odeint's integrate_const drives a stepper for an observer. The engine and
+// the observers are template parameters: no type-erased call per step or sample (a run reaches
+// the loop through AnyEngine, any_engine.hpp, once per slice of the run). Shared by the full
+// simulation, the window-only runs and the slow flow.
 #pragma once
 
 #include <algorithm>
@@ -14,7 +16,6 @@
 #include <vector>
 
 #include "chainlab/integrate/simulate.hpp"
-#include "integrate/dense_engine.hpp"
 
 namespace chainlab::detail {
 
@@ -32,7 +33,10 @@ inline bool allFinite(const double* y, std::size_t size) {
 
 // A sampler without a batch observer (see sampleOnGrid).
 struct NoBatches {
-    bool operator()(const double*, std::size_t) const { return false; }
+    template <class Engine>
+    bool operator()(Engine&, const double*, std::size_t) const {
+        return false;
+    }
 };
 
 struct GridPosition {
@@ -49,15 +53,15 @@ struct GridResult {
 
 // Steps `engine` and delivers every grid sample up to tauTarget (inclusive, within rounding)
 // to sink(tau, const double* y). The engine must have been initialised at or before grid.tau().
-// positionsOnly: the sink reads the positions only (DenseEngine::positionsAt).
-// batch (optional): batch(taus, count) takes the samples of a step at once, or returns false
-// and they go one by one to the sink.
-template <class Sink, class Batch = NoBatches>
-GridResult sampleOnGrid(DenseEngine& engine, GridPosition& grid, double tauTarget, Sink& sink,
+// positionsOnly: the sink reads the positions only (the engine's positionsAt).
+// batch (optional): batch(engine, taus, count) takes the samples of a step at once, or returns
+// false and they go one by one to the sink.
+template <class Engine, class Sink, class Batch = NoBatches>
+GridResult sampleOnGrid(Engine& engine, GridPosition& grid, double tauTarget, Sink& sink,
                         const std::atomic<bool>* cancel, std::vector<double>& scratch,
                         bool positionsOnly = false, Batch* batch = nullptr) {
     GridResult result;
-    const std::size_t size = engine.stateSize();  // (a virtual call: not once per component)
+    const std::size_t size = engine.stateSize();
     scratch.resize(size);
     const auto lastSample = static_cast<std::int64_t>(std::floor(tauTarget / grid.h + 1e-9));
     std::vector<double> taus;
@@ -70,7 +74,7 @@ GridResult sampleOnGrid(DenseEngine& engine, GridPosition& grid, double tauTarge
                     if (g.tau() > engine.currentTime()) break;
                     taus.push_back(g.tau());
                 }
-                if ((*batch)(taus.data(), taus.size())) {
+                if ((*batch)(engine, taus.data(), taus.size())) {
                     grid.nextSample += static_cast<std::int64_t>(taus.size());
                     continue;
                 }
@@ -113,6 +117,26 @@ GridResult sampleOnGrid(DenseEngine& engine, GridPosition& grid, double tauTarge
         result.status = RunStatus::Failed;
         result.message = std::string("the integrator failed near τ = ") +
                          std::to_string(engine.currentTime()) + ": " + error.what();
+    }
+    return result;
+}
+
+// The state at tau (at or after the engine's time, within the last step or beyond) into
+// y[0 .. stateSize), stepping on as far as needed: a grid whose only sample is tau, so that the
+// steps and their failure checks are the sampler's.
+template <class Engine>
+GridResult sampleStateAt(Engine& engine, double tau, double* y, const std::atomic<bool>* cancel,
+                         std::vector<double>& scratch) {
+    GridPosition only;  // τ = 0: sample 0 of any grid
+    only.h = tau != 0.0 ? tau : 1.0;
+    only.nextSample = tau != 0.0 ? 1 : 0;
+    const std::int64_t after = only.nextSample + 1;
+    const std::size_t size = engine.stateSize();
+    auto take = [&](double, const double* state) { std::copy(state, state + size, y); };
+    GridResult result = sampleOnGrid(engine, only, tau, take, cancel, scratch);
+    if (result.status == RunStatus::Finished && only.nextSample != after) {
+        result.status = RunStatus::Failed;
+        result.message = "τ = " + std::to_string(tau) + " not reached";
     }
     return result;
 }

@@ -1,3 +1,8 @@
+// The Simulator (simulate.hpp) and the engines that makeEngine (engine_factory.hpp) builds for
+// it and for the window-only runs: DOP853 on the inline kernel (n fixed for n ≤ 4, the long
+// chains' kernels compiled per instruction set) and odeint's steppers, each behind AnyEngine
+// (any_engine.hpp), whose loops are instantiated here for every observer; the Simulator's own
+// observer, TraceWriter, fills the trace chunks.
 #include "chainlab/integrate/simulate.hpp"
 
 #include <algorithm>
@@ -8,7 +13,9 @@
 #include <boost/numeric/odeint.hpp>
 
 #include "chainlab/model/dynamics.hpp"
+#include "integrate/any_engine.hpp"
 #include "integrate/chunk_pool.hpp"
+#include "integrate/dense_engine.hpp"
 #include "integrate/engine_factory.hpp"
 #include "integrate/exciter_sampler.hpp"
 #include "integrate/grid_sampler.hpp"
@@ -17,6 +24,7 @@
 #include "integrate/steppers/dop853.hpp"
 #include "integrate/steppers/dop853_chain.hpp"
 #include "integrate/steppers/rosenbrock_tridiagonal.hpp"
+#include "integrate/window_writer.hpp"
 
 namespace chainlab {
 
@@ -111,8 +119,25 @@ void positionsBatchWide(detail::Dop853Dense<0>& stepper, KernelSystem<0>& system
     stepper.calcComponentsAt(taus, count, out, stride, n);
 }
 
+// The long chains' kernels at one vector width, chosen once, when the engine is built.
+struct LongChainKernels {
+    std::pair<double, double> (*step)(detail::Dop853Dense<0>&, KernelSystem<0>&);
+    void (*stateAt)(detail::Dop853Dense<0>&, KernelSystem<0>&, double tau, double* y);
+    void (*positionsAt)(detail::Dop853Dense<0>&, KernelSystem<0>&, double tau, double* y,
+                        std::size_t n);
+    // Null: the samples one by one (see Dop853Engine::positionsBatch).
+    void (*positionsBatch)(detail::Dop853Dense<0>&, KernelSystem<0>&, const double* taus,
+                           std::size_t count, double* out, std::size_t stride, std::size_t n);
+};
+const LongChainKernels kNarrowKernels{stepLong, stateAtLong, positionsAtLong, positionsBatchLong};
+const LongChainKernels kWideKernels{stepWide, stateAtWide, positionsAtWide, nullptr};
+const LongChainKernels kWavefrontKernels{stepWide, stateAtWide, positionsAtWide,
+                                         positionsBatchWide};
+
+// A concrete engine (dense_engine.hpp): its members are not virtual, the sampler's loop is
+// instantiated on it (EngineOf in makeEngine).
 template <std::size_t N>
-class Dop853Engine final : public detail::DenseEngine {
+class Dop853Engine {
   public:
     Dop853Engine(const ChainDynamics& dynamics, const RunSettings& run, double maxStep,
                  std::uint64_t* count)
@@ -120,20 +145,22 @@ class Dop853Engine final : public detail::DenseEngine {
           system_{detail::ChainKernel(dynamics), count},
           out_(dynamics.stateSize()),
           end_(dynamics.stateSize()),
-          tauEnd_(run.tauEnd),
-          wide_(dynamics.size() >= kWideFrom),
-          blocked_(dynamics.size() >= kBlockFrom) {
+          tauEnd_(run.tauEnd) {
         stepper_.bind(&system_);
-        if (blocked_) stepper_.setBlock(kBlockOscillators);
+        const std::size_t n = dynamics.size();
+        if (n >= kBlockFrom) stepper_.setBlock(kBlockOscillators);
+        kernels_ = n >= kBlockFrom  ? &kWavefrontKernels
+                   : n >= kWideFrom ? &kWideKernels
+                                    : &kNarrowKernels;
     }
-    void initialize(const double* y, double tau, double dt) override {
+    void initialize(const double* y, double tau, double dt) {
         VectorState y0(y, y + out_.size());
         stepper_.initialize(y0, tau, dt);
         endStep_ = {NAN, NAN};
     }
-    CHAINLAB_O3 std::pair<double, double> step() override {
+    CHAINLAB_O3 std::pair<double, double> step() {
         if constexpr (N == 0) {
-            return wide_ ? stepWide(stepper_, system_) : stepLong(stepper_, system_);
+            return kernels_->step(stepper_, system_);
         } else {
             return stepper_.do_step(system_);
         }
@@ -141,7 +168,7 @@ class Dop853Engine final : public detail::DenseEngine {
     // The end of the run as a step of its own (where the peers land), not the interpolant,
     // whose error is an order of magnitude above the step's; the SIMD lanes of maps end with
     // the same step, bit for bit.
-    void stateAt(double tau, double* y) override {
+    void stateAt(double tau, double* y) {
         if (tau == tauEnd_) {
             // Once per step (a grid sample at τ_end, then the end state).
             const std::pair<double, double> step(stepper_.previous_time(), stepper_.current_time());
@@ -151,56 +178,41 @@ class Dop853Engine final : public detail::DenseEngine {
             }
             std::copy(end_.begin(), end_.end(), y);
         } else if constexpr (N == 0) {
-            if (wide_) {
-                stateAtWide(stepper_, system_, tau, y);
-            } else {
-                stateAtLong(stepper_, system_, tau, y);
-            }
+            kernels_->stateAt(stepper_, system_, tau, y);
         } else {
             stepper_.calc_state(tau, y);
         }
     }
     // The window's samples: the dense output of the positions only (its coefficients too).
-    void positionsAt(double tau, double* y) override {
-        const std::size_t n = out_.size() / 2;
+    void positionsAt(double tau, double* y) {
         if (tau == tauEnd_) {
             stateAt(tau, y);
         } else if constexpr (N == 0) {
-            if (wide_) {
-                positionsAtWide(stepper_, system_, tau, y, n);
-            } else {
-                positionsAtLong(stepper_, system_, tau, y, n);
-            }
+            kernels_->positionsAt(stepper_, system_, tau, y, out_.size() / 2);
         } else {
             stepper_.prepareDenseWith(system_, N);
             stepper_.calcComponents(tau, y, N);
         }
     }
-    bool positionsBatch(const double* taus, std::size_t count, double* out,
-                        std::size_t stride) override {
-        // Short chains, where the cost per sample is the calls, not the values, and chains of
-        // the wavefront, whose coefficients outgrow the cache: a sample by itself would read
-        // them all again from memory. Between the two the sample-by-sample staging
-        // (ColumnWriter: whole cache lines per column) is faster.
-        const std::size_t n = out_.size() / 2;
-        if (wide_ && !blocked_) return false;
+    // Short chains, where the cost per sample is the calls, not the values, and chains of the
+    // wavefront, whose coefficients outgrow the cache: a sample by itself would read them all
+    // again from memory. Between the two the sample-by-sample staging (ColumnWriter: whole
+    // cache lines per column) is faster.
+    bool positionsBatch(const double* taus, std::size_t count, double* out, std::size_t stride) {
+        if (!offersBatches()) return false;
         if (count == 0 || taus[count - 1] == tauEnd_) return false;  // the exact end step
         if constexpr (N == 0) {
-            if (blocked_) {
-                positionsBatchWide(stepper_, system_, taus, count, out, stride, n);
-            } else {
-                positionsBatchLong(stepper_, system_, taus, count, out, stride, n);
-            }
+            kernels_->positionsBatch(stepper_, system_, taus, count, out, stride, out_.size() / 2);
         } else {
             stepper_.prepareDenseWith(system_, N);
             stepper_.calcComponentsAt(taus, count, out, stride, N);
         }
         return true;
     }
-    bool offersBatches() const override { return !wide_ || blocked_; }
+    bool offersBatches() const { return N > 0 || kernels_->positionsBatch != nullptr; }
     // The trace's samples of a step at once for the shortest chains, where a sample's cost is
     // the calls around it rather than its values.
-    bool statesBatch(const double* taus, std::size_t count, double* x, double* v) override {
+    bool statesBatch(const double* taus, std::size_t count, double* x, double* v) {
         if constexpr (N == 0) {
             static_cast<void>(taus), static_cast<void>(count), static_cast<void>(x);
             static_cast<void>(v);
@@ -212,20 +224,19 @@ class Dop853Engine final : public detail::DenseEngine {
             return true;
         }
     }
-    bool offersStateBatches() const override { return N > 0; }
-    void denseFrom(double tau) override { stepper_.setDenseFrom(tau); }
-    const double* currentState() const override { return stepper_.current_state().data(); }
-    double currentTime() const override { return stepper_.current_time(); }
-    double currentStep() const override { return stepper_.current_time_step(); }
-    std::size_t stateSize() const override { return out_.size(); }
+    bool offersStateBatches() const { return N > 0; }
+    void denseFrom(double tau) { stepper_.setDenseFrom(tau); }
+    const double* currentState() const { return stepper_.current_state().data(); }
+    double currentTime() const { return stepper_.current_time(); }
+    double currentStep() const { return stepper_.current_time_step(); }
+    std::size_t stateSize() const { return out_.size(); }
 
   private:
     detail::Dop853Dense<2 * N> stepper_;
     KernelSystem<N> system_;
     VectorState out_, end_;  // end_: the state at τ_end, exact, of the step endStep_
     double tauEnd_;
-    bool wide_;     // the 8-wide clones (n ≥ kWideFrom)
-    bool blocked_;  // the wavefront (n ≥ kBlockFrom)
+    const LongChainKernels* kernels_;  // n > 4: the vector width of the chain's length
     std::pair<double, double> endStep_{NAN, NAN};
 };
 
@@ -234,40 +245,135 @@ using TridiagonalDense = odeint::rosenbrock4_dense_output<
 
 }  // namespace
 
-std::unique_ptr<detail::DenseEngine> detail::makeEngine(Method method,
-                                                        const ChainDynamics* dynamics,
-                                                        const RunSettings& run, double maxStep,
-                                                        EvaluationCounters& counters,
-                                                        ChainKernel& kernel) {
+namespace detail {
+
+// The Simulator's observer: the samples into trace chunks from the pool, each full chunk to the
+// sink, the last sample into the Simulator's state (once a slice, in finish).
+class TraceWriter {
+  public:
+    TraceWriter(ChunkPool& pool, std::size_t n, std::size_t chunkSamples, const ChunkSink& sink,
+                const ExciterSampler& exciter, std::vector<double>& state, double& tau)
+        : pool_(pool),
+          n_(n),
+          chunkSamples_(chunkSamples),
+          sink_(sink),
+          exciter_(exciter),
+          state_(state),
+          tau_(tau) {
+        startChunk();
+    }
+
+    void operator()(double tau, const double* y) {
+        chunk_->tau.push_back(tau);
+        chunk_->x0.push_back(exciter_(tau));
+        chunk_->X.insert(chunk_->X.end(), y, y + n_);
+        chunk_->V.insert(chunk_->V.end(), y + n_, y + 2 * n_);
+        last_ = y;  // copied into the state once, in finish (not per sample)
+        tau_ = tau;
+        if (chunk_->samples() >= chunkSamples_) flush();
+    }
+    // The samples of a step at once, straight into the chunk's rows, while they fit into it.
+    template <class Engine>
+    bool batch(Engine& engine, const double* taus, std::size_t count) {
+        const std::size_t row = chunk_->samples();
+        if (row + count > chunkSamples_) return false;  // one by one up to the chunk's end
+        chunk_->X.resize((row + count) * n_);
+        chunk_->V.resize((row + count) * n_);
+        if (!engine.statesBatch(taus, count, chunk_->X.data() + row * n_,
+                                chunk_->V.data() + row * n_)) {
+            chunk_->X.resize(row * n_);
+            chunk_->V.resize(row * n_);
+            return false;
+        }
+        for (std::size_t k = 0; k < count; ++k) {
+            chunk_->tau.push_back(taus[k]);
+            chunk_->x0.push_back(exciter_(taus[k]));
+        }
+        const std::size_t lastRow = (row + count - 1) * n_;
+        std::copy_n(chunk_->X.data() + lastRow, n_, state_.data());
+        std::copy_n(chunk_->V.data() + lastRow, n_, state_.data() + n_);
+        last_ = state_.data();
+        tau_ = taus[count - 1];
+        if (chunk_->samples() >= chunkSamples_) flush();
+        return true;
+    }
+    // The last sample into the state, the open chunk to the sink.
+    void finish() {
+        if (last_ != nullptr && last_ != state_.data()) {
+            std::copy(last_, last_ + 2 * n_, state_.begin());
+        }
+        flush();
+    }
+
+  private:
+    void startChunk() {
+        chunk_.reset();  // back to the pool first when the sink has released it already
+        chunk_ = pool_.acquire(n_, chunkSamples_);
+    }
+    void flush() {
+        if (chunk_->samples() > 0 && sink_) sink_(chunk_);
+        startChunk();
+    }
+    ChunkPool& pool_;
+    std::size_t n_, chunkSamples_;
+    const ChunkSink& sink_;
+    ExciterSampler exciter_;
+    std::vector<double>& state_;
+    double& tau_;
+    std::shared_ptr<TraceChunk> chunk_;
+    const double* last_ = nullptr;
+};
+
+template <class Engine>
+GridResult sampleSlice(Engine& engine, GridPosition& grid, double tauTarget, TraceWriter& trace,
+                       const std::atomic<bool>* cancel, std::vector<double>& scratch) {
+    auto batch = [&trace](Engine& e, const double* taus, std::size_t count) {
+        return trace.batch(e, taus, count);
+    };
+    return sampleOnGrid(engine, grid, tauTarget, trace, cancel, scratch, false,
+                        engine.offersStateBatches() ? &batch : nullptr);
+}
+
+}  // namespace detail
+
+std::unique_ptr<detail::AnyEngine> detail::makeEngine(Method method, const ChainDynamics* dynamics,
+                                                      const RunSettings& run, double maxStep,
+                                                      EvaluationCounters& counters,
+                                                      ChainKernel& kernel) {
     const std::size_t size = dynamics->stateSize();
     if (method == Method::Rosenbrock4) {
         kernel = detail::ChainKernel(*dynamics);
         TridiagonalDense stepper(odeint::rosenbrock4_controller<detail::TridiagonalRosenbrock4>(
             run.atol, run.rtol, maxStep));
         detail::TridiagonalRosenbrock4::System system{&kernel, &counters.rhs, &counters.jacobian};
-        return std::make_unique<detail::OdeintDenseEngine<TridiagonalDense, VectorState,
-                                                          detail::TridiagonalRosenbrock4::System>>(
-            stepper, system, size);
+        return std::make_unique<detail::EngineOf<detail::OdeintDenseEngine<
+            TridiagonalDense, VectorState, detail::TridiagonalRosenbrock4::System>>>(stepper,
+                                                                                     system, size);
     }
     if (method == Method::Dop853) {
         switch (dynamics->size()) {
             case 1:
-                return std::make_unique<Dop853Engine<1>>(*dynamics, run, maxStep, &counters.rhs);
+                return std::make_unique<detail::EngineOf<Dop853Engine<1>>>(*dynamics, run, maxStep,
+                                                                           &counters.rhs);
             case 2:
-                return std::make_unique<Dop853Engine<2>>(*dynamics, run, maxStep, &counters.rhs);
+                return std::make_unique<detail::EngineOf<Dop853Engine<2>>>(*dynamics, run, maxStep,
+                                                                           &counters.rhs);
             case 3:
-                return std::make_unique<Dop853Engine<3>>(*dynamics, run, maxStep, &counters.rhs);
+                return std::make_unique<detail::EngineOf<Dop853Engine<3>>>(*dynamics, run, maxStep,
+                                                                           &counters.rhs);
             case 4:
-                return std::make_unique<Dop853Engine<4>>(*dynamics, run, maxStep, &counters.rhs);
+                return std::make_unique<detail::EngineOf<Dop853Engine<4>>>(*dynamics, run, maxStep,
+                                                                           &counters.rhs);
             default:
-                return std::make_unique<Dop853Engine<0>>(*dynamics, run, maxStep, &counters.rhs);
+                return std::make_unique<detail::EngineOf<Dop853Engine<0>>>(*dynamics, run, maxStep,
+                                                                           &counters.rhs);
         }
     }
     // Dopri5: odeint's own stepper on ChainDynamics, the reference path of the equivalence test.
     auto stepper = odeint::make_dense_output(run.atol, run.rtol, maxStep,
                                              odeint::runge_kutta_dopri5<VectorState>());
-    return std::make_unique<
-        detail::OdeintDenseEngine<decltype(stepper), VectorState, ExplicitSystem>>(
+    return std::make_unique<detail::EngineOf<
+        detail::OdeintDenseEngine<decltype(stepper), VectorState, ExplicitSystem>>>(
         stepper, ExplicitSystem{dynamics}, size);
 }
 
@@ -291,12 +397,11 @@ struct Simulator::Impl {
     std::size_t chunkSamples = 4096;
 
     std::optional<ChainDynamics> dynamics;
-    std::unique_ptr<detail::DenseEngine> engine;
+    std::unique_ptr<detail::AnyEngine> engine;
     bool engineNeedsInit = true;
     detail::GridPosition grid;
     std::vector<double> state;  // at the last delivered sample
     double tau = 0.0;
-    std::vector<double> scratch;
     SolverStats stats;
     std::uint64_t rhsBefore = 0, jacobianBefore = 0;  // counts of replaced dynamics
     // Evaluations by the fast paths (not counted by ChainDynamics).
@@ -311,6 +416,16 @@ struct Simulator::Impl {
         }
         dynamics.emplace(chain, excitation, friction);
         engineNeedsInit = true;
+    }
+
+    // A new engine when the dynamics changed: it restarts from the last delivered sample, so
+    // live changes apply from there.
+    void prepareEngine() {
+        if (!engineNeedsInit && engine) return;
+        engine = detail::makeEngine(method, &*dynamics, scenario.run, excitation.period() / 4.0,
+                                    kernelCounts, kernel);
+        engine->initialize(state.data(), tau, grid.h / 16.0);
+        engineNeedsInit = false;
     }
 
     void updateStats() {
@@ -411,71 +526,15 @@ RunOutcome Simulator::advanceTo(double tauTarget, const ChunkSink& sink,
         outcome.message = joinProblems(s.problems);
         return outcome;
     }
-    const std::size_t n = s.chain.size();
-    std::shared_ptr<TraceChunk> chunk;
-    auto startChunk = [&] {
-        chunk.reset();  // back to the pool first when the sink has released it already
-        chunk = s.chunkPool.acquire(n, s.chunkSamples);
-    };
-    auto flush = [&] {
-        if (chunk->samples() > 0 && sink) sink(chunk);
-        startChunk();
-    };
-    startChunk();
-    const double* last = nullptr;
-    detail::ExciterSampler exciter(s.excitation, s.grid.h);
-    auto deliver = [&](double tau, const double* y) {
-        chunk->tau.push_back(tau);
-        chunk->x0.push_back(exciter(tau));
-        chunk->X.insert(chunk->X.end(), y, y + n);
-        chunk->V.insert(chunk->V.end(), y + n, y + 2 * n);
-        last = y;  // copied into s.state once, after the loop (not per sample)
-        s.tau = tau;
-        if (chunk->samples() >= s.chunkSamples) flush();
-    };
-
-    // The samples of a step at once, straight into the chunk's rows, while they fit into it.
-    auto batch = [&](const double* taus, std::size_t count) {
-        const std::size_t row = chunk->samples();
-        if (row + count > s.chunkSamples) return false;  // one by one up to the chunk's end
-        chunk->X.resize((row + count) * n);
-        chunk->V.resize((row + count) * n);
-        if (!s.engine->statesBatch(taus, count, chunk->X.data() + row * n,
-                                   chunk->V.data() + row * n)) {
-            chunk->X.resize(row * n);
-            chunk->V.resize(row * n);
-            return false;
-        }
-        for (std::size_t k = 0; k < count; ++k) {
-            chunk->tau.push_back(taus[k]);
-            chunk->x0.push_back(exciter(taus[k]));
-        }
-        const std::size_t lastRow = (row + count - 1) * n;
-        std::copy_n(chunk->X.data() + lastRow, n, s.state.data());
-        std::copy_n(chunk->V.data() + lastRow, n, s.state.data() + n);
-        last = s.state.data();
-        s.tau = taus[count - 1];
-        if (chunk->samples() >= s.chunkSamples) flush();
-        return true;
-    };
-
+    detail::TraceWriter trace(s.chunkPool, s.chain.size(), s.chunkSamples, sink,
+                              detail::ExciterSampler(s.excitation, s.grid.h), s.state, s.tau);
     if (s.grid.nextSample == 0) {
-        deliver(0.0, s.state.data());
+        trace(0.0, s.state.data());
         s.grid.nextSample = 1;
     }
-    const double maxStep = s.excitation.period() / 4.0;
-    if (s.engineNeedsInit || !s.engine) {
-        // Restart from the last delivered sample: live changes apply from there.
-        s.engine = detail::makeEngine(s.method, &*s.dynamics, s.scenario.run, maxStep,
-                                      s.kernelCounts, s.kernel);
-        s.engine->initialize(s.state.data(), s.tau, s.grid.h / 16.0);
-        s.engineNeedsInit = false;
-    }
-    const detail::GridResult result =
-        detail::sampleOnGrid(*s.engine, s.grid, tauTarget, deliver, cancel, s.scratch, false,
-                             s.engine->offersStateBatches() ? &batch : nullptr);
-    if (last != nullptr && last != s.state.data()) std::copy(last, last + 2 * n, s.state.begin());
-    flush();
+    s.prepareEngine();
+    const detail::GridResult result = s.engine->sample(s.grid, tauTarget, trace, cancel);
+    trace.finish();
     s.stats.steps += result.steps;
     s.updateStats();
     outcome.status = result.status;
@@ -488,24 +547,11 @@ RunOutcome Simulator::advanceTo(double tauTarget, const ChunkSink& sink,
 bool Simulator::stateAt(double tauWanted, std::vector<double>& y) {
     Impl& s = *impl_;
     if (!s.problems.empty() || !(tauWanted >= s.tau) || tauWanted >= s.tau + s.grid.h) return false;
-    if (s.engineNeedsInit || !s.engine) {
-        s.engine = detail::makeEngine(s.method, &*s.dynamics, s.scenario.run,
-                                      s.excitation.period() / 4.0, s.kernelCounts, s.kernel);
-        s.engine->initialize(s.state.data(), s.tau, s.grid.h / 16.0);
-        s.engineNeedsInit = false;
-    }
+    s.prepareEngine();
     y.resize(s.state.size());
-    try {
-        while (s.engine->currentTime() < tauWanted) {
-            s.engine->step();
-            ++s.stats.steps;
-            if (!std::isfinite(s.engine->currentState()[0])) return false;
-        }
-        s.engine->stateAt(tauWanted, y.data());
-    } catch (const std::exception&) {
-        return false;
-    }
-    return true;
+    const detail::GridResult result = s.engine->stateAt(tauWanted, y.data(), nullptr);
+    s.stats.steps += result.steps;
+    return result.status == RunStatus::Finished;
 }
 
 RunOutcome Simulator::skipTo(double tauTarget, std::vector<double>& y,
@@ -525,29 +571,12 @@ RunOutcome Simulator::skipTo(double tauTarget, std::vector<double>& y,
     }
     y = s.state;
     if (tauTarget > s.tau) {
-        if (s.engineNeedsInit || !s.engine) {
-            s.engine = makeEngine(s.method, &*s.dynamics, s.scenario.run,
-                                  s.excitation.period() / 4.0, s.kernelCounts, s.kernel);
-            s.engine->initialize(s.state.data(), s.tau, s.grid.h / 16.0);
-            s.engineNeedsInit = false;
-        }
-        // A grid whose only sample is tauTarget: the sampler's stepping and failure checks.
-        detail::GridPosition target;
-        target.h = tauTarget;
-        target.nextSample = 1;
-        auto take = [&](double, const double* state) {
-            std::copy(state, state + y.size(), y.begin());
-        };
-        const detail::GridResult result =
-            detail::sampleOnGrid(*s.engine, target, tauTarget, take, cancel, s.scratch);
+        s.prepareEngine();
+        const detail::GridResult result = s.engine->stateAt(tauTarget, y.data(), cancel);
         s.stats.steps += result.steps;
         outcome.status = result.status;
         outcome.message = result.message;
-        if (result.status != RunStatus::Finished || target.nextSample != 2) {
-            if (result.status == RunStatus::Finished) {
-                outcome.status = RunStatus::Failed;
-                outcome.message = "τ = " + std::to_string(tauTarget) + " not reached";
-            }
+        if (result.status != RunStatus::Finished) {
             s.updateStats();
             outcome.stats = s.stats;
             return outcome;

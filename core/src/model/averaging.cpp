@@ -4,6 +4,7 @@
 
 #include <boost/numeric/odeint.hpp>
 
+#include "integrate/dense_engine.hpp"
 #include "integrate/grid_sampler.hpp"
 
 namespace chainlab {
