@@ -78,6 +78,7 @@ add_library(chainlab_ui STATIC
   OscillatorChooser.cpp OscillatorChooser.hpp
   MainWindow.cpp MainWindow.hpp
   MainWindowFiles.cpp
+  MainWindowPresentation.cpp
   ScreenshotRun.cpp ScreenshotRun.hpp
   HelpBrowser.cpp HelpBrowser.hpp
   WindowSize.cpp WindowSize.hpp

@@ -58,10 +58,6 @@ namespace chainlab::ui {
 
 namespace {
 
-// The application font's size, normally and in presentation mode (legible from the back of a
-// room); the chain view's own type follows the same ratio.
-constexpr double kNormalPointSize = 9.5, kPresentationPointSize = 14.0;
-
 // Speed slider: 0..99 → 10^(v/25) τ per second (1 … ~9000), 100 → as fast as possible.
 constexpr int kFastest = 100;
 double speedFromSlider(int v) {
@@ -151,6 +147,7 @@ MainWindow::MainWindow(const Options& options, QWidget* parent)
     // One state of friction between the chain view's toggle and the panel: the toggle edits
     // the panel, whose edit changes the session's scenario, which every control then shows.
     connect(chainView_, &ChainView::frictionChanged, panel_, &ParameterPanel::setFriction);
+    connect(chainView_, &ChainView::pngExportRequested, this, &MainWindow::exportChainViewDialog);
 
     for (PlotBase* p : plots_) p->setStagedReplot(true);
     registerFrameViews();
@@ -189,17 +186,20 @@ void MainWindow::buildDocks() {
     auto* scroll = new QScrollArea;
     scroll->setWidget(panel_);
     scroll->setWidgetResizable(true);
-    scroll->setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
+    // Wide enough for the panel in the normal type; the presentation's larger type scrolls.
     scroll->setMinimumWidth(panel_->sizeHint().width() + 24);
     QDockWidget* params = makeDock(tr("Parameters"), QStringLiteral("ParametersDock"), scroll);
+    parametersDock_ = params;
     addDockWidget(Qt::LeftDockWidgetArea, params);
     notes_ = new QTextBrowser;
     notes_->setOpenExternalLinks(false);
     QDockWidget* notes = makeDock(tr("Preset notes"), QStringLiteral("NotesDock"), notes_);
+    notesDock_ = notes;
     addDockWidget(Qt::LeftDockWidgetArea, notes);
     splitDockWidget(params, notes, Qt::Vertical);
     chooser_ = new OscillatorChooser;
     QDockWidget* osc = makeDock(tr("Oscillators"), QStringLiteral("OscillatorsDock"), chooser_);
+    oscillatorsDock_ = osc;
     addDockWidget(Qt::LeftDockWidgetArea, osc);
     tabifyDockWidget(notes, osc);
     notes->raise();
@@ -208,6 +208,7 @@ void MainWindow::buildDocks() {
     chainView_ = new ChainView;
     chainView_->setMinimumHeight(160);
     QDockWidget* chain = makeDock(tr("Chain view"), QStringLiteral("ChainViewDock"), chainView_);
+    chainDock_ = chain;
     addDockWidget(Qt::RightDockWidgetArea, chain);
 
     timeSeries_ = new TimeSeriesPlot;
@@ -449,7 +450,8 @@ void MainWindow::buildActions() {
     presentationAction_ = viewMenu_->addAction(tr("&Presentation mode"));
     presentationAction_->setCheckable(true);
     presentationAction_->setShortcut(QKeySequence(Qt::Key_F11));
-    connect(presentationAction_, &QAction::toggled, this, &MainWindow::setPresentationMode);
+    connect(presentationAction_, &QAction::toggled, this,
+            [this](bool on) { setPresentationMode(on); });
 
     // F1: the manual at the section about the view under the mouse (or with the focus).
     help->addAction(tr("&Manual"), QKeySequence::HelpContents, this, [this] {
@@ -784,20 +786,6 @@ std::optional<double> MainWindow::largestExponentOfLiveRun(const AnalysisResult*
         liveExponent_ = lyapunov->result().exponents.front();
     }
     return liveExponent_;
-}
-
-void MainWindow::setPresentationMode(bool on) {
-    if (presentationAction_->isChecked() != on) presentationAction_->setChecked(on);
-    QFont f = QApplication::font();
-    f.setPointSizeF(on ? kPresentationPointSize : kNormalPointSize);
-    QApplication::setFont(f);
-    chainView_->setTextScale(on ? kPresentationPointSize / kNormalPointSize : 1.0);
-    // Every figure: the live plots, the docks' diagrams, the sweep and map plots.
-    for (Figure* figure : findChildren<Figure*>()) figure->setPresentation(on);
-    if (on)
-        showFullScreen();
-    else
-        showNormal();
 }
 
 void MainWindow::setDirty(bool dirty) {

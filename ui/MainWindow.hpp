@@ -86,7 +86,11 @@ class MainWindow : public QMainWindow {
 
     // Redraws every plot now, visible or not, with an immediate replot (screenshots, tests).
     void refreshAll();
-    void setPresentationMode(bool on);
+    // Large type and thick lines for a projector, the docks arranged for it, full screen unless
+    // told otherwise (a screenshot of a given size); off restores the window's own arrangement
+    // (MainWindowPresentation.cpp).
+    void setPresentationMode(bool on, bool fullScreen = true);
+    bool presentationMode() const { return presenting_; }
     bool isDirty() const { return dirty_; }
     void setConfirmations(bool on) { options_.confirmations = on; }
 
@@ -115,6 +119,8 @@ class MainWindow : public QMainWindow {
   protected:
     void closeEvent(QCloseEvent* event) override;
     void showEvent(QShowEvent* event) override;
+    // Presenting, the chain view and the plots share the new height.
+    void resizeEvent(QResizeEvent* event) override;
     // A session or scenario file dropped on the window opens it.
     void dragEnterEvent(QDragEnterEvent* event) override;
     void dragMoveEvent(QDragMoveEvent* event) override;
@@ -152,6 +158,8 @@ class MainWindow : public QMainWindow {
     void exportCsvDialog();
     void exportPlotDialog();
     void exportAllDialog();
+    // The chain view's Export → PNG image…: the file, then its size and dpi.
+    void exportChainViewDialog();
     void reportOpenError(const QString& path, const QString& error);
     void addRecentFile(const QString& path);
     void rebuildRecentMenu();
@@ -159,6 +167,11 @@ class MainWindow : public QMainWindow {
     void showPresetNote(const Scenario& scenario);
     void applyView(const ViewSettings& view);
     ViewSettings currentView() const;
+    // Presentation (MainWindowPresentation.cpp).
+    void arrangeForPresentation();
+    void fitDocksForPresentation();
+    QList<QDockWidget*> presentedDocks() const;  // those presented without a title bar
+    void leavePresentationArrangement();
 
     Options options_;
     LiveSession session_;
@@ -167,6 +180,12 @@ class MainWindow : public QMainWindow {
     OscillatorChooser* chooser_ = nullptr;
     QTextBrowser* notes_ = nullptr;
     ChainView* chainView_ = nullptr;
+    QDockWidget* parametersDock_ = nullptr;
+    QDockWidget* notesDock_ = nullptr;
+    QDockWidget* oscillatorsDock_ = nullptr;
+    QDockWidget* chainDock_ = nullptr;
+    bool presenting_ = false;
+    QByteArray normalState_;  // the docks' arrangement before presenting
     TimeSeriesPlot* timeSeries_ = nullptr;
     PhasePlot* phase_ = nullptr;
     CorrelationPlot* correlation_ = nullptr;

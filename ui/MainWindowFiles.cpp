@@ -533,6 +533,18 @@ void MainWindow::exportPlotDialog() {
     if (!current->exportTo(path, *size, &error)) QMessageBox::warning(this, tr("Export"), error);
 }
 
+void MainWindow::exportChainViewDialog() {
+    const QString path = QFileDialog::getSaveFileName(
+        this, tr("Export chain view"), QStringLiteral("chain-view.png"), tr("PNG (*.png)"));
+    if (path.isEmpty()) return;
+    const std::optional<FigureSize> size =
+        FigureExportDialog::ask(this, tr("Size of the chain view"));
+    if (!size) return;
+    QString error;
+    if (!exportChainViewPng(*chainView_, path, *size, &error))
+        QMessageBox::warning(this, tr("Export chain view"), error);
+}
+
 bool MainWindow::exportAllFigures(const QString& directory, QStringList* written, QString* error,
                                   const FigureSize& size) {
     refreshAll();
@@ -602,7 +614,8 @@ void MainWindow::closeEvent(QCloseEvent* event) {
     if (options_.restoreLayout) {
         QSettings settings;
         settings.setValue(QStringLiteral("window/geometry"), saveGeometry());
-        settings.setValue(QStringLiteral("window/state"), saveState());
+        // The window's own arrangement, not the presentation's.
+        settings.setValue(QStringLiteral("window/state"), presenting_ ? normalState_ : saveState());
     }
     if (session_.autosave()) session_.autosave()->endCleanly();
     event->accept();

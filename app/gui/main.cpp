@@ -1,7 +1,7 @@
 // chainlab: the desktop explorer. `chainlab [FILE] [--preset NAME] [--run-for TAU]
-// [--screenshot F.png [--size WxH]]` opens a session (.chainlab) or scenario (.json) file or a
-// preset; with --screenshot it runs, writes a PNG of the whole window and exits (for docs, demos
-// and tests; works with QT_QPA_PLATFORM=offscreen).
+// [--presentation] [--screenshot F.png [--size WxH]]` opens a session (.chainlab) or scenario
+// (.json) file or a preset; with --screenshot it runs, writes a PNG of the whole window and exits
+// (for docs, demos and tests; works with QT_QPA_PLATFORM=offscreen).
 #include <QApplication>
 #include <QCommandLineParser>
 #include <QFontDatabase>
@@ -67,6 +67,10 @@ int main(int argc, char** argv) {
         QStringLiteral("size"),
         QStringLiteral("With --screenshot: the window's size in pixels (default 1600x1000)."),
         QStringLiteral("WxH"));
+    const QCommandLineOption presentation(
+        QStringLiteral("presentation"),
+        QStringLiteral("Start in presentation mode: large type and thick lines, full screen (with "
+                       "--screenshot: at the --size)."));
     parser.addPositionalArgument(
         QStringLiteral("file"),
         QStringLiteral("A session (.chainlab) or scenario (.json) to open (after --preset)."),
@@ -76,6 +80,7 @@ int main(int argc, char** argv) {
     parser.addOption(preset);
     parser.addOption(runFor);
     parser.addOption(screenshot);
+    parser.addOption(presentation);
     parser.process(app);
 
     double tau = -1.0;
@@ -137,8 +142,10 @@ int main(int argc, char** argv) {
             });
         }
     }
+    // A screenshot is of the window at the size asked for, presenting or not.
+    if (parser.isSet(presentation)) window.setPresentationMode(true, !shooting);
     if (shooting) window.resize(shotSize);
-    window.show();
+    if (!window.isFullScreen()) window.show();
 
     if (shooting) {
         auto* run =

@@ -51,10 +51,7 @@ class ChainViewHeaderTest : public QObject {
         return o;
     }
 
-    // wholeChain: the chain's picture also fits whole in its dock (not in presentation mode at
-    // 1280 × 720, where the docks' minimum heights add up to more than the window).
-    static void checkHeader(MainWindow& w, const QString& what, bool replay,
-                            bool wholeChain = true) {
+    static void checkHeader(MainWindow& w, const QString& what, bool replay) {
         QWidget* header = w.chainView()->findChild<QWidget*>(QStringLiteral("chainViewToolbar"));
         QVERIFY(header);
         QStringList expected = {"frictionToggle", "frictionMu",   "frictionEta", "scaleMode",
@@ -90,8 +87,7 @@ class ChainViewHeaderTest : public QObject {
         QVERIFY2(canvas->height() >= 150, qPrintable(what));
         auto* dock = qobject_cast<QDockWidget*>(w.chainView()->parentWidget());
         QVERIFY(dock);
-        QVERIFY2(!wholeChain ||
-                     (view.contains(inWindow(canvas, &w)) && inWindow(dock, &w).contains(view)),
+        QVERIFY2(view.contains(inWindow(canvas, &w)) && inWindow(dock, &w).contains(view),
                  qPrintable(QStringLiteral("%1: the chain is cut off (view %2 px high in a %3 px "
                                            "dock, canvas %4 px)")
                                 .arg(what)
@@ -181,18 +177,17 @@ class ChainViewHeaderTest : public QObject {
         const QFont normal = QApplication::font();
         {
             MainWindow w(options());
-            w.setPresentationMode(true);
-            w.showNormal();
+            w.setPresentationMode(true, false);  // presenting in a 1280 × 720 window
             show(w, QSize(1280, 720));
             if (QTest::currentTestFailed()) return;
             auto* toggle = w.chainView()->findChild<QWidget*>(QStringLiteral("frictionToggle"));
             QVERIFY(toggle->font().pointSizeF() >= 14.0);  // the projector's large type
             // The drawing's own captions and numbers grow with the window's text.
             QCOMPARE(w.chainView()->textScale(), 14.0 / 9.5);
-            checkHeader(w, QStringLiteral("presentation live"), false, false);
+            checkHeader(w, QStringLiteral("presentation live"), false);
             w.chainView()->setPlayback(ChainView::Playback::Replay);
             QApplication::processEvents();
-            checkHeader(w, QStringLiteral("presentation replay"), true, false);
+            checkHeader(w, QStringLiteral("presentation replay"), true);
             w.setPresentationMode(false);
             QCOMPARE(w.chainView()->textScale(), 1.0);
         }

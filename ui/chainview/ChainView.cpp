@@ -36,6 +36,8 @@ namespace {
 constexpr int kScrubberSteps = 10000;
 // The chain's picture needs its three caption lines, the blocks and the ground.
 constexpr int kMinCanvasHeight = 160;
+// An exported picture's layout unit, as the plots' figures': a screen pixel.
+constexpr double kScreenDpi = 96.0;
 
 QSize devicePixelsOf(const QWidget* widget) {
     const double dpr = widget->devicePixelRatioF();
@@ -474,11 +476,7 @@ void ChainView::Impl::buildUi() {
     auto* png = exportMenu->addAction(tr("PNG image…"));
     png->setObjectName(QStringLiteral("exportPng"));
     png->setToolTip(tr("Export the view as a PNG image"));
-    connect(png, &QAction::triggered, self, [this] {
-        const QString path = QFileDialog::getSaveFileName(
-            self, tr("Export chain view"), QStringLiteral("chain.png"), tr("PNG images (*.png)"));
-        if (!path.isEmpty()) self->exportPng(path, canvas->size() * 2);
-    });
+    connect(png, &QAction::triggered, self, &ChainView::pngExportRequested);
     auto* sequence = exportMenu->addAction(tr("Frame sequence…"));
     sequence->setObjectName(QStringLiteral("exportSequence"));
     sequence->setToolTip(tr("Export the replay from the current τ to the end as numbered PNGs"));
@@ -694,9 +692,13 @@ QWidget* ChainView::canvas() const {
     return impl_->canvas;
 }
 
-QImage ChainView::renderImage(const QSize& size) {
-    if (size.isEmpty()) return {};
-    return impl_->render(size, 1.0);
+QImage ChainView::renderImage(const QSize& size, double dpi) {
+    if (size.isEmpty() || !(dpi > 0.0) || !std::isfinite(dpi)) return {};
+    QImage image = impl_->render(size, dpi / kScreenDpi);
+    const int dotsPerMeter = static_cast<int>(std::lround(dpi / 0.0254));
+    image.setDotsPerMeterX(dotsPerMeter);
+    image.setDotsPerMeterY(dotsPerMeter);
+    return image;
 }
 
 bool ChainView::exportPng(const QString& path, const QSize& size, QString* error) {

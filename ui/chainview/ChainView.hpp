@@ -33,8 +33,11 @@ class ChainView : public QWidget {
     // Reflects the scenario's friction (one state with the parameter panel).
     void setFriction(const chainlab::Friction& friction);
 
-    // The current picture (for export, screenshots and tests).
-    QImage renderImage(const QSize& size);
+    // The current picture, `size` pixels laid out as on a 96 dpi screen of its physical size
+    // (size ÷ dpi inches), as the plots' figures are: at a higher dpi the captions and lines
+    // keep their physical size and come out sharper. The image carries the resolution. For
+    // export, screenshots and tests.
+    QImage renderImage(const QSize& size, double dpi = 96.0);
 
     // --- Beyond the main window's contract: the view's own controls ---
 
@@ -85,6 +88,9 @@ class ChainView : public QWidget {
 
   signals:
     void frictionChanged(const chainlab::Friction& friction);  // user toggled or edited μ, η
+    // Export → PNG image…: the main window asks for the file and the figure's size and dpi
+    // (the plots' export dialog) and writes it (files/Exporter).
+    void pngExportRequested();
 
   protected:
     // The header wraps onto more rows on a narrow view; the view's minimum height follows, so

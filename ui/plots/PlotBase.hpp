@@ -62,6 +62,7 @@ class PlotBase : public Figure {
     void applyPresentation(bool) override {
         applyHouseFonts();
         applyCurveLook();
+        forgetDrawn(true);  // the curves' pens are the mode's (curvePen): rebuilt at the refresh
     }
     void beginExport() override;
     void endExport() override;

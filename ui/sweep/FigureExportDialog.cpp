@@ -68,7 +68,7 @@ FigureExportDialog::FigureExportDialog(QWidget* parent) : QDialog(parent) {
     form->addRow(tr("Size"), size);
     dpi_ = new QSpinBox;
     dpi_->setObjectName(QStringLiteral("figureDpi"));
-    dpi_->setRange(36, 2400);
+    dpi_->setRange(kMinDpi, kMaxDpi);
     dpi_->setSuffix(tr(" dpi"));
     dpi_->setToolTip(
         tr("Resolution: the PNG carries it, and the physical size of the PDF and SVG is "
@@ -174,7 +174,8 @@ FigureSize FigureExportDialog::remembered() {
     FigureSize size;
     size.width = std::clamp(settings.value(kWidthKey, size.width).toInt(), 1, kMaxPixels);
     size.height = std::clamp(settings.value(kHeightKey, size.height).toInt(), 1, kMaxPixels);
-    size.dpi = std::clamp(settings.value(kDpiKey, size.dpi).toDouble(), 36.0, 2400.0);
+    size.dpi =
+        std::clamp(settings.value(kDpiKey, size.dpi).toDouble(), double{kMinDpi}, double{kMaxDpi});
     return size;
 }
 

@@ -36,6 +36,8 @@ class FigureExportDialog : public QDialog {
     void accept() override;
 
     static FigureSize remembered();
+    // The resolutions offered.
+    static constexpr int kMinDpi = 36, kMaxDpi = 2400;
     // The dialog, modal: the chosen size, or nothing when cancelled.
     static std::optional<FigureSize> ask(QWidget* parent, const QString& title);
 
