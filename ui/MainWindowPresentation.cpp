@@ -95,9 +95,10 @@ void MainWindow::fitDocksForPresentation() {
     // The parameters whole in their column where that takes at most a third of the window;
     // on a narrower window they scroll sideways too.
     auto* scroll = qobject_cast<QScrollArea*>(parametersDock_->widget());
-    const int panel = panel_->minimumSizeHint().width() + 2 * scroll->frameWidth() +
-                      scroll->verticalScrollBar()->sizeHint().width();
-    resizeDocks({parametersDock_}, {std::min(panel, width() / 3)}, Qt::Horizontal);
+    const int panel = std::max(panel_->sizeHint().width(), panel_->minimumSizeHint().width()) +
+                      2 * scroll->frameWidth() + scroll->verticalScrollBar()->sizeHint().width();
+    const int left = std::min(panel, width() / 3);
+    resizeDocks({parametersDock_, chainDock_}, {left, width() - left}, Qt::Horizontal);
     QDockWidget* plot = plotDocks_.front();
     const int column = chainDock_->height() + plot->height();
     if (column <= 0) return;

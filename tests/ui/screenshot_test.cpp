@@ -1,7 +1,7 @@
 // The command line of the GUI: `chainlab --preset NAME --run-for TAU --screenshot F.png` on the
 // offscreen platform writes a PNG of the whole window whose pixels show the plotted curves in
-// the oscillators' colours and rendered text, at the --size asked for; a session file given as
-// the argument is what runs; --version and bad options behave.
+// the oscillators' colours and rendered text, at the --size asked for (also with --presentation);
+// a session file given as the argument is what runs; --version and bad options behave.
 #include <QImage>
 #include <QProcess>
 #include <QTemporaryDir>
@@ -102,21 +102,33 @@ class ScreenshotTest : public QObject {
 
     // Screenshots at the sizes of a small laptop and a desktop: the PNG has that size and shows
     // the curves and text, nothing cut off into a blank.
+    // In presentation mode too, at the size asked for (not the screen's).
     void screenshotSizes_data() {
         QTest::addColumn<QSize>("size");
-        QTest::newRow("1280x720") << QSize(1280, 720);
-        QTest::newRow("1920x1080") << QSize(1920, 1080);
+        QTest::addColumn<bool>("presentation");
+        QTest::newRow("1280x720") << QSize(1280, 720) << false;
+        QTest::newRow("1920x1080") << QSize(1920, 1080) << false;
+        QTest::newRow("1280x720 presentation") << QSize(1280, 720) << true;
+        QTest::newRow("1920x1080 presentation") << QSize(1920, 1080) << true;
     }
     void screenshotSizes() {
         QFETCH(QSize, size);
-        const QString png =
-            dir_.filePath(QStringLiteral("shot-%1x%2.png").arg(size.width()).arg(size.height()));
+        QFETCH(bool, presentation);
+        const QString png = dir_.filePath(QStringLiteral("shot-%1x%2%3.png")
+                                              .arg(size.width())
+                                              .arg(size.height())
+                                              .arg(presentation ? "-presentation" : ""));
+        QStringList arguments = {QStringLiteral("--preset"),
+                                 QStringLiteral("test-basic"),
+                                 QStringLiteral("--run-for"),
+                                 QStringLiteral("100"),
+                                 QStringLiteral("--screenshot"),
+                                 png,
+                                 QStringLiteral("--size"),
+                                 QStringLiteral("%1x%2").arg(size.width()).arg(size.height())};
+        if (presentation) arguments << QStringLiteral("--presentation");
         QByteArray err;
-        const int code = run(
-            {QStringLiteral("--preset"), QStringLiteral("test-basic"), QStringLiteral("--run-for"),
-             QStringLiteral("100"), QStringLiteral("--screenshot"), png, QStringLiteral("--size"),
-             QStringLiteral("%1x%2").arg(size.width()).arg(size.height())},
-            nullptr, &err);
+        const int code = run(arguments, nullptr, &err);
         QVERIFY2(code == 0, err.constData());
         const QImage image = QImage(png).convertToFormat(QImage::Format_RGB32);
         QCOMPARE(image.size(), size);
