@@ -280,6 +280,14 @@ void benchOnce(double seconds, std::size_t n) {
             std::printf(" %s %.1f/%.2f %zu;", qPrintable(st.name), st.longestMs,
                         st.totalMs / static_cast<double>(st.count), st.count);
     std::printf("\n");
+    std::sort(steps.begin(), steps.end(),
+              [](const auto& a, const auto& b) { return a.cpuLongestMs > b.cpuLongestMs; });
+    std::printf("  frame steps (longest / mean ms GUI CPU):");
+    for (const auto& st : steps)
+        if (st.count > 0)
+            std::printf(" %s %.1f/%.2f;", qPrintable(st.name), st.cpuLongestMs,
+                        st.cpuTotalMs / static_cast<double>(st.count));
+    std::printf("\n");
     // Where a frame's time goes: each plot redrawn and painted, and the chain view.
     std::printf("  per-frame cost (ms wall/cpu):");
     for (PlotBase* p : window.plots()) {

@@ -3,8 +3,19 @@
 #include <QScreen>
 #include <algorithm>
 #include <cmath>
+#include <ctime>
 
 namespace chainlab::ui {
+
+namespace {
+
+double threadCpuMs() {
+    timespec ts{};
+    clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+    return static_cast<double>(ts.tv_sec) * 1e3 + static_cast<double>(ts.tv_nsec) / 1e6;
+}
+
+}  // namespace
 
 FrameScheduler::FrameScheduler(QObject* parent) : QObject(parent) {
     tickTimer_.setObjectName(QStringLiteral("frameClock"));  // named for the GUI bench
@@ -135,13 +146,17 @@ void FrameScheduler::runSteps(double budgetMs) {
         first = false;
         // Moved out first: a step may run a nested event loop (a test) that ticks again.
         const std::function<void()> step = std::move(steps_[nextStep_++].run);
+        const double cpuBefore = threadCpuMs();
         step();
+        const double cpu = threadCpuMs() - cpuBefore;
         const double cost = static_cast<double>(spent.nsecsElapsed()) / 1e6 - spentMs;
         stepCostMs_[kind] = cost;
         StepStats& stats = stats_[kind];
         ++stats.count;
         stats.totalMs += cost;
         stats.longestMs = std::max(stats.longestMs, cost);
+        stats.cpuTotalMs += cpu;
+        stats.cpuLongestMs = std::max(stats.cpuLongestMs, cpu);
     }
     if (frameInProgress())
         stepTimer_.start();

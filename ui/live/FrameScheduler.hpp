@@ -71,12 +71,14 @@ class FrameScheduler : public QObject {
     bool frameInProgress() const { return nextStep_ < steps_.size(); }
     quint64 framesDrawn() const { return frames_; }
 
-    // What each kind of step has cost since the last reset (wall time), for the GUI bench:
-    // "frame start", "<view> update", "<view> draw", "frame end".
+    // What each kind of step has cost since the last reset, for the GUI bench: "frame start",
+    // "<view> update", "<view> draw", "frame end". Wall time, and the GUI thread's CPU time,
+    // which a busy machine does not inflate.
     struct StepStats {
         QString name;
         std::size_t count = 0;
         double totalMs = 0.0, longestMs = 0.0;
+        double cpuTotalMs = 0.0, cpuLongestMs = 0.0;
     };
     std::vector<StepStats> stepStats() const;
     void resetStepStats();

@@ -21,6 +21,10 @@ PlotBase::PlotBase(const QString& title, QWidget* parent) : Figure(title, parent
     setNoAntialiasingOnDrag(true);
     // Solid thin lines through QPainter's fast polyline path.
     setPlottingHint(QCP::phFastPolylines, true);
+    // A replot draws the buffers and leaves the widget's paint to the window's next paint
+    // event (QCustomPlot's default repaints at once): a live frame's draw step then holds the
+    // GUI thread for the replot alone, and the frame's views reach the screen in one flush.
+    setPlottingHint(QCP::phImmediateRefresh, false);
     // QCustomPlot gives its overlay layer (selection rects, which these plots do not use) a
     // buffer of its own: an empty full-size image cleared at every replot and blended at every
     // paint. Shared with the other layers, it costs nothing and changes no pixel.
