@@ -1,6 +1,7 @@
 // The live session's parts: the frame scheduler (dirty views on screen drawn, hidden ones kept
-// dirty, the pacing computed from the refresh rate), the worker's stop reasons, and a loaded
-// preset or session shown by every control from the session's one scenario.
+// dirty, the pacing computed from the refresh rate, the steps' costs), a live plot's refresh,
+// the worker's stop reasons, and a loaded preset or session shown by every control from the
+// session's one scenario.
 #include <QCheckBox>
 #include <QDoubleSpinBox>
 #include <QGuiApplication>
@@ -11,6 +12,7 @@
 #include <QtTest>
 #include <atomic>
 #include <cmath>
+#include <ctime>
 #include <limits>
 
 #include "MainWindow.hpp"
@@ -20,6 +22,7 @@
 #include "chainview/ChainView.hpp"
 #include "live/FrameScheduler.hpp"
 #include "live/SimulationWorker.hpp"
+#include "plots/PlotBase.hpp"
 #include "plots/SlowFlowPlot.hpp"
 #include "ui_test_support.hpp"
 
@@ -54,6 +57,34 @@ MainWindow::Options quietOptions() {
     o.confirmations = false;
     return o;
 }
+
+double threadCpuMs() {
+    timespec ts{};
+    clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+    return static_cast<double>(ts.tv_sec) * 1e3 + static_cast<double>(ts.tv_nsec) / 1e6;
+}
+
+// A live plot whose own part of the refresh is counted and says whether it changed anything.
+class CountingPlot : public PlotBase {
+  public:
+    CountingPlot() : PlotBase(QStringLiteral("counting")) {}
+    using PlotBase::limitChosen;
+    using PlotBase::skipUnchangedTrace;
+    using PlotBase::TraceChange;
+    bool hasData() const override { return true; }
+    int updates = 0;
+    bool changes = true;
+    std::vector<std::size_t> chosen;
+    TraceChange change = TraceChange::None;
+
+  protected:
+    bool updateFrom(const Refresh& refresh) override {
+        ++updates;
+        chosen = refresh.chosen;
+        change = refresh.change;
+        return changes;
+    }
+};
 
 bool sameFriction(const Friction& a, const Friction& b) {
     return a.enabled == b.enabled && a.mu == b.mu && a.eta == b.eta;
@@ -142,6 +173,83 @@ class LiveSessionTest : public QObject {
         QVERIFY(frames.tick());
         QVERIFY(!frames.frameInProgress());
         QCOMPARE(frames.framesDrawn(), quint64(2));
+    }
+
+    void stepsCountTheirWallAndCpuTime() {
+        FrameScheduler frames;
+        FrameScheduler::View busy;
+        busy.name = QStringLiteral("busy");
+        // Computes for 3 ms of CPU time, then sleeps 20 ms (wall time only).
+        busy.update = [] {
+            const double start = threadCpuMs();
+            while (threadCpuMs() - start < 3.0) {
+            }
+        };
+        busy.draw = [] { QThread::msleep(20); };
+        frames.addView(std::move(busy));
+        QVERIFY(frames.drawFrameNow());
+        const std::vector<FrameScheduler::StepStats> stats = frames.stepStats();
+        const auto named = [&](const QString& name) {
+            for (const auto& s : stats)
+                if (s.name == name) return s;
+            return FrameScheduler::StepStats{};
+        };
+        const FrameScheduler::StepStats update = named(QStringLiteral("busy update"));
+        const FrameScheduler::StepStats draw = named(QStringLiteral("busy draw"));
+        QCOMPARE(update.count, std::size_t(1));
+        QCOMPARE(draw.count, std::size_t(1));
+        QVERIFY(update.cpuLongestMs >= 3.0);
+        QVERIFY(update.longestMs >= update.cpuLongestMs);
+        QVERIFY(draw.longestMs >= 20.0);
+        QVERIFY(draw.cpuLongestMs < 10.0);
+        QCOMPARE(draw.cpuTotalMs, draw.cpuLongestMs);
+        frames.resetStepStats();
+        for (const auto& s : frames.stepStats()) QCOMPARE(s.cpuTotalMs, 0.0);
+    }
+
+    void aPlotsRefreshRunsItsOwnPartThenTheReplotItAsksFor() {
+        TraceStore store;
+        store.reset(3, 0.01, 64);
+        PlotContext context;
+        context.store = &store;
+        context.chosen = {1, 2, 3};
+        CountingPlot plot;
+        plot.setStagedReplot(true);
+        plot.limitChosen(2);
+        plot.refresh(context);
+        QCOMPARE(plot.updates, 1);
+        QCOMPARE(plot.chosen, (std::vector<std::size_t>{1, 2}));
+        QVERIFY(plot.change == CountingPlot::TraceChange::Chosen);
+        QVERIFY(plot.replotPending());
+        plot.replot();
+        QVERIFY(!plot.replotPending());
+        // Nothing new in the store: the plot's own part still runs (it may draw from other
+        // sources); one that changed nothing asks for no replot.
+        plot.changes = false;
+        plot.refresh(context);
+        QCOMPARE(plot.updates, 2);
+        QVERIFY(plot.change == CountingPlot::TraceChange::None);
+        QVERIFY(!plot.replotPending());
+        // A plot drawn from the trace alone is skipped until the store or the choice changes.
+        plot.changes = true;
+        plot.skipUnchangedTrace();
+        plot.refresh(context);
+        QCOMPARE(plot.updates, 2);
+        QVERIFY(!plot.replotPending());
+        store.resetSlowFlow();  // a new revision
+        plot.refresh(context);
+        QCOMPARE(plot.updates, 3);
+        QVERIFY(plot.change == CountingPlot::TraceChange::Data);
+        QVERIFY(plot.replotPending());
+        // A third oscillator chosen beyond the limit changes nothing the plot is handed.
+        context.chosen = {1, 2, 5};
+        plot.refresh(context);
+        QCOMPARE(plot.updates, 3);
+        context.chosen = {2};
+        plot.refresh(context);
+        QCOMPARE(plot.updates, 4);
+        QVERIFY(plot.change == CountingPlot::TraceChange::Chosen);
+        QCOMPARE(plot.chosen, (std::vector<std::size_t>{2}));
     }
 
     void pacingFollowsTheRefreshRate() {

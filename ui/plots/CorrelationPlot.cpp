@@ -31,18 +31,17 @@ void CorrelationPlot::clearRun() {
     replot();
 }
 
-void CorrelationPlot::refresh(const PlotContext& context) {
-    const AnalysisResult* result = context.analysis.get();
-    if (result == drawn_) return;
+bool CorrelationPlot::updateFrom(const Refresh& refresh) {
+    const AnalysisResult* result = refresh.context.analysis.get();
+    if (result == drawn_) return false;
     drawn_ = result;
     clearPlottables();
     hasData_ = false;
     if (!result || result->curves.empty()) {
         summary_->setText(tr("waiting for the steady window…"));
-        requestReplot();
-        return;
+        return true;
     }
-    const std::size_t n = context.n();
+    const std::size_t n = refresh.context.n();
     QStringList lines;
     lines
         << tr("window τ ∈ [%1, %2]").arg(result->tauFrom, 0, 'f', 1).arg(result->tauTo, 0, 'f', 1);
@@ -74,7 +73,7 @@ void CorrelationPlot::refresh(const PlotContext& context) {
         const QCPRange r = yAxis->range();
         yAxis->setRange(r.lower - 0.08 * r.size(), r.upper + 0.3 * r.size());
     }
-    requestReplot();
+    return true;
 }
 
 }  // namespace chainlab::ui

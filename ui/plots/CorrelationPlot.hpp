@@ -11,10 +11,12 @@ class CorrelationPlot : public PlotBase {
     Q_OBJECT
   public:
     explicit CorrelationPlot(QWidget* parent = nullptr);
-    void refresh(const PlotContext& context) override;
     void clearRun() override;
     bool hasData() const override { return hasData_; }
     QString summaryText() const { return summary_->text(); }
+
+  protected:
+    bool updateFrom(const Refresh& refresh) override;
 
   private:
     QCPItemText* summary_;

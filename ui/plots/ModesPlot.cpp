@@ -24,6 +24,7 @@ ModesPlot::ModesPlot(QWidget* parent) : PlotBase(tr("Modes"), parent) {
     yAxis->setTicker(QSharedPointer<QCPAxisTickerLog>(new QCPAxisTickerLog));
     legend->setVisible(true);
     legend->setBrush(QColor(255, 255, 255, 210));
+    limitChosen(kMaxModeOscillators);
     applyFonts();
 }
 
@@ -37,14 +38,14 @@ void ModesPlot::clearRun() {
     hasData_ = false;
 }
 
-void ModesPlot::refresh(const PlotContext& context) {
-    if (!context.scenario || !validate(*context.scenario).empty()) return;
+bool ModesPlot::updateFrom(const Refresh& refresh) {
+    const PlotContext& context = refresh.context;
+    if (!context.scenario || !validate(*context.scenario).empty()) return false;
     lastContext_ = context;
     lastContext_.analysis.reset();
     const Chain chain = context.scenario->buildChain();
     const double a0 = context.excitation.a0;
-    std::vector<std::size_t> oscillators = context.chosen;
-    if (oscillators.size() > kMaxModeOscillators) oscillators.resize(kMaxModeOscillators);
+    const std::vector<std::size_t>& oscillators = refresh.chosen;
     if (!busy_ && (!sameChain(chain, requestedChain_) || a0 != requestedA0 ||
                    oscillators != requestedOscillators_)) {
         requestedChain_ = chain;
@@ -85,7 +86,7 @@ void ModesPlot::refresh(const PlotContext& context) {
                 self, [self, c] { self->computed(c); }, Qt::QueuedConnection);
         });
     }
-    redraw(context);
+    return redraw(context, oscillators);
 }
 
 void ModesPlot::computed(std::shared_ptr<const Computed> result) {
@@ -96,15 +97,13 @@ void ModesPlot::computed(std::shared_ptr<const Computed> result) {
     refresh(context);
 }
 
-void ModesPlot::redraw(const PlotContext& context) {
-    if (!current_ || !context.scenario) return;
-    std::vector<std::size_t> chosen = context.chosen;
-    if (chosen.size() > kMaxModeOscillators) chosen.resize(kMaxModeOscillators);
+bool ModesPlot::redraw(const PlotContext& context, const std::vector<std::size_t>& chosen) {
+    if (!current_ || !context.scenario) return false;
     const double Omega = context.excitation.Omega;
     const double prediction = antiPhasePrediction(*context.scenario);
     if (drawn_ == current_.get() && chosen == drawnChosen_ && Omega == drawnOmega_ &&
         prediction == drawnPrediction_)
-        return;
+        return false;
     drawn_ = current_.get();
     drawnChosen_ = chosen;
     drawnOmega_ = Omega;
@@ -163,7 +162,7 @@ void ModesPlot::redraw(const PlotContext& context) {
         const QCPRange y = yAxis->range();
         yAxis->setRange(y.lower / 2.0, y.upper * 3.0);
     }
-    requestReplot();
+    return true;
 }
 
 }  // namespace chainlab::ui

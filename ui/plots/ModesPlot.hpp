@@ -16,10 +16,12 @@ class ModesPlot : public PlotBase {
   public:
     explicit ModesPlot(QWidget* parent = nullptr);
     ~ModesPlot() override;
-    void refresh(const PlotContext& context) override;
     void clearRun() override;
     bool hasData() const override { return hasData_; }
     bool waitForIdle(int msecs) { return pool_.waitForDone(msecs); }
+
+  protected:
+    bool updateFrom(const Refresh& refresh) override;
 
   private:
     struct Computed {
@@ -31,7 +33,8 @@ class ModesPlot : public PlotBase {
         ResponseCurve response;
     };
     void computed(std::shared_ptr<const Computed> result);
-    void redraw(const PlotContext& context);
+    // Draws the latest computed curves for these oscillators; false when they are drawn already.
+    bool redraw(const PlotContext& context, const std::vector<std::size_t>& chosen);
 
     QThreadPool pool_;
     bool busy_ = false;

@@ -26,6 +26,8 @@ PhasePlot::PhasePlot(QWidget* parent) : PlotBase(tr("Phase portrait"), parent) {
     });
     legend->setVisible(true);
     legend->setBrush(QColor(255, 255, 255, 210));
+    limitChosen(kMaxPhaseOscillators);
+    skipUnchangedTrace();
     applyFonts();
 }
 
@@ -48,12 +50,11 @@ void PhasePlot::clearRun() {
     replot();
 }
 
-void PhasePlot::refresh(const PlotContext& context) {
-    const TraceStore& store = *context.store;
-    const auto [chosen, change] = beginRefresh(context, kMaxPhaseOscillators);
-    if (change == TraceChange::None) return;
+bool PhasePlot::updateFrom(const Refresh& refresh) {
+    const TraceStore& store = *refresh.context.store;
+    const std::vector<std::size_t>& chosen = refresh.chosen;
     const std::size_t n = store.n();
-    if (change == TraceChange::Chosen) {
+    if (refresh.change == TraceChange::Chosen) {
         clearPlottables();
         curves_.clear();
         for (std::size_t i : chosen) {
@@ -72,7 +73,8 @@ void PhasePlot::refresh(const PlotContext& context) {
             }
         }
     }
-    const double tauFrom = store.lastTau() - periods_->value() * context.excitation.period();
+    const double tauFrom =
+        store.lastTau() - periods_->value() * refresh.context.excitation.period();
     // No decimation: X and dX/dτ must stay paired sample by sample.
     const std::vector<TraceCurve> x = store.positions(tauFrom, chosen, 0);
     const std::vector<TraceCurve> v = store.velocities(tauFrom, chosen, 0);
@@ -94,7 +96,7 @@ void PhasePlot::refresh(const PlotContext& context) {
         hasData_ = hasData_ || count > 1;
     }
     autoRange();
-    requestReplot();
+    return true;
 }
 
 }  // namespace chainlab::ui

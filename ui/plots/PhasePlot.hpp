@@ -13,12 +13,14 @@ class PhasePlot : public PlotBase {
     Q_OBJECT
   public:
     explicit PhasePlot(QWidget* parent = nullptr);
-    void refresh(const PlotContext& context) override;
     void clearRun() override;
     bool hasData() const override { return hasData_; }
     QWidget* controls();
     int fadePeriods() const { return periods_->value(); }
     void setFadePeriods(int periods) { periods_->setValue(periods); }
+
+  protected:
+    bool updateFrom(const Refresh& refresh) override;
 
   private:
     QSpinBox* periods_;

@@ -59,11 +59,12 @@ PlotBase::TraceChange PlotBase::traceChange(const TraceStore& store,
     return TraceChange::Chosen;
 }
 
-PlotBase::RefreshStart PlotBase::beginRefresh(const PlotContext& context, std::size_t maxShown) {
-    RefreshStart start{context.chosen, TraceChange::None};
-    if (start.chosen.size() > maxShown) start.chosen.resize(maxShown);
-    start.change = traceChange(*context.store, start.chosen);
-    return start;
+void PlotBase::refresh(const PlotContext& context) {
+    Refresh r{context, context.chosen, TraceChange::None};
+    if (r.chosen.size() > maxShown_) r.chosen.resize(maxShown_);
+    if (context.store) r.change = traceChange(*context.store, r.chosen);
+    if (skipUnchangedTrace_ && r.change == TraceChange::None) return;
+    if (updateFrom(r)) requestReplot();
 }
 
 void PlotBase::forgetDrawn(bool chosenToo) {

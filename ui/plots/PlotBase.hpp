@@ -22,8 +22,9 @@ class PlotBase : public Figure {
     explicit PlotBase(const QString& title, QWidget* parent = nullptr);
 
     const QString& title() const { return figureName(); }
-    // Redraws from the context; cheap when nothing changed (subclasses check revisions).
-    virtual void refresh(const PlotContext& context) = 0;
+    // Redraws from the context: the plot's own updateFrom() with what changed, then, when that
+    // changed what is drawn, the replot it needs. Cheap when nothing changed.
+    void refresh(const PlotContext& context);
     // Forgets the run (new scenario): clears curves.
     virtual void clearRun() {}
     // True once the plot shows data of the current run (for tests and the screenshot).
@@ -65,25 +66,34 @@ class PlotBase : public Figure {
     }
     void beginExport() override;
     void endExport() override;
-    // The end of a refresh that changed something: a queued replot, or a pending one if staged.
+    // A queued replot, or a pending one if staged: the end of a redraw outside refresh() (a
+    // control edited), which refresh() does itself.
     void requestReplot();
 
-    // The one "anything new to draw?" check of the trace plots: compares the store's revision
-    // and the chosen oscillators with those last drawn, and remembers the new ones.
+    // What changed in the store and the chosen oscillators since the last refresh (Chosen: the
+    // curves are to be rebuilt).
     enum class TraceChange { None, Data, Chosen };
-    TraceChange traceChange(const TraceStore& store, const std::vector<std::size_t>& chosen);
-    // The next traceChange() reports Data (or Chosen when chosenToo: curves to rebuild).
-    void forgetDrawn(bool chosenToo);
-    // The opening of a trace plot's refresh: the chosen oscillators, at most maxShown of them,
-    // and what changed since the last draw (None: nothing to do; Chosen: rebuild the curves).
-    struct RefreshStart {
-        std::vector<std::size_t> chosen;
+    // What refresh() hands the plot's own part.
+    struct Refresh {
+        const PlotContext& context;
+        std::vector<std::size_t> chosen;  // at most limitChosen()'s number of them
         TraceChange change;
     };
-    RefreshStart beginRefresh(const PlotContext& context,
-                              std::size_t maxShown = std::numeric_limits<std::size_t>::max());
+    // The plot's own part of a refresh: takes what changed into its plottables; true when
+    // that changed what is drawn (refresh() then asks for the replot).
+    virtual bool updateFrom(const Refresh& refresh) = 0;
+    // At most maxShown of the chosen oscillators reach updateFrom() (default: all).
+    void limitChosen(std::size_t maxShown) { maxShown_ = maxShown; }
+    // A plot drawn from the trace alone: its updateFrom() is skipped while the store and the
+    // chosen oscillators are as last drawn.
+    void skipUnchangedTrace() { skipUnchangedTrace_ = true; }
+    // The next refresh reports Data (or Chosen when chosenToo) whatever the store holds.
+    void forgetDrawn(bool chosenToo);
 
   private:
+    // Compares the store's revision and the chosen oscillators with those last drawn, and
+    // remembers the new ones.
+    TraceChange traceChange(const TraceStore& store, const std::vector<std::size_t>& chosen);
     // The pens and antialiasing of the look in force (live or finished); curves keep their own
     // width in a property, so a plottable made while live gets it back when the run stops.
     void applyCurveLook();
@@ -95,6 +105,8 @@ class PlotBase : public Figure {
     quint64 drawnRevision_ = ~0ull;
     std::vector<std::size_t> drawnChosen_;
     bool chosenDrawn_ = false;
+    std::size_t maxShown_ = std::numeric_limits<std::size_t>::max();
+    bool skipUnchangedTrace_ = false;
     bool staged_ = false;
     bool replotPending_ = false;
     bool live_ = false;

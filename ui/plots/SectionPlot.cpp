@@ -36,10 +36,12 @@ SectionPlot::SectionPlot(QWidget* parent) : PlotBase(tr("Section"), parent) {
     connect(oscillator_, &QComboBox::currentIndexChanged, this, [this] {
         resetView();
         draw(oscillator());
+        requestReplot();
     });
     connect(skip_, &QSpinBox::valueChanged, this, [this] {
         resetView();
         draw(oscillator());
+        requestReplot();
     });
     connect(phase_, &QDoubleSpinBox::valueChanged, this, &SectionPlot::onPhaseEdited);
     for (int b = 0; b < kBands; ++b) {
@@ -172,6 +174,7 @@ void SectionPlot::onPhaseEdited() {
     recollect();
     resetView();
     draw(oscillator());
+    requestReplot();
 }
 
 std::vector<SectionPlot::Point> SectionPlot::shownPoints() const {
@@ -186,7 +189,8 @@ std::vector<SectionPlot::Point> SectionPlot::shownPoints() const {
     return out;
 }
 
-void SectionPlot::refresh(const PlotContext& context) {
+bool SectionPlot::updateFrom(const Refresh& refresh) {
+    const PlotContext& context = refresh.context;
     const std::size_t n = context.n();
     oscillator_->setChain(n, context.chosen.empty() ? n : context.chosen.front());
     if (context.store && context.scenario) {
@@ -199,9 +203,10 @@ void SectionPlot::refresh(const PlotContext& context) {
     const std::size_t i = oscillator();
     if (revision_ == drawnRevision_ && i == drawnOscillator_ && skip_->value() == drawnSkip_ &&
         omegaEdited == omegaEdited_)
-        return;
+        return false;
     omegaEdited_ = omegaEdited;
     draw(i);
+    return true;
 }
 
 void SectionPlot::draw(std::size_t i) {
@@ -220,7 +225,6 @@ void SectionPlot::draw(std::size_t i) {
     }
     if (points.empty()) {
         caption_->setText(tr("no section point yet"));
-        requestReplot();
         return;
     }
     const QColor base = oscillatorColour(i, std::max<std::size_t>(n_, 1));
@@ -266,7 +270,6 @@ void SectionPlot::draw(std::size_t i) {
             if (r.size() < least) axis->setRange(r.center() - least / 2, r.center() + least / 2);
         }
     }
-    requestReplot();
 }
 
 }  // namespace chainlab::ui

@@ -25,7 +25,6 @@ class SectionPlot : public PlotBase {
     explicit SectionPlot(QWidget* parent = nullptr);
     // Takes every chunk the controller appends to its store.
     void follow(const SimulationController& controller);
-    void refresh(const PlotContext& context) override;
     void clearRun() override;
     bool hasData() const override { return hasData_; }
     QWidget* controls();
@@ -46,6 +45,9 @@ class SectionPlot : public PlotBase {
     std::vector<Point> shownPoints() const;
     QString caption() const { return caption_->text(); }
     quint64 draws() const { return draws_; }  // redraws done (none while hidden)
+
+  protected:
+    bool updateFrom(const Refresh& refresh) override;
 
   private:
     // The grid of the store's run (n, step, S); a new grid forgets the points.

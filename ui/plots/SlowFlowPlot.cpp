@@ -55,6 +55,8 @@ SlowFlowPlot::SlowFlowPlot(QWidget* parent)
     notice_->setBrush(QColor(255, 255, 255, 235));
     notice_->setPen(QPen(QColor(150, 150, 150)));
     updateNotice();
+    limitChosen(kMaxSlowFlowOscillators);
+    skipUnchangedTrace();
     applyFonts();
     // Every replot, export included, thins the θ dots to the pixels it is about to draw: a
     // zoom, a pan or a resize while paused gets dots as dense as before.
@@ -146,10 +148,10 @@ void SlowFlowPlot::clearRun() {
     replot();
 }
 
-void SlowFlowPlot::refresh(const PlotContext& context) {
+bool SlowFlowPlot::updateFrom(const Refresh& refresh) {
+    const PlotContext& context = refresh.context;
     const TraceStore& store = *context.store;
-    const auto [chosen, change] = beginRefresh(context, kMaxSlowFlowOscillators);
-    if (change == TraceChange::None) return;
+    const std::vector<std::size_t>& chosen = refresh.chosen;
     if (friction_) {
         if (hasData_ || graphCount() > 0) {
             thetaT_.clear();
@@ -159,11 +161,10 @@ void SlowFlowPlot::refresh(const PlotContext& context) {
             hasData_ = false;
         }
         updateNotice();
-        requestReplot();
-        return;
+        return true;
     }
     const std::size_t n = store.n();
-    if (change == TraceChange::Chosen) {
+    if (refresh.change == TraceChange::Chosen) {
         clearGraphs();
         for (QCPAxisRect* r : {amplitudeRect_, phaseRect_, errorRect_}) {
             for (std::size_t i : chosen) {
@@ -219,7 +220,7 @@ void SlowFlowPlot::refresh(const PlotContext& context) {
                 ->setRange(tauFrom, std::max(tauFrom + 1e-9,
                                              std::min(tauLast, store.slowTau(slowCount - 1))));
     }
-    requestReplot();
+    return true;
 }
 
 }  // namespace chainlab::ui

@@ -15,7 +15,6 @@ class SlowFlowPlot : public PlotBase {
     Q_OBJECT
   public:
     explicit SlowFlowPlot(QWidget* parent = nullptr);
-    void refresh(const PlotContext& context) override;
     void clearRun() override;
     bool hasData() const override { return hasData_; }
     // Friction on: no curves, a notice that the averaged model has no friction term.
@@ -26,6 +25,9 @@ class SlowFlowPlot : public PlotBase {
     void setSlowFlowProblem(const QString& problem);
     // The notice shown in place of the curves; empty while curves are shown.
     QString notice() const;
+
+  protected:
+    bool updateFrom(const Refresh& refresh) override;
 
   private:
     void thinDots();

@@ -22,6 +22,7 @@ SpaceTimePlot::SpaceTimePlot(QWidget* parent) : PlotBase(tr("Space–time"), par
         if (store_) takeGrid(*store_, S_);
         resetView();
         draw();
+        requestReplot();
     });
     setToolTip(
         tr("Xᵢ(τ) along the chain: red above rest, blue below. For long chains each cell is "
@@ -83,7 +84,8 @@ void SpaceTimePlot::takeGrid(const TraceStore& store, int samplesPerPeriod) {
     drawnColumns_ = ~std::size_t(0);
 }
 
-void SpaceTimePlot::refresh(const PlotContext& context) {
+bool SpaceTimePlot::updateFrom(const Refresh& refresh) {
+    const PlotContext& context = refresh.context;
     if (context.store && context.scenario && !context.store->empty()) {
         // Catches up with whatever the store holds that no chunk signal brought (the
         // accumulator skips the samples it has).
@@ -93,8 +95,9 @@ void SpaceTimePlot::refresh(const PlotContext& context) {
             for (const TraceChunkPtr& c : context.store->recentChunks(from)) grid_->add(*c);
         }
     }
-    if (grid_ && grid_->completedColumns() == drawnColumns_) return;
+    if (grid_ && grid_->completedColumns() == drawnColumns_) return false;
     draw();
+    return true;
 }
 
 void SpaceTimePlot::draw() {
@@ -103,7 +106,6 @@ void SpaceTimePlot::draw() {
         layer_->clear();
         hasData_ = false;
         drawnColumns_ = grid_ ? grid_->completedColumns() : ~std::size_t(0);
-        requestReplot();
         return;
     }
     drawnColumns_ = grid_->completedColumns();
@@ -114,7 +116,6 @@ void SpaceTimePlot::draw() {
         xAxis->setRange(columns.front().tauFrom, columns.back().tauTo);
         yAxis->setRange(0.5, double(grid_->n()) + 0.5);
     }
-    requestReplot();
 }
 
 }  // namespace chainlab::ui

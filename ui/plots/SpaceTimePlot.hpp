@@ -26,7 +26,6 @@ class SpaceTimePlot : public PlotBase {
     explicit SpaceTimePlot(QWidget* parent = nullptr);
     ~SpaceTimePlot() override;
     void follow(const SimulationController& controller);
-    void refresh(const PlotContext& context) override;
     void clearRun() override;
     bool hasData() const override { return hasData_; }
     QWidget* controls();
@@ -36,6 +35,9 @@ class SpaceTimePlot : public PlotBase {
     const SpaceTimeAccumulator* grid() const { return grid_.get(); }
     quint64 draws() const { return draws_; }
     const SpaceTimeLayer& layer() const { return *layer_; }
+
+  protected:
+    bool updateFrom(const Refresh& refresh) override;
 
   private:
     // The accumulator for the store's run (n, step, S) and the periods shown; a new one is filled

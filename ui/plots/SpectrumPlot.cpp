@@ -37,6 +37,7 @@ SpectrumPlot::SpectrumPlot(QWidget* parent) : PlotBase(tr("Spectrum"), parent) {
     connect(oscillator_, &QComboBox::currentIndexChanged, this, [this] {
         resetView();
         draw();
+        requestReplot();
     });
     curve_ = addGraph();
     curve_->setLineStyle(QCPGraph::lsLine);
@@ -77,12 +78,14 @@ void SpectrumPlot::clearRun() {
     replot();
 }
 
-void SpectrumPlot::refresh(const PlotContext& context) {
+bool SpectrumPlot::updateFrom(const Refresh& refresh) {
+    const PlotContext& context = refresh.context;
     const std::size_t n = context.n();
     oscillator_->setChain(n, context.chosen.empty() ? n : context.chosen.front());
-    if (context.analysis == drawn_ && oscillator() == drawnOscillator_) return;
+    if (context.analysis == drawn_ && oscillator() == drawnOscillator_) return false;
     drawn_ = context.analysis;
     draw();
+    return true;
 }
 
 void SpectrumPlot::clearHarmonics() {
@@ -108,7 +111,6 @@ void SpectrumPlot::draw() {
     const AmplitudeSpectrum* s = spectrum();
     if (!s || s->bins() < 3 || i < 1 || i > s->oscillators()) {
         peakList_->setText(tr("waiting for the steady window…"));
-        requestReplot();
         return;
     }
     const std::size_t n = s->oscillators();
@@ -179,7 +181,6 @@ void SpectrumPlot::draw() {
         // Down to the rounding floor of the transform at most: below, only noise.
         yAxis->setRange(std::max(smallest, largest * 1e-13) / 2.0, largest * 5.0);
     }
-    requestReplot();
 }
 
 }  // namespace chainlab::ui

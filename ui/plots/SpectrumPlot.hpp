@@ -14,7 +14,6 @@ class SpectrumPlot : public PlotBase {
     Q_OBJECT
   public:
     explicit SpectrumPlot(QWidget* parent = nullptr);
-    void refresh(const PlotContext& context) override;
     void clearRun() override;
     bool hasData() const override { return hasData_; }
     QWidget* controls();
@@ -28,6 +27,9 @@ class SpectrumPlot : public PlotBase {
     const QStringList& harmonicLabels() const { return harmonicLabels_; }
     QString peakText() const { return peakList_->text(); }
     quint64 draws() const { return draws_; }  // redraws done (none while hidden)
+
+  protected:
+    bool updateFrom(const Refresh& refresh) override;
 
   private:
     void draw();

@@ -34,6 +34,7 @@ TimeSeriesPlot::TimeSeriesPlot(QWidget* parent) : PlotBase(tr("Time series"), pa
     connect(periods_, &QSpinBox::valueChanged, this, &TimeSeriesPlot::settingsChanged);
     connect(whole_, &QCheckBox::toggled, this, &TimeSeriesPlot::settingsChanged);
     connect(log_, &QCheckBox::toggled, this, &TimeSeriesPlot::settingsChanged);
+    skipUnchangedTrace();
     applyFonts();
 }
 
@@ -70,16 +71,17 @@ void TimeSeriesPlot::clearRun() {
     replot();
 }
 
-void TimeSeriesPlot::refresh(const PlotContext& context) {
+bool TimeSeriesPlot::updateFrom(const Refresh& refresh) {
+    const PlotContext& context = refresh.context;
     const TraceStore& store = *context.store;
-    const auto [chosen, change] = beginRefresh(context);
-    if (change == TraceChange::None) return;
+    const std::vector<std::size_t>& chosen = refresh.chosen;
     const std::size_t n = store.n();
     const bool log = log_->isChecked();
     std::vector<std::size_t> which{0};
     which.insert(which.end(), chosen.begin(), chosen.end());
 
-    if (change == TraceChange::Chosen || graphCount() != static_cast<int>(3 * which.size())) {
+    if (refresh.change == TraceChange::Chosen ||
+        graphCount() != static_cast<int>(3 * which.size())) {
         clearGraphs();
         for (std::size_t i : which) {
             QCPGraph* g = new LiveGraph(xAxis, yAxis);
@@ -142,7 +144,7 @@ void TimeSeriesPlot::refresh(const PlotContext& context) {
         xAxis->setRange(std::max(curves[0].t.front(), store.lastTau() - periods_->value() * period),
                         store.lastTau());
     }
-    requestReplot();
+    return true;
 }
 
 }  // namespace chainlab::ui

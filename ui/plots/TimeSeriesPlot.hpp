@@ -14,7 +14,6 @@ class TimeSeriesPlot : public PlotBase {
     Q_OBJECT
   public:
     explicit TimeSeriesPlot(QWidget* parent = nullptr);
-    void refresh(const PlotContext& context) override;
     void clearRun() override;
     bool hasData() const override { return hasData_; }
     QWidget* controls();  // window length, whole history, log scale
@@ -25,6 +24,9 @@ class TimeSeriesPlot : public PlotBase {
     void setWholeHistory(bool on) { whole_->setChecked(on); }
     bool logScale() const { return log_->isChecked(); }
     void setLogScale(bool on) { log_->setChecked(on); }
+
+  protected:
+    bool updateFrom(const Refresh& refresh) override;
 
   private:
     void settingsChanged();
