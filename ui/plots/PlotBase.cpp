@@ -21,6 +21,10 @@ PlotBase::PlotBase(const QString& title, QWidget* parent) : Figure(title, parent
     setNoAntialiasingOnDrag(true);
     // Solid thin lines through QPainter's fast polyline path.
     setPlottingHint(QCP::phFastPolylines, true);
+    // A replot draws the buffers and leaves the widget's paint to the window's next paint
+    // event (QCustomPlot's default repaints at once): a live frame's draw step then holds the
+    // GUI thread for the replot alone, and the frame's views reach the screen in one flush.
+    setPlottingHint(QCP::phImmediateRefresh, false);
     // QCustomPlot gives its overlay layer (selection rects, which these plots do not use) a
     // buffer of its own: an empty full-size image cleared at every replot and blended at every
     // paint. Shared with the other layers, it costs nothing and changes no pixel.
@@ -55,11 +59,12 @@ PlotBase::TraceChange PlotBase::traceChange(const TraceStore& store,
     return TraceChange::Chosen;
 }
 
-PlotBase::RefreshStart PlotBase::beginRefresh(const PlotContext& context, std::size_t maxShown) {
-    RefreshStart start{context.chosen, TraceChange::None};
-    if (start.chosen.size() > maxShown) start.chosen.resize(maxShown);
-    start.change = traceChange(*context.store, start.chosen);
-    return start;
+void PlotBase::refresh(const PlotContext& context) {
+    Refresh r{context, context.chosen, TraceChange::None};
+    if (r.chosen.size() > maxShown_) r.chosen.resize(maxShown_);
+    if (context.store) r.change = traceChange(*context.store, r.chosen);
+    if (skipUnchangedTrace_ && r.change == TraceChange::None) return;
+    if (updateFrom(r)) requestReplot();
 }
 
 void PlotBase::forgetDrawn(bool chosenToo) {
