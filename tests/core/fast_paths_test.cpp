@@ -254,6 +254,38 @@ TEST(FastPaths, BatchDoesNotDependOnThreadsAndEqualsSingleRuns) {
     }
 }
 
+// The state between the last sample and the next: at the start, before any step, the initial
+// state itself; after a slice, at the last sample's time, that sample (the same dense output),
+// for each method.
+TEST(FastPaths, StateAtTheLastSampleIsThatSample) {
+    for (const Method method : {Method::Dop853, Method::Dopri5, Method::Rosenbrock4}) {
+        Scenario s = basicScenario(3);
+        s.run.method = method;
+        s.initialX = {0.25, -0.1, 0.05};
+        s.initialV = {0.0, 0.3, -0.2};
+        s.run.tauEnd = 40.0;
+        Simulator sim(s);
+        std::vector<double> y;
+        ASSERT_TRUE(sim.stateAt(0.0, y)) << methodName(method);
+        const std::vector<double> initial{0.25, -0.1, 0.05, 0.0, 0.3, -0.2};
+        EXPECT_EQ(y, initial) << methodName(method);
+        std::vector<double> last;
+        double lastTau = -1.0;
+        sim.advanceTo(20.0, [&](TraceChunkPtr chunk) {
+            const std::size_t k = chunk->samples() - 1;
+            lastTau = chunk->tau[k];
+            last.assign(chunk->X.begin() + static_cast<long>(3 * k),
+                        chunk->X.begin() + static_cast<long>(3 * k + 3));
+            last.insert(last.end(), chunk->V.begin() + static_cast<long>(3 * k),
+                        chunk->V.begin() + static_cast<long>(3 * k + 3));
+        });
+        ASSERT_EQ(sim.tau(), lastTau) << methodName(method);
+        ASSERT_TRUE(sim.stateAt(lastTau, y)) << methodName(method);
+        EXPECT_EQ(y, last) << methodName(method);
+        EXPECT_FALSE(sim.stateAt(lastTau - sim.gridStep(), y)) << methodName(method);
+    }
+}
+
 // runAnalysed skips the samples before the window; it must give what the full trace gives.
 TEST(FastPaths, WindowOnlyRunEqualsTheFullTraceRun) {
     for (std::size_t n : {3u, 12u}) {

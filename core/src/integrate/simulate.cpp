@@ -547,6 +547,10 @@ RunOutcome Simulator::advanceTo(double tauTarget, const ChunkSink& sink,
 bool Simulator::stateAt(double tauWanted, std::vector<double>& y) {
     Impl& s = *impl_;
     if (!s.problems.empty() || !(tauWanted >= s.tau) || tauWanted >= s.tau + s.grid.h) return false;
+    if (tauWanted == s.tau) {  // held: before the first step the engine has no dense output
+        y = s.state;
+        return true;
+    }
     s.prepareEngine();
     y.resize(s.state.size());
     const detail::GridResult result = s.engine->stateAt(tauWanted, y.data(), nullptr);
