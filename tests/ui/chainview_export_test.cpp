@@ -7,6 +7,7 @@
 #include <QFile>
 #include <QFileDialog>
 #include <QImage>
+#include <QLineEdit>
 #include <QTemporaryDir>
 #include <QTimer>
 #include <QtTest>
@@ -131,14 +132,23 @@ class ChainViewExportTest : public QObject {
         QVERIFY(QTest::qWaitForWindowExposed(&w));
         w.chainView()->showFrame(movingFrame());
         const QString path = dir.filePath(QStringLiteral("from-menu.png"));
-        QStringList seen;
+        QStringList seen, chosen;
         QTimer answer;
         answer.setInterval(20);
         connect(&answer, &QTimer::timeout, this, [&] {
             QWidget* modal = QApplication::activeModalWidget();
             if (auto* files = qobject_cast<QFileDialog*>(modal)) {
+                // Typed into the name field and accepted at once: the dialog's own initial
+                // name ("chain-view.png") is put there again when its folder has loaded, on a
+                // thread of its own, so a selectFile() may be overwritten before the accept.
+                auto* name = files->findChild<QLineEdit*>(QStringLiteral("fileNameEdit"));
+                if (name) {
+                    name->setText(path);
+                } else {
+                    files->selectFile(path);
+                }
+                chosen = files->selectedFiles();
                 seen << QStringLiteral("file");
-                files->selectFile(path);
                 static_cast<QDialog*>(files)->accept();  // QFileDialog::accept, protected
             } else if (auto* size = qobject_cast<FigureExportDialog*>(modal)) {
                 seen << QStringLiteral("size");
@@ -153,6 +163,7 @@ class ChainViewExportTest : public QObject {
         png->trigger();
         answer.stop();
         QCOMPARE(seen, QStringList({QStringLiteral("file"), QStringLiteral("size")}));
+        QCOMPARE(chosen, QStringList{path});
         const QImage image(path);
         QCOMPARE(image.size(), QSize(1600, 480));
         QCOMPARE(image.dotsPerMeterX(), static_cast<int>(std::lround(150.0 / 0.0254)));
