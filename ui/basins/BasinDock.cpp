@@ -62,7 +62,7 @@ BasinDock::BasinDock(QWidget* parent) : QDockWidget(tr("Basins of attraction"), 
     setWidget(splitter);
     connect(plot_, &CategoricalMapPlot::cellClicked, this, &BasinDock::openCell);
     run_ = std::make_unique<Run>(
-        RunControls{runButton_, cancelButton_, progress_, status_, tr("cells")},
+        controls_.runControls(tr("cells")),
         Run::Handlers{{}, [this](BasinMap&& result, bool) { finishRun(std::move(result)); }, {}});
 }
 
@@ -94,15 +94,10 @@ void BasinDock::buildForm(QWidget* panel) {
         tr("Two cells reach the same attractor when their cycles agree within this "
            "fraction of the amplitude scale"));
     form->addRow(tr("Match tolerance"), match_);
-    const DockControls controls = addDockControls(
-        panel, form, tr("Click a cell to run its initial state in the main window."));
-    problems_ = controls.problems;
-    runButton_ = controls.run;
-    cancelButton_ = controls.cancel;
-    progress_ = controls.progress;
-    status_ = controls.status;
+    controls_ = addDockControls(panel, form,
+                                tr("Click a cell to run its initial state in the main window."));
     addExportMenu(
-        controls.exportButton, problems_, tr("basins"), QStringLiteral("basins"),
+        controls_.exportButton, controls_.problems, tr("basins"), QStringLiteral("basins"),
         {QStringLiteral("CSV"), QStringLiteral("JSON"), QStringLiteral("PNG")},
         [this](const QString& kind, const QString& path, const FigureSize& size, QString* error) {
             if (kind == QLatin1String("CSV")) return exportCsv(path, error);
@@ -112,8 +107,8 @@ void BasinDock::buildForm(QWidget* panel) {
     const std::pair<QWidget*, const char*> names[] = {
         {periods_, "periods"}, {settle_, "settle"}, {match_, "match"}};
     for (const auto& [widget, name] : names) widget->setObjectName(QString::fromLatin1(name));
-    connect(runButton_, &QPushButton::clicked, this, [this] { start(); });
-    connect(cancelButton_, &QPushButton::clicked, this, &BasinDock::cancel);
+    connect(controls_.run, &QPushButton::clicked, this, [this] { start(); });
+    connect(controls_.cancel, &QPushButton::clicked, this, &BasinDock::cancel);
 }
 
 void BasinDock::setBaseScenario(const Scenario& scenario) {
@@ -145,9 +140,9 @@ Parsed<BasinMapDefinition> BasinDock::definitionFromForm() const {
 bool BasinDock::start() {
     if (isRunning()) return false;
     const Parsed<BasinMapDefinition> d = definitionFromForm();
-    problems_->clear();
+    controls_.problems->clear();
     if (!d.ok()) {
-        problems_->setText(problemLines(d.problems));
+        controls_.problems->setText(problemLines(d.problems));
         return false;
     }
     const BasinMapDefinition definition = *d.value;
@@ -178,11 +173,11 @@ void BasinDock::finishRun(BasinMap&& result) {
 void BasinDock::showResult() {
     std::size_t periodic = 0;
     for (const Attractor& a : result_.attractors) periodic += a.kind == AttractorKind::Periodic;
-    status_->setText(tr("%1 attractors, %2 cells (%3 cancelled) in %4")
-                         .arg(periodic)
-                         .arg(result_.cells.size())
-                         .arg(result_.cancelledCells())
-                         .arg(durationText(result_.wallSeconds)));
+    controls_.status->setText(tr("%1 attractors, %2 cells (%3 cancelled) in %4")
+                                  .arg(periodic)
+                                  .arg(result_.cells.size())
+                                  .arg(result_.cancelledCells())
+                                  .arg(durationText(result_.wallSeconds)));
     plot_->setGrid(basinGrid(result_));
 }
 
@@ -310,11 +305,11 @@ bool BasinDock::exportPng(const QString& path, const FigureSize& size) const {
 }
 
 QString BasinDock::statusText() const {
-    return status_->text();
+    return controls_.status->text();
 }
 
 QString BasinDock::problemsText() const {
-    return problems_->text();
+    return controls_.problems->text();
 }
 
 }  // namespace chainlab::ui

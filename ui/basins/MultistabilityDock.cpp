@@ -50,7 +50,7 @@ MultistabilityDock::MultistabilityDock(QWidget* parent)
     splitter->setStretchFactor(1, 1);
     setWidget(splitter);
     run_ = std::make_unique<Run>(
-        RunControls{runButton_, cancelButton_, progress_, status_, tr("runs")},
+        controls_.runControls(tr("runs")),
         Run::Handlers{
             {}, [this](MultistabilityMap&& result, bool) { finishRun(std::move(result)); }, {}});
 }
@@ -86,14 +86,9 @@ void MultistabilityDock::buildForm(QWidget* panel) {
     periods_->setValue(300);
     periods_->setToolTip(tr("Forcing periods a run may take to be identified"));
     form->addRow(tr("Periods at most"), periods_);
-    const DockControls controls = addDockControls(panel, form);
-    problems_ = controls.problems;
-    runButton_ = controls.run;
-    cancelButton_ = controls.cancel;
-    progress_ = controls.progress;
-    status_ = controls.status;
+    controls_ = addDockControls(panel, form);
     addExportMenu(
-        controls.exportButton, problems_, tr("the multistability map"),
+        controls_.exportButton, controls_.problems, tr("the multistability map"),
         QStringLiteral("multistability"),
         {QStringLiteral("CSV"), QStringLiteral("JSON"), QStringLiteral("PNG")},
         [this](const QString& kind, const QString& path, const FigureSize& size, QString* error) {
@@ -107,8 +102,8 @@ void MultistabilityDock::buildForm(QWidget* panel) {
                                                       {boxV_, "boxV"},
                                                       {periods_, "periods"}};
     for (const auto& [widget, name] : names) widget->setObjectName(QString::fromLatin1(name));
-    connect(runButton_, &QPushButton::clicked, this, [this] { start(); });
-    connect(cancelButton_, &QPushButton::clicked, this, &MultistabilityDock::cancel);
+    connect(controls_.run, &QPushButton::clicked, this, [this] { start(); });
+    connect(controls_.cancel, &QPushButton::clicked, this, &MultistabilityDock::cancel);
 }
 
 void MultistabilityDock::setBaseScenario(const Scenario& scenario) {
@@ -142,9 +137,9 @@ Parsed<MultistabilityDefinition> MultistabilityDock::definitionFromForm() const 
 bool MultistabilityDock::start() {
     if (isRunning()) return false;
     const Parsed<MultistabilityDefinition> d = definitionFromForm();
-    problems_->clear();
+    controls_.problems->clear();
     if (!d.ok()) {
-        problems_->setText(problemLines(d.problems));
+        controls_.problems->setText(problemLines(d.problems));
         return false;
     }
     const std::size_t runs = d.value->cellCount() * static_cast<std::size_t>(d.value->starts);
@@ -180,12 +175,13 @@ void MultistabilityDock::setResult(const MultistabilityMap& map) {
         failed += c.status == CellStatus::Failed;
         cancelled += c.cancelled > 0;
     }
-    status_->setText(tr("up to %1 attractors, %2 cells (%3 failed, %4 with cancelled runs) in %5")
-                         .arg(result_.maxAttractors())
-                         .arg(result_.cells.size())
-                         .arg(failed)
-                         .arg(cancelled)
-                         .arg(durationText(result_.wallSeconds)));
+    controls_.status->setText(
+        tr("up to %1 attractors, %2 cells (%3 failed, %4 with cancelled runs) in %5")
+            .arg(result_.maxAttractors())
+            .arg(result_.cells.size())
+            .arg(failed)
+            .arg(cancelled)
+            .arg(durationText(result_.wallSeconds)));
     plot_->setGrid(multistabilityGrid(result_));
 }
 
@@ -237,11 +233,11 @@ bool MultistabilityDock::exportPng(const QString& path, const FigureSize& size) 
 }
 
 QString MultistabilityDock::statusText() const {
-    return status_->text();
+    return controls_.status->text();
 }
 
 QString MultistabilityDock::problemsText() const {
-    return problems_->text();
+    return controls_.problems->text();
 }
 
 }  // namespace chainlab::ui

@@ -13,15 +13,13 @@
 #include <nlohmann/json.hpp>
 
 #include "CategoricalMapPlot.hpp"
+#include "DockForm.hpp"
 #include "DockRun.hpp"
 #include "GridAxisFields.hpp"
 #include "chainlab/batch/multistability.hpp"
 
 class QDoubleSpinBox;
-class QLabel;
 class QLineEdit;
-class QProgressBar;
-class QPushButton;
 class QSpinBox;
 
 namespace chainlab::ui {
@@ -74,11 +72,7 @@ class MultistabilityDock : public QDockWidget {
     QDoubleSpinBox* boxX_ = nullptr;
     QDoubleSpinBox* boxV_ = nullptr;
     QSpinBox* periods_ = nullptr;
-    QPushButton* runButton_ = nullptr;
-    QPushButton* cancelButton_ = nullptr;
-    QProgressBar* progress_ = nullptr;
-    QLabel* status_ = nullptr;
-    QLabel* problems_ = nullptr;
+    DockControls controls_;  // Run, Cancel, Export, progress, status, problems
     CategoricalMapPlot* plot_ = nullptr;
     std::unique_ptr<Run> run_;  // last: destroyed (cancelled and joined) first
 

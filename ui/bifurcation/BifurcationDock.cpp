@@ -60,8 +60,7 @@ BifurcationDock::BifurcationDock(QWidget* parent) : QDockWidget(tr("Bifurcation 
         placeCells(cells);
     };
     handlers.finished = [this](BifurcationResult&& result, bool) { finishRun(std::move(result)); };
-    run_ = std::make_unique<Run>(RunControls{runButton_, cancelButton_, progress_, status_},
-                                 std::move(handlers));
+    run_ = std::make_unique<Run>(controls_.runControls(), std::move(handlers));
     updateSpacing();
 }
 
@@ -143,22 +142,18 @@ void BifurcationDock::buildForm(QWidget* panel) {
         tr("Where in the period the points are taken: τ_s/T in [0, 1), the "
            "section at τ = τ_s + kT"));
     form->addRow(tr("Section phase"), phase_);
-    const DockControls controls =
+    controls_ =
         addDockControls(panel, form,
                         tr("Hover over a mark for its response; click it to open that state "
                            "in the main window and run it."));
-    problems_ = controls.problems;
-    runButton_ = controls.run;
-    runButton_->setToolTip(tr("Compute the diagram in the background from the base scenario"));
-    cancelButton_ = controls.cancel;
-    cancelButton_->setToolTip(tr("Stop the run at its next step; the cells done are kept"));
-    progress_ = controls.progress;
-    status_ = controls.status;
-    controls.exportButton->setToolTip(
+    controls_.run->setToolTip(tr("Compute the diagram in the background from the base scenario"));
+    controls_.cancel->setToolTip(tr("Stop the run at its next step; the cells done are kept"));
+    controls_.exportButton->setToolTip(
         tr("The points as CSV, the whole result as JSON, the figure as PNG or "
            "PDF"));
     QMenu* exportMenu = addExportMenu(
-        controls.exportButton, problems_, tr("bifurcation diagram"), QStringLiteral("bifurcation"),
+        controls_.exportButton, controls_.problems, tr("bifurcation diagram"),
+        QStringLiteral("bifurcation"),
         {QStringLiteral("CSV"), QStringLiteral("JSON"), QStringLiteral("PNG"),
          QStringLiteral("PDF")},
         [this](const QString& kind, const QString& path, const FigureSize& size, QString* error) {
@@ -171,7 +166,7 @@ void BifurcationDock::buildForm(QWidget* panel) {
                                                           QString(), tr("JSON (*.json)"));
         if (path.isEmpty()) return;
         QString error;
-        if (!loadJson(path, &error)) problems_->setText(error);
+        if (!loadJson(path, &error)) controls_.problems->setText(error);
     });
     // Named for tests and scripts, as the form labels them.
     const std::pair<QWidget*, const char*> names[] = {{parameter_, "parameter"},
@@ -187,8 +182,8 @@ void BifurcationDock::buildForm(QWidget* panel) {
                                                       {phase_, "phase"}};
     for (const auto& [widget, name] : names) widget->setObjectName(QString::fromLatin1(name));
     connect(spacing_, &QComboBox::currentIndexChanged, this, &BifurcationDock::updateSpacing);
-    connect(runButton_, &QPushButton::clicked, this, [this] { start(); });
-    connect(cancelButton_, &QPushButton::clicked, this, &BifurcationDock::cancel);
+    connect(controls_.run, &QPushButton::clicked, this, [this] { start(); });
+    connect(controls_.cancel, &QPushButton::clicked, this, &BifurcationDock::cancel);
 }
 
 void BifurcationDock::updateSpacing() {
@@ -262,9 +257,9 @@ void BifurcationDock::setDefinition(const BifurcationDefinition& d) {
 bool BifurcationDock::start() {
     if (isRunning()) return false;
     const Parsed<BifurcationDefinition> d = definitionFromForm();
-    problems_->clear();
+    controls_.problems->clear();
     if (!d.ok()) {
-        problems_->setText(problemLines(d.problems));
+        controls_.problems->setText(problemLines(d.problems));
         return false;
     }
     // Every cell pending, in the order each direction runs them, so the diagram fills in.
@@ -322,11 +317,11 @@ void BifurcationDock::placeCells(std::vector<BifurcationCell>& ready) {
 
 void BifurcationDock::finishRun(BifurcationResult&& result) {
     result_ = std::move(result);
-    status_->setText(tr("%1 ok, %2 failed, %3 cancelled in %4")
-                         .arg(result_.count(CellStatus::Ok))
-                         .arg(result_.count(CellStatus::Failed))
-                         .arg(result_.count(CellStatus::Cancelled))
-                         .arg(durationText(result_.wallSeconds)));
+    controls_.status->setText(tr("%1 ok, %2 failed, %3 cancelled in %4")
+                                  .arg(result_.count(CellStatus::Ok))
+                                  .arg(result_.count(CellStatus::Failed))
+                                  .arg(result_.count(CellStatus::Cancelled))
+                                  .arg(durationText(result_.wallSeconds)));
     showFailures();
     plot_->rebuild();
     emit finished();
@@ -341,8 +336,8 @@ void BifurcationDock::showFailures() {
         if (++failed <= 3) lines << plot_->cellDescription(index);
     }
     if (failed > 3) lines << tr("… and %1 more").arg(failed - 3);
-    problems_->setText(failed == 0 ? QString()
-                                   : tr("%1 failed:\n%2").arg(failed).arg(lines.join('\n')));
+    controls_.problems->setText(
+        failed == 0 ? QString() : tr("%1 failed:\n%2").arg(failed).arg(lines.join('\n')));
 }
 
 void BifurcationDock::setResult(const BifurcationResult& result) {
@@ -350,24 +345,24 @@ void BifurcationDock::setResult(const BifurcationResult& result) {
     result_ = result;
     setDefinition(result.definition);
     const std::size_t total = result_.upCells.size() + result_.downCells.size();
-    progress_->setRange(0, std::max(1, static_cast<int>(total)));
-    progress_->setValue(
+    controls_.progress->setRange(0, std::max(1, static_cast<int>(total)));
+    controls_.progress->setValue(
         static_cast<int>(result_.count(CellStatus::Ok) + result_.count(CellStatus::Failed)));
-    status_->setText(tr("Loaded: %1 ok, %2 failed of %3 cells")
-                         .arg(result_.count(CellStatus::Ok))
-                         .arg(result_.count(CellStatus::Failed))
-                         .arg(total));
+    controls_.status->setText(tr("Loaded: %1 ok, %2 failed of %3 cells")
+                                  .arg(result_.count(CellStatus::Ok))
+                                  .arg(result_.count(CellStatus::Failed))
+                                  .arg(total));
     showFailures();
     plot_->forgetUserView();
     plot_->rebuild();
 }
 
 QString BifurcationDock::statusText() const {
-    return status_->text();
+    return controls_.status->text();
 }
 
 QString BifurcationDock::problemsText() const {
-    return problems_->text();
+    return controls_.problems->text();
 }
 
 void BifurcationDock::openCell(int index) {
@@ -376,14 +371,15 @@ void BifurcationDock::openCell(int index) {
     const BifurcationDefinition& d = result_.definition;
     const std::size_t n = d.base.size();
     if (cell->status != CellStatus::Ok || cell->endState.size() != 2 * n) {
-        problems_->setText(tr("%1: no end state to open").arg(plot_->cellDescription(index)));
+        controls_.problems->setText(
+            tr("%1: no end state to open").arg(plot_->cellDescription(index)));
         return;
     }
     Scenario s = d.base;
     const std::optional<SweepParameter> p = parseSweepParameter(d.parameter);
     if (!p) return;
     if (const std::optional<Problem> problem = applySweepParameter(s, *p, cell->value)) {
-        problems_->setText(QString::fromStdString(toString(*problem)));
+        controls_.problems->setText(QString::fromStdString(toString(*problem)));
         return;
     }
     s.initialX.assign(cell->endState.begin(), cell->endState.begin() + static_cast<long>(n));

@@ -15,15 +15,13 @@
 #include <nlohmann/json.hpp>
 
 #include "BifurcationPlot.hpp"
+#include "DockForm.hpp"
 #include "DockRun.hpp"
 #include "chainlab/batch/bifurcation.hpp"
 
 class QComboBox;
 class QDoubleSpinBox;
-class QLabel;
 class QLineEdit;
-class QProgressBar;
-class QPushButton;
 class QSpinBox;
 
 namespace chainlab::ui {
@@ -96,11 +94,7 @@ class BifurcationDock : public QDockWidget {
     QSpinBox* transient_ = nullptr;
     QSpinBox* points_ = nullptr;
     QDoubleSpinBox* phase_ = nullptr;
-    QPushButton* runButton_ = nullptr;
-    QPushButton* cancelButton_ = nullptr;
-    QProgressBar* progress_ = nullptr;
-    QLabel* status_ = nullptr;
-    QLabel* problems_ = nullptr;
+    DockControls controls_;  // Run, Cancel, Export, progress, status, problems
     BifurcationPlot* plot_ = nullptr;
     std::unique_ptr<Run> run_;  // last: destroyed (cancelled and joined) first
 

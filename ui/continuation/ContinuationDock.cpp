@@ -60,8 +60,7 @@ ContinuationDock::ContinuationDock(QWidget* parent)
     handlers.finished = [this](Branches&& branches, bool cancelled) {
         finishRun(std::move(branches), cancelled);
     };
-    run_ = std::make_unique<Run>(RunControls{runButton_, cancelButton_, nullptr, status_},
-                                 std::move(handlers));
+    run_ = std::make_unique<Run>(controls_.runControls(), std::move(handlers));
     spectrumRun_ = std::make_unique<SpectrumRun>(
         RunControls{}, SpectrumRun::Handlers{
                            {}, [this](PeriodicOrbit&& orbit, bool) { showSpectrum(orbit); }, {}});
@@ -105,21 +104,18 @@ void ContinuationDock::buildForm(QWidget* panel) {
     oscillator_->setRange(1, 1);
     oscillator_->setToolTip(tr("The oscillator i whose amplitude is plotted"));
     form->addRow(tr("Oscillator shown"), oscillator_);
-    const DockControls controls = addDockControls(
+    controls_ = addDockControls(
         panel, form,
         tr("Solid: stable, dashed: unstable; F folds (where sweeps jump), H Hopf points, BP "
            "branch points. Click a point to run that state in the main window."),
         false);
-    problems_ = controls.problems;
-    runButton_ = controls.run;
-    runButton_->setToolTip(tr("Continue the branches in the background (Ctrl+Shift+F opens this)"));
-    cancelButton_ = controls.cancel;
-    cancelButton_->setToolTip(tr("Stop at the next point; the branches so far are kept"));
-    status_ = controls.status;
-    controls.exportButton->setToolTip(
+    controls_.run->setToolTip(
+        tr("Continue the branches in the background (Ctrl+Shift+F opens this)"));
+    controls_.cancel->setToolTip(tr("Stop at the next point; the branches so far are kept"));
+    controls_.exportButton->setToolTip(
         tr("The branch points as CSV, the result as JSON, the figure as PNG"));
     addExportMenu(
-        controls.exportButton, problems_, tr("the frequency response"),
+        controls_.exportButton, controls_.problems, tr("the frequency response"),
         QStringLiteral("frequency-response"),
         {QStringLiteral("CSV"), QStringLiteral("JSON"), QStringLiteral("PNG")},
         [this](const QString& kind, const QString& path, const FigureSize& size, QString* error) {
@@ -132,11 +128,11 @@ void ContinuationDock::buildForm(QWidget* panel) {
                                                       {to_, "to"},
                                                       {method_, "method"},
                                                       {oscillator_, "oscillator"},
-                                                      {runButton_, "run"},
-                                                      {cancelButton_, "cancel"}};
+                                                      {controls_.run, "run"},
+                                                      {controls_.cancel, "cancel"}};
     for (const auto& [widget, name] : names) widget->setObjectName(QString::fromLatin1(name));
-    connect(runButton_, &QPushButton::clicked, this, [this] { start(); });
-    connect(cancelButton_, &QPushButton::clicked, this, &ContinuationDock::cancel);
+    connect(controls_.run, &QPushButton::clicked, this, [this] { start(); });
+    connect(controls_.cancel, &QPushButton::clicked, this, &ContinuationDock::cancel);
     connect(oscillator_, &QSpinBox::valueChanged, this, [this](int i) {
         plot_->setOscillator(static_cast<std::size_t>(i));
         updateCurrentPoint();
@@ -203,10 +199,10 @@ bool ContinuationDock::start() {
         for (const Problem& p : slowFlowSteadyStateProblems(base_)) problems.push_back(p);
     }
     if (!problems.empty()) {
-        problems_->setText(problemLines(problems));
+        controls_.problems->setText(problemLines(problems));
         return false;
     }
-    problems_->clear();
+    controls_.problems->clear();
     runRequest_ = *request.value;
     const Scenario base = base_;
     const Request r = runRequest_;
@@ -270,10 +266,11 @@ void ContinuationDock::showResult(const std::string& method, double from, double
                                   bool cancelled) {
     if (method == "orbit") {
         diagram_ = diagramFromOrbits(orbitResult_, from, to);
-        if (!orbitResult_.ok) problems_->setText(QString::fromStdString(orbitResult_.message));
+        if (!orbitResult_.ok)
+            controls_.problems->setText(QString::fromStdString(orbitResult_.message));
     } else {
         diagram_ = diagramFromSlowFlow(result_);
-        if (!result_.problems.empty()) problems_->setText(problemLines(result_.problems));
+        if (!result_.problems.empty()) controls_.problems->setText(problemLines(result_.problems));
     }
     std::size_t points = 0;
     long iterations = 0;
@@ -288,9 +285,9 @@ void ContinuationDock::showResult(const std::string& method, double from, double
         counts << QStringLiteral("%1 %2").arg(count).arg(QString::fromStdString(type));
     }
     if (diagram_.empty()) {
-        status_->setText(cancelled ? tr("Cancelled") : tr("Not computed"));
+        controls_.status->setText(cancelled ? tr("Cancelled") : tr("Not computed"));
     } else {
-        status_->setText(
+        controls_.status->setText(
             tr("%1%2 branches, %3 points, events: %4; %5 Newton iterations per point")
                 .arg(cancelled ? tr("Cancelled: ") : QString())
                 .arg(diagram_.branches.size())
@@ -372,7 +369,7 @@ bool ContinuationDock::fromJson(const nlohmann::json& j, QString* error) {
     setRequest(form["parameter"].get<std::string>(), form["from"].get<double>(),
                form["to"].get<double>(), method);
     oscillator_->setValue(oscillator);
-    problems_->clear();
+    controls_.problems->clear();
     orbitResult_ = orbits ? std::move(*orbits) : OrbitContinuationResult{};
     result_ = result ? std::move(*result) : SteadyStateContinuationResult{};
     if (result) {
@@ -382,7 +379,7 @@ bool ContinuationDock::fromJson(const nlohmann::json& j, QString* error) {
                    orbitResult_.branch.status == ContinuationStatus::Cancelled);
     } else {
         diagram_ = {};
-        status_->setText(tr("Not run"));
+        controls_.status->setText(tr("Not run"));
         plot_->forgetUserView();
         updateCurrentPoint();
         plot_->rebuild();
@@ -516,10 +513,10 @@ void ContinuationDock::updateCurrentPoint() {
 }
 
 QString ContinuationDock::statusText() const {
-    return status_->text();
+    return controls_.status->text();
 }
 QString ContinuationDock::problemsText() const {
-    return problems_->text();
+    return controls_.problems->text();
 }
 
 bool ContinuationDock::exportCsv(const QString& path, QString* error) const {

@@ -18,6 +18,7 @@
 #include <nlohmann/json.hpp>
 #include <optional>
 
+#include "DockForm.hpp"
 #include "DockRun.hpp"
 #include "FrequencyResponsePlot.hpp"
 #include "MultiplierPlot.hpp"
@@ -26,8 +27,6 @@
 
 class QComboBox;
 class QDoubleSpinBox;
-class QLabel;
-class QPushButton;
 class QSpinBox;
 
 namespace chainlab::ui {
@@ -119,8 +118,7 @@ class ContinuationDock : public QDockWidget {
     QDoubleSpinBox *from_ = nullptr, *to_ = nullptr;
     QComboBox* method_ = nullptr;
     QSpinBox* oscillator_ = nullptr;
-    QPushButton *runButton_ = nullptr, *cancelButton_ = nullptr;
-    QLabel *status_ = nullptr, *problems_ = nullptr;
+    DockControls controls_;  // Run, Cancel, Export, status, problems
     FrequencyResponsePlot* plot_ = nullptr;
     MultiplierPlot* spectrum_ = nullptr;
     std::optional<Scenario> running_;

@@ -117,30 +117,25 @@ QWidget* LyapunovPanel::buildForm() {
     form->addRow(tr("Periods accumulated"), periods_);
     connect(fullSpectrum_, &QCheckBox::toggled, exponents_, &QWidget::setDisabled);
 
-    const DockControls controls = addDockControls(panel, form);
-    problems_ = controls.problems;
-    runButton_ = controls.run;
-    runButton_->setToolTip(tr("Compute for the current scenario (Ctrl+Return)"));
-    cancelButton_ = controls.cancel;
-    cancelButton_->setToolTip(tr("Stop the computation (Esc); the estimate so far is kept"));
-    progress_ = controls.progress;
-    progress_->setToolTip(tr("Forcing periods integrated, transient included"));
-    status_ = controls.status;
-    exportButton_ = controls.exportButton;
-    exportButton_->setToolTip(
+    controls_ = addDockControls(panel, form);
+    controls_.run->setToolTip(tr("Compute for the current scenario (Ctrl+Return)"));
+    controls_.cancel->setToolTip(tr("Stop the computation (Esc); the estimate so far is kept"));
+    controls_.progress->setToolTip(tr("Forcing periods integrated, transient included"));
+    controls_.exportButton->setToolTip(
         tr("The result as JSON (as chainlab-cli lyapunov --json), the "
            "running estimates as CSV, the plot as PNG"));
     addExportMenu(
-        exportButton_, problems_, tr("Lyapunov exponents"), QStringLiteral("lyapunov"),
+        controls_.exportButton, controls_.problems, tr("Lyapunov exponents"),
+        QStringLiteral("lyapunov"),
         {QStringLiteral("CSV"), QStringLiteral("JSON"), QStringLiteral("PNG")},
         [this](const QString& kind, const QString& path, const FigureSize& size, QString* error) {
             if (kind == QLatin1String("CSV")) return exportCsv(path, error);
             if (kind == QLatin1String("JSON")) return exportJson(path, error);
             return exportPng(path, error, size);
         });
-    exportButton_->setEnabled(false);
-    connect(runButton_, &QPushButton::clicked, this, [this] { start(); });
-    connect(cancelButton_, &QPushButton::clicked, this, &LyapunovPanel::cancel);
+    controls_.exportButton->setEnabled(false);
+    connect(controls_.run, &QPushButton::clicked, this, [this] { start(); });
+    connect(controls_.cancel, &QPushButton::clicked, this, &LyapunovPanel::cancel);
     return panel;
 }
 
@@ -185,7 +180,7 @@ void LyapunovPanel::showProblems(const std::vector<Problem>& problems) {
                                               QString::fromStdString(p.message));
         if (QWidget* w = fieldWidget(p.field)) w->setStyleSheet(QString::fromLatin1(kBadField));
     }
-    problems_->setText(lines.join('\n'));
+    controls_.problems->setText(lines.join('\n'));
 }
 
 bool LyapunovPanel::start() {
@@ -197,14 +192,14 @@ bool LyapunovPanel::start() {
     run_.start(scenario, *settings.value);
     scenarioOfRun_ = scenario;
     clock_.start();
-    progress_->setRange(0, settings.value->transientPeriods + settings.value->periods);
-    progress_->setValue(0);
-    status_->setText(tr("Running: %1 exponent(s) of n = %2")
-                         .arg(settings.value->exponents)
-                         .arg(scenario.size()));
-    runButton_->setEnabled(false);
-    cancelButton_->setEnabled(true);
-    exportButton_->setEnabled(false);
+    controls_.progress->setRange(0, settings.value->transientPeriods + settings.value->periods);
+    controls_.progress->setValue(0);
+    controls_.status->setText(tr("Running: %1 exponent(s) of n = %2")
+                                  .arg(settings.value->exponents)
+                                  .arg(scenario.size()));
+    controls_.run->setEnabled(false);
+    controls_.cancel->setEnabled(true);
+    controls_.exportButton->setEnabled(false);
     return true;
 }
 
@@ -213,26 +208,26 @@ void LyapunovPanel::cancel() {
 }
 
 void LyapunovPanel::showProgress(int done, int total) {
-    progress_->setValue(done);
-    status_->setText(tr("Running: period %1 of %2").arg(done).arg(total));
+    controls_.progress->setValue(done);
+    controls_.status->setText(tr("Running: period %1 of %2").arg(done).arg(total));
 }
 
 void LyapunovPanel::showResult() {
     wallSeconds_ = clock_.elapsed() / 1000.0;
-    runButton_->setEnabled(true);
-    cancelButton_->setEnabled(false);
+    controls_.run->setEnabled(true);
+    controls_.cancel->setEnabled(false);
     const LyapunovResult& r = run_.result();
-    exportButton_->setEnabled(!r.exponents.empty());
+    controls_.exportButton->setEnabled(!r.exponents.empty());
     if (r.finished) {
-        status_->setText(tr("Done: %1 periods in %2 s (%3, %4 steps)")
-                             .arg(r.periods)
-                             .arg(wallSeconds_, 0, 'f', 1)
-                             .arg(QString::fromLatin1(methodName(r.method)))
-                             .arg(r.steps));
+        controls_.status->setText(tr("Done: %1 periods in %2 s (%3, %4 steps)")
+                                      .arg(r.periods)
+                                      .arg(wallSeconds_, 0, 'f', 1)
+                                      .arg(QString::fromLatin1(methodName(r.method)))
+                                      .arg(r.steps));
     } else {
-        status_->setText(tr("Stopped (%1) after %2 accumulated periods")
-                             .arg(QString::fromStdString(r.message))
-                             .arg(r.periods));
+        controls_.status->setText(tr("Stopped (%1) after %2 accumulated periods")
+                                      .arg(QString::fromStdString(r.message))
+                                      .arg(r.periods));
     }
     table_->setRowCount(static_cast<int>(r.exponents.size()));
     for (std::size_t k = 0; k < r.exponents.size(); ++k) {
@@ -262,11 +257,11 @@ void LyapunovPanel::showResult() {
 }
 
 QString LyapunovPanel::problemsText() const {
-    return problems_->text();
+    return controls_.problems->text();
 }
 
 QString LyapunovPanel::statusText() const {
-    return status_->text();
+    return controls_.status->text();
 }
 
 QString LyapunovPanel::summaryText() const {

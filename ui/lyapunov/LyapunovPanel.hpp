@@ -14,13 +14,13 @@
 #include <QElapsedTimer>
 #include <functional>
 
+#include "DockForm.hpp"
 #include "LyapunovPlot.hpp"
 #include "LyapunovRun.hpp"
 #include "chainlab/model/parsed.hpp"
 
 class QCheckBox;
 class QLabel;
-class QProgressBar;
 class QPushButton;
 class QSpinBox;
 class QTableWidget;
@@ -55,8 +55,8 @@ class LyapunovPanel : public QDockWidget {
     QCheckBox* fullSpectrumBox() const { return fullSpectrum_; }
     QSpinBox* transientBox() const { return transient_; }
     QSpinBox* periodsBox() const { return periods_; }
-    QPushButton* runButton() const { return runButton_; }
-    QPushButton* cancelButton() const { return cancelButton_; }
+    QPushButton* runButton() const { return controls_.run; }
+    QPushButton* cancelButton() const { return controls_.cancel; }
     QTableWidget* table() const { return table_; }
     LyapunovPlot* plot() const { return plot_; }
     QString problemsText() const;
@@ -77,12 +77,7 @@ class LyapunovPanel : public QDockWidget {
     QCheckBox* fullSpectrum_ = nullptr;
     QSpinBox* transient_ = nullptr;
     QSpinBox* periods_ = nullptr;
-    QPushButton* runButton_ = nullptr;
-    QPushButton* cancelButton_ = nullptr;
-    QPushButton* exportButton_ = nullptr;
-    QProgressBar* progress_ = nullptr;
-    QLabel* status_ = nullptr;
-    QLabel* problems_ = nullptr;
+    DockControls controls_;  // Run, Cancel, Export, progress, status, problems
     QTableWidget* table_ = nullptr;
     QLabel* summary_ = nullptr;
     LyapunovPlot* plot_ = nullptr;

@@ -19,6 +19,7 @@ class QPushButton;
 class QWidget;
 class QCustomPlot;
 
+#include "DockRun.hpp"
 #include "plots/FigureFile.hpp"
 
 namespace chainlab::ui {
@@ -41,6 +42,11 @@ struct DockControls {
     QProgressBar* progress = nullptr;     // null in a dock without a counted run
     QLabel* status = nullptr;             // "Not run" until the first run
     QLabel* problems = nullptr;           // problemsLabel()
+
+    // The widgets a DockRun drives, its progress counting `unit`.
+    RunControls runControls(const QString& unit = QStringLiteral("cells")) const {
+        return RunControls{run, cancel, progress, status, unit};
+    }
 };
 // Lays out in `panel`'s new column: `form`, then Run, Cancel and Export… in a row, the progress
 // bar (if withProgress), the status, the problems and the hint (if any), with the stretch below.

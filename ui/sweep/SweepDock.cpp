@@ -63,8 +63,7 @@ SweepDock::SweepDock(QWidget* parent) : QDockWidget(tr("Sweep / Map"), parent) {
         replot();
     };
     handlers.finished = [this](SweepResult&& result, bool) { finishRun(std::move(result)); };
-    run_ = std::make_unique<Run>(RunControls{runButton_, cancelButton_, progress_, status_},
-                                 std::move(handlers));
+    run_ = std::make_unique<Run>(controls_.runControls(), std::move(handlers));
     updateMode();
 }
 
@@ -121,14 +120,9 @@ void SweepDock::buildForm(QWidget* panel) {
         quantity_->addItem(QString::fromStdString(sweepQuantityLabel(q)), static_cast<int>(q));
     }
     form->addRow(tr("Plot"), quantity_);
-    const DockControls controls = addDockControls(panel, form);
-    problems_ = controls.problems;
-    runButton_ = controls.run;
-    cancelButton_ = controls.cancel;
-    progress_ = controls.progress;
-    status_ = controls.status;
+    controls_ = addDockControls(panel, form);
     QMenu* exportMenu = addExportMenu(
-        controls.exportButton, problems_, tr("sweep"), QStringLiteral("sweep"),
+        controls_.exportButton, controls_.problems, tr("sweep"), QStringLiteral("sweep"),
         {QStringLiteral("CSV"), QStringLiteral("JSON"), QStringLiteral("PNG"),
          QStringLiteral("PDF"), QStringLiteral("SVG")},
         [this](const QString& kind, const QString& path, const FigureSize& size, QString* error) {
@@ -150,15 +144,15 @@ void SweepDock::buildForm(QWidget* panel) {
         if (path.isEmpty()) return;
         const Parsed<SweepResult> loaded = loadSweepResultFile(path.toStdString());
         if (!loaded.ok()) {
-            problems_->setText(QString::fromStdString(toString(loaded.problems.front())));
+            controls_.problems->setText(QString::fromStdString(toString(loaded.problems.front())));
             return;
         }
         setResult(*loaded.value);
     });
     connect(mode_, &QComboBox::currentIndexChanged, this, &SweepDock::updateMode);
     connect(quantity_, &QComboBox::currentIndexChanged, this, &SweepDock::replot);
-    connect(runButton_, &QPushButton::clicked, this, [this] { start(); });
-    connect(cancelButton_, &QPushButton::clicked, this, &SweepDock::cancel);
+    connect(controls_.run, &QPushButton::clicked, this, [this] { start(); });
+    connect(controls_.cancel, &QPushButton::clicked, this, &SweepDock::cancel);
 }
 
 void SweepDock::updateMode() {
@@ -220,11 +214,11 @@ void SweepDock::setDefinition(const SweepDefinition& d) {
 bool SweepDock::start() {
     if (isRunning()) return false;
     const Parsed<SweepDefinition> d = definitionFromForm();
-    problems_->clear();
+    controls_.problems->clear();
     if (!d.ok()) {
         QStringList lines;
         for (const Problem& p : d.problems) lines << QString::fromStdString(toString(p));
-        problems_->setText(lines.join('\n'));
+        controls_.problems->setText(lines.join('\n'));
         return false;
     }
     // Every cell pending, so that the plots show the grid filling up.
@@ -264,15 +258,16 @@ bool SweepDock::isRunning() const {
 
 void SweepDock::finishRun(SweepResult&& result) {
     result_ = std::move(result);
-    status_->setText(tr("%1 ok, %2 failed, %3 cancelled in %4 (%5 threads)")
-                         .arg(result_.count(CellStatus::Ok))
-                         .arg(result_.count(CellStatus::Failed))
-                         .arg(result_.count(CellStatus::Cancelled))
-                         .arg(durationText(result_.wallSeconds))
-                         .arg(result_.threads));
+    controls_.status->setText(tr("%1 ok, %2 failed, %3 cancelled in %4 (%5 threads)")
+                                  .arg(result_.count(CellStatus::Ok))
+                                  .arg(result_.count(CellStatus::Failed))
+                                  .arg(result_.count(CellStatus::Cancelled))
+                                  .arg(durationText(result_.wallSeconds))
+                                  .arg(result_.threads));
     for (const SweepCell& c : result_.cells) {
         if (c.status == CellStatus::Failed) {
-            problems_->setText(tr("First failed cell: %1").arg(QString::fromStdString(c.message)));
+            controls_.problems->setText(
+                tr("First failed cell: %1").arg(QString::fromStdString(c.message)));
             break;
         }
     }
@@ -284,13 +279,13 @@ void SweepDock::setResult(const SweepResult& result) {
     if (isRunning()) return;
     result_ = result;
     setDefinition(result.definition);
-    progress_->setRange(0, std::max(1, static_cast<int>(result_.cells.size())));
-    progress_->setValue(
+    controls_.progress->setRange(0, std::max(1, static_cast<int>(result_.cells.size())));
+    controls_.progress->setValue(
         static_cast<int>(result_.count(CellStatus::Ok) + result_.count(CellStatus::Failed)));
-    status_->setText(tr("Loaded: %1 ok, %2 failed of %3 cells")
-                         .arg(result_.count(CellStatus::Ok))
-                         .arg(result_.count(CellStatus::Failed))
-                         .arg(result_.cells.size()));
+    controls_.status->setText(tr("Loaded: %1 ok, %2 failed of %3 cells")
+                                  .arg(result_.count(CellStatus::Ok))
+                                  .arg(result_.count(CellStatus::Failed))
+                                  .arg(result_.cells.size()));
     replot();
 }
 
@@ -320,7 +315,7 @@ void SweepDock::openCell(int index) {
     if (index < 0 || static_cast<std::size_t>(index) >= result_.cells.size()) return;
     const Parsed<Scenario> s = cellScenario(result_.definition, static_cast<std::size_t>(index));
     if (!s.ok()) {
-        problems_->setText(QString::fromStdString(toString(s.problems.front())));
+        controls_.problems->setText(QString::fromStdString(toString(s.problems.front())));
         return;
     }
     emit openScenarioRequested(*s.value);
@@ -390,15 +385,15 @@ bool SweepDock::exportFigure(const QString& path, QString* error, const FigureSi
 void SweepDock::copyDefinition(bool python) {
     const Parsed<SweepDefinition> d = definitionFromForm();
     if (!d.ok()) {
-        problems_->setText(QString::fromStdString(toString(d.problems.front())));
+        controls_.problems->setText(QString::fromStdString(toString(d.problems.front())));
         return;
     }
     const std::string text =
         python ? sweepPython(*d.value)
                : sweepCommandLine(*d.value, d.value->isMap() ? "map.json" : "sweep.json");
     QGuiApplication::clipboard()->setText(QString::fromStdString(text));
-    problems_->clear();
-    status_->setText(python ? tr("Python script copied") : tr("Command line copied"));
+    controls_.problems->clear();
+    controls_.status->setText(python ? tr("Python script copied") : tr("Command line copied"));
 }
 
 }  // namespace chainlab::ui

@@ -13,16 +13,14 @@
 #include <nlohmann/json.hpp>
 #include <utility>
 
+#include "DockForm.hpp"
 #include "DockRun.hpp"
 #include "MapPlot.hpp"
 #include "SweepPlot.hpp"
 
 class QComboBox;
 class QDoubleSpinBox;
-class QLabel;
 class QLineEdit;
-class QProgressBar;
-class QPushButton;
 class QSpinBox;
 class QStackedWidget;
 
@@ -91,11 +89,7 @@ class SweepDock : public QDockWidget {
     QSpinBox* lyapunovPeriods_ = nullptr;
     QSpinBox* threads_ = nullptr;
     QComboBox* quantity_ = nullptr;
-    QPushButton* runButton_ = nullptr;
-    QPushButton* cancelButton_ = nullptr;
-    QProgressBar* progress_ = nullptr;
-    QLabel* status_ = nullptr;
-    QLabel* problems_ = nullptr;
+    DockControls controls_;  // Run, Cancel, Export, progress, status, problems
     QStackedWidget* plots_ = nullptr;
     SweepPlot* sweepPlot_ = nullptr;
     MapPlot* mapPlot_ = nullptr;
