@@ -9,6 +9,7 @@
 
 #include "MainWindow.hpp"
 #include "chainview/ChainView.hpp"
+#include "main_window_test_support.hpp"
 #include "ui_test_support.hpp"
 
 using namespace chainlab;
@@ -43,14 +44,6 @@ double textWidth(const TextLabel& label) {
 class ChainViewHeaderTest : public QObject {
     Q_OBJECT
   private:
-    MainWindow::Options options() const {
-        MainWindow::Options o;
-        o.autosave = false;
-        o.restoreLayout = false;
-        o.confirmations = false;
-        return o;
-    }
-
     static void checkHeader(MainWindow& w, const QString& what, bool replay) {
         QWidget* header = w.chainView()->findChild<QWidget*>(QStringLiteral("chainViewToolbar"));
         QVERIFY(header);
@@ -161,7 +154,7 @@ class ChainViewHeaderTest : public QObject {
 
     void everyControlFitsAt1280x720And1920x1080() {
         for (const QSize size : {QSize(1280, 720), QSize(1920, 1080)}) {
-            MainWindow w(options());
+            MainWindow w(testing::quietWindowOptions());
             show(w, size);
             if (QTest::currentTestFailed()) return;
             const QString what = QStringLiteral("%1x%2").arg(size.width()).arg(size.height());
@@ -176,7 +169,7 @@ class ChainViewHeaderTest : public QObject {
     void presentationModeStaysLegibleAt1280x720() {
         const QFont normal = QApplication::font();
         {
-            MainWindow w(options());
+            MainWindow w(testing::quietWindowOptions());
             w.setPresentationMode(true, false);  // presenting in a 1280 × 720 window
             show(w, QSize(1280, 720));
             if (QTest::currentTestFailed()) return;

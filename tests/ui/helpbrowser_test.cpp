@@ -12,6 +12,7 @@
 
 #include "HelpBrowser.hpp"
 #include "MainWindow.hpp"
+#include "main_window_test_support.hpp"
 #include "plots/TimeSeriesPlot.hpp"
 #include "ui_test_support.hpp"
 
@@ -35,20 +36,11 @@ QString resourceText(const QString& document) {
 
 class HelpBrowserTest : public QObject {
     Q_OBJECT
-  private:
-    static MainWindow::Options options() {
-        MainWindow::Options o;
-        o.autosave = false;
-        o.restoreLayout = false;
-        o.confirmations = false;
-        return o;
-    }
-
   private slots:
     void initTestCase() { testing::isolate(); }
 
     void f1OpensTheManualWithItsTitle() {
-        MainWindow w(options());
+        MainWindow w(testing::quietWindowOptions());
         w.show();
         QVERIFY(QTest::qWaitForWindowExposed(&w));
         QVERIFY(w.findChild<HelpBrowser*>() == nullptr);
@@ -78,7 +70,7 @@ class HelpBrowserTest : public QObject {
     }
 
     void everyDockHasItsSection() {
-        MainWindow w(options());
+        MainWindow w(testing::quietWindowOptions());
         w.show();
         QVERIFY(QTest::qWaitForWindowExposed(&w));
         QCOMPARE(HelpBrowser::sectionFor(w.timeSeriesPlot()), QStringLiteral("5.4"));
@@ -101,7 +93,7 @@ class HelpBrowserTest : public QObject {
     }
 
     void everyCitedSectionExists() {
-        MainWindow w(options());
+        MainWindow w(testing::quietWindowOptions());
         HelpBrowser* help = HelpBrowser::open(&w);
         const QRegularExpression citation(QStringLiteral("Manual §(\\d+(?:\\.\\d+)*)"));
         QStringList cited;

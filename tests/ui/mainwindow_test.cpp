@@ -20,6 +20,7 @@
 #include "SteadyText.hpp"
 #include "chainlab/model/presets.hpp"
 #include "chainview/ChainView.hpp"
+#include "main_window_test_support.hpp"
 #include "plots/CorrelationPlot.hpp"
 #include "plots/PlotBase.hpp"
 #include "ui_test_support.hpp"
@@ -31,13 +32,6 @@ class MainWindowTest : public QObject {
     Q_OBJECT
   private:
     QTemporaryDir presets_;
-    MainWindow::Options options() const {
-        MainWindow::Options o;
-        o.autosave = false;
-        o.restoreLayout = false;
-        o.confirmations = false;
-        return o;
-    }
 
   private slots:
     void initTestCase() {
@@ -82,7 +76,7 @@ class MainWindowTest : public QObject {
     }
 
     void windowOpensWithDocksAndPlots() {
-        MainWindow w(options());
+        MainWindow w(testing::quietWindowOptions());
         w.show();
         QVERIFY(QTest::qWaitForWindowExposed(&w));
         QCOMPARE(w.plots().size(), std::size_t(8));
@@ -102,7 +96,7 @@ class MainWindowTest : public QObject {
     }
 
     void presetLoadsWithItsNote() {
-        MainWindow w(options());
+        MainWindow w(testing::quietWindowOptions());
         QString error;
         QVERIFY2(w.loadPreset(QStringLiteral("test-basic"), &error), qPrintable(error));
         QCOMPARE(QString::fromStdString(w.panel()->scenario().title),
@@ -121,7 +115,7 @@ class MainWindowTest : public QObject {
         const std::vector<PresetInfo> presets = listPresets();
         if (presets.empty()) qputenv("CHAINLAB_PRESET_DIR", saved);
         QVERIFY2(!presets.empty(), "no presets found in resources/presets");
-        MainWindow w(options());
+        MainWindow w(testing::quietWindowOptions());
         for (const PresetInfo& p : presets) {
             QString error;
             QVERIFY2(w.loadPreset(QString::fromStdString(p.name), &error),
@@ -133,7 +127,7 @@ class MainWindowTest : public QObject {
     }
 
     void runProducesDataInEveryPlot() {
-        MainWindow w(options());
+        MainWindow w(testing::quietWindowOptions());
         w.show();
         QVERIFY(QTest::qWaitForWindowExposed(&w));
         QVERIFY(w.loadPreset(QStringLiteral("test-basic")));
@@ -168,7 +162,7 @@ class MainWindowTest : public QObject {
     }
 
     void liveOmegaChangeReachesWorker() {
-        MainWindow w(options());
+        MainWindow w(testing::quietWindowOptions());
         QVERIFY(w.loadPreset(QStringLiteral("test-basic")));
         w.panel()->setRunForever(true);
         w.controller().setRunForever(true);
@@ -193,7 +187,7 @@ class MainWindowTest : public QObject {
     }
 
     void invalidEntryIsFlaggedAndRunDisabled() {
-        MainWindow w(options());
+        MainWindow w(testing::quietWindowOptions());
         QVERIFY(w.loadPreset(QStringLiteral("test-basic")));
         QVERIFY(w.runAction()->isEnabled());
         w.panel()->omegaField()->setValue(0.0);
@@ -212,7 +206,7 @@ class MainWindowTest : public QObject {
     }
 
     void initialVelocityFieldSetsV0() {
-        MainWindow w(options());
+        MainWindow w(testing::quietWindowOptions());
         QLineEdit* v0 = w.panel()->initialVelocityField();
         QCOMPARE(v0->text(), QStringLiteral("0"));
         v0->selectAll();
@@ -227,7 +221,7 @@ class MainWindowTest : public QObject {
     }
 
     void predictionButtonsSetOmega() {
-        MainWindow w(options());
+        MainWindow w(testing::quietWindowOptions());
         QVERIFY(w.loadPreset(QStringLiteral("test-basic")));
         w.panel()->inPhaseButton()->click();
         // 0.75 Ω_1 with Ω_1 = 0.5176 for n = 3, α = 1 (SPEC §4).
@@ -237,7 +231,7 @@ class MainWindowTest : public QObject {
     }
 
     void resetStopsAndReturnsToZero() {
-        MainWindow w(options());
+        MainWindow w(testing::quietWindowOptions());
         QVERIFY(w.loadPreset(QStringLiteral("test-basic")));
         w.controller().setRunForever(true);
         w.controller().run();
@@ -275,7 +269,7 @@ class MainWindowTest : public QObject {
     }
 
     void exportsFiguresAndTrace() {
-        MainWindow w(options());
+        MainWindow w(testing::quietWindowOptions());
         w.show();
         QVERIFY(w.loadPreset(QStringLiteral("test-basic")));
         w.controller().run();

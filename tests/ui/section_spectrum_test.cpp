@@ -14,9 +14,10 @@
 
 #include "LyapunovPanel.hpp"
 #include "MainWindow.hpp"
+#include "chainlab/analyse/spectrum.hpp"
 #include "chainlab/model/model.hpp"
 #include "chainlab/model/modes.hpp"
-#include "chainlab/analyse/spectrum.hpp"
+#include "main_window_test_support.hpp"
 #include "plots/SectionPlot.hpp"
 #include "plots/SpectrumPlot.hpp"
 #include "ui_test_support.hpp"
@@ -63,21 +64,6 @@ Scenario ueda(double k, double B) {
     return s;
 }
 
-MainWindow::Options options() {
-    MainWindow::Options o;
-    o.autosave = false;
-    o.restoreLayout = false;
-    o.confirmations = false;
-    return o;
-}
-
-bool runToEnd(MainWindow& w, const Scenario& s) {
-    w.openScenario(s);
-    w.controller().run();
-    return QTest::qWaitFor(
-        [&] { return w.controller().state() == SimulationController::State::Finished; }, 120000);
-}
-
 // The final analysis (of the window ending at the run's last sample).
 bool awaitFinalAnalysis(MainWindow& w) {
     return QTest::qWaitFor(
@@ -96,7 +82,7 @@ class SectionSpectrumTest : public QObject {
     void initTestCase() { testing::isolate(); }
 
     void docksAreTabbedBesideTheirNeighbours() {
-        MainWindow w(options());
+        MainWindow w(testing::quietWindowOptions());
         w.show();
         QVERIFY(QTest::qWaitForWindowExposed(&w));
         auto* section = w.findChild<QDockWidget*>(QStringLiteral("SectionDock"));
@@ -132,12 +118,12 @@ class SectionSpectrumTest : public QObject {
     }
 
     void linearChainSectionIsTheLinearSteadyState() {
-        MainWindow w(options());
+        MainWindow w(testing::quietWindowOptions());
         w.show();
         QVERIFY(QTest::qWaitForWindowExposed(&w));
         const int periods = 330;
         const Scenario s = linearChain(periods);
-        QVERIFY(runToEnd(w, s));
+        QVERIFY(testing::runToEnd(w, s));
         QVERIFY(awaitFinalAnalysis(w));
         w.raisePlot(kSectionTab);
         auto* section = qobject_cast<SectionPlot*>(w.plots()[kSectionTab]);
@@ -214,7 +200,7 @@ class SectionSpectrumTest : public QObject {
     }
 
     void duffingSpectrumHasItsThirdHarmonic() {
-        MainWindow w(options());
+        MainWindow w(testing::quietWindowOptions());
         w.show();
         QVERIFY(QTest::qWaitForWindowExposed(&w));
         Scenario s = testing::testScenario();
@@ -222,7 +208,7 @@ class SectionSpectrumTest : public QObject {
         const int periods = 800;
         const double h = s.excitation.period() / s.run.samplesPerPeriod;
         s.run.tauEnd = (periods * s.run.samplesPerPeriod - 0.5) * h;
-        QVERIFY(runToEnd(w, s));
+        QVERIFY(testing::runToEnd(w, s));
         QVERIFY(awaitFinalAnalysis(w));
         w.raisePlot(kSpectrumTab);
         auto* plot = qobject_cast<SpectrumPlot*>(w.plots()[kSpectrumTab]);
@@ -254,12 +240,12 @@ class SectionSpectrumTest : public QObject {
     // the Lyapunov tab has the exponent of this scenario (λ1 ≈ 0.10) the status bar says
     // chaotic, and an edit of the scenario withdraws it.
     void uedasAttractorIsChaoticOnceTheLyapunovTabHasItsExponent() {
-        MainWindow w(options());
+        MainWindow w(testing::quietWindowOptions());
         w.show();
         QVERIFY(QTest::qWaitForWindowExposed(&w));
         Scenario s = ueda(0.05, 7.5);
         s.run.tauEnd = 200 * s.excitation.period();
-        QVERIFY(runToEnd(w, s));
+        QVERIFY(testing::runToEnd(w, s));
         QVERIFY(awaitFinalAnalysis(w));
         auto* response = w.findChild<QLabel*>(QStringLiteral("responseLabel"));
         QTRY_VERIFY(response->text() != QStringLiteral("response: –"));
@@ -281,14 +267,14 @@ class SectionSpectrumTest : public QObject {
         Scenario other = s;
         other.excitation.a0 = 7.4;
         other.initialX = {2.5 + 7.4};
-        QVERIFY(runToEnd(w, other));
+        QVERIFY(testing::runToEnd(w, other));
         QVERIFY(awaitFinalAnalysis(w));
         QTRY_VERIFY(!response->text().contains(QStringLiteral("chaotic")));
     }
 
     void uedasSubharmonicIsPeriodThreeEverywhere() {
         // u'' + 0.1 u' + u³ = 6 cos τ from u = 2.5: Ueda's 1/3 subharmonic (core's window test).
-        MainWindow w(options());
+        MainWindow w(testing::quietWindowOptions());
         w.show();
         QVERIFY(QTest::qWaitForWindowExposed(&w));
         Scenario s = ueda(0.1, 6.0);
@@ -296,7 +282,7 @@ class SectionSpectrumTest : public QObject {
         const int periods = 400;
         const double h = s.excitation.period() / s.run.samplesPerPeriod;
         s.run.tauEnd = (periods * s.run.samplesPerPeriod - 0.5) * h;
-        QVERIFY(runToEnd(w, s));
+        QVERIFY(testing::runToEnd(w, s));
         QVERIFY(awaitFinalAnalysis(w));
         auto* response = w.findChild<QLabel*>(QStringLiteral("responseLabel"));
         QTRY_COMPARE(response->text(), QStringLiteral("response: period-3"));
@@ -329,7 +315,7 @@ class SectionSpectrumTest : public QObject {
     }
 
     void hiddenPlotsAreNotRedrawnAndTheWindowStaysResponsive() {
-        MainWindow w(options());
+        MainWindow w(testing::quietWindowOptions());
         w.show();
         QVERIFY(QTest::qWaitForWindowExposed(&w));
         auto* section = qobject_cast<SectionPlot*>(w.plots()[kSectionTab]);

@@ -11,6 +11,7 @@
 #include "MainWindow.hpp"
 #include "SpaceTimeLayer.hpp"
 #include "chainlab/analyse/transmission.hpp"
+#include "main_window_test_support.hpp"
 #include "plots/SpaceTimePlot.hpp"
 #include "ui_test_support.hpp"
 
@@ -20,21 +21,6 @@ using namespace chainlab::ui;
 namespace {
 
 constexpr int kSpaceTimeTab = 7;  // in MainWindow::plots()
-
-MainWindow::Options options() {
-    MainWindow::Options o;
-    o.autosave = false;
-    o.restoreLayout = false;
-    o.confirmations = false;
-    return o;
-}
-
-bool runToEnd(MainWindow& w, const Scenario& s) {
-    w.openScenario(s);
-    w.controller().run();
-    return QTest::qWaitFor(
-        [&] { return w.controller().state() == SimulationController::State::Finished; }, 120000);
-}
 
 // β = 0, Ω = 2.1 above the band edge 2√α = 2, from X_i = Re Z_i, X_i' = Re iΩZ_i: no transient.
 Scenario evanescentChain(std::size_t n, const std::vector<std::complex<double>>& Z) {
@@ -60,7 +46,7 @@ class SpaceTimeViewTest : public QObject {
     void initTestCase() { testing::isolate(); }
 
     void evanescentWaveAsTheClosedForm() {
-        MainWindow w(options());
+        MainWindow w(testing::quietWindowOptions());
         w.show();
         QVERIFY(QTest::qWaitForWindowExposed(&w));
         auto* plot = qobject_cast<SpaceTimePlot*>(w.plots()[kSpaceTimeTab]);
@@ -72,7 +58,7 @@ class SpaceTimeViewTest : public QObject {
         const auto Z = uniformChainTransmission(n, base.chain.alpha, base.chain.gamma,
                                                 base.excitation.a0, 2.1);
         w.raisePlot(kSpaceTimeTab);
-        QVERIFY(runToEnd(w, evanescentChain(n, Z)));
+        QVERIFY(testing::runToEnd(w, evanescentChain(n, Z)));
         w.refreshAll();
         QTRY_VERIFY_WITH_TIMEOUT(plot->hasData(), 10000);
         const SpaceTimeAccumulator* grid = plot->grid();
@@ -101,7 +87,7 @@ class SpaceTimeViewTest : public QObject {
     }
 
     void longChainIsDecimatedAndHiddenTabNotRedrawn() {
-        MainWindow w(options());
+        MainWindow w(testing::quietWindowOptions());
         w.show();
         QVERIFY(QTest::qWaitForWindowExposed(&w));
         auto* plot = qobject_cast<SpaceTimePlot*>(w.plots()[kSpaceTimeTab]);
@@ -111,7 +97,7 @@ class SpaceTimeViewTest : public QObject {
         s.run.samplesPerPeriod = 400;  // 1600 samples in 4 periods: 3 per column
         s.run.tauEnd = 3 * s.excitation.period();
         const quint64 drawsBefore = plot->draws();
-        QVERIFY(runToEnd(w, s));
+        QVERIFY(testing::runToEnd(w, s));
         QTest::qWait(300);  // refresh ticks pass
         QCOMPARE(plot->draws(), drawsBefore);
         QVERIFY(plot->grid() && plot->grid()->completedColumns() > 0);

@@ -14,6 +14,7 @@
 #include "ParameterHistory.hpp"
 #include "ParameterPanel.hpp"
 #include "chainview/ChainView.hpp"
+#include "main_window_test_support.hpp"
 #include "ui_test_support.hpp"
 
 using namespace chainlab;
@@ -39,13 +40,6 @@ class UndoTest : public QObject {
     Q_OBJECT
   private:
     QTemporaryDir presets_;
-    MainWindow::Options options() const {
-        MainWindow::Options o;
-        o.autosave = false;
-        o.restoreLayout = false;
-        o.confirmations = false;
-        return o;
-    }
 
     // Every control that shows the scenario's values agrees with `expected`.
     static void expectShown(MainWindow& w, const Scenario& expected) {
@@ -111,7 +105,7 @@ class UndoTest : public QObject {
     }
 
     void threeEditsUndoTwiceRedoOnce() {
-        MainWindow w(options());
+        MainWindow w(testing::quietWindowOptions());
         QUndoStack* stack = w.history()->stack();
         QCOMPARE(stack->count(), 0);  // the start-up scenario is no step
         const Scenario start = w.panel()->scenario();
@@ -160,7 +154,7 @@ class UndoTest : public QObject {
     }
 
     void undoOfPresetLoadRestoresThePreviousScenario() {
-        MainWindow w(options());
+        MainWindow w(testing::quietWindowOptions());
         w.panel()->omegaField()->setValue(1.9);
         Scenario before = w.panel()->scenario();
         QVERIFY(w.loadPreset(QStringLiteral("test-five")));
