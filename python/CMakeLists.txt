@@ -47,5 +47,6 @@ if(CHAINLAB_BUILD_TESTS)
                    ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider
                    ${CMAKE_CURRENT_SOURCE_DIR}/tests
            WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
-  set_tests_properties(python_tests PROPERTIES LABELS python TIMEOUT 300)
+  # COST: started first under a parallel ctest, not left to run alone at the end.
+  set_tests_properties(python_tests PROPERTIES LABELS python TIMEOUT 300 COST 15)
 endif()

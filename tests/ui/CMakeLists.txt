@@ -30,6 +30,10 @@ chainlab_gui_test(chainview_header_test)
 chainlab_gui_test(chainview_export_test)
 chainlab_gui_test(presentation_layout_test)
 chainlab_needs_program(screenshot_test chainlab)
+# The longest GUI tests start first under a parallel ctest (a fresh build has no timings to
+# order by), so that none runs alone at the end.
+set_tests_properties(ui.screenshot_test PROPERTIES COST 25)
+set_tests_properties(ui.helpbrowser_test PROPERTIES COST 12)
 if(TARGET chainlab_bifurcationui)
   chainlab_gui_test(bifurcation_dock_test)
 endif()
