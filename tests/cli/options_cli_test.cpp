@@ -67,11 +67,13 @@ TEST_F(Options, EveryCommandTakesExactlyTheOptionsItsHelpLists) {
     const std::vector<std::string> names = commandNames(run("--help"));
     ASSERT_GE(names.size(), 20u);
     std::map<std::string, std::map<std::string, bool>> listed;
+    std::map<std::string, std::string> helps;
     std::set<std::string> everyOption;
     for (const std::string& name : names) {
         const Result help = run(name + " --help");
         ASSERT_EQ(help.code, 0) << name << ": " << help.err;
         EXPECT_EQ(run("help " + name).out, help.out) << name;
+        helps[name] = help.out;
         listed[name] = helpOptions(help.out);
         EXPECT_EQ(listed[name].count("--help"), 1u) << name << "\n" << help.out;
         for (const auto& [option, valued] : listed[name]) everyOption.insert(option);
@@ -79,7 +81,7 @@ TEST_F(Options, EveryCommandTakesExactlyTheOptionsItsHelpLists) {
     EXPECT_GE(everyOption.size(), 60u);
     for (const std::string& name : names) {
         SCOPED_TRACE(name);
-        const std::string help = run(name + " --help").out;
+        const std::string& help = helps[name];
         // Every listed option at once, then one that does not exist: the parser takes all the
         // listed ones (with a value where the help shows one) and refuses only the last.
         std::vector<std::string> args = positionals(help, name);
