@@ -15,6 +15,14 @@ function(chainlab_use_qt_pch target)
     target_precompile_headers(${target} REUSE_FROM chainlab_sweepui)
     # chainlab_sweepui writes SVG figures: its header is precompiled with QT_SVG_LIB.
     target_link_libraries(${target} PRIVATE Qt6::Svg)
+    # An executable's sources include their own moc output, so its mocs_compilation.cpp is
+    # empty: loading the precompiled header would be all of its compile time.
+    get_target_property(type ${target} TYPE)
+    if(type STREQUAL "EXECUTABLE")
+      get_target_property(dir ${target} BINARY_DIR)
+      set_source_files_properties(${dir}/${target}_autogen/mocs_compilation.cpp
+                                  TARGET_DIRECTORY ${target} PROPERTIES SKIP_PRECOMPILE_HEADERS ON)
+    endif()
   endif()
 endfunction()
 
