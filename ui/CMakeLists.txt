@@ -68,6 +68,8 @@ add_library(chainlab_ui STATIC
   files/SessionIO.cpp files/SessionIO.hpp
   files/Autosave.cpp files/Autosave.hpp
   files/Exporter.cpp files/Exporter.hpp
+  files/FrameSequence.cpp files/FrameSequence.hpp
+  files/FrameSequenceDialog.cpp files/FrameSequenceDialog.hpp
   # The window and its small widgets.
   BackgroundPriority.hpp
   ResponseStatus.cpp ResponseStatus.hpp

@@ -33,6 +33,7 @@
 #include "chainlab/files/scenario_json.hpp"
 #include "chainlab/integrate/window_memory.hpp"
 #include "chainview/ChainView.hpp"
+#include "files/FrameSequenceDialog.hpp"
 #include "plots/CorrelationPlot.hpp"
 #include "plots/ModesPlot.hpp"
 #include "plots/PhasePlot.hpp"
@@ -149,6 +150,10 @@ MainWindow::MainWindow(const Options& options, QWidget* parent)
     // the panel, whose edit changes the session's scenario, which every control then shows.
     connect(chainView_, &ChainView::frictionChanged, panel_, &ParameterPanel::setFriction);
     connect(chainView_, &ChainView::pngExportRequested, this, &MainWindow::exportChainViewDialog);
+    connect(chainView_, &ChainView::frameSequenceExportRequested, this, [this] {
+        const QString written = FrameSequenceDialog::exportFromView(*chainView_, this);
+        if (!written.isEmpty()) statusBar()->showMessage(written, 8000);
+    });
 
     for (PlotBase* p : plots_) p->setStagedReplot(true);
     registerFrameViews();

@@ -1,7 +1,7 @@
 // ChainView play-back and export: replay follows its own τ (scrubber, speed) and ignores live
 // frames; live frames are shown as they come (no frame, no motion: a paused run pauses the
-// view); PNG and numbered PNG-sequence export. The views draw through the windowless host
-// CHAINLAB_GL_HOST names (ctest runs each).
+// view); PNG export and the replay's frames drawn for a sequence. The views draw through the
+// windowless host CHAINLAB_GL_HOST names (ctest runs each).
 #include <gtest/gtest.h>
 
 #include <QDir>
@@ -77,7 +77,7 @@ TEST(ChainViewPlayback, WithoutNewFramesTheLivePictureStaysStill) {
     EXPECT_NE(a, view.renderImage(golden::goldenSize()));
 }
 
-TEST(ChainViewExport, PngAndNumberedSequence) {
+TEST(ChainViewExport, PngAndTheReplaysFrames) {
     QTemporaryDir dir;
     ASSERT_TRUE(dir.isValid());
     ChainView view;
@@ -87,16 +87,28 @@ TEST(ChainViewExport, PngAndNumberedSequence) {
     ASSERT_TRUE(view.exportPng(png, QSize(640, 200), &error)) << error.toStdString();
     EXPECT_EQ(QImage(png).size(), QSize(640, 200));
 
-    EXPECT_FALSE(view.exportSequence(dir.filePath("none"), 0, 1, 3, QSize(320, 120), &error));
+    const auto keep = [](std::vector<QImage>& into) {
+        return [&into](std::size_t, const QImage& image) {
+            into.push_back(image);
+            return true;
+        };
+    };
+    std::vector<QImage> pictures;
+    EXPECT_FALSE(view.renderReplay({0.0, 1.0}, QSize(320, 120), 96.0, keep(pictures), &error));
+    EXPECT_TRUE(error.startsWith(QStringLiteral("Trace:"))) << error.toStdString();
+    EXPECT_TRUE(pictures.empty());
     view.setReplaySource(harmonicTrace(), 0.0, 100.0);
-    const QString frames = dir.filePath(QStringLiteral("frames"));
-    ASSERT_TRUE(view.exportSequence(frames, 10.0, 11.0, 4, QSize(320, 120), &error))
+    ASSERT_TRUE(
+        view.renderReplay({10.0, 10.5, 10.5, 11.0}, QSize(320, 120), 96.0, keep(pictures), &error))
         << error.toStdString();
-    const QStringList files = QDir(frames).entryList({QStringLiteral("*.png")}, QDir::Files);
-    ASSERT_EQ(files, (QStringList{"frame_00000.png", "frame_00001.png", "frame_00002.png",
-                                  "frame_00003.png"}));
-    EXPECT_NE(QImage(QDir(frames).filePath(files[0])), QImage(QDir(frames).filePath(files[3])));
-    EXPECT_EQ(view.playback(), ChainView::Playback::Live);  // export left the view as it was
+    ASSERT_EQ(pictures.size(), 4u);
+    EXPECT_EQ(pictures[0].size(), QSize(320, 120));
+    EXPECT_NE(pictures[0], pictures[3]);                    // the chain moved
+    EXPECT_EQ(pictures[1], pictures[2]);                    // the same state
+    EXPECT_EQ(view.playback(), ChainView::Playback::Live);  // the view left as it was
+    // Outside the stored range: an error naming the trace.
+    EXPECT_FALSE(view.renderReplay({120.0}, QSize(320, 120), 96.0, keep(pictures), &error));
+    EXPECT_TRUE(error.startsWith(QStringLiteral("Trace:"))) << error.toStdString();
 }
 
 TEST(ChainViewHost, DrawsThroughTheWindowlessHostCHAINLAB_GL_HOSTNames) {

@@ -1,14 +1,13 @@
 #include "ChainView.hpp"
 
+#include <QBuffer>
 #include <QCheckBox>
 #include <QComboBox>
-#include <QDir>
 #include <QDoubleSpinBox>
 #include <QElapsedTimer>
-#include <QFileDialog>
+#include <QFile>
 #include <QGuiApplication>
 #include <QHBoxLayout>
-#include <QInputDialog>
 #include <QLabel>
 #include <QMenu>
 #include <QOffscreenSurface>
@@ -28,6 +27,7 @@
 #include "ChainRenderThread.hpp"
 #include "FlowLayout.hpp"
 #include "OffscreenGlHost.hpp"
+#include "chainlab/files/atomic_file.hpp"
 
 namespace chainlab::ui {
 
@@ -127,8 +127,11 @@ struct ChainView::Impl {
     SceneStyle style;
 
     // Amplitude envelopes of X_0..X_n (a decaying running maximum), for frames without one.
-    std::vector<double> envelope;
-    double envelopeTau = 0.0;
+    struct Envelope {
+        std::vector<double> values;
+        double tau = 0.0;
+    };
+    Envelope envelope;
 
     QCheckBox* frictionBox = nullptr;
     QDoubleSpinBox* muSpin = nullptr;
@@ -144,12 +147,11 @@ struct ChainView::Impl {
     QWidget* header = nullptr;
     QAction* exportSequenceAction = nullptr;
 
-    // The frame to draw, completed: phase from (X, V, Ω) when missing, friction from the
+    // A frame completed for drawing: phase from (X, V, Ω) when missing, friction from the
     // scenario in live mode (one state with the toggle), from the trace in replay.
-    ChainFrame drawnFrame() const {
-        ChainFrame frame = playback == Playback::Replay && haveReplayFrame ? replayed : live;
+    ChainFrame completed(ChainFrame frame, bool live) const {
         const std::size_t n = frame.X.size();
-        if (playback == Playback::Live) frame.frictionEnabled = friction.enabled;
+        if (live) frame.frictionEnabled = friction.enabled;
         if (frame.phase.size() != n && excitationKnown && frame.V.size() == n) {
             frame.phase.resize(n);
             for (std::size_t i = 0; i < n; ++i)
@@ -159,10 +161,15 @@ struct ChainView::Impl {
         return frame;
     }
 
-    std::vector<double> amplitudes(const ChainFrame& frame) const {
+    ChainFrame drawnFrame() const {
+        if (playback == Playback::Replay && haveReplayFrame) return completed(replayed, false);
+        return completed(live, playback == Playback::Live);
+    }
+
+    std::vector<double> amplitudes(const ChainFrame& frame, const Envelope& from) const {
         const std::size_t n = frame.X.size();
         std::vector<double> a(n + 1, 0.0);
-        for (std::size_t k = 0; k <= n && k < envelope.size(); ++k) a[k] = envelope[k];
+        for (std::size_t k = 0; k <= n && k < from.values.size(); ++k) a[k] = from.values[k];
         if (excitationKnown) a[0] = std::abs(excitation.a0);
         if (frame.amplitude.size() == n + 1) return frame.amplitude;
         if (frame.amplitude.size() == n)
@@ -170,7 +177,7 @@ struct ChainView::Impl {
         return a;
     }
 
-    void track(const ChainFrame& frame) {
+    void track(const ChainFrame& frame, Envelope& into) const {
         const std::size_t n = frame.X.size();
         auto amplitudeOf = [&](std::size_t k) {
             const double X = k == 0 ? frame.x0 : frame.X[k - 1];
@@ -179,29 +186,38 @@ struct ChainView::Impl {
                 return std::hypot(X, frame.V[k - 1] / excitation.Omega);
             return std::abs(X);
         };
-        const bool reset = envelope.size() != n + 1 || frame.tau < envelopeTau;
+        const bool reset = into.values.size() != n + 1 || frame.tau < into.tau;
         const double window =
             excitationKnown && excitation.Omega > 0.0 ? 3.0 * excitation.period() : 20.0;
-        const double decay = reset ? 0.0 : std::exp(-(frame.tau - envelopeTau) / window);
-        envelope.resize(n + 1, 0.0);
+        const double decay = reset ? 0.0 : std::exp(-(frame.tau - into.tau) / window);
+        into.values.resize(n + 1, 0.0);
         for (std::size_t k = 0; k <= n; ++k)
-            envelope[k] = std::max(amplitudeOf(k), reset ? 0.0 : envelope[k] * decay);
-        envelopeTau = frame.tau;
+            into.values[k] = std::max(amplitudeOf(k), reset ? 0.0 : into.values[k] * decay);
+        into.tau = frame.tau;
     }
+    void track(const ChainFrame& frame) { track(frame, envelope); }
 
-    ChainGeometry geometry(const QSizeF& size) const {
-        const ChainFrame frame = drawnFrame();
+    ChainGeometry geometryOf(const ChainFrame& frame, const Envelope& from,
+                             const QSizeF& size) const {
         SceneStyle s = style;
         s.mu = friction.mu;
         s.eta = friction.eta;
-        return buildChainGeometry(frame, amplitudes(frame), s, size);
+        return buildChainGeometry(frame, amplitudes(frame, from), s, size);
+    }
+
+    ChainGeometry geometry(const QSizeF& size) const {
+        return geometryOf(drawnFrame(), envelope, size);
+    }
+
+    QImage renderGeometry(const ChainGeometry& g, const QSize& devicePixels, double dpr) {
+        if (glWidget) return glWidget->renderImage(g, devicePixels);
+        return renderer()->renderNow(g, devicePixels, dpr);
     }
 
     QImage render(const QSize& devicePixels, double dpr) {
-        const ChainGeometry g =
-            geometry(QSizeF(devicePixels.width() / dpr, devicePixels.height() / dpr));
-        if (glWidget) return glWidget->renderImage(g, devicePixels);
-        return renderer()->renderNow(g, devicePixels, dpr);
+        return renderGeometry(
+            geometry(QSizeF(devicePixels.width() / dpr, devicePixels.height() / dpr)), devicePixels,
+            dpr);
     }
 
     ChainRenderThread* renderer() {
@@ -479,19 +495,8 @@ void ChainView::Impl::buildUi() {
     connect(png, &QAction::triggered, self, &ChainView::pngExportRequested);
     auto* sequence = exportMenu->addAction(tr("Frame sequence…"));
     sequence->setObjectName(QStringLiteral("exportSequence"));
-    sequence->setToolTip(tr("Export the replay from the current τ to the end as numbered PNGs"));
-    connect(sequence, &QAction::triggered, self, [this] {
-        if (!source) return;
-        const QString dir = QFileDialog::getExistingDirectory(self, tr("Export frames to"));
-        if (dir.isEmpty()) return;
-        const int suggested =
-            std::clamp(static_cast<int>((tauLast - replayTau) / replaySpeed * 30.0), 2, 3000);
-        bool ok = false;
-        const int frames =
-            QInputDialog::getInt(self, tr("Export frames"), tr("Frames (30 per second of replay):"),
-                                 suggested, 2, 100000, 1, &ok);
-        if (ok) self->exportSequence(dir, replayTau, tauLast, frames, canvas->size());
-    });
+    sequence->setToolTip(tr("Export the stored trace's replay as numbered PNG frames"));
+    connect(sequence, &QAction::triggered, self, &ChainView::frameSequenceExportRequested);
     exportSequenceAction = sequence;
     layout->addWidget(bar);
 
@@ -707,47 +712,69 @@ bool ChainView::exportPng(const QString& path, const QSize& size, QString* error
         if (error) *error = tr("the chain view could not be rendered");
         return false;
     }
-    if (!image.save(path, "PNG")) {
-        if (error) *error = tr("cannot write %1").arg(path);
+    QByteArray bytes;
+    QBuffer buffer(&bytes);
+    buffer.open(QIODevice::WriteOnly);
+    std::string message;
+    if (!image.save(&buffer, "PNG") || !writeFileAtomically(QFile::encodeName(path).toStdString(),
+                                                            bytes.toStdString(), &message)) {
+        if (error) *error = tr("cannot write %1: %2").arg(path, QString::fromStdString(message));
         return false;
     }
     return true;
 }
 
-bool ChainView::exportSequence(const QString& directory, double tauFrom, double tauTo, int frames,
-                               const QSize& size, QString* error) {
-    if (!impl_->source || frames < 1) {
-        if (error) *error = tr("no stored trace to export");
+bool ChainView::hasReplaySource() const {
+    return static_cast<bool>(impl_->source);
+}
+
+double ChainView::replayFirstTau() const {
+    return impl_->tauFirst;
+}
+
+double ChainView::replayLastTau() const {
+    return impl_->tauLast;
+}
+
+double ChainView::replaySpeed() const {
+    return impl_->replaySpeed;
+}
+
+bool ChainView::renderReplay(const std::vector<double>& taus, const QSize& size, double dpi,
+                             const ReplayPicture& take, QString* error) {
+    const auto fail = [error](const QString& message) {
+        if (error) *error = message;
         return false;
-    }
-    if (!QDir().mkpath(directory)) {
-        if (error) *error = tr("cannot create %1").arg(directory);
-        return false;
-    }
-    // Render from the trace without disturbing what the view shows.
-    const Playback playback = impl_->playback;
-    const double tau = impl_->replayTau;
-    const ChainFrame replayed = impl_->replayed;
-    const bool have = impl_->haveReplayFrame;
-    impl_->playback = Playback::Replay;
-    bool ok = true;
-    for (int k = 0; k < frames && ok; ++k) {
-        const double t = frames > 1 ? tauFrom + (tauTo - tauFrom) * k / (frames - 1) : tauFrom;
+    };
+    if (!impl_->source) return fail(tr("Trace: no stored trace to replay"));
+    if (size.isEmpty() || !(dpi > 0.0) || !std::isfinite(dpi))
+        return fail(tr("Size: %1 × %2 px at %3 dpi cannot be drawn")
+                        .arg(size.width())
+                        .arg(size.height())
+                        .arg(dpi));
+    // Drawn from copies: what the view shows (and its envelopes) stays as it is, even when the
+    // caller lets events run between pictures.
+    const FrameSource source = impl_->source;
+    const double dpr = dpi / kScreenDpi;
+    const QSizeF layout(size.width() / dpr, size.height() / dpr);
+    const int dotsPerMeter = static_cast<int>(std::lround(dpi / 0.0254));
+    Impl::Envelope envelope;
+    for (std::size_t k = 0; k < taus.size(); ++k) {
         ChainFrame frame;
-        if (!impl_->source(t, frame)) continue;
-        impl_->replayed = frame;
-        impl_->haveReplayFrame = true;
-        impl_->track(frame);
-        const QString path =
-            QDir(directory).filePath(QStringLiteral("frame_%1.png").arg(k, 5, 10, QChar('0')));
-        ok = exportPng(path, size, error);
+        if (!source(taus[k], frame))
+            return fail(tr("Trace: no stored state near τ = %1").arg(taus[k], 0, 'g', 8));
+        frame = impl_->completed(std::move(frame), false);
+        impl_->track(frame, envelope);
+        QImage image = impl_->renderGeometry(impl_->geometryOf(frame, envelope, layout), size, dpr);
+        if (image.isNull())
+            return fail(tr("the chain view could not be drawn at %1 × %2 px")
+                            .arg(size.width())
+                            .arg(size.height()));
+        image.setDotsPerMeterX(dotsPerMeter);
+        image.setDotsPerMeterY(dotsPerMeter);
+        if (!take(k, image)) break;
     }
-    impl_->playback = playback;
-    impl_->replayTau = tau;
-    impl_->replayed = replayed;
-    impl_->haveReplayFrame = have;
-    impl_->refresh();
-    return ok;
+    return true;
 }
 
 }  // namespace chainlab::ui

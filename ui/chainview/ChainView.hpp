@@ -75,10 +75,20 @@ class ChainView : public QWidget {
     ChainFrame currentFrame() const;  // as drawn (phase filled in when it was computed)
 
     bool exportPng(const QString& path, const QSize& size, QString* error = nullptr);
-    // frames PNGs frame_00000.png ... in `directory`, τ evenly from tauFrom to tauTo, drawn
-    // from the replay source.
-    bool exportSequence(const QString& directory, double tauFrom, double tauTo, int frames,
-                        const QSize& size, QString* error = nullptr);
+
+    // The replay source's stored range and the replay's speed (τ per second).
+    bool hasReplaySource() const;
+    double replayFirstTau() const;
+    double replayLastTau() const;
+    double replaySpeed() const;
+    // The stored trace's frames nearest each of `taus` drawn in turn as the replay draws them
+    // (the amplitude envelopes carried from one to the next, starting afresh), each `size`
+    // pixels at `dpi` as renderImage draws, without changing what the view shows. `take` gets
+    // each picture and returns false to stop there (not an error). False, with a message naming
+    // what is wrong, when there is no trace, no state near a τ or no picture.
+    using ReplayPicture = std::function<bool(std::size_t index, const QImage& image)>;
+    bool renderReplay(const std::vector<double>& taus, const QSize& size, double dpi,
+                      const ReplayPicture& take, QString* error = nullptr);
 
     // Offscreen hosts draw on a render thread and the canvas shows each picture when it comes:
     // this draws the current frame now and shows it (before the window is grabbed).
@@ -91,6 +101,9 @@ class ChainView : public QWidget {
     // Export → PNG image…: the main window asks for the file and the figure's size and dpi
     // (the plots' export dialog) and writes it (files/Exporter).
     void pngExportRequested();
+    // Export → Frame sequence…: the main window asks for the folder, the range of τ and the
+    // frames' size, and writes them (files/FrameSequence).
+    void frameSequenceExportRequested();
 
   protected:
     // The header wraps onto more rows on a narrow view; the view's minimum height follows, so
