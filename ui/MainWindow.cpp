@@ -192,7 +192,8 @@ void MainWindow::buildDocks() {
     auto* scroll = new QScrollArea;
     scroll->setWidget(panel_);
     scroll->setWidgetResizable(true);
-    // Wide enough for the panel in the normal type; the presentation's larger type scrolls.
+    // Wide enough for the panel in the normal type; in the presentation's larger type its rows
+    // wrap to the column's width.
     scroll->setMinimumWidth(panel_->sizeHint().width() + 24);
     QDockWidget* params = makeDock(tr("Parameters"), QStringLiteral("ParametersDock"), scroll);
     parametersDock_ = params;

@@ -93,7 +93,8 @@ QList<QDockWidget*> MainWindow::presentedDocks() const {
 
 void MainWindow::fitDocksForPresentation() {
     // The parameters whole in their column where that takes at most a third of the window;
-    // on a narrower window they scroll sideways too.
+    // in a narrower column their rows put fields under labels (down to the panel's minimum
+    // width), so they still scroll up and down only.
     auto* scroll = qobject_cast<QScrollArea*>(parametersDock_->widget());
     const int panel = std::max(panel_->sizeHint().width(), panel_->minimumSizeHint().width()) +
                       2 * scroll->frameWidth() + scroll->verticalScrollBar()->sizeHint().width();

@@ -9,6 +9,7 @@
 #include <limits>
 
 #include "ChainTables.hpp"
+#include "FlowLayout.hpp"
 #include "NumberField.hpp"
 #include "chainlab/model/modes.hpp"
 #include "chainlab/model/predictions.hpp"
@@ -42,6 +43,16 @@ std::vector<double> parseNumbers(const QString& text) {
 }
 
 const char* kErrorStyle = "color: #c0392b; font-size: 90%;";
+
+// A form whose rows put the field under its label when the two do not fit side by side, so the
+// panel never needs more width than its widest field (presentation mode's large type in a
+// third of a projector's width).
+QFormLayout* panelForm(QWidget* owner) {
+    auto* form = new QFormLayout(owner);
+    form->setRowWrapPolicy(QFormLayout::WrapLongRows);
+    form->setFieldGrowthPolicy(QFormLayout::AllNonFixedFieldsGrow);
+    return form;
+}
 
 }  // namespace
 
@@ -91,11 +102,16 @@ void ParameterPanel::addRow(QFormLayout* form, const QString& label, QWidget* wi
 
 QWidget* ParameterPanel::buildChainGroup() {
     auto* group = new QGroupBox(tr("Chain"));
-    auto* form = new QFormLayout(group);
+    auto* form = panelForm(group);
     kind_ = new QComboBox;
+    kind_->setObjectName(QStringLiteral("chainForm"));
+    // Short names, so that the panel stays narrow in large type; the tooltips spell them out.
     kind_->addItem(tr("Uniform α, β, γ (Eq. 31)"));
-    kind_->addItem(tr("Per-link coefficients (Eq. 7)"));
-    kind_->addItem(tr("Masses and springs (Eq. 6)"));
+    kind_->setItemData(0, tr("One α, β, γ for every link (Eq. 31)"), Qt::ToolTipRole);
+    kind_->addItem(tr("Per link (Eq. 7)"));
+    kind_->setItemData(1, tr("Per-link coefficients α_i, β_i, γ_i (Eq. 7)"), Qt::ToolTipRole);
+    kind_->addItem(tr("Masses, springs (Eq. 6)"));
+    kind_->setItemData(2, tr("Dimensional masses, springs and dampers (Eq. 6)"), Qt::ToolTipRole);
     form->addRow(tr("Form"), kind_);
     n_ = new QSpinBox;
     n_->setRange(1, static_cast<int>(kMaxOscillators));
@@ -105,6 +121,8 @@ QWidget* ParameterPanel::buildChainGroup() {
 
     kindPages_ = new QStackedWidget;
     auto* uniform = new QWidget;
+    // The pages keep the plain form: a stack asks every page for its height for a width, and a
+    // page that could wrap would give the shown page the tallest page's height.
     auto* uf = new QFormLayout(uniform);
     uf->setContentsMargins(0, 0, 0, 0);
     alpha_ = new SliderField(-100, 1000, 0.0, 4.0);
@@ -161,7 +179,7 @@ QWidget* ParameterPanel::buildChainGroup() {
 
 QWidget* ParameterPanel::buildExcitationGroup() {
     auto* group = new QGroupBox(tr("Excitation X₀ = a0 cos(Ωτ)"));
-    auto* form = new QFormLayout(group);
+    auto* form = panelForm(group);
     a0_ = new SliderField(-100, 1000, 0.0, 3.0);
     Omega_ = new SliderField(-100, 1000, 0.01, 4.0);
     addRow(form, QStringLiteral("a0"), a0_, "excitation.a0",
@@ -177,8 +195,9 @@ QWidget* ParameterPanel::buildExcitationGroup() {
     toAntiPhase_->setToolTip(
         tr("Anti-phase prediction Ω⁽²⁾ = 2√(α + 3a0²β) (Eq. 35) for a uniform chain, the mean "
            "of the per-oscillator values of Eq. 29 otherwise"));
+    // Side by side where they fit, one under the other in a narrow panel.
     auto* buttons = new QWidget;
-    auto* row = new QHBoxLayout(buttons);
+    auto* row = new FlowLayout(buttons, 6, 4);
     row->setContentsMargins(0, 0, 0, 0);
     row->addWidget(toInPhase_);
     row->addWidget(toAntiPhase_);
@@ -206,7 +225,7 @@ QWidget* ParameterPanel::buildExcitationGroup() {
 
 QWidget* ParameterPanel::buildFrictionGroup() {
     auto* group = new QGroupBox(tr("Dry friction (Eq. 43)"));
-    auto* form = new QFormLayout(group);
+    auto* form = panelForm(group);
     friction_ = new QCheckBox(tr("on"));
     addRow(form, tr("Friction"), friction_, "friction.enabled",
            tr("Smoothed dry friction f_i = −(2μ/π) arctan(η X_i') on every oscillator (Eq. 43); "
@@ -234,7 +253,7 @@ QWidget* ParameterPanel::buildFrictionGroup() {
 
 QWidget* ParameterPanel::buildInitialGroup() {
     auto* group = new QGroupBox(tr("Initial state"));
-    auto* form = new QFormLayout(group);
+    auto* form = panelForm(group);
     initial_ = new QLineEdit;
     addRow(form, QStringLiteral("X_i0"), initial_, "initial.X0",
            tr("Initial displacements X_i(0): one value for all oscillators or n values separated "
@@ -257,17 +276,15 @@ QWidget* ParameterPanel::buildInitialGroup() {
 
 QWidget* ParameterPanel::buildRunGroup() {
     auto* group = new QGroupBox(tr("Run"));
-    auto* form = new QFormLayout(group);
+    auto* form = panelForm(group);
     tauEnd_ = new NumberField(-1e12, 1e12);
     forever_ = new QCheckBox(tr("run forever"));
-    auto* end = new QWidget;
-    auto* row = new QHBoxLayout(end);
-    row->setContentsMargins(0, 0, 0, 0);
-    row->addWidget(tauEnd_, 1);
-    row->addWidget(forever_);
-    addRow(form, QStringLiteral("τ_end"), end, "run.tau_end",
+    addRow(form, QStringLiteral("τ_end"), tauEnd_, "run.tau_end",
            tr("End of the run in non-dimensional time τ = ω_r t"));
-    marks_["run.tau_end"].widget = tauEnd_;
+    // A row of its own: beside τ_end it would need the field column's width, which the form
+    // sizes for its other rows.
+    form->addRow(QString(), forever_);
+    forever_->setToolTip(tr("Run until paused, without an end"));
     samples_ = new QSpinBox;
     samples_->setRange(1, 1000000);
     addRow(form, tr("samples/period"), samples_, "run.samples_per_period",

@@ -5,7 +5,8 @@
 // raised plot get a good share of the height; the docks' tabs show whole names; the text is
 // large and the plots' lines thick.
 // Leaving the mode gives the window its arrangement back. CHAINLAB_LAYOUT_SHOTS=DIR writes a
-// screenshot of each case there, to look at.
+// screenshot of each case there, to look at. The parameters scroll up and down only, in each of
+// the chain's forms: every control within the width of their view, nothing to scroll sideways.
 #include <QAbstractButton>
 #include <QAbstractSpinBox>
 #include <QComboBox>
@@ -14,6 +15,7 @@
 #include <QLineEdit>
 #include <QMenuBar>
 #include <QScrollArea>
+#include <QScrollBar>
 #include <QSlider>
 #include <QStatusBar>
 #include <QTabBar>
@@ -22,6 +24,7 @@
 #include <algorithm>
 
 #include "MainWindow.hpp"
+#include "ParameterPanel.hpp"
 #include "chainview/ChainView.hpp"
 #include "plots/PlotBase.hpp"
 #include "ui_test_support.hpp"
@@ -203,6 +206,42 @@ class PresentationLayoutTest : public QObject {
         return problems;
     }
 
+    // The parameters scroll up and down only: no sideways scroll bar (none shown, nothing to
+    // scroll to) and every control of the panel within the width of the view it scrolls in.
+    static QStringList panelWidthProblems(MainWindow& w) {
+        QStringList problems;
+        auto* dock = w.findChild<QDockWidget*>(QStringLiteral("ParametersDock"));
+        auto* scroll = dock ? qobject_cast<QScrollArea*>(dock->widget()) : nullptr;
+        auto* panel = scroll ? qobject_cast<ParameterPanel*>(scroll->widget()) : nullptr;
+        if (!panel) return {QStringLiteral("no parameter panel in a scroll area")};
+        const QScrollBar* sideways = scroll->horizontalScrollBar();
+        if (sideways->isVisible() || sideways->maximum() > 0)
+            problems << QStringLiteral(
+                            "the parameters scroll sideways (%1 px; panel %2 px, needs "
+                            "%3, in a %4 px view)")
+                            .arg(sideways->maximum())
+                            .arg(panel->width())
+                            .arg(panel->minimumSizeHint().width())
+                            .arg(scroll->viewport()->width());
+        const int viewWidth = scroll->viewport()->width();
+        for (QWidget* c : panel->findChildren<QWidget*>()) {
+            if (!isControl(c) || !c->isVisibleTo(panel) || isPartOfAControl(c, panel)) continue;
+            const QRect r(c->mapTo(scroll->viewport(), QPoint(0, 0)), c->size());
+            if (r.left() < 0 || r.right() >= viewWidth)
+                problems << QStringLiteral("%1: x %2 to %3 outside the %4 px wide view")
+                                .arg(nameOf(c))
+                                .arg(r.left())
+                                .arg(r.right())
+                                .arg(viewWidth);
+            if (c->width() < c->minimumSizeHint().width())
+                problems << QStringLiteral("%1: %2 px wide, needs %3")
+                                .arg(nameOf(c))
+                                .arg(c->width())
+                                .arg(c->minimumSizeHint().width());
+        }
+        return problems;
+    }
+
     // Where each dock is: its area, shown or not, its tab group, its own title bar or not.
     static QStringList arrangement(MainWindow& w) {
         QStringList docks;
@@ -304,6 +343,18 @@ class PresentationLayoutTest : public QObject {
             QVERIFY2(problems.isEmpty(), qPrintable(what + ":\n" + problems.join('\n')));
             checkSpace(w, what);
             if (QTest::currentTestFailed()) return;
+            // The parameters in each of the chain's three forms (their own fields each).
+            auto* form = w.findChild<QComboBox*>(QStringLiteral("chainForm"));
+            QVERIFY(form);
+            for (int kind = 0; kind < form->count(); ++kind) {
+                form->setCurrentIndex(kind);
+                QApplication::processEvents();
+                const QStringList sideways = panelWidthProblems(w);
+                QVERIFY2(sideways.isEmpty(),
+                         qPrintable(QStringLiteral("%1, chain form %2:\n%3")
+                                        .arg(what, form->currentText(), sideways.join('\n'))));
+            }
+            form->setCurrentIndex(0);
             // Back to the normal mode: the docks as they were.
             w.setPresentationMode(false);
             show(w, size);
