@@ -25,20 +25,13 @@
 #include "files/Exporter.hpp"
 #include "files/FrameSequence.hpp"
 #include "files/FrameSequenceDialog.hpp"
+#include "main_window_test_support.hpp"
 #include "ui_test_support.hpp"
 
 using namespace chainlab;
 using namespace chainlab::ui;
 
 namespace {
-
-MainWindow::Options options() {
-    MainWindow::Options o;
-    o.autosave = false;
-    o.restoreLayout = false;
-    o.confirmations = false;
-    return o;
-}
 
 // A chain in motion, the same at every call.
 ChainFrame movingFrame() {
@@ -303,7 +296,7 @@ class ChainViewExportTest : public QObject {
     // the PNG has the size chosen there.
     void theViewsMenuAsksForTheFileAndTheSize() {
         QTemporaryDir dir;
-        MainWindow w(options());
+        MainWindow w(testing::quietWindowOptions());
         w.resize(1280, 720);
         w.show();
         QVERIFY(QTest::qWaitForWindowExposed(&w));
@@ -354,7 +347,7 @@ class ChainViewExportTest : public QObject {
     void theViewsMenuWritesAndCancelsASequence() {
         QTemporaryDir dir;
         QVERIFY(dir.isValid());
-        MainWindow w(options());
+        MainWindow w(testing::quietWindowOptions());
         w.resize(1280, 720);
         w.show();
         QVERIFY(QTest::qWaitForWindowExposed(&w));

@@ -26,6 +26,7 @@
 #include "MainWindow.hpp"
 #include "ParameterPanel.hpp"
 #include "chainview/ChainView.hpp"
+#include "main_window_test_support.hpp"
 #include "plots/PlotBase.hpp"
 #include "ui_test_support.hpp"
 
@@ -33,14 +34,6 @@ using namespace chainlab;
 using namespace chainlab::ui;
 
 namespace {
-
-MainWindow::Options options() {
-    MainWindow::Options o;
-    o.autosave = false;
-    o.restoreLayout = false;
-    o.confirmations = false;
-    return o;
-}
 
 // The point size the window's text has at least while presenting.
 constexpr double kPresentationPointSize = 14.0;
@@ -322,7 +315,7 @@ class PresentationLayoutTest : public QObject {
         QFETCH(QSize, size);
         const QFont normal = QApplication::font();
         {
-            MainWindow w(options());
+            MainWindow w(testing::quietWindowOptions());
             w.resize(size);
             w.show();
             QVERIFY(QTest::qWaitForWindowExposed(&w));
