@@ -1,9 +1,11 @@
 // simulate, slowflow, modes, response, presets.
 #include <atomic>
+#include <cerrno>
 #include <chrono>
 #include <cmath>
 #include <csignal>
 #include <cstdio>
+#include <cstring>
 #include <deque>
 #include <iostream>
 #include <memory>
@@ -110,11 +112,19 @@ int simulateCommand(const Options& options) {
     const RunOutcome& outcome = run.outcome;
     const double finalTau = outcome.status == RunStatus::Finished ? s.run.tauEnd : outcome.tau;
     if (options.has("json")) {
-        const nlohmann::json j =
-            runSummaryToJson(summary, outcome, s.run.tauEnd, run.endState, finalTau, seconds);
-        if (!writeJsonWithProvenance(options.get("json"), j, s, &error)) {
-            return reportProblems({{"--json", error}});
+        // Streamed: the document of a long chain would cost more than its analysis.
+        const std::string path = options.get("json");
+        nlohmann::json extra = nlohmann::json::object();
+        extra["provenance"] = provenance(s);
+        AtomicFile file(path);
+        if (!file.open(&error)) return reportProblems({{"--json", error}});
+        if (!writeRunSummaryJson(file.stream(), summary, outcome, s.run.tauEnd, run.endState,
+                                 finalTau, seconds, extra, 2) ||
+            std::fputc('\n', file.stream()) == EOF) {
+            return reportProblems(
+                {{"--json", "cannot write " + path + ": " + std::strerror(errno)}});
         }
+        if (!file.commit(&error)) return reportProblems({{"--json", error}});
     }
     if (png) {
         if (!summary.valid) return reportProblems({{"--png", "no steady-state window to draw"}});

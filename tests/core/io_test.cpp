@@ -1,12 +1,17 @@
 // Scenario JSON (strict, versioned), overrides, presets and atomic writes.
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 
 #include <nlohmann/json.hpp>
 
+#include "chainlab/batch/batch.hpp"
 #include "chainlab/files/atomic_file.hpp"
+#include "chainlab/files/run_summary_json.hpp"
 #include "chainlab/files/scenario_json.hpp"
 #include "chainlab/files/trace_csv.hpp"
 #include "chainlab/model/presets.hpp"
@@ -148,6 +153,61 @@ TEST_F(TempDir, CsvAppearsOnlyWhenCommitted) {
         ASSERT_TRUE(abandoned.open());
     }
     EXPECT_EQ(entries(), 1u);  // the uncommitted file left nothing behind
+}
+
+// The streamed summary (writeRunSummaryJson) against the document it stands for, dumped.
+std::string streamedSummary(const BatchResult& run, const Scenario& s, double wallTime,
+                            const json& extra, int indent) {
+    std::FILE* file = std::tmpfile();
+    EXPECT_NE(file, nullptr);
+    if (file == nullptr) return {};
+    EXPECT_TRUE(writeRunSummaryJson(file, run.summary, run.outcome, s.run.tauEnd, run.endState,
+                                    run.outcome.tau, wallTime, extra, indent));
+    std::string text(static_cast<std::size_t>(std::ftell(file)), '\0');
+    std::rewind(file);
+    EXPECT_EQ(std::fread(text.data(), 1, text.size(), file), text.size());
+    std::fclose(file);
+    return text;
+}
+
+json summaryDocument(const BatchResult& run, const Scenario& s, double wallTime,
+                     const json& extra) {
+    json document = runSummaryToJson(run.summary, run.outcome, s.run.tauEnd, run.endState,
+                                     run.outcome.tau, wallTime);
+    for (auto member = extra.begin(); member != extra.end(); ++member) {
+        document[member.key()] = member.value();
+    }
+    return document;
+}
+
+TEST(RunSummaryJson, StreamedTextIsTheDocumentsDumpByteForByte) {
+    Scenario s = basicScenario(4);
+    s.excitation.Omega = 1.3;
+    s.run.tauEnd = 300;
+    const BatchResult analysed = runAnalysed(s);
+    ASSERT_TRUE(analysed.summary.valid);
+    ASSERT_EQ(analysed.summary.oscillators.size(), 4u);
+    // A run too short for the analysis (no response, no transmission) that ended with a
+    // message, and a value json writes as null.
+    Scenario shortRun = s;
+    shortRun.run.tauEnd = 3;
+    BatchResult unanalysed = runAnalysed(shortRun);
+    ASSERT_FALSE(unanalysed.summary.valid);
+    unanalysed.outcome.message = "stopped: \"tab\t\" and ü";
+    unanalysed.endState[0] = std::numeric_limits<double>::quiet_NaN();
+    json extra = json::object();
+    extra["provenance"] = {{"command_line", {"chainlab-cli", "simulate"}}, {"scenario", {}}};
+    extra["window_samples"] = "replaced";
+    extra["\u00e9 key"] = json::array();
+    for (const auto& [run, scenario] : {std::pair{&analysed, &s}, {&unanalysed, &shortRun}}) {
+        const json document = summaryDocument(*run, *scenario, 0.125, extra);
+        for (int indent : {2, 0, -1, 4}) {
+            EXPECT_EQ(streamedSummary(*run, *scenario, 0.125, extra, indent), document.dump(indent))
+                << "indent " << indent;
+        }
+        EXPECT_EQ(streamedSummary(*run, *scenario, 0.125, json(), 2),
+                  summaryDocument(*run, *scenario, 0.125, json::object()).dump(2));
+    }
 }
 
 }  // namespace

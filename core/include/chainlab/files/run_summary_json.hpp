@@ -1,6 +1,7 @@
 // The JSON summary of a run (`simulate --json`) and of its transmission along the chain.
 #pragma once
 
+#include <cstdio>
 #include <vector>
 
 #include <nlohmann/json_fwd.hpp>
@@ -20,5 +21,14 @@ nlohmann::json transmissionToJson(const Transmission& transmission);
 nlohmann::json runSummaryToJson(const SteadyStateSummary& summary, const RunOutcome& outcome,
                                 double tauEnd, const std::vector<double>& finalState,
                                 double finalTau, double wallTimeSeconds);
+
+// runSummaryToJson(...) with the members of the object `extra` added (e.g. the provenance;
+// they replace summary members of the same name), written to file as that document's
+// dump(indent) would write it, byte for byte, without building the document: a long chain's
+// summary has tens of thousands of values. False when the file reports a write error.
+bool writeRunSummaryJson(std::FILE* file, const SteadyStateSummary& summary,
+                         const RunOutcome& outcome, double tauEnd,
+                         const std::vector<double>& finalState, double finalTau,
+                         double wallTimeSeconds, const nlohmann::json& extra, int indent);
 
 }  // namespace chainlab
