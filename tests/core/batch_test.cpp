@@ -88,7 +88,8 @@ TEST(RunAnalysed, ACancelStopsTheWindowOnlyRunAtItsNextStep) {
 }
 
 TEST(RunAnalysed, ARunAloneEqualsTheBatchRun) {
-    // Its window's pages and transform plans prepared on a second thread: the same numbers.
+    // Its window's pages and transform plans prepared on a second thread, and a long chain's
+    // analysis in two halves on two threads: the same numbers.
     for (const Scenario& s : {shortRun(3, 2.0736, 300), shortRun(200, 1.0, 160)}) {
         const BatchResult alone = runAnalysedAlone(s), batch = runAnalysed(s);
         ASSERT_EQ(alone.outcome.status, RunStatus::Finished);
@@ -100,6 +101,10 @@ TEST(RunAnalysed, ARunAloneEqualsTheBatchRun) {
             EXPECT_EQ(alone.summary.oscillators[i].dtauMax, batch.summary.oscillators[i].dtauMax);
             EXPECT_EQ(alone.summary.oscillators[i].harmonicAmplitude,
                       batch.summary.oscillators[i].harmonicAmplitude);
+            EXPECT_EQ(alone.summary.oscillators[i].rMaxNeighbour,
+                      batch.summary.oscillators[i].rMaxNeighbour);
+            EXPECT_EQ(alone.summary.oscillators[i].dtauMaxNeighbour,
+                      batch.summary.oscillators[i].dtauMaxNeighbour);
         }
     }
 }

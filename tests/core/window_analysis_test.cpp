@@ -10,6 +10,7 @@
 #include <thread>
 #include <vector>
 
+#include "analyse/correlation_engine.hpp"
 #include "chainlab/analyse/analysis.hpp"
 #include "chainlab/analyse/correlation.hpp"
 #include "chainlab/batch/batch.hpp"
@@ -226,6 +227,28 @@ TEST(WindowAnalysis, CorrelationsEqualThePairwiseOnes) {
     const double hFew = 2 * M_PI / Omega / few;
     expectCorrelationsAsPairwise(syntheticWindow(5, (periods + 1) * few, hFew, Omega, phase, 0.0),
                                  few, periods, Omega, phase);
+}
+
+// A long chain's oscillators analysed in two halves on two threads (a run alone) give bit for
+// bit the results of one pass, with X_0 the exciter's cosine (its closed form) and without.
+TEST(WindowAnalysis, TwoThreadsGiveTheResultsOfOne) {
+    const int lags = 200, periods = 20;
+    const double Omega = 1.3, phase = 0.4, h = 2 * M_PI / Omega / lags;
+    const std::size_t count = (periods + 1) * lags + 1;
+    for (const double other : {0.0, 0.2}) {
+        const SeriesWindow w = syntheticWindow(150, count, h, Omega, phase, other);
+        detail::WindowView view;
+        view.count = count;
+        view.tau = w.tau.data();
+        for (const std::vector<double>& x : w.X) view.X.push_back(x.data());
+        const SteadyStateSummary one =
+            detail::analyseWindow(view, lags, periods, Omega, phase, false);
+        const SteadyStateSummary two =
+            detail::analyseWindow(view, lags, periods, Omega, phase, true);
+        ASSERT_TRUE(one.valid);
+        expectSameSummary(one, two, 0.0);
+        EXPECT_EQ(one.response.kind, two.response.kind);
+    }
 }
 
 // The first harmonic (2/W) Σ X e^{−iψ} with e^{−iψ} by fastmath's sincos (vectorised) equals the

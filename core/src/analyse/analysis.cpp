@@ -3,7 +3,10 @@
 #include <algorithm>
 #include <cmath>
 #include <complex>
+#include <exception>
 #include <limits>
+#include <system_error>
+#include <thread>
 
 #include "analyse/correlation_engine.hpp"
 #include "integrate/simd_clones.hpp"
@@ -202,10 +205,14 @@ ResponseClassification classifyWindow(const WindowView& window, std::size_t firs
     return classifyResponse(points);
 }
 
+// Chains shorter than this are analysed on one thread: starting a thread costs more than
+// their correlations.
+constexpr std::size_t kHelperFrom = 64;
+
 }  // namespace
 
 SteadyStateSummary analyseWindow(const WindowView& window, int samplesPerPeriod, int windowPeriods,
-                                 double Omega, double exciterPhase) {
+                                 double Omega, double exciterPhase, bool helperThread) {
     SteadyStateSummary summary;
     const std::size_t count = window.count;
     const auto lags = static_cast<std::size_t>(std::max(1, samplesPerPeriod));
@@ -269,49 +276,78 @@ SteadyStateSummary analyseWindow(const WindowView& window, int samplesPerPeriod,
     }
     const double norm = 1.0 / static_cast<double>(W);
     // One curve per oscillator against its neighbour (those against X_0 are the closed form
-    // above in the usual case).
-    Correlator correlator(count, W, lags, n);
-    CorrelationCurve vsExciter;
-    summary.oscillators.reserve(n);
-    for (std::size_t i = 1; i <= n; ++i) {
-        const double* x = window.X[i];
-        OscillatorSummary o;
-        o.i = i;
-        const WindowMoments moments = windowMoments(x + first, cosW, sinW, W);
-        o.minX = moments.lo;
-        o.maxX = moments.hi;
-        o.range = o.maxX - o.minX;
-        o.amplitude = 0.5 * o.range;
-        // First harmonic at Ω over whole periods: (2/W) Σ X e^{−iψ}.
-        const double C = moments.C, S = moments.S;
-        std::complex<double> sum(C, -S);
-        sum *= 2.0 / static_cast<double>(W);
-        o.harmonicAmplitude = std::abs(sum);
-        o.harmonicPhase = std::arg(sum);
-        if (pureExciter) {
-            // (The maximum only: no shifts.)
-            vsExciter.r.resize(lags);
-            for (std::size_t J = 0; J < lags; ++J) {
-                vsExciter.r[J] = a0 * norm * (C * cosTheta[J] + S * sinTheta[J]);
+    // above in the usual case), for the oscillators [from, to) with a correlator of their own:
+    // each oscillator's results do not depend on what the correlator did before.
+    summary.oscillators.resize(n);
+    const auto summarise = [&](std::size_t from, std::size_t to) {
+        Correlator correlator(count, W, lags, n);
+        CorrelationCurve vsExciter;
+        for (std::size_t i = from; i < to; ++i) {
+            const double* x = window.X[i];
+            OscillatorSummary& o = summary.oscillators[i - 1];
+            o.i = i;
+            const WindowMoments moments = windowMoments(x + first, cosW, sinW, W);
+            o.minX = moments.lo;
+            o.maxX = moments.hi;
+            o.range = o.maxX - o.minX;
+            o.amplitude = 0.5 * o.range;
+            // First harmonic at Ω over whole periods: (2/W) Σ X e^{−iψ}.
+            const double C = moments.C, S = moments.S;
+            std::complex<double> sum(C, -S);
+            sum *= 2.0 / static_cast<double>(W);
+            o.harmonicAmplitude = std::abs(sum);
+            o.harmonicPhase = std::arg(sum);
+            if (pureExciter) {
+                // (The maximum only: no shifts.)
+                vsExciter.r.resize(lags);
+                for (std::size_t J = 0; J < lags; ++J) {
+                    vsExciter.r[J] = a0 * norm * (C * cosTheta[J] + S * sinTheta[J]);
+                }
+                detail::locateMaximum(vsExciter);
             }
-            detail::locateMaximum(vsExciter);
+            // X_1's neighbour is X_0: when that is the exciter's cosine, the closed form above is
+            // that correlation. The neighbour before X_0 otherwise: with X_0 transformed too, the
+            // correlator's cache then holds X_0, X_{i−1}, X_i when X_{i+1} comes, and replaces
+            // X_{i−1}.
+            const CorrelationCurve vsNeighbour =
+                i == 1 && pureExciter ? vsExciter : correlator.correlate(x, window.X[i - 1], false);
+            if (!pureExciter) vsExciter = correlator.correlate(x, x0, false);
+            o.dtauMax = vsExciter.dtauMax;
+            o.rMax = vsExciter.rMax;
+            o.dtauMaxNeighbour = vsNeighbour.dtauMax;
+            o.rMaxNeighbour = vsNeighbour.rMax;
+            o.regime = classifyShift(o.dtauMaxNeighbour);
+            o.regimeVsExciter = classifyShift(o.dtauMax);
         }
-        // X_1's neighbour is X_0: when that is the exciter's cosine, the closed form above is
-        // that correlation. The neighbour before X_0 otherwise: with X_0 transformed too, the
-        // correlator's cache then holds X_0, X_{i−1}, X_i when X_{i+1} comes, and replaces
-        // X_{i−1}.
-        const CorrelationCurve vsNeighbour =
-            i == 1 && pureExciter ? vsExciter : correlator.correlate(x, window.X[i - 1], false);
-        if (!pureExciter) vsExciter = correlator.correlate(x, x0, false);
-        o.dtauMax = vsExciter.dtauMax;
-        o.rMax = vsExciter.rMax;
-        o.dtauMaxNeighbour = vsNeighbour.dtauMax;
-        o.rMaxNeighbour = vsNeighbour.rMax;
-        o.regime = classifyShift(o.dtauMaxNeighbour);
-        o.regimeVsExciter = classifyShift(o.dtauMax);
+    };
+    // The second half on a helper thread when one is wanted and can be had.
+    const std::size_t middle = helperThread && n >= kHelperFrom ? 1 + n / 2 : n + 1;
+    std::exception_ptr helperError;
+    std::thread helper;
+    if (middle <= n) {
+        try {
+            helper = std::thread([&] {
+                try {
+                    summarise(middle, n + 1);
+                } catch (...) {
+                    helperError = std::current_exception();
+                }
+            });
+        } catch (const std::system_error&) {
+            summarise(middle, n + 1);
+        }
+    }
+    try {
+        summarise(1, middle);
+    } catch (...) {
+        if (helper.joinable()) helper.join();
+        throw;
+    }
+    if (helper.joinable()) helper.join();
+    if (helperError) std::rethrow_exception(helperError);
+    for (const OscillatorSummary& o : summary.oscillators) {
         allIn = allIn && o.regime == Regime::InPhase;
         allAnti = allAnti && o.regime == Regime::AntiPhase;
-        summary.oscillators.push_back(o);
     }
     summary.chainRegime = allIn ? Regime::InPhase : allAnti ? Regime::AntiPhase : Regime::Neither;
     summary.response = classifyWindow(window, first, lags, periods, Omega, std::fabs(a0));

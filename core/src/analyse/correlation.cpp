@@ -100,10 +100,17 @@ struct FftWorkspace {
     FftwArray<fftw_complex> spectra;
     FftwArray<fftw_complex> product;
     std::size_t bins = 0;
+    // Every spectrum starts on a 64-byte boundary, as the arrays the plans were made on: FFTW
+    // requires arrays of the plan's alignment, and a transform's rounding then does not depend
+    // on the slot it lands in.
+    std::size_t slotStride() const { return (bins + 3) / 4 * 4; }
+    void allocateSpectra(std::size_t slots) {
+        spectra = fftwArray<fftw_complex>(slots * slotStride());
+    }
     // Non-const on purpose: it hands out the spectra for writing.
     std::complex<double>* slot(int k) {  // NOLINT(readability-make-member-function-const)
         return reinterpret_cast<std::complex<double>*>(spectra.get() +
-                                                       static_cast<std::size_t>(k) * bins);
+                                                       static_cast<std::size_t>(k) * slotStride());
     }
 };
 
@@ -121,7 +128,7 @@ CrossCorrelator::CrossCorrelator(std::size_t count, std::size_t windowSamples, s
     fft_->bins = N_ / 2 + 1;
     fft_->input = fftwArray<double>(N_);
     fft_->output = fftwArray<double>(N_);
-    fft_->spectra = fftwArray<fftw_complex>(3 * fft_->bins);
+    fft_->allocateSpectra(3);
     fft_->product = fftwArray<fftw_complex>(fft_->bins);
     // The zero padding after the W + lags − 1 samples is never written again (an out-of-place
     // r2c keeps its input).
@@ -323,7 +330,7 @@ SegmentCorrelator::SegmentCorrelator(std::size_t count, std::size_t windowSample
     fft_->bins = N_ / 2 + 1;
     fft_->input = fftwArray<double>(N_);
     fft_->output = fftwArray<double>(N_);
-    fft_->spectra = fftwArray<fftw_complex>(kSlots * fft_->bins);
+    fft_->allocateSpectra(kSlots);
     fft_->product = fftwArray<fftw_complex>(fft_->bins);
     fft_->reversed.resize(lags - 1 + kHistoryBlock);
     fft_->head.resize(lags);

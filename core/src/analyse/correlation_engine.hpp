@@ -123,9 +123,11 @@ struct WindowView {
 };
 
 // analyseSteadyState on a view (the public one makes a view of its SeriesWindow): runs that
-// store their window otherwise (runAnalysed) get the same results bit for bit.
+// store their window otherwise (runAnalysed) get the same results bit for bit. helperThread: a
+// long chain's oscillators are analysed in two halves, the second on another thread (for a
+// run alone, whose second core is otherwise idle), with the same results.
 SteadyStateSummary analyseWindow(const WindowView& window, int samplesPerPeriod, int windowPeriods,
-                                 double Omega, double exciterPhase);
+                                 double Omega, double exciterPhase, bool helperThread = false);
 
 // Makes the transforms' plans that analyseWindow of `count` samples of n oscillators with these
 // settings will use (FFTW's planner is slow the first time in a process): e.g. on a second

@@ -167,7 +167,7 @@ WindowedEnd runWindowed(const Scenario& scenario, const std::atomic<bool>* cance
     fillStats(steps);
     result.summary =
         detail::analyseWindow(view, scenario.run.samplesPerPeriod, scenario.analysis.windowPeriods,
-                              scenario.excitation.Omega, scenario.excitation.phase);
+                              scenario.excitation.Omega, scenario.excitation.phase, prepareAside);
     return WindowedEnd::Finished;
 }
 
