@@ -43,6 +43,7 @@ add_library(chainlab_core
   src/analyse/transmission.cpp
   src/analyse/spacetime.cpp
   src/analyse/spacetime_run.cpp
+  src/integrate/process_heap.cpp
   src/integrate/window_memory.cpp
 )
 add_library(chainlab::core ALIAS chainlab_core)

@@ -4,19 +4,11 @@
 #include <chrono>
 #include <cmath>
 #include <csignal>
-#include <cstdint>
 #include <cstdio>
-#include <cstdlib>
 #include <cstring>
 #include <deque>
 #include <iostream>
 #include <memory>
-
-#if defined(__GLIBC__)
-#include <malloc.h>
-#include <sys/mman.h>
-#include <unistd.h>
-#endif
 
 #include <nlohmann/json.hpp>
 
@@ -25,6 +17,7 @@
 #include "chainlab/files/atomic_file.hpp"
 #include "chainlab/files/run_summary_json.hpp"
 #include "chainlab/files/trace_csv.hpp"
+#include "chainlab/integrate/process_heap.hpp"
 #include "chainlab/integrate/simulate.hpp"
 #include "chainlab/integrate/window_memory.hpp"
 #include "chainlab/model/averaging.hpp"
@@ -65,47 +58,6 @@ void printSummary(const Scenario& s, const SteadyStateSummary& summary, const Ru
                     regimeName(o.regime));
     }
     std::printf("chain regime: %s\n", regimeName(summary.chainRegime));
-}
-
-// A run's arrays (the integrator's stages, the analysis's transforms and curves) come from the
-// heap, whose pages the kernel maps at first touch, one fault per 4 KiB: for a long chain
-// hundreds, which cost more than its analysis. The heap grows here at once by a large step on
-// transparent huge pages (a fault per 2 MiB), and arrays below that step come from it. Only
-// advice: without huge pages, or where glibc lays the heap out otherwise, it is the usual heap.
-void growHeapOnHugePages() {
-#if defined(__GLIBC__) && defined(MADV_HUGEPAGE)
-    constexpr std::uintptr_t kHuge = std::uintptr_t(2) << 20;
-    constexpr int kStep = 32 << 20;
-    // One arena: the run's helper threads (the window's preparation, half of the analysis)
-    // allocate from the same heap.
-    if (mallopt(M_TOP_PAD, kStep) == 0 || mallopt(M_MMAP_THRESHOLD, kStep) == 0 ||
-        mallopt(M_TRIM_THRESHOLD, 2 * kStep) == 0 || mallopt(M_ARENA_MAX, 1) == 0) {
-        return;
-    }
-    // Larger than what is left of the heap: it grows now, by the probe and the step (volatile:
-    // a block never used would be optimised away).
-    const auto before = reinterpret_cast<std::uintptr_t>(sbrk(0));
-    void* volatile probe = std::malloc(kStep / 2);
-    const auto after = reinterpret_cast<std::uintptr_t>(sbrk(0));
-    const auto page = static_cast<std::uintptr_t>(sysconf(_SC_PAGESIZE));
-    if (probe == nullptr || page == 0 || after <= before + kHuge) {
-        std::free(probe);
-        return;
-    }
-    const std::uintptr_t start = (before + page - 1) / page * page;
-    madvise(reinterpret_cast<void*>(start), after - start, MADV_HUGEPAGE);
-    // The next blocks start where the probe did, in a 2 MiB page that holds older heap and so
-    // stays in small pages: a filler (kept, the command ends the process) takes the rest of
-    // it, so that they start on a page of their own. glibc's chunk: its start 16 bytes before
-    // the block, its size the request + 8 rounded up to 16.
-    const std::uintptr_t chunk = reinterpret_cast<std::uintptr_t>(probe) - 16;
-    std::free(probe);
-    const std::uintptr_t boundary = (before + kHuge - 1) / kHuge * kHuge;
-    if (boundary > chunk + 64) {
-        void* volatile filler = std::malloc(boundary - chunk - 16 - 8);
-        static_cast<void>(filler);
-    }
-#endif
 }
 
 }  // namespace
