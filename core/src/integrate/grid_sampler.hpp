@@ -121,6 +121,20 @@ GridResult sampleOnGrid(Engine& engine, GridPosition& grid, double tauTarget, Si
     return result;
 }
 
+// sampleOnGrid for an observer with a member batch(engine, taus, count), which it is given
+// only where `batches` (the engine offers the batches this observer takes): the sampler would
+// otherwise list a step's sample times again at every sample, for a refusal.
+template <class Engine, class Observer>
+GridResult sampleOnGridInto(Engine& engine, GridPosition& grid, double tauTarget,
+                            Observer& observer, const std::atomic<bool>* cancel,
+                            std::vector<double>& scratch, bool positionsOnly, bool batches) {
+    auto batch = [&observer](Engine& e, const double* taus, std::size_t count) {
+        return observer.batch(e, taus, count);
+    };
+    return sampleOnGrid(engine, grid, tauTarget, observer, cancel, scratch, positionsOnly,
+                        batches ? &batch : nullptr);
+}
+
 // The state at tau (at or after the engine's time, within the last step or beyond) into
 // y[0 .. stateSize), stepping on as far as needed: a grid whose only sample is tau, so that the
 // steps and their failure checks are the sampler's.

@@ -327,11 +327,8 @@ class TraceWriter {
 template <class Engine>
 GridResult sampleSlice(Engine& engine, GridPosition& grid, double tauTarget, TraceWriter& trace,
                        const std::atomic<bool>* cancel, std::vector<double>& scratch) {
-    auto batch = [&trace](Engine& e, const double* taus, std::size_t count) {
-        return trace.batch(e, taus, count);
-    };
-    return sampleOnGrid(engine, grid, tauTarget, trace, cancel, scratch, false,
-                        engine.offersStateBatches() ? &batch : nullptr);
+    return sampleOnGridInto(engine, grid, tauTarget, trace, cancel, scratch, false,
+                            engine.offersStateBatches());
 }
 
 }  // namespace detail

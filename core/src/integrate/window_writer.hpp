@@ -70,13 +70,8 @@ class WindowWriter {
 template <class Engine>
 GridResult sampleSlice(Engine& engine, GridPosition& grid, double tauTarget, WindowWriter& window,
                        const std::atomic<bool>* cancel, std::vector<double>& scratch) {
-    auto batch = [&window](Engine& e, const double* taus, std::size_t count) {
-        return window.batch(e, taus, count);
-    };
-    // Batches only where the engine takes them: the sampler would otherwise list a step's
-    // sample times again at every sample, for a refusal.
-    return sampleOnGrid(engine, grid, tauTarget, window, cancel, scratch, true,
-                        engine.offersBatches() ? &batch : nullptr);
+    return sampleOnGridInto(engine, grid, tauTarget, window, cancel, scratch, true,
+                            engine.offersBatches());
 }
 
 }  // namespace chainlab::detail
