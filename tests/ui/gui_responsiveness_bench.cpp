@@ -39,7 +39,7 @@ using namespace chainlab::ui;
 namespace {
 
 // With CHAINLAB_BENCH_SLOW set: the GUI events (over 0.3 ms of CPU) since the last probe tick,
-// and those of the longest gaps, to tell what a stall is made of.
+// and those of the longest gaps and of the costliest (GUI CPU), to tell what a stall is made of.
 struct EventCost {
     QString what;
     double cpuMs;
@@ -49,15 +49,23 @@ struct GapRecord {
     double wallMs = 0.0, cpuMs = 0.0;
     std::vector<EventCost> events;
 };
-std::vector<GapRecord> worstGaps;  // the 3 longest, longest first
+std::vector<GapRecord> worstGaps;      // the 3 longest, longest first
+std::vector<GapRecord> costliestGaps;  // the 3 of most GUI CPU, costliest first
+
+// Keeps `gap` among the 3 first of `records` by `key`.
+void keepWorst(std::vector<GapRecord>& records, const GapRecord& gap, double GapRecord::*key) {
+    if (records.size() < 3 || gap.*key > records.back().*key) {
+        records.push_back(gap);
+        std::sort(records.begin(), records.end(),
+                  [key](const GapRecord& a, const GapRecord& b) { return a.*key > b.*key; });
+        if (records.size() > 3) records.pop_back();
+    }
+}
 
 void noteGap(double wallMs, double cpuMs) {
-    if (worstGaps.size() < 3 || wallMs > worstGaps.back().wallMs) {
-        worstGaps.push_back({wallMs, cpuMs, eventsSinceProbe});
-        std::sort(worstGaps.begin(), worstGaps.end(),
-                  [](const GapRecord& a, const GapRecord& b) { return a.wallMs > b.wallMs; });
-        if (worstGaps.size() > 3) worstGaps.pop_back();
-    }
+    const GapRecord gap{wallMs, cpuMs, eventsSinceProbe};
+    keepWorst(worstGaps, gap, &GapRecord::wallMs);
+    keepWorst(costliestGaps, gap, &GapRecord::cpuMs);
     eventsSinceProbe.clear();
 }
 
@@ -223,6 +231,7 @@ void benchOnce(double seconds, std::size_t n) {
     const std::uint64_t blocksStart = window.controller().store().blocksTaken();
     const double loadStart = loadAverage();
     worstGaps.clear();
+    costliestGaps.clear();
     window.session().frames().resetStepStats();
     // Visit every plot tab in turn so each one's redraw cost is included.
     int tab = 0;
@@ -314,11 +323,16 @@ void benchOnce(double seconds, std::size_t n) {
         std::printf(" chain view %.1f/%.1f\n", c.nsecsElapsed() / 1e7, (threadCpuMs() - cpu0) / 10);
     }
 
-    for (const GapRecord& g : worstGaps) {
-        std::printf("  gap %.1f ms wall, %.1f ms GUI CPU:", g.wallMs, g.cpuMs);
-        for (const EventCost& e : g.events) std::printf(" [%s %.1f]", qPrintable(e.what), e.cpuMs);
-        std::printf("\n");
-    }
+    const auto printGaps = [](const char* which, const std::vector<GapRecord>& records) {
+        for (const GapRecord& g : records) {
+            std::printf("  %s gap %.1f ms wall, %.1f ms GUI CPU:", which, g.wallMs, g.cpuMs);
+            for (const EventCost& e : g.events)
+                std::printf(" [%s %.1f]", qPrintable(e.what), e.cpuMs);
+            std::printf("\n");
+        }
+    };
+    printGaps("longest", worstGaps);
+    printGaps("costliest", costliestGaps);
     std::sort(gaps.begin(), gaps.end());
     const double maxGap = gaps.empty() ? 0.0 : gaps.back();
     const double p99 = gaps.empty() ? 0.0 : gaps[gaps.size() * 99 / 100];
