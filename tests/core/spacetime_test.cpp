@@ -3,7 +3,9 @@
 // rolling window keeps the newest columns.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <vector>
 
 #include "chainlab/analyse/spacetime.hpp"
 #include "chainlab/integrate/simulate.hpp"
@@ -89,6 +91,46 @@ TEST(SpaceTime, RollingColumnsAreTheNewestOfAllColumns) {
             EXPECT_EQ(r.tauFrom, a.tauFrom);
             EXPECT_EQ(r.tauTo, a.tauTo);
             EXPECT_EQ(r.X, a.X);
+        }
+    }
+}
+
+// Chunks handed together are taken as one by one, though the columns the rolling grid would
+// drop again are not filled: the same columns, counts and open column (seen by what follows).
+TEST(SpaceTime, ChunksHandedTogetherAsOneByOne) {
+    const std::size_t n = 5;
+    const auto f = [](std::size_t s, std::size_t i) {
+        return std::cos(0.21 * double(s) * double(i + 1)) * double(s % 7 + 1);
+    };
+    for (std::size_t perColumn : {1u, 3u, 4u}) {
+        for (std::size_t batch : {1u, 2u, 5u}) {
+            // From τ = 0.95 (inside the first chunk), 4 columns kept; chunks of 11 that repeat
+            // their predecessor's last 2 samples.
+            SpaceTimeAccumulator single(n, 3, perColumn, 0.95, 4),
+                together(n, 3, perColumn, 0.95, 4);
+            std::vector<TraceChunk> chunks;
+            for (std::size_t first = 0; first < 300; first += 9)
+                chunks.push_back(makeChunk(n, first, 11, 0.1, f));
+            for (std::size_t k = 0; k < chunks.size(); k += batch) {
+                std::vector<const TraceChunk*> handed;
+                for (std::size_t j = k; j < std::min(chunks.size(), k + batch); ++j) {
+                    single.add(chunks[j]);
+                    handed.push_back(&chunks[j]);
+                }
+                together.add(handed);
+                ASSERT_EQ(together.completedColumns(), single.completedColumns());
+                ASSERT_EQ(together.columns().size(), single.columns().size());
+                for (std::size_t c = 0; c < single.columns().size(); ++c) {
+                    EXPECT_EQ(together.columns()[c].tauFrom, single.columns()[c].tauFrom);
+                    EXPECT_EQ(together.columns()[c].tauTo, single.columns()[c].tauTo);
+                    EXPECT_EQ(together.columns()[c].X, single.columns()[c].X);
+                }
+            }
+            single.finish();
+            together.finish();
+            ASSERT_EQ(together.completedColumns(), single.completedColumns());
+            EXPECT_EQ(together.columns().back().tauFrom, single.columns().back().tauFrom);
+            EXPECT_EQ(together.columns().back().X, single.columns().back().X);
         }
     }
 }

@@ -10,6 +10,12 @@
 
 namespace chainlab::ui {
 
+namespace {
+// Within the store's own full-resolution span, so that what waits is mostly what it holds.
+constexpr std::size_t kPendingWindows = 2;
+constexpr std::size_t kPendingBytes = 32u << 20;
+}  // namespace
+
 SpaceTimePlot::SpaceTimePlot(QWidget* parent) : PlotBase(tr("Space–time"), parent) {
     styleAxes(axisRect(), QStringLiteral("τ"), tr("oscillator i"));
     layer_ = std::make_unique<SpaceTimeLayer>(*this, axisRect(), 0, 0);
@@ -47,12 +53,33 @@ void SpaceTimePlot::follow(const SimulationController& controller) {
     const SimulationController* c = &controller;
     connect(c, &SimulationController::chunkAppended, this, [this, c](const TraceChunkPtr& chunk) {
         takeGrid(c->store(), c->scenario().run.samplesPerPeriod);
-        if (chunk && grid_) grid_->add(*chunk);
+        if (!chunk || !grid_) return;
+        pending_.push_back(chunk);
+        pendingSamples_ += chunk->samples();
+        pendingBytes_ += chunk->samples() * (2 + 2 * chunk->n) * sizeof(double);
+        // Bounded, for a tab hidden for long: folded once several windows' samples wait, or
+        // what would be a large share of the store's memory.
+        const std::size_t window = std::size_t(gridPeriods_) * std::size_t(S_);
+        if (pendingSamples_ > kPendingWindows * window || pendingBytes_ > kPendingBytes)
+            foldPending();
     });
+}
+
+void SpaceTimePlot::foldPending() {
+    if (grid_ && !pending_.empty()) {
+        std::vector<const TraceChunk*> chunks;
+        chunks.reserve(pending_.size());
+        for (const TraceChunkPtr& c : pending_) chunks.push_back(c.get());
+        grid_->add(chunks);
+    }
+    pending_.clear();
+    pendingSamples_ = pendingBytes_ = 0;
 }
 
 void SpaceTimePlot::clearRun() {
     grid_.reset();
+    pending_.clear();
+    pendingSamples_ = pendingBytes_ = 0;
     n_ = 0;
     layer_->clear();
     hasData_ = false;
@@ -67,6 +94,9 @@ void SpaceTimePlot::takeGrid(const TraceStore& store, int samplesPerPeriod) {
         periods_->value() == gridPeriods_) {
         return;
     }
+    // The new grid is filled from the store, which holds what waits.
+    pending_.clear();
+    pendingSamples_ = pendingBytes_ = 0;
     n_ = store.n();
     h_ = store.gridStep();
     S_ = S;
@@ -79,8 +109,12 @@ void SpaceTimePlot::takeGrid(const TraceStore& store, int samplesPerPeriod) {
     const std::size_t perColumn = samplesPerColumnFor(window, kColumns);
     grid_ = std::make_unique<SpaceTimeAccumulator>(n_, kBins, perColumn, 0.0,
                                                    (window + perColumn - 1) / perColumn);
-    for (const TraceChunkPtr& c : store.recentChunks(-std::numeric_limits<double>::infinity()))
-        grid_->add(*c);
+    const std::vector<TraceChunkPtr> held =
+        store.recentChunks(-std::numeric_limits<double>::infinity());
+    std::vector<const TraceChunk*> chunks;
+    chunks.reserve(held.size());
+    for (const TraceChunkPtr& c : held) chunks.push_back(c.get());
+    grid_->add(chunks);
     drawnColumns_ = ~std::size_t(0);
 }
 
@@ -90,6 +124,7 @@ bool SpaceTimePlot::updateFrom(const Refresh& refresh) {
         // Catches up with whatever the store holds that no chunk signal brought (the
         // accumulator skips the samples it has).
         takeGrid(*context.store, context.scenario->run.samplesPerPeriod);
+        foldPending();
         if (grid_) {
             const double from = context.store->lastTau() - double(S_) * h_;
             for (const TraceChunkPtr& c : context.store->recentChunks(from)) grid_->add(*c);

@@ -63,13 +63,56 @@ void SpaceTimeAccumulator::closeColumn() {
 }
 
 void SpaceTimeAccumulator::add(const TraceChunk& chunk) {
+    std::size_t skip = 0;
+    addChunk(chunk, skip, 0);
+}
+
+void SpaceTimeAccumulator::add(const std::vector<const TraceChunk*>& chunks) {
+    // The samples this call takes (the filter of addChunk, on τ alone), and the columns they
+    // close: all but the last maxColumns_ of those would be dropped again before the call ends.
+    std::size_t taken = 0;
+    {
+        const bool seen = seenAny_;
+        const double last = lastTau_;
+        for (const TraceChunk* c : chunks) {
+            if (c->n != n_) continue;
+            for (double tau : c->tau) {
+                if (!takes(tau)) continue;
+                seenAny_ = true;
+                lastTau_ = tau;
+                ++taken;
+            }
+        }
+        seenAny_ = seen;
+        lastTau_ = last;
+    }
+    const std::size_t closing = (openSamples_ + taken) / samplesPerColumn_;
+    std::size_t skip = 0, dropped = 0;
+    if (closing > maxColumns_) {
+        dropped = closing - maxColumns_;
+        skip = dropped * samplesPerColumn_ - openSamples_;
+    }
+    for (const TraceChunk* c : chunks) addChunk(*c, skip, dropped);
+}
+
+void SpaceTimeAccumulator::addChunk(const TraceChunk& chunk, std::size_t& skip,
+                                    std::size_t dropped) {
     if (chunk.n != n_) return;
     double* extreme = open_.X.data();
     for (std::size_t s = 0; s < chunk.samples(); ++s) {
         // A sample seen before (chunks handed again after a catch-up) is skipped.
-        if (chunk.tau[s] < tauFrom_ || (seenAny_ && chunk.tau[s] <= lastTau_)) continue;
+        if (!takes(chunk.tau[s])) continue;
         seenAny_ = true;
         lastTau_ = chunk.tau[s];
+        if (skip > 0) {
+            // The open column and the `dropped` ones after it are counted, not filled: the
+            // sample after them starts a column, as it would have.
+            if (--skip == 0) {
+                completed_ += dropped;
+                openSamples_ = 0;
+            }
+            continue;
+        }
         if (openSamples_ == 0) open_.tauFrom = chunk.tau[s];
         open_.tauTo = chunk.tau[s];
         const double* row = chunk.X.data() + s * n_;

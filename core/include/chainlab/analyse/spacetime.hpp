@@ -31,6 +31,10 @@ class SpaceTimeAccumulator {
                          double tauFrom = 0.0, std::size_t maxColumns = SIZE_MAX);
 
     void add(const TraceChunk& chunk);
+    // The chunks in order, as add() of each would take them, without reading the samples of
+    // columns that later samples of the same call drop: a rolling grid handed far more samples
+    // than it keeps costs what it keeps.
+    void add(const std::vector<const TraceChunk*>& chunks);
     // Closes a partly filled last column (the end of a run).
     void finish();
     void clear();
@@ -44,6 +48,10 @@ class SpaceTimeAccumulator {
 
   private:
     void closeColumn();
+    // add() of one chunk, whose first `skip` samples to take are only counted (decremented);
+    // when the last is, the open column and `dropped` columns in all have gone by.
+    void addChunk(const TraceChunk& chunk, std::size_t& skip, std::size_t dropped);
+    bool takes(double tau) const { return tau >= tauFrom_ && !(seenAny_ && tau <= lastTau_); }
 
     std::size_t n_, bins_, samplesPerColumn_, maxColumns_;
     double tauFrom_;
