@@ -11,9 +11,10 @@
 namespace chainlab::ui {
 
 namespace {
-// Within the store's own full-resolution span, so that what waits is mostly what it holds.
-constexpr std::size_t kPendingWindows = 2;
-constexpr std::size_t kPendingBytes = 32u << 20;
+// What may wait for a hidden tab: many windows of a short chain (all but the last window are
+// never read), a few megabytes of a long one.
+constexpr std::size_t kPendingWindows = 16;
+constexpr std::size_t kPendingBytes = 16u << 20;
 }  // namespace
 
 SpaceTimePlot::SpaceTimePlot(QWidget* parent) : PlotBase(tr("Space–time"), parent) {
@@ -57,8 +58,7 @@ void SpaceTimePlot::follow(const SimulationController& controller) {
         pending_.push_back(chunk);
         pendingSamples_ += chunk->samples();
         pendingBytes_ += chunk->samples() * (2 + 2 * chunk->n) * sizeof(double);
-        // Bounded, for a tab hidden for long: folded once several windows' samples wait, or
-        // what would be a large share of the store's memory.
+        // Bounded, for a tab hidden for long.
         const std::size_t window = std::size_t(gridPeriods_) * std::size_t(S_);
         if (pendingSamples_ > kPendingWindows * window || pendingBytes_ > kPendingBytes)
             foldPending();

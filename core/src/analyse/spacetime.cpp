@@ -70,21 +70,19 @@ void SpaceTimeAccumulator::add(const TraceChunk& chunk) {
 void SpaceTimeAccumulator::add(const std::vector<const TraceChunk*>& chunks) {
     // The samples this call takes (the filter of addChunk, on τ alone), and the columns they
     // close: all but the last maxColumns_ of those would be dropped again before the call ends.
+    // A chunk's τ increase (a grid run's), so the samples it has to give are a suffix.
     std::size_t taken = 0;
-    {
-        const bool seen = seenAny_;
-        const double last = lastTau_;
-        for (const TraceChunk* c : chunks) {
-            if (c->n != n_) continue;
-            for (double tau : c->tau) {
-                if (!takes(tau)) continue;
-                seenAny_ = true;
-                lastTau_ = tau;
-                ++taken;
-            }
-        }
-        seenAny_ = seen;
-        lastTau_ = last;
+    bool seen = seenAny_;
+    double last = lastTau_;
+    for (const TraceChunk* c : chunks) {
+        if (c->n != n_) continue;
+        const auto first = std::partition_point(c->tau.begin(), c->tau.end(), [&](double tau) {
+            return tau < tauFrom_ || (seen && tau <= last);
+        });
+        if (first == c->tau.end()) continue;
+        taken += static_cast<std::size_t>(c->tau.end() - first);
+        seen = true;
+        last = c->tau.back();
     }
     const std::size_t closing = (openSamples_ + taken) / samplesPerColumn_;
     std::size_t skip = 0, dropped = 0;
@@ -98,21 +96,31 @@ void SpaceTimeAccumulator::add(const std::vector<const TraceChunk*>& chunks) {
 void SpaceTimeAccumulator::addChunk(const TraceChunk& chunk, std::size_t& skip,
                                     std::size_t dropped) {
     if (chunk.n != n_) return;
+    std::size_t s = 0;
+    if (skip > 0) {
+        // The samples counted, not read (τ increasing: those taken are a suffix). The open column
+        // and the `dropped` ones after it go by: the sample after them starts a column, as it
+        // would have.
+        s = static_cast<std::size_t>(
+            std::partition_point(chunk.tau.begin(), chunk.tau.end(),
+                                 [this](double tau) { return !takes(tau); }) -
+            chunk.tau.begin());
+        const std::size_t counted = std::min(skip, chunk.samples() - s);
+        if (counted == 0) return;
+        s += counted;
+        seenAny_ = true;
+        lastTau_ = chunk.tau[s - 1];
+        skip -= counted;
+        if (skip > 0) return;
+        completed_ += dropped;
+        openSamples_ = 0;
+    }
     double* extreme = open_.X.data();
-    for (std::size_t s = 0; s < chunk.samples(); ++s) {
+    for (; s < chunk.samples(); ++s) {
         // A sample seen before (chunks handed again after a catch-up) is skipped.
         if (!takes(chunk.tau[s])) continue;
         seenAny_ = true;
         lastTau_ = chunk.tau[s];
-        if (skip > 0) {
-            // The open column and the `dropped` ones after it are counted, not filled: the
-            // sample after them starts a column, as it would have.
-            if (--skip == 0) {
-                completed_ += dropped;
-                openSamples_ = 0;
-            }
-            continue;
-        }
         if (openSamples_ == 0) open_.tauFrom = chunk.tau[s];
         open_.tauTo = chunk.tau[s];
         const double* row = chunk.X.data() + s * n_;

@@ -31,9 +31,9 @@ class SpaceTimeAccumulator {
                          double tauFrom = 0.0, std::size_t maxColumns = SIZE_MAX);
 
     void add(const TraceChunk& chunk);
-    // The chunks in order, as add() of each would take them, without reading the samples of
-    // columns that later samples of the same call drop: a rolling grid handed far more samples
-    // than it keeps costs what it keeps.
+    // The chunks in order (τ increasing within each, as a run's), as add() of each would take
+    // them, without reading the samples of columns that later samples of the same call drop: a
+    // rolling grid handed far more samples than it keeps costs what it keeps.
     void add(const std::vector<const TraceChunk*>& chunks);
     // Closes a partly filled last column (the end of a run).
     void finish();
