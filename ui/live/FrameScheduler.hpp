@@ -39,7 +39,7 @@ class FrameScheduler : public QObject {
 
     static constexpr double kDefaultRefreshHz = 60.0;
     // GUI time a frame's steps take in one pass of the event loop before they yield.
-    static constexpr double kDefaultStepBudgetMs = 3.0;
+    static constexpr double kDefaultStepBudgetMs = 2.0;
 
     explicit FrameScheduler(QObject* parent = nullptr);
 

@@ -36,7 +36,7 @@ bool sameFriction(const Friction& a, const Friction& b) {
 
 // GUI time per pass of the event loop for appending received chunks: half the frame steps'
 // budget, since a pass may run both (the drain's and the frame's timers fall due together).
-constexpr double kDrainBudgetMs = 1.5;
+constexpr double kDrainBudgetMs = 0.75;
 
 }  // namespace
 
