@@ -11,9 +11,6 @@
 namespace chainlab::ui {
 
 namespace {
-// What may wait for a hidden tab: many windows of a short chain (all but the last window are
-// never read), a few megabytes of a long one.
-constexpr std::size_t kPendingWindows = 16;
 constexpr std::size_t kPendingBytes = 16u << 20;
 }  // namespace
 
@@ -58,9 +55,9 @@ void SpaceTimePlot::follow(const SimulationController& controller) {
         pending_.push_back(chunk);
         pendingSamples_ += chunk->samples();
         pendingBytes_ += chunk->samples() * (2 + 2 * chunk->n) * sizeof(double);
-        // Bounded, for a tab hidden for long.
-        const std::size_t window = std::size_t(gridPeriods_) * std::size_t(S_);
-        if (pendingSamples_ > kPendingWindows * window || pendingBytes_ > kPendingBytes)
+        // Folded before the store lets go of the oldest chunk waiting: what waits is what the
+        // store holds anyway (and at most a few megabytes of a long chain).
+        if (pendingSamples_ >= c->store().recentSamples() || pendingBytes_ > kPendingBytes)
             foldPending();
     });
 }

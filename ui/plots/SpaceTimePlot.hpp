@@ -4,8 +4,8 @@
 // columns × kBins oscillator bins are kept (each cell the sample of largest |X_i|), so a chain of
 // 1e5 oscillators costs at most one pass over each chunk and a redraw of a few hundred thousand
 // cells, only when a column was completed and the tab is shown. The chunks wait and are folded
-// together (at a refresh, or when several windows of them wait): a fast run delivers far more
-// samples than the window keeps, and those of the columns it drops again are not read.
+// together (at a refresh, or before the store drops the oldest of them): a fast run delivers far
+// more samples than the window keeps, and those of the columns it drops again are not read.
 #pragma once
 
 #include <QSpinBox>
