@@ -34,8 +34,9 @@ bool sameFriction(const Friction& a, const Friction& b) {
     return a.enabled == b.enabled && a.mu == b.mu && a.eta == b.eta;
 }
 
-// GUI time per pass of the event loop for appending received chunks: half the frame steps'
-// budget, since a pass may run both (the drain's and the frame's timers fall due together).
+// GUI time per pass of the event loop for appending received chunks: well under the frame
+// steps' budget, since a pass may run both (the drain's and the frame's timers fall due
+// together).
 constexpr double kDrainBudgetMs = 0.75;
 
 }  // namespace

@@ -70,7 +70,7 @@ void SpaceTimeAccumulator::add(const TraceChunk& chunk) {
 void SpaceTimeAccumulator::add(const std::vector<const TraceChunk*>& chunks) {
     // The samples this call takes (the filter of addChunk, on τ alone), and the columns they
     // close: all but the last maxColumns_ of those would be dropped again before the call ends.
-    // A chunk's τ increase (a grid run's), so the samples it has to give are a suffix.
+    // τ increases within a chunk (a grid run's), so the samples it has to give are a suffix.
     std::size_t taken = 0;
     bool seen = seenAny_;
     double last = lastTau_;
