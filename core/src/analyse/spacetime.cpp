@@ -127,9 +127,18 @@ void SpaceTimeAccumulator::addChunk(const TraceChunk& chunk, std::size_t& skip,
         // The first sample of a column sets every bin; the others replace a smaller |X|.
         if (openSamples_ == 0)
             for (std::size_t b = 0; b < bins_; ++b) extreme[b] = row[firstOf_[b]];
-        for (std::size_t i = 0; i < n_; ++i) {
-            double& e = extreme[binOf_[i]];
-            if (std::fabs(row[i]) > std::fabs(e)) e = row[i];
+        if (bins_ == n_) {
+            // A bin per oscillator (a short chain): the same cells without the bin lookup, and
+            // a select rather than a branch the signal's signs would mispredict.
+            for (std::size_t i = 0; i < n_; ++i) {
+                const double x = row[i], e = extreme[i];
+                extreme[i] = std::fabs(x) > std::fabs(e) ? x : e;
+            }
+        } else {
+            for (std::size_t i = 0; i < n_; ++i) {
+                double& e = extreme[binOf_[i]];
+                e = std::fabs(row[i]) > std::fabs(e) ? row[i] : e;
+            }
         }
         if (++openSamples_ == samplesPerColumn_) closeColumn();
     }
