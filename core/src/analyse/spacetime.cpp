@@ -63,11 +63,62 @@ void SpaceTimeAccumulator::closeColumn() {
 }
 
 void SpaceTimeAccumulator::add(const TraceChunk& chunk) {
+    std::size_t skip = 0;
+    addChunk(chunk, skip, 0);
+}
+
+void SpaceTimeAccumulator::add(const std::vector<const TraceChunk*>& chunks) {
+    // The samples this call takes (the filter of addChunk, on τ alone), and the columns they
+    // close: all but the last maxColumns_ of those would be dropped again before the call ends.
+    // τ increases within a chunk (a grid run's), so the samples it has to give are a suffix.
+    std::size_t taken = 0;
+    bool seen = seenAny_;
+    double last = lastTau_;
+    for (const TraceChunk* c : chunks) {
+        if (c->n != n_) continue;
+        const auto first = std::partition_point(c->tau.begin(), c->tau.end(), [&](double tau) {
+            return tau < tauFrom_ || (seen && tau <= last);
+        });
+        if (first == c->tau.end()) continue;
+        taken += static_cast<std::size_t>(c->tau.end() - first);
+        seen = true;
+        last = c->tau.back();
+    }
+    const std::size_t closing = (openSamples_ + taken) / samplesPerColumn_;
+    std::size_t skip = 0, dropped = 0;
+    if (closing > maxColumns_) {
+        dropped = closing - maxColumns_;
+        skip = dropped * samplesPerColumn_ - openSamples_;
+    }
+    for (const TraceChunk* c : chunks) addChunk(*c, skip, dropped);
+}
+
+void SpaceTimeAccumulator::addChunk(const TraceChunk& chunk, std::size_t& skip,
+                                    std::size_t dropped) {
     if (chunk.n != n_) return;
+    std::size_t s = 0;
+    if (skip > 0) {
+        // The samples counted, not read (τ increasing: those taken are a suffix). The open column
+        // and the `dropped` ones after it go by: the sample after them starts a column, as it
+        // would have.
+        s = static_cast<std::size_t>(
+            std::partition_point(chunk.tau.begin(), chunk.tau.end(),
+                                 [this](double tau) { return !takes(tau); }) -
+            chunk.tau.begin());
+        const std::size_t counted = std::min(skip, chunk.samples() - s);
+        if (counted == 0) return;
+        s += counted;
+        seenAny_ = true;
+        lastTau_ = chunk.tau[s - 1];
+        skip -= counted;
+        if (skip > 0) return;
+        completed_ += dropped;
+        openSamples_ = 0;
+    }
     double* extreme = open_.X.data();
-    for (std::size_t s = 0; s < chunk.samples(); ++s) {
+    for (; s < chunk.samples(); ++s) {
         // A sample seen before (chunks handed again after a catch-up) is skipped.
-        if (chunk.tau[s] < tauFrom_ || (seenAny_ && chunk.tau[s] <= lastTau_)) continue;
+        if (!takes(chunk.tau[s])) continue;
         seenAny_ = true;
         lastTau_ = chunk.tau[s];
         if (openSamples_ == 0) open_.tauFrom = chunk.tau[s];
@@ -76,9 +127,18 @@ void SpaceTimeAccumulator::add(const TraceChunk& chunk) {
         // The first sample of a column sets every bin; the others replace a smaller |X|.
         if (openSamples_ == 0)
             for (std::size_t b = 0; b < bins_; ++b) extreme[b] = row[firstOf_[b]];
-        for (std::size_t i = 0; i < n_; ++i) {
-            double& e = extreme[binOf_[i]];
-            if (std::fabs(row[i]) > std::fabs(e)) e = row[i];
+        if (bins_ == n_) {
+            // A bin per oscillator (a short chain): the same cells without the bin lookup, and
+            // a select rather than a branch the signal's signs would mispredict.
+            for (std::size_t i = 0; i < n_; ++i) {
+                const double x = row[i], e = extreme[i];
+                extreme[i] = std::fabs(x) > std::fabs(e) ? x : e;
+            }
+        } else {
+            for (std::size_t i = 0; i < n_; ++i) {
+                double& e = extreme[binOf_[i]];
+                e = std::fabs(row[i]) > std::fabs(e) ? row[i] : e;
+            }
         }
         if (++openSamples_ == samplesPerColumn_) closeColumn();
     }
