@@ -69,6 +69,11 @@ json runSummaryToJson(const SteadyStateSummary& summary, const RunOutcome& outco
 
 namespace {
 
+// json's serializer and output adapter live in its detail namespace: they are what json::dump
+// itself runs, and the stream's byte-for-byte test against dump() catches any change of theirs.
+static_assert(NLOHMANN_JSON_VERSION_MAJOR == 3 && NLOHMANN_JSON_VERSION_MINOR >= 11,
+              "the run summary's stream uses nlohmann::json 3.11's serializer");
+
 // Takes the serializer's output into a buffer and writes it to a file in large pieces.
 class FileOutput : public nlohmann::detail::output_adapter_protocol<char> {
   public:
