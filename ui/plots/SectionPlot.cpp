@@ -35,12 +35,12 @@ SectionPlot::SectionPlot(QWidget* parent) : PlotBase(tr("Section"), parent) {
     skip_->setToolTip(tr("Skip the transient: points of the first periods k are not drawn"));
     connect(oscillator_, &QComboBox::currentIndexChanged, this, [this] {
         resetView();
-        draw(oscillator());
+        drawPoints(oscillator());
         requestReplot();
     });
     connect(skip_, &QSpinBox::valueChanged, this, [this] {
         resetView();
-        draw(oscillator());
+        drawPoints(oscillator());
         requestReplot();
     });
     connect(phase_, &QDoubleSpinBox::valueChanged, this, &SectionPlot::onPhaseEdited);
@@ -100,7 +100,7 @@ void SectionPlot::clearRun() {
     nextIndex_ = 0;
     n_ = 0;
     ++revision_;
-    draw(oscillator());
+    drawPoints(oscillator());
     replot();
 }
 
@@ -173,7 +173,7 @@ void SectionPlot::onPhaseEdited() {
     // start again from what it holds.
     recollect();
     resetView();
-    draw(oscillator());
+    drawPoints(oscillator());
     requestReplot();
 }
 
@@ -205,11 +205,11 @@ bool SectionPlot::updateFrom(const Refresh& refresh) {
         omegaEdited == omegaEdited_)
         return false;
     omegaEdited_ = omegaEdited;
-    draw(i);
+    drawPoints(i);
     return true;
 }
 
-void SectionPlot::draw(std::size_t i) {
+void SectionPlot::drawPoints(std::size_t i) {
     ++draws_;
     drawnRevision_ = revision_;
     drawnOscillator_ = i;

@@ -56,7 +56,7 @@ class SectionPlot : public PlotBase {
     // The points of the current phase from what the store holds at full resolution.
     void recollect();
     void onPhaseEdited();
-    void draw(std::size_t i);
+    void drawPoints(std::size_t i);
 
     OscillatorBox* oscillator_;
     QDoubleSpinBox* phase_;

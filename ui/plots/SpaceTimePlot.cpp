@@ -25,7 +25,7 @@ SpaceTimePlot::SpaceTimePlot(QWidget* parent) : PlotBase(tr("Space–time"), par
     connect(periods_, &QSpinBox::valueChanged, this, [this] {
         if (store_) takeGrid(*store_, S_);
         resetView();
-        draw();
+        drawGrid();
         requestReplot();
     });
     setToolTip(
@@ -128,11 +128,11 @@ bool SpaceTimePlot::updateFrom(const Refresh& refresh) {
         }
     }
     if (grid_ && grid_->completedColumns() == drawnColumns_) return false;
-    draw();
+    drawGrid();
     return true;
 }
 
-void SpaceTimePlot::draw() {
+void SpaceTimePlot::drawGrid() {
     ++draws_;
     if (!grid_ || grid_->columns().empty()) {
         layer_->clear();

@@ -51,7 +51,7 @@ class SpaceTimePlot : public PlotBase {
     // from what the store holds at full resolution.
     void takeGrid(const TraceStore& store, int samplesPerPeriod);
     void foldPending();
-    void draw();
+    void drawGrid();
 
     QSpinBox* periods_;
     QWidget* controls_ = nullptr;

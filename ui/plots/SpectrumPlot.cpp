@@ -36,7 +36,7 @@ SpectrumPlot::SpectrumPlot(QWidget* parent) : PlotBase(tr("Spectrum"), parent) {
     oscillator_->setToolTip(tr("Oscillator whose spectrum is drawn"));
     connect(oscillator_, &QComboBox::currentIndexChanged, this, [this] {
         resetView();
-        draw();
+        drawSpectrum();
         requestReplot();
     });
     curve_ = addGraph();
@@ -74,7 +74,7 @@ QWidget* SpectrumPlot::controls() {
 
 void SpectrumPlot::clearRun() {
     drawn_.reset();
-    draw();
+    drawSpectrum();
     replot();
 }
 
@@ -84,7 +84,7 @@ bool SpectrumPlot::updateFrom(const Refresh& refresh) {
     oscillator_->setChain(n, context.chosen.empty() ? n : context.chosen.front());
     if (context.analysis == drawn_ && oscillator() == drawnOscillator_) return false;
     drawn_ = context.analysis;
-    draw();
+    drawSpectrum();
     return true;
 }
 
@@ -94,7 +94,7 @@ void SpectrumPlot::clearHarmonics() {
     harmonicLabels_.clear();
 }
 
-void SpectrumPlot::draw() {
+void SpectrumPlot::drawSpectrum() {
     ++draws_;
     const std::size_t i = oscillator();
     drawnOscillator_ = i;

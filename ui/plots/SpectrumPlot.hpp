@@ -32,7 +32,7 @@ class SpectrumPlot : public PlotBase {
     bool updateFrom(const Refresh& refresh) override;
 
   private:
-    void draw();
+    void drawSpectrum();
     void clearHarmonics();
 
     OscillatorBox* oscillator_;

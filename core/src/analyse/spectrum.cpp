@@ -26,8 +26,7 @@ struct FftwFree {
 class RealTransform {
   public:
     explicit RealTransform(std::size_t N)
-        : N_(N),
-          input_(static_cast<double*>(fftw_malloc(sizeof(double) * N))),
+        : input_(static_cast<double*>(fftw_malloc(sizeof(double) * N))),
           output_(static_cast<fftw_complex*>(fftw_malloc(sizeof(fftw_complex) * (N / 2 + 1)))) {
         if (!input_ || !output_) throw std::bad_alloc();
         const std::lock_guard<std::mutex> lock(detail::fftwPlannerMutex());
@@ -49,7 +48,6 @@ class RealTransform {
     void execute() { fftw_execute(plan_); }
 
   private:
-    std::size_t N_;
     std::unique_ptr<double[], FftwFree> input_;
     std::unique_ptr<fftw_complex[], FftwFree> output_;
     fftw_plan plan_ = nullptr;
