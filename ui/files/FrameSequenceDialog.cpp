@@ -27,6 +27,16 @@ namespace {
 // A replay's frames per second of wall time: the view's replay timer.
 constexpr double kReplayFramesPerSecond = 30.0;
 
+// A form row's field with a button at its right.
+QWidget* fieldWithButton(QWidget* field, QPushButton* button) {
+    auto* row = new QWidget;
+    auto* line = new QHBoxLayout(row);
+    line->setContentsMargins(0, 0, 0, 0);
+    line->addWidget(field, 1);
+    line->addWidget(button);
+    return row;
+}
+
 }  // namespace
 
 FrameSequenceDialog::FrameSequenceDialog(const ChainView& view, QWidget* parent)
@@ -37,12 +47,7 @@ FrameSequenceDialog::FrameSequenceDialog(const ChainView& view, QWidget* parent)
     folder_->setObjectName(QStringLiteral("sequenceFolder"));
     auto* choose = new QPushButton(tr("Choose…"));
     choose->setObjectName(QStringLiteral("sequenceChooseFolder"));
-    auto* folderRow = new QWidget;
-    auto* row = new QHBoxLayout(folderRow);
-    row->setContentsMargins(0, 0, 0, 0);
-    row->addWidget(folder_, 1);
-    row->addWidget(choose);
-    form->addRow(tr("Folder"), folderRow);
+    form->addRow(tr("Folder"), fieldWithButton(folder_, choose));
     from_ = new QDoubleSpinBox;
     to_ = new QDoubleSpinBox;
     from_->setObjectName(QStringLiteral("sequenceFrom"));
@@ -63,12 +68,7 @@ FrameSequenceDialog::FrameSequenceDialog(const ChainView& view, QWidget* parent)
     atRate->setObjectName(QStringLiteral("sequenceAtReplayRate"));
     atRate->setToolTip(tr("As many frames as the replay shows at its speed, %1 a second")
                            .arg(kReplayFramesPerSecond));
-    auto* framesRow = new QWidget;
-    auto* frameLine = new QHBoxLayout(framesRow);
-    frameLine->setContentsMargins(0, 0, 0, 0);
-    frameLine->addWidget(frames_, 1);
-    frameLine->addWidget(atRate);
-    form->addRow(tr("Frame count"), framesRow);
+    form->addRow(tr("Frame count"), fieldWithButton(frames_, atRate));
     summary_ = new QLabel;
     summary_->setObjectName(QStringLiteral("sequenceSummary"));
     summary_->setWordWrap(true);
