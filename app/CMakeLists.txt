@@ -25,6 +25,24 @@ find_package(CLI11 CONFIG REQUIRED)  # Debian libcli11-dev (header-only)
 target_link_libraries(chainlab-cli PRIVATE chainlab::core CLI11::CLI11 ${CMAKE_DL_LIBS})
 target_compile_options(chainlab-cli PRIVATE ${CHAINLAB_WARNINGS})
 target_compile_definitions(chainlab-cli PRIVATE CHAINLAB_VERSION="${PROJECT_VERSION}")
+# Scripts start the CLI once per job, and on a short job its start is a large share of the
+# whole: page faults in the dynamic loader's relocation of libstdc++, libgomp and libfftw3 are
+# most of it. Their archives linked in leave the loader libc and libm alone. The plugins load
+# the shared C++ runtime beside it, as they pass only plain types and standard containers. Not
+# under the sanitizers, which must intercept the C++ runtime's allocation functions.
+option(CHAINLAB_CLI_STATIC_RUNTIME "Link the CLI's C++, OpenMP and FFTW runtimes statically" ON)
+if(CHAINLAB_CLI_STATIC_RUNTIME AND NOT CMAKE_CXX_FLAGS MATCHES "-fsanitize")
+  execute_process(COMMAND ${CMAKE_CXX_COMPILER} -print-file-name=libgomp.a
+                  OUTPUT_VARIABLE chainlab_gomp_archive OUTPUT_STRIP_TRAILING_WHITESPACE)
+  find_library(CHAINLAB_FFTW3_ARCHIVE NAMES libfftw3.a HINTS ${FFTW3_LIBRARY_DIRS})
+  if(IS_ABSOLUTE "${chainlab_gomp_archive}" AND CHAINLAB_FFTW3_ARCHIVE)
+    # Listed before the core's own shared copies, which --as-needed then leaves out.
+    target_link_libraries(chainlab-cli PRIVATE ${CHAINLAB_FFTW3_ARCHIVE} ${chainlab_gomp_archive})
+    target_link_options(chainlab-cli PRIVATE -static-libstdc++ -static-libgcc LINKER:--as-needed)
+  else()
+    message(STATUS "chainlab-cli: libgomp.a or libfftw3.a not found, runtimes linked shared")
+  endif()
+endif()
 # A plugin of the CLI (cli/plugin_loader.hpp): the module `target` built from `source` as
 # chainlab-NAME, next to the CLI in the build tree and in lib/chainlab/ once installed. The CLI
 # learns both places as CHAINLAB_<MACRO>_PLUGIN_NAME and _INSTALLED; building it builds the plugin.
