@@ -32,12 +32,20 @@ target_link_libraries(chainlab_palette PUBLIC Qt6::Gui)
 target_compile_options(chainlab_palette PRIVATE ${CHAINLAB_WARNINGS})
 set_target_properties(chainlab_palette PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
+# PNG encoding and atomic PNG files (files/PngFile), for the figures, the chain view and the
+# screenshots alike.
+add_library(chainlab_pngfile STATIC files/PngFile.cpp files/PngFile.hpp)
+target_include_directories(chainlab_pngfile PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>)
+target_link_libraries(chainlab_pngfile PUBLIC chainlab::core Qt6::Gui)
+target_compile_options(chainlab_pngfile PRIVATE ${CHAINLAB_WARNINGS})
+set_target_properties(chainlab_pngfile PROPERTIES POSITION_INDEPENDENT_CODE ON)
+
 # The figure base of every plot (plots/Figure: presentation mode, atomic export), a small library
 # of its own so that ui/sweep's and the docks' figures, built before chainlab_ui, derive from it.
 add_library(chainlab_figure STATIC plots/Figure.cpp plots/Figure.hpp plots/FigureFile.cpp
                                    plots/FigureFile.hpp)
 target_include_directories(chainlab_figure PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>)
-target_link_libraries(chainlab_figure PUBLIC chainlab::core Qt6::Widgets Qt6::PrintSupport Qt6::Svg
+target_link_libraries(chainlab_figure PUBLIC chainlab::core chainlab_pngfile Qt6::Widgets Qt6::PrintSupport Qt6::Svg
                                              QCustomPlotQt6::QCustomPlotQt6)
 target_compile_options(chainlab_figure PRIVATE ${CHAINLAB_WARNINGS})
 set_target_properties(chainlab_figure PROPERTIES POSITION_INDEPENDENT_CODE ON)

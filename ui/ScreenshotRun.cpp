@@ -5,7 +5,7 @@
 
 #include "MainWindow.hpp"
 #include "OscillatorChooser.hpp"
-#include "files/Exporter.hpp"
+#include "files/PngFile.hpp"
 #include "plots/ModesPlot.hpp"
 #include "plots/PlotBase.hpp"
 

@@ -1,11 +1,9 @@
 #include "ChainView.hpp"
 
-#include <QBuffer>
 #include <QCheckBox>
 #include <QComboBox>
 #include <QDoubleSpinBox>
 #include <QElapsedTimer>
-#include <QFile>
 #include <QGuiApplication>
 #include <QHBoxLayout>
 #include <QLabel>
@@ -27,7 +25,7 @@
 #include "ChainRenderThread.hpp"
 #include "FlowLayout.hpp"
 #include "OffscreenGlHost.hpp"
-#include "chainlab/files/atomic_file.hpp"
+#include "files/PngFile.hpp"
 
 namespace chainlab::ui {
 
@@ -712,13 +710,9 @@ bool ChainView::exportPng(const QString& path, const QSize& size, QString* error
         if (error) *error = tr("the chain view could not be rendered");
         return false;
     }
-    QByteArray bytes;
-    QBuffer buffer(&bytes);
-    buffer.open(QIODevice::WriteOnly);
-    std::string message;
-    if (!image.save(&buffer, "PNG") || !writeFileAtomically(QFile::encodeName(path).toStdString(),
-                                                            bytes.toStdString(), &message)) {
-        if (error) *error = tr("cannot write %1: %2").arg(path, QString::fromStdString(message));
+    QString problem;
+    if (!writePngAtomically(image, path, &problem)) {
+        if (error) *error = tr("cannot write %1: %2").arg(path, problem);
         return false;
     }
     return true;

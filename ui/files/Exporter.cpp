@@ -1,34 +1,15 @@
 #include "Exporter.hpp"
 
-#include <QBuffer>
 #include <QDir>
-#include <QFile>
 #include <algorithm>
 #include <cmath>
 
 #include "FigureExportDialog.hpp"
-#include "chainlab/files/atomic_file.hpp"
+#include "PngFile.hpp"
 #include "chainview/ChainView.hpp"
 #include "plots/PlotBase.hpp"
 
 namespace chainlab::ui {
-
-bool writePngAtomically(const QImage& image, const QString& path, QString* error) {
-    QByteArray bytes;
-    QBuffer buffer(&bytes);
-    buffer.open(QIODevice::WriteOnly);
-    if (image.isNull() || !image.save(&buffer, "PNG")) {
-        if (error) *error = QStringLiteral("could not encode the image as PNG");
-        return false;
-    }
-    std::string message;
-    if (!writeFileAtomically(QFile::encodeName(path).toStdString(), bytes.toStdString(),
-                             &message)) {
-        if (error) *error = QString::fromStdString(message);
-        return false;
-    }
-    return true;
-}
 
 QString chainViewSizeProblem(const FigureSize& size) {
     const auto side = [](const char* field, int pixels) {

@@ -1,9 +1,7 @@
 // "Export all figures": every plot as PNG, PDF and SVG and the chain view as PNG, into one
-// folder, each file written atomically; the chain view's PNG of a chosen size and resolution;
-// also the PNG encoding used by the screenshot.
+// folder, each file written atomically; the chain view's PNG of a chosen size and resolution.
 #pragma once
 
-#include <QImage>
 #include <QString>
 #include <QStringList>
 #include <vector>
@@ -29,7 +27,5 @@ QString chainViewSizeProblem(const FigureSize& size);
 // resolution, laid out as the plots' figures are (ChainView::renderImage); atomically.
 bool exportChainViewPng(ChainView& view, const QString& path, const FigureSize& size,
                         QString* error);
-// Encodes the image as PNG and writes it atomically.
-bool writePngAtomically(const QImage& image, const QString& path, QString* error);
 
 }  // namespace chainlab::ui

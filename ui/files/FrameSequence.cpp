@@ -9,6 +9,7 @@
 #include <cmath>
 
 #include "Exporter.hpp"
+#include "PngFile.hpp"
 #include "chainview/ChainView.hpp"
 
 namespace chainlab::ui {

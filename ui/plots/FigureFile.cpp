@@ -13,6 +13,7 @@
 #include <cstdio>
 
 #include "chainlab/files/atomic_file.hpp"
+#include "files/PngFile.hpp"
 
 namespace chainlab::ui {
 
@@ -50,11 +51,7 @@ QByteArray renderPng(QCustomPlot& plot, const FigureSize& size) {
     const int dotsPerMeter = static_cast<int>(std::lround(size.dpi / 0.0254));
     image.setDotsPerMeterX(dotsPerMeter);
     image.setDotsPerMeterY(dotsPerMeter);
-    QByteArray bytes;
-    QBuffer buffer(&bytes);
-    buffer.open(QIODevice::WriteOnly);
-    if (!image.save(&buffer, "PNG")) return QByteArray();
-    return bytes;
+    return encodePng(image);
 }
 
 QByteArray renderSvg(QCustomPlot& plot, const FigureSize& size, const QString& title) {
