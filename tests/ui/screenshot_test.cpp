@@ -54,9 +54,18 @@ class ScreenshotTest : public QObject {
         return env;
     }
 
-    int run(const QStringList& arguments, QByteArray* out = nullptr, QByteArray* err = nullptr) {
+    // As from a terminal with no display: no X11, no Wayland, no platform chosen.
+    QProcessEnvironment headlessEnvironment() const {
+        QProcessEnvironment env = environment();
+        for (const char* variable : {"QT_QPA_PLATFORM", "DISPLAY", "WAYLAND_DISPLAY"})
+            env.remove(QString::fromLatin1(variable));
+        return env;
+    }
+
+    int run(const QStringList& arguments, QByteArray* out = nullptr, QByteArray* err = nullptr,
+            const QProcessEnvironment* env = nullptr) {
         QProcess p;
-        p.setProcessEnvironment(environment());
+        p.setProcessEnvironment(env ? *env : environment());
         p.start(QStringLiteral(CHAINLAB_GUI_EXECUTABLE), arguments);
         if (!p.waitForFinished(150000)) {
             p.kill();
@@ -217,6 +226,41 @@ class ScreenshotTest : public QObject {
                       QStringLiteral("--screenshot"), dir_.filePath("y.png")}),
                  2);
         QVERIFY(!QFile::exists(dir_.filePath("x.png")));
+    }
+
+    void withoutADisplayHelpAnswersAndScreenshotsDrawOffscreen() {
+        const QProcessEnvironment headless = headlessEnvironment();
+        QByteArray out, err;
+        QCOMPARE(run({QStringLiteral("--version")}, &out, &err, &headless), 0);
+        QVERIFY2(out.startsWith("chainlab "), out.constData());
+        QCOMPARE(run({QStringLiteral("--help")}, &out, &err, &headless), 0);
+        QVERIFY2(out.contains("--screenshot"), out.constData());
+        // A window needs a display: the reason, not Qt's platform-plugin abort.
+        QCOMPARE(
+            run({QStringLiteral("--preset"), QStringLiteral("test-basic")}, &out, &err, &headless),
+            2);
+        QVERIFY2(err.contains("no display") && err.contains("DISPLAY"), err.constData());
+        const QString png = dir_.filePath(QStringLiteral("headless.png"));
+        QCOMPARE(run({QStringLiteral("--preset"), QStringLiteral("test-basic"),
+                      QStringLiteral("--screenshot"), png, QStringLiteral("--size"),
+                      QStringLiteral("1280x720")},
+                     &out, &err, &headless),
+                 0);
+        const QImage image(png);
+        QVERIFY2(!image.isNull(), err.constData());
+        QCOMPARE(image.size(), QSize(1280, 720));
+    }
+
+    void aSizeBelowTheWindowsSmallestIsRefused() {
+        const QString png = dir_.filePath(QStringLiteral("tiny.png"));
+        QByteArray err;
+        QCOMPARE(run({QStringLiteral("--preset"), QStringLiteral("test-basic"),
+                      QStringLiteral("--screenshot"), png, QStringLiteral("--size"),
+                      QStringLiteral("400x300")},
+                     nullptr, &err),
+                 2);
+        QVERIFY2(err.contains("--size 400x300: the window is at least"), err.constData());
+        QVERIFY(!QFile::exists(png));
     }
 };
 
