@@ -35,6 +35,13 @@
 #define CHAINLAB_SIMD
 #define CHAINLAB_SIMD_ERRORS
 #endif
+// A try's stages inlined whole, and (GCC) no libc calls made of its short copy loops: GCC's
+// loop-pattern replacement would turn a run-time n's dX = V copy into a memcpy per stage.
+#if defined(__GNUC__) && !defined(__clang__)
+#define CHAINLAB_FLAT_STAGES __attribute__((flatten, optimize("no-tree-loop-distribute-patterns")))
+#else
+#define CHAINLAB_FLAT_STAGES __attribute__((flatten))
+#endif
 
 namespace chainlab::detail {
 
@@ -688,8 +695,8 @@ class Dop853Dense {
     // much as the stage's arithmetic). No memcpy calls for the kernel's dX = V copies of a
     // run-time n (GCC's loop-pattern replacement would make them a libc call per stage).
     template <class System>
-    __attribute__((flatten, optimize("no-tree-loop-distribute-patterns"))) void stages(
-        System& system, const double* base, const double* k0, double* K, double t, double h) {
+    CHAINLAB_FLAT_STAGES void stages(System& system, const double* base, const double* k0,
+                                     double* K, double t, double h) {
         begin(system, t, h);
         stage<1>(system, base, k0, nullptr, K, h);
         stage<2>(system, base, k0, nullptr, K, h);
@@ -800,9 +807,9 @@ class Dop853Dense {
     // the solution (x and K_0 are not written: a rejected try leaves the state as it was).
     // keep: the stages into the stage rows K (for the dense output), else into the buffer.
     template <class System>
-    __attribute__((flatten, optimize("no-tree-loop-distribute-patterns"))) void blockedTry(
-        System& system, const double* x, const double* k0, double* K, double t, double h,
-        double& err5, double& err3, bool keep) {
+    CHAINLAB_FLAT_STAGES void blockedTry(System& system, const double* x, const double* k0,
+                                         double* K, double t, double h, double& err5, double& err3,
+                                         bool keep) {
         if constexpr (M == 0 && HasStageRange<System>::value) {
             const std::size_t m = m_, n = m / 2;
             begin(system, t, h);
@@ -834,9 +841,8 @@ class Dop853Dense {
     // The dense output's stages 13..15 and the coefficients of the components i < count in one
     // wavefront.
     template <class System>
-    __attribute__((flatten, optimize("no-tree-loop-distribute-patterns"))) void blockedDense(
-        System& system, const double* k0, const double* k12, double* K, double h,
-        std::size_t count) {
+    CHAINLAB_FLAT_STAGES void blockedDense(System& system, const double* k0, const double* k12,
+                                           double* K, double h, std::size_t count) {
         if constexpr (M == 0 && HasStageRange<System>::value) {
             const std::size_t m = m_, n = m / 2;
             const double* xOld = xOld_.data();
