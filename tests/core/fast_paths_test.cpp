@@ -19,6 +19,7 @@
 #include "chainlab/batch/batch.hpp"
 #include "chainlab/integrate/simulate.hpp"
 #include "chainlab/model/dynamics.hpp"
+#include "integrate/exciter_sampler.hpp"
 #include "integrate/rosenbrock_coefficients.hpp"
 #include "integrate/steppers/chain_kernel.hpp"
 #include "integrate/steppers/dop853.hpp"
@@ -414,6 +415,38 @@ void expectSameTrajectory(std::size_t n, A a, B b) {
             ASSERT_EQ(ya, yb) << k;
         }
     }
+}
+
+// X_0 of a step's grid samples at once (onGrid, by index) is X_0 sample by sample (by τ), bit
+// for bit: runs of samples across the recurrence's anchors, one that starts where the last
+// ended, a jump back, single samples, and none.
+TEST(FastPaths, ExciterOnGridEqualsItsSamplesOneByOne) {
+    Excitation e;
+    e.a0 = 2.5;
+    e.Omega = 2.0736;
+    e.phase = 0.4;
+    const double h = e.period() / 200.0;
+    detail::ExciterSampler byTau(e, h), byIndex(e, h);
+    const std::vector<std::pair<std::int64_t, std::size_t>> runs = {
+        {0, 1}, {1, 13}, {14, 50}, {64, 0}, {64, 1}, {65, 200}, {3, 7}, {100000, 130}, {100130, 2}};
+    std::size_t anchors = 0;
+    for (const auto& [first, count] : runs) {
+        std::vector<double> atOnce(count + 1, -9.0);
+        byIndex.onGrid(first, count, atOnce.data());
+        for (std::size_t k = 0; k < count; ++k) {
+            const std::int64_t I = first + static_cast<std::int64_t>(k);
+            anchors += I % 64 == 0;
+            ASSERT_EQ(atOnce[k], byTau(static_cast<double>(I) * h)) << I;
+        }
+        EXPECT_EQ(atOnce[count], -9.0) << first;
+    }
+    EXPECT_GE(anchors, 4u);
+    // And on from there one by one, both in the same state.
+    for (std::int64_t I = 100132; I < 100200; ++I) {
+        const double tau = static_cast<double>(I) * h;
+        ASSERT_EQ(byIndex(tau), byTau(tau)) << I;
+    }
+    EXPECT_NEAR(byTau(70.0 * h), e.a0 * std::cos(e.Omega * 70.0 * h + e.phase), 1e-13);
 }
 
 TEST(FastPaths, Dop853StagesOnRawArraysEqualTheVectorInterfaces) {

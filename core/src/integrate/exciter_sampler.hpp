@@ -28,6 +28,37 @@ class ExciterSampler {
             next_ = -1;
             return a0_ * std::cos(Omega_ * tau + phase_);
         }
+        return atIndex(I);
+    }
+    // X_0 at τ_I for I = first .. first + count − 1 into x0[0 .. count): what operator() gives
+    // at τ_I = I h (the same h), without recovering each I from its τ.
+    // The rotation in locals: stores into x0 could alias the members, which would then go
+    // through memory at every sample of the recurrence.
+    void onGrid(std::int64_t first, std::size_t count, double* x0) {
+        if (count == 0) return;
+        x0[0] = atIndex(first);
+        double c = c_, s = s_;
+        const double cd = cd_, sd = sd_, a0 = a0_;
+        for (std::size_t k = 1; k < count; ++k) {
+            const std::int64_t I = first + static_cast<std::int64_t>(k);
+            if (I % kAnchor == 0) {
+                c_ = c, s_ = s;
+                x0[k] = atIndex(I);
+                c = c_, s = s_;
+                continue;
+            }
+            const double rotated = c * cd - s * sd;
+            s = s * cd + c * sd;
+            c = rotated;
+            x0[k] = a0 * c;
+        }
+        c_ = c, s_ = s;
+        next_ = first + static_cast<std::int64_t>(count);
+    }
+
+  private:
+    static constexpr std::int64_t kAnchor = 64;
+    double atIndex(std::int64_t I) {
         if (I != next_ || I % kAnchor == 0) {
             const std::int64_t anchor = I - I % kAnchor;
             const double psi = Omega_ * (static_cast<double>(anchor) * h_) + phase_;
@@ -41,8 +72,6 @@ class ExciterSampler {
         return a0_ * c_;
     }
 
-  private:
-    static constexpr std::int64_t kAnchor = 64;
     void rotate() {
         const double c = c_ * cd_ - s_ * sd_;
         s_ = s_ * cd_ + c_ * sd_;

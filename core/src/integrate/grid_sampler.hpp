@@ -34,7 +34,7 @@ inline bool allFinite(const double* y, std::size_t size) {
 // A sampler without a batch observer (see sampleOnGrid).
 struct NoBatches {
     template <class Engine>
-    bool operator()(Engine&, const double*, std::size_t) const {
+    bool operator()(Engine&, std::int64_t, const double*, std::size_t) const {
         return false;
     }
 };
@@ -54,8 +54,9 @@ struct GridResult {
 // Steps `engine` and delivers every grid sample up to tauTarget (inclusive, within rounding)
 // to sink(tau, const double* y). The engine must have been initialised at or before grid.tau().
 // positionsOnly: the sink reads the positions only (the engine's positionsAt).
-// batch (optional): batch(engine, taus, count) takes the samples of a step at once, or returns
-// false and they go one by one to the sink.
+// batch (optional): batch(engine, first, taus, count) takes the samples of a step at once (grid
+// indices first .. first + count − 1, taus[k] = τ_{first + k}), or returns false and they go one
+// by one to the sink.
 template <class Engine, class Sink, class Batch = NoBatches>
 GridResult sampleOnGrid(Engine& engine, GridPosition& grid, double tauTarget, Sink& sink,
                         const std::atomic<bool>* cancel, std::vector<double>& scratch,
@@ -69,12 +70,16 @@ GridResult sampleOnGrid(Engine& engine, GridPosition& grid, double tauTarget, Si
         while (grid.nextSample <= lastSample) {
             const double tauSample = grid.tau();
             if (batch != nullptr && engine.currentTime() >= tauSample) {
-                taus.clear();
-                for (GridPosition g = grid; g.nextSample <= lastSample; ++g.nextSample) {
-                    if (g.tau() > engine.currentTime()) break;
-                    taus.push_back(g.tau());
+                // Counted first, then written: no push_back call per sample.
+                GridPosition end = grid;
+                while (end.nextSample <= lastSample && !(end.tau() > engine.currentTime())) {
+                    ++end.nextSample;
                 }
-                if ((*batch)(engine, taus.data(), taus.size())) {
+                taus.resize(static_cast<std::size_t>(end.nextSample - grid.nextSample));
+                for (GridPosition g = grid; g.nextSample < end.nextSample; ++g.nextSample) {
+                    taus[static_cast<std::size_t>(g.nextSample - grid.nextSample)] = g.tau();
+                }
+                if ((*batch)(engine, grid.nextSample, taus.data(), taus.size())) {
                     grid.nextSample += static_cast<std::int64_t>(taus.size());
                     continue;
                 }
@@ -121,15 +126,15 @@ GridResult sampleOnGrid(Engine& engine, GridPosition& grid, double tauTarget, Si
     return result;
 }
 
-// sampleOnGrid for an observer with a member batch(engine, taus, count), which it is given
+// sampleOnGrid for an observer with a member batch(engine, first, taus, count), which it is given
 // only where `batches` (the engine offers the batches this observer takes): the sampler would
 // otherwise list a step's sample times again at every sample, for a refusal.
 template <class Engine, class Observer>
 GridResult sampleOnGridInto(Engine& engine, GridPosition& grid, double tauTarget,
                             Observer& observer, const std::atomic<bool>* cancel,
                             std::vector<double>& scratch, bool positionsOnly, bool batches) {
-    auto batch = [&observer](Engine& e, const double* taus, std::size_t count) {
-        return observer.batch(e, taus, count);
+    auto batch = [&observer](Engine& e, std::int64_t first, const double* taus, std::size_t count) {
+        return observer.batch(e, first, taus, count);
     };
     return sampleOnGrid(engine, grid, tauTarget, observer, cancel, scratch, positionsOnly,
                         batches ? &batch : nullptr);

@@ -274,7 +274,7 @@ class TraceWriter {
     }
     // The samples of a step at once, straight into the chunk's rows, while they fit into it.
     template <class Engine>
-    bool batch(Engine& engine, const double* taus, std::size_t count) {
+    bool batch(Engine& engine, std::int64_t first, const double* taus, std::size_t count) {
         const std::size_t row = chunk_->samples();
         if (row + count > chunkSamples_) return false;  // one by one up to the chunk's end
         chunk_->X.resize((row + count) * n_);
@@ -285,10 +285,9 @@ class TraceWriter {
             chunk_->V.resize(row * n_);
             return false;
         }
-        for (std::size_t k = 0; k < count; ++k) {
-            chunk_->tau.push_back(taus[k]);
-            chunk_->x0.push_back(exciter_(taus[k]));
-        }
+        chunk_->tau.insert(chunk_->tau.end(), taus, taus + count);
+        chunk_->x0.resize(row + count);
+        exciter_.onGrid(first, count, chunk_->x0.data() + row);
         const std::size_t lastRow = (row + count - 1) * n_;
         std::copy_n(chunk_->X.data() + lastRow, n_, state_.data());
         std::copy_n(chunk_->V.data() + lastRow, n_, state_.data() + n_);

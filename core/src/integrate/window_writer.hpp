@@ -6,6 +6,7 @@
 
 #include <atomic>
 #include <cstddef>
+#include <cstdint>
 #include <vector>
 
 #include "integrate/column_block.hpp"
@@ -39,17 +40,15 @@ class WindowWriter {
     }
     // The samples of a step at once, straight into their columns; false: one by one.
     template <class Engine>
-    bool batch(Engine& engine, const double* taus, std::size_t count) {
+    bool batch(Engine& engine, std::int64_t first, const double* taus, std::size_t count) {
         if (n_ == 0 || taus_.size() + count > expected_) return false;  // operator() decides
         const std::size_t row = taus_.size();
         if (!engine.positionsBatch(taus, count, columns_.column(1) + row, columns_.stride())) {
             return false;
         }
         writer_.reserve(count);
-        for (std::size_t k = 0; k < count; ++k) {
-            x0_[taus_.size()] = exciter_(taus[k]);
-            taus_.push_back(taus[k]);
-        }
+        exciter_.onGrid(first, count, x0_ + row);
+        taus_.insert(taus_.end(), taus, taus + count);
         return true;
     }
     void flush() { writer_.flush(); }
