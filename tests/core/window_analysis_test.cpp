@@ -333,15 +333,24 @@ void expectPositionsAsFullDenseOutput(std::size_t n) {
                 ASSERT_EQ(columns[i * stride + j], positions[i]) << k << " " << j << " " << i;
             }
         }
-        // calcRowsAt: the whole states of those times as rows, calc_state's bit for bit.
-        std::vector<double> rowsX(times * n), rowsV(times * n);
+        // calcRowsAt: the whole states of those times as rows, calc_state's bit for bit, for
+        // counts on either side of its tiles of 8 and 16 times; no row beyond the count written.
         b.prepareDenseWith(system);
-        b.calcRowsAt(ts.data(), times, rowsX.data(), rowsV.data());
-        for (std::size_t j = 0; j < times; ++j) {
-            b.calc_state(ts[j], full);
+        for (std::size_t rows = 1; rows <= times; ++rows) {
+            std::vector<double> rowsX((rows + 1) * n, -7.0), rowsV((rows + 1) * n, -7.0);
+            b.calcRowsAt(ts.data(), rows, rowsX.data(), rowsV.data());
+            for (std::size_t j = 0; j < rows; ++j) {
+                b.calc_state(ts[j], full);
+                for (std::size_t i = 0; i < n; ++i) {
+                    ASSERT_EQ(rowsX[j * n + i], full[i])
+                        << k << " " << rows << " " << j << " " << i;
+                    ASSERT_EQ(rowsV[j * n + i], full[n + i])
+                        << k << " " << rows << " " << j << " " << i;
+                }
+            }
             for (std::size_t i = 0; i < n; ++i) {
-                ASSERT_EQ(rowsX[j * n + i], full[i]) << k << " " << j << " " << i;
-                ASSERT_EQ(rowsV[j * n + i], full[n + i]) << k << " " << j << " " << i;
+                ASSERT_EQ(rowsX[rows * n + i], -7.0) << rows;
+                ASSERT_EQ(rowsV[rows * n + i], -7.0) << rows;
             }
         }
         for (double f : {0.2, 0.5, 0.9}) {

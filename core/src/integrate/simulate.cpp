@@ -119,6 +119,16 @@ void positionsBatchWide(detail::Dop853Dense<0>& stepper, KernelSystem<0>& system
     stepper.calcComponentsAt(taus, count, out, stride, n);
 }
 
+// A short chain's trace samples of a step: the dense output's stages and coefficients inlined
+// (a call per stage costs as much as its arithmetic), the samples vectorised over their times.
+template <std::size_t N>
+CHAINLAB_CLONES("avx512f", "avx2", "default")
+void statesBatchShort(detail::Dop853Dense<2 * N>& stepper, KernelSystem<N>& system,
+                      const double* taus, std::size_t count, double* x, double* v) {
+    stepper.prepareDenseWith(system);
+    stepper.calcRowsAt(taus, count, x, v);
+}
+
 // The long chains' kernels at one vector width, chosen once, when the engine is built.
 struct LongChainKernels {
     std::pair<double, double> (*step)(detail::Dop853Dense<0>&, KernelSystem<0>&);
@@ -219,8 +229,7 @@ class Dop853Engine {
             return false;
         } else {
             if (count == 0 || taus[count - 1] == tauEnd_) return false;  // the exact end step
-            stepper_.prepareDenseWith(system_);
-            stepper_.calcRowsAt(taus, count, x, v);
+            statesBatchShort<N>(stepper_, system_, taus, count, x, v);
             return true;
         }
     }

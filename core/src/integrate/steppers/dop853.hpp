@@ -557,13 +557,14 @@ class Dop853Dense {
     // calc_state at the `count` times ts of the last step, after prepareDenseWith(system), as
     // rows of a chain's trace: the first half of each state (the positions) at x[s·half + i],
     // the second (the velocities) at v[s·half + i]. The same arithmetic per value.
+    // Vectorised over the times (a short state fills no vector): tiles of 16 times per
+    // component, or 8 for the last few; whole tiles also where fewer times are left (the extra
+    // lanes are not stored).
     void calcRowsAt(const double* ts, std::size_t count, double* x, double* v) const {
-        const std::size_t m = M > 0 ? M : m_;
-        const std::size_t half = m / 2;
-        for (std::size_t k = 0; k < count; ++k) {
-            interpolate(ts[k], x + k * half, 0, half);
-            interpolate(ts[k], v + k * half, half, half);
-        }
+        std::size_t s0 = 0;
+        for (; s0 + 8 < count; s0 += 16)
+            rowsTile<16>(ts, s0, std::min<std::size_t>(16, count - s0), x, v);
+        if (s0 < count) rowsTile<8>(ts, s0, count - s0, x, v);
     }
     // Dense output (7th order) at t in [t_old, t_new] of the last step.
     template <class State>
@@ -628,6 +629,52 @@ class Dop853Dense {
 
   private:
     static constexpr std::size_t kSecondOrderFrom = 128;  // components (n = 64)
+
+    // calcRowsAt's times s0 .. s0 + ns − 1 (ns ≤ Times).
+    template <std::size_t Times>
+    void rowsTile(const double* ts, std::size_t s0, std::size_t ns, double* x, double* v) const {
+        const std::size_t m = M > 0 ? M : m_;
+        const std::size_t half = m / 2;
+        const double* c = cont_.data();
+        const double *c0 = c, *c1 = c + m, *c2 = c + 2 * m, *c3 = c + 3 * m, *c4 = c + 4 * m,
+                     *c5 = c + 5 * m, *c6 = c + 6 * m;
+        const double* xo = xOld_.data();
+        constexpr std::size_t kComps = 8;
+        double sv[Times], s1v[Times];
+        const double tOld = tOld_, step = lastStep_;
+        CHAINLAB_SIMD
+        for (std::size_t k = 0; k < ns; ++k) sv[k] = (ts[s0 + k] - tOld) / step;
+        for (std::size_t k = ns; k < Times; ++k) sv[k] = 0.0;
+        for (std::size_t k = 0; k < Times; ++k) s1v[k] = 1.0 - sv[k];
+        for (std::size_t i0 = 0; i0 < m; i0 += kComps) {
+            const std::size_t ni = std::min(kComps, m - i0);
+            double tile[kComps][Times];
+            for (std::size_t j = 0; j < ni; ++j) {
+                const std::size_t i = i0 + j;
+                CHAINLAB_SIMD
+                for (std::size_t k = 0; k < Times; ++k) {
+                    const double s = sv[k], s1 = s1v[k];
+                    tile[j][k] =
+                        xo[i] +
+                        s * (c0[i] +
+                             s1 * (c1[i] +
+                                   s * (c2[i] +
+                                        s1 * (c3[i] + s * (c4[i] + s1 * (c5[i] + s * c6[i]))))));
+                }
+            }
+            for (std::size_t k = 0; k < ns; ++k) {
+                const std::size_t row = (s0 + k) * half;
+                for (std::size_t j = 0; j < ni; ++j) {
+                    const std::size_t i = i0 + j;
+                    if (i < half) {
+                        x[row + i] = tile[j][k];
+                    } else {
+                        v[row + i - half] = tile[j][k];
+                    }
+                }
+            }
+        }
+    }
 
     // f = f(y) as stage s (s < 0: at time t with the system's own exciter).
     template <class System>
