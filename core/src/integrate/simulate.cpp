@@ -119,6 +119,16 @@ void positionsBatchWide(detail::Dop853Dense<0>& stepper, KernelSystem<0>& system
     stepper.calcComponentsAt(taus, count, out, stride, n);
 }
 
+// A short chain's trace samples of a step: the dense output's stages and coefficients inlined
+// (a call per stage costs as much as its arithmetic), the samples vectorised over their times.
+template <std::size_t N>
+CHAINLAB_CLONES("avx512f", "avx2", "default")
+void statesBatchShort(detail::Dop853Dense<2 * N>& stepper, KernelSystem<N>& system,
+                      const double* taus, std::size_t count, double* x, double* v) {
+    stepper.prepareDenseWith(system);
+    stepper.calcRowsAt(taus, count, x, v);
+}
+
 // The long chains' kernels at one vector width, chosen once, when the engine is built.
 struct LongChainKernels {
     std::pair<double, double> (*step)(detail::Dop853Dense<0>&, KernelSystem<0>&);
@@ -219,8 +229,7 @@ class Dop853Engine {
             return false;
         } else {
             if (count == 0 || taus[count - 1] == tauEnd_) return false;  // the exact end step
-            stepper_.prepareDenseWith(system_);
-            stepper_.calcRowsAt(taus, count, x, v);
+            statesBatchShort<N>(stepper_, system_, taus, count, x, v);
             return true;
         }
     }
@@ -274,7 +283,7 @@ class TraceWriter {
     }
     // The samples of a step at once, straight into the chunk's rows, while they fit into it.
     template <class Engine>
-    bool batch(Engine& engine, const double* taus, std::size_t count) {
+    bool batch(Engine& engine, std::int64_t first, const double* taus, std::size_t count) {
         const std::size_t row = chunk_->samples();
         if (row + count > chunkSamples_) return false;  // one by one up to the chunk's end
         chunk_->X.resize((row + count) * n_);
@@ -285,10 +294,9 @@ class TraceWriter {
             chunk_->V.resize(row * n_);
             return false;
         }
-        for (std::size_t k = 0; k < count; ++k) {
-            chunk_->tau.push_back(taus[k]);
-            chunk_->x0.push_back(exciter_(taus[k]));
-        }
+        chunk_->tau.insert(chunk_->tau.end(), taus, taus + count);
+        chunk_->x0.resize(row + count);
+        exciter_.onGrid(first, count, chunk_->x0.data() + row);
         const std::size_t lastRow = (row + count - 1) * n_;
         std::copy_n(chunk_->X.data() + lastRow, n_, state_.data());
         std::copy_n(chunk_->V.data() + lastRow, n_, state_.data() + n_);
