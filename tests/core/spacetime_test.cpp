@@ -135,6 +135,59 @@ TEST(SpaceTime, ChunksHandedTogetherAsOneByOne) {
     }
 }
 
+// A grid made from the later part of a run, aligned to the run's index of its first sample,
+// has the columns of a grid that took the run from its start, whichever sample that part begins
+// at and however its chunks are handed.
+TEST(SpaceTime, AlignedGridOfARunsTailHasTheColumnsOfTheWholeRun) {
+    const std::size_t n = 6, perColumn = 4, kept = 5;
+    const auto f = [](std::size_t s, std::size_t i) {
+        return std::sin(0.29 * double(s) * double(i + 1)) * double(s % 5 + 1);
+    };
+    std::vector<TraceChunk> run;
+    for (std::size_t first = 0; first < 120; first += 10)
+        run.push_back(makeChunk(n, first, 10, 0.1, f));
+    SpaceTimeAccumulator whole(n, 3, perColumn, 0.0, kept);
+    for (const TraceChunk& c : run) whole.add(c);
+    for (std::size_t tailFrom : {0u, 41u, 43u, 44u, 58u}) {
+        // The run's tail from sample tailFrom on, in the chunks a store would hold.
+        std::vector<TraceChunk> tail;
+        for (std::size_t first = tailFrom; first < 120; first += 10)
+            tail.push_back(makeChunk(n, first, std::min<std::size_t>(10, 120 - first), 0.1, f));
+        SpaceTimeAccumulator single(n, 3, perColumn, 0.0, kept),
+            together(n, 3, perColumn, 0.0, kept);
+        single.alignColumns(tailFrom);
+        together.alignColumns(tailFrom);
+        std::vector<const TraceChunk*> handed;
+        for (const TraceChunk& c : tail) {
+            single.add(c);
+            handed.push_back(&c);
+        }
+        together.add(handed);
+        for (const SpaceTimeAccumulator* grid : {&single, &together}) {
+            ASSERT_EQ(grid->columns().size(), kept) << tailFrom;
+            for (std::size_t k = 0; k < kept; ++k) {
+                EXPECT_EQ(grid->columns()[k].tauFrom, whole.columns()[k].tauFrom) << tailFrom;
+                EXPECT_EQ(grid->columns()[k].tauTo, whole.columns()[k].tauTo) << tailFrom;
+                EXPECT_EQ(grid->columns()[k].X, whole.columns()[k].X) << tailFrom;
+            }
+        }
+        // The next sample continues the same open column in both.
+        const TraceChunk next = makeChunk(n, 120, 3, 0.1, f);
+        SpaceTimeAccumulator wholeNext = whole;
+        wholeNext.add(next);
+        single.add(next);
+        wholeNext.finish();
+        single.finish();
+        EXPECT_EQ(single.columns().back().tauFrom, wholeNext.columns().back().tauFrom);
+        EXPECT_EQ(single.columns().back().X, wholeNext.columns().back().X);
+    }
+    // Unaligned, a grid of the tail from sample 43 starts its columns there instead.
+    SpaceTimeAccumulator unaligned(n, 3, perColumn, 0.0, kept);
+    for (std::size_t first = 43; first < 120; first += 10)
+        unaligned.add(makeChunk(n, first, std::min<std::size_t>(10, 120 - first), 0.1, f));
+    EXPECT_NE(unaligned.columns().back().tauFrom, whole.columns().back().tauFrom);
+}
+
 TEST(SpaceTime, DecimationFitsTheWindowIntoTheColumns) {
     EXPECT_EQ(samplesPerColumnFor(1000, 800), 2u);
     EXPECT_EQ(samplesPerColumnFor(800, 800), 1u);

@@ -1,7 +1,7 @@
 // The Space–time tab of a live run: a linear chain started on its steady state above the pass
 // band shows the evanescent wave of the closed form (transmission.hpp), bin by bin; a long chain
-// is decimated to the tab's columns and bins; a hidden tab keeps folding chunks in but does not
-// redraw.
+// is decimated to the tab's columns and bins; a hidden tab neither folds chunks in nor redraws,
+// and shows when raised the grid of a tab shown all along, as far as the store holds it.
 #include <QDockWidget>
 #include <QtTest>
 #include <algorithm>
@@ -36,6 +36,48 @@ Scenario evanescentChain(std::size_t n, const std::vector<std::complex<double>>&
         s.initialV.push_back((std::complex<double>(0, 2.1) * z).real());
     }
     return s;
+}
+
+// The space–time grid of a run to its end, the tab shown all along or raised only at the end.
+struct RunGrid {
+    std::vector<SpaceTimeColumn> columns;
+    std::size_t samplesPerColumn = 0, completedColumns = 0, foldedWhileHidden = 0;
+    std::size_t recentSamples = 0;
+    double recentFirstTau = 0.0;
+    std::vector<double> cells;  // the drawn map, column by column
+};
+
+RunGrid runGrid(const Scenario& s, int periods, bool shownAllAlong) {
+    RunGrid out;
+    MainWindow w(testing::quietWindowOptions());
+    w.show();
+    if (!QTest::qWaitForWindowExposed(&w)) return out;
+    auto* plot = qobject_cast<SpaceTimePlot*>(w.plots()[kSpaceTimeTab]);
+    plot->setPeriodsShown(periods);
+    w.raisePlot(shownAllAlong ? kSpaceTimeTab : 0);
+    if (!testing::runToEnd(w, s)) return out;
+    if (!shownAllAlong) {
+        QTest::qWait(100);  // refresh ticks pass
+        if (const SpaceTimeAccumulator* folded = plot->foldedGrid())
+            out.foldedWhileHidden = folded->completedColumns();
+        w.raisePlot(kSpaceTimeTab);
+    }
+    w.refreshAll();
+    if (!QTest::qWaitFor([&] { return plot->hasData(); }, 10000)) return out;
+    const SpaceTimeAccumulator* grid = plot->grid();
+    out.columns.assign(grid->columns().begin(), grid->columns().end());
+    out.samplesPerColumn = grid->samplesPerColumn();
+    out.completedColumns = grid->completedColumns();
+    out.recentSamples = w.controller().store().recentSamples();
+    out.recentFirstTau = w.controller().store().recentFirstTau();
+    QCPColorMapData* map = plot->layer().map()->data();
+    for (int k = 0; k < map->keySize(); ++k)
+        for (int i = 0; i < map->valueSize(); ++i) out.cells.push_back(map->cell(k, i));
+    return out;
+}
+
+bool sameColumn(const SpaceTimeColumn& a, const SpaceTimeColumn& b) {
+    return a.tauFrom == b.tauFrom && a.tauTo == b.tauTo && a.X == b.X;
 }
 
 }  // namespace
@@ -113,6 +155,53 @@ class SpaceTimeViewTest : public QObject {
         const quint64 drawn = plot->draws();
         w.refreshAll();  // nothing new: no redraw
         QCOMPARE(plot->draws(), drawn);
+    }
+
+    // A run many times longer than the store's full-resolution tier (50 periods here), the tab
+    // hidden until the end: it folded nothing meanwhile, and then shows the grid a tab shown
+    // all along shows, cell for cell.
+    void hiddenTabShowsTheGridOfAShownOne() {
+        Scenario s = basicScenario(6);
+        s.run.samplesPerPeriod = 64;
+        s.run.tauEnd = 300 * s.excitation.period();
+        const RunGrid shown = runGrid(s, 20, true), raised = runGrid(s, 20, false);
+        QVERIFY(!shown.columns.empty());
+        QVERIFY(shown.recentSamples < 300 * 64 / 4);
+        // 20 periods of 64 samples, 3 to a column.
+        QCOMPARE(shown.samplesPerColumn, std::size_t(3));
+        QCOMPARE(shown.columns.size(), std::size_t(20 * 64 / 3 + 1));
+        // Of the run's columns it folded only those of the first chunk.
+        QVERIFY(raised.foldedWhileHidden < shown.completedColumns / 10);
+        QCOMPARE(raised.samplesPerColumn, shown.samplesPerColumn);
+        QCOMPARE(raised.columns.size(), shown.columns.size());
+        for (std::size_t k = 0; k < shown.columns.size(); ++k)
+            QVERIFY2(sameColumn(raised.columns[k], shown.columns[k]),
+                     qPrintable(QString::number(k)));
+        QCOMPARE(raised.cells, shown.cells);
+    }
+
+    // A window longer than the store holds at full resolution: the tab shown all along folded
+    // the samples as they came; one raised at the end has only the store's, so it shows the
+    // newest of the same columns, those whose samples the store holds whole, and no older one.
+    void hiddenTabShowsWhatTheStoreHoldsOfALongerWindow() {
+        Scenario s = basicScenario(6);
+        s.run.samplesPerPeriod = 64;
+        s.run.tauEnd = 300 * s.excitation.period();
+        const RunGrid shown = runGrid(s, 200, true), raised = runGrid(s, 200, false);
+        QVERIFY(!shown.columns.empty() && !raised.columns.empty());
+        QCOMPARE(raised.samplesPerColumn, shown.samplesPerColumn);
+        const std::size_t perColumn = shown.samplesPerColumn;
+        // 200 periods of 64 samples fill the shown tab's columns; the store holds far fewer.
+        QCOMPARE(shown.columns.size(), (200 * 64 + perColumn - 1) / perColumn);
+        QVERIFY(raised.recentSamples < 200 * 64 / 2);
+        // Every column the store holds whole, and none it does not.
+        QVERIFY(raised.columns.size() + 1 >= raised.recentSamples / perColumn);
+        QVERIFY(raised.columns.size() <= raised.recentSamples / perColumn);
+        QVERIFY(raised.columns.front().tauFrom >= raised.recentFirstTau);
+        const std::size_t older = shown.columns.size() - raised.columns.size();
+        for (std::size_t k = 0; k < raised.columns.size(); ++k)
+            QVERIFY2(sameColumn(raised.columns[k], shown.columns[older + k]),
+                     qPrintable(QString::number(k)));
     }
 };
 

@@ -55,11 +55,41 @@ void SpaceTimePlot::follow(const SimulationController& controller) {
         pending_.push_back(chunk);
         pendingSamples_ += chunk->samples();
         pendingBytes_ += chunk->samples() * (2 + 2 * chunk->n) * sizeof(double);
-        // Folded before the store lets go of the oldest chunk waiting: what waits is what the
-        // store holds anyway (and at most a few megabytes of a long chain).
-        if (pendingSamples_ >= c->store().recentSamples() || pendingBytes_ > kPendingBytes)
+        // What waits is what the store holds anyway (and at most a few megabytes of a long
+        // chain). Before the store lets go of the oldest of them they are folded if the tab is
+        // on screen, and let go too if not.
+        if (pendingSamples_ < c->store().recentSamples() && pendingBytes_ <= kPendingBytes) return;
+        if (!visibleRegion().isEmpty()) {
             foldPending();
+            return;
+        }
+        if (!behind_) {
+            behind_ = true;
+            behindFrom_ = c->store().receivedSamples() - pendingSamples_;
+        }
+        pending_.clear();
+        pendingSamples_ = pendingBytes_ = 0;
     });
+}
+
+void SpaceTimePlot::catchUp(const TraceStore& store) {
+    if (behind_ && grid_) {
+        behind_ = false;
+        pending_.clear();
+        pendingSamples_ = pendingBytes_ = 0;
+        if (store.receivedSamples() - store.recentSamples() > behindFrom_) {
+            makeGrid(store);
+        } else {
+            // The accumulator skips the samples it has.
+            const std::vector<TraceChunkPtr> held =
+                store.recentChunks(-std::numeric_limits<double>::infinity());
+            std::vector<const TraceChunk*> chunks;
+            chunks.reserve(held.size());
+            for (const TraceChunkPtr& c : held) chunks.push_back(c.get());
+            grid_->add(chunks);
+        }
+    }
+    foldPending();
 }
 
 void SpaceTimePlot::foldPending() {
@@ -77,6 +107,7 @@ void SpaceTimePlot::clearRun() {
     grid_.reset();
     pending_.clear();
     pendingSamples_ = pendingBytes_ = 0;
+    behind_ = false;
     n_ = 0;
     layer_->clear();
     hasData_ = false;
@@ -91,13 +122,19 @@ void SpaceTimePlot::takeGrid(const TraceStore& store, int samplesPerPeriod) {
         periods_->value() == gridPeriods_) {
         return;
     }
-    // The new grid is filled from the store, which holds what waits.
-    pending_.clear();
-    pendingSamples_ = pendingBytes_ = 0;
     n_ = store.n();
     h_ = store.gridStep();
     S_ = S;
     gridPeriods_ = periods_->value();
+    makeGrid(store);
+}
+
+void SpaceTimePlot::makeGrid(const TraceStore& store) {
+    // The new grid is filled from the store, which holds what waits.
+    pending_.clear();
+    pendingSamples_ = pendingBytes_ = 0;
+    behind_ = false;
+    drawnColumns_ = ~std::size_t(0);
     if (n_ == 0) {
         grid_.reset();
         return;
@@ -106,13 +143,14 @@ void SpaceTimePlot::takeGrid(const TraceStore& store, int samplesPerPeriod) {
     const std::size_t perColumn = samplesPerColumnFor(window, kColumns);
     grid_ = std::make_unique<SpaceTimeAccumulator>(n_, kBins, perColumn, 0.0,
                                                    (window + perColumn - 1) / perColumn);
+    // The store's oldest sample is the run's sample received − held.
+    grid_->alignColumns(store.receivedSamples() - store.recentSamples());
     const std::vector<TraceChunkPtr> held =
         store.recentChunks(-std::numeric_limits<double>::infinity());
     std::vector<const TraceChunk*> chunks;
     chunks.reserve(held.size());
     for (const TraceChunkPtr& c : held) chunks.push_back(c.get());
     grid_->add(chunks);
-    drawnColumns_ = ~std::size_t(0);
 }
 
 bool SpaceTimePlot::updateFrom(const Refresh& refresh) {
@@ -121,7 +159,7 @@ bool SpaceTimePlot::updateFrom(const Refresh& refresh) {
         // Catches up with whatever the store holds that no chunk signal brought (the
         // accumulator skips the samples it has).
         takeGrid(*context.store, context.scenario->run.samplesPerPeriod);
-        foldPending();
+        catchUp(*context.store);
         if (grid_) {
             const double from = context.store->lastTau() - double(S_) * h_;
             for (const TraceChunkPtr& c : context.store->recentChunks(from)) grid_->add(*c);

@@ -37,9 +37,14 @@ SpaceTimeAccumulator::SpaceTimeAccumulator(std::size_t n, std::size_t oscillator
     open_.X.assign(bins_, 0.0);
 }
 
+void SpaceTimeAccumulator::alignColumns(std::uint64_t firstIndex) {
+    const std::uint64_t phase = firstIndex % samplesPerColumn_;
+    leadSkip_ = phase == 0 ? 0 : static_cast<std::size_t>(samplesPerColumn_ - phase);
+}
+
 void SpaceTimeAccumulator::clear() {
     columns_.clear();
-    openSamples_ = completed_ = 0;
+    openSamples_ = completed_ = leadSkip_ = 0;
     seenAny_ = false;
     std::fill(open_.X.begin(), open_.X.end(), 0.0);
 }
@@ -63,8 +68,7 @@ void SpaceTimeAccumulator::closeColumn() {
 }
 
 void SpaceTimeAccumulator::add(const TraceChunk& chunk) {
-    std::size_t skip = 0;
-    addChunk(chunk, skip, 0);
+    addChunk(chunk, leadSkip_, 0);
 }
 
 void SpaceTimeAccumulator::add(const std::vector<const TraceChunk*>& chunks) {
@@ -84,11 +88,15 @@ void SpaceTimeAccumulator::add(const std::vector<const TraceChunk*>& chunks) {
         seen = true;
         last = c->tau.back();
     }
+    // The samples before the first aligned column pass by first (nothing is open then).
+    const std::size_t lead = std::min(leadSkip_, taken);
+    leadSkip_ -= lead;
+    taken -= lead;
     const std::size_t closing = (openSamples_ + taken) / samplesPerColumn_;
-    std::size_t skip = 0, dropped = 0;
+    std::size_t skip = lead, dropped = 0;
     if (closing > maxColumns_) {
         dropped = closing - maxColumns_;
-        skip = dropped * samplesPerColumn_ - openSamples_;
+        skip += dropped * samplesPerColumn_ - openSamples_;
     }
     for (const TraceChunk* c : chunks) addChunk(*c, skip, dropped);
 }

@@ -35,6 +35,13 @@ class SpaceTimeAccumulator {
     // them, without reading the samples of columns that later samples of the same call drop: a
     // rolling grid handed far more samples than it keeps costs what it keeps.
     void add(const std::vector<const TraceChunk*>& chunks);
+    // The samples it takes from now on are the run's from index firstIndex (0: its first): the
+    // columns start at the run's indices that are multiples of samplesPerColumn(), the columns of
+    // a grid that took the run from its first sample, and the samples before the first such
+    // index are not taken. For a grid made from what a store still holds of a run: its columns
+    // are then those of a grid that took every sample, wherever the store's oldest one falls.
+    // Only before the first sample is taken; clear() forgets it.
+    void alignColumns(std::uint64_t firstIndex);
     // Closes a partly filled last column (the end of a run).
     void finish();
     void clear();
@@ -60,6 +67,7 @@ class SpaceTimeAccumulator {
     std::deque<SpaceTimeColumn> columns_;
     SpaceTimeColumn open_;
     std::size_t openSamples_ = 0, completed_ = 0;
+    std::size_t leadSkip_ = 0;  // samples still to pass by before the first aligned column
     bool seenAny_ = false;
     double lastTau_ = 0.0;
 };
