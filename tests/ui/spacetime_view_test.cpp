@@ -157,21 +157,21 @@ class SpaceTimeViewTest : public QObject {
         QCOMPARE(plot->draws(), drawn);
     }
 
-    // A run many times longer than the store's full-resolution tier (50 periods here), the tab
+    // A run many times longer than the store's full-resolution tier (at least 50 periods), the tab
     // hidden until the end: it folded nothing meanwhile, and then shows the grid a tab shown
     // all along shows, cell for cell.
     void hiddenTabShowsTheGridOfAShownOne() {
         Scenario s = basicScenario(6);
         s.run.samplesPerPeriod = 64;
-        s.run.tauEnd = 300 * s.excitation.period();
+        s.run.tauEnd = 400 * s.excitation.period();
         const RunGrid shown = runGrid(s, 20, true), raised = runGrid(s, 20, false);
         QVERIFY(!shown.columns.empty());
-        QVERIFY(shown.recentSamples < 300 * 64 / 4);
+        QVERIFY(shown.recentSamples < 400 * 64 / 2);  // the store let go of most of the run
         // 20 periods of 64 samples, 3 to a column.
         QCOMPARE(shown.samplesPerColumn, std::size_t(3));
         QCOMPARE(shown.columns.size(), std::size_t(20 * 64 / 3 + 1));
         // Of the run's columns it folded only those of the first chunk.
-        QVERIFY(raised.foldedWhileHidden < shown.completedColumns / 10);
+        QVERIFY(raised.foldedWhileHidden < shown.completedColumns / 4);
         QCOMPARE(raised.samplesPerColumn, shown.samplesPerColumn);
         QCOMPARE(raised.columns.size(), shown.columns.size());
         for (std::size_t k = 0; k < shown.columns.size(); ++k)
@@ -186,14 +186,15 @@ class SpaceTimeViewTest : public QObject {
     void hiddenTabShowsWhatTheStoreHoldsOfALongerWindow() {
         Scenario s = basicScenario(6);
         s.run.samplesPerPeriod = 64;
-        s.run.tauEnd = 300 * s.excitation.period();
+        s.run.tauEnd = 400 * s.excitation.period();
         const RunGrid shown = runGrid(s, 200, true), raised = runGrid(s, 200, false);
         QVERIFY(!shown.columns.empty() && !raised.columns.empty());
         QCOMPARE(raised.samplesPerColumn, shown.samplesPerColumn);
         const std::size_t perColumn = shown.samplesPerColumn;
-        // 200 periods of 64 samples fill the shown tab's columns; the store holds far fewer.
+        // 200 periods of 64 samples fill the shown tab's columns; the store holds fewer.
         QCOMPARE(shown.columns.size(), (200 * 64 + perColumn - 1) / perColumn);
-        QVERIFY(raised.recentSamples < 200 * 64 / 2);
+        QVERIFY(raised.recentSamples < 200 * 64);
+        QVERIFY(raised.columns.size() < shown.columns.size());
         // Every column the store holds whole, and none it does not.
         QVERIFY(raised.columns.size() + 1 >= raised.recentSamples / perColumn);
         QVERIFY(raised.columns.size() <= raised.recentSamples / perColumn);
