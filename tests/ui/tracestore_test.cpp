@@ -293,6 +293,69 @@ TEST(TraceStore, StrideDoublingKeepsOrderAndTauMonotone) {
     EXPECT_EQ(X[0], xOf(static_cast<std::uint64_t>(tauOut / kH), 1));
 }
 
+// The plotted curves of a window: every bucket of consecutive samples gives its smallest and its
+// largest value in time order (a trailing partial bucket none), the exciter's velocity NaN.
+TEST(TraceStore, CurvesKeepEachBucketsExtremesInTimeOrder) {
+    const std::size_t n = 3;
+    const auto x = [](std::uint64_t I, std::size_t i) {
+        return std::sin(0.7 * static_cast<double>(I) + static_cast<double>(i));
+    };
+    const auto v = [](std::uint64_t I, std::size_t i) {
+        return std::cos(0.45 * static_cast<double>(I) * static_cast<double>(i));
+    };
+    TraceStore store;
+    store.reset(n, kH, 100000);
+    for (std::uint64_t first = 0; first < 3370; first += 337) {
+        TraceChunkPtr c = makeChunk(n, first, 337);
+        auto& chunk = const_cast<TraceChunk&>(*c);
+        for (std::size_t s = 0; s < 337; ++s) {
+            chunk.x0[s] = x(first + s, 0);
+            for (std::size_t i = 1; i <= n; ++i) {
+                chunk.X[s * n + i - 1] = x(first + s, i);
+                chunk.V[s * n + i - 1] = v(first + s, i);
+            }
+        }
+        store.append(c);
+    }
+    const std::uint64_t from = 123;
+    const std::size_t count = 3370 - from, maxPoints = 200;
+    const std::size_t bucket = 2 * count / maxPoints + 1;
+    const std::vector<std::size_t> which{0, 2, 3};
+    for (bool velocity : {false, true}) {
+        const double tauFrom = static_cast<double>(from) * kH - 0.5 * kH;
+        const std::vector<TraceCurve> curves = velocity
+                                                   ? store.velocities(tauFrom, which, maxPoints)
+                                                   : store.positions(tauFrom, which, maxPoints);
+        ASSERT_EQ(curves.size(), which.size());
+        for (std::size_t k = 0; k < which.size(); ++k) {
+            const std::size_t i = which[k];
+            const TraceCurve& c = curves[k];
+            ASSERT_EQ(c.t.size(), 2 * (count / bucket)) << i;
+            ASSERT_EQ(c.y.size(), c.t.size());
+            for (std::size_t b = 0; b < count / bucket; ++b) {
+                std::uint64_t lo = from + b * bucket, hi = lo;
+                double yLo = 0.0, yHi = 0.0;
+                for (std::uint64_t I = from + b * bucket; I < from + (b + 1) * bucket; ++I) {
+                    const double y = i == 0 ? (velocity ? std::nan("") : x(I, 0))
+                                            : (velocity ? v(I, i) : x(I, i));
+                    if (I == from + b * bucket || y < yLo) lo = I, yLo = y;
+                    if (I == from + b * bucket || y > yHi) hi = I, yHi = y;
+                }
+                const bool loFirst = lo <= hi;
+                const std::uint64_t first = loFirst ? lo : hi, second = loFirst ? hi : lo;
+                EXPECT_EQ(c.t[2 * b], static_cast<double>(first) * kH) << i << " " << b;
+                EXPECT_EQ(c.t[2 * b + 1], static_cast<double>(second) * kH) << i << " " << b;
+                if (i == 0 && velocity) {
+                    EXPECT_TRUE(std::isnan(c.y[2 * b]) && std::isnan(c.y[2 * b + 1]));
+                } else {
+                    EXPECT_EQ(c.y[2 * b], loFirst ? yLo : yHi) << i << " " << b;
+                    EXPECT_EQ(c.y[2 * b + 1], loFirst ? yHi : yLo) << i << " " << b;
+                }
+            }
+        }
+    }
+}
+
 TEST(TraceStore, ResetForgetsTheRun) {
     TraceStore store(0);
     store.reset(2, kH, 100);

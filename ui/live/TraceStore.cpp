@@ -536,50 +536,47 @@ std::vector<TraceCurve> TraceStore::curves(double tauFrom, const std::vector<std
                                            std::size_t maxPoints, bool velocity) const {
     std::vector<TraceCurve> out(which.size());
     if (empty()) return out;
-    // Count first, to choose the bucket size of the min/max decimation.
+    // The count, from the segments' bounds, chooses the bucket size of the min/max decimation.
+    const std::vector<Segment> segs = segments(tauFrom);
     std::size_t count = 0;
-    forEachSample(tauFrom, [&](double, double, const double*, const double*) { ++count; });
+    for (const Segment& g : segs) count += g.end - g.begin;
     const std::size_t bucket = maxPoints >= 2 && count > maxPoints ? 2 * count / maxPoints + 1 : 1;
-    for (TraceCurve& c : out) {
-        c.t.reserve(2 * count / bucket + 2);
-        c.y.reserve(2 * count / bucket + 2);
-    }
-    struct Extremes {
+    // One curve at a time, each a strided walk through the samples' rows.
+    for (std::size_t k = 0; k < which.size(); ++k) {
+        const std::size_t i = which[k];
+        TraceCurve& curve = out[k];
+        curve.t.reserve(2 * count / bucket + 2);
+        curve.y.reserve(2 * count / bucket + 2);
         double tMin = 0, yMin = 0, tMax = 0, yMax = 0;
-    };
-    std::vector<Extremes> ext(which.size());
-    std::size_t inBucket = 0;
-    forEachSample(tauFrom, [&](double tau, double x0, const double* X, const double* V) {
-        for (std::size_t k = 0; k < which.size(); ++k) {
-            const std::size_t i = which[k];
-            double y;
-            if (i == 0) {
-                y = velocity ? std::numeric_limits<double>::quiet_NaN() : x0;
-            } else {
-                y = velocity ? V[i - 1] : X[i - 1];
+        std::size_t inBucket = 0;
+        for (const Segment& g : segs) {
+            const TraceChunk& c = *g.chunk;
+            // The exciter has no velocity in the trace: NaN.
+            const double* column = i == 0 ? (velocity ? nullptr : c.x0.data())
+                                          : (velocity ? c.V.data() : c.X.data()) + (i - 1);
+            const std::size_t stride = i == 0 ? 1 : n_;
+            for (std::size_t s = g.begin; s < g.end; ++s) {
+                const double tau = c.tau[s];
+                const double y =
+                    column ? column[s * stride] : std::numeric_limits<double>::quiet_NaN();
+                if (bucket == 1) {
+                    curve.t.push_back(tau);
+                    curve.y.push_back(y);
+                    continue;
+                }
+                if (inBucket == 0 || y < yMin) tMin = tau, yMin = y;
+                if (inBucket == 0 || y > yMax) tMax = tau, yMax = y;
+                if (++inBucket == bucket) {
+                    const bool minFirst = tMin <= tMax;
+                    curve.t.push_back(minFirst ? tMin : tMax);
+                    curve.y.push_back(minFirst ? yMin : yMax);
+                    curve.t.push_back(minFirst ? tMax : tMin);
+                    curve.y.push_back(minFirst ? yMax : yMin);
+                    inBucket = 0;
+                }
             }
-            if (bucket == 1) {
-                out[k].t.push_back(tau);
-                out[k].y.push_back(y);
-                continue;
-            }
-            Extremes& e = ext[k];
-            if (inBucket == 0 || y < e.yMin) e.tMin = tau, e.yMin = y;
-            if (inBucket == 0 || y > e.yMax) e.tMax = tau, e.yMax = y;
         }
-        if (bucket == 1) return;
-        if (++inBucket == bucket) {
-            for (std::size_t k = 0; k < which.size(); ++k) {
-                const Extremes& e = ext[k];
-                const bool minFirst = e.tMin <= e.tMax;
-                out[k].t.push_back(minFirst ? e.tMin : e.tMax);
-                out[k].y.push_back(minFirst ? e.yMin : e.yMax);
-                out[k].t.push_back(minFirst ? e.tMax : e.tMin);
-                out[k].y.push_back(minFirst ? e.yMax : e.yMin);
-            }
-            inBucket = 0;
-        }
-    });
+    }
     return out;
 }
 
