@@ -701,7 +701,13 @@ void MainWindow::registerFrameViews() {
 }
 
 void MainWindow::frameTick() {
-    updateStatus();
+    // The status line is read, not watched: it need not change every frame, and each change
+    // lays out and repaints its labels. A stop, a restart and refreshAll() update it at once.
+    constexpr qint64 kStatusIntervalMs = 100;
+    if (!statusShown_.isValid() || statusShown_.elapsed() >= kStatusIntervalMs) {
+        statusShown_.start();
+        updateStatus();
+    }
     const quint64 revision = controller().store().revision();
     if (revision != seenRevision_) {
         seenRevision_ = revision;

@@ -6,6 +6,7 @@
 // screen from the TraceStore at the display's refresh rate, never per sample.
 #pragma once
 
+#include <QElapsedTimer>
 #include <QLabel>
 #include <QMainWindow>
 #include <QPointer>
@@ -227,7 +228,8 @@ class MainWindow : public QMainWindow {
     std::shared_ptr<const PlotContext> frameContext_;
     std::vector<FrameScheduler::ViewId> plotViews_;
     FrameScheduler::ViewId chainViewId_ = 0;
-    quint64 seenRevision_ = 0;  // the store's revision the views were last marked for
+    quint64 seenRevision_ = 0;   // the store's revision the views were last marked for
+    QElapsedTimer statusShown_;  // since the frame clock last updated the status line
     bool tabsPrepared_ = false;
     QString sessionPath_;
     bool dirty_ = false;
