@@ -1,5 +1,8 @@
 #include "OffscreenGlHost.hpp"
 
+#include <thread>
+
+#include "BackgroundPriority.hpp"
 #include "EglHost.hpp"
 #ifdef CHAINLAB_HAVE_OSMESA
 #include "OSMesaHost.hpp"
@@ -35,9 +38,21 @@ std::unique_ptr<OffscreenGlHost> makeOffscreenHost(OffscreenApi api) {
 
 OffscreenApi preferredOffscreenApi() {
     static const OffscreenApi preferred = [] {
-        for (const OffscreenApi api : builtOffscreenApis())
-            if (makeOffscreenHost(api)->ensure()) return api;
-        return OffscreenApi::Egl;
+        // Probed on a thread at the renderer's priority: a software GL starts its rasteriser
+        // threads when the first display opens, and they keep the priority of the thread that
+        // opened it (the GUI thread's, else, which they then take the core from).
+        OffscreenApi found = OffscreenApi::Egl;
+        std::thread probe([&found] {
+            lowerThreadPriority(BackgroundWork::Render);
+            for (const OffscreenApi api : builtOffscreenApis()) {
+                if (makeOffscreenHost(api)->ensure()) {
+                    found = api;
+                    return;
+                }
+            }
+        });
+        probe.join();
+        return found;
     }();
     return preferred;
 }
