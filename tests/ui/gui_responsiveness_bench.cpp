@@ -9,7 +9,9 @@
 // RSS of the process (VmHWM) along the way (it may not grow without bound with τ_end).
 // Usage: QT_QPA_PLATFORM=offscreen gui_responsiveness_bench [seconds] [n ...]
 //        QT_QPA_PLATFORM=offscreen gui_responsiveness_bench rss [samples] [n]
+#include <fcntl.h>
 #include <sys/resource.h>
+#include <unistd.h>
 #include <QApplication>
 #include <QElapsedTimer>
 #include <QEventLoop>
@@ -47,6 +49,7 @@ struct EventCost {
 std::vector<EventCost> eventsSinceProbe;
 struct GapRecord {
     double wallMs = 0.0, cpuMs = 0.0;
+    double queuedMs = -1.0;  // runnable but waiting for a core (-1: not known)
     std::vector<EventCost> events;
 };
 std::vector<GapRecord> worstGaps;      // the 3 longest, longest first
@@ -62,8 +65,8 @@ void keepWorst(std::vector<GapRecord>& records, const GapRecord& gap, double Gap
     }
 }
 
-void noteGap(double wallMs, double cpuMs) {
-    const GapRecord gap{wallMs, cpuMs, eventsSinceProbe};
+void noteGap(double wallMs, double cpuMs, double queuedMs) {
+    const GapRecord gap{wallMs, cpuMs, queuedMs, eventsSinceProbe};
     keepWorst(worstGaps, gap, &GapRecord::wallMs);
     keepWorst(costliestGaps, gap, &GapRecord::cpuMs);
     eventsSinceProbe.clear();
@@ -86,6 +89,30 @@ double threadCpuMs() {
     clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
     return static_cast<double>(ts.tv_sec) * 1e3 + static_cast<double>(ts.tv_nsec) / 1e6;
 }
+
+// The calling thread's time runnable on a run queue but not running (the kernel's schedstat
+// run_delay), through a descriptor opened once on that thread; -1 where the kernel has none.
+class QueueWait {
+  public:
+    QueueWait() : fd_(::open("/proc/thread-self/schedstat", O_RDONLY | O_CLOEXEC)) {}
+    ~QueueWait() {
+        if (fd_ >= 0) ::close(fd_);
+    }
+    QueueWait(const QueueWait&) = delete;
+    QueueWait& operator=(const QueueWait&) = delete;
+    double ms() const {
+        char text[96];
+        const ssize_t got = fd_ >= 0 ? ::pread(fd_, text, sizeof text - 1, 0) : -1;
+        if (got <= 0) return -1.0;
+        text[got] = '\0';
+        unsigned long long running = 0, waiting = 0;
+        if (std::sscanf(text, "%llu %llu", &running, &waiting) != 2) return -1.0;
+        return static_cast<double>(waiting) / 1e6;
+    }
+
+  private:
+    int fd_;
+};
 
 long involuntarySwitches() {
     rusage u{};
@@ -203,18 +230,23 @@ void benchOnce(double seconds, std::size_t n) {
     probe.setInterval(1);
     // Besides the wall-clock gap, the GUI thread's own CPU time between two ticks: what our
     // code costs the GUI, whatever the load of the machine adds on top (descheduled time).
+    // And the time it was runnable but queued behind other threads: what is left of a gap is
+    // the GUI thread asleep (waiting for a lock, the GPU or the kernel).
     std::vector<double> cpuGaps;
-    double lastCpu = -1.0;
+    double lastCpu = -1.0, lastQueued = -1.0;
+    const QueueWait queueWait;
     QObject::connect(&probe, &QTimer::timeout, [&] {
         const qint64 now = probeClock.nsecsElapsed();
-        const double cpu = threadCpuMs();
+        const double cpu = threadCpuMs(), queued = queueWait.ms();
         if (lastProbe >= 0) {
             gaps.push_back((now - lastProbe) / 1e6);
             cpuGaps.push_back(cpu - lastCpu);
-            noteGap(gaps.back(), cpuGaps.back());
+            noteGap(gaps.back(), cpuGaps.back(),
+                    queued >= 0.0 && lastQueued >= 0.0 ? queued - lastQueued : -1.0);
         }
         lastProbe = now;
         lastCpu = cpu;
+        lastQueued = queued;
     });
     std::vector<double> refreshTimes;
     QElapsedTimer wall;
@@ -325,7 +357,9 @@ void benchOnce(double seconds, std::size_t n) {
 
     const auto printGaps = [](const char* which, const std::vector<GapRecord>& records) {
         for (const GapRecord& g : records) {
-            std::printf("  %s gap %.1f ms wall, %.1f ms GUI CPU:", which, g.wallMs, g.cpuMs);
+            std::printf("  %s gap %.1f ms wall, %.1f ms GUI CPU", which, g.wallMs, g.cpuMs);
+            if (g.queuedMs >= 0.0) std::printf(", %.1f ms waiting for a core", g.queuedMs);
+            std::printf(":");
             for (const EventCost& e : g.events)
                 std::printf(" [%s %.1f]", qPrintable(e.what), e.cpuMs);
             std::printf("\n");
