@@ -11,7 +11,16 @@
 namespace chainlab::ui {
 
 namespace {
+
 constexpr std::size_t kPendingBytes = 16u << 20;
+
+std::vector<const TraceChunk*> chunkPointers(const std::vector<TraceChunkPtr>& chunks) {
+    std::vector<const TraceChunk*> pointers;
+    pointers.reserve(chunks.size());
+    for (const TraceChunkPtr& c : chunks) pointers.push_back(c.get());
+    return pointers;
+}
+
 }  // namespace
 
 SpaceTimePlot::SpaceTimePlot(QWidget* parent) : PlotBase(tr("Space–time"), parent) {
@@ -80,25 +89,18 @@ void SpaceTimePlot::catchUp(const TraceStore& store) {
         if (store.receivedSamples() - store.recentSamples() > behindFrom_) {
             makeGrid(store);
         } else {
-            // The accumulator skips the samples it has.
-            const std::vector<TraceChunkPtr> held =
-                store.recentChunks(-std::numeric_limits<double>::infinity());
-            std::vector<const TraceChunk*> chunks;
-            chunks.reserve(held.size());
-            for (const TraceChunkPtr& c : held) chunks.push_back(c.get());
-            grid_->add(chunks);
+            foldHeld(store);  // the accumulator skips the samples it has
         }
     }
     foldPending();
 }
 
+void SpaceTimePlot::foldHeld(const TraceStore& store) {
+    grid_->add(chunkPointers(store.recentChunks(-std::numeric_limits<double>::infinity())));
+}
+
 void SpaceTimePlot::foldPending() {
-    if (grid_ && !pending_.empty()) {
-        std::vector<const TraceChunk*> chunks;
-        chunks.reserve(pending_.size());
-        for (const TraceChunkPtr& c : pending_) chunks.push_back(c.get());
-        grid_->add(chunks);
-    }
+    if (grid_ && !pending_.empty()) grid_->add(chunkPointers(pending_));
     pending_.clear();
     pendingSamples_ = pendingBytes_ = 0;
 }
@@ -145,12 +147,7 @@ void SpaceTimePlot::makeGrid(const TraceStore& store) {
                                                    (window + perColumn - 1) / perColumn);
     // The store's oldest sample is the run's sample received − held.
     grid_->alignColumns(store.receivedSamples() - store.recentSamples());
-    const std::vector<TraceChunkPtr> held =
-        store.recentChunks(-std::numeric_limits<double>::infinity());
-    std::vector<const TraceChunk*> chunks;
-    chunks.reserve(held.size());
-    for (const TraceChunkPtr& c : held) chunks.push_back(c.get());
-    grid_->add(chunks);
+    foldHeld(store);
 }
 
 bool SpaceTimePlot::updateFrom(const Refresh& refresh) {

@@ -57,6 +57,8 @@ class SpaceTimePlot : public PlotBase {
     void takeGrid(const TraceStore& store, int samplesPerPeriod);
     void makeGrid(const TraceStore& store);
     void foldPending();
+    // Folds in every chunk the store holds at full resolution.
+    void foldHeld(const TraceStore& store);
     // Folds in what was let go unfolded and what waits. When the store still holds every sample
     // let go, they are folded from it: the grid continuous folding would have. Otherwise it is
     // made anew from the store: the same columns as far as the store holds them whole, no older
