@@ -26,44 +26,67 @@ json transmissionToJson(const Transmission& t) {
     return j;
 }
 
+namespace {
+
+// An oscillator's members in json's order (keys sorted), to `field(name, value)`: the one list
+// of them for the document and the stream.
+template <class Field>
+void forEachOscillatorMember(const OscillatorSummary& o, Field&& field) {
+    field("amplitude", o.amplitude);
+    field("dtau_max", o.dtauMax);
+    field("dtau_max_neighbour", o.dtauMaxNeighbour);
+    field("harmonic_amplitude", o.harmonicAmplitude);
+    field("harmonic_phase", o.harmonicPhase);
+    field("i", o.i);
+    field("max", o.maxX);
+    field("min", o.minX);
+    field("r_max", o.rMax);
+    field("r_max_neighbour", o.rMaxNeighbour);
+    field("range", o.range);
+    field("regime", regimeName(o.regime));
+    field("regime_vs_exciter", regimeName(o.regimeVsExciter));
+}
+
+// The summary's members other than "oscillators" and "final" (which grow with the chain, and
+// which each writer writes its own way), to `small(name, value)`: the one list of them.
+template <class Small>
+void forEachSmallMember(const SteadyStateSummary& summary, const RunOutcome& outcome, double tauEnd,
+                        double wallTimeSeconds, Small&& small) {
+    small("regime", regimeName(summary.chainRegime));
+    small("analysis_valid", summary.valid);
+    if (summary.valid) small("response", classificationToJson(summary.response));
+    if (summary.valid) small("transmission", transmissionToJson(transmissionAlongChain(summary)));
+    small("window_samples", summary.windowSamples);
+    small("status", runStatusName(outcome.status));
+    small("tau_end", tauEnd);
+    if (!outcome.message.empty()) small("message", outcome.message);
+    small("solver", json{{"method", methodName(outcome.stats.method)},
+                         {"steps", outcome.stats.steps},
+                         {"rhs_evaluations", outcome.stats.rhsEvaluations},
+                         {"jacobian_evaluations", outcome.stats.jacobianEvaluations}});
+    small("wall_time_s", wallTimeSeconds);
+}
+
+}  // namespace
+
 json runSummaryToJson(const SteadyStateSummary& summary, const RunOutcome& outcome, double tauEnd,
                       const std::vector<double>& finalState, double finalTau,
                       double wallTimeSeconds) {
     json j;
     json oscillators = json::array();
     for (const OscillatorSummary& o : summary.oscillators) {
-        oscillators.push_back({{"i", o.i},
-                               {"amplitude", o.amplitude},
-                               {"harmonic_amplitude", o.harmonicAmplitude},
-                               {"harmonic_phase", o.harmonicPhase},
-                               {"min", o.minX},
-                               {"max", o.maxX},
-                               {"range", o.range},
-                               {"dtau_max", o.dtauMax},
-                               {"r_max", o.rMax},
-                               {"dtau_max_neighbour", o.dtauMaxNeighbour},
-                               {"r_max_neighbour", o.rMaxNeighbour},
-                               {"regime", regimeName(o.regime)},
-                               {"regime_vs_exciter", regimeName(o.regimeVsExciter)}});
+        json member;
+        forEachOscillatorMember(
+            o, [&member](const char* name, const auto& value) { member[name] = value; });
+        oscillators.push_back(std::move(member));
     }
-    j["oscillators"] = oscillators;
-    j["regime"] = regimeName(summary.chainRegime);
-    j["analysis_valid"] = summary.valid;
-    if (summary.valid) j["response"] = classificationToJson(summary.response);
-    if (summary.valid) j["transmission"] = transmissionToJson(transmissionAlongChain(summary));
-    j["window_samples"] = summary.windowSamples;
-    j["status"] = runStatusName(outcome.status);
-    j["tau_end"] = tauEnd;
-    if (!outcome.message.empty()) j["message"] = outcome.message;
-    j["solver"] = {{"method", methodName(outcome.stats.method)},
-                   {"steps", outcome.stats.steps},
-                   {"rhs_evaluations", outcome.stats.rhsEvaluations},
-                   {"jacobian_evaluations", outcome.stats.jacobianEvaluations}};
+    j["oscillators"] = std::move(oscillators);
+    forEachSmallMember(summary, outcome, tauEnd, wallTimeSeconds,
+                       [&j](const char* name, const auto& value) { j[name] = value; });
     const std::size_t n = finalState.size() / 2;
     j["final"] = {{"tau", finalTau},
                   {"X", std::vector<double>(finalState.begin(), finalState.begin() + long(n))},
                   {"V", std::vector<double>(finalState.begin() + long(n), finalState.end())}};
-    j["wall_time_s"] = wallTimeSeconds;
     return j;
 }
 
@@ -174,19 +197,8 @@ class JsonStream {
 
 void writeOscillator(JsonStream& out, const OscillatorSummary& o) {
     out.beginObject();
-    out.member("amplitude", o.amplitude);
-    out.member("dtau_max", o.dtauMax);
-    out.member("dtau_max_neighbour", o.dtauMaxNeighbour);
-    out.member("harmonic_amplitude", o.harmonicAmplitude);
-    out.member("harmonic_phase", o.harmonicPhase);
-    out.member("i", o.i);
-    out.member("max", o.maxX);
-    out.member("min", o.minX);
-    out.member("r_max", o.rMax);
-    out.member("r_max_neighbour", o.rMaxNeighbour);
-    out.member("range", o.range);
-    out.member("regime", regimeName(o.regime));
-    out.member("regime_vs_exciter", regimeName(o.regimeVsExciter));
+    forEachOscillatorMember(
+        o, [&out](const char* name, const auto& value) { out.member(name, value); });
     out.endObject();
 }
 
@@ -220,18 +232,7 @@ bool writeRunSummaryJson(std::FILE* file, const SteadyStateSummary& summary,
         }
         out.endArray();
     };
-    small("regime", regimeName(summary.chainRegime));
-    small("analysis_valid", summary.valid);
-    if (summary.valid) small("response", classificationToJson(summary.response));
-    if (summary.valid) small("transmission", transmissionToJson(transmissionAlongChain(summary)));
-    small("window_samples", summary.windowSamples);
-    small("status", runStatusName(outcome.status));
-    small("tau_end", tauEnd);
-    if (!outcome.message.empty()) small("message", outcome.message);
-    small("solver", {{"method", methodName(outcome.stats.method)},
-                     {"steps", outcome.stats.steps},
-                     {"rhs_evaluations", outcome.stats.rhsEvaluations},
-                     {"jacobian_evaluations", outcome.stats.jacobianEvaluations}});
+    forEachSmallMember(summary, outcome, tauEnd, wallTimeSeconds, small);
     const std::size_t n = finalState.size() / 2;
     members["final"] = [&] {
         out.beginObject();
@@ -242,7 +243,6 @@ bool writeRunSummaryJson(std::FILE* file, const SteadyStateSummary& summary,
         out.member("tau", finalTau);
         out.endObject();
     };
-    small("wall_time_s", wallTimeSeconds);
     if (extra.is_object()) {
         for (auto member = extra.begin(); member != extra.end(); ++member) {
             const json& value = member.value();
