@@ -7,6 +7,7 @@
 #pragma once
 
 #if defined(__linux__)
+#include <sched.h>
 #include <sys/resource.h>
 #include <sys/syscall.h>
 #include <unistd.h>
@@ -30,6 +31,33 @@ inline void lowerThreadPriority(BackgroundWork work) {
         ::setpriority(PRIO_PROCESS, tid, target > 19 ? 19 : target);
 #else
     (void)work;
+#endif
+}
+
+// Moves the calling thread to the idle scheduling class. A thread that wakes on its core takes
+// the core at once, where a niced thread may keep it until the scheduler's next tick and so
+// delay the GUI thread's frame by milliseconds. But an idle-class thread gets almost no time
+// while other work fills every core, and an unprivileged thread cannot leave the class again:
+// only for work that can be given up and done elsewhere. Returns false where there is no such
+// class (then the thread keeps its priority).
+inline bool enterIdleClass() {
+#if defined(__linux__)
+    const sched_param none{};
+    return ::sched_setscheduler(0, SCHED_IDLE, &none) == 0;
+#else
+    return false;
+#endif
+}
+
+// Whether the process may run on more than one core: on a single core an idle-class thread
+// would run only when every other thread of the process sleeps.
+inline bool mayUseSeveralCores() {
+#if defined(__linux__)
+    cpu_set_t cores;
+    CPU_ZERO(&cores);
+    return ::sched_getaffinity(0, sizeof cores, &cores) == 0 && CPU_COUNT(&cores) >= 2;
+#else
+    return false;
 #endif
 }
 

@@ -56,10 +56,11 @@ target_compile_options(column_decimation_test PRIVATE ${CHAINLAB_WARNINGS})
 gtest_discover_tests(column_decimation_test TEST_PREFIX "ui.column_decimation." DISCOVERY_TIMEOUT 60
   PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=offscreen" LABELS gui)
 
-# The store's bounded history (no GUI needed).
-add_executable(tracestore_test tracestore_test.cpp slowflow_curves_test.cpp)
-target_link_libraries(tracestore_test PRIVATE chainlab::ui GTest::gtest_main)
-target_compile_options(tracestore_test PRIVATE ${CHAINLAB_WARNINGS})
-chainlab_use_qt_pch(tracestore_test)
-gtest_discover_tests(tracestore_test TEST_PREFIX "ui.tracestore." DISCOVERY_TIMEOUT 60
+# The live run's data off the GUI: the store's bounded history, the slow-flow curves, the live
+# analysis's lanes (no GUI needed).
+add_executable(live_data_test tracestore_test.cpp slowflow_curves_test.cpp live_analysis_test.cpp)
+target_link_libraries(live_data_test PRIVATE chainlab::ui GTest::gtest_main)
+target_compile_options(live_data_test PRIVATE ${CHAINLAB_WARNINGS})
+chainlab_use_qt_pch(live_data_test)
+gtest_discover_tests(live_data_test TEST_PREFIX "ui." DISCOVERY_TIMEOUT 60
   PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=offscreen" LABELS gui)

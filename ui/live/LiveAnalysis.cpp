@@ -14,12 +14,24 @@ constexpr std::size_t kMaxCurves = 12;
 
 }  // namespace
 
-LiveAnalysis::LiveAnalysis(QObject* parent) : QObject(parent) {
-    pool_.setMaxThreadCount(1);
+LiveAnalysis::LiveAnalysis(QObject* parent) : LiveAnalysis(LanePolicy{}, parent) {}
+
+LiveAnalysis::LiveAnalysis(LanePolicy policy, QObject* parent)
+    : QObject(parent), policy_(std::move(policy)) {
+    quietLaneUsable_ = policy_.quietLane && mayUseSeveralCores();
+    quiet_.pool.setMaxThreadCount(1);
+    ordinary_.pool.setMaxThreadCount(1);
 }
 
 LiveAnalysis::~LiveAnalysis() {
-    pool_.waitForDone();
+    for (Lane* lane : {&quiet_, &ordinary_})
+        if (lane->givenUp) lane->givenUp->store(true);
+    ordinary_.pool.waitForDone();
+    quiet_.pool.waitForDone();
+}
+
+bool LiveAnalysis::busy() const {
+    return ordinary_.job != 0 || (quiet_.job != 0 && !quiet_.givenUp->load());
 }
 
 void LiveAnalysis::clear() {
@@ -27,9 +39,22 @@ void LiveAnalysis::clear() {
     clearedAt_ = jobs_;
 }
 
+void LiveAnalysis::finished(Lane& lane, quint64 job, AnalysisResultPtr result) {
+    if (lane.job == job) lane.job = 0;
+    // Dropped when cleared (new run) while it ran, given up, or older than the one shown.
+    if (!result || job <= clearedAt_ || job <= latestJob_) return;
+    latest_ = std::move(result);
+    latestJob_ = job;
+    emit resultReady();
+}
+
 bool LiveAnalysis::request(const TraceStore& store, const Excitation& excitation, int windowPeriods,
                            const std::vector<std::size_t>& oscillators, quint64 generation) {
-    if (busy_ || store.empty() || store.gridStep() <= 0.0) return false;
+    if (ordinary_.job != 0 || store.empty() || store.gridStep() <= 0.0) return false;
+    if (quiet_.job != 0 && !quiet_.givenUp->load()) {
+        if (quiet_.started.elapsed() < policy_.patienceMs) return false;
+        quiet_.givenUp->store(true);
+    }
     const double h = store.gridStep();
     // Lags of one period at the current Ω (the grid keeps the step of the initial Ω).
     const int lags = static_cast<int>(std::lround(excitation.period() / h));
@@ -38,18 +63,31 @@ bool LiveAnalysis::request(const TraceStore& store, const Excitation& excitation
     const double tauFrom = tauTo - (windowPeriods + 1) * excitation.period();
     std::vector<TraceChunkPtr> chunks = store.recentChunks(tauFrom);
     if (chunks.empty()) return false;
-    busy_ = true;
+    const bool quiet = quietLaneUsable_ && quiet_.job == 0;
+    Lane& lane = quiet ? quiet_ : ordinary_;
     const quint64 job = ++jobs_;
+    lane.job = job;
+    lane.started.start();
+    lane.givenUp = std::make_shared<std::atomic<bool>>(false);
     std::vector<std::size_t> chosen;
     for (std::size_t i : oscillators)
         if (i >= 1 && i <= store.n() && chosen.size() < kMaxCurves) chosen.push_back(i);
     const std::size_t n = store.n();
-    // The destructor waits for the pool, so the job may post back to `self` safely; a queued
-    // call to a deleted object would be dropped by Qt anyway.
+    // The destructor waits for both lanes, so the job may post back to `self` safely.
     LiveAnalysis* self = this;
-    pool_.start([self, chunks = std::move(chunks), chosen, n, h, lags, tauFrom, excitation,
-                 windowPeriods, generation, job] {
-        lowerThreadPriority(BackgroundWork::Auxiliary);
+    std::function<void()> onQuietStart = quiet ? policy_.onQuietJobStart : nullptr;
+    lane.pool.start([self, &lane, quiet, givenUp = lane.givenUp, onQuietStart,
+                     chunks = std::move(chunks), chosen, n, h, lags, tauFrom, excitation,
+                     windowPeriods, generation, job] {
+        if (!quiet || !enterIdleClass()) lowerThreadPriority(BackgroundWork::Auxiliary);
+        if (onQuietStart) onQuietStart();
+        const auto post = [&](AnalysisResultPtr result) {
+            QMetaObject::invokeMethod(
+                self, [self, &lane, job, result] { self->finished(lane, job, result); },
+                Qt::QueuedConnection);
+        };
+        // Checked between the stages, so that a starved quiet job stops soon once it runs.
+        const auto wanted = [&] { return !givenUp->load(std::memory_order_relaxed); };
         auto result = std::make_shared<AnalysisResult>();
         result->generation = generation;
         result->Omega = excitation.Omega;
@@ -60,8 +98,10 @@ bool LiveAnalysis::request(const TraceStore& store, const Excitation& excitation
             result->tauFrom = w.tau.front();
             result->tauTo = w.tau.back();
         }
+        if (!wanted()) return post(nullptr);
         result->summary =
             analyseSteadyState(w, lags, windowPeriods, excitation.Omega, excitation.phase);
+        if (!wanted()) return post(nullptr);
         result->spectrum = amplitudeSpectrum(w, lags, windowPeriods, excitation.Omega);
         const std::size_t L = static_cast<std::size_t>(lags);
         if (w.samples() >= 2 * L) {
@@ -70,20 +110,13 @@ bool LiveAnalysis::request(const TraceStore& store, const Excitation& excitation
                 static_cast<std::size_t>(windowPeriods), (w.samples() - (L - 1)) / L);
             const std::size_t windowSamples = periods * L;
             for (std::size_t i : chosen) {
+                if (!wanted()) return post(nullptr);
                 result->curveOscillators.push_back(i);
                 result->curves.push_back(
                     crossCorrelation(w.X[i].data(), w.X[0].data(), w.samples(), windowSamples, L));
             }
         }
-        QMetaObject::invokeMethod(
-            self,
-            [self, result, job] {
-                self->busy_ = false;
-                if (job <= self->clearedAt_) return;  // cleared (new run) while it ran
-                self->latest_ = result;
-                emit self->resultReady();
-            },
-            Qt::QueuedConnection);
+        post(std::move(result));
     });
     return true;
 }
