@@ -61,7 +61,7 @@ add_library(chainlab_ui STATIC
   live/TraceStore.cpp live/TraceStore.hpp
   live/SimulationWorker.cpp live/SimulationWorker.hpp
   live/SimulationController.cpp live/SimulationController.hpp
-  live/LiveAnalysis.cpp live/LiveAnalysis.hpp
+  live/LiveAnalysis.cpp live/LiveAnalysis.hpp live/QuietLanes.cpp live/QuietLanes.hpp
   live/StopReason.cpp live/StopReason.hpp
   live/FrameScheduler.cpp live/FrameScheduler.hpp
   live/LiveSession.cpp live/LiveSession.hpp

@@ -1,6 +1,6 @@
-// The live analysis's two lanes: a quiet job runs in the idle scheduling class and delivers the
-// analysis of the store's latest window; a quiet job held past the patience is given up, the
-// ordinary lane delivers instead and the given-up result is never shown; without the quiet
+// The live analysis on QuietLanes: a quiet job runs in the idle scheduling class and delivers
+// the analysis of the store's latest window; a quiet job held past the patience is given up,
+// the ordinary lane delivers instead and the given-up result is never shown; without the quiet
 // lane every job runs on the ordinary one.
 #include <gtest/gtest.h>
 #include <sched.h>
@@ -105,7 +105,7 @@ TEST(LiveAnalysis, AQuietJobRunsInTheIdleClassAndDeliversTheWindowsAnalysis) {
     application();
     if (!mayUseSeveralCores()) GTEST_SKIP() << "one core: the quiet lane is not used";
     std::atomic<int> policy{-1};
-    LiveAnalysis::LanePolicy lanes;
+    QuietLanes::Policy lanes;
     lanes.onQuietJobStart = [&] { policy = ::sched_getscheduler(0); };
     LiveAnalysis analysis(lanes);
     ASSERT_TRUE(analysis.quietLaneInUse());
@@ -126,7 +126,7 @@ TEST(LiveAnalysis, AQuietJobHeldPastThePatienceIsGivenUpAndTheOrdinaryLaneDelive
     if (!mayUseSeveralCores()) GTEST_SKIP() << "one core: the quiet lane is not used";
     QSemaphore release;
     std::atomic<int> quietStarts{0};
-    LiveAnalysis::LanePolicy lanes;
+    QuietLanes::Policy lanes;
     lanes.patienceMs = 400;
     lanes.onQuietJobStart = [&] {
         if (++quietStarts == 1) release.acquire();  // the first quiet job starves
@@ -172,7 +172,7 @@ TEST(LiveAnalysis, AQuietJobHeldPastThePatienceIsGivenUpAndTheOrdinaryLaneDelive
 TEST(LiveAnalysis, WithoutTheQuietLaneEveryJobRunsOnTheOrdinaryOne) {
     application();
     std::atomic<int> quietStarts{0};
-    LiveAnalysis::LanePolicy lanes;
+    QuietLanes::Policy lanes;
     lanes.quietLane = false;
     lanes.onQuietJobStart = [&] { ++quietStarts; };
     LiveAnalysis analysis(lanes);

@@ -6,6 +6,7 @@
 #include <QDoubleSpinBox>
 #include <QGuiApplication>
 #include <QScreen>
+#include <QSemaphore>
 #include <QSignalSpy>
 #include <QTemporaryDir>
 #include <QThread>
@@ -15,8 +16,10 @@
 #include <ctime>
 #include <limits>
 
+#include "BackgroundPriority.hpp"
 #include "MainWindow.hpp"
 #include "ParameterPanel.hpp"
+#include "chainlab/model/averaging.hpp"
 #include "chainlab/model/presets.hpp"
 #include "chainview/ChainScene.hpp"
 #include "chainview/ChainView.hpp"
@@ -279,6 +282,49 @@ class LiveSessionTest : public QObject {
         double due = 0.0;
         for (int k = 0; k < 60; ++k) due = FrameScheduler::nextDueMs(due, due, h);
         QVERIFY(std::abs(due - 1000.0) < 1e-9);
+    }
+
+    // The slow flow's quiet pass held past the patience (as an idle-class thread is while other
+    // work fills the cores): it is integrated again on the ordinary lane, the store gets the
+    // whole curve, and what the held pass delivers once let go is dropped.
+    void aStarvedSlowFlowIsIntegratedAgainOnTheOrdinaryLane() {
+        if (!mayUseSeveralCores()) QSKIP("one core: every pass runs on the ordinary lane");
+        QSemaphore release;
+        std::atomic<int> quietStarts{0};
+        QuietLanes::Policy lanes;
+        lanes.patienceMs = 200;
+        lanes.onQuietJobStart = [&] {
+            if (++quietStarts == 1) release.acquire();
+        };
+        SimulationController controller(nullptr, lanes);
+        Scenario s = basicScenario(3);
+        s.run.tauEnd = 200.0;
+        controller.load(s);
+        const TraceStore& store = controller.store();
+        QTRY_COMPARE_WITH_TIMEOUT(quietStarts.load(), 1, 20000);
+        const double end = s.run.tauEnd - s.excitation.period() / 8.0;
+        QTRY_VERIFY_WITH_TIMEOUT(
+            store.slowSamples() > 0 && store.slowTau(store.slowSamples() - 1) >= end - 1e-9, 20000);
+        release.release();
+        QTest::qWait(300);  // the held pass stops at its first step and delivers its τ = 0 chunk
+
+        // The same curve as the slow flow integrated here, sample for sample.
+        Scenario slow = s;
+        slow.run.samplesPerPeriod = 8;
+        std::vector<SlowFlowChunkPtr> expected;
+        simulateSlowFlow(slow, [&](SlowFlowChunkPtr chunk) { expected.push_back(chunk); });
+        std::size_t k = 0;
+        for (const SlowFlowChunkPtr& chunk : expected)
+            for (std::size_t j = 0; j < chunk->samples(); ++j, ++k) {
+                QVERIFY(k < store.slowSamples());
+                QCOMPARE(store.slowTau(k), chunk->tau[j]);
+                for (std::size_t i = 1; i <= 3; ++i) {
+                    QCOMPARE(store.slowA(k, i), chunk->a[j * 3 + i - 1]);
+                    QCOMPARE(store.slowPhi(k, i), chunk->phi[j * 3 + i - 1]);
+                }
+            }
+        QCOMPARE(store.slowSamples(), k);
+        QCOMPARE(quietStarts.load(), 1);
     }
 
     void workerReportsWhyItStopped() {

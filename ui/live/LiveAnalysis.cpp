@@ -14,24 +14,18 @@ constexpr std::size_t kMaxCurves = 12;
 
 }  // namespace
 
-LiveAnalysis::LiveAnalysis(QObject* parent) : LiveAnalysis(LanePolicy{}, parent) {}
+LiveAnalysis::LiveAnalysis(QObject* parent) : LiveAnalysis(QuietLanes::Policy{}, parent) {}
 
-LiveAnalysis::LiveAnalysis(LanePolicy policy, QObject* parent)
-    : QObject(parent), policy_(std::move(policy)) {
-    quietLaneUsable_ = policy_.quietLane && mayUseSeveralCores();
-    quiet_.pool.setMaxThreadCount(1);
-    ordinary_.pool.setMaxThreadCount(1);
-}
+LiveAnalysis::LiveAnalysis(QuietLanes::Policy lanes, QObject* parent)
+    : QObject(parent), lanes_(std::move(lanes), BackgroundWork::Auxiliary) {}
 
 LiveAnalysis::~LiveAnalysis() {
-    for (Lane* lane : {&quiet_, &ordinary_})
-        if (lane->givenUp) lane->givenUp->store(true);
-    ordinary_.pool.waitForDone();
-    quiet_.pool.waitForDone();
+    if (running_) running_->giveUp();
+    lanes_.waitForDone();
 }
 
 bool LiveAnalysis::busy() const {
-    return ordinary_.job != 0 || (quiet_.job != 0 && !quiet_.givenUp->load());
+    return running_ && !running_->givenUp();
 }
 
 void LiveAnalysis::clear() {
@@ -39,8 +33,8 @@ void LiveAnalysis::clear() {
     clearedAt_ = jobs_;
 }
 
-void LiveAnalysis::finished(Lane& lane, quint64 job, AnalysisResultPtr result) {
-    if (lane.job == job) lane.job = 0;
+void LiveAnalysis::finished(quint64 job, AnalysisResultPtr result) {
+    if (job == runningJob_) running_.reset();
     // Dropped when cleared (new run) while it ran, given up, or older than the one shown.
     if (!result || job <= clearedAt_ || job <= latestJob_) return;
     latest_ = std::move(result);
@@ -50,11 +44,8 @@ void LiveAnalysis::finished(Lane& lane, quint64 job, AnalysisResultPtr result) {
 
 bool LiveAnalysis::request(const TraceStore& store, const Excitation& excitation, int windowPeriods,
                            const std::vector<std::size_t>& oscillators, quint64 generation) {
-    if (ordinary_.job != 0 || store.empty() || store.gridStep() <= 0.0) return false;
-    if (quiet_.job != 0 && !quiet_.givenUp->load()) {
-        if (quiet_.started.elapsed() < policy_.patienceMs) return false;
-        quiet_.givenUp->store(true);
-    }
+    if (store.empty() || store.gridStep() <= 0.0) return false;
+    if (busy() && !lanes_.starved(*running_)) return false;
     const double h = store.gridStep();
     // Lags of one period at the current Ω (the grid keeps the step of the initial Ω).
     const int lags = static_cast<int>(std::lround(excitation.period() / h));
@@ -63,31 +54,24 @@ bool LiveAnalysis::request(const TraceStore& store, const Excitation& excitation
     const double tauFrom = tauTo - (windowPeriods + 1) * excitation.period();
     std::vector<TraceChunkPtr> chunks = store.recentChunks(tauFrom);
     if (chunks.empty()) return false;
-    const bool quiet = quietLaneUsable_ && quiet_.job == 0;
-    Lane& lane = quiet ? quiet_ : ordinary_;
+    if (running_) running_->giveUp();
     const quint64 job = ++jobs_;
-    lane.job = job;
-    lane.started.start();
-    lane.givenUp = std::make_shared<std::atomic<bool>>(false);
     std::vector<std::size_t> chosen;
     for (std::size_t i : oscillators)
         if (i >= 1 && i <= store.n() && chosen.size() < kMaxCurves) chosen.push_back(i);
     const std::size_t n = store.n();
     // The destructor waits for both lanes, so the job may post back to `self` safely.
     LiveAnalysis* self = this;
-    std::function<void()> onQuietStart = quiet ? policy_.onQuietJobStart : nullptr;
-    lane.pool.start([self, &lane, quiet, givenUp = lane.givenUp, onQuietStart,
-                     chunks = std::move(chunks), chosen, n, h, lags, tauFrom, excitation,
-                     windowPeriods, generation, job] {
-        if (!quiet || !enterIdleClass()) lowerThreadPriority(BackgroundWork::Auxiliary);
-        if (onQuietStart) onQuietStart();
+    runningJob_ = job;
+    running_ = lanes_.start([self, chunks = std::move(chunks), chosen, n, h, lags, tauFrom,
+                             excitation, windowPeriods, generation,
+                             job](QuietLanes::Ticket& ticket) {
         const auto post = [&](AnalysisResultPtr result) {
             QMetaObject::invokeMethod(
-                self, [self, &lane, job, result] { self->finished(lane, job, result); },
-                Qt::QueuedConnection);
+                self, [self, job, result] { self->finished(job, result); }, Qt::QueuedConnection);
         };
         // Checked between the stages, so that a starved quiet job stops soon once it runs.
-        const auto wanted = [&] { return !givenUp->load(std::memory_order_relaxed); };
+        const auto wanted = [&] { return !ticket.givenUp(); };
         auto result = std::make_shared<AnalysisResult>();
         result->generation = generation;
         result->Omega = excitation.Omega;

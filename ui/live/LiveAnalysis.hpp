@@ -4,22 +4,15 @@
 // X_1..X_n (one FFT of K·S samples each). A job takes shared pointers to the immutable chunks,
 // so the GUI thread copies nothing.
 //
-// One job at a time, on one of two lanes of one thread each. The quiet lane runs in the idle
-// scheduling class, so that the GUI thread, woken for a frame on the core the analysis holds,
-// gets the core at once. An idle-class thread gets no time while other work fills the cores (a
-// sweep, other programs, a single core): a quiet job that has not finished after the patience
-// is given up, and the next job runs on the ordinary lane (nice, like the other background
-// work) until the quiet lane is free again.
+// One job at a time, on the quiet lane of QuietLanes when it can (a starved quiet job is given
+// up and the job redone on the ordinary lane).
 #pragma once
 
-#include <QElapsedTimer>
 #include <QObject>
-#include <QThreadPool>
-#include <atomic>
-#include <functional>
 #include <memory>
 #include <vector>
 
+#include "QuietLanes.hpp"
 #include "TraceStore.hpp"
 #include "chainlab/analyse/analysis.hpp"
 #include "chainlab/analyse/correlation.hpp"
@@ -42,15 +35,8 @@ using AnalysisResultPtr = std::shared_ptr<const AnalysisResult>;
 class LiveAnalysis : public QObject {
     Q_OBJECT
   public:
-    struct LanePolicy {
-        bool quietLane = true;  // used only where the process may run on several cores
-        int patienceMs = 1000;  // a quiet job older than this is given up
-        // Called on the quiet lane's thread as each of its jobs starts (tests hold it there).
-        std::function<void()> onQuietJobStart;
-    };
-
     explicit LiveAnalysis(QObject* parent = nullptr);
-    LiveAnalysis(LanePolicy policy, QObject* parent = nullptr);
+    LiveAnalysis(QuietLanes::Policy lanes, QObject* parent = nullptr);
     ~LiveAnalysis() override;
 
     // Starts a job on the latest K periods unless one is running. Returns whether it started.
@@ -60,23 +46,17 @@ class LiveAnalysis : public QObject {
     bool busy() const;
     void clear();
     const AnalysisResultPtr& latest() const { return latest_; }
-    bool quietLaneInUse() const { return quietLaneUsable_; }
+    bool quietLaneInUse() const { return lanes_.quietLaneInUse(); }
 
   signals:
     void resultReady();
 
   private:
-    struct Lane {
-        QThreadPool pool;
-        quint64 job = 0;  // in flight on this lane (0: none)
-        QElapsedTimer started;
-        std::shared_ptr<std::atomic<bool>> givenUp;  // the running job's: its result is not wanted
-    };
-    void finished(Lane& lane, quint64 job, AnalysisResultPtr result);
+    void finished(quint64 job, AnalysisResultPtr result);
 
-    LanePolicy policy_;
-    bool quietLaneUsable_ = false;
-    Lane quiet_, ordinary_;
+    QuietLanes lanes_;
+    QuietLanes::TicketPtr running_;  // the latest job, until its result has arrived
+    quint64 runningJob_ = 0;
     quint64 clearedAt_ = 0, jobs_ = 0, latestJob_ = 0;
     AnalysisResultPtr latest_;
 };

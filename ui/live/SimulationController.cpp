@@ -41,12 +41,13 @@ constexpr double kDrainBudgetMs = 0.75;
 
 }  // namespace
 
-SimulationController::SimulationController(QObject* parent) : QObject(parent) {
+SimulationController::SimulationController(QObject* parent, QuietLanes::Policy slowFlowLanes)
+    : QObject(parent) {
     qRegisterMetaType<chainlab::TraceChunkPtr>("chainlab::TraceChunkPtr");
     qRegisterMetaType<chainlab::SlowFlowChunkPtr>("chainlab::SlowFlowChunkPtr");
     qRegisterMetaType<chainlab::ui::HistorySlicePtr>("chainlab::ui::HistorySlicePtr");
     qRegisterMetaType<chainlab::ui::StopReason>("chainlab::ui::StopReason");
-    worker_ = new SimulationWorker;
+    worker_ = new SimulationWorker(std::move(slowFlowLanes));
     worker_->moveToThread(&thread_);
     connect(&thread_, &QThread::finished, worker_, &QObject::deleteLater);
     connect(worker_, &SimulationWorker::chunkReady, this, &SimulationController::onChunk);
@@ -232,9 +233,11 @@ void SimulationController::dropPendingChunks() {
 }
 
 void SimulationController::onSlowFlow(chainlab::SlowFlowChunkPtr chunk, quint64 generation,
-                                      bool restart) {
+                                      quint64 pass, bool restart) {
     if (generation != generation_ || !chunk) return;
+    if (restart ? pass < slowPass_ : pass != slowPass_) return;  // of a given-up pass
     if (restart) {
+        slowPass_ = pass;
         store_.resetSlowFlow();
         // Keep the slow flow cut where the first live edit made it stale.
         if (!markers_.empty()) store_.truncateSlowFlowAt(markers_.front().tau);

@@ -28,7 +28,8 @@ class SimulationController : public QObject {
         QString what;
     };
 
-    explicit SimulationController(QObject* parent = nullptr);
+    // slowFlowLanes: where the worker integrates the slow flow (tests hold its quiet lane).
+    explicit SimulationController(QObject* parent = nullptr, QuietLanes::Policy slowFlowLanes = {});
     ~SimulationController() override;
 
     // A new run at τ = 0, not started.
@@ -80,7 +81,8 @@ class SimulationController : public QObject {
     void setState(State state);
     void onChunk(chainlab::TraceChunkPtr chunk, chainlab::ui::HistorySlicePtr history,
                  quint64 generation);
-    void onSlowFlow(chainlab::SlowFlowChunkPtr chunk, quint64 generation, bool restart);
+    void onSlowFlow(chainlab::SlowFlowChunkPtr chunk, quint64 generation, quint64 pass,
+                    bool restart);
     void onProgress(double tau, double stepsPerSecond, quint64 generation);
     void onLiveEdit(double tau, double a0, double Omega, double phase, const QString& what,
                     quint64 generation);
@@ -107,6 +109,7 @@ class SimulationController : public QObject {
     std::vector<Marker> markers_;
     State state_ = State::Idle;
     quint64 generation_ = 0;
+    quint64 slowPass_ = 0;  // the slow-flow pass the store holds
     int runsInFlight_ = 0;
     quint64 runCounter_ = 0;  // id of the latest run posted to the worker
     double tau_ = 0.0, stepsPerSecond_ = 0.0, speed_ = 0.0;

@@ -32,17 +32,19 @@ constexpr std::size_t kSlowFlowChunkSamples = 256;
 
 }  // namespace
 
-SimulationWorker::SimulationWorker() {
-    slowPool_.setMaxThreadCount(1);
+SimulationWorker::SimulationWorker(QuietLanes::Policy slowFlowLanes)
+    : slowLanes_(std::move(slowFlowLanes), BackgroundWork::Auxiliary), slowWatch_(this) {
+    slowWatch_.setInterval(500);
+    connect(&slowWatch_, &QTimer::timeout, this, &SimulationWorker::watchSlowFlow);
 }
 SimulationWorker::~SimulationWorker() {
     stopSlowFlow();
 }
 
 void SimulationWorker::stopSlowFlow() {
-    slowCancel_.store(true);
-    slowPool_.waitForDone();
-    slowCancel_.store(false);
+    if (slowPass_) slowPass_->giveUp();
+    slowLanes_.waitForDone();
+    slowPass_.reset();
 }
 
 void SimulationWorker::setSpeed(double tauPerSecond) {
@@ -100,25 +102,40 @@ void SimulationWorker::setup(const chainlab::Scenario& scenario, quint64 generat
 // period (it varies on the slow scale; the plots interpolate). Recomputed from τ = 0 to a
 // doubled horizon when a "run forever" run overtakes it.
 void SimulationWorker::computeSlowFlow(double horizon) {
-    if (!slowFlowValid_ || horizon <= slowFlowHorizon_ || slowPool_.activeThreadCount() > 0) return;
-    Scenario slow = scenario_;
-    slow.run.tauEnd = horizon;
-    slow.run.samplesPerPeriod = 8;
+    if (!slowFlowValid_ || horizon <= slowFlowHorizon_ || (slowPass_ && !slowPass_->done())) return;
     slowFlowHorizon_ = horizon;
-    const quint64 generation = generation_;
-    slowPool_.start([this, slow, generation] {
-        lowerThreadPriority(BackgroundWork::Auxiliary);
+    startSlowFlow();
+}
+
+void SimulationWorker::startSlowFlow() {
+    Scenario slow = scenario_;
+    slow.run.tauEnd = slowFlowHorizon_;
+    slow.run.samplesPerPeriod = 8;
+    const quint64 generation = generation_, pass = ++slowPasses_;
+    slowPass_ = slowLanes_.start([this, slow, generation, pass](QuietLanes::Ticket& ticket) {
         bool first = true;
         const RunOutcome outcome = simulateSlowFlow(
             slow,
             [&](SlowFlowChunkPtr chunk) {
-                emit slowFlowReady(std::move(chunk), generation, first);
+                emit slowFlowReady(std::move(chunk), generation, pass, first);
                 first = false;
             },
-            &slowCancel_, kSlowFlowChunkSamples);
+            ticket.givenUpFlag(), kSlowFlowChunkSamples);
         if (outcome.status == RunStatus::Failed)
             emit slowFlowFailed(QString::fromStdString(outcome.message), generation);
     });
+    if (slowPass_->quiet())
+        QMetaObject::invokeMethod(&slowWatch_, qOverload<>(&QTimer::start));  // watched while idle
+}
+
+void SimulationWorker::watchSlowFlow() {
+    if (!slowPass_ || slowPass_->done()) {
+        slowWatch_.stop();
+        return;
+    }
+    if (!slowLanes_.starved(*slowPass_)) return;
+    slowPass_->giveUp();
+    startSlowFlow();  // the quiet lane is still held: on the ordinary one
 }
 
 bool SimulationWorker::applyPendingEdits() {
@@ -199,6 +216,7 @@ void SimulationWorker::run(double tauTarget, quint64 generation, quint64 runId) 
         // The last grid sample may lie up to one step h short of the target: done once a slice
         // to the target itself has finished.
         if (reachedTarget || tau >= tauTarget) break;
+        watchSlowFlow();
         if (std::isinf(tauTarget) && tau > 0.9 * slowFlowHorizon_ &&
             slowFlowHorizon_ < kSlowFlowMaxHorizon)
             computeSlowFlow(

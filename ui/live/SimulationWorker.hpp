@@ -10,7 +10,7 @@
 
 #include <QObject>
 #include <QString>
-#include <QThreadPool>
+#include <QTimer>
 #include <atomic>
 #include <chrono>
 #include <condition_variable>
@@ -18,6 +18,7 @@
 #include <mutex>
 #include <optional>
 
+#include "QuietLanes.hpp"
 #include "StopReason.hpp"
 #include "TraceStore.hpp"
 #include "chainlab/integrate/simulate.hpp"
@@ -36,7 +37,8 @@ struct LiveEdit {
 class SimulationWorker : public QObject {
     Q_OBJECT
   public:
-    SimulationWorker();
+    // The slow flow runs on QuietLanes of this policy.
+    explicit SimulationWorker(QuietLanes::Policy slowFlowLanes = {});
     ~SimulationWorker() override;
 
     // Thread-safe, callable from the GUI thread.
@@ -73,7 +75,10 @@ class SimulationWorker : public QObject {
     // With each raw chunk its decimated history samples, so the GUI thread only links them.
     void chunkReady(chainlab::TraceChunkPtr chunk, chainlab::ui::HistorySlicePtr history,
                     quint64 generation);
-    void slowFlowReady(chainlab::SlowFlowChunkPtr chunk, quint64 generation, bool restart);
+    // Each integration of the slow flow has a larger `pass`; its first chunk starts the curves
+    // over (restart), and chunks of an older pass than the last restart are stale.
+    void slowFlowReady(chainlab::SlowFlowChunkPtr chunk, quint64 generation, quint64 pass,
+                       bool restart);
     // The averaged equations could not be integrated (e.g. singular at a zero amplitude).
     void slowFlowFailed(QString message, quint64 generation);
     void progress(double tau, double stepsPerSecond, quint64 generation);
@@ -85,6 +90,11 @@ class SimulationWorker : public QObject {
   private:
     // Starts the slow flow to `horizon` on its own thread, so the run never waits for it.
     void computeSlowFlow(double horizon);
+    // Integrates the slow flow from τ = 0 to its horizon, on the quiet lane if it is free.
+    void startSlowFlow();
+    // Worker thread, in the run loop and on a timer: a quiet pass that starves is given up and
+    // integrated again on the ordinary lane.
+    void watchSlowFlow();
     void stopSlowFlow();
     bool applyPendingEdits();
     // Wakes a wait below (after the flag it waits on was set, so no wake-up is lost).
@@ -103,8 +113,10 @@ class SimulationWorker : public QObject {
     Scenario scenario_;
     quint64 generation_ = 0;
     double slowFlowHorizon_ = 0.0;
-    QThreadPool slowPool_;
-    std::atomic<bool> slowCancel_{false};
+    QuietLanes slowLanes_;
+    QuietLanes::TicketPtr slowPass_;
+    quint64 slowPasses_ = 0;
+    QTimer slowWatch_;
     bool slowFlowValid_ = true;
 
     std::atomic<quint64> latestGeneration_{0};
