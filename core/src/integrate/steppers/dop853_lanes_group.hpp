@@ -32,7 +32,7 @@ struct LaneGroup {
     static constexpr int M = 2 * N;
     using Block = double[M][L];
 
-    alignas(64) double x[M][L], xOld[M][L], xn[M][L], y[M][L];
+    alignas(64) double x[M][L], xOld[M][L], xn[M][L];
     alignas(64) double k[16][M][L];
     alignas(64) double cont[7][M][L];
     alignas(64) double aL[N][L], aR[N][L], bL[N][L], bR[N][L], gL[N][L], gR[N][L];
@@ -204,9 +204,13 @@ struct LaneGroup {
         }
     }
 
-    // Stage Row of the tableau from base with step hh: y = base + hh Σ a K, then f(y).
+    // Stage Row of the tableau from base with step hh: y = base + hh Σ a K, then f(y). y is a
+    // local, not a member, and its loop unrolled, so that it stays in registers from its sums
+    // into the right-hand side (a member's stores and reloads cost as much as the sums' loads).
     template <int Row>
     CHAINLAB_LANE_INLINE void stage(const Block& base, const double* hh, const Block* const* kp) {
+        alignas(64) double y[M][L];
+#pragma GCC unroll 8
         for (int i = 0; i < M; ++i) {
             alignas(64) double sum[L];
             CHAINLAB_LANES sum[l] = 0.0;
