@@ -132,41 +132,37 @@ class LaneWorker {
             ++stats_.iterations;
             stats_.busyLaneTries += static_cast<std::uint64_t>(busy_);
             tryStep(g);
-            bool anyAccepted = false;
-            for (int l = 0; l < L; ++l) {
-                if (g.busy[l] == 0.0) continue;
-                cells_[l].rhs += lanes::T::kStages - 1;
-                if (g.failed[l] != 0.0) fail(l);
-                anyAccepted = anyAccepted || g.accepted[l] != 0.0;
-            }
-            if (!anyAccepted) continue;
+            // A lane refilled clears its bits in the masks (refill), so each loop below takes
+            // the mask as it is before it.
+            for (std::uint32_t m = g.failedMask; m != 0; m &= m - 1) fail(lowestLane(m));
+            if (g.acceptedMask == 0) continue;
             acceptStep(g);
-            bool anyDense = false;
-            for (int l = 0; l < L; ++l) {
-                if (g.accepted[l] == 0.0) continue;
-                ++cells_[l].steps;
-                ++cells_[l].rhs;  // FSAL
-                if (g.failed[l] != 0.0) {
-                    fail(l);
-                    g.dense[l] = 0.0;
-                }
-                anyDense = anyDense || g.dense[l] != 0.0;
-            }
-            if (anyDense) {
+            for (std::uint32_t m = g.failedMask; m != 0; m &= m - 1) fail(lowestLane(m));
+            if (g.denseMask != 0) {
                 ++stats_.denseIterations;
                 prepareDense(g);  // for the positions
-                for (int l = 0; l < L; ++l) {
-                    if (g.dense[l] != 0.0) sample(l);
-                }
+                for (std::uint32_t m = g.denseMask; m != 0; m &= m - 1) sample(lowestLane(m));
             }
             if (job_.options->probe != nullptr) probe();
-            for (int l = 0; l < L; ++l) {
-                if (g.accepted[l] != 0.0 && g.t[l] >= cells_[l].tauEnd) end(l);
-            }
+            for (std::uint32_t m = g.endedMask; m != 0; m &= m - 1) end(lowestLane(m));
         }
     }
 
   private:
+    static int lowestLane(std::uint32_t mask) { return __builtin_ctz(mask); }
+
+    // The lane's tries (kStages − 1 evaluations each) and accepted steps (one FSAL evaluation
+    // each), counted by the group, into the cell's counts.
+    void takeCounts(int l) {
+        LaneGroup<N>& g = *g_;
+        LaneCell& c = cells_[l];
+        const auto tries = static_cast<std::uint64_t>(g.tries[l]);
+        const auto accepts = static_cast<std::uint64_t>(g.accepts[l]);
+        c.rhs += tries * (lanes::T::kStages - 1) + accepts;
+        c.steps += accepts;
+        g.tries[l] = g.accepts[l] = 0.0;
+    }
+
     // The samples in the lane's last step from the dense output, a sample at τ_end as the end
     // state (Dop853Engine::stateAt: the exact end step).
     void sample(int l) {
@@ -217,6 +213,7 @@ class LaneWorker {
     }
 
     void stopByProbe(int l, const double* state) {
+        takeCounts(l);
         LaneCell& c = cells_[l];
         BatchResult& r = (*job_.results)[c.index];
         r.outcome.status = RunStatus::Finished;
@@ -272,6 +269,7 @@ class LaneWorker {
 
     // A lane past τ_end: its end state, the analysis, the lane refilled.
     void end(int l) {
+        takeCounts(l);
         endState(l);
         finish(cells_[l]);
         refill(l);
@@ -336,6 +334,13 @@ class LaneWorker {
         LaneGroup<N>& g = *g_;
         LaneCell& c = cells_[l];
         g.accepted[l] = g.failed[l] = g.dense[l] = g.rejected[l] = 0.0;
+        const std::uint32_t others = ~(std::uint32_t{1} << l);
+        g.acceptedMask &= others;
+        g.failedMask &= others;
+        g.denseMask &= others;
+        g.endedMask &= others;
+        g.tries[l] = g.accepts[l] = 0.0;
+        g.tauEnd[l] = HUGE_VAL;
         const std::size_t pick = job_.next->fetch_add(1);
         if (pick >= job_.order->size()) {
             clearLane(l);
@@ -352,6 +357,7 @@ class LaneWorker {
         const double period = s.excitation.period();
         c.gridH = period / s.run.samplesPerPeriod;
         c.tauEnd = s.run.tauEnd;
+        g.tauEnd[l] = c.tauEnd;
         c.steps = 0;
         c.rhs = 1;  // the derivative at τ = 0
         c.denseStep = NAN;

@@ -46,6 +46,13 @@ struct LaneGroup {
     // this try accepted, the lane failed, dense output needed.
     alignas(64) double busy[L], rejected[L], accepted[L], failed[L], dense[L];
     alignas(64) double nextSampleTau[L];  // +inf: no more samples
+    alignas(64) double tauEnd[L];         // the cell's τ_end
+    // The lanes' tries and accepted steps since the driver last took them into its counts.
+    alignas(64) double tries[L], accepts[L];
+    // The flags of the last try as bit masks (bit l: lane l), so that the driver visits only
+    // the lanes that need it, without a branch and a reload per lane: accepted, failed, dense
+    // output needed, past τ_end.
+    std::uint32_t acceptedMask = 0, failedMask = 0, denseMask = 0, endedMask = 0;
 
     // ChainKernel::rhsWithExciter, lane by lane.
     CHAINLAB_LANE_INLINE void rhs(const Block& Y, Block& F, const double* xs, const double* vs) {
@@ -287,7 +294,18 @@ struct LaneGroup {
             rejected[l] = ok ? 0.0 : 1.0;
             accepted[l] = ok ? 1.0 : 0.0;
             failed[l] = busy[l] != 0.0 && under ? 1.0 : 0.0;
+            tries[l] += busy[l];
         }
+        acceptedMask = maskOf(accepted);
+        failedMask = maskOf(failed);
+    }
+
+    static CHAINLAB_LANE_INLINE std::uint32_t maskOf(const double* flags) {
+        std::uint32_t mask = 0;
+        _Pragma("omp simd reduction(| : mask)") for (int l = 0; l < L; ++l) {
+            mask |= flags[l] != 0.0 ? std::uint32_t{1} << l : std::uint32_t{0};
+        }
+        return mask;
     }
 
     // The FSAL stage of the accepted lanes, x_old ← x ← x_new, k_1 ↔ k_13; then the checks of
@@ -295,7 +313,7 @@ struct LaneGroup {
     // sample (dense output needed; τ_end is a step of its own, dop853_lanes.cpp).
     CHAINLAB_LANE_INLINE void acceptStep() {
         rhs(xn, k[12], xe[12], ve[12]);
-        alignas(64) double bad[L];
+        alignas(64) double bad[L], ended[L];
         CHAINLAB_LANES bad[l] = 0.0;
         for (int i = 0; i < M; ++i) {
             CHAINLAB_LANES {
@@ -318,7 +336,12 @@ struct LaneGroup {
             const bool tiny = h[l] < 1e-13 * (1.0 < at ? at : 1.0);
             failed[l] = a && (bad[l] != 0.0 || tiny) ? 1.0 : failed[l];
             dense[l] = a && nextSampleTau[l] <= tn ? 1.0 : 0.0;
+            accepts[l] += a ? 1.0 : 0.0;
+            ended[l] = a && tn >= tauEnd[l] ? 1.0 : 0.0;
         }
+        failedMask = maskOf(failed);
+        denseMask = maskOf(dense);
+        endedMask = maskOf(ended);
     }
 
     template <int R, int J>
