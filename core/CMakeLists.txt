@@ -75,8 +75,14 @@ set_source_files_properties(src/integrate/simulate.cpp src/integrate/dop853_lane
                             TARGET_DIRECTORY chainlab_core PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
 # The lanes' error norm takes a square root per lane: without errno to set, sqrt is one vector
 # instruction and the norm's loop vectorises (GCC's pragma optimize does not reach that check).
-set_source_files_properties(src/integrate/dop853_lanes.cpp TARGET_DIRECTORY chainlab_core
-                            PROPERTIES COMPILE_OPTIONS "-fno-math-errno;-O3")
+# -O3 in the optimised builds with the lane clones (as CHAINLAB_O3 for simulate.cpp's stepper):
+# it unrolls the stages' loops over the components, whose values then stay in registers.
+set_property(SOURCE src/integrate/dop853_lanes.cpp TARGET_DIRECTORY chainlab_core APPEND
+             PROPERTY COMPILE_OPTIONS -fno-math-errno)
+if(CHAINLAB_LANE_CLONES)
+  set_property(SOURCE src/integrate/dop853_lanes.cpp TARGET_DIRECTORY chainlab_core APPEND
+               PROPERTY COMPILE_OPTIONS $<$<NOT:$<CONFIG:Debug>>:-O3>)
+endif()
 
 # HDF5 output (hdf5_output.hpp) in a library of its own, outside chainlab_core: libhdf5 pulls in
 # some thirty libraries (curl, krb5, gnutls, ...) whose loading would dominate a short CLI run's
