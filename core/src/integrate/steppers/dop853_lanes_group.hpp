@@ -32,7 +32,7 @@ struct LaneGroup {
     static constexpr int M = 2 * N;
     using Block = double[M][L];
 
-    alignas(64) double x[M][L], xOld[M][L], xn[M][L], y[M][L];
+    alignas(64) double x[M][L], xOld[M][L], xn[M][L];
     alignas(64) double k[16][M][L];
     alignas(64) double cont[7][M][L];
     alignas(64) double aL[N][L], aR[N][L], bL[N][L], bR[N][L], gL[N][L], gR[N][L];
@@ -46,6 +46,13 @@ struct LaneGroup {
     // this try accepted, the lane failed, dense output needed.
     alignas(64) double busy[L], rejected[L], accepted[L], failed[L], dense[L];
     alignas(64) double nextSampleTau[L];  // +inf: no more samples
+    alignas(64) double tauEnd[L];         // the cell's τ_end
+    // The lanes' tries and accepted steps since the driver last took them into its counts.
+    alignas(64) double tries[L], accepts[L];
+    // The flags of the last try as bit masks (bit l: lane l), so that the driver visits only
+    // the lanes that need it, without a branch and a reload per lane: accepted, failed, dense
+    // output needed, past τ_end.
+    std::uint32_t acceptedMask = 0, failedMask = 0, denseMask = 0, endedMask = 0;
 
     // ChainKernel::rhsWithExciter, lane by lane.
     CHAINLAB_LANE_INLINE void rhs(const Block& Y, Block& F, const double* xs, const double* vs) {
@@ -204,9 +211,13 @@ struct LaneGroup {
         }
     }
 
-    // Stage Row of the tableau from base with step hh: y = base + hh Σ a K, then f(y).
+    // Stage Row of the tableau from base with step hh: y = base + hh Σ a K, then f(y). y is a
+    // local, not a member, and its loop unrolled, so that it stays in registers from its sums
+    // into the right-hand side (a member's stores and reloads cost as much as the sums' loads).
     template <int Row>
     CHAINLAB_LANE_INLINE void stage(const Block& base, const double* hh, const Block* const* kp) {
+        alignas(64) double y[M][L];
+#pragma GCC unroll 8
         for (int i = 0; i < M; ++i) {
             alignas(64) double sum[L];
             CHAINLAB_LANES sum[l] = 0.0;
@@ -283,7 +294,18 @@ struct LaneGroup {
             rejected[l] = ok ? 0.0 : 1.0;
             accepted[l] = ok ? 1.0 : 0.0;
             failed[l] = busy[l] != 0.0 && under ? 1.0 : 0.0;
+            tries[l] += busy[l];
         }
+        acceptedMask = maskOf(accepted);
+        failedMask = maskOf(failed);
+    }
+
+    static CHAINLAB_LANE_INLINE std::uint32_t maskOf(const double* flags) {
+        std::uint32_t mask = 0;
+        _Pragma("omp simd reduction(| : mask)") for (int l = 0; l < L; ++l) {
+            mask |= flags[l] != 0.0 ? std::uint32_t{1} << l : std::uint32_t{0};
+        }
+        return mask;
     }
 
     // The FSAL stage of the accepted lanes, x_old ← x ← x_new, k_1 ↔ k_13; then the checks of
@@ -291,7 +313,7 @@ struct LaneGroup {
     // sample (dense output needed; τ_end is a step of its own, dop853_lanes.cpp).
     CHAINLAB_LANE_INLINE void acceptStep() {
         rhs(xn, k[12], xe[12], ve[12]);
-        alignas(64) double bad[L];
+        alignas(64) double bad[L], ended[L];
         CHAINLAB_LANES bad[l] = 0.0;
         for (int i = 0; i < M; ++i) {
             CHAINLAB_LANES {
@@ -314,7 +336,12 @@ struct LaneGroup {
             const bool tiny = h[l] < 1e-13 * (1.0 < at ? at : 1.0);
             failed[l] = a && (bad[l] != 0.0 || tiny) ? 1.0 : failed[l];
             dense[l] = a && nextSampleTau[l] <= tn ? 1.0 : 0.0;
+            accepts[l] += a ? 1.0 : 0.0;
+            ended[l] = a && tn >= tauEnd[l] ? 1.0 : 0.0;
         }
+        failedMask = maskOf(failed);
+        denseMask = maskOf(dense);
+        endedMask = maskOf(ended);
     }
 
     template <int R, int J>
