@@ -54,7 +54,8 @@ if(omp_env)
   chainlab_tsan_test(continuation_tests continuation_tests)
 endif()
 
-# The GUI tests that run the SimulationWorker on its QThread (and the sweep dock's thread).
+# The GUI tests that run the SimulationWorker on its QThread (and the sweep dock's thread, the
+# slow flow's and the live analysis's QuietLanes).
 if(CHAINLAB_BUILD_GUI)
   add_library(chainlab_qt_tsan_sync SHARED qt_tsan_sync.cpp)
   target_link_libraries(chainlab_qt_tsan_sync PRIVATE Qt6::Core ${CMAKE_DL_LIBS})
@@ -63,7 +64,7 @@ if(CHAINLAB_BUILD_GUI)
   set(gui_env "QT_QPA_PLATFORM=offscreen;QT_LOGGING_RULES=qt.qpa.*=false"
               "LD_PRELOAD=$<TARGET_FILE:chainlab_qt_tsan_sync>")
   foreach(t mainwindow_test session_test sweep_ui_tests bifurcation_dock_test lyapunov_panel_test
-            section_spectrum_test basin_dock_test continuation_dock_test)
+            section_spectrum_test basin_dock_test continuation_dock_test live_data_test)
     if(TARGET ${t} AND (omp_env OR NOT t MATCHES
                                    "^(sweep_ui_tests|bifurcation_dock_test|basin_dock_test)$"))
       add_test(NAME tsan.${t} COMMAND ${t})
