@@ -25,7 +25,7 @@ LiveAnalysis::~LiveAnalysis() {
 }
 
 bool LiveAnalysis::busy() const {
-    return running_ && !running_->givenUp();
+    return running_ != nullptr;
 }
 
 void LiveAnalysis::clear() {

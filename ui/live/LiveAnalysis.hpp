@@ -42,7 +42,7 @@ class LiveAnalysis : public QObject {
     // Starts a job on the latest K periods unless one is running. Returns whether it started.
     bool request(const TraceStore& store, const Excitation& excitation, int windowPeriods,
                  const std::vector<std::size_t>& oscillators, quint64 generation);
-    // A job is running whose result is still wanted.
+    // A job is running (or its result on the way).
     bool busy() const;
     void clear();
     const AnalysisResultPtr& latest() const { return latest_; }

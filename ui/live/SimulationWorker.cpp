@@ -124,8 +124,7 @@ void SimulationWorker::startSlowFlow() {
         if (outcome.status == RunStatus::Failed)
             emit slowFlowFailed(QString::fromStdString(outcome.message), generation);
     });
-    if (slowPass_->quiet())
-        QMetaObject::invokeMethod(&slowWatch_, qOverload<>(&QTimer::start));  // watched while idle
+    if (slowPass_->quiet()) slowWatch_.start();  // watched while the worker is idle too
 }
 
 void SimulationWorker::watchSlowFlow() {
